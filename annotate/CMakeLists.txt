@@ -1,0 +1,2 @@
+pairlab_library(annotate)
+target_link_libraries(annotate PUBLIC pairlab::dataset)

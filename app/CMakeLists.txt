@@ -1,0 +1,6 @@
+add_subdirectory(cli)
+if(PAIRLAB_BUILD_STUDIO)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/main.cpp)
+    add_subdirectory(studio)
+  endif()
+endif()

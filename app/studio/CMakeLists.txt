@@ -1,0 +1,12 @@
+# The studio: pages and widgets in a library (so QTest can drive them), a thin main.
+file(GLOB studio_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+list(FILTER studio_sources EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(studio STATIC ${studio_sources})
+add_library(pairlab::studio ALIAS studio)
+target_include_directories(studio PUBLIC ${PAIRLAB_INCLUDE_ROOT})
+target_link_libraries(studio PUBLIC pairlab::dataset pairlab::capture pairlab::annotate
+                      pairlab::trainer Qt6::Widgets Qt6::Charts)
+pairlab_warnings(studio)
+add_executable(pairlab-studio main.cpp)
+target_link_libraries(pairlab-studio PRIVATE pairlab::studio)
+pairlab_warnings(pairlab-studio)

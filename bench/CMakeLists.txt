@@ -1,0 +1,9 @@
+# Benchmarks: one *_bench program per file group; run with `make bench`.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(source ${bench_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE pairlab::dataset pairlab::capture pairlab::annotate
+                        pairlab::trainer benchmark::benchmark)
+  pairlab_warnings(${name})
+endforeach()

@@ -1,0 +1,30 @@
+# pairlab_library(name DIRS dir...): one library per top-level folder, from the .cpp files of
+# the folder and the sub-folders named, with the pairlab::name alias and the project warnings.
+function(pairlab_library name)
+  cmake_parse_arguments(ARG "" "" "DIRS" ${ARGN})
+  set(sources)
+  foreach(dir . ${ARG_DIRS})
+    file(GLOB found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+    list(APPEND sources ${found})
+  endforeach()
+  add_library(${name} STATIC ${sources})
+  add_library(pairlab::${name} ALIAS ${name})
+  target_include_directories(${name} PUBLIC ${PAIRLAB_INCLUDE_ROOT})
+  set_target_properties(${name} PROPERTIES LINKER_LANGUAGE CXX)
+  pairlab_warnings(${name})
+endfunction()
+
+# pairlab_test(name SOURCES... LIBS...): a GoogleTest program registered with CTest.
+function(pairlab_gtest name)
+  cmake_parse_arguments(ARG "" "" "DIRS;LIBS" ${ARGN})
+  set(sources)
+  foreach(dir ${ARG_DIRS})
+    file(GLOB found CONFIGURE_DEPENDS ${dir}/*.cpp)
+    list(APPEND sources ${found})
+  endforeach()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  pairlab_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+                       "PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR};PAIRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR};QT_QPA_PLATFORM=offscreen")
+endfunction()

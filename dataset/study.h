@@ -1,0 +1,146 @@
+// The study file: one SQLite database holding everything of one study. This class is the only
+// place in PairLab that speaks SQL (with its helpers in dataset/). One Study object is one
+// connection; use one per thread (the recorder opens its own).
+//
+// Opening applies the schema migrations (schema/NNNN_*.sql) in order, tracked by
+// PRAGMA user_version; a file from a newer PairLab, or one that is not a study, is refused with
+// StudyError and left untouched. Connections use WAL, foreign keys and a busy timeout, so a
+// studio and a CLI can work on one file at once.
+//
+// Every write either completes or changes nothing: constraint violations (unknown participant,
+// duplicate code, frame of a missing take) throw StudyError before or instead of committing.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dataset/pose.h"
+#include "dataset/types.h"
+
+namespace pairlab {
+
+class StudyError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct StudyInfo {
+  std::string name = "study";
+  double sensor_height_m = 1.0;    // the paper's stand: 100 cm
+  double sensor_distance_m = 3.0;  // to the performers
+  std::string created_at;
+  int schema_version = 0;  // read only
+};
+
+struct TakeFilter {
+  std::optional<Id> participant;  // either person
+  std::optional<HandCombination> hands;
+  std::optional<Height> height;
+  std::optional<TakeStatus> status;
+  std::optional<TakeSource> source;
+  bool include_generated = false;
+};
+
+class Study {
+ public:
+  // Creates a new study file; refuses an existing path.
+  static Study create(const std::filesystem::path& path, const StudyInfo& info);
+  // Opens and upgrades an existing study; refuses a missing file, a non-study, a newer version.
+  static Study open(const std::filesystem::path& path);
+  // Latest schema version this build knows.
+  static int schema_version();
+
+  Study(Study&&) noexcept;
+  Study& operator=(Study&&) noexcept;
+  ~Study();
+
+  const std::filesystem::path& path() const;
+  StudyInfo info() const;
+  void set_info(const StudyInfo& info);
+
+  // Runs `work` in one transaction (IMMEDIATE): all of it or nothing. Nested calls join the
+  // outer transaction.
+  void transaction(const std::function<void()>& work);
+
+  // ---- participants
+  Id add_participant(const Participant& participant);  // throws on a duplicate code
+  void update_participant(const Participant& participant);
+  std::vector<Participant> participants() const;  // ordered by code
+  Participant participant(Id id) const;
+  std::optional<Participant> find_participant(const std::string& code) const;
+
+  // ---- conditions (the 15 of the grid exist in every study)
+  std::vector<Condition> conditions() const;
+  Condition condition(Id id) const;
+  Condition condition(const HandCombination& hands, Height height) const;
+
+  // ---- pairings and the plan
+  Id add_pairing(Id participant_a, Id participant_b);  // returns the existing id if present
+  std::vector<Pairing> pairings() const;
+  Pairing pairing(Id id) const;
+  Id add_plan_cell(const PlanCell& cell);
+  std::vector<PlanCell> plan_cells() const;  // in plan order
+  PlanCell plan_cell(Id id) const;
+  void set_cell_status(Id cell_id, CellStatus status);
+
+  // ---- takes and frames
+  Id begin_take(const Take& take);  // status as given (usually Recording); key must be unique
+  // Appends frames to a take in one transaction. Indices must continue the take's frames.
+  void append_frames(Id take_id, const std::vector<Frame>& frames);
+  void set_take_status(Id take_id, TakeStatus status);
+  void set_take_oni_path(Id take_id, const std::string& path);
+  // begin_take + append_frames + Complete, in one transaction.
+  Id add_take(const Take& take, const std::vector<Frame>& frames);
+  // Takes left `recording` by a process that died become `interrupted`; returns their ids.
+  std::vector<Id> mark_stale_recordings_interrupted();
+  std::vector<Take> takes(const TakeFilter& filter = {}) const;  // ordered by id
+  Take take(Id id) const;
+  std::optional<Take> find_take(const std::string& key) const;
+  std::vector<Take> takes_of_cell(Id cell_id) const;  // retakes included, oldest first
+  std::vector<Frame> frames(Id take_id) const;        // ordered by index
+  int frame_count(Id take_id) const;
+  void delete_take(Id take_id);  // only generated takes may be deleted
+
+  // ---- annotations: append-only
+  // Stores a new version for (take, annotator); returns the row id. Refuses the reserved
+  // annotator "simulator" unless allow_reserved (the simulator's ground truth).
+  Id add_annotation(const Annotation& annotation, bool allow_reserved = false);
+  std::vector<Annotation> annotation_history(Id take_id) const;  // every version, oldest first
+  std::optional<Annotation> current_annotation(Id take_id, const std::string& annotator) const;
+  // The latest adjudicated version of a take, if any.
+  std::optional<Annotation> adjudicated_annotation(Id take_id) const;
+  std::vector<std::string> annotators() const;
+
+  // ---- splits
+  Id add_split(const Split& split);  // name unique
+  std::vector<Split> splits() const;
+  Split split(Id id) const;
+  std::optional<Split> find_split(const std::string& name) const;
+
+  // ---- training runs, models, metrics
+  Id add_run(const TrainingRun& run);
+  void update_run(const TrainingRun& run);
+  std::vector<TrainingRun> runs() const;
+  TrainingRun run(Id id) const;
+  Id add_model(Id run_id, const std::string& name, const std::vector<unsigned char>& blob);
+  std::vector<unsigned char> model_blob(Id model_id) const;
+  std::optional<Id> model_of_run(Id run_id) const;
+  void add_metrics(const std::vector<Metric>& metrics);  // one transaction
+  std::vector<Metric> metrics(Id run_id) const;
+
+  // ---- generic key/value settings kept in the study (e.g. session progress, seeds)
+  void set_setting(const std::string& key, const std::string& value);
+  std::optional<std::string> setting(const std::string& key) const;
+
+ private:
+  struct Impl;
+  explicit Study(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pairlab

@@ -1,0 +1,14 @@
+# The SQL migrations, embedded into the programs so a study file can be created or upgraded
+# without the source tree. Each NNNN_name.sql is one step of PRAGMA user_version.
+file(GLOB PAIRLAB_MIGRATIONS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/[0-9][0-9][0-9][0-9]_*.sql)
+list(SORT PAIRLAB_MIGRATIONS)
+set(generated ${CMAKE_CURRENT_BINARY_DIR}/migrations_embedded.cpp)
+add_custom_command(
+  OUTPUT ${generated}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${generated} "-DFILES=${PAIRLAB_MIGRATIONS}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  DEPENDS ${PAIRLAB_MIGRATIONS} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  COMMENT "Embedding schema migrations")
+add_library(schema STATIC ${generated} migrations.h)
+add_library(pairlab::schema ALIAS schema)
+target_include_directories(schema PUBLIC ${PAIRLAB_INCLUDE_ROOT})

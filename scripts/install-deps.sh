@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package PairLab needs. Non-interactive and safe to re-run:
+# packages already present are skipped, so a second run costs a dpkg query, not a download.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git clang-format
+  libeigen3-dev libsqlite3-dev libsqlitecpp-dev sqlite3
+  libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libopenni2-dev libopenni2-0 openni2-utils libusb-1.0-0-dev
+  libopencv-dev
+  qt6-base-dev qt6-charts-dev libqt6charts6 libqt6opengl6-dev libgl-dev libxkbcommon-dev
+  xvfb xauth
+)
+# The PyTorch reference (bench/reference and tools/) is optional: tests never need Python.
+if [[ "${PAIRLAB_WITH_TORCH:-0}" == "1" ]]; then
+  packages+=(python3-torch python3-numpy libopenblas0-pthread)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,9 @@
+# One GoogleTest suite per library, in tests/<library>/; studio tests run under QTest.
+foreach(suite dataset capture annotate trainer cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
+    add_subdirectory(${suite})
+  endif()
+endforeach()
+if(PAIRLAB_BUILD_STUDIO AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
+  add_subdirectory(studio)
+endif()
