@@ -116,6 +116,13 @@ class Study {
   std::optional<Annotation> adjudicated_annotation(Id take_id) const;
   std::vector<std::string> annotators() const;
 
+  // ---- cleaning recipes: append-only
+  Id add_cleaning_step(const CleaningStep& step);
+  // Every row of the take's recipe, oldest first (including deactivations).
+  std::vector<CleaningStep> cleaning_history(Id take_id) const;
+  // The steps in force: for each position its latest row, if that row is active.
+  std::vector<CleaningStep> cleaning_steps(Id take_id) const;
+
   // ---- splits
   Id add_split(const Split& split);  // name unique
   std::vector<Split> splits() const;

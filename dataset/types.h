@@ -129,6 +129,22 @@ struct Annotation {
   std::string created_at;  // assigned by the store (ISO 8601 UTC)
 };
 
+// ---- cleaning (non-destructive) -------------------------------------------------------
+// One operation of a take's cleaning recipe. The original frames never change; the cleaned
+// take is the original with the active steps replayed in `position` order (annotate/ owns
+// the operations). Steps are append-only: undoing a step appends a row with `active` false
+// for the same position.
+struct CleaningStep {
+  Id id = 0;
+  Id take_id = 0;
+  int position = 0;        // order in the recipe, assigned by the store when 0
+  std::string operation;   // swap-persons trim fill-gaps smooth mirror
+  std::string parameters;  // JSON
+  std::string annotator;
+  bool active = true;
+  std::string created_at;  // assigned by the store
+};
+
 // ---- splits ----------------------------------------------------------------------------
 enum class SplitKind { Stratified, ParticipantDisjoint };
 std::string split_kind_code(SplitKind kind);  // stratified participant-disjoint
