@@ -1,0 +1,46 @@
+// Depth images of simulated people: every bone of a kinect_v2 skeleton becomes a capsule, the
+// head a sphere, the floor a plane below the sensor; a z-buffer keeps the nearest surface.
+// Pixels hold millimetres along +z (the Kinect convention), 0 where nothing is in range.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "dataset/pose.h"
+
+namespace pairlab::sim {
+
+// Pinhole model of the depth camera. Pixel (u, v) looks along
+// x = (cx - u) / fx * z, y = (cy - v) / fy * z, so +x (the sensor's left) is image left.
+struct DepthIntrinsics {
+  int width = 512;
+  int height = 424;
+  double fx = 365.5;
+  double fy = 365.5;
+  double cx = 256.0;
+  double cy = 212.0;
+
+  // Kinect v2's depth camera at 512x424; other sizes (640x480) keep the focal length per
+  // pixel of width, as libfreenect2's upscaled mode does, and centre the principal point.
+  static DepthIntrinsics kinect_v2(int width, int height);
+  // Pixel of a camera-space point (metres); z must be positive.
+  Eigen::Vector2d project(const Eigen::Vector3d& point) const;
+};
+
+struct DepthScene {
+  double sensor_height_m = 1.0;  // the floor is this far below the sensor
+  double min_range_m = 0.5;      // Kinect v2 reports nothing nearer
+  double max_range_m = 4.5;      // nor farther
+  bool floor = true;
+};
+
+// Renders `people` (kinect_v2 layout; bones with a NotTracked end are skipped) into `out`
+// (resized to width x height, row-major).
+void render_depth(const DepthIntrinsics& intrinsics, const DepthScene& scene,
+                  const std::vector<const Pose*>& people, std::vector<std::uint16_t>& out);
+// The same, into a caller's buffer of width*height pixels (the driver renders into OpenNI's).
+void render_depth(const DepthIntrinsics& intrinsics, const DepthScene& scene,
+                  const std::vector<const Pose*>& people, std::uint16_t* out);
+
+}  // namespace pairlab::sim

@@ -1,0 +1,45 @@
+#include "capture/virtual_bodies.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace pairlab::capture {
+
+VirtualBodies from_wire(const VirtualBodiesWire& wire) {
+  if (wire.magic != kVirtualBodiesMagic || wire.version != kVirtualBodiesVersion ||
+      wire.size != sizeof(VirtualBodiesWire)) {
+    throw std::runtime_error("virtual Kinect bodies: unexpected struct (version " +
+                             std::to_string(wire.version) + ", size " + std::to_string(wire.size) +
+                             "); driver and program do not match");
+  }
+  if (wire.body_count < 0 || wire.body_count > kVirtualMaxBodies) {
+    throw std::runtime_error("virtual Kinect bodies: body_count " +
+                             std::to_string(wire.body_count) + " out of range");
+  }
+  VirtualBodies out;
+  out.frame_index = wire.frame_index;
+  out.timestamp_us = wire.timestamp_us;
+  out.seed = wire.seed;
+  out.take_cycle = wire.take_cycle;
+  out.frame_in_take = wire.frame_in_take;
+  out.take_frames = wire.take_frames;
+  if (wire.contact_frame >= 0) out.contact_frame = wire.contact_frame;
+  out.hand_a = hand_from_code(static_cast<char>(wire.hand_a));
+  out.hand_b = hand_from_code(static_cast<char>(wire.hand_b));
+  for (int i = 0; i < wire.body_count; ++i) {
+    const VirtualBodyWire& in = wire.bodies[i];
+    VirtualBody body;
+    body.body_id = in.body_id;
+    body.role = static_cast<VirtualRole>(in.role);
+    body.tracked = in.tracked != 0;
+    body.pose = Pose(kVirtualJointCount);
+    for (int j = 0; j < kVirtualJointCount; ++j) {
+      body.pose.position.col(j) << in.joints[j].x, in.joints[j].y, in.joints[j].z;
+      body.pose.state[j] = static_cast<JointState>(in.joints[j].state > 2 ? 0 : in.joints[j].state);
+    }
+    out.bodies.push_back(std::move(body));
+  }
+  return out;
+}
+
+}  // namespace pairlab::capture

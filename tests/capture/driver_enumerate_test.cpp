@@ -1,0 +1,52 @@
+// The virtual Kinect as the real OpenNI2 runtime sees it: found without any environment set,
+// presenting itself like libfreenect2's Kinect v2.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "capture/sensor.h"
+
+namespace pairlab::capture {
+namespace {
+
+TEST(VirtualKinect, AppearsInTheDeviceListAsAKinectV2) {
+  const auto devices = Sensor::devices(true);
+  auto it = std::find_if(devices.begin(), devices.end(),
+                         [](const DeviceInfo& d) { return d.is_virtual(); });
+  ASSERT_NE(it, devices.end()) << "the OpenNI2 runtime did not load the virtual Kinect driver";
+  EXPECT_EQ(it->uri, "pairlab-virtual://kinect/0");
+  EXPECT_EQ(it->vendor, "Microsoft");
+  EXPECT_EQ(it->name, "Kinect");
+  EXPECT_EQ(it->usb_vendor_id, 0x045e);
+  EXPECT_EQ(it->usb_product_id, 0x02d8);
+  ASSERT_EQ(it->depth_modes.size(), 2u);
+  EXPECT_EQ(it->depth_modes[0].text(), "512x424@30 depth-1mm");
+  EXPECT_EQ(it->depth_modes[1].text(), "640x480@30 depth-1mm");
+  EXPECT_TRUE(it->color_modes.empty());
+}
+
+TEST(VirtualKinect, RejectsAnUnknownScenarioKeyNamingIt) {
+  Sensor sensor;
+  try {
+    sensor.open("pairlab-virtual://kinect/0?seed=3&sped=2");
+    FAIL() << "opened a device with a misspelt scenario key";
+  } catch (const SensorError& e) {
+    EXPECT_EQ(e.call(), "Device::open");
+    EXPECT_NE(std::string(e.what()).find("sped=2: unknown scenario key"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(sensor.state(), SensorState::Closed);
+}
+
+TEST(VirtualKinect, RejectsAnOutOfRangeValueNamingTheKey) {
+  Sensor sensor;
+  try {
+    sensor.open("pairlab-virtual://kinect/0?drop_p=1.5");
+    FAIL() << "accepted a drop probability of 1.5";
+  } catch (const SensorError& e) {
+    EXPECT_NE(std::string(e.what()).find("drop_p=1.5"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace pairlab::capture
