@@ -415,6 +415,7 @@ void Sensor::start(const StreamRequest& request) {
   s.last_frame_at = Clock::now();
   s.state = SensorState::Streaming;
   s.reader = std::thread([&s] { s.reader_loop(); });
+  s.acknowledge(-1);
 }
 
 void Sensor::stop() {
@@ -523,6 +524,7 @@ void Sensor::set_mode(StreamKind kind, const StreamMode& mode) {
   s.last_depth_index = -1;
   s.last_frame_at = Clock::now();
   s.reader = std::thread([&s] { s.reader_loop(); });
+  s.acknowledge(-1);
   check_openni(set, "VideoStream::setVideoMode(" + mode.text() + ")", s.info.uri);
   check_openni(started, "VideoStream::start", s.info.uri);
 }

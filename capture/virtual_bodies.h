@@ -16,8 +16,9 @@ namespace pairlab::capture {
 // them clear of OpenNI's and PrimeSense's ranges).
 inline constexpr int kVirtualPropertyLatestBodies = 0x504C0001;   // get: VirtualBodiesWire
 inline constexpr int kVirtualCommandBodiesForFrame = 0x504C0002;  // invoke: in frame_index, out all
-inline constexpr int kVirtualCommandAcknowledge = 0x504C0003;  // invoke: int32 frame index consumed
-inline constexpr int kVirtualPropertyScenario = 0x504C0004;    // get: char[1024] scenario query
+// invoke: int32 frame index consumed, or -1 once the consumer has started the stream
+inline constexpr int kVirtualCommandAcknowledge = 0x504C0003;
+inline constexpr int kVirtualPropertyScenario = 0x504C0004;  // get: char[1024] scenario query
 
 inline constexpr std::uint32_t kVirtualBodiesMagic = 0x59444F42;  // "BODY"
 inline constexpr std::uint32_t kVirtualBodiesVersion = 1;

@@ -244,7 +244,11 @@ OniStatus VirtualDevice::invoke(int id, void* data, int size) {
     std::memcpy(&frame, data, sizeof frame);
     {
       std::lock_guard lock(mutex_);
-      acknowledged_ = std::max(acknowledged_, static_cast<int>(frame));
+      if (frame < 0) {
+        consumer_ready_ = true;  // -1: the stream is started on the consumer's side
+      } else {
+        acknowledged_ = std::max(acknowledged_, static_cast<int>(frame));
+      }
     }
     wake_.notify_all();
     return ONI_STATUS_OK;
@@ -262,6 +266,8 @@ void VirtualDevice::start_generating(DepthStream* stream) {
   stream_ = stream;
   running_ = true;
   acknowledged_ = last_delivered_;
+  awaiting_ready_ = true;
+  consumer_ready_ = false;
   thread_ = std::thread([this] { generate(); });
 }
 
@@ -291,8 +297,12 @@ bool VirtualDevice::pace(std::chrono::steady_clock::time_point& next) {
   } else {
     // Lockstep: the next frame waits for the consumer to acknowledge the last one, so batch
     // recording runs as fast as the consumer without frames overwritten in OpenNI's holder.
-    wake_.wait_for(lock, kLockstepPatience,
-                   [&] { return !running_ || acknowledged_ >= last_delivered_; });
+    // OpenNI2 enables a stream's frame holder only after the driver's start() returns, so the
+    // first frame of a run also waits, for the consumer's "ready" (-1).
+    wake_.wait_for(lock, kLockstepPatience, [&] {
+      return !running_ || (awaiting_ready_ ? consumer_ready_ : acknowledged_ >= last_delivered_);
+    });
+    awaiting_ready_ = false;
   }
   return running_;
 }

@@ -90,6 +90,8 @@ class VirtualDevice : public oni::driver::DeviceBase {
   int sequence_ = 0;   // next frame's sequence number; continues across stop/start
   int last_delivered_ = -1;
   int acknowledged_ = -1;
+  bool awaiting_ready_ = false;  // lockstep: the first frame of a run waits for the consumer
+  bool consumer_ready_ = false;
   std::unique_ptr<Scene> scene_;
   std::mt19937 drop_random_;
   std::vector<VirtualBodiesWire> history_;  // ring of recent frames' ground truth
