@@ -350,7 +350,7 @@ void Sensor::open(const std::string& uri) {
   s.guard("Sensor::open", {SensorState::Closed});
   s.info = DeviceInfo{};
   s.info.uri = uri;
-  check_openni(s.device.open(uri.c_str()), "Device::open", uri);
+  check_openni(s.device.open(uri.c_str()), "Device::open", uri);  // URI or .oni path
   try {
     const openni::DeviceInfo& di = s.device.getDeviceInfo();
     s.info.uri = di.getUri();

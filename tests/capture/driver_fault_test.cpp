@@ -49,8 +49,7 @@ TEST(VirtualKinectFaults, DisconnectFailsTheSensorWithAReasonAndReopenWorksOnceI
     std::lock_guard lock(mutex);
     EXPECT_EQ(reported, sensor.failure());
   }
-  EXPECT_THROW(sensor.set_mode(StreamKind::Depth, sensor.modes(StreamKind::Depth)[1]),
-               SensorError);
+  EXPECT_THROW(sensor.set_mode(StreamKind::Depth, sensor.modes(StreamKind::Depth)[1]), SensorError);
 
   sensor.close();
   EXPECT_EQ(sensor.state(), SensorState::Closed);
@@ -106,7 +105,8 @@ TEST(VirtualKinectFaults, RandomDropsFollowTheSeed) {
     while (indices.empty() || indices.back() < 40) indices.push_back(next_depth(sensor).index);
     const long long dropped = sensor.counters().dropped;
     // Frames lost before the first one that arrives cannot be told from a late start.
-    EXPECT_EQ(dropped, indices.back() + 1 - indices.front() - static_cast<long long>(indices.size()));
+    EXPECT_EQ(dropped,
+              indices.back() + 1 - indices.front() - static_cast<long long>(indices.size()));
     return std::make_pair(indices, dropped);
   };
   const auto first = run(5);
@@ -133,7 +133,8 @@ TEST(VirtualKinectFaults, AThirdPersonWalksInAndOut) {
   sensor.open(virtual_uri("intruder", "speed=0&intruder_at=3&intruder_frames=4"));
   sensor.start();
   std::vector<std::size_t> counts;
-  for (int i = 0; i < 9; ++i) counts.push_back(sensor.virtual_bodies(next_depth(sensor))->bodies.size());
+  for (int i = 0; i < 9; ++i)
+    counts.push_back(sensor.virtual_bodies(next_depth(sensor))->bodies.size());
   EXPECT_EQ(counts, (std::vector<std::size_t>{2, 2, 2, 3, 3, 3, 3, 2, 2}));
 }
 

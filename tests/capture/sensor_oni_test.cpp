@@ -1,0 +1,115 @@
+// Raw streams recorded to .oni beside a study and played back through the same Sensor.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "driver_support.h"
+
+namespace pairlab::capture {
+namespace {
+
+using testing::next_depth;
+using testing::virtual_uri;
+
+std::filesystem::path temp_file(const std::string& name) {
+  auto dir = std::filesystem::temp_directory_path() / "pairlab-sensor-oni-test";
+  std::filesystem::create_directories(dir);
+  auto path = dir / (name + "-" + std::to_string(::getpid()) + ".oni");
+  std::filesystem::remove(path);
+  return path;
+}
+
+// Records exactly `count` frames: in lockstep the driver waits for each acknowledgement, and the
+// last frame stays unacknowledged until the recorder has been closed.
+std::vector<SensorFrame> record(const std::string& uri, const std::filesystem::path& path,
+                                int count, std::optional<StreamMode> mode = {}) {
+  Sensor live;
+  live.open(uri);
+  live.start_recording(path.string());
+  EXPECT_TRUE(live.recording());
+  StreamRequest request;
+  request.auto_acknowledge = false;
+  request.depth_mode = mode;
+  live.start(request);
+  std::vector<SensorFrame> frames;
+  for (int i = 0; i < count; ++i) {
+    frames.push_back(next_depth(live));
+    if (i + 1 < count) live.acknowledge(frames.back());
+  }
+  live.stop_recording();
+  return frames;
+}
+
+TEST(SensorOni, PlaybackHasTheRecordedFrameCountAndIdenticalDepth) {
+  const auto path = temp_file("round-trip");
+  const auto recorded = record(virtual_uri("oni", "speed=0&seed=2"), path, 24);
+  ASSERT_TRUE(std::filesystem::exists(path));
+
+  Sensor player;
+  player.open(path.string());
+  EXPECT_TRUE(player.is_playback());
+  EXPECT_FALSE(player.is_virtual());
+  EXPECT_EQ(player.playback_frame_count(), 24);
+  player.set_playback_speed(0);
+  player.start();
+  std::vector<SensorFrame> played;
+  while (!player.at_end()) {
+    auto frame = player.read(std::chrono::milliseconds(500));
+    if (!frame) break;
+    played.push_back(*frame);
+  }
+  EXPECT_TRUE(player.at_end());
+  ASSERT_EQ(played.size(), recorded.size());
+  for (std::size_t i = 0; i < played.size(); ++i) {
+    EXPECT_EQ(played[i].width, 512);
+    EXPECT_EQ(played[i].height, 424);
+    EXPECT_TRUE(played[i].depth == recorded[i].depth) << "frame " << i << " differs";
+    // The recorder keeps the device clock's steps, counted from the first frame.
+    EXPECT_EQ(played[i].device_time_us - played[0].device_time_us,
+              recorded[i].device_time_us - recorded[0].device_time_us);
+  }
+  EXPECT_EQ(player.counters().dropped, 0);
+  EXPECT_FALSE(player.virtual_bodies(played[0]).has_value());
+}
+
+TEST(SensorOni, RecordsThe640x480ModeToo) {
+  const auto path = temp_file("vga");
+  const StreamMode vga{640, 480, 30, 100};  // openni::PIXEL_FORMAT_DEPTH_1_MM
+  const auto recorded = record(virtual_uri("oni-vga", "speed=0"), path, 5, vga);
+  Sensor player;
+  player.open(path.string());
+  EXPECT_EQ(player.mode(StreamKind::Depth).width, 640);
+  player.set_playback_speed(0);
+  player.start();
+  int count = 0;
+  while (!player.at_end()) {
+    auto frame = player.read(std::chrono::milliseconds(500));
+    if (!frame) break;
+    EXPECT_TRUE(frame->depth == recorded[count].depth);
+    ++count;
+  }
+  EXPECT_EQ(count, 5);
+}
+
+TEST(SensorOni, OpeningAMissingFileNamesIt) {
+  Sensor sensor;
+  try {
+    sensor.open("/nonexistent/take-17.oni");
+    FAIL() << "opened a file that does not exist";
+  } catch (const SensorError& e) {
+    EXPECT_EQ(e.call(), "Device::open");
+    EXPECT_EQ(e.device(), "/nonexistent/take-17.oni");
+  }
+  EXPECT_EQ(sensor.state(), SensorState::Closed);
+}
+
+TEST(SensorOni, RecordingToAnUnwritablePathFailsAndLeavesTheSensorOpen) {
+  Sensor sensor;
+  sensor.open(virtual_uri("oni-bad-path", "speed=0"));
+  EXPECT_THROW(sensor.start_recording("/nonexistent/dir/take.oni"), SensorError);
+  EXPECT_FALSE(sensor.recording());
+  EXPECT_EQ(sensor.state(), SensorState::Open);
+}
+
+}  // namespace
+}  // namespace pairlab::capture
