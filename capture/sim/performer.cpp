@@ -1,0 +1,145 @@
+#include "capture/sim/performer.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "capture/sim/choreography.h"
+#include "capture/sim/random.h"
+
+namespace pairlab::sim {
+namespace {
+
+Pose to_pose(const JointPositions& joints) {
+  Pose pose(kJoints);
+  for (int j = 0; j < kJoints; ++j) {
+    pose.position.col(j) = joints[j].cast<float>();
+    pose.state[j] = JointState::Tracked;
+  }
+  return pose;
+}
+
+int hand_joint(Side side) {
+  return side == Side::Left ? kHandLeft : kHandRight;
+}
+
+double pair_distance(const Frame& f, Side side_a, Side side_b) {
+  const int ja = hand_joint(side_a), jb = hand_joint(side_b);
+  if (!f.a.known(ja) || !f.b.known(jb)) return std::numeric_limits<double>::quiet_NaN();
+  return static_cast<double>((f.a.position.col(ja) - f.b.position.col(jb)).norm());
+}
+
+Side side_of(Hand hand) {
+  return hand == Hand::Left ? Side::Left : Side::Right;
+}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("take scenario: " + what);
+}
+
+}  // namespace
+
+void TakeScenario::validate() const {
+  require(fps >= 5.0 && fps <= 240.0, "fps " + std::to_string(fps) + " is outside 5-240");
+  require(sensor_height_m >= 0.2 && sensor_height_m <= 2.5,
+          "sensor_height_m " + std::to_string(sensor_height_m) + " is outside 0.2-2.5 m");
+  require(sensor_distance_m >= 1.0 && sensor_distance_m <= 4.0,
+          "sensor_distance_m " + std::to_string(sensor_distance_m) + " is outside 1.0-4.0 m");
+  require((hands.a == Hand::Both) == (hands.b == Hand::Both),
+          "hands " + hands.code() + ": both persons use both hands or neither");
+  require(leader >= -1 && leader <= 1, "leader " + std::to_string(leader) + " is not -1, 0 or 1");
+  require(a.upper_arm_m > 0 && b.upper_arm_m > 0, "bodies a and b must come from make_body");
+  if (placement) {
+    require(placement->separation_m >= 0.6 && placement->separation_m <= 1.6,
+            "placement.separation_m " + std::to_string(placement->separation_m) +
+                " is outside 0.6-1.6 m");
+    require(
+        placement->distance_m >= 1.0 && placement->distance_m <= 4.0,
+        "placement.distance_m " + std::to_string(placement->distance_m) + " is outside 1.0-4.0 m");
+  }
+  noise.validate();
+}
+
+double hand_distance(const Frame& frame, const HandCombination& hands) {
+  if (hands.a == Hand::Both || hands.b == Hand::Both) {
+    return 0.5 * (pair_distance(frame, Side::Left, Side::Right) +
+                  pair_distance(frame, Side::Right, Side::Left));
+  }
+  return pair_distance(frame, side_of(hands.a), side_of(hands.b));
+}
+
+SimulatedTake simulate_take(const TakeScenario& scenario) {
+  scenario.validate();
+  const TakePlan plan = plan_take(scenario);
+  SimulatedTake take;
+  take.seed = scenario.seed;
+  take.hands = scenario.hands;
+  take.height = scenario.height;
+  take.leader = plan.leader;
+  take.reaction_delay_s = plan.reaction_delay_s;
+  take.contact_time_s = plan.contact_s;
+  for (int who = 0; who < 2; ++who) {
+    double onset = std::numeric_limits<double>::infinity();
+    for (const ArmMove& arm : plan.people[who].arms) {
+      if (arm.active) onset = std::min(onset, arm.start_s);
+    }
+    take.onset_s[who] = onset;
+  }
+  take.truth.reserve(plan.frame_count);
+  for (int i = 0; i < plan.frame_count; ++i) {
+    Frame frame;
+    frame.index = i;
+    frame.time_s = i / scenario.fps;
+    frame.a = to_pose(pose_joints(scenario.a, posture_at(plan.people[0], frame.time_s)));
+    frame.b = to_pose(pose_joints(scenario.b, posture_at(plan.people[1], frame.time_s)));
+    take.truth.push_back(std::move(frame));
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (const Frame& frame : take.truth) {
+    const double d = hand_distance(frame, scenario.hands);
+    if (d < best) {
+      best = d;
+      take.contact_frame = frame.index;
+    }
+  }
+  take.frames = scenario.noise.enabled ? observe(take.truth, scenario.a, scenario.b, scenario.noise,
+                                                 derive_seed(scenario.seed, "sensor"))
+                                       : take.truth;
+  return take;
+}
+
+std::uint64_t cell_seed(const Participant& a, const Participant& b, const HandCombination& hands,
+                        Height height, int repetition, std::uint64_t study_seed) {
+  return derive_seed(study_seed, "take:" + a.code + "|" + b.code + "|" + hands.code() + "|" +
+                                     height_code(height) + "|" + std::to_string(repetition));
+}
+
+SimulatedTake simulate_cell(const Participant& a, const Participant& b,
+                            const HandCombination& hands, Height height, int repetition,
+                            std::uint64_t study_seed, const NoiseModel& noise) {
+  TakeScenario scenario;
+  scenario.seed = cell_seed(a, b, hands, height, repetition, study_seed);
+  scenario.a = body_of(a, study_seed);
+  scenario.b = body_of(b, study_seed);
+  scenario.hands = hands;
+  scenario.height = height;
+  scenario.noise = noise;
+  return simulate_take(scenario);
+}
+
+Annotation truth_annotation(const SimulatedTake& take) {
+  Annotation annotation;
+  annotation.annotator = kSimulatorAnnotator;
+  annotation.contact_frame = take.contact_frame;
+  annotation.hand_a = take.hands.a;
+  annotation.hand_b = take.hands.b;
+  annotation.confidence = 1.0;
+  annotation.note = "simulator seed " + std::to_string(take.seed) + ", leader " +
+                    (take.leader == 0 ? "A" : "B") + ", reaction delay " +
+                    std::to_string(static_cast<int>(std::lround(take.reaction_delay_s * 1000))) +
+                    " ms";
+  return annotation;
+}
+
+}  // namespace pairlab::sim
