@@ -180,8 +180,10 @@ TakePlan plan_take(const TakeScenario& sc) {
     const double twist = rng.uniform(0.08, 0.20);
     p.twist = hand_of[who] == Hand::Both ? 0.0 : (hand_of[who] == Hand::Right ? twist : -twist);
     p.step = p.forward * rng.uniform(0.0, 0.04);
+    // How a person holds the elbows at rest is a habit of the person, not of the take.
+    Rng habit(derive_seed(p.body.seed, "habit"));
     for (int s = 0; s < 2; ++s) {
-      p.swivel_rest[s] = rng.uniform(0.0, 0.15);
+      p.swivel_rest[s] = habit.uniform(0.0, 0.15);
       p.swivel_reach[s] = rng.uniform(0.1, 0.5) + (sc.height == Height::High ? 0.3 : 0.0);
     }
     p.body_peak_s = plan.contact_s;

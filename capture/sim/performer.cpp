@@ -115,9 +115,9 @@ std::uint64_t cell_seed(const Participant& a, const Participant& b, const HandCo
                                      height_code(height) + "|" + std::to_string(repetition));
 }
 
-SimulatedTake simulate_cell(const Participant& a, const Participant& b,
-                            const HandCombination& hands, Height height, int repetition,
-                            std::uint64_t study_seed, const NoiseModel& noise) {
+TakeScenario cell_scenario(const Participant& a, const Participant& b, const HandCombination& hands,
+                           Height height, int repetition, std::uint64_t study_seed,
+                           const NoiseModel& noise) {
   TakeScenario scenario;
   scenario.seed = cell_seed(a, b, hands, height, repetition, study_seed);
   scenario.a = body_of(a, study_seed);
@@ -125,7 +125,13 @@ SimulatedTake simulate_cell(const Participant& a, const Participant& b,
   scenario.hands = hands;
   scenario.height = height;
   scenario.noise = noise;
-  return simulate_take(scenario);
+  return scenario;
+}
+
+SimulatedTake simulate_cell(const Participant& a, const Participant& b,
+                            const HandCombination& hands, Height height, int repetition,
+                            std::uint64_t study_seed, const NoiseModel& noise) {
+  return simulate_take(cell_scenario(a, b, hands, height, repetition, study_seed, noise));
 }
 
 Annotation truth_annotation(const SimulatedTake& take) {

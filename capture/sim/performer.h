@@ -71,6 +71,10 @@ double hand_distance(const Frame& frame, const HandCombination& hands);
 SimulatedTake simulate_cell(const Participant& a, const Participant& b,
                             const HandCombination& hands, Height height, int repetition,
                             std::uint64_t study_seed, const NoiseModel& noise = {});
+// The scenario simulate_cell runs, to adjust before simulating (placement, leader, noise).
+TakeScenario cell_scenario(const Participant& a, const Participant& b, const HandCombination& hands,
+                           Height height, int repetition, std::uint64_t study_seed,
+                           const NoiseModel& noise = {});
 std::uint64_t cell_seed(const Participant& a, const Participant& b, const HandCombination& hands,
                         Height height, int repetition, std::uint64_t study_seed);
 

@@ -131,32 +131,54 @@ void NoiseModel::validate() const {
 }
 
 std::vector<bool> occluded_joints(const Frame& truth, int who, const Body& a, const Body& b) {
-  const Pose& self = who == 0 ? truth.a : truth.b;
   const Layout& layout = kinect_v2_layout();
+  // Every part of both persons as a capsule with a bounding sphere for a cheap first test.
+  struct Capsule {
+    Eigen::Vector3d from, to, centre;
+    double radius, bound;
+    const Part* part;
+    int owner;
+  };
+  std::array<Capsule, 2 * kParts.size()> capsules;
+  for (int other = 0; other < 2; ++other) {
+    const Pose& pose = other == 0 ? truth.a : truth.b;
+    const double height = other == 0 ? a.height_m : b.height_m;
+    for (std::size_t k = 0; k < kParts.size(); ++k) {
+      Capsule& c = capsules[other * kParts.size() + k];
+      c.part = &kParts[k];
+      c.owner = other;
+      c.from = at(pose, c.part->from);
+      c.to = at(pose, c.part->to);
+      c.centre = 0.5 * (c.from + c.to);
+      c.radius = c.part->radius * height;
+      c.bound = 0.5 * (c.to - c.from).norm() + c.radius;
+    }
+  }
+  const Pose& self = who == 0 ? truth.a : truth.b;
   std::vector<bool> hidden(kJoints, false);
   for (int j = 0; j < kJoints; ++j) {
     const Eigen::Vector3d joint = at(self, j);
     const double depth = joint.norm();
     if (depth <= kOcclusionMargin) continue;
-    const Eigen::Vector3d stop = joint * (1.0 - kOcclusionMargin / depth);
+    const Eigen::Vector3d ray = joint / depth;
+    const double reach = depth - kOcclusionMargin;
+    const Eigen::Vector3d stop = ray * reach;
     const int parent = layout.parent[j];
-    for (int other = 0; other < 2 && !hidden[j]; ++other) {
-      const Pose& pose = other == 0 ? truth.a : truth.b;
-      const double height = other == 0 ? a.height_m : b.height_m;
-      for (const Part& part : kParts) {
-        // A thin limb in front of the trunk leaves enough trunk in view for the tracker to
-        // place the trunk joints: only another person's trunk hides them.
-        if (central(j) && !(part.trunk && other != who)) continue;
-        if (other == who) {
-          if (part.from == j || part.to == j) continue;
-          if (!part.trunk && (part.from == parent || part.to == parent)) continue;
-        }
-        const double r = part.radius * height;
-        if (segment_distance2(Eigen::Vector3d::Zero(), stop, at(pose, part.from),
-                              at(pose, part.to)) < r * r) {
-          hidden[j] = true;
-          break;
-        }
+    for (const Capsule& c : capsules) {
+      const Part& part = *c.part;
+      // A thin limb in front of the trunk leaves enough trunk in view for the tracker to
+      // place the trunk joints: only another person's trunk hides them.
+      if (central(j) && !(part.trunk && c.owner != who)) continue;
+      if (c.owner == who) {
+        if (part.from == j || part.to == j) continue;
+        if (!part.trunk && (part.from == parent || part.to == parent)) continue;
+      }
+      const double along = c.centre.dot(ray);
+      if (along < -c.bound || along > reach + c.bound) continue;
+      if (c.centre.squaredNorm() - along * along > c.bound * c.bound) continue;
+      if (segment_distance2(Eigen::Vector3d::Zero(), stop, c.from, c.to) < c.radius * c.radius) {
+        hidden[j] = true;
+        break;
       }
     }
   }
