@@ -1,0 +1,29 @@
+// Small helpers the sub-commands share: opening the study named on the command line, and
+// printing aligned text tables.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "dataset/study.h"
+
+namespace pairlab::cli {
+
+// Opens an existing study; the error names the file.
+Study open_study(const std::string& path);
+
+// A plain text table: the first row is the header; columns are padded to their widest cell.
+class TextTable {
+ public:
+  explicit TextTable(std::vector<std::string> header);
+  void add(std::vector<std::string> row);
+  void print(std::ostream& out) const;
+
+ private:
+  std::vector<std::vector<std::string>> rows_;
+};
+
+std::string format_fixed(double value, int decimals);
+
+}  // namespace pairlab::cli
