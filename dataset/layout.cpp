@@ -37,12 +37,13 @@ Layout finish(Layout layout) {
 Layout make_kinect_v2() {
   Layout l;
   l.name = "kinect_v2";
-  l.joints = {"SpineBase",    "SpineMid",     "Neck",          "Head",          "ShoulderLeft",
-              "ElbowLeft",    "WristLeft",    "HandLeft",      "ShoulderRight", "ElbowRight",
-              "WristRight",   "HandRight",    "HipLeft",       "KneeLeft",      "AnkleLeft",
-              "FootLeft",     "HipRight",     "KneeRight",     "AnkleRight",    "FootRight",
-              "SpineShoulder", "HandTipLeft", "ThumbLeft",     "HandTipRight",  "ThumbRight"};
-  l.parent = {-1, 0, 20, 2, 20, 4, 5, 6, 20, 8, 9, 10, 0, 12, 13, 14, 0, 16, 17, 18, 1, 7, 6, 11, 10};
+  l.joints = {"SpineBase",     "SpineMid",    "Neck",      "Head",          "ShoulderLeft",
+              "ElbowLeft",     "WristLeft",   "HandLeft",  "ShoulderRight", "ElbowRight",
+              "WristRight",    "HandRight",   "HipLeft",   "KneeLeft",      "AnkleLeft",
+              "FootLeft",      "HipRight",    "KneeRight", "AnkleRight",    "FootRight",
+              "SpineShoulder", "HandTipLeft", "ThumbLeft", "HandTipRight",  "ThumbRight"};
+  l.parent = {-1, 0,  20, 2, 20, 4,  5,  6, 20, 8, 9,  10, 0,
+              12, 13, 14, 0, 16, 17, 18, 1, 7,  6, 11, 10};
   l.root = 0;
   l.hand_left = 7;
   l.hand_right = 11;
@@ -52,9 +53,9 @@ Layout make_kinect_v2() {
 Layout make_nite2() {
   Layout l;
   l.name = "nite2";
-  l.joints = {"Head",       "Neck",      "LeftShoulder", "RightShoulder", "LeftElbow",
-              "RightElbow", "LeftHand",  "RightHand",    "Torso",         "LeftHip",
-              "RightHip",   "LeftKnee",  "RightKnee",    "LeftFoot",      "RightFoot"};
+  l.joints = {"Head",       "Neck",     "LeftShoulder", "RightShoulder", "LeftElbow",
+              "RightElbow", "LeftHand", "RightHand",    "Torso",         "LeftHip",
+              "RightHip",   "LeftKnee", "RightKnee",    "LeftFoot",      "RightFoot"};
   l.parent = {1, 8, 1, 1, 2, 3, 4, 5, -1, 8, 8, 9, 10, 11, 12};
   l.root = 8;
   l.hand_left = 6;
@@ -96,6 +97,8 @@ const Layout& layout_by_name(std::string_view name) {
                               "' (known: kinect_v2, nite2)");
 }
 
-std::vector<std::string> layout_names() { return {"kinect_v2", "nite2"}; }
+std::vector<std::string> layout_names() {
+  return {"kinect_v2", "nite2"};
+}
 
 }  // namespace pairlab

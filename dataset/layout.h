@@ -19,8 +19,8 @@ struct Layout {
   std::vector<int> parent;          // index -> parent index, -1 for the root
   std::vector<int> mirror;          // index -> the joint on the other side (self if central)
   int root = 0;
-  int hand_left = -1;   // the joint the metrics call "the left hand"
-  int hand_right = -1;  // and "the right hand"
+  int hand_left = -1;      // the joint the metrics call "the left hand"
+  int hand_right = -1;     // and "the right hand"
   std::vector<int> order;  // every joint after its parent (root first): the summation order
 
   int joint_count() const { return static_cast<int>(joints.size()); }

@@ -49,8 +49,8 @@ Pose mirrored(const Layout& layout, const Pose& pose, float plane_x = 0.0f);
 
 // One frame of a take: both persons. Times are the device's and the host's clocks.
 struct Frame {
-  int index = 0;            // 0-based within the take
-  double time_s = 0.0;      // seconds since the take's first frame (device clock)
+  int index = 0;               // 0-based within the take
+  double time_s = 0.0;         // seconds since the take's first frame (device clock)
   long long host_time_us = 0;  // host monotonic arrival, microseconds; 0 when unknown (imports)
   Pose a;
   Pose b;

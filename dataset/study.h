@@ -144,8 +144,10 @@ class Study {
   void set_setting(const std::string& key, const std::string& value);
   std::optional<std::string> setting(const std::string& key) const;
 
- private:
+  // The connection (dataset/study_impl.h); opaque to users.
   struct Impl;
+
+ private:
   explicit Study(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

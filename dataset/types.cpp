@@ -50,7 +50,8 @@ constexpr std::array<std::pair<TakeStatus, const char*>, 3> kTakeStatus{
      {TakeStatus::Complete, "complete"},
      {TakeStatus::Interrupted, "interrupted"}}};
 constexpr std::array<std::pair<SplitKind, const char*>, 2> kSplitKind{
-    {{SplitKind::Stratified, "stratified"}, {SplitKind::ParticipantDisjoint, "participant-disjoint"}}};
+    {{SplitKind::Stratified, "stratified"},
+     {SplitKind::ParticipantDisjoint, "participant-disjoint"}}};
 constexpr std::array<std::pair<RunStatus, const char*>, 4> kRunStatus{
     {{RunStatus::Running, "running"},
      {RunStatus::Complete, "complete"},
@@ -59,32 +60,58 @@ constexpr std::array<std::pair<RunStatus, const char*>, 4> kRunStatus{
 
 }  // namespace
 
-char hand_code(Hand hand) { return to_table(kHands, hand)[0]; }
-Hand hand_from_code(char code) { return from_table(kHands, std::string(1, code), "hand code"); }
-std::string height_code(Height height) { return to_table(kHeights, height); }
-Height height_from_code(const std::string& code) { return from_table(kHeights, code, "height"); }
-char handedness_code(Handedness h) { return to_table(kHandedness, h)[0]; }
+char hand_code(Hand hand) {
+  return to_table(kHands, hand)[0];
+}
+Hand hand_from_code(char code) {
+  return from_table(kHands, std::string(1, code), "hand code");
+}
+std::string height_code(Height height) {
+  return to_table(kHeights, height);
+}
+Height height_from_code(const std::string& code) {
+  return from_table(kHeights, code, "height");
+}
+char handedness_code(Handedness h) {
+  return to_table(kHandedness, h)[0];
+}
 Handedness handedness_from_code(char code) {
   return from_table(kHandedness, std::string(1, code), "handedness");
 }
-std::string cell_status_code(CellStatus s) { return to_table(kCellStatus, s); }
+std::string cell_status_code(CellStatus s) {
+  return to_table(kCellStatus, s);
+}
 CellStatus cell_status_from_code(const std::string& c) {
   return from_table(kCellStatus, c, "plan cell status");
 }
-std::string take_source_code(TakeSource s) { return to_table(kTakeSource, s); }
+std::string take_source_code(TakeSource s) {
+  return to_table(kTakeSource, s);
+}
 TakeSource take_source_from_code(const std::string& c) {
   return from_table(kTakeSource, c, "take source");
 }
-std::string take_status_code(TakeStatus s) { return to_table(kTakeStatus, s); }
+std::string take_status_code(TakeStatus s) {
+  return to_table(kTakeStatus, s);
+}
 TakeStatus take_status_from_code(const std::string& c) {
   return from_table(kTakeStatus, c, "take status");
 }
-std::string split_kind_code(SplitKind k) { return to_table(kSplitKind, k); }
-SplitKind split_kind_from_code(const std::string& c) { return from_table(kSplitKind, c, "split kind"); }
-std::string run_status_code(RunStatus s) { return to_table(kRunStatus, s); }
-RunStatus run_status_from_code(const std::string& c) { return from_table(kRunStatus, c, "run status"); }
+std::string split_kind_code(SplitKind k) {
+  return to_table(kSplitKind, k);
+}
+SplitKind split_kind_from_code(const std::string& c) {
+  return from_table(kSplitKind, c, "split kind");
+}
+std::string run_status_code(RunStatus s) {
+  return to_table(kRunStatus, s);
+}
+RunStatus run_status_from_code(const std::string& c) {
+  return from_table(kRunStatus, c, "run status");
+}
 
-std::string HandCombination::code() const { return {hand_code(a), hand_code(b)}; }
+std::string HandCombination::code() const {
+  return {hand_code(a), hand_code(b)};
+}
 
 HandCombination HandCombination::from_code(const std::string& code) {
   for (const auto& combination : all()) {
@@ -102,6 +129,8 @@ std::vector<HandCombination> HandCombination::all() {
           {Hand::Both, Hand::Both}};
 }
 
-std::string Condition::code() const { return hands.code() + "-" + height_code(height); }
+std::string Condition::code() const {
+  return hands.code() + "-" + height_code(height);
+}
 
 }  // namespace pairlab

@@ -91,8 +91,8 @@ struct Take {
   TakeSource source = TakeSource::Virtual;
   std::string source_detail;  // free text: device URI, file name, simulator seed
   TakeStatus status = TakeStatus::Recording;
-  std::string started_at;  // ISO 8601 UTC
-  std::string oni_path;    // raw streams beside the study, empty if none
+  std::string started_at;                 // ISO 8601 UTC
+  std::string oni_path;                   // raw streams beside the study, empty if none
   std::optional<Id> generated_from_take;  // for generated takes: the real take
   std::optional<Id> generated_by_model;
   int frame_count = 0;  // filled by the store when read
@@ -108,7 +108,7 @@ enum QualityFlag : unsigned {
 };
 
 // Reserved annotator names.
-inline constexpr const char* kSimulatorAnnotator = "simulator";  // ground truth, read-only
+inline constexpr const char* kSimulatorAnnotator = "simulator";   // ground truth, read-only
 inline constexpr const char* kSuggestionAnnotator = "suggested";  // computed by annotate/
 
 struct Annotation {

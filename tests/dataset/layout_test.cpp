@@ -1,8 +1,9 @@
+#include "dataset/layout.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "dataset/layout.h"
 #include "dataset/pose.h"
 
 namespace pairlab {

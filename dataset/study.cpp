@@ -1,0 +1,529 @@
+// The study: opening, transactions, the study row, participants, the condition grid, pairings,
+// the plan and settings. Takes and frames are in study_takes.cpp, annotations and results in
+// study_records.cpp.
+#include "dataset/study.h"
+
+#include <chrono>
+#include <ctime>
+
+#include "dataset/recording_owner.h"
+#include "dataset/study_file.h"
+#include "dataset/study_impl.h"
+#include "schema/migrations.h"
+
+namespace pairlab {
+
+// ---- internals ------------------------------------------------------------------------
+
+Study::Impl::Impl(const std::filesystem::path& file, int flags)
+    : path(file), db(file.string(), flags, 10000), token(register_connection_token()) {
+  db.exec("PRAGMA foreign_keys = ON");
+  db.exec("PRAGMA journal_mode = WAL");
+  db.exec("PRAGMA synchronous = NORMAL");
+}
+
+Study::Impl::~Impl() {
+  release_connection_token(token);
+}
+
+Query Study::Impl::query(const std::string& sql) {
+  auto& statement = statements[sql];
+  if (!statement) statement = std::make_unique<SQLite::Statement>(db, sql);
+  return Query(*statement);
+}
+
+void Study::Impl::transaction(const std::function<void()>& work) {
+  const std::string savepoint = "pairlab_" + std::to_string(depth);
+  const bool outer = depth == 0;
+  try {
+    db.exec(outer ? std::string("BEGIN IMMEDIATE") : "SAVEPOINT " + savepoint);
+  } catch (const SQLite::Exception& e) {
+    throw StudyError("cannot start writing to '" + path.string() + "': " + e.what());
+  }
+  const auto undo = [&] {
+    try {
+      db.exec(outer ? std::string("ROLLBACK")
+                    : "ROLLBACK TO " + savepoint + "; RELEASE " + savepoint);
+    } catch (...) {
+      // The connection rolls back by itself when the failure was fatal to the transaction.
+    }
+  };
+  ++depth;
+  try {
+    work();
+  } catch (const SQLite::Exception& e) {
+    --depth;
+    undo();
+    throw StudyError("writing to '" + path.string() + "' failed: " + e.what());
+  } catch (...) {
+    --depth;
+    undo();
+    throw;
+  }
+  --depth;
+  try {
+    db.exec(outer ? std::string("COMMIT") : "RELEASE " + savepoint);
+  } catch (const SQLite::Exception& e) {
+    undo();
+    throw StudyError("saving to '" + path.string() + "' failed: " + e.what());
+  }
+}
+
+std::string now_iso() {
+  const auto now = std::chrono::system_clock::now();
+  const auto ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count();
+  const std::time_t seconds = static_cast<std::time_t>(ms / 1000);
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  char buffer[40];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%S", &utc);
+  char out[48];
+  std::snprintf(out, sizeof out, "%s.%03dZ", buffer, static_cast<int>(ms % 1000));
+  return out;
+}
+
+void bind_optional(SQLite::Statement& s, int index, const std::optional<long long>& value) {
+  if (value) {
+    s.bind(index, static_cast<int64_t>(*value));
+  } else {
+    s.bind(index);
+  }
+}
+
+void bind_optional(SQLite::Statement& s, int index, const std::optional<int>& value) {
+  if (value) {
+    s.bind(index, *value);
+  } else {
+    s.bind(index);
+  }
+}
+
+void bind_optional_text(SQLite::Statement& s, int index, const std::optional<std::string>& value) {
+  if (value) {
+    s.bind(index, *value);
+  } else {
+    s.bind(index);
+  }
+}
+
+std::optional<long long> column_optional_id(SQLite::Statement& s, int index) {
+  if (s.getColumn(index).isNull()) return std::nullopt;
+  return s.getColumn(index).getInt64();
+}
+
+std::optional<int> column_optional_int(SQLite::Statement& s, int index) {
+  if (s.getColumn(index).isNull()) return std::nullopt;
+  return s.getColumn(index).getInt();
+}
+
+// ---- lifecycle ------------------------------------------------------------------------
+
+Study::Study(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Study::Study(Study&&) noexcept = default;
+Study& Study::operator=(Study&&) noexcept = default;
+Study::~Study() = default;
+
+int Study::schema_version() {
+  return schema::migrations().back().version;
+}
+
+Study Study::create(const std::filesystem::path& path, const StudyInfo& info) {
+  study_file::create(path, schema::migrations());
+  try {
+    Study study(std::make_unique<Impl>(path, SQLite::OPEN_READWRITE));
+    study.impl_->transaction([&] {
+      auto q = study.impl_->query(
+          "INSERT INTO study (id, name, sensor_height_m, sensor_distance_m, created_at) "
+          "VALUES (1, ?, ?, ?, ?)");
+      q->bind(1, info.name);
+      q->bind(2, info.sensor_height_m);
+      q->bind(3, info.sensor_distance_m);
+      q->bind(4, info.created_at.empty() ? now_iso() : info.created_at);
+      q->exec();
+    });
+    return study;
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+    std::filesystem::remove(path.string() + "-wal", ec);
+    std::filesystem::remove(path.string() + "-shm", ec);
+    throw;
+  }
+}
+
+Study Study::open(const std::filesystem::path& path) {
+  const int version = study_file::check(path, schema_version());
+  if (version < schema_version()) study_file::upgrade(path, schema::migrations());
+  try {
+    Study study(std::make_unique<Impl>(path, SQLite::OPEN_READWRITE));
+    // A file that had no study row (created at version 0 by an older tool) gets one now.
+    study.impl_->transaction([&] {
+      auto q = study.impl_->query(
+          "INSERT OR IGNORE INTO study (id, name, sensor_height_m, sensor_distance_m, "
+          "created_at) VALUES (1, ?, 1.0, 3.0, ?)");
+      q->bind(1, path.stem().string());
+      q->bind(2, now_iso());
+      q->exec();
+    });
+    return study;
+  } catch (const SQLite::Exception& e) {
+    throw StudyError("cannot open '" + path.string() + "': " + e.what());
+  }
+}
+
+const std::filesystem::path& Study::path() const {
+  return impl_->path;
+}
+
+StudyInfo Study::info() const {
+  return reading(*impl_, "the study", [&] {
+    auto q = impl_->query(
+        "SELECT name, sensor_height_m, sensor_distance_m, created_at FROM study WHERE id = 1");
+    if (!q.step()) throw StudyError("'" + impl_->path.string() + "' has no study row");
+    StudyInfo info;
+    info.name = q->getColumn(0).getString();
+    info.sensor_height_m = q->getColumn(1).getDouble();
+    info.sensor_distance_m = q->getColumn(2).getDouble();
+    info.created_at = q->getColumn(3).getString();
+    auto v = impl_->query("PRAGMA user_version");
+    v.step();
+    info.schema_version = v->getColumn(0).getInt();
+    return info;
+  });
+}
+
+void Study::set_info(const StudyInfo& info) {
+  if (!(info.sensor_height_m > 0) || !(info.sensor_distance_m > 0)) {
+    throw StudyError("sensor height and distance must be positive (got " +
+                     std::to_string(info.sensor_height_m) + " m, " +
+                     std::to_string(info.sensor_distance_m) + " m)");
+  }
+  impl_->transaction([&] {
+    auto q = impl_->query(
+        "UPDATE study SET name = ?, sensor_height_m = ?, sensor_distance_m = ? WHERE id = 1");
+    q->bind(1, info.name);
+    q->bind(2, info.sensor_height_m);
+    q->bind(3, info.sensor_distance_m);
+    q->exec();
+  });
+}
+
+void Study::transaction(const std::function<void()>& work) {
+  impl_->transaction(work);
+}
+
+// ---- participants ---------------------------------------------------------------------
+
+namespace {
+
+constexpr const char* kParticipantColumns =
+    "SELECT id, code, height_m, handedness, consent_date, note FROM participant ";
+
+Participant read_participant(SQLite::Statement& s) {
+  Participant p;
+  p.id = s.getColumn(0).getInt64();
+  p.code = s.getColumn(1).getString();
+  p.height_m = s.getColumn(2).getDouble();
+  p.handedness = handedness_from_code(s.getColumn(3).getString().at(0));
+  p.consent_date = s.getColumn(4).getString();
+  p.note = s.getColumn(5).getString();
+  return p;
+}
+
+void validate_participant(const Participant& p) {
+  if (p.code.empty() || p.code.size() > 32) {
+    throw StudyError("participant code '" + p.code + "' must have 1 to 32 characters");
+  }
+  if (!(p.height_m > 0.5 && p.height_m < 2.6)) {
+    throw StudyError("participant " + p.code + ": height " + std::to_string(p.height_m) +
+                     " m is not a body height in metres (0.5 to 2.6)");
+  }
+  if (!p.consent_date.empty()) {
+    const auto& d = p.consent_date;
+    const bool shape = d.size() == 10 && d[4] == '-' && d[7] == '-';
+    bool digits = shape;
+    for (std::size_t i = 0; digits && i < d.size(); ++i) {
+      if (i != 4 && i != 7 && (d[i] < '0' || d[i] > '9')) digits = false;
+    }
+    if (!digits) {
+      throw StudyError("participant " + p.code + ": consent date '" + d + "' is not yyyy-mm-dd");
+    }
+  }
+}
+
+}  // namespace
+
+Id Study::add_participant(const Participant& participant) {
+  validate_participant(participant);
+  Id id = 0;
+  impl_->transaction([&] {
+    if (find_participant(participant.code)) {
+      throw StudyError("participant code '" + participant.code + "' already exists");
+    }
+    auto q = impl_->query(
+        "INSERT INTO participant (code, height_m, handedness, consent_date, note) "
+        "VALUES (?, ?, ?, ?, ?)");
+    q->bind(1, participant.code);
+    q->bind(2, participant.height_m);
+    q->bind(3, std::string(1, handedness_code(participant.handedness)));
+    q->bind(4, participant.consent_date);
+    q->bind(5, participant.note);
+    q->exec();
+    id = impl_->db.getLastInsertRowid();
+  });
+  return id;
+}
+
+void Study::update_participant(const Participant& participant) {
+  validate_participant(participant);
+  impl_->transaction([&] {
+    const Participant old = this->participant(participant.id);  // throws if missing
+    if (old.code != participant.code) {
+      if (find_participant(participant.code)) {
+        throw StudyError("participant code '" + participant.code + "' already exists");
+      }
+    }
+    auto q = impl_->query(
+        "UPDATE participant SET code = ?, height_m = ?, handedness = ?, consent_date = ?, "
+        "note = ? WHERE id = ?");
+    q->bind(1, participant.code);
+    q->bind(2, participant.height_m);
+    q->bind(3, std::string(1, handedness_code(participant.handedness)));
+    q->bind(4, participant.consent_date);
+    q->bind(5, participant.note);
+    q->bind(6, static_cast<int64_t>(participant.id));
+    q->exec();
+  });
+}
+
+std::vector<Participant> Study::participants() const {
+  return reading(*impl_, "participants", [&] {
+    auto q = impl_->query(std::string(kParticipantColumns) + "ORDER BY code");
+    std::vector<Participant> out;
+    while (q.step()) out.push_back(read_participant(*q));
+    return out;
+  });
+}
+
+Participant Study::participant(Id id) const {
+  return reading(*impl_, "a participant", [&] {
+    auto q = impl_->query(std::string(kParticipantColumns) + "WHERE id = ?");
+    q->bind(1, static_cast<int64_t>(id));
+    if (!q.step()) throw StudyError("participant " + std::to_string(id) + " does not exist");
+    return read_participant(*q);
+  });
+}
+
+std::optional<Participant> Study::find_participant(const std::string& code) const {
+  return reading(*impl_, "a participant", [&]() -> std::optional<Participant> {
+    auto q = impl_->query(std::string(kParticipantColumns) + "WHERE code = ?");
+    q->bind(1, code);
+    if (!q.step()) return std::nullopt;
+    return read_participant(*q);
+  });
+}
+
+// ---- conditions -----------------------------------------------------------------------
+
+namespace {
+
+Condition read_condition(SQLite::Statement& s) {
+  Condition c;
+  c.id = s.getColumn(0).getInt64();
+  c.hands = HandCombination::from_code(s.getColumn(1).getString());
+  c.height = height_from_code(s.getColumn(2).getString());
+  return c;
+}
+
+}  // namespace
+
+std::vector<Condition> Study::conditions() const {
+  return reading(*impl_, "conditions", [&] {
+    auto q = impl_->query("SELECT id, hands, height FROM condition ORDER BY id");
+    std::vector<Condition> out;
+    while (q.step()) out.push_back(read_condition(*q));
+    return out;
+  });
+}
+
+Condition Study::condition(Id id) const {
+  return reading(*impl_, "a condition", [&] {
+    auto q = impl_->query("SELECT id, hands, height FROM condition WHERE id = ?");
+    q->bind(1, static_cast<int64_t>(id));
+    if (!q.step()) throw StudyError("condition " + std::to_string(id) + " does not exist");
+    return read_condition(*q);
+  });
+}
+
+Condition Study::condition(const HandCombination& hands, Height height) const {
+  return reading(*impl_, "a condition", [&] {
+    auto q = impl_->query("SELECT id, hands, height FROM condition WHERE hands = ? AND height = ?");
+    q->bind(1, hands.code());
+    q->bind(2, height_code(height));
+    if (!q.step()) {
+      throw StudyError("condition " + hands.code() + "-" + height_code(height) + " does not exist");
+    }
+    return read_condition(*q);
+  });
+}
+
+// ---- pairings and the plan ------------------------------------------------------------
+
+Id Study::add_pairing(Id participant_a, Id participant_b) {
+  if (participant_a == participant_b) {
+    throw StudyError("a pairing needs two different participants (got participant " +
+                     std::to_string(participant_a) + " twice)");
+  }
+  Id id = 0;
+  impl_->transaction([&] {
+    participant(participant_a);  // each throws naming a missing participant
+    participant(participant_b);
+    {
+      auto q = impl_->query("SELECT id FROM pairing WHERE participant_a = ? AND participant_b = ?");
+      q->bind(1, static_cast<int64_t>(participant_a));
+      q->bind(2, static_cast<int64_t>(participant_b));
+      if (q.step()) {
+        id = q->getColumn(0).getInt64();
+        return;
+      }
+    }
+    auto q = impl_->query("INSERT INTO pairing (participant_a, participant_b) VALUES (?, ?)");
+    q->bind(1, static_cast<int64_t>(participant_a));
+    q->bind(2, static_cast<int64_t>(participant_b));
+    q->exec();
+    id = impl_->db.getLastInsertRowid();
+  });
+  return id;
+}
+
+std::vector<Pairing> Study::pairings() const {
+  return reading(*impl_, "pairings", [&] {
+    auto q = impl_->query("SELECT id, participant_a, participant_b FROM pairing ORDER BY id");
+    std::vector<Pairing> out;
+    while (q.step()) {
+      out.push_back(
+          {q->getColumn(0).getInt64(), q->getColumn(1).getInt64(), q->getColumn(2).getInt64()});
+    }
+    return out;
+  });
+}
+
+Pairing Study::pairing(Id id) const {
+  return reading(*impl_, "a pairing", [&] {
+    auto q = impl_->query("SELECT id, participant_a, participant_b FROM pairing WHERE id = ?");
+    q->bind(1, static_cast<int64_t>(id));
+    if (!q.step()) throw StudyError("pairing " + std::to_string(id) + " does not exist");
+    return Pairing{q->getColumn(0).getInt64(), q->getColumn(1).getInt64(),
+                   q->getColumn(2).getInt64()};
+  });
+}
+
+namespace {
+
+constexpr const char* kCellColumns =
+    "SELECT id, pairing_id, condition_id, repetition, position, status FROM plan_cell ";
+
+PlanCell read_cell(SQLite::Statement& s) {
+  PlanCell c;
+  c.id = s.getColumn(0).getInt64();
+  c.pairing_id = s.getColumn(1).getInt64();
+  c.condition_id = s.getColumn(2).getInt64();
+  c.repetition = s.getColumn(3).getInt();
+  c.position = s.getColumn(4).getInt();
+  c.status = cell_status_from_code(s.getColumn(5).getString());
+  return c;
+}
+
+}  // namespace
+
+Id Study::add_plan_cell(const PlanCell& cell) {
+  if (cell.repetition < 1) {
+    throw StudyError("plan cell repetition " + std::to_string(cell.repetition) +
+                     " must be 1 or more");
+  }
+  if (cell.position < 0) {
+    throw StudyError("plan cell position " + std::to_string(cell.position) +
+                     " must not be negative");
+  }
+  Id id = 0;
+  impl_->transaction([&] {
+    pairing(cell.pairing_id);
+    const Condition c = condition(cell.condition_id);
+    {
+      auto q = impl_->query(
+          "SELECT id FROM plan_cell WHERE pairing_id = ? AND condition_id = ? AND repetition = ?");
+      q->bind(1, static_cast<int64_t>(cell.pairing_id));
+      q->bind(2, static_cast<int64_t>(cell.condition_id));
+      q->bind(3, cell.repetition);
+      if (q.step()) {
+        throw StudyError("the plan already has pairing " + std::to_string(cell.pairing_id) + " x " +
+                         c.code() + " repetition " + std::to_string(cell.repetition));
+      }
+    }
+    auto q = impl_->query(
+        "INSERT INTO plan_cell (pairing_id, condition_id, repetition, position, status) "
+        "VALUES (?, ?, ?, ?, ?)");
+    q->bind(1, static_cast<int64_t>(cell.pairing_id));
+    q->bind(2, static_cast<int64_t>(cell.condition_id));
+    q->bind(3, cell.repetition);
+    q->bind(4, cell.position);
+    q->bind(5, cell_status_code(cell.status));
+    q->exec();
+    id = impl_->db.getLastInsertRowid();
+  });
+  return id;
+}
+
+std::vector<PlanCell> Study::plan_cells() const {
+  return reading(*impl_, "the plan", [&] {
+    auto q = impl_->query(std::string(kCellColumns) + "ORDER BY position, id");
+    std::vector<PlanCell> out;
+    while (q.step()) out.push_back(read_cell(*q));
+    return out;
+  });
+}
+
+PlanCell Study::plan_cell(Id id) const {
+  return reading(*impl_, "a plan cell", [&] {
+    auto q = impl_->query(std::string(kCellColumns) + "WHERE id = ?");
+    q->bind(1, static_cast<int64_t>(id));
+    if (!q.step()) throw StudyError("plan cell " + std::to_string(id) + " does not exist");
+    return read_cell(*q);
+  });
+}
+
+void Study::set_cell_status(Id cell_id, CellStatus status) {
+  impl_->transaction([&] {
+    auto q = impl_->query("UPDATE plan_cell SET status = ? WHERE id = ?");
+    q->bind(1, cell_status_code(status));
+    q->bind(2, static_cast<int64_t>(cell_id));
+    if (q->exec() == 0)
+      throw StudyError("plan cell " + std::to_string(cell_id) + " does not exist");
+  });
+}
+
+// ---- settings -------------------------------------------------------------------------
+
+void Study::set_setting(const std::string& key, const std::string& value) {
+  if (key.empty()) throw StudyError("a setting needs a key");
+  impl_->transaction([&] {
+    auto q = impl_->query(
+        "INSERT INTO setting (key, value) VALUES (?, ?) "
+        "ON CONFLICT (key) DO UPDATE SET value = excluded.value");
+    q->bind(1, key);
+    q->bind(2, value);
+    q->exec();
+  });
+}
+
+std::optional<std::string> Study::setting(const std::string& key) const {
+  return reading(*impl_, "setting " + key, [&]() -> std::optional<std::string> {
+    auto q = impl_->query("SELECT value FROM setting WHERE key = ?");
+    q->bind(1, key);
+    if (!q.step()) return std::nullopt;
+    return q->getColumn(0).getString();
+  });
+}
+
+}  // namespace pairlab

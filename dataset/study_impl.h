@@ -1,0 +1,78 @@
+// Internals shared by the study_*.cpp files: the connection, its cache of prepared
+// statements and the transaction depth. Not part of the public API.
+#pragma once
+
+#include <SQLiteCpp/SQLiteCpp.h>
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+
+#include "dataset/study.h"
+
+namespace pairlab {
+
+// A cached prepared statement in use. Resetting it when the scope ends matters: a statement
+// left mid-way keeps a read transaction open, which would pin an old WAL snapshot and make
+// the next write of this connection fail instead of waiting.
+class Query {
+ public:
+  explicit Query(SQLite::Statement& statement) : statement_(statement) {}
+  Query(const Query&) = delete;
+  Query& operator=(const Query&) = delete;
+  ~Query() {
+    try {
+      statement_.reset();
+      statement_.clearBindings();
+    } catch (...) {
+    }
+  }
+  SQLite::Statement* operator->() { return &statement_; }
+  SQLite::Statement& operator*() { return statement_; }
+  bool step() { return statement_.executeStep(); }
+
+ private:
+  SQLite::Statement& statement_;
+};
+
+struct Study::Impl {
+  Impl(const std::filesystem::path& file, int flags);
+  ~Impl();
+
+  std::filesystem::path path;
+  SQLite::Database db;
+  std::string token;  // this connection as a recording writer (recording_owner.h)
+  int depth = 0;      // transaction nesting
+  std::unordered_map<std::string, std::unique_ptr<SQLite::Statement>> statements;
+
+  Query query(const std::string& sql);
+  // BEGIN IMMEDIATE at depth 0, a SAVEPOINT inside: a nested failure undoes only its part
+  // when the caller catches it, and everything when it propagates.
+  void transaction(const std::function<void()>& work);
+};
+
+// "2026-12-13T03:40:00.123Z"
+std::string now_iso();
+
+// Bind an optional value or NULL.
+void bind_optional(SQLite::Statement& statement, int index, const std::optional<long long>& value);
+void bind_optional(SQLite::Statement& statement, int index, const std::optional<int>& value);
+void bind_optional_text(SQLite::Statement& statement, int index,
+                        const std::optional<std::string>& value);
+std::optional<long long> column_optional_id(SQLite::Statement& statement, int index);
+std::optional<int> column_optional_int(SQLite::Statement& statement, int index);
+
+// Runs a read and turns SQLite failures into StudyError naming `what`.
+template <typename F>
+auto reading(const Study::Impl& impl, const std::string& what, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const SQLite::Exception& e) {
+    throw StudyError("reading " + what + " from '" + impl.path.string() + "' failed: " + e.what());
+  }
+}
+
+}  // namespace pairlab

@@ -1,0 +1,346 @@
+// Takes and frames. Frames are written with one cached INSERT per row inside the caller's
+// transaction (one per append_frames call), which keeps a 636-take study to seconds.
+#include <stdexcept>
+
+#include "dataset/frame_blob.h"
+#include "dataset/recording_owner.h"
+#include "dataset/study.h"
+#include "dataset/study_impl.h"
+
+namespace pairlab {
+namespace {
+
+constexpr const char* kTakeColumns =
+    "SELECT id, key, plan_cell_id, participant_a, participant_b, hands, height, fps, layout, "
+    "source, source_detail, status, started_at, oni_path, generated_from_take, "
+    "generated_by_model, frame_count FROM take ";
+
+Take read_take(SQLite::Statement& s) {
+  Take t;
+  t.id = s.getColumn(0).getInt64();
+  t.key = s.getColumn(1).getString();
+  t.plan_cell_id = column_optional_id(s, 2);
+  t.participant_a = s.getColumn(3).getInt64();
+  t.participant_b = s.getColumn(4).getInt64();
+  if (!s.getColumn(5).isNull()) t.hands = HandCombination::from_code(s.getColumn(5).getString());
+  if (!s.getColumn(6).isNull()) t.height = height_from_code(s.getColumn(6).getString());
+  t.fps = s.getColumn(7).getDouble();
+  t.layout = s.getColumn(8).getString();
+  t.source = take_source_from_code(s.getColumn(9).getString());
+  t.source_detail = s.getColumn(10).getString();
+  t.status = take_status_from_code(s.getColumn(11).getString());
+  t.started_at = s.getColumn(12).getString();
+  t.oni_path = s.getColumn(13).getString();
+  t.generated_from_take = column_optional_id(s, 14);
+  t.generated_by_model = column_optional_id(s, 15);
+  t.frame_count = s.getColumn(16).getInt();
+  return t;
+}
+
+std::string take_name(Id id) {
+  return "take " + std::to_string(id);
+}
+
+int layout_joints(const std::string& layout, const std::string& what) {
+  try {
+    return layout_by_name(layout).joint_count();
+  } catch (const std::invalid_argument& e) {
+    throw StudyError(what + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+Id Study::begin_take(const Take& given) {
+  Take take = given;
+  const std::string what = "take '" + take.key + "'";
+  if (take.key.empty()) throw StudyError("a take needs a key");
+  layout_joints(take.layout, what);
+  if (!(take.fps > 0))
+    throw StudyError(what + ": fps " + std::to_string(take.fps) + " must be positive");
+  Id id = 0;
+  impl_->transaction([&] {
+    if (find_take(take.key)) throw StudyError("take key '" + take.key + "' already exists");
+    if (take.plan_cell_id) {
+      const PlanCell cell = plan_cell(*take.plan_cell_id);
+      const Pairing pair = pairing(cell.pairing_id);
+      const Condition c = condition(cell.condition_id);
+      if (take.participant_a == 0 && take.participant_b == 0) {
+        take.participant_a = pair.participant_a;
+        take.participant_b = pair.participant_b;
+      }
+      if (!take.hands) take.hands = c.hands;
+      if (!take.height) take.height = c.height;
+    }
+    if (take.participant_a == take.participant_b) {
+      throw StudyError(what + ": persons A and B must be two different participants");
+    }
+    for (Id p : {take.participant_a, take.participant_b}) {
+      auto q = impl_->query("SELECT 1 FROM participant WHERE id = ?");
+      q->bind(1, static_cast<int64_t>(p));
+      if (!q.step()) {
+        throw StudyError(what + ": participant " + std::to_string(p) + " does not exist");
+      }
+    }
+    if (take.source == TakeSource::Generated) {
+      if (!take.generated_from_take) {
+        throw StudyError(what + ": a generated take must name the take it was generated from");
+      }
+      this->take(*take.generated_from_take);
+    } else if (take.generated_from_take || take.generated_by_model) {
+      throw StudyError(what + ": only generated takes name a source take or model");
+    }
+    if (take.generated_by_model) {
+      auto q = impl_->query("SELECT 1 FROM model WHERE id = ?");
+      q->bind(1, static_cast<int64_t>(*take.generated_by_model));
+      if (!q.step()) {
+        throw StudyError(what + ": model " + std::to_string(*take.generated_by_model) +
+                         " does not exist");
+      }
+    }
+    const RecordingWriter writer = this_writer(impl_->token);
+    const bool recording = take.status == TakeStatus::Recording;
+    auto q = impl_->query(
+        "INSERT INTO take (key, plan_cell_id, participant_a, participant_b, hands, height, fps, "
+        "layout, source, source_detail, status, started_at, oni_path, generated_from_take, "
+        "generated_by_model, writer_host, writer_pid, writer_start, writer_token) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    q->bind(1, take.key);
+    bind_optional(*q, 2, take.plan_cell_id);
+    q->bind(3, static_cast<int64_t>(take.participant_a));
+    q->bind(4, static_cast<int64_t>(take.participant_b));
+    bind_optional_text(*q, 5, take.hands ? std::optional(take.hands->code()) : std::nullopt);
+    bind_optional_text(*q, 6,
+                       take.height ? std::optional(height_code(*take.height)) : std::nullopt);
+    q->bind(7, take.fps);
+    q->bind(8, take.layout);
+    q->bind(9, take_source_code(take.source));
+    q->bind(10, take.source_detail);
+    q->bind(11, take_status_code(take.status));
+    q->bind(12, take.started_at.empty() ? now_iso() : take.started_at);
+    q->bind(13, take.oni_path);
+    bind_optional(*q, 14, take.generated_from_take);
+    bind_optional(*q, 15, take.generated_by_model);
+    q->bind(16, recording ? writer.host : std::string());
+    q->bind(17, static_cast<int64_t>(recording ? writer.pid : 0));
+    q->bind(18, static_cast<int64_t>(recording ? writer.start : 0));
+    q->bind(19, recording ? writer.token : std::string());
+    q->exec();
+    id = impl_->db.getLastInsertRowid();
+  });
+  return id;
+}
+
+void Study::append_frames(Id take_id, const std::vector<Frame>& frames) {
+  impl_->transaction([&] {
+    std::string layout;
+    std::string status;
+    int next = 0;
+    {
+      auto q = impl_->query("SELECT layout, status, frame_count FROM take WHERE id = ?");
+      q->bind(1, static_cast<int64_t>(take_id));
+      if (!q.step()) throw StudyError(take_name(take_id) + " does not exist");
+      layout = q->getColumn(0).getString();
+      status = q->getColumn(1).getString();
+      next = q->getColumn(2).getInt();
+    }
+    if (status != "recording") {
+      throw StudyError(take_name(take_id) + " is " + status +
+                       "; frames are appended only while it is recording");
+    }
+    const int joints = layout_joints(layout, take_name(take_id));
+    auto insert = impl_->query(
+        "INSERT INTO frame (take_id, idx, time_s, host_time_us, blob) VALUES (?, ?, ?, ?, ?)");
+    for (const Frame& frame : frames) {
+      const std::string what = "frame " + std::to_string(frame.index) + " of " + take_name(take_id);
+      if (frame.index != next) {
+        throw StudyError(what + " does not continue its frames (expected " + std::to_string(next) +
+                         ")");
+      }
+      std::vector<std::uint8_t> blob;
+      try {
+        blob = encode_frame_blob(frame.a, frame.b, joints);
+      } catch (const std::invalid_argument& e) {
+        throw StudyError(what + ": " + e.what());
+      }
+      insert->bind(1, static_cast<int64_t>(take_id));
+      insert->bind(2, frame.index);
+      insert->bind(3, frame.time_s);
+      insert->bind(4, static_cast<int64_t>(frame.host_time_us));
+      insert->bindNoCopy(5, blob.data(), static_cast<int>(blob.size()));
+      insert->exec();
+      insert->reset();
+      ++next;
+    }
+    auto update = impl_->query("UPDATE take SET frame_count = ? WHERE id = ?");
+    update->bind(1, next);
+    update->bind(2, static_cast<int64_t>(take_id));
+    update->exec();
+  });
+}
+
+void Study::set_take_status(Id take_id, TakeStatus status) {
+  impl_->transaction([&] {
+    const Take t = take(take_id);
+    auto q = impl_->query("UPDATE take SET status = ? WHERE id = ?");
+    q->bind(1, take_status_code(status));
+    q->bind(2, static_cast<int64_t>(take_id));
+    q->exec();
+    // A plan cell counts as recorded once one of its takes is complete.
+    if (status == TakeStatus::Complete && t.plan_cell_id) {
+      auto cell = impl_->query(
+          "UPDATE plan_cell SET status = 'recorded' WHERE id = ? AND status = 'pending'");
+      cell->bind(1, static_cast<int64_t>(*t.plan_cell_id));
+      cell->exec();
+    }
+  });
+}
+
+void Study::set_take_oni_path(Id take_id, const std::string& path) {
+  impl_->transaction([&] {
+    auto q = impl_->query("UPDATE take SET oni_path = ? WHERE id = ?");
+    q->bind(1, path);
+    q->bind(2, static_cast<int64_t>(take_id));
+    if (q->exec() == 0) throw StudyError(take_name(take_id) + " does not exist");
+  });
+}
+
+Id Study::add_take(const Take& take, const std::vector<Frame>& frames) {
+  Id id = 0;
+  impl_->transaction([&] {
+    Take recording = take;
+    recording.status = TakeStatus::Recording;
+    id = begin_take(recording);
+    append_frames(id, frames);
+    set_take_status(id, TakeStatus::Complete);
+  });
+  return id;
+}
+
+std::vector<Id> Study::mark_stale_recordings_interrupted() {
+  std::vector<Id> marked;
+  impl_->transaction([&] {
+    std::vector<std::pair<Id, RecordingWriter>> recording;
+    {
+      auto q = impl_->query(
+          "SELECT id, writer_host, writer_pid, writer_start, writer_token FROM take "
+          "WHERE status = 'recording' ORDER BY id");
+      while (q.step()) {
+        recording.push_back({q->getColumn(0).getInt64(),
+                             {q->getColumn(1).getString(), q->getColumn(2).getInt64(),
+                              q->getColumn(3).getInt64(), q->getColumn(4).getString()}});
+      }
+    }
+    for (const auto& [id, writer] : recording) {
+      if (writer_alive(writer)) continue;
+      auto q = impl_->query("UPDATE take SET status = 'interrupted' WHERE id = ?");
+      q->bind(1, static_cast<int64_t>(id));
+      q->exec();
+      marked.push_back(id);
+    }
+  });
+  return marked;
+}
+
+std::vector<Take> Study::takes(const TakeFilter& filter) const {
+  std::string sql = kTakeColumns;
+  std::string where;
+  const auto add = [&](const std::string& condition) {
+    where += (where.empty() ? "WHERE " : " AND ") + condition;
+  };
+  if (filter.participant) add("(participant_a = :participant OR participant_b = :participant)");
+  if (filter.hands) add("hands = :hands");
+  if (filter.height) add("height = :height");
+  if (filter.status) add("status = :status");
+  if (filter.source) add("source = :source");
+  if (!filter.include_generated && filter.source != TakeSource::Generated) {
+    add("source <> 'generated'");
+  }
+  sql += where + " ORDER BY id";
+  return reading(*impl_, "takes", [&] {
+    auto q = impl_->query(sql);
+    if (filter.participant) q->bind(":participant", static_cast<int64_t>(*filter.participant));
+    if (filter.hands) q->bind(":hands", filter.hands->code());
+    if (filter.height) q->bind(":height", height_code(*filter.height));
+    if (filter.status) q->bind(":status", take_status_code(*filter.status));
+    if (filter.source) q->bind(":source", take_source_code(*filter.source));
+    std::vector<Take> out;
+    while (q.step()) out.push_back(read_take(*q));
+    return out;
+  });
+}
+
+Take Study::take(Id id) const {
+  return reading(*impl_, take_name(id), [&] {
+    auto q = impl_->query(std::string(kTakeColumns) + "WHERE id = ?");
+    q->bind(1, static_cast<int64_t>(id));
+    if (!q.step()) throw StudyError(take_name(id) + " does not exist");
+    return read_take(*q);
+  });
+}
+
+std::optional<Take> Study::find_take(const std::string& key) const {
+  return reading(*impl_, "take '" + key + "'", [&]() -> std::optional<Take> {
+    auto q = impl_->query(std::string(kTakeColumns) + "WHERE key = ?");
+    q->bind(1, key);
+    if (!q.step()) return std::nullopt;
+    return read_take(*q);
+  });
+}
+
+std::vector<Take> Study::takes_of_cell(Id cell_id) const {
+  return reading(*impl_, "takes of plan cell " + std::to_string(cell_id), [&] {
+    auto q = impl_->query(std::string(kTakeColumns) + "WHERE plan_cell_id = ? ORDER BY id");
+    q->bind(1, static_cast<int64_t>(cell_id));
+    std::vector<Take> out;
+    while (q.step()) out.push_back(read_take(*q));
+    return out;
+  });
+}
+
+std::vector<Frame> Study::frames(Id take_id) const {
+  return reading(*impl_, "frames of " + take_name(take_id), [&] {
+    const Take t = take(take_id);
+    const int joints = layout_joints(t.layout, take_name(take_id));
+    auto q = impl_->query(
+        "SELECT idx, time_s, host_time_us, blob FROM frame WHERE take_id = ? ORDER BY idx");
+    q->bind(1, static_cast<int64_t>(take_id));
+    std::vector<Frame> out;
+    out.reserve(static_cast<std::size_t>(t.frame_count));
+    while (q.step()) {
+      Frame f;
+      f.index = q->getColumn(0).getInt();
+      f.time_s = q->getColumn(1).getDouble();
+      f.host_time_us = q->getColumn(2).getInt64();
+      const SQLite::Column blob = q->getColumn(3);
+      try {
+        decode_frame_blob(blob.getBlob(), static_cast<std::size_t>(blob.getBytes()), joints,
+                          "frame " + std::to_string(f.index) + " of " + take_name(take_id), f.a,
+                          f.b);
+      } catch (const std::invalid_argument& e) {
+        throw StudyError(e.what());
+      }
+      out.push_back(std::move(f));
+    }
+    return out;
+  });
+}
+
+int Study::frame_count(Id take_id) const {
+  return take(take_id).frame_count;
+}
+
+void Study::delete_take(Id take_id) {
+  impl_->transaction([&] {
+    const Take t = take(take_id);
+    if (t.source != TakeSource::Generated) {
+      throw StudyError(take_name(take_id) + " is a " + take_source_code(t.source) +
+                       " take; only generated takes may be deleted");
+    }
+    auto q = impl_->query("DELETE FROM take WHERE id = ?");
+    q->bind(1, static_cast<int64_t>(take_id));
+    q->exec();
+  });
+}
+
+}  // namespace pairlab
