@@ -66,9 +66,9 @@ void release_connection_token(const std::string& token) {
 }
 
 RecordingWriter this_writer(const std::string& token) {
-  static const long long pid = ::getpid();
-  static const long long start = process_start(pid);
-  return {host_name(), pid, start, token};
+  // Not cached: a forked child is another writer than its parent.
+  const long long pid = ::getpid();
+  return {host_name(), pid, process_start(pid), token};
 }
 
 bool writer_alive(const RecordingWriter& writer) {

@@ -1,0 +1,140 @@
+// Two connections (studio and CLI, or recorder thread and studio) writing one study at once.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <thread>
+
+#include "dataset/study.h"
+#include "fixtures.h"
+
+namespace pairlab {
+namespace {
+
+using testing::TempDir;
+
+TEST(StudyConcurrency, TwoConnectionsAnnotatingAtOnceNeverSeeDatabaseLocked) {
+  TempDir dir;
+  const auto path = dir / "s.pairlab";
+  Id take_id = 0;
+  {
+    Study study = Study::create(path, {});
+    auto [a, b] = testing::add_two_participants(study);
+    take_id = study.add_take(testing::sample_take("t1", a, b), testing::sample_frames(50));
+  }
+  constexpr int kEach = 60;
+  std::vector<std::string> errors(2);
+  const auto annotate = [&](int worker) {
+    try {
+      Study study = Study::open(path);
+      for (int i = 0; i < kEach; ++i) {
+        Annotation note;
+        note.take_id = take_id;
+        note.annotator = worker == 0 ? "ana" : "ben";
+        note.contact_frame = i % 50;
+        study.add_annotation(note);
+        (void)study.current_annotation(take_id, note.annotator);  // reads interleave writes
+      }
+    } catch (const std::exception& e) {
+      errors[worker] = e.what();
+    }
+  };
+  std::thread first(annotate, 0);
+  std::thread second(annotate, 1);
+  first.join();
+  second.join();
+  EXPECT_EQ(errors[0], "");
+  EXPECT_EQ(errors[1], "");
+  Study study = Study::open(path);
+  EXPECT_EQ(study.annotation_history(take_id).size(), 2u * kEach);
+  EXPECT_EQ(study.current_annotation(take_id, "ben")->version, kEach);
+}
+
+TEST(StudyConcurrency, TwoProcessesWritingTakesAtOnceBothSucceed) {
+  TempDir dir;
+  const auto path = dir / "s.pairlab";
+  Id a = 0;
+  Id b = 0;
+  {
+    Study study = Study::create(path, {});
+    std::tie(a, b) = testing::add_two_participants(study);
+  }
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  const auto write_takes = [&](const std::string& prefix) {
+    Study study = Study::open(path);
+    for (int i = 0; i < 20; ++i) {
+      study.add_take(testing::sample_take(prefix + std::to_string(i), a, b),
+                     testing::sample_frames(30));
+    }
+  };
+  if (child == 0) {
+    int code = 0;
+    try {
+      write_takes("child-");
+    } catch (...) {
+      code = 1;
+    }
+    ::_exit(code);
+  }
+  EXPECT_NO_THROW(write_takes("parent-"));
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(Study::open(path).takes().size(), 40u);
+}
+
+TEST(StaleRecordings, TakeOfALiveConnectionIsKeptAndOfAClosedOneIsInterrupted) {
+  TempDir dir;
+  const auto path = dir / "s.pairlab";
+  Study studio = Study::create(path, {});
+  auto [a, b] = testing::add_two_participants(studio);
+  Id live = 0;
+  Id closed = 0;
+  Study recorder = Study::open(path);
+  live = recorder.begin_take(testing::sample_take("live", a, b));
+  {
+    Study crashed = Study::open(path);
+    closed = crashed.begin_take(testing::sample_take("closed", a, b));
+  }
+  EXPECT_EQ(studio.mark_stale_recordings_interrupted(), std::vector<Id>{closed});
+  EXPECT_EQ(studio.take(live).status, TakeStatus::Recording);
+  EXPECT_EQ(studio.take(closed).status, TakeStatus::Interrupted);
+  recorder.append_frames(live, testing::sample_frames(5));
+}
+
+TEST(StaleRecordings, TakeOfADeadProcessIsInterrupted) {
+  TempDir dir;
+  const auto path = dir / "s.pairlab";
+  Id a = 0;
+  Id b = 0;
+  {
+    Study study = Study::create(path, {});
+    std::tie(a, b) = testing::add_two_participants(study);
+  }
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    int code = 0;
+    try {
+      Study study = Study::open(path);
+      const Id take_id = study.begin_take(testing::sample_take("dies", a, b));
+      study.append_frames(take_id, testing::sample_frames(10));
+    } catch (...) {
+      code = 1;
+    }
+    ::_exit(code);  // the recorder "crashes": the take stays `recording`
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  Study study = Study::open(path);
+  const Take dead = *study.find_take("dies");
+  EXPECT_EQ(dead.status, TakeStatus::Recording);
+  EXPECT_EQ(study.mark_stale_recordings_interrupted(), std::vector<Id>{dead.id});
+  EXPECT_EQ(study.take(dead.id).status, TakeStatus::Interrupted);
+  EXPECT_EQ(study.frame_count(dead.id), 10);
+}
+
+}  // namespace
+}  // namespace pairlab
