@@ -4,13 +4,18 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <condition_variable>
+#include <cstdio>
 #include <cstring>
 #include <deque>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <set>
 #include <thread>
+
+#include "capture/openni_threads.h"
 
 namespace pairlab::capture {
 namespace {
@@ -114,7 +119,7 @@ struct Sensor::Impl {
   bool color_started = false;
   std::unique_ptr<openni::Recorder> recorder;
 
-  std::thread reader;
+  std::shared_ptr<OpenniThreads::Ticket> reader;  // the pooled thread running reader_loop
   std::atomic<bool> stop_reader{false};
   std::deque<SensorFrame> queue;
   StreamRequest request;
@@ -210,6 +215,11 @@ void Sensor::Impl::reader_loop() {
   openni::VideoStream* streams[2] = {&depth, &color};
   const int count = color_started ? 2 : 1;
   while (!stop_reader) {
+    if (playback && playback_total >= 0 && depth_delivered >= playback_total) {
+      // The whole file is delivered: stop asking, or the player would start it again.
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      continue;
+    }
     int which = -1;
     const openni::Status waited = openni::OpenNI::waitForAnyStream(streams, count, &which, 100);
     if (stop_reader) break;
@@ -294,7 +304,8 @@ void Sensor::Impl::reader_loop() {
 
 void Sensor::Impl::stop_reading() {
   stop_reader = true;
-  if (reader.joinable()) reader.join();
+  if (reader) reader->wait();
+  reader.reset();
   stop_reader = false;
 }
 
@@ -371,7 +382,10 @@ void Sensor::open(const std::string& uri) {
                    s.info.uri);
     if (s.playback) {
       openni::PlaybackControl* control = s.device.getPlaybackControl();
-      check_openni(control->setRepeatEnabled(false), "PlaybackControl::setRepeatEnabled", uri);
+      // Without repeat, OniFile's player thread spins at the end of the file, racing the
+      // stream's destruction (crashes seen here). With repeat it idles, and the reader stops
+      // at the recorded frame count instead, so nothing is delivered twice.
+      check_openni(control->setRepeatEnabled(true), "PlaybackControl::setRepeatEnabled", uri);
       s.playback_total = control->getNumberOfFrames(s.depth);
     }
   } catch (...) {
@@ -392,6 +406,9 @@ void Sensor::start(const StreamRequest& request) {
   std::lock_guard lock(s.mutex);
   s.guard("Sensor::start", {SensorState::Open});
   s.request = request;
+  if (s.recorder && request.depth_mode && *request.depth_mode != to_mode(s.depth.getVideoMode()))
+    throw SensorError("Sensor::start", s.info.uri,
+                      "the .oni recording fixed the depth mode; set the mode before recording");
   if (request.depth_mode)
     check_openni(s.depth.setVideoMode(to_openni(*request.depth_mode)),
                  "VideoStream::setVideoMode(depth " + request.depth_mode->text() + ")", s.info.uri);
@@ -414,7 +431,7 @@ void Sensor::start(const StreamRequest& request) {
   s.depth_delivered = 0;
   s.last_frame_at = Clock::now();
   s.state = SensorState::Streaming;
-  s.reader = std::thread([&s] { s.reader_loop(); });
+  s.reader = OpenniThreads::run([&s] { s.reader_loop(); });
   s.acknowledge(-1);
 }
 
@@ -509,6 +526,9 @@ void Sensor::set_mode(StreamKind kind, const StreamMode& mode) {
   const auto& modes = kind == StreamKind::Depth ? s.info.depth_modes : s.info.color_modes;
   if (std::find(modes.begin(), modes.end(), mode) == modes.end())
     throw SensorError("Sensor::set_mode", s.info.uri, "the device has no mode " + mode.text());
+  if (recording())
+    throw SensorError("Sensor::set_mode", s.info.uri,
+                      "an .oni file records one mode per stream; stop recording first");
   if (!streaming) {
     std::lock_guard lock(s.mutex);
     check_openni(stream.setVideoMode(to_openni(mode)),
@@ -523,7 +543,7 @@ void Sensor::set_mode(StreamKind kind, const StreamMode& mode) {
   const openni::Status started = stream.start();
   s.last_depth_index = -1;
   s.last_frame_at = Clock::now();
-  s.reader = std::thread([&s] { s.reader_loop(); });
+  s.reader = OpenniThreads::run([&s] { s.reader_loop(); });
   s.acknowledge(-1);
   check_openni(set, "VideoStream::setVideoMode(" + mode.text() + ")", s.info.uri);
   check_openni(started, "VideoStream::start", s.info.uri);
@@ -597,17 +617,50 @@ std::string Sensor::virtual_scenario() const {
   return text;
 }
 
+void Sensor::virtual_perform(const std::string& cell_query) {
+  Impl& s = *impl_;
+  {
+    std::lock_guard lock(s.mutex);
+    s.guard("Sensor::virtual_perform", {SensorState::Open, SensorState::Streaming});
+  }
+  if (!s.is_virtual || s.playback)
+    throw SensorError("Sensor::virtual_perform", s.info.uri, "not a virtual Kinect");
+  check_openni(s.device.setProperty(kVirtualPropertyPerform, cell_query.c_str(),
+                                    static_cast<int>(cell_query.size() + 1)),
+               "Device::setProperty(perform " + cell_query + ")", s.info.uri);
+}
+
 void Sensor::start_recording(const std::string& path) {
   Impl& s = *impl_;
   std::lock_guard lock(s.mutex);
   s.guard("Sensor::start_recording", {SensorState::Open, SensorState::Streaming});
   if (s.recorder) throw SensorError("Sensor::start_recording", s.info.uri, "already recording");
+  // OpenNI2 crashes when its recorder cannot open the file (it tears down a thread it never
+  // started), so the path is tried here first.
+  {
+    std::FILE* probe = std::fopen(path.c_str(), "wb");
+    if (probe == nullptr)
+      throw SensorError("Recorder::create(" + path + ")", s.info.uri,
+                        std::string("cannot write the file: ") + std::strerror(errno));
+    std::fclose(probe);
+  }
   auto recorder = std::make_unique<openni::Recorder>();
   check_openni(recorder->create(path.c_str()), "Recorder::create(" + path + ")", s.info.uri);
   check_openni(recorder->attach(s.depth, false), "Recorder::attach(depth)", s.info.uri);
   if (s.color_started)
     check_openni(recorder->attach(s.color, false), "Recorder::attach(color)", s.info.uri);
   check_openni(recorder->start(), "Recorder::start(" + path + ")", s.info.uri);
+  // The recorder's own thread opens the file, writes the stream headers and only then accepts
+  // frames; frames raised before that are silently not recorded. It writes straight to the
+  // file, so a size that has stopped growing means it is ready.
+  std::error_code error;
+  auto size = std::filesystem::file_size(path, error);
+  for (int stable = 0, waited = 0; stable < 5 && waited < 200; ++waited) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    const auto now = std::filesystem::file_size(path, error);
+    stable = (now == size && now > 0) ? stable + 1 : 0;
+    size = now;
+  }
   s.recorder = std::move(recorder);
 }
 

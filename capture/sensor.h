@@ -127,6 +127,9 @@ class Sensor {
   // nothing for other devices and for played files. Throws SensorError on driver errors.
   std::optional<VirtualBodies> virtual_bodies(const SensorFrame& frame) const;
   std::string virtual_scenario() const;  // canonical scenario query; empty if not virtual
+  // The virtual pair starts a new take of this plan cell at the next frame
+  // ("hands=RL&height=low&repetition=2", keys of docs/virtual-kinect.md). Virtual devices only.
+  void virtual_perform(const std::string& cell_query);
 
   // Raw streams to an .oni file (openni::Recorder), lossless. Open or Streaming.
   void start_recording(const std::string& path);

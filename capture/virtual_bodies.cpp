@@ -32,11 +32,16 @@ VirtualBodies from_wire(const VirtualBodiesWire& wire) {
     body.body_id = in.body_id;
     body.role = static_cast<VirtualRole>(in.role);
     body.tracked = in.tracked != 0;
-    body.pose = Pose(kVirtualJointCount);
-    for (int j = 0; j < kVirtualJointCount; ++j) {
-      body.pose.position.col(j) << in.joints[j].x, in.joints[j].y, in.joints[j].z;
-      body.pose.state[j] = static_cast<JointState>(in.joints[j].state > 2 ? 0 : in.joints[j].state);
-    }
+    auto to_pose = [](const VirtualJointWire* joints) {
+      Pose pose(kVirtualJointCount);
+      for (int j = 0; j < kVirtualJointCount; ++j) {
+        pose.position.col(j) << joints[j].x, joints[j].y, joints[j].z;
+        pose.state[j] = static_cast<JointState>(joints[j].state > 2 ? 0 : joints[j].state);
+      }
+      return pose;
+    };
+    body.pose = to_pose(in.joints);
+    body.truth = to_pose(in.truth);
     out.bodies.push_back(std::move(body));
   }
   return out;

@@ -19,6 +19,9 @@ inline constexpr int kVirtualCommandBodiesForFrame = 0x504C0002;  // invoke: in 
 // invoke: int32 frame index consumed, or -1 once the consumer has started the stream
 inline constexpr int kVirtualCommandAcknowledge = 0x504C0003;
 inline constexpr int kVirtualPropertyScenario = 0x504C0004;  // get: char[1024] scenario query
+// set: a query of plan-cell keys (hands=RL&height=low&repetition=2): the pair starts that
+// take at the next frame, as a session's prompt would have them do.
+inline constexpr int kVirtualPropertyPerform = 0x504C0005;
 
 inline constexpr std::uint32_t kVirtualBodiesMagic = 0x59444F42;  // "BODY"
 inline constexpr std::uint32_t kVirtualBodiesVersion = 1;
@@ -39,7 +42,8 @@ struct VirtualBodyWire {
   std::uint8_t role;      // VirtualRole
   std::uint8_t tracked;   // 0 when the body is out of view this frame
   std::uint8_t reserved[2];
-  VirtualJointWire joints[kVirtualJointCount];
+  VirtualJointWire joints[kVirtualJointCount];  // what the Kinect would report (sensor model)
+  VirtualJointWire truth[kVirtualJointCount];   // the simulated body itself, all Tracked
 };
 
 struct VirtualBodiesWire {
@@ -65,7 +69,8 @@ struct VirtualBody {
   std::uint64_t body_id = 0;
   VirtualRole role = VirtualRole::A;
   bool tracked = false;
-  Pose pose;  // kinect_v2 layout
+  Pose pose;   // kinect_v2 layout: what a tracker would report (noise, Inferred, NotTracked)
+  Pose truth;  // the body itself, every joint Tracked
 };
 
 // The ground truth of one depth frame, in PairLab's types.

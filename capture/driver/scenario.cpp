@@ -51,7 +51,18 @@ void apply(Scenario& s, const std::string& key, const std::string& value,
     if (value != "R" && value != "L" && value != "M") bad(where, key, value, "expected R, L or M");
     return value[0];
   };
-  if (key == "seed") {
+  if (key == "a_code" || key == "b_code") {
+    const bool ok = !value.empty() && value.size() <= 16 &&
+                    value.find_first_not_of(
+                        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                        "0123456789-_") == std::string::npos;
+    if (!ok) bad(where, key, value, "a participant code is 1-16 letters, digits, - or _");
+    (key == "a_code" ? s.a_code : s.b_code) = value;
+  } else if (key == "noise") {
+    if (value != "0" && value != "1" && value != "on" && value != "off")
+      bad(where, key, value, "expected on/off or 1/0");
+    s.noise = value == "1" || value == "on";
+  } else if (key == "seed") {
     const long long v = to_int(where, key, value);
     if (v < 0 || v > 0xFFFFFFFFll) bad(where, key, value, "seed must be 0 .. 4294967295");
     s.seed = static_cast<unsigned>(v);
@@ -140,7 +151,8 @@ void apply(Scenario& s, const std::string& key, const std::string& value,
 
 std::string Scenario::describe() const {
   std::ostringstream out;
-  out << "seed=" << seed << "&a_height=" << a_height_m << "&b_height=" << b_height_m
+  out << "seed=" << seed << "&a_code=" << a_code << "&b_code=" << b_code
+      << "&a_height=" << a_height_m << "&b_height=" << b_height_m
       << "&a_handedness=" << a_handedness << "&b_handedness=" << b_handedness << "&hands=" << hands
       << "&height=" << height << "&repetition=" << repetition << "&speed=" << speed
       << "&depth=" << (depth ? "on" : "off") << "&mode=" << width << "x" << height_px;
@@ -170,6 +182,23 @@ Scenario apply_query(Scenario base, const std::string& query, const std::string&
   }
   if (base.jump_at > 0 && base.jump_us == 0) base.jump_us = 1000000;
   return base;
+}
+
+Scenario apply_cell_query(Scenario base, const std::string& query, const std::string& where) {
+  static const std::set<std::string> cell = {"seed",     "a_code",       "b_code",       "a_height",
+                                             "b_height", "a_handedness", "b_handedness", "hands",
+                                             "height",   "repetition",   "noise"};
+  std::stringstream in(query);
+  std::string pair;
+  while (std::getline(in, pair, '&')) {
+    const auto eq = pair.find('=');
+    const std::string key = trim(pair.substr(0, eq));
+    if (!key.empty() && !cell.count(key))
+      bad(where, key, eq == std::string::npos ? "" : pair.substr(eq + 1),
+          "not a plan-cell key (seed, a_code, b_code, a_height, b_height, a_handedness, "
+          "b_handedness, hands, height, repetition, noise)");
+  }
+  return apply_query(std::move(base), query, where);
 }
 
 Scenario apply_config_file(Scenario base, const std::string& path) {

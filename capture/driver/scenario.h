@@ -15,7 +15,10 @@ inline constexpr const char* kDefaultUri = "pairlab-virtual://kinect/0";
 
 struct Scenario {
   unsigned seed = 1;
-  // The plan cell.
+  // The plan cell. The seed is the study seed: with the participants' codes it fixes their
+  // bodies, and with the cell it fixes the take, as sim::simulate_cell does.
+  std::string a_code = "P01";
+  std::string b_code = "P02";
   double a_height_m = 1.75;
   double b_height_m = 1.68;
   char a_handedness = 'R';  // R L M
@@ -23,6 +26,7 @@ struct Scenario {
   std::string hands = "RR";       // RR RL LR LL BB
   std::string height = "middle";  // high middle low
   int repetition = 1;
+  bool noise = true;  // the sensor model's jitter, Inferred and lost joints in the bodies
   // Playback.
   double speed = 1.0;  // 1 = real time; 0 = as fast as the consumer reads (lockstep)
   bool depth = true;   // false: frames carry zeros (bodies only, for batch recording)
@@ -45,6 +49,8 @@ struct Scenario {
 // Applies key=value pairs (query syntax, '&' separated) over `base`. Throws
 // std::invalid_argument naming the key and value when a key is unknown or a value is bad.
 Scenario apply_query(Scenario base, const std::string& query, const std::string& where);
+// The same, accepting only the plan-cell keys (for the perform property).
+Scenario apply_cell_query(Scenario base, const std::string& query, const std::string& where);
 
 // Applies a configuration file of `key = value` lines ('#' comments). Throws naming file:line.
 Scenario apply_config_file(Scenario base, const std::string& path);

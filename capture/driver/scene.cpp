@@ -60,53 +60,86 @@ Pose standing_person(double height_m, double sensor_height_m, double x, double z
   return pose;
 }
 
-struct Scene::Take {};
+Scene::Scene(const Scenario& scenario) : scenario_(scenario) {
+  // Kinect tracking ids are large and differ between sessions; derive them from the seed.
+  ids_ = 72057594037927936ull + (static_cast<std::uint64_t>(scenario.seed) << 16);
+}
 
-Scene::Scene(const Scenario& scenario) : scenario_(scenario) {}
+void Scene::perform(const Scenario& scenario) {
+  scenario_ = scenario;
+  repetition_ = scenario.repetition;
+  restart_ = true;
+}
 
-void Scene::simulate_cycle(int cycle) {
-  // PLACEHOLDER until the performer simulator lands (branch sim): A and B stand 1 m apart and
-  // A's bumping hand moves towards B and back over a three-second take.
-  constexpr int kFrames = 90;
-  constexpr int kContact = 45;
-  take_.clear();
-  for (int f = 0; f < kFrames; ++f) {
-    SceneFrame frame;
-    frame.take_cycle = cycle;
-    frame.frame_in_take = f;
-    frame.take_frames = kFrames;
-    frame.contact_frame = kContact;
-    frame.hand_a = scenario_.hands[0];
-    frame.hand_b = scenario_.hands[1];
-    ScenePerson a{standing_person(scenario_.a_height_m, 1.0, 0.5, 2.5, 0.0), 1001, 'A', true};
-    ScenePerson b{standing_person(scenario_.b_height_m, 1.0, -0.5, 2.5, 0.0), 1002, 'B', true};
-    const double reach = 0.4 * std::sin(kPi * f / kFrames);
-    const int hand = kinect_v2_layout().index_of("HandRight");
-    a.pose.position(0, hand) -= static_cast<float>(reach);
-    a.pose.position(1, hand) += static_cast<float>(reach);
-    frame.people = {std::move(a), std::move(b)};
-    take_.push_back(std::move(frame));
-  }
+std::uint64_t Scene::next_id() {
+  return ++ids_;
+}
+
+void Scene::simulate_cycle() {
+  ++cycle_;
+  Participant a;
+  a.code = scenario_.a_code;
+  a.height_m = scenario_.a_height_m;
+  a.handedness = handedness_from_code(scenario_.a_handedness);
+  Participant b;
+  b.code = scenario_.b_code;
+  b.height_m = scenario_.b_height_m;
+  b.handedness = handedness_from_code(scenario_.b_handedness);
+  sim::NoiseModel noise;
+  noise.enabled = scenario_.noise;
+  sim::TakeScenario take =
+      sim::cell_scenario(a, b, HandCombination::from_code(scenario_.hands),
+                         height_from_code(scenario_.height), repetition_, scenario_.seed, noise);
+  // One placement and one sway for the whole stream, as the simulator's PerformerStream does,
+  // so that consecutive takes join without a jump.
+  sim::Placement placement;
+  placement.distance_m = take.sensor_distance_m;
+  take.placement = placement;
+  take.sway_from_body = true;
+  take.clock_offset_s = cycle_start_ / take.fps;
+  take_ = sim::simulate_take(take);
 }
 
 SceneFrame Scene::frame(int sequence) {
-  if (cycle_ < 0 || sequence - cycle_start_ >= static_cast<int>(take_.size())) {
-    if (cycle_ >= 0) cycle_start_ += static_cast<int>(take_.size());
-    simulate_cycle(++cycle_);
-    while (sequence - cycle_start_ >= static_cast<int>(take_.size())) {
-      cycle_start_ += static_cast<int>(take_.size());
-      simulate_cycle(++cycle_);
-    }
+  if (restart_) {
+    cycle_start_ = sequence;
+    simulate_cycle();
+    restart_ = false;
   }
-  SceneFrame out = take_[sequence - cycle_start_];
+  while (sequence - cycle_start_ >= static_cast<int>(take_.frames.size())) {
+    cycle_start_ += static_cast<int>(take_.frames.size());
+    ++repetition_;
+    simulate_cycle();
+  }
+  const int in_take = sequence - cycle_start_;
+  SceneFrame out;
+  out.take_cycle = cycle_;
+  out.frame_in_take = in_take;
+  out.take_frames = static_cast<int>(take_.frames.size());
+  out.contact_frame = take_.contact_frame;
+  out.seed = scenario_.seed;
+  out.hand_a = hand_code(take_.hands.a);
+  out.hand_b = hand_code(take_.hands.b);
+  const Frame& seen = take_.frames[in_take];
+  const Frame& truth = take_.truth[in_take];
+  const Pose* seen_pose[2] = {&seen.a, &seen.b};
+  const Pose* true_pose[2] = {&truth.a, &truth.b};
+  for (int who = 0; who < 2; ++who) {
+    // Like a Kinect, a person who was lost entirely comes back under a new tracking id.
+    const bool absent = seen_pose[who]->absent();
+    if (!absent && was_absent_[who]) id_[who] = next_id();
+    was_absent_[who] = absent;
+    out.people.push_back(
+        {*seen_pose[who], *true_pose[who], id_[who], who == 0 ? 'A' : 'B', !absent});
+  }
   const int since = sequence - scenario_.intruder_at;
   if (scenario_.intruder_at >= 0 && since >= 0 && since < scenario_.intruder_frames) {
-    // Walks left to right behind the pair, 1.4 m/s, so they cross the whole view.
+    // Walks across the whole view behind the pair.
     const double t = static_cast<double>(since) / scenario_.intruder_frames;
     const double x = 2.2 - 4.4 * t;
-    ScenePerson intruder{standing_person(1.80, 1.0, x, 3.6, since * 2 * kPi / 30.0),
-                         static_cast<std::uint64_t>(9000 + scenario_.intruder_at), 'X', true};
-    out.people.push_back(std::move(intruder));
+    Pose walker = standing_person(1.80, 1.0, x, 3.9, since * 2 * kPi / 30.0);
+    if (since == 0 || intruder_id_ == 0) intruder_id_ = next_id();
+    out.people.push_back({walker, walker, intruder_id_, 'X', true});
   }
   return out;
 }

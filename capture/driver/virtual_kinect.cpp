@@ -212,8 +212,10 @@ OniStatus VirtualDevice::getProperty(int id, void* data, int* size) {
       if (latest_ < 0) return ONI_STATUS_ERROR;
       return put(data, size, history_[latest_ % kHistory]);
     }
-    case kVirtualPropertyScenario:
-      return put_string(data, size, scenario_.describe());
+    case kVirtualPropertyScenario: {
+      std::lock_guard lock(scene_mutex_);
+      return put_string(data, size, scene_->scenario().describe());
+    }
     default:
       return ONI_STATUS_NOT_SUPPORTED;
   }
@@ -221,7 +223,8 @@ OniStatus VirtualDevice::getProperty(int id, void* data, int* size) {
 
 OniBool VirtualDevice::isPropertySupported(int id) {
   return id == ONI_DEVICE_PROPERTY_SERIAL_NUMBER || id == ONI_DEVICE_PROPERTY_DRIVER_VERSION ||
-         id == kVirtualPropertyLatestBodies || id == kVirtualPropertyScenario;
+         id == kVirtualPropertyLatestBodies || id == kVirtualPropertyScenario ||
+         id == kVirtualPropertyPerform;
 }
 
 OniStatus VirtualDevice::invoke(int id, void* data, int size) {
@@ -322,7 +325,7 @@ void VirtualDevice::store_bodies(int sequence, std::uint64_t timestamp_us, const
   wire.size = sizeof wire;
   wire.frame_index = sequence;
   wire.timestamp_us = timestamp_us;
-  wire.seed = scenario_.seed;
+  wire.seed = f.seed;
   wire.take_cycle = f.take_cycle;
   wire.frame_in_take = f.frame_in_take;
   wire.take_frames = f.take_frames;
@@ -337,12 +340,16 @@ void VirtualDevice::store_bodies(int sequence, std::uint64_t timestamp_us, const
     body.body_id = p.body_id;
     body.role = static_cast<std::uint8_t>(p.role);
     body.tracked = p.tracked ? 1 : 0;
-    for (int j = 0; j < kVirtualJointCount && j < p.pose.joint_count(); ++j) {
-      body.joints[j].x = p.pose.position(0, j);
-      body.joints[j].y = p.pose.position(1, j);
-      body.joints[j].z = p.pose.position(2, j);
-      body.joints[j].state = static_cast<std::uint8_t>(p.pose.state[j]);
-    }
+    auto copy = [](const Pose& pose, VirtualJointWire* out) {
+      for (int j = 0; j < kVirtualJointCount && j < pose.joint_count(); ++j) {
+        out[j].x = pose.position(0, j);
+        out[j].y = pose.position(1, j);
+        out[j].z = pose.position(2, j);
+        out[j].state = static_cast<std::uint8_t>(pose.state[j]);
+      }
+    };
+    copy(p.pose, body.joints);
+    copy(p.truth, body.truth);
   }
   std::lock_guard lock(mutex_);
   history_[sequence % kHistory] = wire;
@@ -369,7 +376,11 @@ void VirtualDevice::generate() {
       driver_.disconnect(info_, scenario_.return_after_ms);
       return;
     }
-    const SceneFrame scene = scene_->frame(sequence);
+    SceneFrame scene;
+    {
+      std::lock_guard lock(scene_mutex_);
+      scene = scene_->frame(sequence);
+    }
     std::uint64_t timestamp = static_cast<std::uint64_t>(sequence) * kFramePeriodUs;
     if (scenario_.jump_at > 0 && sequence >= scenario_.jump_at)
       timestamp += static_cast<std::uint64_t>(scenario_.jump_us);
@@ -393,7 +404,7 @@ void VirtualDevice::generate() {
     auto* pixels = static_cast<std::uint16_t*>(frame->data);
     if (scenario_.depth) {
       std::vector<const Pose*> people;
-      for (const ScenePerson& p : scene.people) people.push_back(&p.pose);
+      for (const ScenePerson& p : scene.people) people.push_back(&p.truth);
       sim::render_depth(sim::DepthIntrinsics::kinect_v2(mode.resolutionX, mode.resolutionY),
                         depth_scene, people, pixels);
     } else {

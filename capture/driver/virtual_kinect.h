@@ -92,6 +92,7 @@ class VirtualDevice : public oni::driver::DeviceBase {
   int acknowledged_ = -1;
   bool awaiting_ready_ = false;  // lockstep: the first frame of a run waits for the consumer
   bool consumer_ready_ = false;
+  std::mutex scene_mutex_;  // the generator reads the scene while perform() may change it
   std::unique_ptr<Scene> scene_;
   std::mt19937 drop_random_;
   std::vector<VirtualBodiesWire> history_;  // ring of recent frames' ground truth

@@ -36,7 +36,7 @@ TEST(VirtualKinectStream, DeliversDepthFramesWithDeviceAndHostTimestamps) {
     }
   }
   const SensorCounters counters = sensor.counters();
-  EXPECT_EQ(counters.frames, 12);
+  EXPECT_GE(counters.frames, 12);  // the next frame may already be waiting in the queue
   EXPECT_EQ(counters.dropped, 0);
   EXPECT_EQ(counters.timestamp_jumps, 0);
   sensor.stop();

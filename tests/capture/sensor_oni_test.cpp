@@ -25,11 +25,11 @@ std::vector<SensorFrame> record(const std::string& uri, const std::filesystem::p
                                 int count, std::optional<StreamMode> mode = {}) {
   Sensor live;
   live.open(uri);
+  if (mode) live.set_mode(StreamKind::Depth, *mode);
   live.start_recording(path.string());
   EXPECT_TRUE(live.recording());
   StreamRequest request;
   request.auto_acknowledge = false;
-  request.depth_mode = mode;
   live.start(request);
   std::vector<SensorFrame> frames;
   for (int i = 0; i < count; ++i) {
@@ -91,6 +91,18 @@ TEST(SensorOni, RecordsThe640x480ModeToo) {
   EXPECT_EQ(count, 5);
 }
 
+TEST(SensorOni, TheModeCannotChangeWhileRecording) {
+  const auto path = temp_file("mode-change");
+  Sensor sensor;
+  sensor.open(virtual_uri("oni-mode-change", "speed=0"));
+  sensor.start_recording(path.string());
+  EXPECT_THROW(sensor.set_mode(StreamKind::Depth, sensor.modes(StreamKind::Depth)[1]), SensorError);
+  StreamRequest request;
+  request.depth_mode = sensor.modes(StreamKind::Depth)[1];
+  EXPECT_THROW(sensor.start(request), SensorError);
+  EXPECT_EQ(sensor.state(), SensorState::Open);
+}
+
 TEST(SensorOni, OpeningAMissingFileNamesIt) {
   Sensor sensor;
   try {
@@ -106,7 +118,14 @@ TEST(SensorOni, OpeningAMissingFileNamesIt) {
 TEST(SensorOni, RecordingToAnUnwritablePathFailsAndLeavesTheSensorOpen) {
   Sensor sensor;
   sensor.open(virtual_uri("oni-bad-path", "speed=0"));
-  EXPECT_THROW(sensor.start_recording("/nonexistent/dir/take.oni"), SensorError);
+  try {
+    sensor.start_recording("/nonexistent/dir/take.oni");
+    FAIL() << "recording started into a folder that does not exist";
+  } catch (const SensorError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/take.oni"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("No such file or directory"), std::string::npos)
+        << e.what();
+  }
   EXPECT_FALSE(sensor.recording());
   EXPECT_EQ(sensor.state(), SensorState::Open);
 }
