@@ -1,0 +1,74 @@
+// The virtual Kinect's frame rate through the real OpenNI2 runtime at speed 0 (lockstep: each
+// frame is rendered once the previous one was read), per depth mode, and without depth
+// rendering (bodies only). Also the depth renderer alone, to separate rendering from transport.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "capture/sensor.h"
+#include "capture/sim/depth_render.h"
+#include "capture/sim/performer.h"
+
+namespace {
+
+using pairlab::capture::Sensor;
+
+void stream(benchmark::State& state, const std::string& query) {
+  Sensor sensor;
+  sensor.open("pairlab-virtual://kinect/bench-" + std::to_string(state.range(0)) + "?" + query);
+  sensor.start();
+  long long frames = 0;
+  for (auto _ : state) {
+    auto frame = sensor.read(std::chrono::seconds(2));
+    if (!frame) {
+      state.SkipWithError("no frame from the virtual Kinect");
+      break;
+    }
+    benchmark::DoNotOptimize(frame->depth.data());
+    ++frames;
+  }
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+  state.counters["dropped"] = static_cast<double>(sensor.counters().dropped);
+}
+
+void BM_VirtualKinectDepth512x424(benchmark::State& state) {
+  stream(state, "speed=0&mode=512x424");
+}
+void BM_VirtualKinectDepth640x480(benchmark::State& state) {
+  stream(state, "speed=0&mode=640x480");
+}
+void BM_VirtualKinectBodiesOnly(benchmark::State& state) {
+  stream(state, "speed=0&depth=off");
+}
+
+void BM_RenderDepthOnly(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  const int height = width == 512 ? 424 : 480;
+  pairlab::Participant a;
+  a.code = "P01";
+  a.height_m = 1.75;
+  pairlab::Participant b;
+  b.code = "P02";
+  b.height_m = 1.68;
+  const auto take =
+      pairlab::sim::simulate_cell(a, b, pairlab::HandCombination{}, pairlab::Height::Middle, 1, 1);
+  const auto& frame = take.truth[take.contact_frame];
+  std::vector<const pairlab::Pose*> people = {&frame.a, &frame.b};
+  std::vector<std::uint16_t> out;
+  const auto k = pairlab::sim::DepthIntrinsics::kinect_v2(width, height);
+  for (auto _ : state) {
+    pairlab::sim::render_depth(k, {}, people, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+}  // namespace
+
+BENCHMARK(BM_VirtualKinectDepth512x424)->Arg(512)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_VirtualKinectDepth640x480)->Arg(640)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_VirtualKinectBodiesOnly)->Arg(0)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_RenderDepthOnly)->Arg(512)->Arg(640)->MinTime(1.0);
+BENCHMARK_MAIN();
