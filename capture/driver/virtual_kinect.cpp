@@ -195,8 +195,19 @@ void VirtualDevice::destroyStream(oni::driver::StreamBase* stream) {
   delete stream;
 }
 
-OniStatus VirtualDevice::setProperty(int, const void*, int) {
-  return ONI_STATUS_NOT_SUPPORTED;
+OniStatus VirtualDevice::setProperty(int id, const void* data, int size) {
+  if (id != kVirtualPropertyPerform) return ONI_STATUS_NOT_SUPPORTED;
+  if (size <= 0) return ONI_STATUS_BAD_PARAMETER;
+  const auto* text = static_cast<const char*>(data);
+  const std::string query(text, strnlen(text, static_cast<std::size_t>(size)));
+  try {
+    std::lock_guard lock(scene_mutex_);
+    scene_->perform(apply_cell_query(scene_->scenario(), query, "perform"));
+  } catch (const std::exception& e) {
+    driver_.log_error(std::string("virtual Kinect: ") + e.what());
+    return ONI_STATUS_BAD_PARAMETER;
+  }
+  return ONI_STATUS_OK;
 }
 
 OniStatus VirtualDevice::getProperty(int id, void* data, int* size) {

@@ -173,3 +173,40 @@ TEST(VirtualKinectStream, CallbackReceivesFramesOnTheReaderThread) {
 
 }  // namespace
 }  // namespace pairlab::capture
+
+namespace pairlab::capture {
+namespace {
+
+TEST(VirtualKinectStream, ThePairPerformsTheCellTheSessionPrompts) {
+  Sensor sensor;
+  sensor.open(testing::virtual_uri("perform", "speed=0&hands=RR&height=middle&noise=off"));
+  sensor.start();
+  const auto before = sensor.virtual_bodies(testing::next_depth(sensor));
+  ASSERT_TRUE(before);
+  EXPECT_EQ(before->hand_a, Hand::Right);
+  sensor.virtual_perform("hands=LL&height=low&repetition=2");
+  auto after = sensor.virtual_bodies(testing::next_depth(sensor));
+  // A frame already on its way belongs to the old take.
+  if (after->hand_a == Hand::Right) after = sensor.virtual_bodies(testing::next_depth(sensor));
+  EXPECT_EQ(after->hand_a, Hand::Left);
+  EXPECT_EQ(after->hand_b, Hand::Left);
+  EXPECT_EQ(after->frame_in_take, 0);
+  EXPECT_GT(after->take_cycle, before->take_cycle);
+  EXPECT_NE(sensor.virtual_scenario().find("hands=LL&height=low&repetition=2"), std::string::npos);
+  EXPECT_THROW(sensor.virtual_perform("speed=2"), SensorError);
+}
+
+TEST(VirtualKinectStream, NoiseOffReportsTheTruthEveryJointTracked) {
+  Sensor sensor;
+  sensor.open(testing::virtual_uri("noise-off", "speed=0&noise=off"));
+  sensor.start();
+  const auto bodies = sensor.virtual_bodies(testing::next_depth(sensor));
+  ASSERT_TRUE(bodies);
+  for (const VirtualBody& body : bodies->bodies) {
+    EXPECT_TRUE(body.pose == body.truth);
+    for (JointState s : body.pose.state) EXPECT_EQ(s, JointState::Tracked);
+  }
+}
+
+}  // namespace
+}  // namespace pairlab::capture
