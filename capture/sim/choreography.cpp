@@ -163,7 +163,7 @@ TakePlan plan_take(const TakeScenario& sc) {
     const Side side = hand_of[who] == Hand::Left ? Side::Left : Side::Right;
     return side == body.dominant_side() ? 1.0 : 1.08;
   };
-  const double lead_duration = rng.uniform(0.6, 0.9) * slowness(lead);
+  const double lead_duration = rng.uniform(0.7, 1.0) * slowness(lead);
   const double wait = rng.uniform(0.0, 0.10);
   const double lead_start = idle_before;
   const double lead_arrive = lead_start + lead_duration;
@@ -259,13 +259,13 @@ TakePlan plan_take(const TakeScenario& sc) {
       } else {
         arm.start_s = follow_start + lag;
         arm.arrive_s = plan.contact_s;
-        arm.truncation = rng.uniform(0.72, 0.9);  // the follower strikes into the held fist
+        arm.truncation = rng.uniform(0.8, 0.92);  // the follower strikes into the held fist
       }
       const double hold = rng.uniform(0.10, 0.22);
       const Eigen::Vector3d toward = who == 0 ? axis_ab : Eigen::Vector3d(-axis_ab);
       arm.recoil_end_s = plan.contact_s + hold;
       arm.recoil = arm.contact - toward * rng.uniform(0.008, 0.025);
-      arm.return_end_s = arm.recoil_end_s + rng.uniform(0.55, 0.9);
+      arm.return_end_s = arm.recoil_end_s + rng.uniform(0.65, 1.0);
       // Paths curve a little outward-downward: the elbow leads the hand.
       const Eigen::Vector3d outward = (side == Side::Left ? 1.0 : -1.0) * left_of(p.forward);
       arm.bulge =
