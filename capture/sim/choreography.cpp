@@ -184,7 +184,7 @@ TakePlan plan_take(const TakeScenario& sc) {
     Rng habit(derive_seed(p.body.seed, "habit"));
     for (int s = 0; s < 2; ++s) {
       p.swivel_rest[s] = habit.uniform(0.0, 0.15);
-      p.swivel_reach[s] = rng.uniform(0.1, 0.5) + (sc.height == Height::High ? 0.3 : 0.0);
+      p.swivel_reach[s] = rng.uniform(0.05, 0.35) + (sc.height == Height::High ? 0.15 : 0.0);
     }
     p.body_peak_s = plan.contact_s;
   }
