@@ -130,28 +130,36 @@ void NoiseModel::validate() const {
               std::to_string(tracking_loss_max_frames) + " must be 1 <= min <= max <= 300");
 }
 
+std::vector<Capsule> body_capsules(const Pose& pose, const Body& body) {
+  std::vector<Capsule> capsules;
+  capsules.reserve(kParts.size());
+  for (const Part& part : kParts) {
+    Capsule c;
+    c.from_joint = part.from;
+    c.to_joint = part.to;
+    c.from = at(pose, part.from);
+    c.to = at(pose, part.to);
+    c.radius_m = part.radius * body.height_m;
+    c.trunk = part.trunk;
+    capsules.push_back(c);
+  }
+  return capsules;
+}
+
 std::vector<bool> occluded_joints(const Frame& truth, int who, const Body& a, const Body& b) {
   const Layout& layout = kinect_v2_layout();
-  // Every part of both persons as a capsule with a bounding sphere for a cheap first test.
-  struct Capsule {
-    Eigen::Vector3d from, to, centre;
-    double radius, bound;
-    const Part* part;
+  // Both persons' parts, each with a bounding sphere for a cheap first test.
+  struct Bounded {
+    Capsule capsule;
+    Eigen::Vector3d centre;
+    double bound;
     int owner;
   };
-  std::array<Capsule, 2 * kParts.size()> capsules;
+  std::vector<Bounded> parts;
+  parts.reserve(2 * kParts.size());
   for (int other = 0; other < 2; ++other) {
-    const Pose& pose = other == 0 ? truth.a : truth.b;
-    const double height = other == 0 ? a.height_m : b.height_m;
-    for (std::size_t k = 0; k < kParts.size(); ++k) {
-      Capsule& c = capsules[other * kParts.size() + k];
-      c.part = &kParts[k];
-      c.owner = other;
-      c.from = at(pose, c.part->from);
-      c.to = at(pose, c.part->to);
-      c.centre = 0.5 * (c.from + c.to);
-      c.radius = c.part->radius * height;
-      c.bound = 0.5 * (c.to - c.from).norm() + c.radius;
+    for (const Capsule& c : body_capsules(other == 0 ? truth.a : truth.b, other == 0 ? a : b)) {
+      parts.push_back({c, 0.5 * (c.from + c.to), 0.5 * (c.to - c.from).norm() + c.radius_m, other});
     }
   }
   const Pose& self = who == 0 ? truth.a : truth.b;
@@ -164,19 +172,20 @@ std::vector<bool> occluded_joints(const Frame& truth, int who, const Body& a, co
     const double reach = depth - kOcclusionMargin;
     const Eigen::Vector3d stop = ray * reach;
     const int parent = layout.parent[j];
-    for (const Capsule& c : capsules) {
-      const Part& part = *c.part;
+    for (const Bounded& p : parts) {
+      const Capsule& c = p.capsule;
       // A thin limb in front of the trunk leaves enough trunk in view for the tracker to
       // place the trunk joints: only another person's trunk hides them.
-      if (central(j) && !(part.trunk && c.owner != who)) continue;
-      if (c.owner == who) {
-        if (part.from == j || part.to == j) continue;
-        if (!part.trunk && (part.from == parent || part.to == parent)) continue;
+      if (central(j) && !(c.trunk && p.owner != who)) continue;
+      if (p.owner == who) {
+        if (c.from_joint == j || c.to_joint == j) continue;
+        if (!c.trunk && (c.from_joint == parent || c.to_joint == parent)) continue;
       }
-      const double along = c.centre.dot(ray);
-      if (along < -c.bound || along > reach + c.bound) continue;
-      if (c.centre.squaredNorm() - along * along > c.bound * c.bound) continue;
-      if (segment_distance2(Eigen::Vector3d::Zero(), stop, c.from, c.to) < c.radius * c.radius) {
+      const double along = p.centre.dot(ray);
+      if (along < -p.bound || along > reach + p.bound) continue;
+      if (p.centre.squaredNorm() - along * along > p.bound * p.bound) continue;
+      if (segment_distance2(Eigen::Vector3d::Zero(), stop, c.from, c.to) <
+          c.radius_m * c.radius_m) {
         hidden[j] = true;
         break;
       }

@@ -3,6 +3,7 @@
 // a biased, lagging position, occasional short tracking losses (NotTracked for a few frames).
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
@@ -41,6 +42,19 @@ struct NoiseModel {
 // indices and times are kept. NotTracked joints are reported at (0, 0, 0), as the Kinect does.
 std::vector<Frame> observe(const std::vector<Frame>& truth, const Body& a, const Body& b,
                            const NoiseModel& noise, std::uint64_t seed);
+
+// A body part as the sensor model sees it: a capsule around the bone between two joints.
+// The virtual Kinect can ray-cast the same capsules to render depth consistent with the
+// occlusions reported here.
+struct Capsule {
+  int from_joint = 0, to_joint = 0;  // kinect_v2 indices
+  Eigen::Vector3d from, to;          // metres, camera space
+  double radius_m = 0;
+  bool trunk = false;  // torso, pelvis or head
+};
+// The 16 parts (trunk, pelvis, head, upper arms, forearms, hands, thighs, shanks, feet) of one
+// person in one pose, radii scaled to the body's stature.
+std::vector<Capsule> body_capsules(const Pose& pose, const Body& body);
 
 // Whether the straight line from the sensor to each joint of person `who` (0 = A, 1 = B) passes
 // through a body part of either person in front of it: the geometric occlusion test the

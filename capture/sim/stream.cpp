@@ -10,6 +10,8 @@ PerformerStream::PerformerStream(Participant a, Participant b, std::uint64_t stu
                                  NoiseModel noise, double fps)
     : a_(std::move(a)), b_(std::move(b)), study_seed_(study_seed), noise_(noise), fps_(fps) {
   noise_.validate();
+  body_a_ = body_of(a_, study_seed_);
+  body_b_ = body_of(b_, study_seed_);
   Rng rng(derive_seed(study_seed_, "stream:" + a_.code + "|" + b_.code));
   placement_.centre_x_m = rng.bounded_normal(0.0, 0.04);
   placement_.distance_m = 3.0 + rng.bounded_normal(0.0, 0.04);

@@ -33,11 +33,14 @@ class PerformerStream {
   const StreamCondition& condition() const { return condition_; }
   long long frames_emitted() const { return emitted_; }
   int takes_started() const { return takes_; }
+  // The two persons' bodies (0 = A, 1 = B), constant for the stream.
+  const Body& body(int who) const { return who == 0 ? body_a_ : body_b_; }
 
  private:
   void start_take();
 
   Participant a_, b_;
+  Body body_a_, body_b_;
   std::uint64_t study_seed_;
   NoiseModel noise_;
   double fps_;

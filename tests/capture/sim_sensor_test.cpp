@@ -209,6 +209,25 @@ TEST(SensorModel, APersonBehindAnotherIsHidden) {
   EXPECT_FALSE(hidden_a[kHead]);
 }
 
+TEST(SensorModel, BodyPartsScaleWithStatureAndFollowThePose) {
+  const SimulatedTake take =
+      testing::take_of({0, 1, HandCombination::from_code("RR"), Height::High, 1});
+  const Body tall = make_body(1.90, Handedness::Right, 1);
+  const Body short_body = make_body(1.55, Handedness::Right, 1);
+  const Frame& f = take.truth.at(take.contact_frame);
+  const auto big = body_capsules(f.a, tall);
+  const auto small = body_capsules(f.a, short_body);
+  ASSERT_EQ(big.size(), 16u);
+  int trunk = 0;
+  for (std::size_t k = 0; k < big.size(); ++k) {
+    EXPECT_NEAR(big[k].radius_m / small[k].radius_m, 1.90 / 1.55, 1e-9);
+    EXPECT_TRUE(big[k].from.isApprox(joint(f.a, big[k].from_joint)));
+    EXPECT_TRUE(big[k].to.isApprox(joint(f.a, big[k].to_joint)));
+    trunk += big[k].trunk;
+  }
+  EXPECT_EQ(trunk, 4);
+}
+
 TEST(SensorModel, OutOfRangeSettingsAreRefusedByName) {
   NoiseModel bad;
   bad.jitter_correlation = 1.5;

@@ -40,6 +40,8 @@ TEST(PerformerStream, PlaysTakeAfterTakeWithoutJumps) {
   EXPECT_EQ(takes_seen, stream.takes_started());
   EXPECT_GE(stream.takes_started(), 5);
   EXPECT_EQ(stream.frames_emitted(), 800);
+  EXPECT_EQ(stream.body(0).bone_lengths(),
+            body_of(study_people()[0], testing::kStudySeed).bone_lengths());
 }
 
 TEST(PerformerStream, CyclesThroughTheConditions) {
