@@ -18,14 +18,7 @@ using testing::joint;
 using testing::person;
 using testing::study_people;
 
-const std::vector<std::pair<Cell, SimulatedTake>>& sample_takes() {
-  static const auto takes = [] {
-    std::vector<std::pair<Cell, SimulatedTake>> out;
-    for (const Cell& cell : testing::sample_cells()) out.emplace_back(cell, testing::take_of(cell));
-    return out;
-  }();
-  return takes;
-}
+using testing::sample_takes;
 
 std::string name(const Cell& cell) {
   return study_people()[cell.a].code + "-" + study_people()[cell.b].code + " " + cell.hands.code() +

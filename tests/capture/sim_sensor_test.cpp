@@ -209,6 +209,26 @@ TEST(SensorModel, APersonBehindAnotherIsHidden) {
   EXPECT_FALSE(hidden_a[kHead]);
 }
 
+TEST(SensorModel, TheContactIsStillVisibleThroughTheNoise) {
+  // The closest approach of the reported hands lands near the true contact frame: what an
+  // annotation tool has to work with.
+  int near = 0, total = 0;
+  for (const auto& [cell, take] : testing::sample_takes()) {
+    int best = -1;
+    double best_distance = 1e9;
+    for (const Frame& f : take.frames) {
+      const double d = hand_distance(f, take.hands);
+      if (!std::isnan(d) && d < best_distance) {
+        best_distance = d;
+        best = f.index;
+      }
+    }
+    near += std::abs(best - take.contact_frame) <= 3;
+    ++total;
+  }
+  EXPECT_GE(near, total * 8 / 10);
+}
+
 TEST(SensorModel, BodyPartsScaleWithStatureAndFollowThePose) {
   const SimulatedTake take =
       testing::take_of({0, 1, HandCombination::from_code("RR"), Height::High, 1});

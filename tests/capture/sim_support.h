@@ -62,4 +62,14 @@ inline SimulatedTake take_of(const Cell& cell, const NoiseModel& noise = {}) {
                        cell.repetition, kStudySeed, noise);
 }
 
+// The sample cells' takes with the default sensor model, made once per test program.
+inline const std::vector<std::pair<Cell, SimulatedTake>>& sample_takes() {
+  static const auto takes = [] {
+    std::vector<std::pair<Cell, SimulatedTake>> out;
+    for (const Cell& cell : sample_cells()) out.emplace_back(cell, take_of(cell));
+    return out;
+  }();
+  return takes;
+}
+
 }  // namespace pairlab::sim::testing
