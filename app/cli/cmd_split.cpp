@@ -1,0 +1,49 @@
+// pairlab split STUDY: a train/test split of the complete takes, stored in the study.
+#include <iostream>
+#include <memory>
+
+#include "app/cli/cli_util.h"
+#include "app/cli/command.h"
+#include "dataset/split.h"
+
+namespace pairlab::cli {
+namespace {
+
+void register_split(CLI::App& root) {
+  auto* cmd = root.add_subcommand("split", "Split the complete takes into train and test (3:1)");
+  auto study_path = std::make_shared<std::string>();
+  auto options = std::make_shared<SplitOptions>();
+  auto kind = std::make_shared<std::string>("stratified");
+  auto list = std::make_shared<bool>(false);
+  cmd->add_option("study", *study_path, "Study file")->required();
+  cmd->add_option("--name", options->name, "Split name (default: <kind>-<seed>)");
+  cmd->add_option("--kind", *kind, "stratified (by condition) or participant-disjoint")
+      ->check(CLI::IsMember({"stratified", "participant-disjoint"}))
+      ->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Seed of the shuffle")->capture_default_str();
+  cmd->add_option("--test-fraction", options->test_fraction, "Share of takes in test")
+      ->check(CLI::Range(0.01, 0.99))
+      ->capture_default_str();
+  cmd->add_flag("--list", *list, "List the study's splits instead");
+  cmd->callback([=] {
+    Study study = open_study(*study_path);
+    if (*list) {
+      TextTable table({"split", "kind", "seed", "train", "test", "created"});
+      for (const auto& s : study.splits()) {
+        table.add({s.name, split_kind_code(s.kind), std::to_string(s.seed),
+                   std::to_string(s.train.size()), std::to_string(s.test.size()), s.created_at});
+      }
+      table.print(std::cout);
+      return;
+    }
+    options->kind = split_kind_from_code(*kind);
+    const Split split = write_split(study, *options);
+    std::cout << "split " << split.name << ": " << split.train.size() << " train, "
+              << split.test.size() << " test takes (" << split_kind_code(split.kind) << ", seed "
+              << split.seed << ")\n";
+  });
+}
+
+}  // namespace
+PAIRLAB_COMMAND(register_split);
+}  // namespace pairlab::cli
