@@ -1,0 +1,240 @@
+#include "dataset/csv_text.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+namespace pairlab {
+namespace {
+
+std::string error_text(const std::string& file, int line, const std::string& column,
+                       const std::string& message) {
+  std::string where = file;
+  if (line > 0) where += " line " + std::to_string(line);
+  if (!column.empty()) where += ", column " + column;
+  return where + ": " + message;
+}
+
+template <typename T>
+std::optional<T> parse_number(std::string_view text) {
+  text = trim(text);
+  if (text.empty()) return std::nullopt;
+  T value{};
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(first, last, value);
+  if (ec != std::errc() || ptr != last) return std::nullopt;
+  if constexpr (std::is_floating_point_v<T>) {
+    if (!std::isfinite(value)) return std::nullopt;
+  }
+  return value;
+}
+
+}  // namespace
+
+CsvError::CsvError(std::string file, int line, std::string column, const std::string& message)
+    : StudyError(error_text(file, line, column, message)),
+      file_(std::move(file)),
+      line_(line),
+      column_(std::move(column)) {}
+
+std::string_view trim(std::string_view text) {
+  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
+  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
+  return text;
+}
+
+std::optional<float> parse_float(std::string_view text) {
+  return parse_number<float>(text);
+}
+std::optional<double> parse_double(std::string_view text) {
+  return parse_number<double>(text);
+}
+std::optional<long long> parse_integer(std::string_view text) {
+  return parse_number<long long>(text);
+}
+
+// ---- reader ---------------------------------------------------------------------------
+
+CsvReader::CsvReader(const std::filesystem::path& path, std::string name)
+    : in_(path, std::ios::binary), name_(std::move(name)), buffer_(1 << 20) {
+  if (!in_) throw CsvError(name_, 0, "", "cannot open " + path.string());
+  // A UTF-8 byte order mark (spreadsheet programs write one) is not part of the first column.
+  if (peek() == 0xEF) {
+    const std::size_t start = pos_;
+    if (get() == 0xEF && get() == 0xBB && get() == 0xBF) return;
+    pos_ = start;
+  }
+}
+
+int CsvReader::peek() {
+  if (pos_ == end_) {
+    in_.read(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    end_ = static_cast<std::size_t>(in_.gcount());
+    pos_ = 0;
+    if (end_ == 0) return -1;
+  }
+  return static_cast<unsigned char>(buffer_[pos_]);
+}
+
+int CsvReader::get() {
+  const int c = peek();
+  if (c >= 0) ++pos_;
+  return c;
+}
+
+bool CsvReader::next(std::vector<std::string>& fields) {
+  std::size_t count = 0;
+  const auto field = [&]() -> std::string& {
+    if (fields.size() <= count) fields.emplace_back();
+    std::string& f = fields[count];
+    f.clear();
+    return f;
+  };
+  while (true) {
+    // Skip blank lines between records.
+    while (peek() == '\r' || peek() == '\n') {
+      if (get() == '\n') ++line_;
+    }
+    if (peek() < 0) return false;
+    record_line_ = line_;
+    count = 0;
+    while (true) {
+      std::string& f = field();
+      ++count;
+      if (peek() == '"') {
+        get();
+        const int quote_line = line_;
+        while (true) {
+          const int c = get();
+          if (c < 0) {
+            throw CsvError(name_, quote_line, "",
+                           "a quoted field is not closed before the end of the file");
+          }
+          if (c == '"') {
+            if (peek() == '"') {
+              get();
+              f.push_back('"');
+              continue;
+            }
+            break;
+          }
+          if (c == '\n') ++line_;
+          f.push_back(static_cast<char>(c));
+        }
+        const int after = peek();
+        if (after != ',' && after != '\n' && after != '\r' && after >= 0) {
+          throw CsvError(name_, line_, "",
+                         "text after the closing quote of field " + std::to_string(count) +
+                             (quote_line != line_
+                                  ? " (its quote opened on line " + std::to_string(quote_line) + ")"
+                                  : std::string()));
+        }
+      } else {
+        while (true) {
+          const int c = peek();
+          if (c < 0 || c == ',' || c == '\n' || c == '\r') break;
+          f.push_back(static_cast<char>(get()));
+        }
+      }
+      const int c = get();
+      if (c == ',') continue;
+      if (c == '\r' && peek() == '\n') get();
+      if (c == '\n' || c == '\r') ++line_;
+      break;
+    }
+    fields.resize(count);
+    return true;
+  }
+}
+
+// ---- header ---------------------------------------------------------------------------
+
+CsvHeader::CsvHeader(const CsvReader& reader, std::vector<std::string> names)
+    : file_(reader.name()), names_(std::move(names)) {
+  std::map<std::string, int> seen;
+  for (std::size_t i = 0; i < names_.size(); ++i) {
+    names_[i] = std::string(trim(names_[i]));
+    if (!names_[i].empty() && !seen.emplace(names_[i], static_cast<int>(i)).second) {
+      throw CsvError(file_, reader.line(), names_[i], "the column appears twice in the header");
+    }
+  }
+}
+
+std::optional<int> CsvHeader::find(const std::string& name) const {
+  for (std::size_t i = 0; i < names_.size(); ++i) {
+    if (names_[i] == name) return static_cast<int>(i);
+  }
+  return std::nullopt;
+}
+
+int CsvHeader::require(const std::string& name) const {
+  if (auto index = find(name)) return *index;
+  throw CsvError(file_, 1, name, "required column '" + name + "' is missing from the header");
+}
+
+// ---- writer ---------------------------------------------------------------------------
+
+CsvWriter::CsvWriter(const std::filesystem::path& path)
+    : path_(path), out_(path, std::ios::binary) {
+  if (!out_) throw StudyError("cannot write " + path.string());
+}
+
+void CsvWriter::separator() {
+  if (!first_) out_.put(',');
+  first_ = false;
+}
+
+void CsvWriter::field(std::string_view text) {
+  separator();
+  const bool quote = text.find_first_of(",\"\r\n") != std::string_view::npos ||
+                     (!text.empty() && (text.front() == ' ' || text.back() == ' '));
+  if (!quote) {
+    out_ << text;
+    return;
+  }
+  out_.put('"');
+  for (char c : text) {
+    if (c == '"') out_.put('"');
+    out_.put(c);
+  }
+  out_.put('"');
+}
+
+// std::to_chars without a precision gives the shortest text that reads back bit-identical.
+void CsvWriter::field(float value) {
+  separator();
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out_.write(buffer, result.ptr - buffer);
+}
+
+void CsvWriter::field(double value) {
+  separator();
+  char buffer[40];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out_.write(buffer, result.ptr - buffer);
+}
+
+void CsvWriter::field(long long value) {
+  separator();
+  out_ << value;
+}
+
+void CsvWriter::empty() {
+  separator();
+}
+
+void CsvWriter::end_row() {
+  out_.put('\n');
+  first_ = true;
+}
+
+void CsvWriter::close() {
+  out_.flush();
+  if (!out_) throw StudyError("writing " + path_.string() + " failed");
+  out_.close();
+}
+
+}  // namespace pairlab
