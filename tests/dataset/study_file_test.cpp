@@ -170,3 +170,35 @@ TEST(StudyFileFormat, AnnotationsAndFramesRefuseChangesEvenThroughRawSql) {
 
 }  // namespace
 }  // namespace pairlab
+
+namespace pairlab {
+namespace {
+
+TEST(StudyFileFormat, DamagedFrameBlobIsReportedWithTakeAndFrame) {
+  testing::TempDir dir;
+  const auto path = dir / "s.pairlab";
+  Id take_id = 0;
+  {
+    Study study = Study::create(path, {});
+    auto [a, b] = testing::add_two_participants(study);
+    take_id = study.begin_take(testing::sample_take("t1", a, b));
+    study.append_frames(take_id, testing::sample_frames(3));
+  }
+  {
+    SQLite::Database db(path.string(), SQLite::OPEN_READWRITE);
+    db.exec("INSERT INTO frame (take_id, idx, time_s, blob) VALUES (" + std::to_string(take_id) +
+            ", 3, 0.1, x'01190300')");
+  }
+  Study study = Study::open(path);
+  try {
+    study.frames(take_id);
+    FAIL();
+  } catch (const StudyError& e) {
+    EXPECT_STREQ(e.what(), ("frame 3 of take " + std::to_string(take_id) +
+                            ": frame blob has 4 bytes, expected 654")
+                               .c_str());
+  }
+}
+
+}  // namespace
+}  // namespace pairlab
