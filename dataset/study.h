@@ -9,6 +9,11 @@
 //
 // Every write either completes or changes nothing: constraint violations (unknown participant,
 // duplicate code, frame of a missing take) throw StudyError before or instead of committing.
+// Writes take the file's write lock with BEGIN IMMEDIATE and wait up to 10 s for another
+// connection's write to end, so concurrent writers queue instead of failing.
+//
+// The table layout is documented in schema/0001_foundation.sql and docs/schema.md; the frame
+// blob in dataset/frame_blob.h.
 #pragma once
 
 #include <filesystem>
@@ -48,7 +53,7 @@ struct TakeFilter {
 
 class Study {
  public:
-  // Creates a new study file; refuses an existing path.
+  // Creates a new study file; refuses an existing path (the file is never touched).
   static Study create(const std::filesystem::path& path, const StudyInfo& info);
   // Opens and upgrades an existing study; refuses a missing file, a non-study, a newer version.
   static Study open(const std::filesystem::path& path);
@@ -86,23 +91,31 @@ class Study {
   Id add_plan_cell(const PlanCell& cell);
   std::vector<PlanCell> plan_cells() const;  // in plan order
   PlanCell plan_cell(Id id) const;
-  void set_cell_status(Id cell_id, CellStatus status);
+  void set_cell_status(Id cell_id, CellStatus status);  // throws for a missing cell
 
   // ---- takes and frames
-  Id begin_take(const Take& take);  // status as given (usually Recording); key must be unique
+  // Status as given (usually Recording); key must be unique. With a plan cell, participants
+  // left 0 and hands/height left empty are taken from the cell. A `recording` take remembers
+  // this connection as its writer (see mark_stale_recordings_interrupted).
+  Id begin_take(const Take& take);
   // Appends frames to a take in one transaction. Indices must continue the take's frames.
   void append_frames(Id take_id, const std::vector<Frame>& frames);
+  // Complete also moves the take's plan cell from pending to recorded.
   void set_take_status(Id take_id, TakeStatus status);
   void set_take_oni_path(Id take_id, const std::string& path);
   // begin_take + append_frames + Complete, in one transaction.
   Id add_take(const Take& take, const std::vector<Frame>& frames);
-  // Takes left `recording` by a process that died become `interrupted`; returns their ids.
+  // Takes left `recording` by a writer that is gone become `interrupted`; returns their ids.
+  // A writer is gone when its process died, or when it is this process but its Study
+  // connection was closed; a take recorded by a live connection (another thread or process)
+  // is never marked. Writers on another host are treated as live (dataset/recording_owner.h).
   std::vector<Id> mark_stale_recordings_interrupted();
   std::vector<Take> takes(const TakeFilter& filter = {}) const;  // ordered by id
   Take take(Id id) const;
   std::optional<Take> find_take(const std::string& key) const;
   std::vector<Take> takes_of_cell(Id cell_id) const;  // retakes included, oldest first
-  std::vector<Frame> frames(Id take_id) const;        // ordered by index
+  // Ordered by index; every pose has the layout's joint count (absent persons included).
+  std::vector<Frame> frames(Id take_id) const;
   int frame_count(Id take_id) const;
   void delete_take(Id take_id);  // only generated takes may be deleted
 
@@ -112,7 +125,8 @@ class Study {
   Id add_annotation(const Annotation& annotation, bool allow_reserved = false);
   std::vector<Annotation> annotation_history(Id take_id) const;  // every version, oldest first
   std::optional<Annotation> current_annotation(Id take_id, const std::string& annotator) const;
-  // The latest adjudicated version of a take, if any.
+  // The latest adjudicated version of a take, if any. Only each annotator's current version
+  // counts: a later version without the mark withdraws that annotator's adjudication.
   std::optional<Annotation> adjudicated_annotation(Id take_id) const;
   std::vector<std::string> annotators() const;
 
@@ -124,7 +138,7 @@ class Study {
   std::vector<CleaningStep> cleaning_steps(Id take_id) const;
 
   // ---- splits
-  Id add_split(const Split& split);  // name unique
+  Id add_split(const Split& split);  // name unique; every take listed once (see split.h)
   std::vector<Split> splits() const;
   Split split(Id id) const;
   std::optional<Split> find_split(const std::string& name) const;
@@ -137,7 +151,8 @@ class Study {
   Id add_model(Id run_id, const std::string& name, const std::vector<unsigned char>& blob);
   std::vector<unsigned char> model_blob(Id model_id) const;
   std::optional<Id> model_of_run(Id run_id) const;
-  void add_metrics(const std::vector<Metric>& metrics);  // one transaction
+  // One transaction; a metric given again (run, take, name, variant) replaces the old value.
+  void add_metrics(const std::vector<Metric>& metrics);
   std::vector<Metric> metrics(Id run_id) const;
 
   // ---- generic key/value settings kept in the study (e.g. session progress, seeds)
