@@ -158,14 +158,22 @@ Study Study::open(const std::filesystem::path& path) {
   try {
     Study study(std::make_unique<Impl>(path, SQLite::OPEN_READWRITE));
     // A file that had no study row (created at version 0 by an older tool) gets one now.
-    study.impl_->transaction([&] {
-      auto q = study.impl_->query(
-          "INSERT OR IGNORE INTO study (id, name, sensor_height_m, sensor_distance_m, "
-          "created_at) VALUES (1, ?, 1.0, 3.0, ?)");
-      q->bind(1, path.stem().string());
-      q->bind(2, now_iso());
-      q->exec();
-    });
+    // Checked with a read first: opening must not wait for another connection's long write.
+    bool has_row = false;
+    {
+      auto q = study.impl_->query("SELECT count(*) FROM study");
+      q.step();
+      has_row = q->getColumn(0).getInt() > 0;
+    }
+    if (!has_row)
+      study.impl_->transaction([&] {
+        auto q = study.impl_->query(
+            "INSERT OR IGNORE INTO study (id, name, sensor_height_m, sensor_distance_m, "
+            "created_at) VALUES (1, ?, 1.0, 3.0, ?)");
+        q->bind(1, path.stem().string());
+        q->bind(2, now_iso());
+        q->exec();
+      });
     return study;
   } catch (const SQLite::Exception& e) {
     throw StudyError("cannot open '" + path.string() + "': " + e.what());
