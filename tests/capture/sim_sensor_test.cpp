@@ -209,6 +209,45 @@ TEST(SensorModel, APersonBehindAnotherIsHidden) {
   EXPECT_FALSE(hidden_a[kHead]);
 }
 
+TEST(SensorModel, TheContactIsStillVisibleThroughTheNoise) {
+  // The closest approach of the reported hands lands near the true contact frame: what an
+  // annotation tool has to work with.
+  int near = 0, total = 0;
+  for (const auto& [cell, take] : testing::sample_takes()) {
+    int best = -1;
+    double best_distance = 1e9;
+    for (const Frame& f : take.frames) {
+      const double d = hand_distance(f, take.hands);
+      if (!std::isnan(d) && d < best_distance) {
+        best_distance = d;
+        best = f.index;
+      }
+    }
+    near += std::abs(best - take.contact_frame) <= 3;
+    ++total;
+  }
+  EXPECT_GE(near, total * 8 / 10);
+}
+
+TEST(SensorModel, BodyPartsScaleWithStatureAndFollowThePose) {
+  const SimulatedTake take =
+      testing::take_of({0, 1, HandCombination::from_code("RR"), Height::High, 1});
+  const Body tall = make_body(1.90, Handedness::Right, 1);
+  const Body short_body = make_body(1.55, Handedness::Right, 1);
+  const Frame& f = take.truth.at(take.contact_frame);
+  const auto big = body_capsules(f.a, tall);
+  const auto small = body_capsules(f.a, short_body);
+  ASSERT_EQ(big.size(), 16u);
+  int trunk = 0;
+  for (std::size_t k = 0; k < big.size(); ++k) {
+    EXPECT_NEAR(big[k].radius_m / small[k].radius_m, 1.90 / 1.55, 1e-9);
+    EXPECT_TRUE(big[k].from.isApprox(joint(f.a, big[k].from_joint)));
+    EXPECT_TRUE(big[k].to.isApprox(joint(f.a, big[k].to_joint)));
+    trunk += big[k].trunk;
+  }
+  EXPECT_EQ(trunk, 4);
+}
+
 TEST(SensorModel, OutOfRangeSettingsAreRefusedByName) {
   NoiseModel bad;
   bad.jitter_correlation = 1.5;
