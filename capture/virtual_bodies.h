@@ -64,6 +64,8 @@ struct VirtualBodiesWire {
   VirtualBodyWire bodies[kVirtualMaxBodies];
 };
 #pragma pack(pop)
+// The layout is an interface (docs/virtual-kinect.md): changing it needs a new version.
+static_assert(sizeof(VirtualBodyWire) == 812 && sizeof(VirtualBodiesWire) == 2488);
 
 struct VirtualBody {
   std::uint64_t body_id = 0;
