@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <future>
 #include <thread>
 
 #include "dataset/study.h"
@@ -82,6 +83,41 @@ TEST(StudyConcurrency, TwoProcessesWritingTakesAtOnceBothSucceed) {
   ::waitpid(child, &status, 0);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   EXPECT_EQ(Study::open(path).takes().size(), 40u);
+}
+
+TEST(StudyConcurrency, OpeningAndReadingDoNotWaitForAnotherConnectionsWrite) {
+  TempDir dir;
+  const auto path = dir / "s.pairlab";
+  {
+    Study study = Study::create(path, {});
+    testing::add_two_participants(study);
+  }
+  std::promise<void> holding;
+  std::promise<void> release;
+  std::thread writer([&] {
+    Study study = Study::open(path);
+    study.transaction([&] {
+      Participant p;
+      p.code = "P03";
+      study.add_participant(p);
+      holding.set_value();
+      release.get_future().wait();  // keeps the write lock until the reader is done
+    });
+  });
+  holding.get_future().wait();
+  std::string error;
+  std::size_t seen = 0;
+  try {
+    Study reader = Study::open(path);  // would need the lock if opening wrote anything
+    seen = reader.participants().size();
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  release.set_value();
+  writer.join();
+  EXPECT_EQ(error, "");
+  EXPECT_EQ(seen, 2u);  // the uncommitted participant is not visible
+  EXPECT_EQ(Study::open(path).participants().size(), 3u);
 }
 
 TEST(StaleRecordings, TakeOfALiveConnectionIsKeptAndOfAClosedOneIsInterrupted) {
