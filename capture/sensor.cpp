@@ -230,7 +230,10 @@ void Sensor::Impl::reader_loop() {
         fail("no frames from " + info.uri + " for " +
              std::to_string(request.stall_timeout.count()) + " ms");
       }
-      if (state == SensorState::Failed) break;
+      {
+        std::lock_guard lock(mutex);
+        if (state == SensorState::Failed) break;
+      }
       continue;
     }
     if (waited != openni::STATUS_OK) {
