@@ -93,7 +93,8 @@ struct JointNoise {
 
 struct PersonNoise {
   std::array<JointNoise, kJoints> joints;
-  int loss_left = 0;  // frames of tracking loss still to come
+  int loss_left = 0;      // frames of tracking loss still to come
+  int since_loss = 1000;  // frames since the last loss ended
   std::array<bool, kJoints> lost{};
 };
 
@@ -220,7 +221,10 @@ std::vector<Frame> observe(const std::vector<Frame>& truth, const Body& a, const
       const std::vector<bool> hidden =
           noise.occlusion ? occluded_joints(t, who, a, b) : std::vector<bool>(kJoints, false);
 
-      if (person.loss_left == 0 && rng.chance(noise.tracking_loss_per_s / fps)) {
+      // After a loss the tracker holds the re-acquired limb for a moment (~0.3 s) before it
+      // can lose anything again, so losses stay short rather than chaining.
+      const bool may_lose = person.loss_left == 0 && person.since_loss >= fps * 0.3;
+      if (may_lose && rng.chance(noise.tracking_loss_per_s / fps)) {
         person.loss_left =
             rng.integer(noise.tracking_loss_min_frames, noise.tracking_loss_max_frames);
         person.lost.fill(false);
@@ -241,7 +245,12 @@ std::vector<Frame> observe(const std::vector<Frame>& truth, const Body& a, const
         }
       }
       const bool losing = person.loss_left > 0;
-      if (losing) --person.loss_left;
+      if (losing) {
+        --person.loss_left;
+        person.since_loss = 0;
+      } else {
+        ++person.since_loss;
+      }
 
       for (int j = 0; j < kJoints; ++j) {
         JointNoise& jn = person.joints[j];

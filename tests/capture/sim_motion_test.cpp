@@ -231,8 +231,8 @@ TEST(SimulatedMotion, RepetitionsOfACellVary) {
   std::set<int> contact_frames;
   std::vector<Eigen::Vector3d> meetings;
   for (int repetition = 1; repetition <= 6; ++repetition) {
-    const SimulatedTake take =
-        testing::take_of({0, 1, HandCombination::from_code("RR"), Height::Middle, repetition});
+    const SimulatedTake take = testing::take_of(
+        {0, 1, HandCombination::from_code("RR"), Height::Middle, repetition}, testing::no_noise());
     contact_frames.insert(take.contact_frame);
     meetings.push_back(joint(take.truth.at(take.contact_frame).a, kHandRight));
   }

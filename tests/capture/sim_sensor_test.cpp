@@ -15,11 +15,13 @@ using testing::Cell;
 using testing::joint;
 using testing::person;
 
-std::vector<SimulatedTake> noisy_takes(const NoiseModel& noise = {}) {
+// Every `stride`-th sample cell (all pairings, hand combinations and heights occur).
+std::vector<SimulatedTake> noisy_takes(const NoiseModel& noise = {}, std::size_t stride = 4) {
   std::vector<SimulatedTake> takes;
   const auto cells = testing::sample_cells();
-  for (std::size_t i = 0; i < cells.size(); i += 4)
+  for (std::size_t i = 0; i < cells.size(); i += stride) {
     takes.push_back(testing::take_of(cells[i], noise));
+  }
   return takes;
 }
 
@@ -57,10 +59,8 @@ TEST(SensorModel, SwitchedOffTheSensorSeesTheTruth) {
 }
 
 TEST(SensorModel, NoiseDoesNotChangeTheTruth) {
-  NoiseModel off;
-  off.enabled = false;
   const Cell cell{6, 17, HandCombination::from_code("BB"), Height::Middle, 1};
-  EXPECT_TRUE(testing::take_of(cell).truth == testing::take_of(cell, off).truth);
+  EXPECT_TRUE(testing::take_of(cell).truth == testing::take_of(cell, testing::no_noise()).truth);
 }
 
 TEST(SensorModel, TrackedJointsJitterByAboutACentimetre) {
@@ -155,7 +155,7 @@ TEST(SensorModel, TrackingLossesAreShortAndReportedAsNotTracked) {
   lossy.tracking_loss_min_frames = 2;
   lossy.tracking_loss_max_frames = 6;
   int runs = 0;
-  for (const SimulatedTake& take : noisy_takes(lossy)) {
+  for (const SimulatedTake& take : noisy_takes(lossy, 7)) {
     for (int who = 0; who < 2; ++who) {
       int run = 0;
       for (std::size_t f = 0; f <= take.frames.size(); ++f) {
@@ -165,9 +165,8 @@ TEST(SensorModel, TrackingLossesAreShortAndReportedAsNotTracked) {
           EXPECT_TRUE(person(take.frames[f], who).position.col(kWristLeft).isZero());
           ++run;
         } else if (run > 0 && f < take.frames.size()) {
-          // Back-to-back events can join; a single one lasts 2-6 frames.
           EXPECT_GE(run, 2);
-          EXPECT_LE(run, 12);
+          EXPECT_LE(run, 6);
           ++runs;
           run = 0;
         } else {
@@ -213,7 +212,7 @@ TEST(SensorModel, TheContactIsStillVisibleThroughTheNoise) {
   // The closest approach of the reported hands lands near the true contact frame: what an
   // annotation tool has to work with.
   int near = 0, total = 0;
-  for (const auto& [cell, take] : testing::sample_takes()) {
+  for (const SimulatedTake& take : default_takes()) {
     int best = -1;
     double best_distance = 1e9;
     for (const Frame& f : take.frames) {

@@ -12,7 +12,8 @@ using testing::person;
 using testing::study_people;
 
 TEST(PerformerStream, PlaysTakeAfterTakeWithoutJumps) {
-  PerformerStream stream(study_people()[0], study_people()[1], testing::kStudySeed);
+  PerformerStream stream(study_people()[0], study_people()[1], testing::kStudySeed,
+                         testing::no_noise());
   Frame previous_truth;
   int takes_seen = 1;
   for (int i = 0; i < 800; ++i) {
@@ -45,7 +46,8 @@ TEST(PerformerStream, PlaysTakeAfterTakeWithoutJumps) {
 }
 
 TEST(PerformerStream, CyclesThroughTheConditions) {
-  PerformerStream stream(study_people()[3], study_people()[4], testing::kStudySeed);
+  PerformerStream stream(study_people()[3], study_people()[4], testing::kStudySeed,
+                         testing::no_noise());
   std::vector<std::string> seen;
   while (stream.takes_started() <= 16) {
     stream.next();

@@ -62,11 +62,18 @@ inline SimulatedTake take_of(const Cell& cell, const NoiseModel& noise = {}) {
                        cell.repetition, kStudySeed, noise);
 }
 
-// The sample cells' takes with the default sensor model, made once per test program.
+inline NoiseModel no_noise() {
+  NoiseModel off;
+  off.enabled = false;
+  return off;
+}
+
+// The sample cells' takes, truth only (the motion tests need nothing else and the sensor model
+// is nine tenths of the cost), made once per test program.
 inline const std::vector<std::pair<Cell, SimulatedTake>>& sample_takes() {
   static const auto takes = [] {
     std::vector<std::pair<Cell, SimulatedTake>> out;
-    for (const Cell& cell : sample_cells()) out.emplace_back(cell, take_of(cell));
+    for (const Cell& cell : sample_cells()) out.emplace_back(cell, take_of(cell, no_noise()));
     return out;
   }();
   return takes;
