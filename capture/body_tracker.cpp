@@ -1,0 +1,23 @@
+#include "capture/body_tracker.h"
+
+namespace pairlab::capture {
+
+long long host_now_us() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+std::optional<Eigen::Vector3f> body_centre(const Pose& pose) {
+  Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+  int known = 0;
+  for (int j = 0; j < pose.joint_count(); ++j) {
+    if (!pose.known(j)) continue;
+    sum += pose.position.col(j);
+    ++known;
+  }
+  if (known == 0) return std::nullopt;
+  return Eigen::Vector3f(sum / static_cast<float>(known));
+}
+
+}  // namespace pairlab::capture

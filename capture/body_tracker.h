@@ -1,0 +1,60 @@
+// What a skeleton tracker gives PairLab, whatever produces it (the virtual Kinect's ground
+// truth, NiTE2): per sensor frame, the bodies it sees, each with the tracker's id and a pose in
+// the tracker's layout (metres, sensor camera space, per-joint JointState), stamped with the
+// device clock and the host's monotonic arrival time.
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dataset/layout.h"
+#include "dataset/pose.h"
+
+namespace pairlab::capture {
+
+// A tracker that failed: could not load, lost its device, refused a call. The message names
+// the call and the object (library path, device URI).
+class TrackerError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct TrackedBody {
+  int id = 0;  // the tracker's id; a person who leaves and re-enters usually gets a new one
+  Pose pose;   // [3 x joints] metres, camera space, in the tracker's layout
+};
+
+struct BodyFrame {
+  long long sequence = 0;        // the device's frame number
+  long long device_time_us = 0;  // device clock (may be synthetic: sequence x 33369 us)
+  long long host_time_us = 0;    // host steady clock at arrival (host_now_us())
+  std::vector<TrackedBody> bodies;
+};
+
+class BodyTracker {
+ public:
+  virtual ~BodyTracker() = default;
+  BodyTracker() = default;
+  BodyTracker(const BodyTracker&) = delete;
+  BodyTracker& operator=(const BodyTracker&) = delete;
+
+  virtual const Layout& layout() const = 0;
+  // For the take's source_detail and messages, e.g. "virtual://seed=3" or "NiTE2 2.2.0.11".
+  virtual std::string description() const = 0;
+  // Waits at most `timeout` for the next frame; nullopt when none came in time. Throws
+  // TrackerError when the source is gone (device unplugged, end of a recording).
+  virtual std::optional<BodyFrame> next_frame(std::chrono::milliseconds timeout) = 0;
+};
+
+// Host monotonic clock in microseconds: the clock of BodyFrame::host_time_us and
+// Frame::host_time_us, comparable across threads of one process.
+long long host_now_us();
+
+// Where a body stands: the mean of its known joints (metres, camera space); nullopt when the
+// pose has no known joint.
+std::optional<Eigen::Vector3f> body_centre(const Pose& pose);
+
+}  // namespace pairlab::capture

@@ -1,0 +1,12 @@
+pairlab_gtest(capture_test DIRS ${CMAKE_CURRENT_SOURCE_DIR} LIBS pairlab::capture)
+
+# A stand-in for NiTE2 (libNiTE2.so) exporting the same C symbols with scripted users, so the
+# run-time loading and joint mapping of capture/nite2_tracker can be tested without NiTE2.
+add_library(nite2_standin SHARED nite2_standin/nite2_standin.cpp)
+set_target_properties(nite2_standin PROPERTIES OUTPUT_NAME NiTE2 LIBRARY_OUTPUT_DIRECTORY
+                      ${CMAKE_CURRENT_BINARY_DIR}/nite2_standin)
+target_include_directories(nite2_standin PRIVATE ${PAIRLAB_INCLUDE_ROOT})
+pairlab_warnings(nite2_standin)
+add_dependencies(capture_test nite2_standin)
+target_compile_definitions(capture_test PRIVATE
+                           PAIRLAB_NITE2_STANDIN="$<TARGET_FILE:nite2_standin>")
