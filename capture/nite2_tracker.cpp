@@ -17,11 +17,16 @@ std::atomic<bool> g_instance_alive{false};
 
 std::string status_name(NiteStatus status) {
   switch (status) {
-    case NITE_STATUS_OK: return "NITE_STATUS_OK";
-    case NITE_STATUS_ERROR: return "NITE_STATUS_ERROR";
-    case NITE_STATUS_BAD_USER_ID: return "NITE_STATUS_BAD_USER_ID";
-    case NITE_STATUS_OUT_OF_FLOW: return "NITE_STATUS_OUT_OF_FLOW";
-    default: return "NiteStatus " + std::to_string(status);
+    case NITE_STATUS_OK:
+      return "NITE_STATUS_OK";
+    case NITE_STATUS_ERROR:
+      return "NITE_STATUS_ERROR";
+    case NITE_STATUS_BAD_USER_ID:
+      return "NITE_STATUS_BAD_USER_ID";
+    case NITE_STATUS_OUT_OF_FLOW:
+      return "NITE_STATUS_OUT_OF_FLOW";
+    default:
+      return "NiteStatus " + std::to_string(status);
   }
 }
 
@@ -116,8 +121,8 @@ struct Nite2Tracker::Impl {
 
   void check(NiteStatus status, const std::string& call, const std::string& hint = {}) {
     if (status == NITE_STATUS_OK) return;
-    throw TrackerError(call + " failed with " + status_name(status) + " (NiTE2 " +
-                       path.string() + ")" + (hint.empty() ? "" : ": " + hint));
+    throw TrackerError(call + " failed with " + status_name(status) + " (NiTE2 " + path.string() +
+                       ")" + (hint.empty() ? "" : ": " + hint));
   }
 };
 
@@ -150,8 +155,7 @@ Nite2Tracker::Nite2Tracker(Nite2Options options) : impl_(std::make_unique<Impl>(
             "files and NiTE.ini shipped in NiTE's Redist) is not in the working directory or "
             "beside libNiTE2.so, or no depth device is open");
     d.callbacks.readyForNextFrame = &Impl::on_ready;
-    d.check(register_callbacks(d.tracker, &d.callbacks, &d),
-            "niteRegisterUserTrackerCallbacks");
+    d.check(register_callbacks(d.tracker, &d.callbacks, &d), "niteRegisterUserTrackerCallbacks");
   } catch (...) {
     if (d.tracker != nullptr) d.shutdown_tracker(d.tracker);
     if (d.initialised) d.shutdown();
@@ -168,7 +172,9 @@ Nite2Tracker::~Nite2Tracker() {
   g_instance_alive = false;
 }
 
-const Layout& Nite2Tracker::layout() const { return nite2_layout(); }
+const Layout& Nite2Tracker::layout() const {
+  return nite2_layout();
+}
 
 std::string Nite2Tracker::description() const {
   const auto& v = impl_->version;
@@ -177,7 +183,9 @@ std::string Nite2Tracker::description() const {
          impl_->path.string() + ")";
 }
 
-const std::filesystem::path& Nite2Tracker::library_path() const { return impl_->path; }
+const std::filesystem::path& Nite2Tracker::library_path() const {
+  return impl_->path;
+}
 
 std::optional<BodyFrame> Nite2Tracker::next_frame(std::chrono::milliseconds timeout) {
   auto& d = *impl_;
@@ -211,8 +219,7 @@ std::optional<BodyFrame> Nite2Tracker::next_frame(std::chrono::milliseconds time
       if (index < 0 || index >= layout.joint_count()) continue;
       body.pose.state[index] = nite2_joint_state(joint.positionConfidence, d.options);
       body.pose.position.col(index) =
-          Eigen::Vector3f(x_sign * joint.position.x, joint.position.y, joint.position.z) *
-          0.001f;
+          Eigen::Vector3f(x_sign * joint.position.x, joint.position.y, joint.position.z) * 0.001f;
     }
     out.bodies.push_back(std::move(body));
   }

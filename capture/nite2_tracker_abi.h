@@ -42,8 +42,8 @@ typedef struct {
 } NiteQuaternion;
 
 typedef struct {
-  int jointType;           // NiteJointType: the index in the nite2 layout
-  NitePoint3f position;    // millimetres, OpenNI world coordinates
+  int jointType;             // NiteJointType: the index in the nite2 layout
+  NitePoint3f position;      // millimetres, OpenNI world coordinates
   float positionConfidence;  // 0..1
   NiteQuaternion orientation;
   float orientationConfidence;
@@ -120,6 +120,5 @@ typedef NiteStatus (*niteRegisterUserTrackerCallbacks_fn)(NiteUserTrackerHandle,
 typedef void (*niteUnregisterUserTrackerCallbacks_fn)(NiteUserTrackerHandle,
                                                       NiteUserTrackerCallbacks*);
 typedef NiteStatus (*niteReadUserTrackerFrame_fn)(NiteUserTrackerHandle, NiteUserTrackerFrame**);
-typedef NiteStatus (*niteUserTrackerFrameRelease_fn)(NiteUserTrackerHandle,
-                                                     NiteUserTrackerFrame*);
+typedef NiteStatus (*niteUserTrackerFrameRelease_fn)(NiteUserTrackerHandle, NiteUserTrackerFrame*);
 }

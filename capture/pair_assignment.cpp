@@ -23,8 +23,8 @@ std::vector<std::string> PairReport::warnings() const {
   std::vector<std::string> out;
   if (third_body) {
     out.push_back("a third body was in view in " + std::to_string(frames_with_extra_bodies) +
-                  " of " + std::to_string(frames) + " frames (up to " +
-                  std::to_string(max_bodies) + " bodies)");
+                  " of " + std::to_string(frames) + " frames (up to " + std::to_string(max_bodies) +
+                  " bodies)");
   }
   if (person_lost) {
     if (longest_gap_a_s > 0.0 && frames_a_absent > 0) {
@@ -53,8 +53,8 @@ double PairAssigner::unseen_s(const Track& track, long long now_us) const {
   return static_cast<double>(now_us - since) * 1e-6;
 }
 
-void PairAssigner::match_by_continuity(const std::vector<Candidate>& candidates,
-                                       long long now_us, int (&chosen)[2]) const {
+void PairAssigner::match_by_continuity(const std::vector<Candidate>& candidates, long long now_us,
+                                       int (&chosen)[2]) const {
   const int n = static_cast<int>(candidates.size());
   bool eligible[2];
   float reach[2];
@@ -93,8 +93,8 @@ void PairAssigner::match_by_side(const std::vector<Candidate>& candidates, long 
                                  int (&chosen)[2]) const {
   bool needs_side[2];
   for (int p = 0; p < 2; ++p) {
-    needs_side[p] = chosen[p] < 0 && (!tracks_[p].seen ||
-                                      unseen_s(tracks_[p], now_us) > options_.lost_after_s);
+    needs_side[p] =
+        chosen[p] < 0 && (!tracks_[p].seen || unseen_s(tracks_[p], now_us) > options_.lost_after_s);
   }
   std::vector<int> free;
   for (int c = 0; c < static_cast<int>(candidates.size()); ++c) {

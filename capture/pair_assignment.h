@@ -35,9 +35,9 @@ struct PairReport {
   int frames_b_absent = 0;
   double longest_gap_a_s = 0.0;  // longest stretch of the take without A
   double longest_gap_b_s = 0.0;
-  int id_changes = 0;          // a person found under another body id (re-entry, tracker swap)
-  bool third_body = false;     // a third body was in view
-  bool person_lost = false;    // A or B unseen for longer than lost_after_s
+  int id_changes = 0;        // a person found under another body id (re-entry, tracker swap)
+  bool third_body = false;   // a third body was in view
+  bool person_lost = false;  // A or B unseen for longer than lost_after_s
   bool flagged() const { return third_body || person_lost; }
   // One sentence per problem, in the operator's words; empty when the take looks clean.
   std::vector<std::string> warnings() const;
@@ -60,6 +60,7 @@ class PairAssigner {
   void restart_take();
   const PairReport& report() const { return report_; }
   const PairAssignmentOptions& options() const { return options_; }
+  const Layout& layout() const { return layout_; }
 
  private:
   struct Track {

@@ -1,8 +1,8 @@
+#include "capture/frame_queue.h"
+
 #include <gtest/gtest.h>
 
 #include <thread>
-
-#include "capture/frame_queue.h"
 
 namespace pairlab::capture {
 namespace {

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "capture/pair_assignment.h"
+
+#include <gtest/gtest.h>
 
 namespace pairlab::capture {
 namespace {
@@ -27,11 +27,14 @@ BodyFrame frame_with(long long sequence, std::vector<TrackedBody> bodies) {
   return frame;
 }
 
-float centre_x(const Pose& pose) { return body_centre(pose)->x(); }
+float centre_x(const Pose& pose) {
+  return body_centre(pose)->x();
+}
 
 TEST(PairAssignment, PersonAIsTheOneOnThePlansSide) {
   PairAssigner assigner(nite2_layout());
-  auto out = assigner.assign(frame_with(0, {{7, person_at(-0.5f, 3.0f)}, {9, person_at(0.5f, 3.0f)}}));
+  auto out =
+      assigner.assign(frame_with(0, {{7, person_at(-0.5f, 3.0f)}, {9, person_at(0.5f, 3.0f)}}));
   EXPECT_EQ(out.body_a, 9);
   EXPECT_EQ(out.body_b, 7);
   EXPECT_GT(centre_x(out.frame.a), 0.0f);
@@ -50,7 +53,8 @@ TEST(PairAssignment, TrackerSwappingIdsDoesNotSwapThePeople) {
     assigner.assign(frame_with(f, {{1, person_at(0.5f, 3.0f)}, {2, person_at(-0.5f, 3.0f)}}));
   }
   // The tracker now calls the person on the left 2 and the one on the right 1.
-  auto out = assigner.assign(frame_with(10, {{2, person_at(0.51f, 3.0f)}, {1, person_at(-0.49f, 3.0f)}}));
+  auto out =
+      assigner.assign(frame_with(10, {{2, person_at(0.51f, 3.0f)}, {1, person_at(-0.49f, 3.0f)}}));
   EXPECT_EQ(out.body_a, 2);
   EXPECT_GT(centre_x(out.frame.a), 0.0f);
   EXPECT_LT(centre_x(out.frame.b), 0.0f);
@@ -62,7 +66,8 @@ TEST(PairAssignment, PeopleWhoCrossOverKeepTheirLetters) {
   PairAssigner assigner(nite2_layout());
   for (int f = 0; f <= 20; ++f) {
     const float ax = 0.5f - 0.05f * static_cast<float>(f);
-    auto out = assigner.assign(frame_with(f, {{1, person_at(ax, 2.5f)}, {2, person_at(-0.5f, 3.5f)}}));
+    auto out =
+        assigner.assign(frame_with(f, {{1, person_at(ax, 2.5f)}, {2, person_at(-0.5f, 3.5f)}}));
     ASSERT_EQ(out.body_a, 1) << "frame " << f;
   }
 }
@@ -80,7 +85,8 @@ TEST(PairAssignment, PersonReenteringWithNewIdIsFoundByWhereTheyStand) {
     EXPECT_EQ(out.body_b, -1);
     EXPECT_TRUE(out.frame.b.absent());
   }
-  auto out = assigner.assign(frame_with(f, {{1, person_at(0.5f, 3.0f)}, {5, person_at(-1.4f, 2.8f)}}));
+  auto out =
+      assigner.assign(frame_with(f, {{1, person_at(0.5f, 3.0f)}, {5, person_at(-1.4f, 2.8f)}}));
   EXPECT_EQ(out.body_a, 1);
   EXPECT_EQ(out.body_b, 5);
   const auto& report = assigner.report();

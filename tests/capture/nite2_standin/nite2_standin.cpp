@@ -7,8 +7,8 @@
 // x = +400, both at z = 2500. Both are new in frame 0; a skeleton calibrates for one frame after
 // niteStartSkeletonTracking, then is tracked. User 2 is lost at frame 40 and a new user 3
 // appears at x = +450 in frame 55. After kFrames frames it signals once more and
-// niteReadUserTrackerFrame fails, like a stream that ended. Joint j sits at (x + 10 j, 1000 - 50 j, 2500); RightHand has confidence
-// 0.3, LeftFoot 0.05, every other joint 0.9.
+// niteReadUserTrackerFrame fails, like a stream that ended. Joint j sits at (x + 10 j, 1000 - 50 j,
+// 2500); RightHand has confidence 0.3, LeftFoot 0.05, every other joint 0.9.
 #include <dlfcn.h>
 #include <sys/stat.h>
 
@@ -36,7 +36,8 @@ struct State {
   int outstanding = 0;
   NiteUserTrackerCallbacks* callbacks = nullptr;
   void* cookie = nullptr;
-  ScriptedUser users[kMaxUsers] = {{1, -400.0f, 0, 1000}, {2, 400.0f, 0, 40}, {3, 450.0f, 55, 1000}};
+  ScriptedUser users[kMaxUsers] = {
+      {1, -400.0f, 0, 1000}, {2, 400.0f, 0, 40}, {3, 450.0f, 55, 1000}};
   NiteUserData data[kMaxUsers];
   NiteUserTrackerFrame frame;
 };
@@ -84,7 +85,9 @@ __attribute__((visibility("default"))) void niteShutdown() {
   if (g.initialised > 0) --g.initialised;
 }
 
-__attribute__((visibility("default"))) NiteVersion niteGetVersion() { return {2, 2, 0, 99}; }
+__attribute__((visibility("default"))) NiteVersion niteGetVersion() {
+  return {2, 2, 0, 99};
+}
 
 __attribute__((visibility("default"))) NiteStatus niteInitializeUserTracker(
     NiteUserTrackerHandle* handle) {
@@ -105,8 +108,8 @@ __attribute__((visibility("default"))) NiteStatus niteShutdownUserTracker(NiteUs
   return NITE_STATUS_OK;
 }
 
-__attribute__((visibility("default"))) NiteStatus niteStartSkeletonTracking(
-    NiteUserTrackerHandle, NiteUserId id) {
+__attribute__((visibility("default"))) NiteStatus niteStartSkeletonTracking(NiteUserTrackerHandle,
+                                                                            NiteUserId id) {
   for (auto& user : g.users) {
     if (user.id == id) {
       user.tracking_requested_at = g.next_frame - 1;
@@ -178,5 +181,7 @@ __attribute__((visibility("default"))) NiteStatus niteUserTrackerFrameRelease(
 __attribute__((visibility("default"))) int pairlab_standin_outstanding_frames() {
   return g.outstanding;
 }
-__attribute__((visibility("default"))) int pairlab_standin_initialised() { return g.initialised; }
+__attribute__((visibility("default"))) int pairlab_standin_initialised() {
+  return g.initialised;
+}
 }

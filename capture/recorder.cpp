@@ -1,0 +1,226 @@
+#include "capture/recorder.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "capture/body_tracker.h"
+#include "capture/frame_queue.h"
+#include "dataset/study.h"
+
+namespace pairlab::capture {
+namespace {
+
+constexpr std::chrono::milliseconds kWriterPoll{20};
+
+double percentile(std::vector<float> values, double p) {
+  if (values.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(values.size()))) - 1;
+  const auto at = std::min(k, values.size() - 1);
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(at), values.end());
+  return values[at];
+}
+
+}  // namespace
+
+struct Recorder::Impl {
+  RecorderOptions options;
+  Study study;
+  Id take_id = 0;
+  int max_batch = 8;
+  FrameQueue<Frame> queue;
+
+  std::atomic<bool> ending{false};  // finish()/interrupt() called: later pushes are dropped
+  std::atomic<long long> received{0};
+
+  mutable std::mutex mutex;  // guards everything below
+  std::condition_variable done_cv;
+  bool done = false;
+  TakeStatus final_status = TakeStatus::Recording;
+  TakeStatus wanted_status = TakeStatus::Complete;
+  std::optional<std::string> error;
+  std::string interrupt_reason;
+  long long committed = 0;
+  long long transactions = 0;
+  std::vector<float> latencies_ms;
+  float max_latency_ms = 0.0f;
+  bool have_first_time = false;
+  double first_time_s = 0.0;
+
+  std::thread writer;
+
+  Impl(Study opened, RecorderOptions opts)
+      : options(std::move(opts)), study(std::move(opened)), queue(options.queue_frames) {}
+
+  void write(std::vector<Frame>& batch) {
+    {
+      std::lock_guard lock(mutex);
+      for (std::size_t i = 0; i < batch.size(); ++i) {
+        if (!have_first_time) {
+          have_first_time = true;
+          first_time_s = batch[i].time_s;
+        }
+        batch[i].index = static_cast<int>(committed + static_cast<long long>(i));
+        batch[i].time_s -= first_time_s;
+      }
+    }
+    study.append_frames(take_id, batch);
+    const long long now = host_now_us();
+    RecorderStats snapshot;
+    {
+      std::lock_guard lock(mutex);
+      committed += static_cast<long long>(batch.size());
+      ++transactions;
+      for (const auto& frame : batch) {
+        if (frame.host_time_us <= 0) continue;
+        const float ms = static_cast<float>(now - frame.host_time_us) * 1e-3f;
+        latencies_ms.push_back(ms);
+        max_latency_ms = std::max(max_latency_ms, ms);
+      }
+    }
+    if (options.on_commit) options.on_commit(stats_now());
+  }
+
+  RecorderStats stats_now() const {
+    RecorderStats s;
+    s.received = received.load();
+    s.dropped = queue.dropped();
+    s.queued = static_cast<long long>(queue.size());
+    std::vector<float> copy;
+    {
+      std::lock_guard lock(mutex);
+      s.committed = committed;
+      s.transactions = transactions;
+      s.max_latency_ms = max_latency_ms;
+      copy = latencies_ms;
+    }
+    s.p99_latency_ms = percentile(std::move(copy), 0.99);
+    return s;
+  }
+
+  void run() {
+    try {
+      while (true) {
+        auto batch = queue.pop_batch(static_cast<std::size_t>(max_batch), kWriterPoll);
+        if (!batch.empty()) {
+          write(batch);
+        } else if (queue.closed_and_empty()) {
+          break;
+        }
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard lock(mutex);
+      error = "writing take " + std::to_string(take_id) + " to " + study.path().string() +
+              " failed: " + e.what();
+    }
+    queue.close();
+    TakeStatus status;
+    {
+      std::lock_guard lock(mutex);
+      status = error ? TakeStatus::Interrupted : wanted_status;
+    }
+    try {
+      study.set_take_status(take_id, status);
+    } catch (const std::exception& e) {
+      // The take stays `recording` in the file; reopening the study marks it interrupted.
+      std::lock_guard lock(mutex);
+      if (!error) error = std::string("marking the take finished failed: ") + e.what();
+      status = TakeStatus::Recording;
+    }
+    {
+      std::lock_guard lock(mutex);
+      final_status = status;
+      done = true;
+    }
+    done_cv.notify_all();
+  }
+
+  TakeStatus end(TakeStatus wanted) {
+    if (!ending.exchange(true)) {
+      {
+        std::lock_guard lock(mutex);
+        wanted_status = wanted;
+      }
+      queue.close();
+    }
+    std::unique_lock lock(mutex);
+    if (!done_cv.wait_for(lock, options.stop_timeout, [&] { return done; })) {
+      throw RecorderError("the study " + study.path().string() + " did not take the last " +
+                          std::to_string(queue.size()) + " frames of take " +
+                          std::to_string(take_id) + " within " +
+                          std::to_string(options.stop_timeout.count()) + " ms");
+    }
+    return final_status;
+  }
+};
+
+Recorder::Recorder(const std::filesystem::path& study_path, const Take& take,
+                   RecorderOptions options) {
+  Study study = Study::open(study_path);
+  Take begun = take;
+  begun.status = TakeStatus::Recording;
+  const Id id = study.begin_take(begun);
+  impl_ = std::make_unique<Impl>(std::move(study), std::move(options));
+  impl_->take_id = id;
+  impl_->max_batch =
+      std::max(1, static_cast<int>(std::ceil(impl_->options.fps * impl_->options.max_batch_s)));
+  impl_->writer = std::thread([impl = impl_.get()] { impl->run(); });
+}
+
+Recorder::~Recorder() {
+  if (!impl_) return;
+  try {
+    if (!impl_->ending.load()) impl_->end(TakeStatus::Interrupted);
+  } catch (...) {
+    // The writer is still busy with the disk; join below waits for it.
+  }
+  impl_->queue.close();
+  if (impl_->writer.joinable()) impl_->writer.join();
+}
+
+void Recorder::push(const Frame& frame) {
+  impl_->received.fetch_add(1);
+  impl_->queue.push(frame);  // after finish()/interrupt() the closed queue drops and counts it
+}
+
+TakeStatus Recorder::finish() {
+  const TakeStatus status = impl_->end(TakeStatus::Complete);
+  if (auto error = this->error()) throw RecorderError(*error);
+  return status;
+}
+
+TakeStatus Recorder::interrupt(const std::string& reason) {
+  {
+    std::lock_guard lock(impl_->mutex);
+    if (impl_->interrupt_reason.empty()) impl_->interrupt_reason = reason;
+  }
+  return impl_->end(TakeStatus::Interrupted);
+}
+
+std::string Recorder::interrupt_reason() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->interrupt_reason;
+}
+
+Id Recorder::take_id() const {
+  return impl_->take_id;
+}
+
+RecorderStats Recorder::stats() const {
+  return impl_->stats_now();
+}
+
+std::optional<std::string> Recorder::error() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->error;
+}
+
+int Recorder::max_batch_frames() const {
+  return impl_->max_batch;
+}
+
+}  // namespace pairlab::capture

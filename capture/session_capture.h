@@ -1,0 +1,89 @@
+// The live side of a session: one thread reads the body tracker, assigns A and B, keeps the
+// latest frame for the preview and pre-flight, and hands frames to the recorder of the take
+// under way. When the tracker fails (device unplugged) the thread reports it, drops the
+// tracker and keeps trying to open a new one from the factory, so the next take records once
+// the device is back.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "capture/body_tracker.h"
+#include "capture/pair_assignment.h"
+#include "capture/preflight.h"
+#include "capture/recorder.h"
+
+namespace pairlab::capture {
+
+// Opens the tracker (and its device); throws TrackerError (or any std::exception) on failure.
+using TrackerFactory = std::function<std::unique_ptr<BodyTracker>()>;
+
+struct LiveCaptureOptions {
+  PairAssignmentOptions pairing;
+  std::chrono::milliseconds frame_wait{200};       // one tracker wait; bounds stop latency
+  std::chrono::milliseconds reconnect_every{500};  // between attempts to reopen the device
+  // Both called on the capture thread: keep them short (the studio posts a queued signal).
+  std::function<void()> on_frame;
+  std::function<void(const std::string& why)> on_device_lost;
+};
+
+struct LiveSnapshot {
+  bool sensor_open = false;
+  std::string description;  // the tracker's
+  std::string layout;       // the tracker's layout name, empty until one opened
+  std::string error;        // the last failure (open or stream), empty when none
+  long long frames = 0;     // since the capture started
+  int disconnects = 0;
+  double since_last_frame_s = 1e9;
+  std::optional<PairedFrame> latest;
+  int bodies_in_view = 0;
+  std::optional<Eigen::Vector3f> a_centre;
+  std::optional<Eigen::Vector3f> b_centre;
+  PairReport take_report;  // of the frames since the last attach()
+  bool recording = false;
+};
+
+class LiveCapture {
+ public:
+  LiveCapture(TrackerFactory factory, LiveCaptureOptions options = {});
+  ~LiveCapture();
+  LiveCapture(const LiveCapture&) = delete;
+  LiveCapture& operator=(const LiveCapture&) = delete;
+
+  LiveSnapshot snapshot() const;
+  PreflightInput preflight_input() const;
+
+  // From the next frame on, frames go to `recorder`, numbered from 0 with a fresh pair report.
+  void attach(std::shared_ptr<Recorder> recorder);
+  // Stops handing frames over; returns the recorder that was attached.
+  std::shared_ptr<Recorder> detach();
+
+ private:
+  void run();
+  void handle(const BodyFrame& frame);
+
+  TrackerFactory factory_;
+  LiveCaptureOptions options_;
+  std::atomic<bool> stop_{false};
+  std::mutex wake_mutex_;
+  std::condition_variable wake_;
+
+  mutable std::mutex mutex_;  // guards the snapshot, the recorder and restart_
+  LiveSnapshot snapshot_;
+  long long last_frame_host_us_ = 0;
+  std::shared_ptr<Recorder> recorder_;
+  bool restart_ = false;
+
+  std::unique_ptr<BodyTracker> tracker_;    // capture thread only
+  std::unique_ptr<PairAssigner> assigner_;  // capture thread only
+  std::thread thread_;
+};
+
+}  // namespace pairlab::capture
