@@ -1,0 +1,80 @@
+// The virtual body tracker through the real OpenNI2 runtime and the virtual Kinect driver.
+#include <gtest/gtest.h>
+
+#include "capture/pair_assignment.h"
+#include "capture/virtual_tracker.h"
+
+namespace pairlab::capture {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(TrackerVirtual, GivesTwoKinectBodiesPerFrameWithBothClocks) {
+  VirtualTracker tracker("pairlab-virtual://kinect/0?seed=5&speed=0&depth=off");
+  EXPECT_EQ(tracker.layout().name, "kinect_v2");
+  EXPECT_EQ(tracker.description().rfind("pairlab-virtual://", 0), 0u);
+  PairAssigner assigner(tracker.layout());
+  long long previous_device = -1;
+  for (int i = 0; i < 30; ++i) {
+    auto frame = tracker.next_frame(2000ms);
+    ASSERT_TRUE(frame) << "frame " << i;
+    ASSERT_EQ(frame->bodies.size(), 2u) << "frame " << i;
+    EXPECT_GT(frame->host_time_us, 0);
+    EXPECT_GT(frame->device_time_us, previous_device);
+    previous_device = frame->device_time_us;
+    for (const auto& body : frame->bodies) EXPECT_EQ(body.pose.joint_count(), 25);
+    auto paired = assigner.assign(*frame);
+    EXPECT_NE(paired.body_a, -1);
+    EXPECT_NE(paired.body_b, -1);
+    auto a = body_centre(paired.frame.a);
+    auto b = body_centre(paired.frame.b);
+    ASSERT_TRUE(a && b);
+    EXPECT_GT(a->x(), b->x());  // the plan's convention: A on the sensor's left (+x)
+    EXPECT_GT(a->z(), 0.5f);
+    EXPECT_LT(a->z(), 4.5f);
+  }
+  EXPECT_FALSE(assigner.report().flagged());
+}
+
+TEST(TrackerVirtual, IntruderIsSeenAsAThirdBodyAndFlagged) {
+  VirtualTracker tracker(
+      "pairlab-virtual://kinect/0?seed=5&speed=0&depth=off&intruder_at=5&intruder_frames=40");
+  PairAssigner assigner(tracker.layout());
+  int most = 0;
+  for (int i = 0; i < 40; ++i) {
+    auto frame = tracker.next_frame(2000ms);
+    ASSERT_TRUE(frame);
+    most = std::max(most, static_cast<int>(frame->bodies.size()));
+    assigner.assign(*frame);
+  }
+  EXPECT_EQ(most, 3);
+  EXPECT_TRUE(assigner.report().third_body);
+}
+
+TEST(TrackerVirtual, NonVirtualUriIsRefusedNamingIt) {
+  try {
+    VirtualTracker tracker("/nonexistent/take.oni");
+    FAIL() << "expected TrackerError";
+  } catch (const TrackerError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/take.oni"), std::string::npos);
+  }
+}
+
+TEST(TrackerVirtual, DisconnectEndsTheStreamWithATrackerError) {
+  VirtualTracker tracker(
+      "pairlab-virtual://kinect/0?seed=6&speed=0&depth=off&disconnect_after=10&return_after_ms=200");
+  int frames = 0;
+  try {
+    for (int i = 0; i < 100; ++i) {
+      if (tracker.next_frame(2000ms)) ++frames;
+    }
+    FAIL() << "no disconnect after " << frames << " frames";
+  } catch (const TrackerError& e) {
+    EXPECT_NE(std::string(e.what()).find("pairlab-virtual://"), std::string::npos) << e.what();
+  }
+  EXPECT_GE(frames, 9);
+  EXPECT_LE(frames, 11);
+}
+
+}  // namespace
+}  // namespace pairlab::capture
