@@ -207,8 +207,8 @@ struct Session::Impl {
     const LiveSnapshot live_now = live->snapshot();
     take.layout = live_now.layout.empty() ? "kinect_v2" : live_now.layout;
     take.source_detail = live_now.description;
-    take.source =
-        live_now.description.rfind("pairlab-virtual://", 0) == 0 ? TakeSource::Virtual : TakeSource::Live;
+    take.source = live_now.description.rfind("pairlab-virtual://", 0) == 0 ? TakeSource::Virtual
+                                                                           : TakeSource::Live;
     take.status = TakeStatus::Recording;
     take.started_at = utc_now_iso();
     std::string key = prompt->a.code + "-" + prompt->b.code + "-" + prompt->condition + "-r" +

@@ -18,9 +18,13 @@ VirtualTracker::VirtualTracker(const std::string& uri, StreamRequest request) : 
   }
 }
 
-VirtualTracker::~VirtualTracker() { sensor_.close(); }
+VirtualTracker::~VirtualTracker() {
+  sensor_.close();
+}
 
-const Layout& VirtualTracker::layout() const { return kinect_v2_layout(); }
+const Layout& VirtualTracker::layout() const {
+  return kinect_v2_layout();
+}
 
 std::string VirtualTracker::description() const {
   return uri_ + " (virtual Kinect ground truth: " + sensor_.virtual_scenario() + ")";

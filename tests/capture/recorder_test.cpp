@@ -1,3 +1,5 @@
+#include "capture/recorder.h"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -5,7 +7,6 @@
 #include <thread>
 
 #include "capture/body_tracker.h"
-#include "capture/recorder.h"
 #include "session_fixture.h"
 
 namespace pairlab::capture {
@@ -21,7 +22,8 @@ Frame frame_at(int device_index, const Layout& layout = kinect_v2_layout()) {
   f.host_time_us = host_now_us();
   f.a = Pose(layout.joint_count());
   f.b = Pose(layout.joint_count());
-  f.a.position.col(0) = Eigen::Vector3f(0.4f, 0.9f, 3.0f + 0.001f * static_cast<float>(device_index));
+  f.a.position.col(0) =
+      Eigen::Vector3f(0.4f, 0.9f, 3.0f + 0.001f * static_cast<float>(device_index));
   f.a.state[0] = JointState::Tracked;
   return f;
 }
@@ -63,7 +65,7 @@ TEST(Recorder, NoTransactionHoldsMoreThanAQuarterSecondOfFrames) {
     commits.push_back(stats.committed);
   };
   Recorder recorder(fx.path, fx.take("t1"), options);
-  EXPECT_EQ(recorder.max_batch_frames(), 8);  // ceil(30 fps x 0.25 s)
+  EXPECT_EQ(recorder.max_batch_frames(), 8);                 // ceil(30 fps x 0.25 s)
   for (int i = 0; i < 300; ++i) recorder.push(frame_at(i));  // far faster than 30 fps
   recorder.finish();
   std::lock_guard lock(mutex);

@@ -62,7 +62,8 @@ TEST(TrackerVirtual, NonVirtualUriIsRefusedNamingIt) {
 
 TEST(TrackerVirtual, DisconnectEndsTheStreamWithATrackerError) {
   VirtualTracker tracker(
-      "pairlab-virtual://kinect/0?seed=6&speed=0&depth=off&disconnect_after=10&return_after_ms=200");
+      "pairlab-virtual://kinect/"
+      "0?seed=6&speed=0&depth=off&disconnect_after=10&return_after_ms=200");
   int frames = 0;
   try {
     for (int i = 0; i < 100; ++i) {

@@ -1,0 +1,232 @@
+// The session protocol against the real OpenNI2 runtime, the virtual Kinect and a real study
+// file: walking the plan, retakes, skips, resuming, refusals, and a device lost mid-take.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "capture/session.h"
+#include "capture/session_order.h"
+#include "capture/virtual_tracker.h"
+#include "session_fixture.h"
+
+namespace pairlab::capture {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::StudyFixture;
+
+constexpr const char* kUri = "pairlab-virtual://kinect/0?seed=11&depth=off";
+
+SessionOptions quick_options() {
+  SessionOptions options;
+  options.countdown_s = 0.1;
+  options.duration_s = 0.5;
+  return options;
+}
+
+TrackerFactory virtual_kinect(const std::string& uri = kUri) {
+  return [uri] { return std::make_unique<VirtualTracker>(uri); };
+}
+
+// Ticks the session (as the studio's timer does) until `done` or 15 s.
+template <typename Pred>
+bool run_until(Session& session, Pred done) {
+  const auto deadline = std::chrono::steady_clock::now() + 15s;
+  while (std::chrono::steady_clock::now() < deadline) {
+    session.tick();
+    if (done(session.view())) return true;
+    std::this_thread::sleep_for(10ms);
+  }
+  return false;
+}
+
+bool ready(const SessionView& v) {
+  return v.state == SessionState::Preparing && v.preflight.ok();
+}
+
+// Preparing -> Start -> countdown -> recording -> review.
+void record_one_take(Session& session) {
+  ASSERT_TRUE(run_until(session, ready)) << session.view().preflight.summary();
+  ASSERT_TRUE(session.handle(SessionEvent::Start)) << session.view().message;
+  ASSERT_TRUE(run_until(session, [](const SessionView& v) {
+    return v.state == SessionState::Review;
+  })) << session_state_name(session.view().state);
+}
+
+TEST(SessionProtocol, WalksThePlanWithPromptsAndKeepsRetakes) {
+  StudyFixture fx(3);
+  {
+    Session session(fx.path, virtual_kinect(), quick_options());
+    EXPECT_EQ(session.view().state, SessionState::ChoosePairing);
+    session.choose_pairing(fx.pairing);
+    auto v = session.view();
+    ASSERT_EQ(v.state, SessionState::Preparing);
+    ASSERT_TRUE(v.prompt);
+    EXPECT_EQ(v.prompt->cell_id, fx.cells[0]);
+    EXPECT_EQ(v.prompt->cell_number, 1);
+    EXPECT_EQ(v.prompt->cell_total, 3);
+    EXPECT_EQ(v.prompt->a.code, "P01");
+    EXPECT_NE(v.prompt->text.find("A P01 on the sensor's left, right hand"), std::string::npos)
+        << v.prompt->text;
+
+    record_one_take(session);
+    v = session.view();
+    ASSERT_TRUE(v.last_take);
+    EXPECT_EQ(v.last_take->status, TakeStatus::Complete);
+    EXPECT_GE(v.last_take->frames, 10);
+    EXPECT_EQ(v.last_take->recorder.dropped, 0);
+    EXPECT_FALSE(session.handle(SessionEvent::Start));  // not while reviewing
+    const Id first_take = v.last_take->take_id;
+
+    ASSERT_TRUE(session.handle(SessionEvent::Retake));
+    EXPECT_EQ(session.view().prompt->attempt, 2);
+    record_one_take(session);
+    const Id second_take = session.view().last_take->take_id;
+    EXPECT_NE(first_take, second_take);
+    ASSERT_TRUE(session.handle(SessionEvent::Accept));
+    v = session.view();
+    EXPECT_EQ(v.prompt->cell_id, fx.cells[1]);
+    EXPECT_EQ(v.cells_accepted, 1);
+
+    ASSERT_TRUE(session.handle(SessionEvent::Skip));
+    EXPECT_EQ(session.view().prompt->cell_id, fx.cells[2]);
+    record_one_take(session);
+    ASSERT_TRUE(session.handle(SessionEvent::Accept));
+    v = session.view();
+    EXPECT_EQ(v.state, SessionState::Finished);
+    EXPECT_EQ(v.cells_skipped, 1);
+  }
+  Study study = Study::open(fx.path);
+  const auto takes = study.takes_of_cell(fx.cells[0]);
+  ASSERT_EQ(takes.size(), 2u);  // the retake did not overwrite the first take
+  for (const auto& take : takes) {
+    EXPECT_EQ(take.status, TakeStatus::Complete);
+    EXPECT_EQ(take.source, TakeSource::Virtual);
+    EXPECT_EQ(take.layout, "kinect_v2");
+    EXPECT_GT(study.frame_count(take.id), 0);
+  }
+  EXPECT_EQ(study.plan_cell(fx.cells[0]).status, CellStatus::Accepted);
+  EXPECT_EQ(study.plan_cell(fx.cells[1]).status, CellStatus::Pending);
+  EXPECT_EQ(study.plan_cell(fx.cells[2]).status, CellStatus::Accepted);
+}
+
+TEST(SessionProtocol, ResumesInTheStoredShuffledOrderAfterARestart) {
+  StudyFixture fx(4);
+  SessionOptions options = quick_options();
+  options.order = ConditionOrder::Shuffled;
+  options.seed = 42;
+  const auto expected = shuffled_cells(fx.cells, 42);
+  {
+    Session session(fx.path, virtual_kinect(), options);
+    session.choose_pairing(fx.pairing);
+    EXPECT_FALSE(session.view().resumed);
+    EXPECT_EQ(session.view().prompt->cell_id, expected[0]);
+    record_one_take(session);
+    ASSERT_TRUE(session.handle(SessionEvent::Accept));
+    record_one_take(session);  // recorded but not yet reviewed when the "crash" comes
+  }
+  options.seed = 7;  // a different seed must not reorder a session under way
+  Session session(fx.path, virtual_kinect(), options);
+  session.choose_pairing(fx.pairing);
+  auto v = session.view();
+  EXPECT_TRUE(v.resumed);
+  EXPECT_EQ(v.cells_accepted, 1);
+  ASSERT_EQ(v.state, SessionState::Review);  // the unreviewed take comes back for review
+  EXPECT_EQ(v.prompt->cell_id, expected[1]);
+  ASSERT_TRUE(session.handle(SessionEvent::Accept));
+  EXPECT_EQ(session.view().prompt->cell_id, expected[2]);
+  Study study = Study::open(fx.path);
+  EXPECT_EQ(study.setting(session_setting_key(fx.pairing, "seed")), "42");
+  EXPECT_EQ(study.setting(session_setting_key(fx.pairing, "order")), "shuffled");
+}
+
+TEST(SessionProtocol, StartIsRefusedWhileAThirdPersonIsInViewUnlessForced) {
+  StudyFixture fx(1);
+  Session session(fx.path,
+                  virtual_kinect("pairlab-virtual://kinect/0?seed=11&depth=off&intruder_at=0&"
+                                 "intruder_frames=100000"),
+                  quick_options());
+  session.choose_pairing(fx.pairing);
+  ASSERT_TRUE(run_until(session, [](const SessionView& v) { return v.live.bodies_in_view == 3; }));
+  EXPECT_FALSE(session.handle(SessionEvent::Start));
+  EXPECT_NE(session.view().message.find("bodies"), std::string::npos) << session.view().message;
+  EXPECT_TRUE(session.handle(SessionEvent::StartAnyway));
+  ASSERT_TRUE(
+      run_until(session, [](const SessionView& v) { return v.state == SessionState::Review; }));
+  const auto v = session.view();
+  EXPECT_TRUE(v.last_take->pairs.third_body);
+  ASSERT_FALSE(v.last_take->warnings.empty());
+}
+
+TEST(SessionProtocol, DisconnectMidTakeInterruptsItAndTheNextTakeRecordsAfterTheDeviceReturns) {
+  StudyFixture fx(1);
+  SessionOptions options = quick_options();
+  options.duration_s = 30.0;  // the disconnect comes first
+  // 1 s of frames, then the device is gone for 0.8 s.
+  Session session(fx.path,
+                  virtual_kinect("pairlab-virtual://kinect/0?seed=12&depth=off&"
+                                 "disconnect_after=45&return_after_ms=800"),
+                  options);
+  session.choose_pairing(fx.pairing);
+  record_one_take(session);
+  auto v = session.view();
+  ASSERT_TRUE(v.last_take);
+  EXPECT_EQ(v.last_take->status, TakeStatus::Interrupted);
+  EXPECT_NE(v.last_take->note.find("device lost"), std::string::npos) << v.last_take->note;
+  const Id interrupted = v.last_take->take_id;
+  const int committed = v.last_take->frames;
+  EXPECT_GT(committed, 0);
+  EXPECT_FALSE(session.handle(SessionEvent::Accept));  // an interrupted take cannot be accepted
+  ASSERT_TRUE(session.handle(SessionEvent::Retake));
+
+  // The session goes on: pre-flight turns green again once the device is back.
+  session.tick();
+  EXPECT_FALSE(ready(session.view()));
+  ASSERT_TRUE(run_until(session, ready)) << session.view().preflight.summary();
+  ASSERT_TRUE(session.handle(SessionEvent::Start));
+  ASSERT_TRUE(run_until(session, [](const SessionView& s) {
+    return s.state == SessionState::Recording && s.recorder.committed >= 10;
+  }));
+  ASSERT_TRUE(session.handle(SessionEvent::Stop));
+  v = session.view();
+  ASSERT_EQ(v.state, SessionState::Review);
+  EXPECT_EQ(v.last_take->status, TakeStatus::Complete);
+  EXPECT_EQ(v.live.disconnects, 1);
+
+  Study study = Study::open(fx.path);
+  EXPECT_EQ(study.take(interrupted).status, TakeStatus::Interrupted);
+  EXPECT_EQ(study.frame_count(interrupted), committed);
+  EXPECT_EQ(study.takes_of_cell(fx.cells[0]).size(), 2u);
+}
+
+TEST(SessionProtocol, UnknownPairingIsRefusedNamingIt) {
+  StudyFixture fx(1);
+  Session session(fx.path, virtual_kinect(), quick_options());
+  try {
+    session.choose_pairing(999);
+    FAIL() << "expected SessionError";
+  } catch (const SessionError& e) {
+    EXPECT_NE(std::string(e.what()).find("pairing 999"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(session.view().state, SessionState::ChoosePairing);
+}
+
+TEST(SessionProtocol, ShuffleIsDeterministicForASeed) {
+  const std::vector<Id> cells = {1, 2, 3, 4, 5, 6, 7, 8};
+  EXPECT_EQ(shuffled_cells(cells, 3), shuffled_cells(cells, 3));
+  EXPECT_NE(shuffled_cells(cells, 3), shuffled_cells(cells, 4));
+  auto sorted = shuffled_cells(cells, 3);
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(sorted, cells);
+}
+
+TEST(SessionProtocol, EventNamesRoundTripForTheTerminal) {
+  for (auto e : {SessionEvent::Start, SessionEvent::StartAnyway, SessionEvent::Stop,
+                 SessionEvent::Accept, SessionEvent::Retake, SessionEvent::Skip}) {
+    EXPECT_EQ(session_event_from_name(session_event_name(e)), e);
+  }
+  EXPECT_FALSE(session_event_from_name("jump"));
+}
+
+}  // namespace
+}  // namespace pairlab::capture
