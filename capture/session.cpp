@@ -211,9 +211,10 @@ struct Session::Impl {
                                                                            : TakeSource::Live;
     take.status = TakeStatus::Recording;
     take.started_at = utc_now_iso();
-    std::string key = prompt->a.code + "-" + prompt->b.code + "-" + prompt->condition + "-r" +
-                      std::to_string(prompt->repetition) + "-t" + std::to_string(prompt->attempt);
-    for (int n = 2; study.find_take(key); ++n) key = key + "-" + std::to_string(n);
+    const std::string base = take_key(prompt->a.code, prompt->b.code, prompt->condition,
+                                      prompt->repetition, prompt->attempt);
+    std::string key = base;
+    for (int n = 2; study.find_take(key); ++n) key = base + "-" + std::to_string(n);
     take.key = key;
 
     RecorderOptions recorder_options = options.recorder;

@@ -19,4 +19,9 @@ std::vector<Id> split_ids(const std::string& text, const std::string& what);
 
 std::string session_setting_key(Id pairing_id, const std::string& name);
 
+// "P01-P02-RR-high-r1-t2": who, which condition, which repetition, which attempt. The session
+// and `pairlab record` add "-2", "-3", ... when a key is taken already.
+std::string take_key(const std::string& a_code, const std::string& b_code,
+                     const std::string& condition, int repetition, int attempt);
+
 }  // namespace pairlab::capture

@@ -1,5 +1,7 @@
 #include "capture/virtual_tracker.h"
 
+#include <cstdio>
+
 #include "capture/nite2_tracker.h"
 
 namespace pairlab::capture {
@@ -54,6 +56,20 @@ std::optional<BodyFrame> VirtualTracker::next_frame(std::chrono::milliseconds ti
   } catch (const SensorError& e) {
     throw TrackerError(std::string("virtual tracker on ") + uri_ + ": " + e.what());
   }
+}
+
+std::string virtual_kinect_uri(const Participant& a, const Participant& b,
+                               const Condition& condition, int repetition, unsigned seed,
+                               const std::string& extra) {
+  char heights[64];
+  std::snprintf(heights, sizeof heights, "a_height=%.3f&b_height=%.3f", a.height_m, b.height_m);
+  std::string uri =
+      "pairlab-virtual://kinect/0?seed=" + std::to_string(seed) + "&" + heights +
+      "&a_handedness=" + handedness_code(a.handedness) +
+      "&b_handedness=" + handedness_code(b.handedness) + "&hands=" + condition.hands.code() +
+      "&height=" + height_code(condition.height) + "&repetition=" + std::to_string(repetition);
+  if (!extra.empty()) uri += "&" + extra;
+  return uri;
 }
 
 std::unique_ptr<BodyTracker> open_tracker(const std::string& uri) {

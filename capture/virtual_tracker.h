@@ -8,6 +8,7 @@
 
 #include "capture/body_tracker.h"
 #include "capture/sensor.h"
+#include "dataset/types.h"
 
 namespace pairlab::capture {
 
@@ -30,6 +31,12 @@ class VirtualTracker : public BodyTracker {
   std::string uri_;
   Sensor sensor_;
 };
+
+// The virtual Kinect playing a plan cell: the participants' heights and handedness, the
+// condition's hands and height, the repetition; `extra` (e.g. "speed=0&depth=off") is appended.
+std::string virtual_kinect_uri(const Participant& a, const Participant& b,
+                               const Condition& condition, int repetition, unsigned seed,
+                               const std::string& extra = {});
 
 // Picks the tracker for a device URI: the virtual Kinect's ground truth for pairlab-virtual://
 // URIs, NiTE2 (on OpenNI2's default device) for anything else.

@@ -1,0 +1,139 @@
+// pairlab record STUDY --cell N: one take of a plan cell, headless. Frames go through the body
+// tracker, pair assignment and the crash-safe recorder; "committed N" lines on stdout follow
+// the recorder's commits, so a supervising script (and the crash test) knows what is safe.
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <mutex>
+
+#include "app/cli/cli_util.h"
+#include "app/cli/command.h"
+#include "capture/pair_assignment.h"
+#include "capture/recorder.h"
+#include "capture/session_order.h"
+#include "capture/virtual_tracker.h"
+#include "dataset/study.h"
+
+namespace pairlab::cli {
+namespace {
+
+volatile std::sig_atomic_t g_stop_requested = 0;
+void request_stop(int) {
+  g_stop_requested = 1;
+}
+
+struct RecordArgs {
+  std::string study;
+  Id cell = 0;
+  double duration_s = 5.0;
+  std::string uri;
+  std::string virtual_options = "speed=1";
+  unsigned seed = 0;
+  double fps = 30.0;
+};
+
+void record(const RecordArgs& args) {
+  using namespace capture;
+  Study study = open_study(args.study);
+  study.mark_stale_recordings_interrupted();
+  PlanCell cell;
+  try {
+    cell = study.plan_cell(args.cell);
+  } catch (const StudyError& e) {
+    throw UsageError("--cell " + std::to_string(args.cell) + ": " + e.what());
+  }
+  const Pairing pairing = study.pairing(cell.pairing_id);
+  const Participant a = study.participant(pairing.participant_a);
+  const Participant b = study.participant(pairing.participant_b);
+  const Condition condition = study.condition(cell.condition_id);
+  const unsigned seed = args.seed != 0 ? args.seed : static_cast<unsigned>(cell.id);
+  const std::string uri = args.uri.empty() ? virtual_kinect_uri(a, b, condition, cell.repetition,
+                                                                seed, args.virtual_options)
+                                           : args.uri;
+
+  auto tracker = open_tracker(uri);
+  Take take;
+  take.plan_cell_id = cell.id;
+  take.participant_a = a.id;
+  take.participant_b = b.id;
+  take.hands = condition.hands;
+  take.height = condition.height;
+  take.fps = args.fps;
+  take.layout = tracker->layout().name;
+  take.source = uri.rfind("pairlab-virtual://", 0) == 0 ? TakeSource::Virtual : TakeSource::Live;
+  take.source_detail = tracker->description();
+  const int attempt = static_cast<int>(study.takes_of_cell(cell.id).size()) + 1;
+  const std::string base = take_key(a.code, b.code, condition.code(), cell.repetition, attempt);
+  take.key = base;
+  for (int n = 2; study.find_take(take.key); ++n) take.key = base + "-" + std::to_string(n);
+
+  std::mutex out_mutex;
+  RecorderOptions options;
+  options.fps = args.fps;
+  options.on_commit = [&](const RecorderStats& stats) {
+    std::lock_guard lock(out_mutex);
+    std::cout << "committed " << stats.committed << std::endl;
+  };
+  Recorder recorder(args.study, take, options);
+  {
+    std::lock_guard lock(out_mutex);
+    std::cout << "recording take " << recorder.take_id() << " " << take.key << " from " << uri
+              << std::endl;
+  }
+
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  PairAssigner assigner(tracker->layout());
+  std::string lost;
+  while (!g_stop_requested) {
+    std::optional<BodyFrame> frame;
+    try {
+      frame = tracker->next_frame(std::chrono::milliseconds(500));
+    } catch (const TrackerError& e) {
+      lost = e.what();
+      break;
+    }
+    if (!frame) continue;
+    const PairedFrame paired = assigner.assign(*frame);
+    if (args.duration_s > 0 && paired.frame.time_s >= args.duration_s) break;
+    recorder.push(paired.frame);
+  }
+  const TakeStatus status =
+      lost.empty() ? recorder.finish() : recorder.interrupt("device lost: " + lost);
+  const RecorderStats stats = recorder.stats();
+  std::lock_guard lock(out_mutex);
+  std::cout << "take " << recorder.take_id() << " " << take.key << ": " << take_status_code(status)
+            << ", " << stats.committed << " frames, " << stats.dropped
+            << " dropped, p99 arrival->commit " << format_fixed(stats.p99_latency_ms, 1) << " ms"
+            << std::endl;
+  for (const auto& warning : assigner.report().warnings()) {
+    std::cout << "warning: " << warning << std::endl;
+  }
+  if (!lost.empty()) {
+    throw std::runtime_error("take " + take.key + " interrupted: device lost: " + lost);
+  }
+}
+
+void register_record(CLI::App& root) {
+  auto* cmd = root.add_subcommand("record", "Record one take of a plan cell, without a display");
+  auto args = std::make_shared<RecordArgs>();
+  cmd->add_option("study", args->study, "Study file")->required();
+  cmd->add_option("--cell", args->cell, "Plan cell id (see `pairlab info`)")->required();
+  cmd->add_option("--duration", args->duration_s,
+                  "Seconds of device time to record; 0: until Ctrl-C")
+      ->check(CLI::Range(0.0, 3600.0))
+      ->capture_default_str();
+  cmd->add_option("--uri", args->uri,
+                  "Device URI; default: the virtual Kinect playing the cell's condition "
+                  "(pairlab-virtual://...: its ground truth; anything else: NiTE2)");
+  cmd->add_option("--virtual", args->virtual_options,
+                  "Extra virtual Kinect scenario keys for the default URI, e.g. "
+                  "speed=0&depth=off&disconnect_after=90")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Simulator seed for the default URI (default: cell id)");
+  cmd->callback([args] { record(*args); });
+}
+
+}  // namespace
+PAIRLAB_COMMAND(register_record);
+}  // namespace pairlab::cli
