@@ -10,3 +10,8 @@ pairlab_warnings(nite2_standin)
 add_dependencies(capture_test nite2_standin)
 target_compile_definitions(capture_test PRIVATE
                            PAIRLAB_NITE2_STANDIN="$<TARGET_FILE:nite2_standin>")
+
+# The crash test runs `pairlab record` as a child process.
+if(TARGET pairlab)
+  add_dependencies(capture_test pairlab)
+endif()
