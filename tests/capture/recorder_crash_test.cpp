@@ -99,8 +99,8 @@ TEST(RecorderCrash, RecorderKeepsFramesAfterCrash) {
 
 TEST(RecorderCrash, RecordOfAnUnknownCellFailsNamingIt) {
   StudyFixture fx(1);
-  const std::string command = pairlab_binary() + " record " + fx.path.string() +
-                              " --cell 999 --duration 1 2>&1";
+  const std::string command =
+      pairlab_binary() + " record " + fx.path.string() + " --cell 999 --duration 1 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string output;
@@ -128,7 +128,9 @@ TEST(RecorderCrash, RecordCompletesATakeOfTheCellsCondition) {
   ASSERT_EQ(takes.size(), 1u);
   EXPECT_EQ(takes[0].status, TakeStatus::Complete);
   EXPECT_EQ(takes[0].frame_count, 30);  // 1 s of device time at 30 fps
-  EXPECT_EQ(takes[0].key, "P01-P02-" + study.condition(study.plan_cell(fx.cells[0]).condition_id).code() + "-r1-t1");
+  EXPECT_EQ(
+      takes[0].key,
+      "P01-P02-" + study.condition(study.plan_cell(fx.cells[0]).condition_id).code() + "-r1-t1");
   EXPECT_NE(output.find("complete, 30 frames, 0 dropped"), std::string::npos) << output;
 }
 
