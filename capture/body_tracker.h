@@ -5,6 +5,8 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -27,11 +29,19 @@ struct TrackedBody {
   Pose pose;   // [3 x joints] metres, camera space, in the tracker's layout
 };
 
+// The depth image the bodies were found in, for the live view.
+struct DepthImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint16_t> mm;  // row-major millimetres, 0 = no reading
+};
+
 struct BodyFrame {
   long long sequence = 0;        // the device's frame number
   long long device_time_us = 0;  // device clock (may be synthetic: sequence x 33369 us)
   long long host_time_us = 0;    // host steady clock at arrival (host_now_us())
   std::vector<TrackedBody> bodies;
+  std::shared_ptr<const DepthImage> depth;  // null when the tracker gives none (NiTE2, depth off)
 };
 
 class BodyTracker {

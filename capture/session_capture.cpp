@@ -68,6 +68,7 @@ void LiveCapture::handle(const BodyFrame& frame) {
     snapshot_.a_centre = body_centre(paired.frame.a);
     snapshot_.b_centre = body_centre(paired.frame.b);
     snapshot_.take_report = assigner_->report();
+    snapshot_.depth = frame.depth;
     snapshot_.latest = std::move(paired);
   }
   if (options_.on_frame) options_.on_frame();

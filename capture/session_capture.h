@@ -43,6 +43,7 @@ struct LiveSnapshot {
   int disconnects = 0;
   double since_last_frame_s = 1e9;
   std::optional<PairedFrame> latest;
+  std::shared_ptr<const DepthImage> depth;  // of the latest frame, when the tracker gives it
   int bodies_in_view = 0;
   std::optional<Eigen::Vector3f> a_centre;
   std::optional<Eigen::Vector3f> b_centre;

@@ -45,6 +45,10 @@ std::optional<BodyFrame> VirtualTracker::next_frame(std::chrono::milliseconds ti
       out.sequence = frame->index;
       out.device_time_us = static_cast<long long>(frame->device_time_us);
       out.host_time_us = frame->host_time_us();
+      if (!frame->depth.empty()) {
+        out.depth = std::make_shared<const DepthImage>(
+            DepthImage{frame->width, frame->height, std::move(frame->depth)});
+      }
       if (auto truth = sensor_.virtual_bodies(*frame)) {
         for (auto& body : truth->bodies) {
           if (!body.tracked) continue;

@@ -1,6 +1,8 @@
 // The virtual body tracker through the real OpenNI2 runtime and the virtual Kinect driver.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "capture/pair_assignment.h"
 #include "capture/virtual_tracker.h"
 
@@ -34,6 +36,19 @@ TEST(TrackerVirtual, GivesTwoKinectBodiesPerFrameWithBothClocks) {
     EXPECT_LT(a->z(), 4.5f);
   }
   EXPECT_FALSE(assigner.report().flagged());
+}
+
+TEST(TrackerVirtual, DepthImageComesWithTheBodiesForTheLiveView) {
+  VirtualTracker tracker("pairlab-virtual://kinect/0?seed=5&speed=0&depth=on");
+  auto frame = tracker.next_frame(2000ms);
+  ASSERT_TRUE(frame);
+  ASSERT_TRUE(frame->depth);
+  EXPECT_EQ(frame->depth->width, 512);
+  EXPECT_EQ(frame->depth->height, 424);
+  ASSERT_EQ(frame->depth->mm.size(), 512u * 424u);
+  const auto near = std::count_if(frame->depth->mm.begin(), frame->depth->mm.end(),
+                                  [](std::uint16_t mm) { return mm > 500 && mm < 4500; });
+  EXPECT_GT(near, 1000);  // the two people as solids
 }
 
 TEST(TrackerVirtual, IntruderIsSeenAsAThirdBodyAndFlagged) {
