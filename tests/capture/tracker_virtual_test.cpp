@@ -12,7 +12,8 @@ namespace {
 using namespace std::chrono_literals;
 
 TEST(TrackerVirtual, GivesTwoKinectBodiesPerFrameWithBothClocks) {
-  VirtualTracker tracker("pairlab-virtual://kinect/0?seed=5&speed=0&depth=off");
+  // Without the sensor noise model, so no body is lost for a frame.
+  VirtualTracker tracker("pairlab-virtual://kinect/0?seed=5&speed=0&depth=off&noise=off");
   EXPECT_EQ(tracker.layout().name, "kinect_v2");
   EXPECT_EQ(tracker.description().rfind("pairlab-virtual://", 0), 0u);
   PairAssigner assigner(tracker.layout());
