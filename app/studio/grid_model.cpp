@@ -1,0 +1,149 @@
+#include "app/studio/grid_model.h"
+
+#include <QFont>
+#include <QStringList>
+
+namespace pairlab::studio {
+
+QColor statusColor(CellStatus status) {
+  switch (status) {
+    case CellStatus::Pending:
+      return QColor(224, 224, 224);
+    case CellStatus::Recorded:
+      return QColor(255, 214, 102);
+    case CellStatus::Accepted:
+      return QColor(129, 199, 132);
+    case CellStatus::Rejected:
+      return QColor(229, 115, 115);
+  }
+  return {};
+}
+
+QString statusName(CellStatus status) {
+  return QString::fromStdString(cell_status_code(status));
+}
+
+GridModel::GridModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void GridModel::setSummary(GridSummary summary) {
+  beginResetModel();
+  summary_ = std::move(summary);
+  endResetModel();
+}
+
+int GridModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(summary_.rows.size());
+}
+
+int GridModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(summary_.columns.size());
+}
+
+QVariant GridModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= rowCount() || index.column() >= columnCount()) return {};
+  const GridCell& cell = summary_.cells[index.row()][index.column()];
+  switch (role) {
+    case Qt::DisplayRole:
+      if (!cell.planned()) return QString();
+      return cell.counts.takes > 0 ? QString::number(cell.counts.takes) : QStringLiteral("·");
+    case Qt::BackgroundRole:
+      return cell.planned() ? statusColor(cell.shown_status()) : QColor(255, 255, 255);
+    case Qt::TextAlignmentRole:
+      return QVariant(Qt::AlignCenter);
+    case StatusRole:
+      return cell.planned() ? QVariant(static_cast<int>(cell.shown_status())) : QVariant();
+    case TakeCountRole:
+      return cell.counts.takes;
+    case Qt::ToolTipRole: {
+      if (!cell.planned()) return tr("not in the plan");
+      QStringList parts;
+      for (CellStatus s : {CellStatus::Pending, CellStatus::Recorded, CellStatus::Accepted,
+                           CellStatus::Rejected}) {
+        if (cell.counts.of(s) > 0)
+          parts << QStringLiteral("%1 %2").arg(cell.counts.of(s)).arg(statusName(s));
+      }
+      return tr("%1, %2\n%3 repetition(s): %4\n%5 take(s)")
+          .arg(QString::fromStdString(summary_.rows[index.row()].label))
+          .arg(QString::fromStdString(summary_.columns[index.column()].code()))
+          .arg(cell.plan_cell_ids.size())
+          .arg(parts.join(QStringLiteral(", ")))
+          .arg(cell.counts.takes);
+    }
+    default:
+      return {};
+  }
+}
+
+QVariant GridModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (role != Qt::DisplayRole) return {};
+  if (orientation == Qt::Horizontal) {
+    if (section < 0 || section >= columnCount()) return {};
+    const Condition& c = summary_.columns[section];
+    // Two lines keep 15 columns narrow: "RR" over "high".
+    return QString::fromStdString(c.hands.code() + "\n" + height_code(c.height));
+  }
+  if (section < 0 || section >= rowCount()) return {};
+  return QString::fromStdString(summary_.rows[section].label);
+}
+
+GridTotalsModel::GridTotalsModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void GridTotalsModel::setSummary(const GridSummary& summary) {
+  beginResetModel();
+  rows_ = summary.by_hands;
+  rows_.insert(rows_.end(), summary.by_height.begin(), summary.by_height.end());
+  rows_.push_back(summary.total);
+  endResetModel();
+}
+
+int GridTotalsModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(rows_.size());
+}
+
+int GridTotalsModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant GridTotalsModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= rowCount()) return {};
+  const StatusCounts& c = rows_[index.row()].counts;
+  if (role == Qt::TextAlignmentRole) return QVariant(Qt::AlignRight | Qt::AlignVCenter);
+  if (role == Qt::FontRole && index.row() == rowCount() - 1) {
+    QFont bold;
+    bold.setBold(true);
+    return bold;
+  }
+  if (role == Qt::BackgroundRole && index.column() >= Pending && index.column() <= Rejected) {
+    return statusColor(static_cast<CellStatus>(index.column() - Pending)).lighter(115);
+  }
+  if (role != Qt::DisplayRole) return {};
+  switch (index.column()) {
+    case Cells:
+      return c.cells();
+    case Pending:
+      return c.of(CellStatus::Pending);
+    case Recorded:
+      return c.of(CellStatus::Recorded);
+    case Accepted:
+      return c.of(CellStatus::Accepted);
+    case Rejected:
+      return c.of(CellStatus::Rejected);
+    case Takes:
+      return c.takes;
+    default:
+      return {};
+  }
+}
+
+QVariant GridTotalsModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (role != Qt::DisplayRole) return {};
+  if (orientation == Qt::Vertical) {
+    if (section < 0 || section >= rowCount()) return {};
+    return QString::fromStdString(rows_[section].label);
+  }
+  static const char* names[] = {"cells", "pending", "recorded", "accepted", "rejected", "takes"};
+  if (section < 0 || section >= ColumnCount) return {};
+  return tr(names[section]);
+}
+
+}  // namespace pairlab::studio

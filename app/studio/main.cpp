@@ -1,0 +1,76 @@
+// pairlab-studio: the PairLab window.
+//   pairlab-studio [STUDY]
+//   pairlab-studio --screenshot PNG --open STUDY [--page takes] [--take KEY] [--frame N]
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QTextStream>
+
+#include "app/studio/main_window.h"
+#include "app/studio/screenshot.h"
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("PairLab"));
+  QApplication::setApplicationName(QStringLiteral("studio"));
+  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      QStringLiteral("PairLab Studio: participants, grid and takes "
+                     "of a study file."));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument(QStringLiteral("study"), QStringLiteral("Study file to open."),
+                               QStringLiteral("[study]"));
+  const QCommandLineOption open({"o", "open"}, "Study file to open.", "study");
+  const QCommandLineOption page({"p", "page"}, "Page to show (participants, grid, takes).", "page");
+  const QCommandLineOption screenshot("screenshot", "Render the window to a PNG and exit.", "png");
+  const QCommandLineOption take("take", "With --screenshot: the take to show (key).", "key");
+  const QCommandLineOption frame("frame", "With --screenshot: the frame to show.", "n");
+  const QCommandLineOption size("size", "With --screenshot: window size WxH.", "WxH", "1400x820");
+  parser.addOptions({open, page, screenshot, take, frame, size});
+  parser.process(app);
+
+  QString study = parser.value(open);
+  if (study.isEmpty() && !parser.positionalArguments().isEmpty())
+    study = parser.positionalArguments().first();
+
+  pairlab::studio::MainWindow window;
+  QTextStream err(stderr);
+  if (parser.isSet(screenshot)) {
+    if (study.isEmpty()) {
+      err << "pairlab-studio: --screenshot needs --open STUDY\n";
+      return 1;
+    }
+    pairlab::studio::ScreenshotOptions options;
+    options.output = parser.value(screenshot);
+    options.study = study;
+    if (parser.isSet(page)) options.page = parser.value(page);
+    options.take = parser.value(take);
+    if (parser.isSet(frame)) {
+      bool ok = false;
+      options.frame = parser.value(frame).toInt(&ok);
+      if (!ok) {
+        err << "pairlab-studio: --frame needs a number, got '" << parser.value(frame) << "'\n";
+        return 1;
+      }
+    }
+    const QStringList wh = parser.value(size).split('x');
+    if (wh.size() != 2 || wh[0].toInt() <= 0 || wh[1].toInt() <= 0) {
+      err << "pairlab-studio: --size needs WxH, got '" << parser.value(size) << "'\n";
+      return 1;
+    }
+    options.size = QSize(wh[0].toInt(), wh[1].toInt());
+    const QString problem = pairlab::studio::takeScreenshot(window, options);
+    if (!problem.isEmpty()) {
+      err << "pairlab-studio: " << problem << "\n";
+      return 1;
+    }
+    return 0;
+  }
+
+  window.show();
+  if (!study.isEmpty()) window.openStudy(study);
+  if (parser.isSet(page)) window.showPage(parser.value(page));
+  return app.exec();
+}

@@ -1,0 +1,212 @@
+#include "app/studio/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenu>
+#include <QMenuBar>
+#include <QProgressBar>
+#include <QStackedWidget>
+#include <QStatusBar>
+#include <QToolButton>
+
+#include "app/studio/background_task.h"
+#include "app/studio/page.h"
+#include "app/studio/pages.h"
+#include "app/studio/recent_files.h"
+#include "app/studio/study_document.h"
+
+namespace pairlab::studio {
+namespace {
+const QString kStudyFilter = QObject::tr("PairLab studies (*.pairlab);;All files (*)");
+
+struct Opened {
+  Study study;
+  StudySnapshot snapshot;
+};
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle(tr("PairLab Studio"));
+  page_list_ = new QListWidget(this);
+  page_list_->setFixedWidth(140);
+  page_list_->setObjectName(QStringLiteral("pageList"));
+  stack_ = new QStackedWidget(this);
+  for (const PageEntry& entry : registeredPages()) {
+    Page* page = entry.make();
+    page->setObjectName(entry.id + QStringLiteral("Page"));
+    stack_->addWidget(page);
+    pages_.emplace_back(entry.id, page);
+    page_list_->addItem(entry.title);
+  }
+  connect(page_list_, &QListWidget::currentRowChanged, stack_, &QStackedWidget::setCurrentIndex);
+  page_list_->setCurrentRow(0);
+
+  auto* central = new QWidget(this);
+  auto* layout = new QHBoxLayout(central);
+  layout->addWidget(page_list_);
+  layout->addWidget(stack_, 1);
+  setCentralWidget(central);
+
+  status_ = new QLabel(tr("No study open."), this);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 1000);
+  progress_->setMaximumWidth(200);
+  progress_->hide();
+  cancel_ = new QToolButton(this);
+  cancel_->setText(tr("Cancel"));
+  cancel_->hide();
+  statusBar()->addWidget(status_, 1);
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancel_);
+
+  opener_ = new BackgroundTask(this);
+  connect(opener_, &BackgroundTask::started, this, [this] {
+    progress_->setValue(0);
+    progress_->show();
+    cancel_->show();
+  });
+  connect(opener_, &BackgroundTask::progress, this, [this](double f, const QString& message) {
+    progress_->setValue(static_cast<int>(f * 1000));
+    if (!message.isEmpty()) status_->setText(message);
+  });
+  connect(opener_, &BackgroundTask::finished, this, [this] {
+    progress_->hide();
+    cancel_->hide();
+  });
+  connect(opener_, &BackgroundTask::cancelled, this, [this] {
+    status_->setText(document_ ? document_->displayName() : tr("No study open."));
+  });
+  connect(cancel_, &QToolButton::clicked, opener_, &BackgroundTask::cancel);
+
+  buildMenus();
+  resize(1280, 800);
+}
+
+MainWindow::~MainWindow() {
+  // Pages drop their pointers into the document before it goes.
+  for (auto& [id, page] : pages_) page->setDocument(nullptr);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&New study…"), QKeySequence::New, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("New study"), {}, kStudyFilter);
+    if (!path.isEmpty()) newStudy(path.endsWith(".pairlab") ? path : path + ".pairlab");
+  });
+  file->addAction(tr("&Open study…"), QKeySequence::Open, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open study"), {}, kStudyFilter);
+    if (!path.isEmpty()) openStudy(path);
+  });
+  recent_menu_ = file->addMenu(tr("Open &recent"));
+  connect(recent_menu_, &QMenu::aboutToShow, this, &MainWindow::updateRecentMenu);
+  updateRecentMenu();
+  file->addAction(tr("&Close study"), QKeySequence::Close, this, &MainWindow::closeStudy);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
+
+void MainWindow::updateRecentMenu() {
+  recent_menu_->clear();
+  const QStringList files = RecentFiles::list();
+  for (const QString& path : files) {
+    recent_menu_->addAction(QFileInfo(path).fileName() + QStringLiteral("  (") + path + ")", this,
+                            [this, path] { openStudy(path); });
+  }
+  if (files.isEmpty()) {
+    recent_menu_->addAction(tr("(none)"))->setEnabled(false);
+  } else {
+    recent_menu_->addSeparator();
+    recent_menu_->addAction(tr("Clear list"), this, [] { RecentFiles::clear(); });
+  }
+}
+
+void MainWindow::openStudy(const QString& path) {
+  startOpening(path, false);
+}
+
+void MainWindow::newStudy(const QString& path) {
+  startOpening(path, true);
+}
+
+bool MainWindow::busy() const {
+  return opener_->running();
+}
+
+void MainWindow::startOpening(const QString& path, bool create) {
+  if (opener_->running()) {
+    showError(this, tr("Study not opened"), tr("Another study is still being opened."));
+    return;
+  }
+  status_->setText((create ? tr("Creating %1…") : tr("Opening %1…")).arg(path));
+  const std::filesystem::path file = path.toStdString();
+  opener_->run<std::shared_ptr<Opened>>(
+      [file, create](TaskContext& ctx) {
+        ctx.report(0.1, create ? "Creating the study file…" : "Checking the study file…");
+        StudyInfo info;
+        info.name = file.stem().string();
+        Study study = create ? Study::create(file, info) : Study::open(file);
+        ctx.report(0.5, "Reading participants, plan and takes…");
+        StudySnapshot snapshot = read_snapshot(study);
+        ctx.report(1.0);
+        return std::make_shared<Opened>(Opened{std::move(study), std::move(snapshot)});
+      },
+      [this, path](std::shared_ptr<Opened> opened) {
+        adopt(
+            std::make_unique<StudyDocument>(std::move(opened->study), std::move(opened->snapshot)));
+        RecentFiles::add(path);
+        emit studyOpened(path);
+      });
+  // One-shot: the failure of this open, with the path it was about.
+  auto* context = new QObject(this);
+  connect(opener_, &BackgroundTask::failed, context, [this, path](const QString& message) {
+    status_->setText(document_ ? document_->displayName() : tr("No study open."));
+    showError(this, tr("Study not opened"), tr("%1\n\n%2").arg(path, message));
+    emit studyFailed(path, message);
+  });
+  connect(opener_, &BackgroundTask::finished, context, &QObject::deleteLater);
+}
+
+void MainWindow::adopt(std::unique_ptr<StudyDocument> document) {
+  for (auto& [id, page] : pages_) page->setDocument(nullptr);
+  document_ = std::move(document);
+  for (auto& [id, page] : pages_) page->setDocument(document_.get());
+  const QString name = document_ ? document_->displayName() : QString();
+  setWindowTitle(document_ ? tr("%1 — PairLab Studio").arg(name) : tr("PairLab Studio"));
+  status_->setText(document_ ? QString::fromStdString(document_->path().string())
+                             : tr("No study open."));
+}
+
+void MainWindow::closeStudy() {
+  if (!document_) return;
+  adopt(nullptr);
+  emit studyClosed();
+}
+
+Page* MainWindow::page(const QString& id) const {
+  for (const auto& [page_id, page] : pages_) {
+    if (page_id == id) return page;
+  }
+  return nullptr;
+}
+
+bool MainWindow::showPage(const QString& id) {
+  for (std::size_t i = 0; i < pages_.size(); ++i) {
+    if (pages_[i].first == id) {
+      page_list_->setCurrentRow(static_cast<int>(i));
+      return true;
+    }
+  }
+  return false;
+}
+
+QString MainWindow::currentPageId() const {
+  const int row = stack_->currentIndex();
+  return row >= 0 && row < static_cast<int>(pages_.size()) ? pages_[row].first : QString();
+}
+
+}  // namespace pairlab::studio

@@ -1,0 +1,70 @@
+// The studio's window: File menu (new, open, recent, close), the page list on the left and the
+// pages in a stack. It owns the open study (StudyDocument) and hands it to every page; the pages
+// do the work. Opening and creating run on a BackgroundTask; errors become dialogs.
+#pragma once
+
+#include <QMainWindow>
+#include <QString>
+#include <memory>
+#include <vector>
+
+class QLabel;
+class QListWidget;
+class QMenu;
+class QProgressBar;
+class QStackedWidget;
+class QToolButton;
+
+namespace pairlab::studio {
+
+class BackgroundTask;
+class Page;
+class StudyDocument;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Opens a study file on a worker; studyOpened or an error dialog follows.
+  void openStudy(const QString& path);
+  // Creates a new study file (refused if it exists), then opens it.
+  void newStudy(const QString& path);
+  void closeStudy();
+
+  StudyDocument* document() const { return document_.get(); }
+  bool busy() const;
+
+  // Pages by registry id ("participants", "grid", "takes"); nullptr when unknown.
+  Page* page(const QString& id) const;
+  template <typename T>
+  T* page(const QString& id) const {
+    return qobject_cast<T*>(page(id));
+  }
+  bool showPage(const QString& id);
+  QString currentPageId() const;
+
+ signals:
+  void studyOpened(const QString& path);
+  void studyClosed();
+  void studyFailed(const QString& path, const QString& message);
+
+ private:
+  void buildMenus();
+  void updateRecentMenu();
+  void adopt(std::unique_ptr<StudyDocument> document);
+  void startOpening(const QString& path, bool create);
+
+  QListWidget* page_list_;
+  QStackedWidget* stack_;
+  std::vector<std::pair<QString, Page*>> pages_;
+  std::unique_ptr<StudyDocument> document_;
+  BackgroundTask* opener_;
+  QMenu* recent_menu_ = nullptr;
+  QLabel* status_;
+  QProgressBar* progress_;
+  QToolButton* cancel_;
+};
+
+}  // namespace pairlab::studio

@@ -1,0 +1,106 @@
+#include "app/studio/participants_page.h"
+
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QTableView>
+#include <QVBoxLayout>
+#include <exception>
+
+#include "app/studio/participant_dialog.h"
+#include "app/studio/participant_model.h"
+#include "app/studio/study_document.h"
+
+namespace pairlab::studio {
+
+ParticipantsPage::ParticipantsPage(QWidget* parent) : Page(parent) {
+  model_ = new ParticipantModel(this);
+  view_ = new QTableView(this);
+  view_->setModel(model_);
+  view_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  view_->setSelectionMode(QAbstractItemView::SingleSelection);
+  view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  view_->verticalHeader()->hide();
+  view_->horizontalHeader()->setStretchLastSection(true);
+  add_ = new QPushButton(tr("Add…"), this);
+  edit_ = new QPushButton(tr("Edit…"), this);
+
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(new QLabel(tr("Participants are kept by pseudonymous code only."), this), 1);
+  buttons->addWidget(add_);
+  buttons->addWidget(edit_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(buttons);
+  layout->addWidget(view_, 1);
+
+  connect(add_, &QPushButton::clicked, this, [this] { openAddDialog(); });
+  connect(edit_, &QPushButton::clicked, this, [this] {
+    const auto rows = view_->selectionModel()->selectedRows();
+    if (!rows.isEmpty()) openEditDialog(rows.first().row());
+  });
+  connect(view_, &QTableView::doubleClicked, this,
+          [this](const QModelIndex& index) { openEditDialog(index.row()); });
+  setDocument(nullptr);
+}
+
+void ParticipantsPage::setDocument(StudyDocument* document) {
+  if (document_) disconnect(document_, nullptr, this, nullptr);
+  document_ = document;
+  if (document_)
+    connect(document_, &StudyDocument::participantsChanged, this, &ParticipantsPage::refresh);
+  add_->setEnabled(document_ != nullptr);
+  edit_->setEnabled(document_ != nullptr);
+  refresh();
+}
+
+void ParticipantsPage::refresh() {
+  model_->setParticipants(document_ ? document_->snapshot().participants
+                                    : std::vector<Participant>{});
+  view_->resizeColumnsToContents();
+}
+
+ParticipantDialog* ParticipantsPage::openAddDialog() {
+  if (!document_) return nullptr;
+  Participant fresh;
+  // Suggest the next free code in the P01, P02, ... series; the user may type any other.
+  for (int n = model_->rowCount() + 1;; ++n) {
+    fresh.code = (n < 10 ? "P0" : "P") + std::to_string(n);
+    bool used = false;
+    for (const Participant& p : model_->participants()) used = used || p.code == fresh.code;
+    if (!used) break;
+  }
+  return openDialog(fresh);
+}
+
+ParticipantDialog* ParticipantsPage::openEditDialog(int row) {
+  if (!document_ || row < 0 || row >= model_->rowCount()) return nullptr;
+  return openDialog(model_->participantAt(row));
+}
+
+ParticipantDialog* ParticipantsPage::openDialog(const Participant& initial) {
+  auto* dialog = new ParticipantDialog(initial, document_->snapshot().participants, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &QDialog::accepted, this, [this, dialog] { store(dialog->participant()); });
+  dialog->open();
+  return dialog;
+}
+
+bool ParticipantsPage::store(const Participant& participant) {
+  if (!document_) return false;
+  try {
+    if (participant.id == 0) {
+      document_->study().add_participant(participant);
+    } else {
+      document_->study().update_participant(participant);
+    }
+  } catch (const std::exception& e) {
+    showError(this, tr("Participant not saved"), QString::fromUtf8(e.what()));
+    document_->reloadParticipants();  // show what the file holds now
+    return false;
+  }
+  document_->reloadParticipants();
+  return true;
+}
+
+}  // namespace pairlab::studio

@@ -1,0 +1,46 @@
+// Participants: the study's table of pseudonymous participants, with add and edit. Every change
+// goes through the participant rules (dialog), then Study; a refusal by the store (e.g. a code
+// another program added meanwhile) becomes an error dialog and nothing changes.
+#pragma once
+
+#include "app/studio/page.h"
+#include "dataset/types.h"
+
+class QPushButton;
+class QTableView;
+
+namespace pairlab::studio {
+
+class ParticipantDialog;
+class ParticipantModel;
+
+class ParticipantsPage : public Page {
+  Q_OBJECT
+ public:
+  explicit ParticipantsPage(QWidget* parent = nullptr);
+  void setDocument(StudyDocument* document) override;
+
+  ParticipantModel* model() const { return model_; }
+  QTableView* view() const { return view_; }
+
+  // Open the dialog (non-blocking); accepting it stores the participant. Returns the dialog,
+  // which deletes itself when closed.
+  ParticipantDialog* openAddDialog();
+  ParticipantDialog* openEditDialog(int row);
+
+  // Stores a participant (id 0: new) through the Study; false (with an error dialog) when
+  // the store refuses it.
+  bool store(const Participant& participant);
+
+ private:
+  void refresh();
+  ParticipantDialog* openDialog(const Participant& initial);
+
+  StudyDocument* document_ = nullptr;
+  ParticipantModel* model_;
+  QTableView* view_;
+  QPushButton* add_;
+  QPushButton* edit_;
+};
+
+}  // namespace pairlab::studio

@@ -1,0 +1,86 @@
+#include "app/studio/screenshot.h"
+
+#include <QDir>
+#include <QEventLoop>
+#include <QFileInfo>
+#include <QPixmap>
+#include <QTimer>
+
+#include "app/studio/main_window.h"
+#include "app/studio/study_document.h"
+#include "app/studio/take_model.h"
+#include "app/studio/takes_page.h"
+#include "app/studio/timeline.h"
+
+namespace pairlab::studio {
+namespace {
+
+// Spins the event loop until `done` says so, or the time runs out.
+template <typename Done>
+bool waitFor(Done done, int timeout_ms) {
+  QEventLoop loop;
+  QTimer poll;
+  QTimer deadline;
+  bool timed_out = false;
+  QObject::connect(&poll, &QTimer::timeout, &loop, [&] {
+    if (done()) loop.quit();
+  });
+  QObject::connect(&deadline, &QTimer::timeout, &loop, [&] {
+    timed_out = true;
+    loop.quit();
+  });
+  deadline.setSingleShot(true);
+  poll.start(10);
+  deadline.start(timeout_ms);
+  if (!done()) loop.exec();
+  return !timed_out || done();
+}
+
+}  // namespace
+
+QString takeScreenshot(MainWindow& window, const ScreenshotOptions& options) {
+  window.resize(options.size);
+  window.show();
+  bool failed = false;
+  QString failure;
+  QObject::connect(&window, &MainWindow::studyFailed, &window,
+                   [&](const QString&, const QString& message) {
+                     failed = true;
+                     failure = message;
+                   });
+  window.openStudy(options.study);
+  if (!waitFor([&] { return failed || window.document() != nullptr; }, options.timeout_ms))
+    return QStringLiteral("timed out opening %1").arg(options.study);
+  if (failed) return failure;
+  if (!window.showPage(options.page)) return QStringLiteral("no page '%1'").arg(options.page);
+
+  if (auto* takes = window.page<TakesPage>(QStringLiteral("takes"));
+      takes && options.page == QLatin1String("takes")) {
+    if (!options.take.isEmpty()) {
+      const auto take = window.document()->study().find_take(options.take.toStdString());
+      if (!take || !takes->selectTake(take->id))
+        return QStringLiteral("no take '%1' in %2").arg(options.take, options.study);
+    }
+    const bool any = takes->filterModel()->rowCount() > 0;
+    if (any && !waitFor([&] { return takes->shownTakeId() != 0 && !takes->loading(); },
+                        options.timeout_ms))
+      return QStringLiteral("timed out loading the take");
+    Timeline* timeline = takes->timeline();
+    if (options.frame) {
+      timeline->setFrame(*options.frame);
+    } else if (!timeline->markers().empty()) {
+      timeline->setFrame(timeline->markers().front().frame);
+    } else {
+      timeline->setFrame(timeline->frameCount() / 2);
+    }
+  }
+  // Let layouts settle and paint once before grabbing.
+  waitFor([] { return false; }, 200);
+  const QPixmap shot = window.grab();
+  QDir().mkpath(QFileInfo(options.output).absolutePath());
+  if (!shot.save(options.output, "PNG"))
+    return QStringLiteral("could not write %1").arg(options.output);
+  return {};
+}
+
+}  // namespace pairlab::studio

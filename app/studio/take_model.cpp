@@ -1,0 +1,94 @@
+#include "app/studio/take_model.h"
+
+namespace pairlab::studio {
+
+bool take_matches(const TakeFilter& filter, const Take& take) {
+  if (!filter.include_generated && take.source == TakeSource::Generated) return false;
+  if (filter.participant && take.participant_a != *filter.participant &&
+      take.participant_b != *filter.participant)
+    return false;
+  if (filter.hands && take.hands != filter.hands) return false;
+  if (filter.height && take.height != filter.height) return false;
+  if (filter.status && take.status != *filter.status) return false;
+  if (filter.source && take.source != *filter.source) return false;
+  return true;
+}
+
+TakeModel::TakeModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void TakeModel::setTakes(std::vector<Take> takes, std::map<Id, QString> codes) {
+  beginResetModel();
+  takes_ = std::move(takes);
+  codes_ = std::move(codes);
+  endResetModel();
+}
+
+int TakeModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(takes_.size());
+}
+
+int TakeModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant TakeModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= rowCount()) return {};
+  const Take& t = takes_[index.row()];
+  if (role == TakeIdRole) return QVariant::fromValue(t.id);
+  if (role == SortRole) {
+    if (index.column() == Frames) return t.frame_count;
+    if (index.column() == Key) return QVariant::fromValue(t.id);
+    return data(index, Qt::DisplayRole);
+  }
+  if (role == Qt::TextAlignmentRole && index.column() == Frames)
+    return QVariant(Qt::AlignRight | Qt::AlignVCenter);
+  if (role != Qt::DisplayRole) return {};
+  auto code = [this](Id id) {
+    auto it = codes_.find(id);
+    return it == codes_.end() ? QStringLiteral("?") : it->second;
+  };
+  switch (index.column()) {
+    case Key:
+      return QString::fromStdString(t.key);
+    case PersonA:
+      return code(t.participant_a);
+    case PersonB:
+      return code(t.participant_b);
+    case Hands:
+      return t.hands ? QString::fromStdString(t.hands->code()) : QStringLiteral("–");
+    case HeightCol:
+      return t.height ? QString::fromStdString(height_code(*t.height)) : QStringLiteral("–");
+    case Status:
+      return QString::fromStdString(take_status_code(t.status));
+    case Source:
+      return QString::fromStdString(take_source_code(t.source));
+    case Frames:
+      return t.frame_count;
+    default:
+      return {};
+  }
+}
+
+QVariant TakeModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
+  static const char* names[] = {"Take", "A", "B", "Hands", "Height", "Status", "Source", "Frames"};
+  if (section < 0 || section >= ColumnCount) return {};
+  return tr(names[section]);
+}
+
+TakeFilterModel::TakeFilterModel(QObject* parent) : QSortFilterProxyModel(parent) {
+  setSortRole(TakeModel::SortRole);
+}
+
+void TakeFilterModel::setTakeFilter(const TakeFilter& filter) {
+  filter_ = filter;
+  invalidateFilter();
+}
+
+bool TakeFilterModel::filterAcceptsRow(int source_row, const QModelIndex&) const {
+  const auto* model = qobject_cast<const TakeModel*>(sourceModel());
+  if (!model || source_row >= model->rowCount()) return false;
+  return take_matches(filter_, model->takeAt(source_row));
+}
+
+}  // namespace pairlab::studio

@@ -1,0 +1,84 @@
+// Takes: the study's takes in a filterable table (participant, hands, height, status, source)
+// and, for the selected take, the skeleton viewer and the timeline. Frames load on a worker
+// with its own Study connection; when the selection moves on during a load, only the latest
+// selection is loaded next (the window never waits for a stale one).
+#pragma once
+
+#include <vector>
+
+#include "app/studio/page.h"
+#include "dataset/study.h"
+
+class QComboBox;
+class QLabel;
+class QTableView;
+
+namespace pairlab::studio {
+
+class BackgroundTask;
+class SkeletonView;
+class TakeFilterModel;
+class TakeModel;
+class Timeline;
+
+class TakesPage : public Page {
+  Q_OBJECT
+ public:
+  explicit TakesPage(QWidget* parent = nullptr);
+  void setDocument(StudyDocument* document) override;
+
+  TakeModel* takeModel() const { return takes_; }
+  TakeFilterModel* filterModel() const { return filter_; }
+  QTableView* tableView() const { return table_; }
+  SkeletonView* skeletonView() const { return view_; }
+  Timeline* timeline() const { return timeline_; }
+  QComboBox* participantFilter() const { return participant_; }
+  QComboBox* handsFilter() const { return hands_; }
+  QComboBox* heightFilter() const { return height_; }
+  QComboBox* statusFilter() const { return status_; }
+  QComboBox* sourceFilter() const { return source_; }
+
+  // Selects a take in the table (clearing filters that hide it); loading follows.
+  bool selectTake(Id take_id);
+  // The take whose frames are shown (0: none yet) and its frames.
+  Id shownTakeId() const { return shown_take_; }
+  const std::vector<Frame>& frames() const { return frames_; }
+  // True while frames are being read.
+  bool loading() const;
+
+ signals:
+  // After the frames of a take are on screen (tests, screenshots wait for it).
+  void takeShown(Id take_id);
+
+ protected:
+  void keyPressEvent(QKeyEvent* event) override;
+
+ private:
+  void refresh();
+  void fillFilterControls();
+  void applyFilter();
+  void onCurrentRowChanged();
+  void requestTake(Id take_id);
+  void startLoad();
+  void showFrame(int frame);
+
+  StudyDocument* document_ = nullptr;
+  TakeModel* takes_;
+  TakeFilterModel* filter_;
+  QTableView* table_;
+  QComboBox* participant_;
+  QComboBox* hands_;
+  QComboBox* height_;
+  QComboBox* status_;
+  QComboBox* source_;
+  QLabel* count_;
+  QLabel* info_;
+  SkeletonView* view_;
+  Timeline* timeline_;
+  BackgroundTask* loader_;
+  Id wanted_take_ = 0;
+  Id shown_take_ = 0;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace pairlab::studio
