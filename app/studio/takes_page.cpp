@@ -1,6 +1,7 @@
 #include "app/studio/takes_page.h"
 
 #include <QComboBox>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QKeyEvent>

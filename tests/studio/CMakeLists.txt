@@ -1,0 +1,8 @@
+# The studio under QTest on the offscreen platform: real widgets, real study files.
+file(GLOB studio_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+add_executable(studio_test ${studio_test_sources})
+target_link_libraries(studio_test PRIVATE pairlab::studio Qt6::Test)
+pairlab_warnings(studio_test)
+add_test(NAME studio_test COMMAND studio_test)
+set_tests_properties(studio_test PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)

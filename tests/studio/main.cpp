@@ -1,0 +1,31 @@
+// studio_test: every QTest class of the studio in one program, on the offscreen platform.
+#include <QApplication>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "tests/studio/widgets_test.h"
+#include "tests/studio/window_test.h"
+
+int main(int argc, char** argv) {
+  qputenv("QT_QPA_PLATFORM", qgetenv("QT_QPA_PLATFORM").isEmpty() ? "offscreen"
+                                                                   : qgetenv("QT_QPA_PLATFORM"));
+  QApplication app(argc, argv);
+  // Recent files and other settings go to a throw-away folder, never the user's.
+  QTemporaryDir settings_dir;
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_dir.path());
+  QApplication::setOrganizationName(QStringLiteral("PairLabTest"));
+  QApplication::setApplicationName(QStringLiteral("studio_test"));
+
+  int failures = 0;
+  {
+    pairlab::studio::testing::WidgetsTest test;
+    failures += QTest::qExec(&test, argc, argv);
+  }
+  {
+    pairlab::studio::testing::WindowTest test;
+    failures += QTest::qExec(&test, argc, argv);
+  }
+  return failures == 0 ? 0 : 1;
+}
