@@ -88,19 +88,23 @@ ParticipantDialog* ParticipantsPage::openDialog(const Participant& initial) {
 
 bool ParticipantsPage::store(const Participant& participant) {
   if (!document_) return false;
+  bool stored = false;
   try {
     if (participant.id == 0) {
       document_->study().add_participant(participant);
     } else {
       document_->study().update_participant(participant);
     }
+    stored = true;
   } catch (const std::exception& e) {
     showError(this, tr("Participant not saved"), QString::fromUtf8(e.what()));
-    document_->reloadParticipants();  // show what the file holds now
-    return false;
   }
-  document_->reloadParticipants();
-  return true;
+  try {
+    document_->reloadParticipants();  // show what the file holds now, either way
+  } catch (const std::exception& e) {
+    showError(this, tr("Participants not read"), QString::fromUtf8(e.what()));
+  }
+  return stored;
 }
 
 }  // namespace pairlab::studio

@@ -69,18 +69,22 @@ TakesPage::TakesPage(QWidget* parent) : Page(parent) {
   count_ = new QLabel(this);
   info_ = new QLabel(this);
   info_->setTextFormat(Qt::RichText);
+  info_->setWordWrap(true);  // long keys must not widen the window
   view_ = new SkeletonView(this);
   timeline_ = new Timeline(this);
   loader_ = new BackgroundTask(this);
 
-  auto* filters = new QHBoxLayout;
+  // Rows of two keep the list narrow enough to leave the viewer most of the window.
+  auto* filters = new QGridLayout;
+  int cell = 0;
   for (auto [label, box] : {std::pair{tr("Participant"), participant_},
                             std::pair{tr("Hands"), hands_}, std::pair{tr("Height"), height_},
                             std::pair{tr("Status"), status_}, std::pair{tr("Source"), source_}}) {
-    filters->addWidget(new QLabel(label, this));
-    filters->addWidget(box);
+    filters->addWidget(new QLabel(label, this), cell / 2, 2 * (cell % 2), Qt::AlignRight);
+    filters->addWidget(box, cell / 2, 2 * (cell % 2) + 1);
+    ++cell;
   }
-  filters->addStretch(1);
+  filters->setColumnStretch(4, 1);
   auto* left = new QWidget(this);
   auto* left_layout = new QVBoxLayout(left);
   left_layout->setContentsMargins(0, 0, 0, 0);
@@ -109,8 +113,9 @@ TakesPage::TakesPage(QWidget* parent) : Page(parent) {
   connect(timeline_, &Timeline::frameChanged, this, &TakesPage::showFrame);
   connect(loader_, &BackgroundTask::failed, this,
           [this](const QString& message) { showError(this, tr("Take not loaded"), message); });
+  // A selection made during a load is loaded next; a failed take is not retried on its own.
   connect(loader_, &BackgroundTask::finished, this, [this] {
-    if (wanted_take_ != shown_take_) startLoad();
+    if (wanted_take_ != attempted_take_) startLoad();
   });
   setDocument(nullptr);
 }
@@ -124,6 +129,7 @@ void TakesPage::setDocument(StudyDocument* document) {
     view_->setFloorY(-document_->snapshot().info.sensor_height_m);
   }
   wanted_take_ = 0;
+  attempted_take_ = 0;
   shown_take_ = 0;
   frames_.clear();
   view_->clear();
@@ -226,6 +232,7 @@ void TakesPage::requestTake(Id take_id) {
 void TakesPage::startLoad() {
   if (!document_ || wanted_take_ == 0) return;
   const Id take_id = wanted_take_;
+  attempted_take_ = take_id;
   const auto path = document_->path();
   loader_->run<LoadedTake>(
       [path, take_id](TaskContext&) {

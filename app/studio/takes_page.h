@@ -76,7 +76,8 @@ class TakesPage : public Page {
   SkeletonView* view_;
   Timeline* timeline_;
   BackgroundTask* loader_;
-  Id wanted_take_ = 0;
+  Id wanted_take_ = 0;     // the selection
+  Id attempted_take_ = 0;  // the last one a load was started for
   Id shown_take_ = 0;
   std::vector<Frame> frames_;
 };

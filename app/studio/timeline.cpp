@@ -88,8 +88,7 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent) {
   forward10_ = makeButton(QStringLiteral("≫"), tr("Forward 10 frames (Shift+Right)"), this);
   slider_ = new MarkerSlider(this);
   label_ = new QLabel(this);
-  label_->setMinimumWidth(
-      label_->fontMetrics().horizontalAdvance("frame 00000 / 00000   0000.00 s"));
+  label_->setMinimumWidth(label_->fontMetrics().horizontalAdvance("frame 0000 / 0000   000.00 s"));
   for (QWidget* w :
        std::initializer_list<QWidget*>{back10_, back1_, play_button_, forward1_, forward10_})
     row->addWidget(w);

@@ -26,13 +26,13 @@ Pose standing(const Layout& layout, float x, float facing, int frame, bool is_a)
   set("ElbowLeft", x, 0.22f, z - 0.2f * f, is_a ? JointState::Tracked : JointState::Inferred);
   set("WristLeft", x, 0.0f, z - 0.2f * f);
   set("HandLeft", x, -0.06f, z - 0.2f * f);
-  set("HandTipLeft", x, -0.12f, z - 0.2f * f,
-      is_a ? JointState::NotTracked : JointState::Tracked);
+  set("HandTipLeft", x, -0.12f, z - 0.2f * f, is_a ? JointState::NotTracked : JointState::Tracked);
   set("ThumbLeft", x, -0.08f, z - 0.17f * f);
   set("ShoulderRight", x, 0.48f, z + 0.18f * f);
   // The bumping arm: the hand moves to the meeting point and back.
-  const float reach = frame <= kContactFrame ? frame / float(kContactFrame)
-                                             : std::max(0.0f, 1.0f - (frame - kContactFrame) / 15.0f);
+  const float reach = frame <= kContactFrame
+                          ? frame / float(kContactFrame)
+                          : std::max(0.0f, 1.0f - (frame - kContactFrame) / 15.0f);
   const float hx = x + (0.0f - x) * reach;
   const float hy = 0.0f + 0.3f * reach;
   const float hz = z + 0.2f * f * (1.0f - reach);  // both right hands meet between the two

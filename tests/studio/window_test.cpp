@@ -26,6 +26,7 @@
 #include "app/studio/take_model.h"
 #include "app/studio/takes_page.h"
 #include "app/studio/timeline.h"
+#include "dataset/plan.h"
 #include "tests/studio/pixels.h"
 #include "tests/studio/study_fixture.h"
 
@@ -84,8 +85,7 @@ void WindowTest::participantsPageShowsTheStudysParticipants() {
   QCOMPARE(page->view()->model()->rowCount(), 4);
   QCOMPARE(model->index(0, ParticipantModel::Code).data().toString(), QStringLiteral("P01"));
   QCOMPARE(model->index(0, ParticipantModel::HeightM).data().toString(), QStringLiteral("1.62"));
-  QCOMPARE(model->index(1, ParticipantModel::Handedness).data().toString(),
-           QStringLiteral("left"));
+  QCOMPARE(model->index(1, ParticipantModel::Handedness).data().toString(), QStringLiteral("left"));
   QCOMPARE(model->index(0, ParticipantModel::ConsentDate).data().toString(),
            QStringLiteral("2026-11-02"));
   QCOMPARE(model->index(3, ParticipantModel::ConsentDate).data().toString(),
@@ -112,10 +112,8 @@ void WindowTest::gridPageShowsCountsPerStatusHandsAndHeight() {
   QCOMPARE(cell(0, 5).data(GridModel::StatusRole).toInt(), int(CellStatus::Rejected));
   QCOMPARE(cell(1, 13).data(GridModel::StatusRole).toInt(), int(CellStatus::Recorded));
   QCOMPARE(cell(0, 2).data(GridModel::StatusRole).toInt(), int(CellStatus::Pending));
-  QCOMPARE(cell(0, 0).data(Qt::BackgroundRole).value<QColor>(),
-           statusColor(CellStatus::Accepted));
-  QCOMPARE(cell(0, 5).data(Qt::BackgroundRole).value<QColor>(),
-           statusColor(CellStatus::Rejected));
+  QCOMPARE(cell(0, 0).data(Qt::BackgroundRole).value<QColor>(), statusColor(CellStatus::Accepted));
+  QCOMPARE(cell(0, 5).data(Qt::BackgroundRole).value<QColor>(), statusColor(CellStatus::Rejected));
 
   GridTotalsModel* totals = page->totalsModel();
   QCOMPARE(totals->rowCount(), 5 + 3 + 1);
@@ -143,6 +141,42 @@ void WindowTest::gridPageShowsCountsPerStatusHandsAndHeight() {
   QCOMPARE(total(middle, GridTotalsModel::Takes), 3);
   QCOMPARE(total(low, GridTotalsModel::Rejected), 1);
   QCOMPARE(total(low, GridTotalsModel::Pending), 9);
+}
+
+void WindowTest::gridPageShowsAPlanWrittenByTheDatasetPlanner() {
+  const std::filesystem::path path = fixture_->path.parent_path() / "planned.pairlab";
+  {
+    Study study = Study::create(path, {});
+    std::vector<Id> ids;
+    for (int i = 0; i < 5; ++i) {
+      Participant p;
+      p.code = "S" + std::to_string(i + 1);
+      ids.push_back(study.add_participant(p));
+    }
+    PlanRule rule;
+    rule.participants = 5;
+    rule.pairing = PairingRule::Ring;
+    rule.repetitions = 2;
+    rule.total = 100;  // fewer than 5 x 15 x 2: the planner balances the first 100
+    write_plan(study, ids, rule);
+  }
+  QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
+  window_->openStudy(QString::fromStdString(path.string()));
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
+  auto* page = window_->page<GridPage>("grid");
+  QCOMPARE(page->gridModel()->rowCount(), 5);  // ring: S1–S2 ... S5–S1
+  QCOMPARE(page->gridModel()->headerData(4, Qt::Vertical).toString(), QStringLiteral("S5–S1"));
+  GridTotalsModel* totals = page->totalsModel();
+  QCOMPARE(totals->index(8, GridTotalsModel::Cells).data().toInt(), 100);
+  QCOMPARE(totals->index(8, GridTotalsModel::Pending).data().toInt(), 100);
+  QCOMPARE(totals->index(8, GridTotalsModel::Takes).data().toInt(), 0);
+  int by_hands = 0;
+  for (int row = 0; row < 5; ++row) {
+    const int cells = totals->index(row, GridTotalsModel::Cells).data().toInt();
+    QCOMPARE(cells, 20);  // balanced over the hand combinations
+    by_hands += cells;
+  }
+  QCOMPARE(by_hands, 100);
 }
 
 void WindowTest::takesPageListsTakesAndFilters() {
@@ -349,14 +383,14 @@ void WindowTest::screenshotWritesThePngOfTheTakesPage() {
   ScreenshotOptions options;
   options.output = QString::fromStdString((fixture_->path.parent_path() / "shot.png").string());
   options.study = QString::fromStdString(fixture_->path.string());
-  options.size = QSize(1000, 640);
+  options.size = QSize(1100, 700);
   QCOMPARE(takeScreenshot(window, options), QString());
   QCOMPARE(window.currentPageId(), QStringLiteral("takes"));
   auto* page = window.page<TakesPage>("takes");
   QCOMPARE(page->timeline()->frame(), kContactFrame);  // the contact marker of the first take
   QImage image(options.output);
   QVERIFY(!image.isNull());
-  QCOMPARE(image.size(), QSize(1000, 640));
+  QCOMPARE(image.size(), QSize(1100, 700));
   using V = SkeletonView;
   QVERIFY(pixels_of(image, V::color(V::Set::Primary, V::Person::A)) > 40);
 

@@ -17,6 +17,7 @@ class WindowTest : public QObject {
   void cleanup();
   void participantsPageShowsTheStudysParticipants();
   void gridPageShowsCountsPerStatusHandsAndHeight();
+  void gridPageShowsAPlanWrittenByTheDatasetPlanner();
   void takesPageListsTakesAndFilters();
   void takesPageViewerDrawsBothPersonsOfTheSelectedTake();
   void steppingTheTimelineChangesFrameAndPicture();
