@@ -27,19 +27,20 @@ GridPage::GridPage(QWidget* parent) : Page(parent) {
   grid_view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   grid_view_->setSelectionMode(QAbstractItemView::NoSelection);
   grid_view_->horizontalHeader()->setSectionResizeMode(QHeaderView::Fixed);
-  grid_view_->horizontalHeader()->setDefaultSectionSize(52);
+  grid_view_->horizontalHeader()->setDefaultSectionSize(46);
   grid_view_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
   grid_view_->verticalHeader()->setDefaultSectionSize(22);
   totals_view_ = new QTableView(this);
   totals_view_->setModel(totals_);
   totals_view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   totals_view_->setSelectionMode(QAbstractItemView::NoSelection);
-  totals_view_->horizontalHeader()->setDefaultSectionSize(64);
+  totals_view_->horizontalHeader()->setDefaultSectionSize(62);
+  totals_view_->setFixedWidth(440);  // its labels and six columns; the rest goes to the grid
   totals_view_->verticalHeader()->setDefaultSectionSize(22);
   caption_ = new QLabel(this);
 
   auto* legend = new QHBoxLayout;
-  legend->addWidget(new QLabel(tr("Cell colour: least finished repetition; number: takes."), this));
+  legend->addWidget(new QLabel(tr("Cell colour: most urgent repetition; number: takes."), this));
   for (CellStatus s :
        {CellStatus::Pending, CellStatus::Recorded, CellStatus::Accepted, CellStatus::Rejected})
     legend->addWidget(legendItem(s, this));
@@ -49,8 +50,8 @@ GridPage::GridPage(QWidget* parent) : Page(parent) {
   right->addWidget(new QLabel(tr("Totals (plan cells by status)"), this));
   right->addWidget(totals_view_, 1);
   auto* body = new QHBoxLayout;
-  body->addWidget(grid_view_, 3);
-  body->addLayout(right, 2);
+  body->addWidget(grid_view_, 1);
+  body->addLayout(right, 0);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(caption_);
   layout->addLayout(legend);

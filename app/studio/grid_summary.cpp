@@ -32,7 +32,7 @@ void StatusCounts::add(const StatusCounts& other) {
 }
 
 CellStatus GridCell::shown_status() const {
-  for (CellStatus s : {CellStatus::Rejected, CellStatus::Pending, CellStatus::Recorded}) {
+  for (CellStatus s : {CellStatus::Rejected, CellStatus::Recorded, CellStatus::Pending}) {
     if (counts.of(s) > 0) return s;
   }
   return counts.of(CellStatus::Accepted) > 0 ? CellStatus::Accepted : CellStatus::Pending;

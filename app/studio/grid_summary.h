@@ -24,8 +24,9 @@ struct GridCell {
   StatusCounts counts;
   std::vector<Id> plan_cell_ids;  // repetitions, in plan order
   bool planned() const { return !plan_cell_ids.empty(); }
-  // The colour of the cell: its least finished repetition, in the order
-  // rejected (needs a retake) > pending > recorded (needs review) > accepted.
+  // The colour of the cell: the most urgent work among its repetitions, in the order
+  // rejected (needs a retake) > recorded (needs review) > pending (needs recording) >
+  // accepted (done), so a cell is green only when every repetition is accepted.
   CellStatus shown_status() const;
 };
 

@@ -102,6 +102,7 @@ TakesPage::TakesPage(QWidget* parent) : Page(parent) {
   splitter->addWidget(right);
   splitter->setStretchFactor(0, 2);
   splitter->setStretchFactor(1, 3);
+  splitter->setSizes({400, 600});  // the viewer gets the larger part, whatever the table wants
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(splitter);
 
