@@ -26,6 +26,7 @@
 #include "app/studio/take_model.h"
 #include "app/studio/takes_page.h"
 #include "app/studio/timeline.h"
+#include "capture/sim/performer.h"
 #include "dataset/plan.h"
 #include "tests/studio/pixels.h"
 #include "tests/studio/study_fixture.h"
@@ -177,6 +178,69 @@ void WindowTest::gridPageShowsAPlanWrittenByTheDatasetPlanner() {
     by_hands += cells;
   }
   QCOMPARE(by_hands, 100);
+}
+
+void WindowTest::paperPlanWithSimulatedTakesShowsItsNumbers() {
+  // The demo study's shape: the paper's 22 participants and 636-cell plan, with the first 15
+  // cells (one per condition, the planner balances every prefix) recorded by the simulator.
+  const std::filesystem::path path = fixture_->path.parent_path() / "paper.pairlab";
+  constexpr int kRecorded = 15;
+  {
+    Study study = Study::create(path, {});
+    std::vector<Id> ids;
+    for (int i = 0; i < 22; ++i) {
+      Participant p;
+      p.code = (i < 9 ? "P0" : "P") + std::to_string(i + 1);
+      p.height_m = 1.55 + 0.017 * i;
+      ids.push_back(study.add_participant(p));
+    }
+    write_plan(study, ids, PlanRule{});
+    const auto cells = study.plan_cells();
+    for (int i = 0; i < kRecorded; ++i) {
+      const PlanCell& cell = cells[i];
+      const Pairing pairing = study.pairing(cell.pairing_id);
+      const Condition condition = study.condition(cell.condition_id);
+      const Participant a = study.participant(pairing.participant_a);
+      const Participant b = study.participant(pairing.participant_b);
+      const auto simulated =
+          sim::simulate_cell(a, b, condition.hands, condition.height, cell.repetition, 1);
+      Take take;
+      take.key = "sim-" + std::to_string(i);
+      take.plan_cell_id = cell.id;
+      take.participant_a = a.id;
+      take.participant_b = b.id;
+      take.hands = condition.hands;
+      take.height = condition.height;
+      const Id id = study.add_take(take, simulated.frames);
+      Annotation truth = sim::truth_annotation(simulated);
+      truth.take_id = id;
+      study.add_annotation(truth, true);
+      study.set_cell_status(cell.id, CellStatus::Recorded);
+    }
+  }
+  QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
+  window_->openStudy(QString::fromStdString(path.string()));
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
+  QCOMPARE(window_->page<ParticipantsPage>("participants")->model()->rowCount(), 22);
+  auto* grid = window_->page<GridPage>("grid");
+  QCOMPARE(grid->gridModel()->rowCount(), 22);
+  QCOMPARE(grid->gridModel()->columnCount(), 15);
+  GridTotalsModel* totals = grid->totalsModel();
+  QCOMPARE(totals->index(8, GridTotalsModel::Cells).data().toInt(), 636);
+  QCOMPARE(totals->index(8, GridTotalsModel::Recorded).data().toInt(), kRecorded);
+  QCOMPARE(totals->index(8, GridTotalsModel::Pending).data().toInt(), 636 - kRecorded);
+  for (int row = 0; row < 5; ++row)  // 3 recorded cells per hand combination
+    QCOMPARE(totals->index(row, GridTotalsModel::Recorded).data().toInt(), 3);
+  for (int row = 5; row < 8; ++row)  // 5 per height
+    QCOMPARE(totals->index(row, GridTotalsModel::Takes).data().toInt(), 5);
+  auto* takes = window_->page<TakesPage>("takes");
+  QCOMPARE(takes->filterModel()->rowCount(), kRecorded);
+  QTRY_VERIFY_WITH_TIMEOUT(takes->shownTakeId() != 0 && !takes->loading(), kWaitMs);
+  QCOMPARE(takes->timeline()->markers().size(), std::size_t{1});  // the simulator's contact
+  const QImage image = takes->skeletonView()->render({640, 480});
+  using V = SkeletonView;
+  QVERIFY(pixels_of(image, V::color(V::Set::Primary, V::Person::A)) > 40);
+  QVERIFY(pixels_of(image, V::color(V::Set::Primary, V::Person::B)) > 40);
 }
 
 void WindowTest::takesPageListsTakesAndFilters() {

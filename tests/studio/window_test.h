@@ -18,6 +18,7 @@ class WindowTest : public QObject {
   void participantsPageShowsTheStudysParticipants();
   void gridPageShowsCountsPerStatusHandsAndHeight();
   void gridPageShowsAPlanWrittenByTheDatasetPlanner();
+  void paperPlanWithSimulatedTakesShowsItsNumbers();
   void takesPageListsTakesAndFilters();
   void takesPageViewerDrawsBothPersonsOfTheSelectedTake();
   void steppingTheTimelineChangesFrameAndPicture();
