@@ -32,7 +32,7 @@ QComboBox* filterBox(QWidget* parent) {
   return box;
 }
 
-// Index of `value` in a combo whose items carry it as data; 0 ("any") when absent.
+// The value a filter combo stands at; empty for its first entry, "any" (which carries no data).
 template <typename T>
 std::optional<T> chosen(const QComboBox* box) {
   const QVariant v = box->currentData();
