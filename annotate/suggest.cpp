@@ -1,0 +1,265 @@
+#include "annotate/suggest.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "annotate/signal.h"
+
+namespace pairlab::annotate {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+int hand_joint(const Layout& layout, Hand hand) {
+  return hand == Hand::Left ? layout.hand_left : layout.hand_right;
+}
+
+double joint_weight(const Pose& pose, int joint, double inferred_weight) {
+  if (joint < 0 || joint >= pose.joint_count()) return 0.0;
+  switch (pose.state[joint]) {
+    case JointState::Tracked:
+      return 1.0;
+    case JointState::Inferred:
+      return inferred_weight;
+    case JointState::NotTracked:
+      break;
+  }
+  return 0.0;
+}
+
+// The point between the shoulders: where a person's reach is measured from.
+int chest_joint(const Layout& layout) {
+  for (const char* name : {"SpineShoulder", "Neck", "SpineMid", "Torso"}) {
+    const int j = layout.index_of(name);
+    if (j >= 0) return j;
+  }
+  return layout.root;
+}
+
+double clamp01(double x) {
+  return std::clamp(std::isfinite(x) ? x : 0.0, 0.0, 1.0);
+}
+
+double median_of(std::vector<double> values) {
+  std::erase_if(values, [](double v) { return !std::isfinite(v); });
+  if (values.empty()) return kNaN;
+  const auto mid = values.begin() + static_cast<long>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+
+const Pose& pose_a(const Frame& f) {
+  return f.a;
+}
+const Pose& pose_b(const Frame& f) {
+  return f.b;
+}
+
+// Forward reach of `hand` of the person picked by `self` toward the other person, per frame.
+std::vector<double> reach(const Layout& layout, const std::vector<Frame>& frames,
+                          const Pose& (*self)(const Frame&), const Pose& (*other)(const Frame&),
+                          Hand hand) {
+  const int chest = chest_joint(layout);
+  const int h = hand_joint(layout, hand);
+  std::vector<double> out(frames.size(), kNaN);
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const Pose& me = self(frames[f]);
+    const Pose& partner = other(frames[f]);
+    if (!me.known(chest) || !me.known(h) || !partner.known(chest)) continue;
+    Eigen::Vector3f toward = partner.position.col(chest) - me.position.col(chest);
+    toward.y() = 0.0f;  // reach is horizontal: people differ in height
+    const float norm = toward.norm();
+    if (norm < 1e-3f) continue;
+    out[f] = static_cast<double>((me.position.col(h) - me.position.col(chest)).dot(toward / norm));
+  }
+  return out;
+}
+
+std::vector<double> smooth_series(const std::vector<double>& raw, const std::vector<double>& weight,
+                                  const SuggestOptions& options) {
+  const auto median = weighted_median(raw, weight, options.median_half_window);
+  return local_polynomial(median, weight, options.fit_half_window, 2);
+}
+
+HandSuggestion decide_hand(const HandEvidence& left, const HandEvidence& right,
+                           const SuggestOptions& options) {
+  HandSuggestion out;
+  out.left = left;
+  out.right = right;
+  if (!left.seen && !right.seen) {
+    out.confidence = 0.0;
+    return out;
+  }
+  if (left.seen != right.seen) {
+    out.hand = left.seen ? Hand::Left : Hand::Right;
+    out.confidence = 0.3;
+    return out;
+  }
+  const bool left_touches = left.distance_m <= options.touch_distance_m;
+  const bool right_touches = right.distance_m <= options.touch_distance_m;
+  const double strong = std::max(left.travel_m, right.travel_m);
+  const double weak = std::min(left.travel_m, right.travel_m);
+  const Hand stronger = left.travel_m >= right.travel_m ? Hand::Left : Hand::Right;
+  if (strong < 0.05) {
+    // Nobody reached: fall back on which hand ended closest to the partner.
+    out.hand = left.distance_m <= right.distance_m ? Hand::Left : Hand::Right;
+    out.confidence = 0.2;
+    return out;
+  }
+  const double ratio = std::max(0.0, weak) / strong;
+  if (ratio >= options.both_ratio && left_touches && right_touches) {
+    out.hand = Hand::Both;
+    out.confidence = clamp01(0.5 + (ratio - options.both_ratio) / (1.0 - options.both_ratio));
+    return out;
+  }
+  out.hand = stronger;
+  const bool stronger_touches = stronger == Hand::Left ? left_touches : right_touches;
+  const bool other_touches = stronger == Hand::Left ? right_touches : left_touches;
+  if (!stronger_touches && other_touches) {
+    out.hand = stronger == Hand::Left ? Hand::Right : Hand::Left;
+    out.confidence = 0.3;
+    return out;
+  }
+  out.confidence = clamp01(0.5 + (options.both_ratio - ratio) / options.both_ratio);
+  if (!stronger_touches) out.confidence *= 0.5;
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> hand_distance(const Layout& layout, const std::vector<Frame>& frames,
+                                  Hand hand_a, Hand hand_b, const SuggestOptions& options) {
+  const int ja = hand_joint(layout, hand_a);
+  const int jb = hand_joint(layout, hand_b);
+  std::vector<double> raw(frames.size(), kNaN);
+  std::vector<double> weight(frames.size(), 0.0);
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const double w = joint_weight(frames[f].a, ja, options.inferred_weight) *
+                     joint_weight(frames[f].b, jb, options.inferred_weight);
+    if (w <= 0.0) continue;
+    weight[f] = w;
+    raw[f] =
+        static_cast<double>((frames[f].a.position.col(ja) - frames[f].b.position.col(jb)).norm());
+  }
+  return smooth_series(raw, weight, options);
+}
+
+Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
+                   const SuggestOptions& options) {
+  Suggestion out;
+  const int n = static_cast<int>(frames.size());
+  out.distance_m.assign(frames.size(), kNaN);
+  if (n == 0) return out;
+
+  // Cleaned distance of every hand pair; [a hand][b hand], Left = 0, Right = 1.
+  std::vector<double> pair[2][2];
+  for (int i = 0; i < 2; ++i) {
+    for (int k = 0; k < 2; ++k) {
+      pair[i][k] = hand_distance(layout, frames, i == 0 ? Hand::Left : Hand::Right,
+                                 k == 0 ? Hand::Left : Hand::Right, options);
+    }
+  }
+  for (int f = 0; f < n; ++f) {
+    for (int i = 0; i < 2; ++i) {
+      for (int k = 0; k < 2; ++k) {
+        const double d = pair[i][k][f];
+        if (std::isfinite(d) && !(out.distance_m[f] <= d)) out.distance_m[f] = d;
+      }
+    }
+  }
+  int best = -1;
+  for (int f = 0; f < n; ++f) {
+    if (std::isfinite(out.distance_m[f]) && (best < 0 || out.distance_m[f] < out.distance_m[best]))
+      best = f;
+  }
+  if (best < 0) return out;
+
+  const double minimum = out.distance_m[best];
+  int lo = best;
+  int hi = best;
+  while (lo > 0 && out.distance_m[lo - 1] <= minimum + options.plateau_m) --lo;
+  while (hi < n - 1 && out.distance_m[hi + 1] <= minimum + options.plateau_m) ++hi;
+  const int contact = (lo + hi) / 2;
+
+  // Confidence: data around contact, a clear dip below the rest of the take, hands that meet.
+  int known_near = 0;
+  const int near = 5;
+  for (int f = std::max(0, contact - near); f <= std::min(n - 1, contact + near); ++f) {
+    const Pose& a = frames[f].a;
+    const Pose& b = frames[f].b;
+    const bool a_hand = a.known(layout.hand_left) || a.known(layout.hand_right);
+    const bool b_hand = b.known(layout.hand_left) || b.known(layout.hand_right);
+    if (a_hand && b_hand) ++known_near;
+  }
+  const double coverage = clamp01(static_cast<double>(known_near) / (2 * near + 1) / 0.8);
+  const double depth = clamp01((median_of(out.distance_m) - minimum) / 0.2);
+  const double closeness = clamp01(1.0 - (minimum - 0.10) / 0.20);
+  out.contact = ContactSuggestion{frames[contact].index, out.distance_m[contact],
+                                  coverage * depth * closeness};
+
+  // Hands: evidence of each hand of each person around contact.
+  auto evidence = [&](const Pose& (*self)(const Frame&), const Pose& (*other)(const Frame&),
+                      Hand hand, bool person_a) {
+    HandEvidence e;
+    const auto r = reach(layout, frames, self, other, hand);
+    const int w = options.hand_window;
+    std::vector<double> at_contact;
+    double nearest = std::numeric_limits<double>::infinity();
+    const int mine = hand == Hand::Left ? 0 : 1;
+    for (int f = std::max(0, contact - w); f <= std::min(n - 1, contact + w); ++f) {
+      at_contact.push_back(r[f]);
+      for (int k = 0; k < 2; ++k) {
+        const double d = person_a ? pair[mine][k][f] : pair[k][mine][f];
+        if (std::isfinite(d)) nearest = std::min(nearest, d);
+      }
+    }
+    std::vector<double> at_start;
+    for (int f = 0; f < n && at_start.size() < 10; ++f) {
+      if (std::isfinite(r[f])) at_start.push_back(r[f]);
+    }
+    e.reach_m = median_of(at_contact);
+    const double start = median_of(at_start);
+    e.seen = std::isfinite(e.reach_m) && std::isfinite(nearest);
+    e.travel_m = std::isfinite(start) ? e.reach_m - start : e.reach_m;
+    e.distance_m = nearest;
+    if (!e.seen) e = HandEvidence{};
+    return e;
+  };
+  out.hand_a = decide_hand(evidence(pose_a, pose_b, Hand::Left, true),
+                           evidence(pose_a, pose_b, Hand::Right, true), options);
+  out.hand_b = decide_hand(evidence(pose_b, pose_a, Hand::Left, false),
+                           evidence(pose_b, pose_a, Hand::Right, false), options);
+  return out;
+}
+
+Annotation suggestion_annotation(Id take_id, const Suggestion& suggestion) {
+  Annotation a;
+  a.take_id = take_id;
+  a.annotator = kSuggestionAnnotator;
+  double confidence = 1.0;
+  char note[160];
+  double c_contact = 0.0, c_a = 0.0, c_b = 0.0;
+  if (suggestion.contact) {
+    a.contact_frame = suggestion.contact->frame;
+    c_contact = suggestion.contact->confidence;
+  }
+  if (suggestion.hand_a) {
+    a.hand_a = suggestion.hand_a->hand;
+    c_a = suggestion.hand_a->confidence;
+  }
+  if (suggestion.hand_b) {
+    a.hand_b = suggestion.hand_b->hand;
+    c_b = suggestion.hand_b->confidence;
+  }
+  confidence = std::min({c_contact, c_a, c_b});
+  std::snprintf(note, sizeof note, "confidence: contact %.2f, hand A %.2f, hand B %.2f", c_contact,
+                c_a, c_b);
+  a.confidence = confidence;
+  a.note = note;
+  return a;
+}
+
+}  // namespace pairlab::annotate

@@ -1,0 +1,80 @@
+// Suggestions for a take: the contact frame and the hand each person used, each with a
+// confidence in [0, 1]. The contact frame follows the paper (METHOD.md, metric 3): the frame
+// where the two persons' hands are closest. Raw Kinect hands jitter by a few centimetres and
+// drop out, so the distance of every hand pair is cleaned before the minimum is taken:
+//   1. per frame the distance of each (hand of A, hand of B) pair, weighted 1 when both hands
+//      are tracked, `inferred_weight` when one is inferred, 0 (missing) when one is untracked;
+//   2. a weighted median over +-median_half_window frames removes single-frame glitches;
+//   3. a weighted local quadratic fit over +-fit_half_window frames (Savitzky-Golay with gaps)
+//      removes jitter and bridges short losses;
+//   4. the contact frame is the minimum of the closest pair, refined to the middle of the
+//      frames within `plateau_m` of that minimum (fists that rest together form a plateau).
+// The hand of a person is the one that reached toward the partner: its forward reach (along
+// the line between the two persons' shoulders) at contact and its distance to the partner's
+// nearest hand there. Both hands (B) when the weaker hand reaches at least `both_ratio` of
+// the stronger one and is close to the partner too.
+// Frames and the reported contact frame use Frame::index (the take's original numbering).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dataset/layout.h"
+#include "dataset/pose.h"
+#include "dataset/types.h"
+
+namespace pairlab::annotate {
+
+struct SuggestOptions {
+  double inferred_weight = 0.3;
+  int median_half_window = 2;
+  int fit_half_window = 3;
+  double plateau_m = 0.005;
+  // Half-width, in frames, of the window around contact that the hand decision looks at.
+  int hand_window = 3;
+  double both_ratio = 0.55;
+  // A hand farther than this from the partner's nearest hand at contact did not touch.
+  double touch_distance_m = 0.25;
+};
+
+struct ContactSuggestion {
+  int frame = 0;            // Frame::index
+  double distance_m = 0.0;  // cleaned hand-to-hand distance at that frame
+  double confidence = 0.0;  // 0..1
+};
+
+struct HandEvidence {
+  double reach_m = 0.0;     // forward reach toward the partner at contact
+  double travel_m = 0.0;    // reach at contact minus reach at the take's start
+  double distance_m = 0.0;  // to the partner's nearest hand around contact
+  bool seen = false;        // the hand had data around contact
+};
+
+struct HandSuggestion {
+  Hand hand = Hand::Right;
+  double confidence = 0.0;
+  HandEvidence left;
+  HandEvidence right;
+};
+
+struct Suggestion {
+  std::optional<ContactSuggestion> contact;  // empty when no frame has both persons' hands
+  std::optional<HandSuggestion> hand_a;
+  std::optional<HandSuggestion> hand_b;
+  // The cleaned distance of the closest hand pair per frame (NaN where unknown), for plots.
+  std::vector<double> distance_m;
+};
+
+// Cleaned distance between one hand of A and one hand of B, per frame (NaN where unknown).
+std::vector<double> hand_distance(const Layout& layout, const std::vector<Frame>& frames,
+                                  Hand hand_a, Hand hand_b, const SuggestOptions& options = {});
+
+Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
+                   const SuggestOptions& options = {});
+
+// The suggestion as an annotation under the reserved annotator "suggested". Its confidence is
+// the lowest of the three; the note spells out each one.
+Annotation suggestion_annotation(Id take_id, const Suggestion& suggestion);
+
+}  // namespace pairlab::annotate
