@@ -128,6 +128,28 @@ HandSuggestion decide_hand(const HandEvidence& left, const HandEvidence& right,
   return out;
 }
 
+std::vector<double> named_distance(const std::vector<double> (&pair)[2][2], Hand a, Hand b) {
+  const std::size_t n = pair[0][0].size();
+  std::vector<double> out(n, kNaN);
+  auto side = [](Hand h) { return h == Hand::Left ? 0 : 1; };
+  for (std::size_t f = 0; f < n; ++f) {
+    if (a == Hand::Both && b == Hand::Both) {
+      const double x = pair[0][1][f];
+      const double y = pair[1][0][f];
+      out[f] = std::isfinite(x) && std::isfinite(y) ? 0.5 * (x + y) : (std::isfinite(x) ? x : y);
+    } else if (a == Hand::Both || b == Hand::Both) {
+      // One person used both hands, the other one: whichever of the pair is closer.
+      for (int k = 0; k < 2; ++k) {
+        const double v = a == Hand::Both ? pair[k][side(b)][f] : pair[side(a)][k][f];
+        if (std::isfinite(v) && !(out[f] <= v)) out[f] = v;
+      }
+    } else {
+      out[f] = pair[side(a)][side(b)][f];
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<double> hand_distance(const Layout& layout, const std::vector<Frame>& frames,
@@ -177,35 +199,15 @@ Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
   }
   if (best < 0) return out;
 
-  const double minimum = out.distance_m[best];
-  int lo = best;
-  int hi = best;
-  while (lo > 0 && out.distance_m[lo - 1] <= minimum + options.plateau_m) --lo;
-  while (hi < n - 1 && out.distance_m[hi + 1] <= minimum + options.plateau_m) ++hi;
-  const int contact = (lo + hi) / 2;
-
-  // Confidence: data around contact, a clear dip below the rest of the take, hands that meet.
-  int known_near = 0;
-  const int near = 5;
-  for (int f = std::max(0, contact - near); f <= std::min(n - 1, contact + near); ++f) {
-    const Pose& a = frames[f].a;
-    const Pose& b = frames[f].b;
-    const bool a_hand = a.known(layout.hand_left) || a.known(layout.hand_right);
-    const bool b_hand = b.known(layout.hand_left) || b.known(layout.hand_right);
-    if (a_hand && b_hand) ++known_near;
-  }
-  const double coverage = clamp01(static_cast<double>(known_near) / (2 * near + 1) / 0.8);
-  const double depth = clamp01((median_of(out.distance_m) - minimum) / 0.2);
-  const double closeness = clamp01(1.0 - (minimum - 0.10) / 0.20);
-  out.contact = ContactSuggestion{frames[contact].index, out.distance_m[contact],
-                                  coverage * depth * closeness};
-
+  // A first estimate from the closest pair of any hands, good enough to judge the hands.
+  const int rough = best;
   // Hands: evidence of each hand of each person around contact.
   auto evidence = [&](const Pose& (*self)(const Frame&), const Pose& (*other)(const Frame&),
                       Hand hand, bool person_a) {
     HandEvidence e;
     const auto r = reach(layout, frames, self, other, hand);
     const int w = options.hand_window;
+    const int contact = rough;
     std::vector<double> at_contact;
     double nearest = std::numeric_limits<double>::infinity();
     const int mine = hand == Hand::Left ? 0 : 1;
@@ -232,6 +234,43 @@ Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
                            evidence(pose_a, pose_b, Hand::Right, true), options);
   out.hand_b = decide_hand(evidence(pose_b, pose_a, Hand::Left, false),
                            evidence(pose_b, pose_a, Hand::Right, false), options);
+
+  // The contact frame proper, on the distance of the hands just decided (the paper's "hand"
+  // of the clip; both hands: the mean of the two crossing pairs, A's left with B's right and
+  // A's right with B's left).
+  const std::vector<double> named = named_distance(pair, out.hand_a->hand, out.hand_b->hand);
+  best = -1;
+  for (int f = std::max(0, rough - options.refine_window);
+       f <= std::min(n - 1, rough + options.refine_window); ++f) {
+    if (std::isfinite(named[f]) && (best < 0 || named[f] < named[best])) best = f;
+  }
+  if (best < 0) best = rough;
+  const std::vector<double>& d = std::isfinite(named[best]) ? named : out.distance_m;
+  const double minimum = d[best];
+  // Fists arrive fast and then rest or recoil slowly, so after contact the distance stays
+  // within jitter of its minimum for several frames: the first arrival near the minimum marks
+  // the contact, not the (noise-driven) lowest point of the rest.
+  int contact = best;
+  while (contact > 0 && std::isfinite(d[contact - 1]) &&
+         d[contact - 1] <= minimum + options.arrival_m) {
+    --contact;
+  }
+  // Confidence: data around contact, a clear dip below the rest of the take, hands that meet.
+  int known_near = 0;
+  const int near = 5;
+  for (int f = std::max(0, contact - near); f <= std::min(n - 1, contact + near); ++f) {
+    const Pose& a = frames[f].a;
+    const Pose& b = frames[f].b;
+    const bool a_hand = a.known(layout.hand_left) || a.known(layout.hand_right);
+    const bool b_hand = b.known(layout.hand_left) || b.known(layout.hand_right);
+    if (a_hand && b_hand) ++known_near;
+  }
+  const double coverage = clamp01(static_cast<double>(known_near) / (2 * near + 1) / 0.8);
+  const double depth = clamp01((median_of(out.distance_m) - minimum) / 0.2);
+  const double closeness = clamp01(1.0 - (minimum - 0.10) / 0.20);
+  out.contact = ContactSuggestion{frames[contact].index, out.distance_m[contact],
+                                  coverage * depth * closeness};
+
   return out;
 }
 

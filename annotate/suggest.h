@@ -7,12 +7,17 @@
 //   2. a weighted median over +-median_half_window frames removes single-frame glitches;
 //   3. a weighted local quadratic fit over +-fit_half_window frames (Savitzky-Golay with gaps)
 //      removes jitter and bridges short losses;
-//   4. the contact frame is the minimum of the closest pair, refined to the middle of the
-//      frames within `plateau_m` of that minimum (fists that rest together form a plateau).
-// The hand of a person is the one that reached toward the partner: its forward reach (along
-// the line between the two persons' shoulders) at contact and its distance to the partner's
-// nearest hand there. Both hands (B) when the weaker hand reaches at least `both_ratio` of
-// the stronger one and is close to the partner too.
+//   4. a first estimate is the minimum of the closest pair of any two hands;
+//   5. the hand of each person is decided there (below);
+//   6. the contact frame is found on the decided hands' distance (both hands: the mean of the
+//      two crossing pairs, as the metrics define it): its minimum, then moved back to the
+//      first frame of the final approach within `arrival_m` of that minimum. Fists arrive
+//      fast and then rest or recoil slowly, so the lowest point of the rest is decided by
+//      jitter while the arrival is sharp.
+// The hand of a person is the one that reached toward the partner: its forward travel (along
+// the horizontal line between the two persons' chests) from the take's start to contact, and
+// its distance to the partner's nearest hand there. Both hands (B) when the weaker hand
+// travels at least `both_ratio` as far as the stronger one and both come close to the partner.
 // Frames and the reported contact frame use Frame::index (the take's original numbering).
 #pragma once
 
@@ -30,7 +35,10 @@ struct SuggestOptions {
   double inferred_weight = 0.3;
   int median_half_window = 2;
   int fit_half_window = 3;
-  double plateau_m = 0.005;
+  // Contact: the first frame of the final approach within this of the minimum distance.
+  double arrival_m = 0.012;
+  // Frames around the first estimate searched on the decided hands' distance.
+  int refine_window = 12;
   // Half-width, in frames, of the window around contact that the hand decision looks at.
   int hand_window = 3;
   double both_ratio = 0.55;
