@@ -268,8 +268,13 @@ Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
   const double coverage = clamp01(static_cast<double>(known_near) / (2 * near + 1) / 0.8);
   const double depth = clamp01((median_of(out.distance_m) - minimum) / 0.2);
   const double closeness = clamp01(1.0 - (minimum - 0.10) / 0.20);
-  out.contact = ContactSuggestion{frames[contact].index, out.distance_m[contact],
-                                  coverage * depth * closeness};
+  // A sharp arrival pins the frame; a slow one (fists meeting almost at rest) leaves the
+  // arrival within jitter over several frames.
+  const int before = std::max(0, contact - 2);
+  const double drop = std::isfinite(d[before]) ? d[before] - d[contact] : 0.0;
+  const double sharpness = clamp01(0.5 + drop / 0.12);
+  out.contact = ContactSuggestion{frames[contact].index, d[contact],
+                                  coverage * depth * closeness * sharpness};
 
   return out;
 }

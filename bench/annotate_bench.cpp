@@ -5,6 +5,7 @@
 // hand_correct (share of persons' hands right), contact_mae (frames).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +25,8 @@ struct Accuracy {
   int hands_correct = 0;
   int hand_correct = 0;
   double abs_error_sum = 0;
+  double confidence_right = 0;  // sums, for the mean contact confidence of right and wrong
+  double confidence_wrong = 0;
 };
 
 std::vector<sim::SimulatedTake> demo_takes(int limit, const sim::NoiseModel& noise = {}) {
@@ -70,6 +73,8 @@ void measure(benchmark::State& state, const std::vector<sim::SimulatedTake>& sam
       const int error = s.contact ? std::abs(s.contact->frame - take.contact_frame) : 1000;
       acc.abs_error_sum += error;
       if (error <= 2) ++acc.contact_within_2;
+      const double confidence = s.contact ? s.contact->confidence : 0.0;
+      (error <= 2 ? acc.confidence_right : acc.confidence_wrong) += confidence;
       const bool a = s.hand_a && s.hand_a->hand == take.hands.a;
       const bool b = s.hand_b && s.hand_b->hand == take.hands.b;
       acc.hand_correct += a + b;
@@ -89,6 +94,9 @@ void measure(benchmark::State& state, const std::vector<sim::SimulatedTake>& sam
   state.counters["hands_correct"] = static_cast<double>(acc.hands_correct) / acc.takes;
   state.counters["hand_correct"] = acc.hand_correct / (2.0 * acc.takes);
   state.counters["contact_mae"] = acc.abs_error_sum / acc.takes;
+  const int wrong = acc.takes - acc.contact_within_2;
+  state.counters["confidence_right"] = acc.confidence_right / std::max(1, acc.contact_within_2);
+  state.counters["confidence_wrong"] = wrong ? acc.confidence_wrong / wrong : 0.0;
   state.SetItemsProcessed(state.iterations() * acc.takes);
 }
 void BM_SuggestionAccuracyOnDemoPlan(benchmark::State& state) {
