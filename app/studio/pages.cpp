@@ -2,6 +2,7 @@
 
 #include <QObject>
 
+#include "app/studio/clips_page.h"
 #include "app/studio/grid_page.h"
 #include "app/studio/participants_page.h"
 #include "app/studio/takes_page.h"
@@ -19,7 +20,8 @@ const std::vector<PageEntry>& registeredPages() {
       {"participants", QObject::tr("Participants"), make<ParticipantsPage>},
       {"grid", QObject::tr("Grid"), make<GridPage>},
       {"takes", QObject::tr("Takes"), make<TakesPage>},
-      // Later pages (one line each): clips, train, session.
+      {"clips", QObject::tr("Clips"), make<ClipsPage>},
+      // Later pages (one line each): train, session.
   };
   return kPages;
 }
