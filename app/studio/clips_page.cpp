@@ -163,8 +163,10 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   for (auto [hand, text] : {std::pair{Hand::Left, "L"}, {Hand::Right, "R"}, {Hand::Both, "B"}}) {
     auto* a = button(text, tr("Hand of A (key %1)").arg(k + 1), this);
     auto* b = button(text, tr("Hand of B (key %1)").arg(k + 7), this);
-    a->setCheckable(true);
-    b->setCheckable(true);
+    for (QPushButton* one : {a, b}) {
+      one->setCheckable(true);
+      one->setMaximumWidth(40);  // one letter: no need for a full button width
+    }
     connect(a, &QPushButton::clicked, this, [this, hand] { setHandA(hand); });
     connect(b, &QPushButton::clicked, this, [this, hand] { setHandB(hand); });
     edits->addWidget(a, 0, 1 + k);
@@ -173,7 +175,9 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
     hand_b_buttons_.push_back(b);
     ++k;
   }
-  auto* flags_row = new QHBoxLayout;
+  // Flags sit beside the hands: the page must fit the window's smallest height.
+  auto* flags_row = edits;
+  int flag_cell = 0;
   for (auto [bit, text, key] : {std::tuple{kFlagTrackingGlitch, "glitch", "G"},
                                 {kFlagOcclusion, "occlusion", "O"},
                                 {kFlagPersonsSwapped, "swapped", "S"},
@@ -182,14 +186,15 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
     auto* f = button(text, tr("Quality flag (key %1)").arg(key), this);
     f->setCheckable(true);
     connect(f, &QPushButton::clicked, this, [this, bit] { toggleFlag(bit); });
-    flags_row->addWidget(f);
+    flags_row->addWidget(f, flag_cell / 3, 5 + flag_cell % 3);
+    ++flag_cell;
     flag_buttons_.push_back(f);
   }
-  auto* actions = new QHBoxLayout;
-  auto* contact = button(tr("Contact here"), tr("Contact frame = current frame (C)"), this);
-  auto* jump = button(tr("Go to suggested"), tr("Jump to the suggested contact (J)"), this);
-  auto* trim_start = button(tr("Trim start"), tr("First frame kept = current frame ([)"), this);
-  auto* trim_end = button(tr("Trim end"), tr("Last frame kept = current frame (])"), this);
+  auto* actions = new QGridLayout;
+  auto* contact = button(tr("Contact"), tr("Contact frame = current frame (C)"), this);
+  auto* jump = button(tr("Suggested"), tr("Jump to the suggested contact (J)"), this);
+  auto* trim_start = button(tr("Trim ["), tr("First frame kept = current frame ([)"), this);
+  auto* trim_end = button(tr("Trim ]"), tr("Last frame kept = current frame (])"), this);
   accept_ = button(tr("Accept"), tr("Accept the take for training (A)"), this);
   reject_ = button(tr("Reject"), tr("Reject the take (X)"), this);
   undo_ = button(tr("Undo"), tr("Undo the last edit (Ctrl+Z)"), this);
@@ -229,8 +234,8 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   right_layout->addWidget(view_, 3);
   right_layout->addWidget(timeline_);
   right_layout->addWidget(plot_, 1);
+  edits->setColumnMinimumWidth(4, 12);
   right_layout->addLayout(edits);
-  right_layout->addLayout(flags_row);
   right_layout->addLayout(actions);
   right_layout->addWidget(edit_state_);
   auto* splitter = new QSplitter(Qt::Horizontal, this);
