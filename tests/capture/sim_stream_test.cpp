@@ -12,7 +12,8 @@ using testing::person;
 using testing::study_people;
 
 TEST(PerformerStream, PlaysTakeAfterTakeWithoutJumps) {
-  PerformerStream stream(study_people()[0], study_people()[1], testing::kStudySeed);
+  PerformerStream stream(study_people()[0], study_people()[1], testing::kStudySeed,
+                         testing::no_noise());
   Frame previous_truth;
   int takes_seen = 1;
   for (int i = 0; i < 800; ++i) {
@@ -40,10 +41,13 @@ TEST(PerformerStream, PlaysTakeAfterTakeWithoutJumps) {
   EXPECT_EQ(takes_seen, stream.takes_started());
   EXPECT_GE(stream.takes_started(), 5);
   EXPECT_EQ(stream.frames_emitted(), 800);
+  EXPECT_EQ(stream.body(0).bone_lengths(),
+            body_of(study_people()[0], testing::kStudySeed).bone_lengths());
 }
 
 TEST(PerformerStream, CyclesThroughTheConditions) {
-  PerformerStream stream(study_people()[3], study_people()[4], testing::kStudySeed);
+  PerformerStream stream(study_people()[3], study_people()[4], testing::kStudySeed,
+                         testing::no_noise());
   std::vector<std::string> seen;
   while (stream.takes_started() <= 16) {
     stream.next();
