@@ -36,7 +36,7 @@ struct SuggestOptions {
   int median_half_window = 2;
   int fit_half_window = 3;
   // Contact: the first frame of the final approach within this of the minimum distance.
-  double arrival_m = 0.012;
+  double arrival_m = 0.008;
   // Frames around the first estimate searched on the decided hands' distance.
   int refine_window = 12;
   // Half-width, in frames, of the window around contact that the hand decision looks at.
