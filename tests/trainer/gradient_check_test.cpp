@@ -1,0 +1,122 @@
+// Analytic gradients against central finite differences, in double precision so the check can
+// be tight (relative error ~1e-6) rather than a loose float tolerance.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "trainer/loss.h"
+#include "trainer/sequence_net.h"
+
+namespace pairlab::trainer {
+namespace {
+
+using Md = Mat<double>;
+using Vd = Vec<double>;
+
+Md random_matrix(int rows, int cols, std::mt19937& rng, double scale = 1.0) {
+  std::normal_distribution<double> normal(0.0, scale);
+  Md m(rows, cols);
+  for (Eigen::Index k = 0; k < m.size(); ++k) m.data()[k] = normal(rng);
+  return m;
+}
+
+Md random_mask(int rows, int cols, std::mt19937& rng) {
+  std::bernoulli_distribution keep(0.8);
+  Md m(rows, cols);
+  for (Eigen::Index k = 0; k < m.size(); ++k) m.data()[k] = keep(rng) ? 1.0 : 0.0;
+  return m;
+}
+
+// A small tree: root 0, a chain 0-1-2 and a branch 0-3.
+Tree small_tree() {
+  return Tree{{-1, 0, 1, 0}, {0, 1, 3, 2}};
+}
+
+struct Problem {
+  NetShape shape;
+  LossSpec spec;
+  Tree tree = small_tree();
+  int batch = 3, steps = 5;
+  Md x, y0;
+  Vd scale, mean, stdev;
+  Targets<double> targets;
+};
+
+Problem make_problem(const NetShape& shape, const LossSpec& spec, std::mt19937& rng) {
+  Problem p;
+  p.shape = shape;
+  p.spec = spec;
+  const int cols = p.batch * p.steps;
+  p.x = random_matrix(shape.input, cols, rng);
+  p.y0 = random_matrix(shape.output, p.batch, rng, 0.5);
+  p.scale = (random_matrix(shape.output, 1, rng).array().abs() + 0.2).matrix();
+  p.mean = random_matrix(shape.output, 1, rng, 0.3);
+  p.stdev = (random_matrix(shape.output, 1, rng, 0.2).array().abs() + 0.1).matrix();
+  p.targets.rep = random_matrix(shape.output, cols, rng);
+  p.targets.rep_mask = random_mask(shape.output, cols, rng);
+  p.targets.abs = random_matrix(shape.output, cols, rng, 0.3);
+  p.targets.abs_mask = random_mask(shape.output, cols, rng);
+  return p;
+}
+
+double loss_and_grad(const Problem& p, const SequenceNet<double>& net, const Vd& params, Vd* grad) {
+  typename SequenceNet<double>::Tape tape;
+  net.resize(tape, p.batch, p.steps);
+  auto view = net.view(params.data());
+  net.forward(view, tape, p.x, p.y0, p.scale);
+  Md g, scratch;
+  const double loss = sequence_loss(p.spec, p.tree, p.mean, p.stdev, tape.output, p.targets,
+                                    count_known(p.targets), g, scratch);
+  if (grad) {
+    grad->setZero(params.size());
+    auto gview = net.view(grad->data());
+    net.backward(view, tape, g, p.scale, gview);
+  }
+  return loss;
+}
+
+void expect_gradients_match(const NetShape& shape, const LossSpec& spec, unsigned seed) {
+  std::mt19937 rng(seed);
+  Problem p = make_problem(shape, spec, rng);
+  SequenceNet<double> net(shape);
+  Vd params = random_matrix(static_cast<int>(net.parameter_count()), 1, rng, 0.4);
+  Vd grad;
+  loss_and_grad(p, net, params, &grad);
+  const double h = 1e-6;
+  double max_rel = 0.0;
+  for (Eigen::Index k = 0; k < params.size(); ++k) {
+    Vd plus = params, minus = params;
+    plus[k] += h;
+    minus[k] -= h;
+    const double numeric =
+        (loss_and_grad(p, net, plus, nullptr) - loss_and_grad(p, net, minus, nullptr)) / (2 * h);
+    const double rel =
+        std::abs(numeric - grad[k]) / std::max(1e-4, std::abs(numeric) + std::abs(grad[k]));
+    max_rel = std::max(max_rel, rel);
+    ASSERT_LT(rel, 1e-5) << "parameter " << k << " analytic " << grad[k] << " numeric " << numeric;
+  }
+  EXPECT_GT(grad.norm(), 1e-3);  // the check would be empty if every gradient were zero
+}
+
+TEST(GradientCheck, ProposedModelMatchesFiniteDifferencesThroughFeedbackAndTree) {
+  expect_gradients_match({5, 12, 6, 1, true}, {Representation::Relative, 1.0, 0.7, 0.5}, 1);
+}
+
+TEST(GradientCheck, TwoLayerResidualLstmMatchesFiniteDifferences) {
+  expect_gradients_match({4, 12, 5, 2, true}, {Representation::Relative, 0.5, 1.0, 0.5}, 2);
+}
+
+TEST(GradientCheck, AbsoluteRepresentationModelMatchesFiniteDifferences) {
+  expect_gradients_match({5, 12, 6, 1, true}, {Representation::Absolute, 1.0, 0.0, 0.5}, 3);
+}
+
+TEST(GradientCheck, RelativeOnlyModelMatchesFiniteDifferences) {
+  expect_gradients_match({5, 12, 6, 1, true}, {Representation::Relative, 1.0, 0.0, 0.5}, 4);
+}
+
+TEST(GradientCheck, NoResidualModelMatchesFiniteDifferences) {
+  expect_gradients_match({5, 12, 6, 2, false}, {Representation::Relative, 1.0, 1.0, 0.5}, 5);
+}
+
+}  // namespace
+}  // namespace pairlab::trainer

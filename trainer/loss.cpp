@@ -1,0 +1,62 @@
+#include "trainer/loss.h"
+
+namespace pairlab::trainer {
+
+template <class T>
+LossCounts count_known(const Targets<T>& targets) {
+  LossCounts counts;
+  counts.rep = static_cast<double>(targets.rep_mask.sum());
+  if (targets.abs_mask.size() > 0) counts.abs = static_cast<double>(targets.abs_mask.sum());
+  return counts;
+}
+
+template <class T>
+void relative_to_absolute(const Tree& tree, const Vec<T>& mean, const Vec<T>& stdev,
+                          const Mat<T>& normalised, Mat<T>& absolute) {
+  absolute.resize(normalised.rows(), normalised.cols());
+  absolute = (normalised.array().colwise() * stdev.array()).colwise() + mean.array();
+  for (int j : tree.order) {
+    const int p = tree.parent[j];
+    if (p >= 0) absolute.middleRows(3 * j, 3) += absolute.middleRows(3 * p, 3);
+  }
+}
+
+template <class T>
+double sequence_loss(const LossSpec& spec, const Tree& tree, const Vec<T>& mean,
+                     const Vec<T>& stdev, const Mat<T>& generated, const Targets<T>& targets,
+                     const LossCounts& counts, Mat<T>& grad, Mat<T>& scratch) {
+  grad.resize(generated.rows(), generated.cols());
+  double loss = 0.0;
+  grad.setZero();
+  if (spec.w_rep > 0.0 && counts.rep > 0.0) {
+    const Mat<T> diff = (generated - targets.rep).cwiseProduct(targets.rep_mask);
+    loss += spec.w_rep * static_cast<double>(diff.squaredNorm()) / counts.rep;
+    grad += T(2.0 * spec.w_rep / counts.rep) * diff;
+  }
+  if (spec.representation == Representation::Relative && spec.w_abs > 0.0 && counts.abs > 0.0) {
+    relative_to_absolute(tree, mean, stdev, generated, scratch);
+    const double inv_s2 = 1.0 / (spec.abs_scale_m * spec.abs_scale_m);
+    scratch = (scratch - targets.abs).cwiseProduct(targets.abs_mask);
+    loss += spec.w_abs * inv_s2 * static_cast<double>(scratch.squaredNorm()) / counts.abs;
+    scratch *= T(2.0 * spec.w_abs * inv_s2 / counts.abs);
+    // Pᵀ: every joint's gradient also belongs to each of its ancestors' vectors.
+    for (auto it = tree.order.rbegin(); it != tree.order.rend(); ++it) {
+      const int p = tree.parent[*it];
+      if (p >= 0) scratch.middleRows(3 * p, 3) += scratch.middleRows(3 * *it, 3);
+    }
+    grad += (scratch.array().colwise() * stdev.array()).matrix();
+  }
+  return loss;
+}
+
+#define PAIRLAB_LOSS_INSTANTIATE(T)                                                               \
+  template LossCounts count_known<T>(const Targets<T>&);                                          \
+  template void relative_to_absolute<T>(const Tree&, const Vec<T>&, const Vec<T>&, const Mat<T>&, \
+                                        Mat<T>&);                                                 \
+  template double sequence_loss<T>(const LossSpec&, const Tree&, const Vec<T>&, const Vec<T>&,    \
+                                   const Mat<T>&, const Targets<T>&, const LossCounts&, Mat<T>&,  \
+                                   Mat<T>&);
+PAIRLAB_LOSS_INSTANTIATE(float)
+PAIRLAB_LOSS_INSTANTIATE(double)
+
+}  // namespace pairlab::trainer

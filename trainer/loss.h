@@ -1,0 +1,65 @@
+// The training losses on generated sequences, with their gradients.
+//
+// The network works in normalised units: a generated value ȳ maps to the representation
+// r = μ + σ ⊙ ȳ (metres). Two terms, each a masked mean square over the entries that are known
+// (tracked joints, real frames, not padding):
+//   rep term  = mean_known (ȳ - ȳ*)²                  on the generated representation itself
+//   abs term  = mean_known ((P(r) - p*) / s_abs)²      on absolute joint positions, only for the
+//                                                     relative representation: P sums the bone
+//                                                     vectors from the root along the tree
+// loss = w_rep · rep + w_abs · abs. P is linear, so dL/dr = Pᵀ(...) accumulates each joint's
+// gradient into every ancestor (a reverse walk of the tree), and dL/dȳ = σ ⊙ dL/dr.
+#pragma once
+
+#include <vector>
+
+#include "trainer/lstm.h"
+
+namespace pairlab::trainer {
+
+enum class Representation { Absolute, Relative };
+
+// The kinematic tree as the loss needs it: joint j's three rows are 3j..3j+2.
+struct Tree {
+  std::vector<int> parent;  // -1 for the root
+  std::vector<int> order;   // every joint after its parent
+  int joints() const { return static_cast<int>(parent.size()); }
+};
+
+struct LossSpec {
+  Representation representation = Representation::Relative;
+  double w_rep = 1.0;
+  double w_abs = 1.0;        // ignored for the absolute representation
+  double abs_scale_m = 0.1;  // s_abs: the absolute term is in units of 10 cm
+};
+
+// One mini-batch's targets, laid out like the generated sequence.
+template <class T>
+struct Targets {
+  Mat<T> rep;       // ȳ*, [Dy x (T·B)]
+  Mat<T> rep_mask;  // 1 where known
+  Mat<T> abs;       // p*, metres, [3J x (T·B)] (relative representation only)
+  Mat<T> abs_mask;
+};
+
+// Counts used to turn sums into means; over the whole batch, so halves computed on two
+// threads add up to the loss of the batch.
+struct LossCounts {
+  double rep = 0.0;
+  double abs = 0.0;
+};
+template <class T>
+LossCounts count_known(const Targets<T>& targets);
+
+// Absolute positions of every column of the normalised relative representation.
+template <class T>
+void relative_to_absolute(const Tree& tree, const Vec<T>& mean, const Vec<T>& stdev,
+                          const Mat<T>& normalised, Mat<T>& absolute);
+
+// Returns this part's contribution to the loss and writes dL/dȳ into `grad`.
+template <class T>
+double sequence_loss(const LossSpec& spec, const Tree& tree, const Vec<T>& mean,
+                     const Vec<T>& stdev, const Mat<T>& generated, const Targets<T>& targets,
+                     const LossCounts& counts, Mat<T>& grad, Mat<T>& scratch);
+
+}  // namespace pairlab::trainer

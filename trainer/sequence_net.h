@@ -1,0 +1,66 @@
+// The recurrent generator network shared by the four LSTM methods: stacked LSTM layers fed each
+// step with [x_t; ŷ_{t-1}] (the input person's pose and the pose generated one step earlier),
+// then a linear head. With the residual path the head's output is a change:
+//   ŷ_t = ŷ_{t-1} + s ⊙ (W_o h_t + b_o)      (s: per-dimension scale of frame-to-frame change)
+// without it the head's output is the pose itself: ŷ_t = W_o h_t + b_o.
+// ŷ_{-1} is the given start pose y0. Backward runs through time including the feedback: the
+// gradient reaching ŷ_{t-1} collects the loss at t-1, the residual path from ŷ_t and the
+// LSTM's input gradient at step t.
+//
+// Sequences are matrices [dims x (steps·batch)]; step t is the column block [t·B, (t+1)·B).
+#pragma once
+
+#include <vector>
+
+#include "trainer/lstm.h"
+
+namespace pairlab::trainer {
+
+struct NetShape {
+  int input = 0;   // Dx: input person's features per frame
+  int output = 0;  // Dy: generated features per frame (also fed back)
+  int hidden = 256;
+  int layers = 1;
+  bool residual = true;
+  bool operator==(const NetShape&) const = default;
+};
+
+template <class T>
+class SequenceNet {
+ public:
+  explicit SequenceNet(const NetShape& shape);
+  const NetShape& shape() const { return shape_; }
+  std::ptrdiff_t parameter_count() const { return count_; }
+
+  struct View {
+    std::vector<LstmParams<T>> layers;
+    Eigen::Map<Mat<T>> head_weight{nullptr, 0, 0};  // [Dy x H]
+    Eigen::Map<Vec<T>> head_bias{nullptr, 0};       // [Dy]
+  };
+  View view(T* data) const;
+  View view(const T* data) const { return view(const_cast<T*>(data)); }
+
+  // Everything one sequence pass needs, allocated once per (batch, steps).
+  struct Tape {
+    std::vector<LstmTape<T>> layers;
+    Mat<T> output;  // ŷ, [Dy x (T·B)]
+    Mat<T> gd;      // head output gradients, [Dy x (T·B)]
+    Mat<T> gy, carry, dh;
+    int batch = 0, steps = 0;
+  };
+  void resize(Tape& tape, int batch, int steps) const;
+
+  // Fills tape.output. x: [Dx x (T·B)], y0: [Dy x B], scale: [Dy] (used with the residual path).
+  void forward(const View& p, Tape& tape, const Eigen::Ref<const Mat<T>>& x,
+               const Eigen::Ref<const Mat<T>>& y0, const Vec<T>& scale) const;
+  // g: dL/dŷ_t of the loss terms at each step, [Dy x (T·B)]. Adds the parameter gradient to
+  // `grad` (zero it first).
+  void backward(const View& p, Tape& tape, const Eigen::Ref<const Mat<T>>& g, const Vec<T>& scale,
+                View& grad) const;
+
+ private:
+  NetShape shape_;
+  std::ptrdiff_t count_ = 0;
+};
+
+}  // namespace pairlab::trainer
