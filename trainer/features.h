@@ -1,0 +1,61 @@
+// From poses to the numbers the networks see, and back.
+//
+// Input features: the input person's absolute joint positions, 3 per joint, normalised per
+// dimension. Output features: the generated representation (absolute positions, or the relative
+// representation: root position + bone vectors), normalised per dimension. Means and standard
+// deviations come from the training clips only. A joint never known in the training clips is
+// excluded: its features are constant 0 and it is masked out of every loss and metric.
+// Unknown input joints are held at their last known position in the clip (the first known one
+// before that), so the network never sees a meaningless column.
+#pragma once
+
+#include <vector>
+
+#include "dataset/layout.h"
+#include "trainer/clip.h"
+#include "trainer/loss.h"
+#include "trainer/method.h"
+
+namespace pairlab::trainer {
+
+struct Normalisation {
+  Representation representation = Representation::Relative;
+  Eigen::VectorXf input_mean, input_std;    // [3J]
+  Eigen::VectorXf output_mean, output_std;  // [3J]
+  Eigen::VectorXf step_scale;               // [3J] std of the normalised frame-to-frame change
+  std::vector<bool> excluded;               // [J] never tracked in the training clips
+};
+
+Tree tree_of(const Layout& layout);
+
+// Throws std::invalid_argument when there are no clips or a clip holds a NaN/inf position.
+Normalisation compute_normalisation(const Layout& layout, Representation representation,
+                                    const std::vector<Clip>& clips);
+
+// One clip in feature space, columns = frames.
+struct EncodedClip {
+  Eigen::MatrixXf input;   // [3J x F], normalised, holes filled
+  Eigen::MatrixXf output;  // [3J x F], normalised representation, unknown entries 0
+  Eigen::MatrixXf output_mask;
+  Eigen::MatrixXf absolute;  // [3J x F], metres (target positions)
+  Eigen::MatrixXf absolute_mask;
+  Eigen::VectorXf start_true;  // normalised representation of the start pose (ŷ_0)
+  Eigen::VectorXf start_mean;
+  int frames() const { return static_cast<int>(input.cols()); }
+};
+
+EncodedClip encode_clip(const Layout& layout, const Normalisation& norm, const Clip& clip);
+
+// Normalised input features of one pose, with `held` keeping the last known value per dim
+// (zero-initialise it at the start of a sequence: the mean).
+void encode_input(const Normalisation& norm, const Pose& pose, Eigen::Ref<Eigen::VectorXf> held);
+
+// The start pose ŷ_0 in feature space for a target's first recorded pose.
+Eigen::VectorXf start_features(const Layout& layout, const Normalisation& norm,
+                               const Pose& first_target, StartPose start);
+
+// A generated feature vector back to a pose (excluded joints NotTracked, the rest Tracked).
+void decode_output(const Layout& layout, const Normalisation& norm,
+                   const Eigen::Ref<const Eigen::VectorXf>& features, Pose& pose);
+
+}  // namespace pairlab::trainer

@@ -1,0 +1,53 @@
+// The five methods of table 1 and the hyper-parameters every training run stores.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "trainer/loss.h"
+
+namespace pairlab::trainer {
+
+enum class Method { Proposed, LstmAbsolute, LstmRelative, NoResidual, Vogt };
+
+std::string method_code(Method method);            // proposed lstm-abs lstm-rel no-residual vogt
+Method method_from_code(const std::string& code);  // throws std::invalid_argument listing codes
+std::vector<Method> all_methods();
+std::string method_title(Method method);  // the row label of table 1
+
+// How ŷ_0 is chosen when a sequence starts.
+enum class StartPose {
+  TrueFirstFrame,  // the target's recorded first frame (METHOD.md's default)
+  MeanPose,        // the training mean pose placed at the target's first root position
+};
+std::string start_pose_code(StartPose start);  // "y0=true" "y0=mean"
+
+struct HyperParameters {
+  int hidden = 256;
+  int layers = 1;
+  float learning_rate = 1e-3f;
+  int epochs = 60;
+  int batch = 32;
+  double w_rel = 1.0;  // the representation's own term (relative, or absolute for lstm-abs)
+  double w_abs = 1.0;  // the absolute term of the proposed loss
+  int patience = 10;   // epochs without a better validation loss before stopping
+  unsigned seed = 1;
+  int threads = 2;
+  double validation_fraction = 0.15;
+  float clip_norm = 1.0f;
+  // The conventional method.
+  int vogt_window = 10;
+  int vogt_pca_input = 30;
+  int vogt_pca_output = 15;
+  int vogt_hidden = 128;
+
+  std::string to_json() const;
+  // Unknown keys are refused so a typo does not silently train with a default.
+  static HyperParameters from_json(const std::string& json);
+};
+
+// The defaults for a method (the measured choices of
+// docs/decisions/2026-12-13-trainer-defaults.md).
+HyperParameters default_hyperparameters(Method method);
+
+}  // namespace pairlab::trainer

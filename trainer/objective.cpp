@@ -1,0 +1,183 @@
+#include "trainer/objective.h"
+
+namespace pairlab::trainer {
+namespace {
+
+class LstmObjective : public Objective {
+ public:
+  LstmObjective(const Model& model, const std::vector<EncodedClip>& clips, ThreadPool& pool)
+      : model_(model),
+        clips_(clips),
+        pool_(pool),
+        net_(model.net_shape()),
+        spec_(loss_spec(model.method, model.hyper)),
+        tree_(tree_of(layout_by_name(model.layout))),
+        workers_(pool.size()) {
+    for (const EncodedClip& c : clips) {
+      const int F = c.frames();
+      rep_count_.push_back(c.output_mask.rightCols(F - 1).sum());
+      abs_count_.push_back(c.absolute_mask.rightCols(F - 1).sum());
+    }
+  }
+
+  double evaluate(const Eigen::VectorXf& params, const std::vector<int>& which,
+                  Eigen::VectorXf* grad) override {
+    LossCounts counts;
+    for (int c : which) {
+      counts.rep += rep_count_[c];
+      counts.abs += abs_count_[c];
+    }
+    const int parts = std::min<int>(pool_.size(), static_cast<int>(which.size()));
+    pool_.run([&](int part) {
+      Worker& w = workers_[part];
+      w.loss = 0.0;
+      if (part >= parts) return;
+      const std::size_t begin = which.size() * part / parts,
+                        end = which.size() * (part + 1) / parts;
+      run_part(params, std::vector<int>(which.begin() + begin, which.begin() + end), counts, w,
+               grad != nullptr);
+    });
+    double loss = 0.0;
+    for (int p = 0; p < parts; ++p) loss += workers_[p].loss;
+    if (grad) {
+      *grad = workers_[0].grad;
+      for (int p = 1; p < parts; ++p) *grad += workers_[p].grad;
+    }
+    return loss;
+  }
+
+ private:
+  struct Worker {
+    SequenceNet<float>::Tape tape;
+    Mat<float> x, y0, g, scratch;
+    Targets<float> targets;
+    Eigen::VectorXf grad;
+    double loss = 0.0;
+  };
+
+  void run_part(const Eigen::VectorXf& params, const std::vector<int>& mine,
+                const LossCounts& counts, Worker& w, bool with_grad) {
+    const int B = static_cast<int>(mine.size());
+    int T = 0;
+    for (int c : mine) T = std::max(T, clips_[c].frames() - 1);
+    const int D = net_.shape().output, Dx = net_.shape().input;
+    net_.resize(w.tape, B, T);
+    w.x.resize(Dx, T * B);
+    w.y0.resize(D, B);
+    w.targets.rep.resize(D, T * B);
+    w.targets.rep_mask.resize(D, T * B);
+    w.targets.abs.resize(D, T * B);
+    w.targets.abs_mask.resize(D, T * B);
+    for (int b = 0; b < B; ++b) {
+      const EncodedClip& c = clips_[mine[b]];
+      const int F = c.frames();
+      w.y0.col(b) = c.start_true;
+      for (int t = 0; t < T; ++t) {
+        const int col = t * B + b;
+        const int f = std::min(t + 1, F - 1);
+        w.x.col(col) = c.input.col(f);
+        if (t + 1 < F) {
+          w.targets.rep.col(col) = c.output.col(f);
+          w.targets.rep_mask.col(col) = c.output_mask.col(f);
+          w.targets.abs.col(col) = c.absolute.col(f);
+          w.targets.abs_mask.col(col) = c.absolute_mask.col(f);
+        } else {  // padding after the clip's end: generated, but counts for nothing
+          w.targets.rep.col(col).setZero();
+          w.targets.rep_mask.col(col).setZero();
+          w.targets.abs.col(col).setZero();
+          w.targets.abs_mask.col(col).setZero();
+        }
+      }
+    }
+    const auto view = net_.view(params.data());
+    net_.forward(view, w.tape, w.x, w.y0, model_.norm.step_scale);
+    w.loss = sequence_loss<float>(spec_, tree_, model_.norm.output_mean, model_.norm.output_std,
+                                  w.tape.output, w.targets, counts, w.g, w.scratch);
+    if (with_grad) {
+      w.grad.setZero(params.size());
+      auto gview = net_.view(w.grad.data());
+      net_.backward(view, w.tape, w.g, model_.norm.step_scale, gview);
+    }
+  }
+
+  const Model& model_;
+  const std::vector<EncodedClip>& clips_;
+  ThreadPool& pool_;
+  SequenceNet<float> net_;
+  LossSpec spec_;
+  Tree tree_;
+  std::vector<Worker> workers_;
+  std::vector<double> rep_count_, abs_count_;
+};
+
+class VogtObjective : public Objective {
+ public:
+  VogtObjective(const Model& model, const std::vector<EncodedClip>& clips)
+      : model_(model),
+        mlp_{static_cast<int>(model.vogt.input_basis.cols()), model.hyper.vogt_hidden,
+             static_cast<int>(model.vogt.output_basis.cols())} {
+    for (const EncodedClip& c : clips) {
+      coefficients_.push_back(
+          model.vogt.input_basis.transpose() *
+          (vogt_windows(c, model.hyper.vogt_window).colwise() - model.vogt.input_centre));
+      target_.push_back(c.output);
+      mask_.push_back(c.output_mask);
+    }
+  }
+
+  double evaluate(const Eigen::VectorXf& params, const std::vector<int>& which,
+                  Eigen::VectorXf* grad) override {
+    int n = 0;
+    for (int c : which) n += static_cast<int>(coefficients_[c].cols());
+    Eigen::MatrixXf p(mlp_.input, n), y(target_[0].rows(), n), m(y.rows(), n);
+    int at = 0;
+    for (int c : which) {
+      const int F = static_cast<int>(coefficients_[c].cols());
+      p.middleCols(at, F) = coefficients_[c];
+      y.middleCols(at, F) = target_[c];
+      m.middleCols(at, F) = mask_[c];
+      at += F;
+    }
+    Eigen::MatrixXf z, o;
+    mlp_.forward(params.data(), p, z, o);
+    Eigen::MatrixXf pose = model_.vogt.output_basis * o;
+    pose.colwise() += model_.vogt.output_centre;
+    const Eigen::MatrixXf diff = (pose - y).cwiseProduct(m);
+    const double count = std::max(1.0, static_cast<double>(m.sum()));
+    const double loss = model_.hyper.w_rel * diff.squaredNorm() / count;
+    if (grad) {
+      grad->setZero(params.size());
+      const Eigen::MatrixXf d_o = model_.vogt.output_basis.transpose() * diff *
+                                  static_cast<float>(2.0 * model_.hyper.w_rel / count);
+      mlp_.backward(params.data(), p, z, d_o, grad->data());
+    }
+    return loss;
+  }
+
+ private:
+  const Model& model_;
+  Mlp<float> mlp_;
+  std::vector<Eigen::MatrixXf> coefficients_, target_, mask_;
+};
+
+}  // namespace
+
+Eigen::MatrixXf vogt_windows(const EncodedClip& clip, int window) {
+  const int D = static_cast<int>(clip.input.rows()), F = clip.frames();
+  Eigen::MatrixXf w(static_cast<Eigen::Index>(window) * D, F);
+  for (int f = 0; f < F; ++f) {
+    for (int k = 0; k < window; ++k) {
+      const int src = std::max(0, f - window + 1 + k);
+      w.col(f).segment(static_cast<Eigen::Index>(k) * D, D) = clip.input.col(src);
+    }
+  }
+  return w;
+}
+
+std::unique_ptr<Objective> make_objective(const Model& model, const std::vector<EncodedClip>& clips,
+                                          ThreadPool& pool) {
+  if (model.method == Method::Vogt) return std::make_unique<VogtObjective>(model, clips);
+  return std::make_unique<LstmObjective>(model, clips, pool);
+}
+
+}  // namespace pairlab::trainer
