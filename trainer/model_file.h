@@ -1,0 +1,43 @@
+// The model file: a trained Model as bytes, for the study (Study::add_model) and for export.
+//
+// Layout (little-endian):
+//   0  char[8]  magic "PAIRLABM"
+//   8  u32      format version (1)
+//   12 u32      header size in bytes (40)
+//   16 u64      JSON length in bytes
+//   24 u64      float count
+//   32 u32      FNV-1a checksum of the JSON and float bytes
+//   36 u32      0
+//   40 JSON     method, layout, joints, hyper-parameters, code version, shapes, excluded joints
+//   .. f32[]    normalisation (5 x 3J), parameters, then the conventional method's PCA bases
+// Reading refuses a foreign file, another format version, a truncated or corrupted file with
+// ModelFileError naming the source and what is wrong.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "trainer/model.h"
+
+namespace pairlab::trainer {
+
+class ModelFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr unsigned kModelFormatVersion = 1;
+
+std::vector<unsigned char> serialize_model(const Model& model);
+// `source` names the bytes in messages (a file name or "model 3 of study.pairlab").
+Model deserialize_model(const std::vector<unsigned char>& bytes, const std::string& source);
+
+void save_model_file(const Model& model, const std::filesystem::path& path);
+Model load_model_file(const std::filesystem::path& path);
+
+// Throws ModelFileError when the model was trained on another skeleton layout.
+void require_layout(const Model& model, const std::string& layout, const std::string& what);
+
+}  // namespace pairlab::trainer
