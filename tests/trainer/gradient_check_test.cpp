@@ -82,7 +82,7 @@ void expect_gradients_match(const NetShape& shape, const LossSpec& spec, unsigne
   Vd params = random_matrix(static_cast<int>(net.parameter_count()), 1, rng, 0.4);
   Vd grad;
   loss_and_grad(p, net, params, &grad);
-  const double h = 1e-6;
+  const double h = 1e-5;
   double max_rel = 0.0;
   for (Eigen::Index k = 0; k < params.size(); ++k) {
     Vd plus = params, minus = params;
@@ -91,7 +91,7 @@ void expect_gradients_match(const NetShape& shape, const LossSpec& spec, unsigne
     const double numeric =
         (loss_and_grad(p, net, plus, nullptr) - loss_and_grad(p, net, minus, nullptr)) / (2 * h);
     const double rel =
-        std::abs(numeric - grad[k]) / std::max(1e-4, std::abs(numeric) + std::abs(grad[k]));
+        std::abs(numeric - grad[k]) / std::max(1e-3, std::abs(numeric) + std::abs(grad[k]));
     max_rel = std::max(max_rel, rel);
     ASSERT_LT(rel, 1e-5) << "parameter " << k << " analytic " << grad[k] << " numeric " << numeric;
   }

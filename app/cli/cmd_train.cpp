@@ -1,0 +1,138 @@
+// pairlab train / eval: train one method on a split and record the run; re-evaluate a run.
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli/command.h"
+#include "trainer/study_runs.h"
+
+namespace pairlab::cli {
+namespace {
+
+std::atomic<bool> g_cancel{false};
+extern "C" void on_interrupt(int) {
+  g_cancel = true;
+}
+
+std::string clock_text(double s) {
+  const int t = static_cast<int>(s + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%d:%02d", t / 60, t % 60);
+  return buf;
+}
+
+void print_progress(const trainer::EpochReport& e, bool terminal) {
+  const int width = 24;
+  const int done = e.epochs ? width * e.epoch / e.epochs : width;
+  std::string bar(done, '#');
+  bar.resize(width, '.');
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "[%s] epoch %d/%d  train %.4f  val %.4f  best %.4f (epoch %d)  %s elapsed, ETA %s",
+                bar.c_str(), e.epoch, e.epochs, e.train_loss, e.validation_loss,
+                e.best_validation_loss, e.best_epoch, clock_text(e.elapsed_s).c_str(),
+                clock_text(e.eta_s).c_str());
+  if (terminal) {
+    std::cerr << "\r" << line << "\x1b[K" << std::flush;
+  } else {
+    std::cerr << line << "\n";
+  }
+}
+
+void print_evaluation(const trainer::Evaluation& e) {
+  const auto& m = e.mean;
+  std::printf(
+      "%s: RMSE %.2f cm, bone-length std %.2f cm, contact-frame error %.2f, hand error %.1f cm, "
+      "jerk %.3f cm\n",
+      trainer::start_pose_code(e.start).c_str(), m.rmse_cm, m.bone_std_cm, m.contact_frame_error,
+      m.hand_error_cm, m.jerk_cm);
+}
+
+void register_train(CLI::App& root) {
+  auto* cmd = root.add_subcommand(
+      "train", "Train a method on a split and store the run, model and test metrics");
+  struct Args {
+    std::string study, method = "proposed", split = "default", hyper_json;
+    int epochs = -1, hidden = -1, layers = -1, batch = -1, patience = -1, threads = -1;
+    float lr = -1.0f;
+    double w_rel = -1.0, w_abs = -1.0;
+    long long seed = -1;
+    bool both_directions = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("study", args->study, "study file")->required();
+  cmd->add_option("--method", args->method, "proposed | lstm-abs | lstm-rel | no-residual | vogt");
+  cmd->add_option("--split", args->split, "split name");
+  cmd->add_option("--epochs", args->epochs, "maximum epochs");
+  cmd->add_option("--hidden", args->hidden, "LSTM hidden size");
+  cmd->add_option("--layers", args->layers, "LSTM layers");
+  cmd->add_option("--batch", args->batch, "clips per mini-batch");
+  cmd->add_option("--lr", args->lr, "Adam learning rate");
+  cmd->add_option("--w-rel", args->w_rel, "weight of the representation's own loss term");
+  cmd->add_option("--w-abs", args->w_abs, "weight of the absolute-position loss term");
+  cmd->add_option("--patience", args->patience, "early-stopping patience in epochs");
+  cmd->add_option("--seed", args->seed, "random seed");
+  cmd->add_option("--threads", args->threads, "threads");
+  cmd->add_option("--hyper", args->hyper_json, "hyper-parameters as JSON (flags override)");
+  cmd->add_flag("--both-directions", args->both_directions, "also learn A from B");
+  cmd->callback([args] {
+    const auto method = trainer::method_from_code(args->method);
+    auto h = args->hyper_json.empty() ? trainer::default_hyperparameters(method)
+                                      : trainer::HyperParameters::from_json(args->hyper_json);
+    if (args->epochs > 0) h.epochs = args->epochs;
+    if (args->hidden > 0) h.hidden = args->hidden;
+    if (args->layers > 0) h.layers = args->layers;
+    if (args->batch > 0) h.batch = args->batch;
+    if (args->patience > 0) h.patience = args->patience;
+    if (args->threads > 0) h.threads = args->threads;
+    if (args->lr > 0) h.learning_rate = args->lr;
+    if (args->w_rel >= 0) h.w_rel = args->w_rel;
+    if (args->w_abs >= 0) h.w_abs = args->w_abs;
+    if (args->seed >= 0) h.seed = static_cast<unsigned>(args->seed);
+    Study study = Study::open(args->study);
+    trainer::RunRequest request{args->split, method, h, {args->both_directions}};
+    const bool terminal = isatty(STDERR_FILENO);
+    g_cancel = false;
+    auto previous = std::signal(SIGINT, on_interrupt);
+    trainer::RunOutcome outcome;
+    try {
+      outcome = trainer::train_run(
+          study, request, [&](const trainer::EpochReport& e) { print_progress(e, terminal); },
+          &g_cancel);
+    } catch (...) {
+      std::signal(SIGINT, previous);
+      if (terminal) std::cerr << "\n";
+      throw;
+    }
+    std::signal(SIGINT, previous);
+    if (terminal) std::cerr << "\n";
+    for (const auto& s : outcome.skipped) std::cerr << "skipped " << s << "\n";
+    std::printf("run %lld (%s, seed %u): %s after %zu epochs (best %d), %.1f s, model %lld\n",
+                outcome.run_id, args->method.c_str(), h.seed,
+                outcome.result.cancelled ? "cancelled, best model kept" : "complete",
+                outcome.result.history.size(), outcome.result.best_epoch, outcome.result.seconds,
+                outcome.model_id);
+    for (const auto& e : outcome.evaluations) print_evaluation(e);
+  });
+
+  auto* eval = root.add_subcommand("eval", "Evaluate a run's model on its split's test takes");
+  auto eargs = std::make_shared<std::pair<std::string, long long>>();
+  eval->add_option("study", eargs->first, "study file")->required();
+  eval->add_option("--run", eargs->second, "run id")->required();
+  eval->callback([eargs] {
+    Study study = Study::open(eargs->first);
+    const auto evaluations = trainer::evaluate_run(study, eargs->second);
+    const auto run = study.run(eargs->second);
+    std::printf("run %lld (%s, seed %u)\n", run.id, run.method.c_str(), run.seed);
+    for (const auto& e : evaluations) print_evaluation(e);
+  });
+}
+
+}  // namespace
+
+PAIRLAB_COMMAND(register_train);
+
+}  // namespace pairlab::cli
