@@ -1,0 +1,137 @@
+#include "trainer/study_runs.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "capture/sim/performer.h"
+#include "dataset/split.h"
+#include "trainer/model_file.h"
+
+namespace pairlab::trainer {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A real study file with simulated takes, their ground-truth annotations and a 3:1 split.
+struct DemoStudy {
+  fs::path path;
+  Study study;
+  explicit DemoStudy(const std::string& name, int takes = 16)
+      : path(fs::temp_directory_path() / (name + ".pairlab")), study(create(path)) {
+    std::vector<Participant> people;
+    for (int k = 0; k < 4; ++k) {
+      Participant p;
+      p.code = "P0" + std::to_string(k);
+      p.height_m = 1.6 + 0.06 * k;
+      p.id = study.add_participant(p);
+      people.push_back(p);
+    }
+    const auto hands = HandCombination::all();
+    for (int k = 0; k < takes; ++k) {
+      const auto& a = people[k % 4];
+      const auto& b = people[(k + 1) % 4];
+      const auto sim =
+          sim::simulate_cell(a, b, hands[k % 5], static_cast<Height>(k % 3), 1 + k / 15, 3);
+      Take t;
+      t.key = "T" + std::to_string(k);
+      t.participant_a = a.id;
+      t.participant_b = b.id;
+      t.hands = sim.hands;
+      t.height = sim.height;
+      t.source = TakeSource::Virtual;
+      t.status = TakeStatus::Complete;
+      const Id id = study.add_take(t, sim.frames);
+      Annotation ann = sim::truth_annotation(sim);
+      ann.take_id = id;
+      study.add_annotation(ann, true);
+    }
+    write_split(study, SplitOptions{"main", SplitKind::Stratified, 1, 0.25});
+  }
+  static Study create(const fs::path& p) {
+    fs::remove(p);
+    return Study::create(p, StudyInfo{});
+  }
+  ~DemoStudy() {
+    fs::remove(path);
+    fs::remove(path.string() + "-wal");
+    fs::remove(path.string() + "-shm");
+  }
+};
+
+HyperParameters tiny() {
+  HyperParameters h;
+  h.hidden = 16;
+  h.epochs = 2;
+  h.batch = 4;
+  h.vogt_hidden = 8;
+  return h;
+}
+
+TEST(StudyRuns, TrainingRunStoresModelMetricsAndCompleteStatus) {
+  DemoStudy demo("pairlab_trainer_run");
+  const RunOutcome out = train_run(demo.study, RunRequest{"main", Method::Proposed, tiny(), {}});
+  const TrainingRun run = demo.study.run(out.run_id);
+  EXPECT_EQ(run.status, RunStatus::Complete);
+  EXPECT_EQ(run.method, "proposed");
+  EXPECT_EQ(HyperParameters::from_json(run.hyperparameters).hidden, 16);
+  ASSERT_TRUE(demo.study.model_of_run(out.run_id));
+  const Model model = load_run_model(demo.study, out.run_id);
+  EXPECT_EQ(model.parameters, out.result.model.parameters);
+  int aggregate = 0, per_take = 0, breakdown = 0;
+  for (const Metric& m : demo.study.metrics(out.run_id)) {
+    if (m.take_id)
+      ++per_take;
+    else if (m.variant == "y0=true" || m.variant == "y0=mean")
+      ++aggregate;
+    else
+      ++breakdown;
+  }
+  EXPECT_EQ(aggregate, 2 * 6);
+  EXPECT_GE(per_take, 4 * 6);
+  EXPECT_GT(breakdown, 0);
+  // Re-evaluating the stored model reproduces the stored numbers.
+  const auto again = evaluate_run(demo.study, out.run_id);
+  EXPECT_DOUBLE_EQ(again[0].mean.rmse_cm, out.evaluations[0].mean.rmse_cm);
+}
+
+TEST(StudyRuns, SplitWithoutTrainingClipsIsRefusedAndWritesNothing) {
+  DemoStudy demo("pairlab_trainer_empty", 4);
+  Split empty;
+  empty.name = "empty";
+  empty.test = {demo.study.takes().front().id};
+  demo.study.add_split(empty);
+  try {
+    train_run(demo.study, RunRequest{"empty", Method::Proposed, tiny(), {}});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no usable training clips"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(train_run(demo.study, RunRequest{"nope", Method::Proposed, tiny(), {}}),
+               std::invalid_argument);
+  EXPECT_TRUE(demo.study.runs().empty());
+}
+
+TEST(StudyRuns, GeneratedTakeIsStoredBesideTheRealOneAndOtherLayoutsAreRefused) {
+  DemoStudy demo("pairlab_trainer_generate", 8);
+  const RunOutcome out =
+      train_run(demo.study, RunRequest{"main", Method::LstmRelative, tiny(), {}});
+  const Take real = demo.study.takes().front();
+  const Model model = load_run_model(demo.study, out.run_id);
+  const Id gen = generate_take(demo.study, out.model_id, model, real.id);
+  const Take g = demo.study.take(gen);
+  EXPECT_EQ(g.source, TakeSource::Generated);
+  EXPECT_EQ(g.generated_from_take, real.id);
+  EXPECT_EQ(demo.study.frame_count(gen), demo.study.frame_count(real.id));
+  Model other = model;
+  other.layout = "nite2";
+  TakeFilter all;
+  all.include_generated = true;
+  const auto before = demo.study.takes(all).size();
+  EXPECT_THROW(generate_take(demo.study, out.model_id, other, real.id), ModelFileError);
+  EXPECT_EQ(demo.study.takes(all).size(), before);
+}
+
+}  // namespace
+}  // namespace pairlab::trainer
