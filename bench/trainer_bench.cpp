@@ -64,11 +64,17 @@ void BM_GeneratorStep(benchmark::State& state) {
     }
   }
 }
-BENCHMARK(BM_GeneratorStep)->Arg(256)->Unit(benchmark::kMicrosecond)->ComputeStatistics("p99", [](const std::vector<double>& v) {
-  std::vector<double> s = v;
-  std::sort(s.begin(), s.end());
-  return s[static_cast<std::size_t>(0.99 * (s.size() - 1))];
-})->Repetitions(20)->ReportAggregatesOnly(true);
+BENCHMARK(BM_GeneratorStep)
+    ->Arg(256)
+    ->Unit(benchmark::kMicrosecond)
+    ->ComputeStatistics("p99",
+                        [](const std::vector<double>& v) {
+                          std::vector<double> s = v;
+                          std::sort(s.begin(), s.end());
+                          return s[static_cast<std::size_t>(0.99 * (s.size() - 1))];
+                        })
+    ->Repetitions(20)
+    ->ReportAggregatesOnly(true);
 
 // One epoch: 15 mini-batches of forward, BPTT, clipping and Adam.
 void BM_ProposedEpoch(benchmark::State& state) {
