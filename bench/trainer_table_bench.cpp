@@ -1,7 +1,7 @@
 // The five methods on simulated takes, without a study file: trains each on 3/4 of the clips
 // and prints its test metrics (ŷ_0 = true first frame) per seed. Sizes from the environment:
 // PAIRLAB_TABLE_TAKES (default 120), PAIRLAB_TABLE_HIDDEN (64), PAIRLAB_TABLE_EPOCHS (20),
-// PAIRLAB_TABLE_SEEDS (1). Used to choose the defaults
+// PAIRLAB_TABLE_SEEDS (1), PAIRLAB_TABLE_BATCH, PAIRLAB_TABLE_LR. Used to choose the defaults
 // (docs/decisions/2026-12-13-trainer-defaults.md).
 #include <benchmark/benchmark.h>
 
@@ -53,6 +53,9 @@ void BM_MethodsTable(benchmark::State& state) {
         h.hidden = env_int("PAIRLAB_TABLE_HIDDEN", 64);
         h.epochs = env_int("PAIRLAB_TABLE_EPOCHS", 20);
         h.seed = static_cast<unsigned>(s);
+        h.batch = env_int("PAIRLAB_TABLE_BATCH", h.batch);
+        if (const char* lr = std::getenv("PAIRLAB_TABLE_LR"))
+          h.learning_rate = std::strtof(lr, nullptr);
         const auto r = train_model(m, "kinect_v2", train, h);
         for (StartPose start : {StartPose::TrueFirstFrame, StartPose::MeanPose}) {
           const auto e = evaluate_model(r.model, test, start);
