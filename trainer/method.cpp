@@ -127,9 +127,8 @@ HyperParameters HyperParameters::from_json(const std::string& text) {
 }
 
 HyperParameters default_hyperparameters(Method method) {
-  HyperParameters h;
-  if (method == Method::Vogt) h.learning_rate = 1e-3f;
-  return h;
+  (void)method;  // one set for all five: measured in docs/decisions/2026-12-13-trainer-defaults.md
+  return HyperParameters{};
 }
 
 }  // namespace pairlab::trainer

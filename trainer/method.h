@@ -23,11 +23,11 @@ enum class StartPose {
 std::string start_pose_code(StartPose start);  // "y0=true" "y0=mean"
 
 struct HyperParameters {
-  int hidden = 256;
+  int hidden = 64;
   int layers = 1;
-  float learning_rate = 1e-3f;
+  float learning_rate = 3e-3f;
   int epochs = 60;
-  int batch = 32;
+  int batch = 8;
   double w_rel = 1.0;  // the representation's own term (relative, or absolute for lstm-abs)
   double w_abs = 1.0;  // the absolute term of the proposed loss
   int patience = 10;   // epochs without a better validation loss before stopping
