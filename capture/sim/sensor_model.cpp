@@ -93,7 +93,8 @@ struct JointNoise {
 
 struct PersonNoise {
   std::array<JointNoise, kJoints> joints;
-  int loss_left = 0;  // frames of tracking loss still to come
+  int loss_left = 0;      // frames of tracking loss still to come
+  int since_loss = 1000;  // frames since the last loss ended
   std::array<bool, kJoints> lost{};
 };
 
@@ -130,33 +131,64 @@ void NoiseModel::validate() const {
               std::to_string(tracking_loss_max_frames) + " must be 1 <= min <= max <= 300");
 }
 
+std::vector<Capsule> body_capsules(const Pose& pose, const Body& body) {
+  std::vector<Capsule> capsules;
+  capsules.reserve(kParts.size());
+  for (const Part& part : kParts) {
+    Capsule c;
+    c.from_joint = part.from;
+    c.to_joint = part.to;
+    c.from = at(pose, part.from);
+    c.to = at(pose, part.to);
+    c.radius_m = part.radius * body.height_m;
+    c.trunk = part.trunk;
+    capsules.push_back(c);
+  }
+  return capsules;
+}
+
 std::vector<bool> occluded_joints(const Frame& truth, int who, const Body& a, const Body& b) {
-  const Pose& self = who == 0 ? truth.a : truth.b;
   const Layout& layout = kinect_v2_layout();
+  // Both persons' parts, each with a bounding sphere for a cheap first test.
+  struct Bounded {
+    Capsule capsule;
+    Eigen::Vector3d centre;
+    double bound;
+    int owner;
+  };
+  std::vector<Bounded> parts;
+  parts.reserve(2 * kParts.size());
+  for (int other = 0; other < 2; ++other) {
+    for (const Capsule& c : body_capsules(other == 0 ? truth.a : truth.b, other == 0 ? a : b)) {
+      parts.push_back({c, 0.5 * (c.from + c.to), 0.5 * (c.to - c.from).norm() + c.radius_m, other});
+    }
+  }
+  const Pose& self = who == 0 ? truth.a : truth.b;
   std::vector<bool> hidden(kJoints, false);
   for (int j = 0; j < kJoints; ++j) {
     const Eigen::Vector3d joint = at(self, j);
     const double depth = joint.norm();
     if (depth <= kOcclusionMargin) continue;
-    const Eigen::Vector3d stop = joint * (1.0 - kOcclusionMargin / depth);
+    const Eigen::Vector3d ray = joint / depth;
+    const double reach = depth - kOcclusionMargin;
+    const Eigen::Vector3d stop = ray * reach;
     const int parent = layout.parent[j];
-    for (int other = 0; other < 2 && !hidden[j]; ++other) {
-      const Pose& pose = other == 0 ? truth.a : truth.b;
-      const double height = other == 0 ? a.height_m : b.height_m;
-      for (const Part& part : kParts) {
-        // A thin limb in front of the trunk leaves enough trunk in view for the tracker to
-        // place the trunk joints: only another person's trunk hides them.
-        if (central(j) && !(part.trunk && other != who)) continue;
-        if (other == who) {
-          if (part.from == j || part.to == j) continue;
-          if (!part.trunk && (part.from == parent || part.to == parent)) continue;
-        }
-        const double r = part.radius * height;
-        if (segment_distance2(Eigen::Vector3d::Zero(), stop, at(pose, part.from),
-                              at(pose, part.to)) < r * r) {
-          hidden[j] = true;
-          break;
-        }
+    for (const Bounded& p : parts) {
+      const Capsule& c = p.capsule;
+      // A thin limb in front of the trunk leaves enough trunk in view for the tracker to
+      // place the trunk joints: only another person's trunk hides them.
+      if (central(j) && !(c.trunk && p.owner != who)) continue;
+      if (p.owner == who) {
+        if (c.from_joint == j || c.to_joint == j) continue;
+        if (!c.trunk && (c.from_joint == parent || c.to_joint == parent)) continue;
+      }
+      const double along = p.centre.dot(ray);
+      if (along < -p.bound || along > reach + p.bound) continue;
+      if (p.centre.squaredNorm() - along * along > p.bound * p.bound) continue;
+      if (segment_distance2(Eigen::Vector3d::Zero(), stop, c.from, c.to) <
+          c.radius_m * c.radius_m) {
+        hidden[j] = true;
+        break;
       }
     }
   }
@@ -189,7 +221,10 @@ std::vector<Frame> observe(const std::vector<Frame>& truth, const Body& a, const
       const std::vector<bool> hidden =
           noise.occlusion ? occluded_joints(t, who, a, b) : std::vector<bool>(kJoints, false);
 
-      if (person.loss_left == 0 && rng.chance(noise.tracking_loss_per_s / fps)) {
+      // After a loss the tracker holds the re-acquired limb for a moment (~0.3 s) before it
+      // can lose anything again, so losses stay short rather than chaining.
+      const bool may_lose = person.loss_left == 0 && person.since_loss >= fps * 0.3;
+      if (may_lose && rng.chance(noise.tracking_loss_per_s / fps)) {
         person.loss_left =
             rng.integer(noise.tracking_loss_min_frames, noise.tracking_loss_max_frames);
         person.lost.fill(false);
@@ -210,7 +245,12 @@ std::vector<Frame> observe(const std::vector<Frame>& truth, const Body& a, const
         }
       }
       const bool losing = person.loss_left > 0;
-      if (losing) --person.loss_left;
+      if (losing) {
+        --person.loss_left;
+        person.since_loss = 0;
+      } else {
+        ++person.since_loss;
+      }
 
       for (int j = 0; j < kJoints; ++j) {
         JointNoise& jn = person.joints[j];

@@ -18,14 +18,7 @@ using testing::joint;
 using testing::person;
 using testing::study_people;
 
-const std::vector<std::pair<Cell, SimulatedTake>>& sample_takes() {
-  static const auto takes = [] {
-    std::vector<std::pair<Cell, SimulatedTake>> out;
-    for (const Cell& cell : testing::sample_cells()) out.emplace_back(cell, testing::take_of(cell));
-    return out;
-  }();
-  return takes;
-}
+using testing::sample_takes;
 
 std::string name(const Cell& cell) {
   return study_people()[cell.a].code + "-" + study_people()[cell.b].code + " " + cell.hands.code() +
@@ -238,8 +231,8 @@ TEST(SimulatedMotion, RepetitionsOfACellVary) {
   std::set<int> contact_frames;
   std::vector<Eigen::Vector3d> meetings;
   for (int repetition = 1; repetition <= 6; ++repetition) {
-    const SimulatedTake take =
-        testing::take_of({0, 1, HandCombination::from_code("RR"), Height::Middle, repetition});
+    const SimulatedTake take = testing::take_of(
+        {0, 1, HandCombination::from_code("RR"), Height::Middle, repetition}, testing::no_noise());
     contact_frames.insert(take.contact_frame);
     meetings.push_back(joint(take.truth.at(take.contact_frame).a, kHandRight));
   }
