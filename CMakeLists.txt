@@ -14,6 +14,13 @@ option(PAIRLAB_WERROR "Treat warnings as errors" OFF)
 option(PAIRLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(PAIRLAB_BUILD_STUDIO "Build the Qt studio" ON)
 option(PAIRLAB_BUILD_BENCH "Build the benchmarks" ON)
+# Project-wide so every translation unit agrees on Eigen's alignment (a per-target -mavx2
+# crashes: docs/decisions/2026-12-13-trainer-threading-and-build.md). Binaries then run only on
+# CPUs like the build machine's, so it is off by default.
+option(PAIRLAB_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
+if(PAIRLAB_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
