@@ -31,6 +31,9 @@ function(pairlab_gtest name)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   pairlab_warnings(${name})
+  # Where tests find the programs and the committed fixtures. Compiled in as well as set in
+  # the environment: gtest_discover_tests cannot carry more than one ENVIRONMENT entry.
+  target_compile_definitions(${name} PRIVATE PAIRLAB_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
-                       "PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR};PAIRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR};QT_QPA_PLATFORM=offscreen")
+                       "PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endfunction()

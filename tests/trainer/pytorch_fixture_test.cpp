@@ -13,8 +13,8 @@ namespace {
 
 nlohmann::json fixture() {
   const char* src = std::getenv("PAIRLAB_SOURCE_DIR");
-  const std::string path =
-      std::string(src ? src : ".") + "/tests/trainer/data/lstm_cell_fixture.json";
+  const std::string path = std::string(src ? src : PAIRLAB_TEST_SOURCE_DIR) +
+                           "/tests/trainer/data/lstm_cell_fixture.json";
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open " + path);
   return nlohmann::json::parse(in);

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -169,11 +171,27 @@ TEST(Metrics, PerfectGenerationScoresZeroErrorAndTheTrueBoneSpread) {
   EXPECT_EQ(m.contact_frame_error, 0.0);
   EXPECT_EQ(m.hand_error_cm, 0.0);
   EXPECT_GT(m.bone_std_cm, 0.0);  // sensor noise
-  // Delaying the partner by 5 frames moves the contact by 5 frames (or fewer at the ends).
-  std::vector<Pose> late(c.target.size());
-  for (std::size_t f = 0; f < late.size(); ++f) late[f] = c.target[f < 5 ? 0 : f - 5];
+  // A partner whose hand reaches the input's hand exactly 5 frames after the true contact,
+  // and stays away from it until then, scores a contact-frame error of 5.
+  const int x_hand = c.input_hand == Hand::Left ? layout.hand_left : layout.hand_right;
+  const int y_hand = c.target_hand == Hand::Left ? layout.hand_left : layout.hand_right;
+  int contact = 0;
+  float closest = std::numeric_limits<float>::max();
+  for (int f = 0; f < c.frames(); ++f) {
+    const float d = (c.input[f].position.col(x_hand) - c.target[f].position.col(y_hand)).norm();
+    if (d < closest) closest = d, contact = f;
+  }
+  ASSERT_LT(contact + 5, c.frames());
+  std::vector<Pose> late = c.target;
+  for (int f = 0; f < c.frames(); ++f) {
+    // Keep the hand at least 30 cm from the input's hand, except at the late contact.
+    Eigen::Vector3f away = late[f].position.col(y_hand) - c.input[f].position.col(x_hand);
+    if (away.norm() < 0.3f) away = away.normalized() * 0.3f;
+    late[f].position.col(y_hand) = c.input[f].position.col(x_hand) + away;
+  }
+  late[contact + 5].position.col(y_hand) = c.input[contact + 5].position.col(x_hand);
   const ClipMetrics d = clip_metrics(layout, c, late, std::vector<bool>(25, false));
-  EXPECT_NEAR(d.contact_frame_error, 5.0, 1.0);
+  EXPECT_EQ(d.contact_frame_error, 5.0);
   EXPECT_GT(d.hand_error_cm, 1.0);
 }
 
