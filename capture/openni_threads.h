@@ -1,8 +1,11 @@
-// Threads that wait on OpenNI2 streams, kept for the life of the process. Debian's OpenNI2
-// remembers every thread that ever waited for a frame and later probes those thread ids with
-// pthread_kill; once such a thread has exited that probe crashes the process (seen here with
-// glibc 2.36). So readers never exit: a finished reader goes back to the pool and the next
-// stream's reader runs on it.
+// Threads that call OpenNI2, kept for the life of the process. Debian's OpenNI2 (2.2.0.33+dfsg)
+// remembers every thread that ever called one of its functions: each call first clears that
+// thread's entry in a per-thread error log, and a thread's first call probes every remembered
+// thread id with pthread_kill(id, 0) to drop dead ones. Once a remembered thread has exited and
+// glibc (2.36) has unmapped its descriptor, that probe segfaults, inside whatever OpenNI2 call
+// the new thread made (seen as a crash in oniWaitForAnyStream from the Sensor's reader). So no
+// thread that calls OpenNI2 may exit: the Sensor's readers and the session's capture thread run
+// here, and a finished job returns its thread to the pool for the next one.
 #pragma once
 
 #include <condition_variable>

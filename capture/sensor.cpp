@@ -15,6 +15,7 @@
 #include <set>
 #include <thread>
 
+#include "capture/oni_file_records.h"
 #include "capture/openni_threads.h"
 
 namespace pairlab::capture {
@@ -653,17 +654,33 @@ void Sensor::start_recording(const std::string& path) {
   if (s.color_started)
     check_openni(recorder->attach(s.color, false), "Recorder::attach(color)", s.info.uri);
   check_openni(recorder->start(), "Recorder::start(" + path + ")", s.info.uri);
-  // The recorder's own thread opens the file, writes the stream headers and only then accepts
-  // frames; frames raised before that are silently not recorded. It writes straight to the
-  // file, so a size that has stopped growing means it is ready.
-  std::error_code error;
-  auto size = std::filesystem::file_size(path, error);
-  for (int stable = 0, waited = 0; stable < 5 && waited < 200; ++waited) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    const auto now = std::filesystem::file_size(path, error);
-    stable = (now == size && now > 0) ? stable + 1 : 0;
-    size = now;
+  // The recorder's own thread writes the stream headers and only then accepts frames; frames
+  // raised before that are dropped silently (a lost first frame, about one recording in
+  // fifteen under load). Its "data begin" record for every attached stream is the sign that it
+  // has started, so that is what is waited for, with a deadline for a machine under heavy load.
+  const int attached = s.color_started ? 2 : 1;
+  const auto until = Clock::now() + std::chrono::seconds(10);
+  while (true) {
+    OniFileRecords records;
+    try {
+      records = read_oni_records(path);
+    } catch (const std::exception& e) {
+      recorder->destroy();
+      throw SensorError("Recorder::start(" + path + ")", s.info.uri, e.what());
+    }
+    if (records.streams_begun >= attached) break;
+    if (Clock::now() >= until) {
+      recorder->destroy();
+      throw SensorError("Recorder::start(" + path + ")", s.info.uri,
+                        "the recorder did not start its streams within 10 s (" +
+                            std::to_string(records.streams_begun) + " of " +
+                            std::to_string(attached) + " begun)");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
+  // The recorder marks itself started right after writing those records, still holding its
+  // stream lock; a moment's grace covers those few instructions.
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
   s.recorder = std::move(recorder);
 }
 

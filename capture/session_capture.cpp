@@ -4,13 +4,13 @@ namespace pairlab::capture {
 
 LiveCapture::LiveCapture(TrackerFactory factory, LiveCaptureOptions options)
     : factory_(std::move(factory)), options_(std::move(options)) {
-  thread_ = std::thread([this] { run(); });
+  thread_ = OpenniThreads::run([this] { run(); });
 }
 
 LiveCapture::~LiveCapture() {
   stop_ = true;
   wake_.notify_all();
-  if (thread_.joinable()) thread_.join();
+  if (thread_) thread_->wait();
 }
 
 LiveSnapshot LiveCapture::snapshot() const {

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "capture/body_tracker.h"
+#include "capture/openni_threads.h"
 #include "capture/pair_assignment.h"
 #include "capture/preflight.h"
 #include "capture/recorder.h"
@@ -84,7 +85,9 @@ class LiveCapture {
 
   std::unique_ptr<BodyTracker> tracker_;    // capture thread only
   std::unique_ptr<PairAssigner> assigner_;  // capture thread only
-  std::thread thread_;
+  // A pooled thread, not a std::thread: this thread calls OpenNI2 (the tracker opens the
+  // sensor) and such a thread must never exit (see capture/openni_threads.h).
+  std::shared_ptr<OpenniThreads::Ticket> thread_;
 };
 
 }  // namespace pairlab::capture

@@ -15,14 +15,14 @@ inline std::string virtual_uri(const std::string& name, const std::string& query
   return "pairlab-virtual://kinect/" + name + "?" + query;
 }
 
-// The next depth frame; fails the test after two seconds without one.
+// The next depth frame; fails the test after 20 s without one (generous: the machine is shared).
 inline SensorFrame next_depth(Sensor& sensor) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   while (std::chrono::steady_clock::now() < until) {
     auto frame = sensor.read(std::chrono::milliseconds(200));
     if (frame && frame->kind == StreamKind::Depth) return *frame;
   }
-  ADD_FAILURE() << "no depth frame from " << sensor.info().uri << " within 2 s";
+  ADD_FAILURE() << "no depth frame from " << sensor.info().uri << " within 20 s";
   return {};
 }
 

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "capture/oni_file_records.h"
 #include "driver_support.h"
 
 namespace pairlab::capture {
@@ -40,6 +41,18 @@ std::vector<SensorFrame> record(const std::string& uri, const std::filesystem::p
   return frames;
 }
 
+// Plays the whole file; waits on the sensor's end-of-file state, not on any one read, so a
+// loaded machine only makes it slower.
+std::vector<SensorFrame> play_all(Sensor& player) {
+  std::vector<SensorFrame> played;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!player.at_end() && std::chrono::steady_clock::now() < until) {
+    auto frame = player.read(std::chrono::milliseconds(500));
+    if (frame) played.push_back(std::move(*frame));
+  }
+  return played;
+}
+
 TEST(SensorOni, PlaybackHasTheRecordedFrameCountAndIdenticalDepth) {
   const auto path = temp_file("round-trip");
   const auto recorded = record(virtual_uri("oni", "speed=0&seed=2"), path, 24);
@@ -52,12 +65,7 @@ TEST(SensorOni, PlaybackHasTheRecordedFrameCountAndIdenticalDepth) {
   EXPECT_EQ(player.playback_frame_count(), 24);
   player.set_playback_speed(0);
   player.start();
-  std::vector<SensorFrame> played;
-  while (!player.at_end()) {
-    auto frame = player.read(std::chrono::milliseconds(500));
-    if (!frame) break;
-    played.push_back(*frame);
-  }
+  const auto played = play_all(player);
   EXPECT_TRUE(player.at_end());
   ASSERT_EQ(played.size(), recorded.size());
   for (std::size_t i = 0; i < played.size(); ++i) {
@@ -81,14 +89,27 @@ TEST(SensorOni, RecordsThe640x480ModeToo) {
   EXPECT_EQ(player.mode(StreamKind::Depth).width, 640);
   player.set_playback_speed(0);
   player.start();
-  int count = 0;
-  while (!player.at_end()) {
-    auto frame = player.read(std::chrono::milliseconds(500));
-    if (!frame) break;
-    EXPECT_TRUE(frame->depth == recorded[count].depth);
-    ++count;
+  const auto played = play_all(player);
+  ASSERT_EQ(played.size(), 5u);
+  for (std::size_t i = 0; i < played.size(); ++i)
+    EXPECT_TRUE(played[i].depth == recorded[i].depth) << "frame " << i << " differs";
+}
+
+// The recorder starts on its own thread; before the Sensor waited for it, the first frame of
+// about one recording in fifteen was missing from the file.
+TEST(SensorOni, EveryRecordingKeepsItsFirstFrame) {
+  for (int run = 0; run < 12; ++run) {
+    const auto path = temp_file("first-frame-" + std::to_string(run));
+    const auto recorded =
+        record(virtual_uri("oni-first-" + std::to_string(run), "speed=0&depth=off"), path, 3);
+    const OniFileRecords records = read_oni_records(path.string());
+    EXPECT_TRUE(records.complete) << path;
+    EXPECT_EQ(records.streams_added, 1) << path;
+    EXPECT_EQ(records.frames, 3) << "run " << run << ": " << path;
+    Sensor player;
+    player.open(path.string());
+    EXPECT_EQ(player.playback_frame_count(), 3) << "run " << run;
   }
-  EXPECT_EQ(count, 5);
 }
 
 TEST(SensorOni, TheModeCannotChangeWhileRecording) {
