@@ -545,6 +545,9 @@ void Sensor::set_mode(StreamKind kind, const StreamMode& mode) {
   stream.stop();
   const openni::Status set = stream.setVideoMode(to_openni(mode));
   const openni::Status started = stream.start();
+  // Frames of the old mode still queued would reach a consumer that asked for the new one (a
+  // lockstep stream queues one more frame on each acknowledgement).
+  s.queue.clear();
   s.last_depth_index = -1;
   s.last_frame_at = Clock::now();
   s.reader = OpenniThreads::run([&s] { s.reader_loop(); });
