@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
   parser.addPositionalArgument(QStringLiteral("study"), QStringLiteral("Study file to open."),
                                QStringLiteral("[study]"));
   const QCommandLineOption open({"o", "open"}, "Study file to open.", "study");
-  const QCommandLineOption page({"p", "page"}, "Page to show (participants, grid, takes).", "page");
+  const QCommandLineOption page({"p", "page"}, "Page to show (participants, grid, takes, session).",
+                                "page");
   const QCommandLineOption screenshot("screenshot", "Render the window to a PNG and exit.", "png");
   const QCommandLineOption take("take", "With --screenshot: the take to show (key).", "key");
   const QCommandLineOption frame("frame", "With --screenshot: the frame to show.", "n");

@@ -4,6 +4,7 @@
 
 #include "app/studio/grid_page.h"
 #include "app/studio/participants_page.h"
+#include "app/studio/session_page.h"
 #include "app/studio/takes_page.h"
 
 namespace pairlab::studio {
@@ -19,6 +20,7 @@ const std::vector<PageEntry>& registeredPages() {
       {"participants", QObject::tr("Participants"), make<ParticipantsPage>},
       {"grid", QObject::tr("Grid"), make<GridPage>},
       {"takes", QObject::tr("Takes"), make<TakesPage>},
+      {"session", QObject::tr("Session"), make<SessionPage>},
       // Later pages (one line each): clips, train, session.
   };
   return kPages;

@@ -6,7 +6,9 @@
 #include <QPixmap>
 #include <QTimer>
 
+#include "app/studio/live_view.h"
 #include "app/studio/main_window.h"
+#include "app/studio/session_page.h"
 #include "app/studio/study_document.h"
 #include "app/studio/take_model.h"
 #include "app/studio/takes_page.h"
@@ -73,6 +75,20 @@ QString takeScreenshot(MainWindow& window, const ScreenshotOptions& options) {
     } else {
       timeline->setFrame(timeline->frameCount() / 2);
     }
+  }
+  if (auto* session = window.page<SessionPage>(QStringLiteral("session"));
+      session && options.page == QLatin1String("session")) {
+    // The live view of the first pairing on the default (virtual) device, pre-flight done.
+    session->beginSession();
+    const auto ready = [session] {
+      const auto& view = session->lastView();
+      return view && view->preflight.ok() && !session->liveView()->depthImage().isNull() &&
+             !session->liveView()->skeletonA().empty() && !session->liveView()->skeletonB().empty();
+    };
+    if (!waitFor([&] { return ready() || (!session->busy() && !session->sessionOpen()); },
+                 options.timeout_ms) ||
+        !ready())
+      return QStringLiteral("timed out waiting for the live view of %1").arg(session->deviceUri());
   }
   // Let layouts settle and paint once before grabbing.
   waitFor([] { return false; }, 200);

@@ -4,6 +4,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "tests/studio/session_test.h"
 #include "tests/studio/widgets_test.h"
 #include "tests/studio/window_test.h"
 
@@ -25,6 +26,10 @@ int main(int argc, char** argv) {
   }
   {
     pairlab::studio::testing::WindowTest test;
+    failures += QTest::qExec(&test, argc, argv);
+  }
+  {
+    pairlab::studio::testing::SessionTest test;
     failures += QTest::qExec(&test, argc, argv);
   }
   return failures == 0 ? 0 : 1;

@@ -1,0 +1,120 @@
+// The Session page: what the operator uses on recording day. It drives a capture::Session (the
+// protocol state machine, docs/recording.md) over the chosen pairing and device, and shows the
+// live depth picture with both skeletons, the pre-flight checks, the prompt, the countdown, this
+// session's progress over the plan, and the dropped-frame and tracking-loss counters.
+//
+// Threads: the Session's capture thread only signals "something changed" (a queued, coalesced
+// call); a 33 ms timer on the GUI thread ticks the session and, when something changed, pulls
+// view() once and repaints. Opening and closing a session (OpenNI2, the study connection, the
+// capture thread) and listing devices run in BackgroundTasks.
+#pragma once
+
+#include <QString>
+#include <QTimer>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "app/studio/page.h"
+#include "capture/session.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QTableWidget;
+
+namespace pairlab::studio {
+
+class BackgroundTask;
+class LiveView;
+struct SessionLink;
+
+class SessionPage : public Page {
+  Q_OBJECT
+ public:
+  static constexpr const char* kDefaultUri = "pairlab-virtual://kinect/0?seed=1";
+
+  explicit SessionPage(QWidget* parent = nullptr);
+  ~SessionPage() override;
+
+  void setDocument(StudyDocument* document) override;
+
+  // Countdown, take length, order, ...: used for the next session begun (the page's take-length
+  // box overrides duration_s).
+  void setSessionOptions(const capture::SessionOptions& options);
+  void setDeviceUri(const QString& uri);
+  QString deviceUri() const;
+  bool selectPairing(Id pairing_id);
+
+  // Opens the session for the chosen pairing on the chosen device (on a worker); `opened` or an
+  // error dialog follows.
+  void beginSession();
+  void endSession();
+  bool sessionOpen() const { return session_ != nullptr; }
+  bool busy() const;
+  // Starts a job listing OpenNI2 devices into the device box.
+  void refreshDevices();
+
+  // Sends an event as the buttons and shortcuts do; false when it is not allowed now.
+  bool sendEvent(capture::SessionEvent event);
+
+  // What the page last pulled from the session (tests, the status line).
+  const std::optional<capture::SessionView>& lastView() const { return view_; }
+  LiveView* liveView() const { return live_; }
+  QPushButton* button(capture::SessionEvent event) const;
+  QTableWidget* progressTable() const { return progress_; }
+
+ signals:
+  void opened();
+  void closed();
+  void devicesListed(int count);
+
+ private slots:
+  void onSessionChanged();
+
+ protected:
+  void showEvent(QShowEvent* event) override;
+
+ private:
+  void onTimer();
+  void refresh();
+  void fillPairings();
+  void fillProgress();
+  void showPreflight(const capture::PreflightReport& report);
+  void showCounters(const capture::SessionView& view);
+  void showLive(const capture::SessionView& view);
+  void updateControls();
+  void adopt(std::shared_ptr<capture::Session> session);
+
+  StudyDocument* document_ = nullptr;
+  capture::SessionOptions options_;
+  std::shared_ptr<capture::Session> session_;
+  std::shared_ptr<SessionLink> link_;
+  std::optional<capture::SessionView> view_;
+  std::optional<capture::SessionState> shown_state_;
+  const void* shown_depth_ = nullptr;
+  bool dirty_ = false;
+  bool listed_once_ = false;
+  QTimer timer_;
+  BackgroundTask* opener_;
+  BackgroundTask* closer_;
+  BackgroundTask* lister_;
+
+  QComboBox* pairing_;
+  QComboBox* uri_;
+  QPushButton* refresh_;
+  QDoubleSpinBox* duration_;
+  QPushButton* begin_;
+  LiveView* live_;
+  QLabel* status_;
+  QLabel* prompt_;
+  QLabel* countdown_;
+  QTableWidget* preflight_;
+  QLabel* counters_;
+  QLabel* review_;
+  QTableWidget* progress_;
+  std::vector<std::pair<capture::SessionEvent, QPushButton*>> buttons_;
+};
+
+}  // namespace pairlab::studio
