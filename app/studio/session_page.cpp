@@ -176,7 +176,8 @@ SessionPage::SessionPage(QWidget* parent)
   preflight_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   preflight_->setSelectionMode(QAbstractItemView::NoSelection);
   preflight_->setFocusPolicy(Qt::NoFocus);
-  preflight_->setMaximumHeight(200);
+  preflight_->setMinimumHeight(120);
+  preflight_->verticalHeader()->setDefaultSectionSize(28);
   auto* preflight_box = new QGroupBox(tr("Pre-flight"));
   (new QVBoxLayout(preflight_box))->addWidget(preflight_);
 
@@ -237,6 +238,7 @@ SessionPage::SessionPage(QWidget* parent)
   progress_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   progress_->setSelectionMode(QAbstractItemView::NoSelection);
   progress_->setFocusPolicy(Qt::NoFocus);
+  progress_->verticalHeader()->setDefaultSectionSize(24);
   auto* progress_box = new QGroupBox(tr("This session's cells"));
   (new QVBoxLayout(progress_box))->addWidget(progress_);
 
@@ -248,7 +250,7 @@ SessionPage::SessionPage(QWidget* parent)
   auto* vertical = new QSplitter(Qt::Vertical);
   vertical->addWidget(upper);
   vertical->addWidget(progress_box);
-  vertical->setStretchFactor(0, 4);
+  vertical->setStretchFactor(0, 3);
   vertical->setStretchFactor(1, 1);
 
   auto* layout = new QVBoxLayout(this);
@@ -651,6 +653,7 @@ void SessionPage::fillProgress() {
       QFont font = item->font();
       font.setBold(cell.id == current);
       item->setFont(font);
+      if (cell.id == current && column == 0) progress_->scrollToItem(item);
     }
   }
 }
