@@ -79,6 +79,7 @@ QString takeScreenshot(MainWindow& window, const ScreenshotOptions& options) {
   if (auto* session = window.page<SessionPage>(QStringLiteral("session"));
       session && options.page == QLatin1String("session")) {
     // The live view of the first pairing on the default (virtual) device, pre-flight done.
+    waitFor([session] { return !session->listingDevices(); }, options.timeout_ms);
     session->beginSession();
     const auto ready = [session] {
       const auto& view = session->lastView();

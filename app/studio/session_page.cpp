@@ -328,6 +328,10 @@ bool SessionPage::busy() const {
   return opener_->running() || closer_->running();
 }
 
+bool SessionPage::listingDevices() const {
+  return lister_->running();
+}
+
 QPushButton* SessionPage::button(SessionEvent event) const {
   for (const auto& [e, b] : buttons_)
     if (e == event) return b;
@@ -335,7 +339,8 @@ QPushButton* SessionPage::button(SessionEvent event) const {
 }
 
 void SessionPage::beginSession() {
-  if (!document_ || session_ || busy()) return;
+  // Listing reads the devices' modes, which disturbs a stream being opened: one at a time.
+  if (!document_ || session_ || busy() || lister_->running()) return;
   if (pairing_->currentIndex() < 0) {
     showError(this, tr("Session"), tr("The study has no pairing to record."));
     return;
@@ -401,7 +406,7 @@ void SessionPage::endSession() {
 }
 
 void SessionPage::refreshDevices() {
-  if (lister_->running()) return;
+  if (lister_->running() || session_ || opener_->running()) return;
   refresh_->setEnabled(false);
   lister_->run<capture::DeviceListing>(
       [](TaskContext&) { return capture::list_devices(true); },
@@ -432,6 +437,7 @@ void SessionPage::refreshDevices() {
                                  QString::fromStdString(listing.usb.warnings.front())));
         emit devicesListed(static_cast<int>(listing.devices.size()));
       });
+  updateControls();
 }
 
 bool SessionPage::sendEvent(SessionEvent event) {
@@ -664,8 +670,9 @@ void SessionPage::updateControls() {
   uri_->setEnabled(idle);
   duration_->setEnabled(idle);
   begin_->setText(session_ ? tr("End session") : tr("Begin session"));
-  begin_->setEnabled(document_ && !opener_->running() && (session_ || pairing_->count() > 0));
-  refresh_->setEnabled(!lister_->running());
+  begin_->setEnabled(document_ && !opener_->running() && !lister_->running() &&
+                     (session_ || pairing_->count() > 0));
+  refresh_->setEnabled(idle && !lister_->running());
   if (!session_)
     for (const auto& [event, b] : buttons_) b->setEnabled(false);
 }

@@ -53,7 +53,8 @@ class SessionPage : public Page {
   void endSession();
   bool sessionOpen() const { return session_ != nullptr; }
   bool busy() const;
-  // Starts a job listing OpenNI2 devices into the device box.
+  bool listingDevices() const;
+  // Starts a job listing OpenNI2 devices into the device box (not while a session is open).
   void refreshDevices();
 
   // Sends an event as the buttons and shortcuts do; false when it is not allowed now.

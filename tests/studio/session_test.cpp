@@ -1,5 +1,6 @@
 #include "tests/studio/session_test.h"
 
+#include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -92,7 +93,11 @@ void SessionTest::fullTakeThroughShortcutsIsStoredAndAccepted() {
   QCOMPARE(page->progressTable()->rowCount(), 2);
 
   auto* begin = page->findChild<QPushButton*>(QStringLiteral("beginButton"));
-  QVERIFY(begin && begin->isEnabled());
+  QVERIFY(begin);
+  // Showing the page lists the devices first; the virtual Kinect is among them.
+  QTRY_VERIFY_WITH_TIMEOUT(begin->isEnabled(), kWaitMs);
+  auto* uris = page->findChild<QComboBox*>(QStringLiteral("deviceUriBox"));
+  QVERIFY(uris->findText("pairlab-virtual://", Qt::MatchStartsWith) >= 0);
   QTest::mouseClick(begin, Qt::LeftButton);
   QTRY_VERIFY_WITH_TIMEOUT(page->sessionOpen(), kWaitMs);
   // Pre-flight passes once both people are in view: Record is enabled, Accept is not.
@@ -161,7 +166,9 @@ void SessionTest::lostDeviceShowsStatusAndTheSessionGoesOn() {
   SessionPage* page = openSessionPage(
       QStringLiteral("pairlab-virtual://kinect/0?seed=12&depth=off&disconnect_after=60"), 0.0);
   QVERIFY(page);
-  QTest::mouseClick(page->findChild<QPushButton*>(QStringLiteral("beginButton")), Qt::LeftButton);
+  auto* begin = page->findChild<QPushButton*>(QStringLiteral("beginButton"));
+  QTRY_VERIFY_WITH_TIMEOUT(begin->isEnabled(), kWaitMs);
+  QTest::mouseClick(begin, Qt::LeftButton);
   QTRY_VERIFY_WITH_TIMEOUT(page->sessionOpen(), kWaitMs);
   auto* status = page->findChild<QLabel*>(QStringLiteral("sessionStatus"));
   QTRY_VERIFY_WITH_TIMEOUT(page->lastView() && page->lastView()->live.disconnects >= 1, kWaitMs);
