@@ -5,6 +5,7 @@
 #include "app/studio/clips_page.h"
 #include "app/studio/grid_page.h"
 #include "app/studio/participants_page.h"
+#include "app/studio/session_page.h"
 #include "app/studio/takes_page.h"
 
 namespace pairlab::studio {
@@ -21,7 +22,8 @@ const std::vector<PageEntry>& registeredPages() {
       {"grid", QObject::tr("Grid"), make<GridPage>},
       {"takes", QObject::tr("Takes"), make<TakesPage>},
       {"clips", QObject::tr("Clips"), make<ClipsPage>},
-      // Later pages (one line each): train, session.
+      {"session", QObject::tr("Session"), make<SessionPage>},
+      // Later pages (one line each): train.
   };
   return kPages;
 }
