@@ -1,6 +1,9 @@
 #include "dataset/types.h"
 
 #include <array>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
 #include <stdexcept>
 #include <utility>
 
@@ -107,6 +110,20 @@ std::string run_status_code(RunStatus s) {
 }
 RunStatus run_status_from_code(const std::string& c) {
   return from_table(kRunStatus, c, "run status");
+}
+
+std::string utc_now_iso() {
+  const auto now = std::chrono::system_clock::now();
+  const auto ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count();
+  const std::time_t seconds = static_cast<std::time_t>(ms / 1000);
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  char buffer[40];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%S", &utc);
+  char out[48];
+  std::snprintf(out, sizeof out, "%s.%03dZ", buffer, static_cast<int>(ms % 1000));
+  return out;
 }
 
 std::string HandCombination::code() const {

@@ -11,6 +11,9 @@ namespace pairlab {
 
 using Id = long long;
 
+// Now as the study stores times: ISO 8601 UTC with milliseconds, "2026-12-13T03:40:00.123Z".
+std::string utc_now_iso();
+
 // ---- hands and conditions -------------------------------------------------------------
 enum class Hand { Left, Right, Both };         // codes L R B
 enum class Height { High, Middle, Low };       // codes high middle low

@@ -12,15 +12,6 @@
 namespace pairlab::trainer {
 namespace {
 
-std::string now_iso() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 Hand hand_or(const std::optional<Hand>& h, Hand fallback) {
   return h ? *h : fallback;
 }
@@ -185,7 +176,7 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
   run.hyperparameters = hyper.to_json();
   run.seed = hyper.seed;
   run.status = RunStatus::Running;
-  run.started_at = now_iso();
+  run.started_at = utc_now_iso();
   run.code_version = trainer_code_version();
   run.id = study.add_run(run);
   outcome.run_id = run.id;
@@ -203,7 +194,7 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
       }
       study.add_metrics(rows);
       run.status = outcome.result.cancelled ? RunStatus::Cancelled : RunStatus::Complete;
-      run.finished_at = now_iso();
+      run.finished_at = utc_now_iso();
       run.seconds = outcome.result.seconds;
       run.log = std::to_string(outcome.result.history.size()) + " epochs, best " +
                 std::to_string(outcome.result.best_epoch) + ", " +
@@ -216,7 +207,7 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
     });
   } catch (const std::exception& e) {
     run.status = RunStatus::Failed;
-    run.finished_at = now_iso();
+    run.finished_at = utc_now_iso();
     run.log = e.what();
     study.update_run(run);
     throw;
@@ -271,7 +262,7 @@ Id generate_take(Study& study, Id model_id, const Model& model, Id take_id, Star
   t.source_detail = method_code(model.method) + " model " + std::to_string(model_id) + ", " +
                     start_pose_code(start);
   t.status = TakeStatus::Complete;
-  t.started_at = now_iso();
+  t.started_at = utc_now_iso();
   t.oni_path.clear();
   t.generated_from_take = take_id;
   t.generated_by_model = model_id;
