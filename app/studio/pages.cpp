@@ -6,6 +6,7 @@
 #include "app/studio/grid_page.h"
 #include "app/studio/participants_page.h"
 #include "app/studio/takes_page.h"
+#include "app/studio/train_page.h"
 
 namespace pairlab::studio {
 namespace {
@@ -21,6 +22,7 @@ const std::vector<PageEntry>& registeredPages() {
       {"grid", QObject::tr("Grid"), make<GridPage>},
       {"takes", QObject::tr("Takes"), make<TakesPage>},
       {"clips", QObject::tr("Clips"), make<ClipsPage>},
+      {"train", QObject::tr("Train"), make<TrainPage>},
       // Later pages (one line each): train, session.
   };
   return kPages;

@@ -5,6 +5,7 @@
 #include <QtTest>
 
 #include "tests/studio/clips_test.h"
+#include "tests/studio/train_test.h"
 #include "tests/studio/widgets_test.h"
 #include "tests/studio/window_test.h"
 
@@ -30,6 +31,10 @@ int main(int argc, char** argv) {
   }
   {
     pairlab::studio::testing::ClipsTest test;
+    failures += QTest::qExec(&test, argc, argv);
+  }
+  {
+    pairlab::studio::testing::TrainTest test;
     failures += QTest::qExec(&test, argc, argv);
   }
   return failures == 0 ? 0 : 1;

@@ -1,0 +1,110 @@
+// The Train page: choose a split, a method and its hyper-parameters, train on a worker thread
+// with live loss curves, cancel (the best model so far is kept), the table 1 results of the
+// study's runs, and the paper's figure 7: a test take with the real and the generated partner.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "app/studio/page.h"
+#include "trainer/method.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+
+namespace pairlab::studio {
+
+class BackgroundTask;
+class LossChart;
+class SkeletonView;
+class StudyDocument;
+class Timeline;
+struct LiveRun;
+struct Playback;
+
+class TrainPage : public Page {
+  Q_OBJECT
+ public:
+  explicit TrainPage(QWidget* parent = nullptr);
+  ~TrainPage() override;
+  void setDocument(StudyDocument* document) override;
+
+  // The hyper-parameters the form holds for the chosen method.
+  trainer::HyperParameters hyperParameters() const;
+  bool training() const;
+  int playbackFrames() const;  // frames of the shown take, 0 when none
+
+  // For tests and the screenshot tool.
+  QComboBox* splitBox() const { return split_; }
+  QComboBox* methodBox() const { return method_; }
+  QSpinBox* hiddenBox() const { return hidden_; }
+  QSpinBox* epochsBox() const { return epochs_; }
+  QSpinBox* batchBox() const { return batch_; }
+  QPushButton* startButton() const { return start_; }
+  QPushButton* cancelButton() const { return cancel_; }
+  QProgressBar* progressBar() const { return progress_; }
+  QLabel* statusLabel() const { return status_; }
+  LossChart* chart() const { return chart_; }
+  QTableWidget* results() const { return results_; }
+  QComboBox* runBox() const { return run_; }
+  QComboBox* takeBox() const { return take_; }
+  QPushButton* showButton() const { return show_; }
+  SkeletonView* view() const { return view_; }
+  Timeline* timeline() const { return timeline_; }
+
+ public slots:
+  void start();
+  void cancel();
+  void showPlayback();
+
+ signals:
+  void runFinished();    // the table and the run list are refreshed
+  void playbackReady();  // the generated partner is on the view
+
+ private:
+  void fillSplits();
+  void fillRuns();
+  void fillTakes();
+  void refreshResults();
+  void applyDefaults();
+  void onProgress();
+  void showFrame(int frame);
+  void setIdle(bool idle);
+
+  StudyDocument* document_ = nullptr;
+  QComboBox* split_;
+  QComboBox* method_;
+  QSpinBox* hidden_;
+  QSpinBox* layers_;
+  QDoubleSpinBox* learning_rate_;
+  QSpinBox* epochs_;
+  QSpinBox* batch_;
+  QDoubleSpinBox* w_rel_;
+  QDoubleSpinBox* w_abs_;
+  QSpinBox* patience_;
+  QSpinBox* seed_;
+  QPushButton* start_;
+  QPushButton* cancel_;
+  QProgressBar* progress_;
+  QLabel* status_;
+  LossChart* chart_;
+  QTableWidget* results_;
+  QComboBox* run_;
+  QComboBox* take_;
+  QPushButton* show_;
+  QLabel* playback_info_;
+  SkeletonView* view_;
+  Timeline* timeline_;
+  BackgroundTask* train_task_;
+  BackgroundTask* play_task_;
+  std::shared_ptr<LiveRun> live_;
+  std::unique_ptr<Playback> playback_;
+  std::size_t shown_epochs_ = 0;
+};
+
+}  // namespace pairlab::studio
