@@ -1,5 +1,6 @@
 #include "app/studio/screenshot.h"
 
+#include <QComboBox>
 #include <QDir>
 #include <QEventLoop>
 #include <QFileInfo>
@@ -11,6 +12,7 @@
 #include "app/studio/take_model.h"
 #include "app/studio/takes_page.h"
 #include "app/studio/timeline.h"
+#include "app/studio/train_page.h"
 
 namespace pairlab::studio {
 namespace {
@@ -73,6 +75,20 @@ QString takeScreenshot(MainWindow& window, const ScreenshotOptions& options) {
     } else {
       timeline->setFrame(timeline->frameCount() / 2);
     }
+  }
+  // Train: the latest run's first test take (or --take) with the generated partner.
+  if (auto* train = window.page<TrainPage>(QStringLiteral("train"));
+      train && options.page == QLatin1String("train") && train->takeBox()->count() > 0) {
+    if (!options.take.isEmpty()) {
+      const int index = train->takeBox()->findText(options.take);
+      if (index < 0)
+        return QStringLiteral("no test take '%1' for the latest run").arg(options.take);
+      train->takeBox()->setCurrentIndex(index);
+    }
+    train->showPlayback();
+    if (!waitFor([&] { return train->playbackFrames() > 0; }, options.timeout_ms))
+      return QStringLiteral("timed out generating the partner");
+    if (options.frame) train->timeline()->setFrame(*options.frame);
   }
   // Let layouts settle and paint once before grabbing.
   waitFor([] { return false; }, 200);
