@@ -45,6 +45,7 @@ class TrainPage : public Page {
   QSpinBox* hiddenBox() const { return hidden_; }
   QSpinBox* epochsBox() const { return epochs_; }
   QSpinBox* batchBox() const { return batch_; }
+  QSpinBox* patienceBox() const { return patience_; }
   QPushButton* startButton() const { return start_; }
   QPushButton* cancelButton() const { return cancel_; }
   QProgressBar* progressBar() const { return progress_; }

@@ -62,6 +62,8 @@ void setTiny(TrainPage* page, int epochs) {
   page->hiddenBox()->setValue(8);
   page->epochsBox()->setValue(epochs);
   page->batchBox()->setValue(4);
+  // No early stop: the long run must still be running when it is cancelled.
+  page->patienceBox()->setValue(epochs);
 }
 
 }  // namespace
