@@ -8,6 +8,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableWidget>
@@ -119,6 +120,7 @@ TrainPage::TrainPage(QWidget* parent)
   for (trainer::Method m : trainer::all_methods())
     method_->addItem(QString::fromStdString(trainer::method_title(m)),
                      QString::fromStdString(trainer::method_code(m)));
+  method_->setCurrentIndex(method_->findData(QStringLiteral("proposed")));
   split_->setObjectName(QStringLiteral("trainSplit"));
   method_->setObjectName(QStringLiteral("trainMethod"));
   progress_->setRange(0, 1000);
@@ -148,8 +150,15 @@ TrainPage::TrainPage(QWidget* parent)
   auto* settings = new QGroupBox(tr("Training"));
   settings->setLayout(form);
 
+  // Scrolls rather than raising the window's minimum height (pages share one window).
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(settings);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setMinimumWidth(settings->sizeHint().width() + 20);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   auto* top = new QHBoxLayout;
-  top->addWidget(settings, 0);
+  top->addWidget(scroll, 0);
   top->addWidget(chart_, 1);
 
   auto* pick = new QHBoxLayout;
