@@ -7,6 +7,7 @@
 #include "app/studio/participants_page.h"
 #include "app/studio/session_page.h"
 #include "app/studio/takes_page.h"
+#include "app/studio/train_page.h"
 
 namespace pairlab::studio {
 namespace {
@@ -23,7 +24,7 @@ const std::vector<PageEntry>& registeredPages() {
       {"takes", QObject::tr("Takes"), make<TakesPage>},
       {"clips", QObject::tr("Clips"), make<ClipsPage>},
       {"session", QObject::tr("Session"), make<SessionPage>},
-      // Later pages (one line each): train.
+      {"train", QObject::tr("Train"), make<TrainPage>},
   };
   return kPages;
 }

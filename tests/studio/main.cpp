@@ -6,6 +6,7 @@
 
 #include "tests/studio/clips_test.h"
 #include "tests/studio/session_test.h"
+#include "tests/studio/train_test.h"
 #include "tests/studio/widgets_test.h"
 #include "tests/studio/window_test.h"
 
@@ -35,6 +36,10 @@ int main(int argc, char** argv) {
   }
   {
     pairlab::studio::testing::SessionTest test;
+    failures += QTest::qExec(&test, argc, argv);
+  }
+  {
+    pairlab::studio::testing::TrainTest test;
     failures += QTest::qExec(&test, argc, argv);
   }
   return failures == 0 ? 0 : 1;
