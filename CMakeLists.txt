@@ -42,7 +42,6 @@ if(PAIRLAB_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 if(PAIRLAB_BUILD_STUDIO)
-  set(CMAKE_AUTOMOC ON)
   find_package(Qt6 REQUIRED COMPONENTS Widgets Charts Test)
 endif()
 

@@ -1,4 +1,5 @@
 # The studio: pages and widgets in a library (so QTest can drive them), a thin main.
+set(CMAKE_AUTOMOC ON)  # Qt only here: the libraries know nothing of Qt
 file(GLOB studio_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 list(FILTER studio_sources EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(studio STATIC ${studio_sources})

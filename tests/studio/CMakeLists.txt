@@ -1,4 +1,5 @@
 # The studio under QTest on the offscreen platform: real widgets, real study files.
+set(CMAKE_AUTOMOC ON)  # Qt only here: the libraries know nothing of Qt
 file(GLOB studio_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_executable(studio_test ${studio_test_sources})
