@@ -82,7 +82,8 @@ int check(const std::filesystem::path& path, int latest_version) {
   std::int32_t application_id = 0;
   int version = 0;
   try {
-    SQLite::Database db(path.string(), SQLite::OPEN_READONLY);
+    // A busy timeout here too: a reader of a WAL file can meet a writer's checkpoint or recovery.
+    SQLite::Database db(path.string(), SQLite::OPEN_READONLY, 10000);
     application_id = db.execAndGet("PRAGMA application_id").getInt();
     version = db.execAndGet("PRAGMA user_version").getInt();
   } catch (const SQLite::Exception& e) {
