@@ -297,19 +297,14 @@ void Study::update_participant(const Participant& participant) {
 
 std::vector<Participant> Study::participants() const {
   return reading(*impl_, "participants", [&] {
-    auto q = impl_->query(std::string(kParticipantColumns) + "ORDER BY code");
-    std::vector<Participant> out;
-    while (q.step()) out.push_back(read_participant(*q));
-    return out;
+    return read_rows(*impl_, std::string(kParticipantColumns) + "ORDER BY code", read_participant);
   });
 }
 
 Participant Study::participant(Id id) const {
   return reading(*impl_, "a participant", [&] {
-    auto q = impl_->query(std::string(kParticipantColumns) + "WHERE id = ?");
-    q->bind(1, static_cast<int64_t>(id));
-    if (!q.step()) throw StudyError("participant " + std::to_string(id) + " does not exist");
-    return read_participant(*q);
+    return read_row(*impl_, std::string(kParticipantColumns) + "WHERE id = ?", id, "participant",
+                    read_participant);
   });
 }
 
@@ -338,19 +333,14 @@ Condition read_condition(SQLite::Statement& s) {
 
 std::vector<Condition> Study::conditions() const {
   return reading(*impl_, "conditions", [&] {
-    auto q = impl_->query("SELECT id, hands, height FROM condition ORDER BY id");
-    std::vector<Condition> out;
-    while (q.step()) out.push_back(read_condition(*q));
-    return out;
+    return read_rows(*impl_, "SELECT id, hands, height FROM condition ORDER BY id", read_condition);
   });
 }
 
 Condition Study::condition(Id id) const {
   return reading(*impl_, "a condition", [&] {
-    auto q = impl_->query("SELECT id, hands, height FROM condition WHERE id = ?");
-    q->bind(1, static_cast<int64_t>(id));
-    if (!q.step()) throw StudyError("condition " + std::to_string(id) + " does not exist");
-    return read_condition(*q);
+    return read_row(*impl_, "SELECT id, hands, height FROM condition WHERE id = ?", id, "condition",
+                    read_condition);
   });
 }
 
@@ -475,19 +465,13 @@ Id Study::add_plan_cell(const PlanCell& cell) {
 
 std::vector<PlanCell> Study::plan_cells() const {
   return reading(*impl_, "the plan", [&] {
-    auto q = impl_->query(std::string(kCellColumns) + "ORDER BY position, id");
-    std::vector<PlanCell> out;
-    while (q.step()) out.push_back(read_cell(*q));
-    return out;
+    return read_rows(*impl_, std::string(kCellColumns) + "ORDER BY position, id", read_cell);
   });
 }
 
 PlanCell Study::plan_cell(Id id) const {
   return reading(*impl_, "a plan cell", [&] {
-    auto q = impl_->query(std::string(kCellColumns) + "WHERE id = ?");
-    q->bind(1, static_cast<int64_t>(id));
-    if (!q.step()) throw StudyError("plan cell " + std::to_string(id) + " does not exist");
-    return read_cell(*q);
+    return read_row(*impl_, std::string(kCellColumns) + "WHERE id = ?", id, "plan cell", read_cell);
   });
 }
 

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "dataset/study.h"
 
@@ -73,6 +74,27 @@ auto reading(const Study::Impl& impl, const std::string& what, F&& f) -> decltyp
   } catch (const SQLite::Exception& e) {
     throw StudyError("reading " + what + " from '" + impl.path.string() + "' failed: " + e.what());
   }
+}
+
+// Every row of `sql`, its `?` bound to `keys` in order, each made by `read`.
+template <typename Read, typename... Keys>
+auto read_rows(Study::Impl& impl, const std::string& sql, Read read, const Keys&... keys) {
+  auto q = impl.query(sql);
+  int index = 0;
+  (q->bind(++index, static_cast<int64_t>(keys)), ...);
+  std::vector<decltype(read(*q))> out;
+  while (q.step()) out.push_back(read(*q));
+  return out;
+}
+
+// The row of `sql` (one `?`: the id), or a StudyError "<what> <id> does not exist".
+template <typename Read>
+auto read_row(Study::Impl& impl, const std::string& sql, Id id, const std::string& what,
+              Read read) {
+  auto q = impl.query(sql);
+  q->bind(1, static_cast<int64_t>(id));
+  if (!q.step()) throw StudyError(what + " " + std::to_string(id) + " does not exist");
+  return read(*q);
 }
 
 }  // namespace pairlab

@@ -126,11 +126,8 @@ Id Study::add_annotation(const Annotation& annotation, bool allow_reserved) {
 std::vector<Annotation> Study::annotation_history(Id take_id) const {
   return reading(*impl_, "annotations of " + take_name(take_id), [&] {
     require_take(*impl_, take_id);
-    auto q = impl_->query(std::string(kAnnotationColumns) + "WHERE take_id = ? ORDER BY id");
-    q->bind(1, static_cast<int64_t>(take_id));
-    std::vector<Annotation> out;
-    while (q.step()) out.push_back(read_annotation(*q));
-    return out;
+    return read_rows(*impl_, std::string(kAnnotationColumns) + "WHERE take_id = ? ORDER BY id",
+                     read_annotation, take_id);
   });
 }
 
@@ -237,23 +234,18 @@ Id Study::add_cleaning_step(const CleaningStep& step) {
 
 std::vector<CleaningStep> Study::cleaning_history(Id take_id) const {
   return reading(*impl_, "cleaning recipe of " + take_name(take_id), [&] {
-    auto q = impl_->query(std::string(kCleaningColumns) + "WHERE take_id = ? ORDER BY id");
-    q->bind(1, static_cast<int64_t>(take_id));
-    std::vector<CleaningStep> out;
-    while (q.step()) out.push_back(read_step(*q));
-    return out;
+    return read_rows(*impl_, std::string(kCleaningColumns) + "WHERE take_id = ? ORDER BY id",
+                     read_step, take_id);
   });
 }
 
 std::vector<CleaningStep> Study::cleaning_steps(Id take_id) const {
   return reading(*impl_, "cleaning recipe of " + take_name(take_id), [&] {
-    auto q = impl_->query(std::string(kCleaningColumns) +
-                          "WHERE id IN (SELECT MAX(id) FROM cleaning_step WHERE take_id = ? "
-                          "GROUP BY position) AND active = 1 ORDER BY position");
-    q->bind(1, static_cast<int64_t>(take_id));
-    std::vector<CleaningStep> out;
-    while (q.step()) out.push_back(read_step(*q));
-    return out;
+    return read_rows(*impl_,
+                     std::string(kCleaningColumns) +
+                         "WHERE id IN (SELECT MAX(id) FROM cleaning_step WHERE take_id = ? "
+                         "GROUP BY position) AND active = 1 ORDER BY position",
+                     read_step, take_id);
   });
 }
 
@@ -455,19 +447,14 @@ void Study::update_run(const TrainingRun& run) {
 
 std::vector<TrainingRun> Study::runs() const {
   return reading(*impl_, "training runs", [&] {
-    auto q = impl_->query(std::string(kRunColumns) + "ORDER BY id");
-    std::vector<TrainingRun> out;
-    while (q.step()) out.push_back(read_run(*q));
-    return out;
+    return read_rows(*impl_, std::string(kRunColumns) + "ORDER BY id", read_run);
   });
 }
 
 TrainingRun Study::run(Id id) const {
   return reading(*impl_, "training run " + std::to_string(id), [&] {
-    auto q = impl_->query(std::string(kRunColumns) + "WHERE id = ?");
-    q->bind(1, static_cast<int64_t>(id));
-    if (!q.step()) throw StudyError("training run " + std::to_string(id) + " does not exist");
-    return read_run(*q);
+    return read_row(*impl_, std::string(kRunColumns) + "WHERE id = ?", id, "training run",
+                    read_run);
   });
 }
 

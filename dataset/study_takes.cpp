@@ -290,11 +290,8 @@ std::optional<Take> Study::find_take(const std::string& key) const {
 
 std::vector<Take> Study::takes_of_cell(Id cell_id) const {
   return reading(*impl_, "takes of plan cell " + std::to_string(cell_id), [&] {
-    auto q = impl_->query(std::string(kTakeColumns) + "WHERE plan_cell_id = ? ORDER BY id");
-    q->bind(1, static_cast<int64_t>(cell_id));
-    std::vector<Take> out;
-    while (q.step()) out.push_back(read_take(*q));
-    return out;
+    return read_rows(*impl_, std::string(kTakeColumns) + "WHERE plan_cell_id = ? ORDER BY id",
+                     read_take, cell_id);
   });
 }
 

@@ -9,7 +9,6 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QPushButton>
-#include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
@@ -20,6 +19,7 @@
 #include "annotate/suggest.h"
 #include "app/studio/background_task.h"
 #include "app/studio/distance_plot.h"
+#include "app/studio/list_detail_layout.h"
 #include "app/studio/skeleton_view.h"
 #include "app/studio/study_document.h"
 #include "app/studio/timeline.h"
@@ -221,30 +221,18 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   connect(redo_, &QPushButton::clicked, this, &ClipsPage::redo);
   connect(save_, &QPushButton::clicked, this, &ClipsPage::save);
 
-  auto* left = new QWidget(this);
-  auto* left_layout = new QVBoxLayout(left);
-  left_layout->setContentsMargins(0, 0, 0, 0);
-  left_layout->addLayout(filters);
-  left_layout->addWidget(table_, 1);
-  left_layout->addWidget(count_);
-  auto* right = new QWidget(this);
-  auto* right_layout = new QVBoxLayout(right);
-  right_layout->setContentsMargins(0, 0, 0, 0);
-  right_layout->addWidget(info_);
-  right_layout->addWidget(view_, 3);
-  right_layout->addWidget(timeline_);
-  right_layout->addWidget(plot_, 1);
+  const ListDetailLayout columns = makeListDetailLayout(this);
+  columns.list->addLayout(filters);
+  columns.list->addWidget(table_, 1);
+  columns.list->addWidget(count_);
+  columns.detail->addWidget(info_);
+  columns.detail->addWidget(view_, 3);
+  columns.detail->addWidget(timeline_);
+  columns.detail->addWidget(plot_, 1);
   edits->setColumnMinimumWidth(4, 12);
-  right_layout->addLayout(edits);
-  right_layout->addLayout(actions);
-  right_layout->addWidget(edit_state_);
-  auto* splitter = new QSplitter(Qt::Horizontal, this);
-  splitter->addWidget(left);
-  splitter->addWidget(right);
-  splitter->setStretchFactor(0, 2);
-  splitter->setStretchFactor(1, 3);
-  auto* layout = new QVBoxLayout(this);
-  layout->addWidget(splitter);
+  columns.detail->addLayout(edits);
+  columns.detail->addLayout(actions);
+  columns.detail->addWidget(edit_state_);
   setFocusPolicy(Qt::StrongFocus);
 
   for (QComboBox* b : {participant_, hands_, height_, status_, flag_, annotator_})

@@ -6,12 +6,12 @@
 #include <QHeaderView>
 #include <QKeyEvent>
 #include <QLabel>
-#include <QSplitter>
 #include <QTableView>
 #include <QVBoxLayout>
 #include <map>
 
 #include "app/studio/background_task.h"
+#include "app/studio/list_detail_layout.h"
 #include "app/studio/skeleton_view.h"
 #include "app/studio/study_document.h"
 #include "app/studio/take_model.h"
@@ -85,26 +85,13 @@ TakesPage::TakesPage(QWidget* parent) : Page(parent) {
     ++cell;
   }
   filters->setColumnStretch(4, 1);
-  auto* left = new QWidget(this);
-  auto* left_layout = new QVBoxLayout(left);
-  left_layout->setContentsMargins(0, 0, 0, 0);
-  left_layout->addLayout(filters);
-  left_layout->addWidget(table_, 1);
-  left_layout->addWidget(count_);
-  auto* right = new QWidget(this);
-  auto* right_layout = new QVBoxLayout(right);
-  right_layout->setContentsMargins(0, 0, 0, 0);
-  right_layout->addWidget(info_);
-  right_layout->addWidget(view_, 1);
-  right_layout->addWidget(timeline_);
-  auto* splitter = new QSplitter(Qt::Horizontal, this);
-  splitter->addWidget(left);
-  splitter->addWidget(right);
-  splitter->setStretchFactor(0, 2);
-  splitter->setStretchFactor(1, 3);
-  splitter->setSizes({400, 600});  // the viewer gets the larger part, whatever the table wants
-  auto* layout = new QVBoxLayout(this);
-  layout->addWidget(splitter);
+  const ListDetailLayout columns = makeListDetailLayout(this);
+  columns.list->addLayout(filters);
+  columns.list->addWidget(table_, 1);
+  columns.list->addWidget(count_);
+  columns.detail->addWidget(info_);
+  columns.detail->addWidget(view_, 1);
+  columns.detail->addWidget(timeline_);
 
   fillFilterControls();
   for (QComboBox* box : {participant_, hands_, height_, status_, source_})

@@ -14,10 +14,9 @@
 #include "app/studio/skeleton_view.h"
 #include "app/studio/timeline.h"
 #include "app/studio/train_page.h"
-#include "capture/sim/performer.h"
-#include "dataset/split.h"
 #include "dataset/study.h"
 #include "tests/studio/pixels.h"
+#include "tests/support/simulated_study.h"
 
 namespace pairlab::studio::testing {
 namespace {
@@ -28,34 +27,7 @@ constexpr int kWaitMs = 30000;
 // a 3:1 stratified split named "main".
 void buildTrainStudy(const std::filesystem::path& path) {
   Study study = Study::create(path, StudyInfo{});
-  std::vector<Participant> people;
-  for (int k = 0; k < 4; ++k) {
-    Participant p;
-    p.code = "P0" + std::to_string(k + 1);
-    p.height_m = 1.6 + 0.06 * k;
-    p.id = study.add_participant(p);
-    people.push_back(p);
-  }
-  const auto hands = HandCombination::all();
-  for (int k = 0; k < 12; ++k) {
-    const auto& a = people[k % 4];
-    const auto& b = people[(k + 1) % 4];
-    const auto sim =
-        sim::simulate_cell(a, b, hands[k % 5], static_cast<Height>(k % 3), 1 + k / 15, 7);
-    Take t;
-    t.key = "T" + std::to_string(k);
-    t.participant_a = a.id;
-    t.participant_b = b.id;
-    t.hands = sim.hands;
-    t.height = sim.height;
-    t.source = TakeSource::Virtual;
-    t.status = TakeStatus::Complete;
-    const Id id = study.add_take(t, sim.frames);
-    Annotation ann = sim::truth_annotation(sim);
-    ann.take_id = id;
-    study.add_annotation(ann, true);
-  }
-  write_split(study, SplitOptions{"main", SplitKind::Stratified, 1, 0.25});
+  pairlab::test_support::add_simulated_takes(study, 12, 7);
 }
 
 void setTiny(TrainPage* page, int epochs) {

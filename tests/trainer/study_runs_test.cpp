@@ -4,8 +4,7 @@
 
 #include <filesystem>
 
-#include "capture/sim/performer.h"
-#include "dataset/split.h"
+#include "tests/support/simulated_study.h"
 #include "trainer/model_file.h"
 
 namespace pairlab::trainer {
@@ -19,34 +18,7 @@ struct DemoStudy {
   Study study;
   explicit DemoStudy(const std::string& name, int takes = 16)
       : path(fs::temp_directory_path() / (name + ".pairlab")), study(create(path)) {
-    std::vector<Participant> people;
-    for (int k = 0; k < 4; ++k) {
-      Participant p;
-      p.code = "P0" + std::to_string(k);
-      p.height_m = 1.6 + 0.06 * k;
-      p.id = study.add_participant(p);
-      people.push_back(p);
-    }
-    const auto hands = HandCombination::all();
-    for (int k = 0; k < takes; ++k) {
-      const auto& a = people[k % 4];
-      const auto& b = people[(k + 1) % 4];
-      const auto sim =
-          sim::simulate_cell(a, b, hands[k % 5], static_cast<Height>(k % 3), 1 + k / 15, 3);
-      Take t;
-      t.key = "T" + std::to_string(k);
-      t.participant_a = a.id;
-      t.participant_b = b.id;
-      t.hands = sim.hands;
-      t.height = sim.height;
-      t.source = TakeSource::Virtual;
-      t.status = TakeStatus::Complete;
-      const Id id = study.add_take(t, sim.frames);
-      Annotation ann = sim::truth_annotation(sim);
-      ann.take_id = id;
-      study.add_annotation(ann, true);
-    }
-    write_split(study, SplitOptions{"main", SplitKind::Stratified, 1, 0.25});
+    test_support::add_simulated_takes(study, takes, 3);
   }
   static Study create(const fs::path& p) {
     fs::remove(p);

@@ -1,0 +1,114 @@
+// Table 1 from stored runs: what `pairlab report` and the Train page show.
+#include "trainer/report.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "dataset/split.h"
+#include "tests/support/simulated_study.h"
+
+namespace pairlab::trainer {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReportStudy : ::testing::Test {
+  // One file per test: ctest runs the tests of this suite in parallel processes.
+  fs::path path = fs::temp_directory_path() /
+                  (std::string("pairlab_report_") +
+                   ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".pairlab");
+  Study study = create(path);
+  Id main_split = 0, other_split = 0;
+
+  static Study create(const fs::path& p) {
+    fs::remove(p);
+    return Study::create(p, StudyInfo{});
+  }
+  void SetUp() override {
+    test_support::add_simulated_takes(study, 4, 3);
+    main_split = study.find_split("main")->id;
+    write_split(study, SplitOptions{"other", SplitKind::Stratified, 2, 0.25});
+    other_split = study.find_split("other")->id;
+  }
+  void TearDown() override {
+    fs::remove(path);
+    fs::remove(path.string() + "-wal");
+    fs::remove(path.string() + "-shm");
+  }
+
+  // A run with the four metrics and jerk, each `value`, for both start-pose variants (the
+  // mean-pose one shifted by 100 so a mix-up shows), plus a per-take value that must not count.
+  Id add_run(Method method, Id split, double value, RunStatus status = RunStatus::Complete) {
+    TrainingRun run;
+    run.split_id = split;
+    run.method = method_code(method);
+    run.hyperparameters = "{}";
+    run.status = status;
+    const Id id = study.add_run(run);
+    std::vector<Metric> metrics;
+    for (const char* name :
+         {"rmse_cm", "bone_std_cm", "contact_frame_error", "hand_error_cm", "jerk_cm"}) {
+      metrics.push_back(
+          {id, std::nullopt, name, start_pose_code(StartPose::TrueFirstFrame), value});
+      metrics.push_back(
+          {id, std::nullopt, name, start_pose_code(StartPose::MeanPose), value + 100});
+      metrics.push_back(
+          {id, study.takes().front().id, name, start_pose_code(StartPose::TrueFirstFrame), 1000.0});
+    }
+    study.add_metrics(metrics);
+    return id;
+  }
+};
+
+TEST_F(ReportStudy, RowsAreMeanAndSampleSdOverCompleteRunsInTableOrder) {
+  add_run(Method::Proposed, main_split, 3.0);
+  add_run(Method::Proposed, main_split, 5.0);
+  add_run(Method::Proposed, main_split, 7.0);
+  add_run(Method::Proposed, main_split, 50.0, RunStatus::Failed);
+  add_run(Method::Vogt, main_split, 8.0);
+
+  const auto rows = report_table(study, main_split);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].method, Method::Vogt);  // the paper's order: conventional first
+  EXPECT_EQ(rows[1].method, Method::Proposed);
+  const ReportRow& proposed = rows[1];
+  EXPECT_EQ(proposed.runs, 3);
+  EXPECT_DOUBLE_EQ(proposed.rmse_cm.mean, 5.0);
+  EXPECT_DOUBLE_EQ(proposed.rmse_cm.sd, 2.0);  // sample sd of 3, 5, 7
+  EXPECT_DOUBLE_EQ(proposed.hand_error_cm.mean, 5.0);
+  EXPECT_DOUBLE_EQ(proposed.jerk_cm.mean, 5.0);
+  ASSERT_TRUE(proposed.paper.has_value());
+  EXPECT_DOUBLE_EQ(proposed.paper->rmse_cm, 3.64);
+  EXPECT_EQ(rows[0].runs, 1);
+  EXPECT_DOUBLE_EQ(rows[0].rmse_cm.sd, 0.0);
+}
+
+TEST_F(ReportStudy, SplitAndStartPoseSelectTheirOwnRuns) {
+  add_run(Method::LstmRelative, main_split, 4.0);
+  add_run(Method::LstmRelative, other_split, 6.0);
+  add_run(Method::NoResidual, other_split, 9.0);
+
+  const auto on_main = report_table(study, main_split);
+  ASSERT_EQ(on_main.size(), 1u);
+  EXPECT_DOUBLE_EQ(on_main[0].rmse_cm.mean, 4.0);
+
+  const auto everywhere = report_table(study);
+  ASSERT_EQ(everywhere.size(), 2u);
+  EXPECT_EQ(everywhere[0].runs, 2);
+  EXPECT_DOUBLE_EQ(everywhere[0].rmse_cm.mean, 5.0);
+  EXPECT_FALSE(everywhere[1].paper.has_value());  // the ablation is not in the paper's table
+
+  const auto mean_start = report_table(study, main_split, StartPose::MeanPose);
+  ASSERT_EQ(mean_start.size(), 1u);
+  EXPECT_DOUBLE_EQ(mean_start[0].rmse_cm.mean, 104.0);
+}
+
+TEST_F(ReportStudy, AStudyWithoutCompleteRunsHasAnEmptyTable) {
+  add_run(Method::Proposed, main_split, 3.0, RunStatus::Running);
+  EXPECT_TRUE(report_table(study).empty());
+}
+
+}  // namespace
+}  // namespace pairlab::trainer
