@@ -10,30 +10,15 @@
 
 #include "annotate/records.h"
 #include "tests/annotate/study_fixture.h"
+#include "tests/support/pairlab_process.h"
 
 namespace pairlab::annotate {
 namespace {
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;
-};
-
-std::string pairlab_binary() {
-  const char* dir = std::getenv("PAIRLAB_BUILD_DIR");
-  return std::string(dir ? dir : "build") + "/app/cli/pairlab";
-}
+using CommandRun = test_support::ProgramRun;
 
 CommandRun run(const std::string& arguments) {
-  CommandRun r;
-  const std::string command = pairlab_binary() + " " + arguments + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 512> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return test_support::run_pairlab(arguments);
 }
 
 class CliTest : public testing::StudyTest {

@@ -12,71 +12,38 @@
 #include "dataset/study.h"
 #include "dataset/study_integrity.h"
 #include "session_fixture.h"
+#include "tests/support/pairlab_process.h"
 
 namespace pairlab::capture {
 namespace {
 
 using testing::StudyFixture;
 
-std::string pairlab_binary() {
-  const char* build = std::getenv("PAIRLAB_BUILD_DIR");
-  return std::string(build ? build : ".") + "/app/cli/pairlab";
-}
-
-// Reads the child's stdout line by line; returns false at end of file.
-bool read_line(int fd, std::string& buffer, std::string& line) {
-  while (true) {
-    const auto newline = buffer.find('\n');
-    if (newline != std::string::npos) {
-      line = buffer.substr(0, newline);
-      buffer.erase(0, newline + 1);
-      return true;
-    }
-    char chunk[4096];
-    const ssize_t n = read(fd, chunk, sizeof chunk);
-    if (n <= 0) return false;
-    buffer.append(chunk, static_cast<std::size_t>(n));
-  }
-}
-
 long long committed_in(const std::string& line) {
   return line.rfind("committed ", 0) == 0 ? std::stoll(line.substr(10)) : -1;
 }
 
 TEST(RecorderCrash, RecorderKeepsFramesAfterCrash) {
-  const std::string binary = pairlab_binary();
-  ASSERT_EQ(access(binary.c_str(), X_OK), 0) << binary << " not built";
   StudyFixture fx(1);
-  int out[2];
-  ASSERT_EQ(pipe(out), 0);
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    dup2(out[1], STDOUT_FILENO);
-    close(out[0]);
-    close(out[1]);
-    const std::string cell = std::to_string(fx.cells[0]);
-    execl(binary.c_str(), binary.c_str(), "record", fx.path.c_str(), "--cell", cell.c_str(),
-          "--duration", "0", "--virtual", "speed=1&depth=off", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  close(out[1]);
+  test_support::PairlabProcess child(
+      {"record", fx.path.string(), "--cell", std::to_string(fx.cells[0]), "--duration", "0",
+       "--virtual", "speed=1&depth=off"},
+      test_support::PairlabProcess::Stream::Stdout);
+  ASSERT_TRUE(child.started());
 
   // Real time, 30 fps: kill it a little over a second into the take, mid-stream.
-  std::string buffer, line;
+  std::string line;
   long long last_committed = 0;
   bool killed = false;
-  while (read_line(out[0], buffer, line)) {
+  while (child.read_line(line)) {
     const long long committed = committed_in(line);
     if (committed > last_committed) last_committed = committed;
     if (!killed && last_committed >= 40) {
-      kill(child, SIGKILL);
+      child.send(SIGKILL);
       killed = true;
     }
   }
-  close(out[0]);
-  int status = 0;
-  waitpid(child, &status, 0);
+  const int status = child.wait();
   ASSERT_TRUE(killed) << "the child ended before it could be killed; last line: " << line;
   ASSERT_TRUE(WIFSIGNALED(status));
   EXPECT_EQ(WTERMSIG(status), SIGKILL);
@@ -99,30 +66,21 @@ TEST(RecorderCrash, RecorderKeepsFramesAfterCrash) {
 
 TEST(RecorderCrash, RecordOfAnUnknownCellFailsNamingIt) {
   StudyFixture fx(1);
-  const std::string command =
-      pairlab_binary() + " record " + fx.path.string() + " --cell 999 --duration 1 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char chunk[512];
-  while (fgets(chunk, sizeof chunk, pipe)) output += chunk;
-  const int status = pclose(pipe);
-  EXPECT_NE(WEXITSTATUS(status), 0);
+  const auto run =
+      test_support::run_pairlab("record " + fx.path.string() + " --cell 999 --duration 1");
+  const std::string& output = run.output;
+  EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(output.find("--cell 999"), std::string::npos) << output;
   EXPECT_EQ(Study::open(fx.path).takes().size(), 0u);
 }
 
 TEST(RecorderCrash, RecordCompletesATakeOfTheCellsCondition) {
   StudyFixture fx(1);
-  const std::string command = pairlab_binary() + " record " + fx.path.string() + " --cell " +
-                              std::to_string(fx.cells[0]) +
-                              " --duration 1 --virtual 'speed=0&depth=off' 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char chunk[512];
-  while (fgets(chunk, sizeof chunk, pipe)) output += chunk;
-  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 0) << output;
+  const auto run = test_support::run_pairlab("record " + fx.path.string() + " --cell " +
+                                             std::to_string(fx.cells[0]) +
+                                             " --duration 1 --virtual 'speed=0&depth=off'");
+  const std::string& output = run.output;
+  EXPECT_EQ(run.exit_code, 0) << output;
   Study study = Study::open(fx.path);
   const auto takes = study.takes_of_cell(fx.cells[0]);
   ASSERT_EQ(takes.size(), 1u);

@@ -8,30 +8,13 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/pairlab_process.h"
+
 namespace pairlab::testing {
 
-struct Run {
-  int exit_code = -1;
-  std::string output;
-};
-
-inline std::filesystem::path pairlab_program() {
-  const char* build = std::getenv("PAIRLAB_BUILD_DIR");
-  return std::filesystem::path(build ? build : "build") / "app" / "cli" / "pairlab";
-}
-
-inline Run run_pairlab(const std::string& arguments) {
-  const std::string command = pairlab_program().string() + " " + arguments + " 2>&1";
-  Run run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using Run = test_support::ProgramRun;
+using test_support::pairlab_program;
+using test_support::run_pairlab;
 
 inline std::string file_bytes(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -44,8 +27,7 @@ inline std::string file_bytes(const std::filesystem::path& path) {
 class ScratchDir {
  public:
   explicit ScratchDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() /
-              (name + "-" + std::to_string(::getpid()))) {
+      : path_(std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()))) {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

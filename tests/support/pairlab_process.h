@@ -1,0 +1,112 @@
+// The real `pairlab` program from the build tree, run as a user would: to the end with its
+// output captured, or as a child process whose output is read line by line while the test
+// signals it (Ctrl-C, a crash).
+#pragma once
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace pairlab::test_support {
+
+inline std::filesystem::path pairlab_program() {
+  const char* build = std::getenv("PAIRLAB_BUILD_DIR");
+  return std::filesystem::path(build ? build : "build") / "app" / "cli" / "pairlab";
+}
+
+struct ProgramRun {
+  int exit_code = -1;  // -1: killed by a signal
+  std::string output;  // stdout and stderr together
+};
+
+// `arguments` go through the shell, so quote paths with spaces.
+inline ProgramRun run_pairlab(const std::string& arguments) {
+  const std::string command = pairlab_program().string() + " " + arguments + " 2>&1";
+  ProgramRun run;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return run;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+class PairlabProcess {
+ public:
+  enum class Stream { Stdout, Stderr };
+
+  // Starts `pairlab arguments...`; `stream` is the output read_line() reads.
+  PairlabProcess(const std::vector<std::string>& arguments, Stream stream) {
+    int out[2];
+    if (::pipe(out) != 0) return;
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::dup2(out[1], stream == Stream::Stdout ? STDOUT_FILENO : STDERR_FILENO);
+      ::close(out[0]);
+      ::close(out[1]);
+      const std::string program = pairlab_program().string();
+      std::vector<char*> argv{const_cast<char*>(program.c_str())};
+      for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      ::execv(program.c_str(), argv.data());
+      ::_exit(127);
+    }
+    ::close(out[1]);
+    fd_ = out[0];
+  }
+  PairlabProcess(const PairlabProcess&) = delete;
+  PairlabProcess& operator=(const PairlabProcess&) = delete;
+  ~PairlabProcess() {
+    if (pid_ > 0 && !waited_) {
+      ::kill(pid_, SIGKILL);
+      wait();
+    }
+    if (fd_ >= 0) ::close(fd_);
+  }
+
+  bool started() const { return pid_ > 0 && fd_ >= 0; }
+
+  // The next line of the stream; false at its end (the child closed it or exited).
+  bool read_line(std::string& line) {
+    while (true) {
+      const auto newline = buffer_.find('\n');
+      if (newline != std::string::npos) {
+        line = buffer_.substr(0, newline);
+        buffer_.erase(0, newline + 1);
+        return true;
+      }
+      char chunk[4096];
+      const ssize_t n = ::read(fd_, chunk, sizeof chunk);
+      if (n <= 0) return false;
+      buffer_.append(chunk, static_cast<std::size_t>(n));
+    }
+  }
+
+  void send(int signal_number) { ::kill(pid_, signal_number); }
+
+  // The raw wait status (WIFEXITED, WTERMSIG...).
+  int wait() {
+    if (!waited_) {
+      ::waitpid(pid_, &status_, 0);
+      waited_ = true;
+    }
+    return status_;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int fd_ = -1;
+  int status_ = 0;
+  bool waited_ = false;
+  std::string buffer_;
+};
+
+}  // namespace pairlab::test_support
