@@ -60,7 +60,7 @@ Pose standing_person(double height_m, double sensor_height_m, double x, double z
   return pose;
 }
 
-Scene::Scene(const Scenario& scenario) : scenario_(scenario) {
+Scene::Scene(const Scenario& scenario) : scenario_(scenario), repetition_(scenario.repetition) {
   // Kinect tracking ids are large and differ between sessions; derive them from the seed.
   ids_ = 72057594037927936ull + (static_cast<std::uint64_t>(scenario.seed) << 16);
 }
@@ -87,17 +87,10 @@ void Scene::simulate_cycle() {
   b.handedness = handedness_from_code(scenario_.b_handedness);
   sim::NoiseModel noise;
   noise.enabled = scenario_.noise;
-  sim::TakeScenario take =
+  take_ = sim::simulate_take(sim::performed_cell_scenario(
       sim::cell_scenario(a, b, HandCombination::from_code(scenario_.hands),
-                         height_from_code(scenario_.height), repetition_, scenario_.seed, noise);
-  // One placement and one sway for the whole stream, as the simulator's PerformerStream does,
-  // so that consecutive takes join without a jump.
-  sim::Placement placement;
-  placement.distance_m = take.sensor_distance_m;
-  take.placement = placement;
-  take.sway_from_body = true;
-  take.clock_offset_s = cycle_start_ / take.fps;
-  take_ = sim::simulate_take(take);
+                         height_from_code(scenario_.height), repetition_, scenario_.seed, noise),
+      cycle_start_));
 }
 
 SceneFrame Scene::frame(int sequence) {

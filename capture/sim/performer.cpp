@@ -128,6 +128,15 @@ TakeScenario cell_scenario(const Participant& a, const Participant& b, const Han
   return scenario;
 }
 
+TakeScenario performed_cell_scenario(TakeScenario cell, long long first_frame) {
+  Placement placement;
+  placement.distance_m = cell.sensor_distance_m;
+  cell.placement = placement;
+  cell.sway_from_body = true;
+  cell.clock_offset_s = static_cast<double>(first_frame) / cell.fps;
+  return cell;
+}
+
 SimulatedTake simulate_cell(const Participant& a, const Participant& b,
                             const HandCombination& hands, Height height, int repetition,
                             std::uint64_t study_seed, const NoiseModel& noise) {

@@ -75,6 +75,11 @@ SimulatedTake simulate_cell(const Participant& a, const Participant& b,
 TakeScenario cell_scenario(const Participant& a, const Participant& b, const HandCombination& hands,
                            Height height, int repetition, std::uint64_t study_seed,
                            const NoiseModel& noise = {});
+// The take of a plan cell as the virtual Kinect performs it, the take starting at stream frame
+// `first_frame`: one placement straight in front of the sensor for the whole stream and the idle
+// sway from the bodies and the stream clock, so that consecutive takes join without a jump. The
+// driver simulates with it, and a consumer rebuilds the truth of what it recorded with it.
+TakeScenario performed_cell_scenario(TakeScenario cell, long long first_frame);
 std::uint64_t cell_seed(const Participant& a, const Participant& b, const HandCombination& hands,
                         Height height, int repetition, std::uint64_t study_seed);
 

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "capture/sim/depth_render.h"
+#include "capture/sim/performer.h"
 #include "driver_support.h"
 
 namespace pairlab::capture {
@@ -194,6 +195,25 @@ TEST(VirtualKinectStream, ThePairPerformsTheCellTheSessionPrompts) {
   EXPECT_GT(after->take_cycle, before->take_cycle);
   EXPECT_NE(sensor.virtual_scenario().find("hands=LL&height=low&repetition=2"), std::string::npos);
   EXPECT_THROW(sensor.virtual_perform("speed=2"), SensorError);
+}
+
+// What a consumer (pairlab simulate) rebuilds as the truth of a recorded take is what the
+// device plays, for the repetition in the URI, not only the first.
+TEST(VirtualKinectStream, PlaysTheTakeOfTheCellAndRepetitionItWasOpenedWith) {
+  Sensor sensor;
+  sensor.open(virtual_uri("repetition",
+                          "speed=0&depth=off&seed=5&hands=RL&height=low&"
+                          "repetition=2&a_code=P07&b_code=P11"));
+  sensor.start();
+  const auto truth = sensor.virtual_bodies(next_depth(sensor));
+  ASSERT_TRUE(truth && truth->contact_frame);
+  const Participant a{0, "P07", 1.75, Handedness::Right, "", ""};
+  const Participant b{0, "P11", 1.68, Handedness::Right, "", ""};
+  const sim::SimulatedTake expected = sim::simulate_take(sim::performed_cell_scenario(
+      sim::cell_scenario(a, b, HandCombination::from_code("RL"), Height::Low, 2, 5), 0));
+  EXPECT_EQ(truth->frame_in_take, 0);
+  EXPECT_EQ(truth->take_frames, static_cast<int>(expected.frames.size()));
+  EXPECT_EQ(*truth->contact_frame, expected.contact_frame);
 }
 
 TEST(VirtualKinectStream, NoiseOffReportsTheTruthEveryJointTracked) {
