@@ -3,15 +3,21 @@
 #include <cstdio>
 #include <sstream>
 
+#include "capture/openni_threads.h"
+
 namespace pairlab::capture {
 
 DeviceListing list_devices(bool probe_usb_too) {
   DeviceListing listing;
-  try {
-    listing.devices = Sensor::devices(true);
-  } catch (const std::exception& e) {
-    listing.openni_error = e.what();
-  }
+  // Callers list from any thread (the studio from a worker that then ends), and no thread that
+  // called OpenNI2 may end (capture/openni_threads.h).
+  OpenniThreads::run([&listing] {
+    try {
+      listing.devices = Sensor::devices(true);
+    } catch (const std::exception& e) {
+      listing.openni_error = e.what();
+    }
+  })->wait();
   if (probe_usb_too) listing.usb = probe_usb();
   return listing;
 }

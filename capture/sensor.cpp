@@ -181,6 +181,39 @@ class DisconnectWatch : public openni::OpenNI::DeviceDisconnectedListener,
   std::map<std::string, std::map<const void*, Notify>> sensors_;
 };
 
+// The devices this process has open through a Sensor, with their modes. A second
+// openni::Device on a URI a Sensor streams from (the device list reading modes while a session
+// streams) broke that Sensor: its ground-truth requests then found no frames ("no ground truth
+// for frame 0"), seen as a lost device. So Sensor::devices reads an open device's modes from
+// here instead of opening it again, and the list's short opens and the Sensors' opens and closes
+// take turns, so neither sees the other half done.
+class OpenDevices {
+ public:
+  static OpenDevices& instance() {
+    static OpenDevices* devices = new OpenDevices;  // lives as long as the OpenNI2 runtime
+    return *devices;
+  }
+  std::mutex turn;  // around a Sensor's open or close, and around a listing's open..close
+  void add(const void* sensor, const DeviceInfo& info) {
+    std::lock_guard lock(mutex_);
+    open_[sensor] = info;
+  }
+  void remove(const void* sensor) {
+    std::lock_guard lock(mutex_);
+    open_.erase(sensor);
+  }
+  std::optional<DeviceInfo> find(const std::string& uri) {
+    std::lock_guard lock(mutex_);
+    for (const auto& [sensor, info] : open_)
+      if (info.uri == uri) return info;
+    return std::nullopt;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<const void*, DeviceInfo> open_;
+};
+
 void Sensor::Impl::fail(const std::string& reason) {
   std::function<void(const std::string&)> callback;
   {
@@ -334,6 +367,13 @@ std::vector<DeviceInfo> Sensor::devices(bool with_modes) {
     info.usb_vendor_id = list[i].getUsbVendorId();
     info.usb_product_id = list[i].getUsbProductId();
     if (with_modes) {
+      std::lock_guard turn(OpenDevices::instance().turn);
+      if (auto open = OpenDevices::instance().find(info.uri)) {
+        info.depth_modes = open->depth_modes;
+        info.color_modes = open->color_modes;
+        out.push_back(std::move(info));
+        continue;
+      }
       openni::Device device;
       if (device.open(info.uri.c_str()) == openni::STATUS_OK) {
         info.depth_modes = modes_of(device.getSensorInfo(openni::SENSOR_DEPTH));
@@ -361,6 +401,7 @@ bool Sensor::wait_for_device(const std::string& uri, std::chrono::milliseconds t
 void Sensor::open(const std::string& uri) {
   ensure_openni();
   Impl& s = *impl_;
+  std::lock_guard turn(OpenDevices::instance().turn);
   std::unique_lock lock(s.mutex);
   s.guard("Sensor::open", {SensorState::Closed});
   s.info = DeviceInfo{};
@@ -401,6 +442,7 @@ void Sensor::open(const std::string& uri) {
   s.counters = {};
   s.failure.clear();
   s.state = SensorState::Open;
+  OpenDevices::instance().add(&s, s.info);
   lock.unlock();
   DisconnectWatch::instance().add(s.info.uri, &s, [&s](const std::string& why) { s.fail(why); });
 }
@@ -457,6 +499,8 @@ void Sensor::close() noexcept {
   Impl& s = *impl_;
   DisconnectWatch::instance().remove(&s);
   s.stop_reading();
+  std::lock_guard turn(OpenDevices::instance().turn);
+  OpenDevices::instance().remove(&s);
   std::lock_guard lock(s.mutex);
   if (s.state == SensorState::Closed) return;
   if (s.recorder) {

@@ -3,8 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 
+#include "capture/device_list.h"
+#include "capture/openni_threads.h"
 #include "capture/sensor.h"
+#include "capture/session_capture.h"
+#include "capture/virtual_tracker.h"
 
 namespace pairlab::capture {
 namespace {
@@ -23,6 +29,43 @@ TEST(VirtualKinect, AppearsInTheDeviceListAsAKinectV2) {
   EXPECT_EQ(it->depth_modes[0].text(), "512x424@30 depth-1mm");
   EXPECT_EQ(it->depth_modes[1].text(), "640x480@30 depth-1mm");
   EXPECT_TRUE(it->color_modes.empty());
+}
+
+// The studio lists devices (opening each one for its modes) while a session may be opening or
+// streaming from the very device listed; the session's stream must not notice.
+TEST(VirtualKinect, ListingDevicesDoesNotDisturbAStreamFromTheListedDevice) {
+  std::atomic<bool> stop{false};
+  std::atomic<int> listed{0};
+  auto lister = OpenniThreads::run([&] {
+    while (!stop) {
+      const DeviceListing listing = list_devices(false);
+      listed += static_cast<int>(std::count_if(listing.devices.begin(), listing.devices.end(),
+                                               [](const DeviceInfo& d) { return d.is_virtual(); }));
+    }
+  });
+  for (int session = 0; session < 4; ++session) {
+    std::mutex mutex;
+    std::string lost;
+    LiveCaptureOptions options;
+    options.on_device_lost = [&](const std::string& why) {
+      std::lock_guard lock(mutex);
+      lost += why + "\n";
+    };
+    LiveCapture live([] { return std::make_unique<VirtualTracker>("pairlab-virtual://kinect/0"); },
+                     options);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (live.snapshot().frames < 15 && std::chrono::steady_clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    const LiveSnapshot after = live.snapshot();
+    EXPECT_GE(after.frames, 15) << after.error;
+    std::lock_guard lock(mutex);
+    EXPECT_EQ(after.disconnects, 0) << lost;
+    EXPECT_TRUE(after.sensor_open) << after.error;
+  }
+  stop = true;
+  lister->wait();
+  EXPECT_GT(listed.load(), 4);
 }
 
 TEST(VirtualKinect, RejectsAnUnknownScenarioKeyNamingIt) {
