@@ -2,6 +2,10 @@
 
 namespace pairlab::capture {
 
+bool BodyTracker::perform(const std::string&) {
+  return false;
+}
+
 long long host_now_us() {
   return std::chrono::duration_cast<std::chrono::microseconds>(
              std::chrono::steady_clock::now().time_since_epoch())

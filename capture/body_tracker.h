@@ -57,6 +57,10 @@ class BodyTracker {
   // Waits at most `timeout` for the next frame; nullopt when none came in time. Throws
   // TrackerError when the source is gone (device unplugged, end of a recording).
   virtual std::optional<BodyFrame> next_frame(std::chrono::milliseconds timeout) = 0;
+  // Asks the people in view to perform a plan cell (query of plan-cell keys,
+  // virtual_cell_query()). Only the virtual Kinect's performers can be told; real people hear
+  // the operator, so the default returns false. Call it on the thread that reads frames.
+  virtual bool perform(const std::string& cell_query);
 };
 
 // Host monotonic clock in microseconds: the clock of BodyFrame::host_time_us and

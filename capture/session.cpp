@@ -8,6 +8,7 @@
 #include <set>
 
 #include "capture/session_order.h"
+#include "capture/virtual_tracker.h"
 #include "dataset/study.h"
 
 namespace pairlab::capture {
@@ -162,11 +163,23 @@ struct Session::Impl {
     return p;
   }
 
+  // What the prompt asks of the participants is what the virtual Kinect's performers act; a
+  // real pair hears the operator and the tracker ignores it.
+  void ask_to_perform() {
+    live->perform(virtual_cell_query(prompt->a, prompt->b, prompt->hands, prompt->height,
+                                     prompt->repetition));
+  }
+
+  void show_prompt(Id cell_id) {
+    prompt = make_prompt(cell_id);
+    ask_to_perform();
+  }
+
   void go_to_next_cell() {
     for (Id id : order) {
       if (skipped.count(id)) continue;
       if (study.plan_cell(id).status == CellStatus::Accepted) continue;
-      prompt = make_prompt(id);
+      show_prompt(id);
       state = SessionState::Preparing;
       return;
     }
@@ -216,6 +229,9 @@ struct Session::Impl {
     }
     device_lost = false;
     recorder = std::make_shared<Recorder>(path, take, std::move(recorder_options));
+    // The performers start the take when the recording starts, as a pair does on "go", so the
+    // take holds one whole performance from its first frame.
+    ask_to_perform();
     live->attach(recorder);
     record_start = options.now();
     state = SessionState::Recording;
@@ -336,7 +352,7 @@ struct Session::Impl {
       case SessionEvent::Retake:
         store("review", "");
         last_take.reset();
-        prompt = make_prompt(prompt->cell_id);
+        show_prompt(prompt->cell_id);
         state = SessionState::Preparing;
         message = "retake: the earlier take is kept";
         return true;
@@ -410,7 +426,7 @@ struct Session::Impl {
         const Take take = study.take(ids[0]);
         if (take.plan_cell_id &&
             study.plan_cell(*take.plan_cell_id).status != CellStatus::Accepted) {
-          prompt = make_prompt(*take.plan_cell_id);
+          show_prompt(*take.plan_cell_id);
           last_take = summary_of_stored(ids[0]);
           state = SessionState::Review;
           message += "; take " + take.key + " awaits review";

@@ -48,6 +48,33 @@ std::shared_ptr<Recorder> LiveCapture::detach() {
   return std::move(recorder_);
 }
 
+void LiveCapture::perform(const std::string& cell_query) {
+  std::lock_guard lock(mutex_);
+  perform_query_ = cell_query;
+  perform_pending_ = true;
+}
+
+void LiveCapture::run_perform() {
+  std::string query;
+  {
+    std::lock_guard lock(mutex_);
+    if (!perform_pending_) return;
+    perform_pending_ = false;
+    query = perform_query_;
+  }
+  std::string performing;
+  std::string error;
+  try {
+    if (tracker_->perform(query)) performing = query;
+  } catch (const std::exception& e) {
+    // A refused cell leaves the device streaming; a lost device shows at the next read.
+    error = e.what();
+  }
+  std::lock_guard lock(mutex_);
+  snapshot_.performing = performing;
+  snapshot_.perform_error = error;
+}
+
 void LiveCapture::handle(const BodyFrame& frame) {
   bool restart;
   std::shared_ptr<Recorder> recorder;
@@ -84,6 +111,7 @@ void LiveCapture::run() {
           assigner_ = std::make_unique<PairAssigner>(tracker_->layout(), options_.pairing);
         }
         std::lock_guard lock(mutex_);
+        perform_pending_ = !perform_query_.empty();
         snapshot_.sensor_open = true;
         snapshot_.description = tracker_->description();
         snapshot_.layout = tracker_->layout().name;
@@ -99,6 +127,7 @@ void LiveCapture::run() {
         continue;
       }
     }
+    run_perform();
     try {
       if (auto frame = tracker_->next_frame(options_.frame_wait)) handle(*frame);
     } catch (const std::exception& e) {

@@ -50,6 +50,10 @@ struct LiveSnapshot {
   std::optional<Eigen::Vector3f> b_centre;
   PairReport take_report;  // of the frames since the last attach()
   bool recording = false;
+  // The plan cell the virtual performers act (a perform() query); empty when none was asked
+  // for or the tracker cannot be told (real people).
+  std::string performing;
+  std::string perform_error;  // why the last perform() was refused, empty when it was not
 };
 
 class LiveCapture {
@@ -67,9 +71,15 @@ class LiveCapture {
   // Stops handing frames over; returns the recorder that was attached.
   std::shared_ptr<Recorder> detach();
 
+  // The virtual performers act this plan cell (virtual_cell_query) from the next frame. The
+  // tracker belongs to the capture thread, so the request is run there before its next read,
+  // and again on a tracker reopened after a device loss (a new device plays its URI's cell).
+  void perform(const std::string& cell_query);
+
  private:
   void run();
   void handle(const BodyFrame& frame);
+  void run_perform();
 
   TrackerFactory factory_;
   LiveCaptureOptions options_;
@@ -77,11 +87,13 @@ class LiveCapture {
   std::mutex wake_mutex_;
   std::condition_variable wake_;
 
-  mutable std::mutex mutex_;  // guards the snapshot, the recorder and restart_
+  mutable std::mutex mutex_;  // guards the snapshot, the recorder, restart_ and perform_*
   LiveSnapshot snapshot_;
   long long last_frame_host_us_ = 0;
   std::shared_ptr<Recorder> recorder_;
   bool restart_ = false;
+  std::string perform_query_;  // the last perform() request, kept for a reopened tracker
+  bool perform_pending_ = false;
 
   std::unique_ptr<BodyTracker> tracker_;    // capture thread only
   std::unique_ptr<PairAssigner> assigner_;  // capture thread only

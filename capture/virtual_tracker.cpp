@@ -49,10 +49,11 @@ std::optional<BodyFrame> VirtualTracker::next_frame(std::chrono::milliseconds ti
         out.depth = std::make_shared<const DepthImage>(
             DepthImage{frame->width, frame->height, std::move(frame->depth)});
       }
-      if (auto truth = sensor_.virtual_bodies(*frame)) {
-        for (auto& body : truth->bodies) {
+      last_truth_ = sensor_.virtual_bodies(*frame);
+      if (last_truth_) {
+        for (const auto& body : last_truth_->bodies) {
           if (!body.tracked) continue;
-          out.bodies.push_back({static_cast<int>(body.body_id), std::move(body.pose)});
+          out.bodies.push_back({static_cast<int>(body.body_id), body.pose});
         }
       }
       return out;
@@ -62,16 +63,30 @@ std::optional<BodyFrame> VirtualTracker::next_frame(std::chrono::milliseconds ti
   }
 }
 
+bool VirtualTracker::perform(const std::string& cell_query) {
+  try {
+    sensor_.virtual_perform(cell_query);
+  } catch (const SensorError& e) {
+    throw TrackerError(std::string("virtual tracker on ") + uri_ + ": " + e.what());
+  }
+  return true;
+}
+
+std::string virtual_cell_query(const Participant& a, const Participant& b,
+                               const HandCombination& hands, Height height, int repetition) {
+  char heights[64];
+  std::snprintf(heights, sizeof heights, "a_height=%.3f&b_height=%.3f", a.height_m, b.height_m);
+  return "a_code=" + a.code + "&b_code=" + b.code + "&" + heights +
+         "&a_handedness=" + handedness_code(a.handedness) +
+         "&b_handedness=" + handedness_code(b.handedness) + "&hands=" + hands.code() +
+         "&height=" + height_code(height) + "&repetition=" + std::to_string(repetition);
+}
+
 std::string virtual_kinect_uri(const Participant& a, const Participant& b,
                                const Condition& condition, int repetition, unsigned seed,
                                const std::string& extra) {
-  char heights[64];
-  std::snprintf(heights, sizeof heights, "a_height=%.3f&b_height=%.3f", a.height_m, b.height_m);
-  std::string uri =
-      "pairlab-virtual://kinect/0?seed=" + std::to_string(seed) + "&" + heights +
-      "&a_handedness=" + handedness_code(a.handedness) +
-      "&b_handedness=" + handedness_code(b.handedness) + "&hands=" + condition.hands.code() +
-      "&height=" + height_code(condition.height) + "&repetition=" + std::to_string(repetition);
+  std::string uri = "pairlab-virtual://kinect/0?seed=" + std::to_string(seed) + "&" +
+                    virtual_cell_query(a, b, condition.hands, condition.height, repetition);
   if (!extra.empty()) uri += "&" + extra;
   return uri;
 }

@@ -23,6 +23,12 @@ class VirtualTracker : public BodyTracker {
   const Layout& layout() const override;
   std::string description() const override;
   std::optional<BodyFrame> next_frame(std::chrono::milliseconds timeout) override;
+  // Switches the virtual pair to the plan cell from the next frame (Sensor::virtual_perform).
+  // Throws TrackerError when the driver refuses the query.
+  bool perform(const std::string& cell_query) override;
+  // The ground truth of the frame next_frame() returned last: where it sits in the performed
+  // take (take_cycle, frame_in_take, take_frames, contact_frame) and the bodies with their roles.
+  const std::optional<VirtualBodies>& last_truth() const { return last_truth_; }
 
   Sensor& sensor() { return sensor_; }
   const std::string& uri() const { return uri_; }
@@ -30,10 +36,17 @@ class VirtualTracker : public BodyTracker {
  private:
   std::string uri_;
   Sensor sensor_;
+  std::optional<VirtualBodies> last_truth_;
 };
 
-// The virtual Kinect playing a plan cell: the participants' heights and handedness, the
-// condition's hands and height, the repetition; `extra` (e.g. "speed=0&depth=off") is appended.
+// The plan-cell keys of the virtual Kinect's scenario for a cell: the participants' codes
+// (with the study seed they fix the bodies), heights and handedness, the hands, the height and
+// the repetition. Good for the device URI and for Sensor::virtual_perform.
+std::string virtual_cell_query(const Participant& a, const Participant& b,
+                               const HandCombination& hands, Height height, int repetition);
+
+// The virtual Kinect playing a plan cell (virtual_cell_query) with a seed; `extra` (e.g.
+// "speed=0&depth=off") is appended, and wins over the cell's keys.
 std::string virtual_kinect_uri(const Participant& a, const Participant& b,
                                const Condition& condition, int repetition, unsigned seed,
                                const std::string& extra = {});

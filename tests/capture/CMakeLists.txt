@@ -1,4 +1,5 @@
-pairlab_gtest(capture_test DIRS ${CMAKE_CURRENT_SOURCE_DIR} LIBS pairlab::capture)
+# annotate: its suggestions tell which hand the recorded performers used.
+pairlab_gtest(capture_test DIRS ${CMAKE_CURRENT_SOURCE_DIR} LIBS pairlab::capture pairlab::annotate)
 
 # A stand-in for NiTE2 (libNiTE2.so) exporting the same C symbols with scripted users, so the
 # run-time loading and joint mapping of capture/nite2_tracker can be tested without NiTE2.

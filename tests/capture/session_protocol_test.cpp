@@ -4,6 +4,7 @@
 
 #include <thread>
 
+#include "annotate/suggest.h"
 #include "capture/session.h"
 #include "capture/session_order.h"
 #include "capture/virtual_tracker.h"
@@ -197,6 +198,49 @@ TEST(SessionProtocol, DisconnectMidTakeInterruptsItAndTheNextTakeRecordsAfterThe
   EXPECT_EQ(study.take(interrupted).status, TakeStatus::Interrupted);
   EXPECT_EQ(study.frame_count(interrupted), committed);
   EXPECT_EQ(study.takes_of_cell(fx.cells[0]).size(), 2u);
+}
+
+// The device starts out playing RR; the prompts ask for other hands, so the recorded motion
+// shows whether the performers were told.
+TEST(SessionProtocol, VirtualPerformersActTheCellThePromptAsksFor) {
+  StudyFixture fx(0);
+  std::vector<Condition> prompted;
+  {
+    Study study = Study::open(fx.path);
+    for (const char* code : {"LR", "LL"}) {
+      prompted.push_back(study.condition(HandCombination::from_code(code), Height::Low));
+      PlanCell cell;
+      cell.pairing_id = fx.pairing;
+      cell.condition_id = prompted.back().id;
+      cell.repetition = 1;
+      cell.position = static_cast<int>(fx.cells.size());
+      fx.cells.push_back(study.add_plan_cell(cell));
+    }
+  }
+  SessionOptions options = quick_options();
+  options.duration_s = 1.6;  // a take lasts 3.6-4.7 s of device time, 0.9-1.2 s at speed 4
+  {
+    Session session(fx.path,
+                    virtual_kinect("pairlab-virtual://kinect/0?seed=13&depth=off&speed=4&hands=RR"),
+                    options);
+    session.choose_pairing(fx.pairing);
+    for (std::size_t i = 0; i < prompted.size(); ++i) {
+      record_one_take(session);
+      const auto v = session.view();
+      EXPECT_NE(v.live.performing.find("hands=" + prompted[i].hands.code()), std::string::npos)
+          << v.live.performing << v.live.perform_error;
+      ASSERT_TRUE(session.handle(SessionEvent::Accept)) << v.message;
+    }
+  }
+  Study study = Study::open(fx.path);
+  for (std::size_t i = 0; i < prompted.size(); ++i) {
+    const auto takes = study.takes_of_cell(fx.cells[i]);
+    ASSERT_EQ(takes.size(), 1u);
+    const auto suggestion = annotate::suggest(kinect_v2_layout(), study.frames(takes[0].id));
+    ASSERT_TRUE(suggestion.hand_a && suggestion.hand_b) << takes[0].key;
+    EXPECT_EQ(suggestion.hand_a->hand, prompted[i].hands.a) << takes[0].key;
+    EXPECT_EQ(suggestion.hand_b->hand, prompted[i].hands.b) << takes[0].key;
+  }
 }
 
 TEST(SessionProtocol, UnknownPairingIsRefusedNamingIt) {
