@@ -1,21 +1,34 @@
 // pairlab simulate STUDY: the demo study from simulated performers. On a missing file it
 // creates the paper's study (22 simulated participants, the default plan, 636 cells); on a
-// study with a plan it fills the pending cells. Takes are simulated on worker threads and
-// written by this thread, one transaction per take.
+// study with a plan it fills the pending cells.
+//
+// By default every take is recorded the way a recording day records it: the virtual Kinect
+// (through the real OpenNI2 runtime) plays the cell in lockstep without depth, the virtual
+// tracker reads the bodies, pair assignment finds A and B, and the crash-safe recorder writes
+// the take. Several cells record at once, each on its own device and pooled OpenNI2 thread.
+// --direct keeps the in-process path: the simulator's frames straight into the study, one
+// transaction per take (decision:
+// docs/decisions/2026-12-13-simulate-through-the-virtual-kinect.md).
 #include <algorithm>
-#include <atomic>
 #include <chrono>
+#include <deque>
 #include <filesystem>
 #include <future>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <set>
+#include <sstream>
 #include <thread>
 
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
+#include "capture/openni_threads.h"
+#include "capture/pair_assignment.h"
+#include "capture/recorder.h"
 #include "capture/sim/body.h"
 #include "capture/sim/performer.h"
+#include "capture/virtual_tracker.h"
 #include "dataset/plan.h"
 #include "dataset/study.h"
 
@@ -27,9 +40,16 @@ struct SimulateArgs {
   int takes = 0;  // 0: every pending cell
   std::uint64_t seed = 1;
   int threads = 0;
+  bool direct = false;
+  std::string virtual_options;  // extra scenario keys (faults, noise) for the virtual Kinect
 };
 
 constexpr int kPaperParticipants = 22;
+// Lockstep without depth: as fast as the chain takes frames, and nothing rendered that no one
+// looks at (docs/virtual-kinect.md).
+constexpr const char* kBatchPlayback = "speed=0&depth=off";
+// A lockstep device that sends nothing for this long is stuck, not slow.
+constexpr std::chrono::seconds kFrameWait{5};
 
 void create_paper_study(const std::string& path, std::uint64_t seed) {
   StudyInfo info;
@@ -53,89 +73,322 @@ void create_paper_study(const std::string& path, std::uint64_t seed) {
   std::filesystem::rename(partial, path);
 }
 
-void simulate(const SimulateArgs& args) {
-  const bool fresh = !std::filesystem::exists(args.study);
-  if (fresh) create_paper_study(args.study, args.seed);
-  Study study = open_study(args.study);
-  // The seed that made a study's bodies stays with the study, so later fills match them.
-  std::uint64_t seed = args.seed;
-  if (auto stored = study.setting("simulator.seed")) {
-    seed = std::stoull(*stored);
-  } else {
-    study.set_setting("simulator.seed", std::to_string(seed));
+// --virtual: keys that change how the device plays, never what it plays; the plan decides the
+// cell, the study the seed. Returns whether the sensor model's noise stays on.
+bool check_virtual_options(const std::string& options) {
+  static const std::set<std::string> cell_keys = {
+      "seed",         "a_code",       "b_code", "a_height", "b_height",
+      "a_handedness", "b_handedness", "hands",  "height",   "repetition"};
+  bool noise = true;
+  std::stringstream in(options);
+  std::string pair;
+  while (std::getline(in, pair, '&')) {
+    const auto eq = pair.find('=');
+    const std::string key = pair.substr(0, eq);
+    if (cell_keys.count(key)) {
+      throw UsageError("--virtual " + options + ": '" + key +
+                       "' is the plan cell's, not an option (the plan and the study's seed say "
+                       "what the performers do)");
+    }
+    if (key == "noise" && eq != std::string::npos) {
+      const std::string value = pair.substr(eq + 1);
+      noise = !(value == "off" || value == "0");
+    }
   }
+  return noise;
+}
 
+// A pending cell with everything a worker needs, read on this thread's connection.
+struct CellToSimulate {
+  PlanCell cell;
+  Participant a;
+  Participant b;
+  Condition condition;
+};
+
+// The take row both paths write: same key, hands, height and source.
+Take simulated_take(const CellToSimulate& c) {
+  Take take;
+  take.key = c.a.code + "-" + c.b.code + "-" + c.condition.code() + "-" +
+             std::to_string(c.cell.repetition);
+  take.plan_cell_id = c.cell.id;
+  take.participant_a = c.a.id;
+  take.participant_b = c.b.id;
+  take.hands = c.condition.hands;
+  take.height = c.condition.height;
+  take.fps = 30.0;
+  take.layout = "kinect_v2";
+  take.source = TakeSource::Virtual;
+  return take;
+}
+
+// One take recorded through the virtual Kinect, as the worker saw it.
+struct RecordedCell {
+  Id take_id = 0;  // 0: no take was begun (the device did not open)
+  std::string key;
+  TakeStatus status = TakeStatus::Interrupted;
+  long long frames = 0;
+  std::optional<Annotation> truth;  // complete takes: in the recorded frame numbering
+  std::string failure;              // empty when complete
+};
+
+// Runs on a pooled OpenNI2 thread: the device, the tracker and the recorder of one cell.
+RecordedCell record_cell(const std::string& study_path, const CellToSimulate& c, Take take,
+                         std::uint64_t seed, const std::string& extra, bool noise) {
+  using namespace capture;
+  RecordedCell out;
+  out.key = take.key;
+  try {
+    const std::string uri = virtual_kinect_uri(
+        c.a, c.b, c.condition, c.cell.repetition, static_cast<unsigned>(seed),
+        extra.empty() ? kBatchPlayback : std::string(kBatchPlayback) + "&" + extra);
+    VirtualTracker tracker(uri);
+    take.source_detail = tracker.description();
+    Recorder recorder(study_path, take);
+    out.take_id = recorder.take_id();
+    PairAssigner assigner(tracker.layout());
+
+    // The device streams the cell's take and then its next repetition; only the first is the
+    // take. Recorded frame 0 is the first frame that arrived, whatever the driver skipped.
+    std::optional<VirtualBodies> first;
+    int before_contact = 0;  // recorded frames earlier in the take than the true contact
+    std::string lost;
+    while (true) {
+      std::optional<BodyFrame> frame;
+      try {
+        frame = tracker.next_frame(kFrameWait);
+      } catch (const TrackerError& e) {
+        lost = e.what();
+        break;
+      }
+      if (!frame) {
+        lost = "no frame from " + uri + " within " + std::to_string(kFrameWait.count()) + " s";
+        break;
+      }
+      const std::optional<VirtualBodies>& truth = tracker.last_truth();
+      if (!truth) {
+        lost = "a frame without the virtual Kinect's ground truth from " + uri;
+        break;
+      }
+      if (!first) first = truth;
+      if (truth->take_cycle != first->take_cycle) break;  // the take's last frames were dropped
+      recorder.push(assigner.assign(*frame).frame);
+      if (truth->contact_frame && truth->frame_in_take < *truth->contact_frame) ++before_contact;
+      if (truth->frame_in_take + 1 >= truth->take_frames) break;
+    }
+    if (!lost.empty()) {
+      out.status = recorder.interrupt("device lost: " + lost);
+      out.failure = "device lost: " + lost;
+    } else {
+      try {
+        out.status = recorder.finish();
+      } catch (const RecorderError& e) {
+        out.status = TakeStatus::Interrupted;
+        out.failure = e.what();
+      }
+    }
+    const RecorderStats stats = recorder.stats();
+    out.frames = stats.committed;
+    if (out.status != TakeStatus::Complete) {
+      if (out.failure.empty()) out.failure = "the take ended " + take_status_code(out.status);
+      return out;
+    }
+    if (stats.dropped > 0) {
+      out.failure = "the recorder dropped " + std::to_string(stats.dropped) +
+                    " frames, so the true contact frame cannot be placed in the recording";
+      return out;
+    }
+
+    // The truth annotation is the simulator's, of the take the driver performed: the same
+    // scenario rebuilt here, checked against what the device said of it.
+    sim::NoiseModel noise_model;
+    noise_model.enabled = noise;
+    const sim::SimulatedTake performed = sim::simulate_take(sim::performed_cell_scenario(
+        sim::cell_scenario(c.a, c.b, c.condition.hands, c.condition.height, c.cell.repetition, seed,
+                           noise_model),
+        first->frame_index - first->frame_in_take));
+    if (static_cast<int>(performed.frames.size()) != first->take_frames ||
+        first->contact_frame != performed.contact_frame) {
+      out.failure = "the take the virtual Kinect performed (" + std::to_string(first->take_frames) +
+                    " frames, contact at " + std::to_string(first->contact_frame.value_or(-1)) +
+                    ") is not the simulator's (" + std::to_string(performed.frames.size()) +
+                    " frames, contact at " + std::to_string(performed.contact_frame) + ")";
+      return out;
+    }
+    Annotation truth = sim::truth_annotation(performed);
+    truth.take_id = out.take_id;
+    truth.contact_frame = before_contact;
+    out.truth = truth;
+  } catch (const std::exception& e) {
+    out.failure = e.what();
+  }
+  return out;
+}
+
+struct Pending {
+  std::vector<CellToSimulate> cells;
+  std::uint64_t seed = 1;
+};
+
+Pending pending_cells(Study& study, const SimulateArgs& args) {
+  Pending out;
+  // The seed that made a study's bodies stays with the study, so later fills match them.
+  out.seed = args.seed;
+  if (auto stored = study.setting("simulator.seed")) {
+    out.seed = std::stoull(*stored);
+  } else {
+    study.set_setting("simulator.seed", std::to_string(out.seed));
+  }
   std::map<Id, Participant> people;
   for (const auto& p : study.participants()) people[p.id] = p;
   std::map<Id, Pairing> pairings;
   for (const auto& p : study.pairings()) pairings[p.id] = p;
-  std::vector<PlanCell> pending;
   for (const auto& cell : study.plan_cells()) {
-    if (cell.status == CellStatus::Pending) pending.push_back(cell);
+    if (cell.status != CellStatus::Pending) continue;
+    const Pairing& pairing = pairings.at(cell.pairing_id);
+    out.cells.push_back({cell, people.at(pairing.participant_a), people.at(pairing.participant_b),
+                         study.condition(cell.condition_id)});
   }
-  if (pending.empty()) {
+  if (out.cells.empty()) {
     throw UsageError(args.study + " has no pending plan cells (see: pairlab plan " + args.study +
                      ")");
   }
-  if (args.takes > 0 && static_cast<std::size_t>(args.takes) < pending.size()) {
-    pending.resize(args.takes);
+  if (args.takes > 0 && static_cast<std::size_t>(args.takes) < out.cells.size()) {
+    out.cells.resize(args.takes);
   }
+  return out;
+}
 
-  const int threads = args.threads > 0 ? args.threads
-                                       : std::max(1u, std::thread::hardware_concurrency());
-  const auto started = std::chrono::steady_clock::now();
-  std::vector<std::future<sim::SimulatedTake>> inflight;
+void progress(std::size_t done, std::size_t total) {
+  if (done % 50 == 0 || done == total) {
+    std::cerr << "\rsimulated " << done << "/" << total << " takes" << std::flush;
+  }
+}
+
+// The in-process path: simulated on worker threads, written by this thread.
+long long simulate_direct(Study& study, const Pending& pending, int threads) {
+  std::deque<std::future<sim::SimulatedTake>> inflight;
   std::size_t next = 0, written = 0;
   long long frames = 0;
   auto launch = [&] {
-    const PlanCell& cell = pending[next++];
-    const Pairing& pairing = pairings.at(cell.pairing_id);
-    const Condition condition = study.condition(cell.condition_id);
-    const Participant a = people.at(pairing.participant_a);
-    const Participant b = people.at(pairing.participant_b);
-    inflight.push_back(std::async(std::launch::async, [=] {
-      return sim::simulate_cell(a, b, condition.hands, condition.height, cell.repetition, seed);
+    const CellToSimulate c = pending.cells[next++];
+    inflight.push_back(std::async(std::launch::async, [c, seed = pending.seed] {
+      return sim::simulate_cell(c.a, c.b, c.condition.hands, c.condition.height, c.cell.repetition,
+                                seed);
     }));
   };
-  while (next < pending.size() && inflight.size() < static_cast<std::size_t>(threads)) launch();
+  while (next < pending.cells.size() && inflight.size() < static_cast<std::size_t>(threads)) {
+    launch();
+  }
   while (!inflight.empty()) {
     sim::SimulatedTake simulated = inflight.front().get();
-    inflight.erase(inflight.begin());
-    const PlanCell& cell = pending[written];
-    if (next < pending.size()) launch();
-
-    const Pairing& pairing = pairings.at(cell.pairing_id);
-    const Condition condition = study.condition(cell.condition_id);
-    Take take;
-    take.key = people.at(pairing.participant_a).code + "-" + people.at(pairing.participant_b).code +
-               "-" + condition.code() + "-" + std::to_string(cell.repetition);
-    take.plan_cell_id = cell.id;
-    take.participant_a = pairing.participant_a;
-    take.participant_b = pairing.participant_b;
-    take.hands = condition.hands;
-    take.height = condition.height;
-    take.fps = 30.0;
-    take.layout = "kinect_v2";
-    take.source = TakeSource::Virtual;
+    inflight.pop_front();
+    const CellToSimulate& c = pending.cells[written];
+    if (next < pending.cells.size()) launch();
+    Take take = simulated_take(c);
     take.source_detail = "performer simulator, take seed " + std::to_string(simulated.seed);
     study.transaction([&] {
       take.id = study.add_take(take, simulated.frames);
       Annotation truth = sim::truth_annotation(simulated);
       truth.take_id = take.id;
       study.add_annotation(truth, /*allow_reserved=*/true);
-      study.set_cell_status(cell.id, CellStatus::Recorded);
+      study.set_cell_status(c.cell.id, CellStatus::Recorded);
     });
     frames += static_cast<long long>(simulated.frames.size());
-    ++written;
-    if (written % 50 == 0 || written == pending.size()) {
-      std::cerr << "\rsimulated " << written << "/" << pending.size() << " takes" << std::flush;
+    progress(++written, pending.cells.size());
+  }
+  return frames;
+}
+
+// Through the virtual Kinect: `threads` cells record at once; this thread stores each truth and
+// marks its cell, in plan order. After a failed take no further cell is started.
+long long simulate_virtual(Study& study, const SimulateArgs& args, const Pending& pending,
+                           int threads, bool noise) {
+  struct Slot {
+    std::shared_ptr<capture::OpenniThreads::Ticket> ticket;
+    std::shared_ptr<RecordedCell> result;
+    std::size_t index = 0;
+  };
+  std::deque<Slot> inflight;
+  std::size_t next = 0, done = 0;
+  long long frames = 0;
+  std::vector<std::string> failures;
+  auto launch = [&] {
+    Slot slot;
+    slot.index = next;
+    slot.result = std::make_shared<RecordedCell>();
+    const CellToSimulate c = pending.cells[next++];
+    Take take = simulated_take(c);
+    for (int n = 2; study.find_take(take.key); ++n) {
+      take.key = simulated_take(c).key + "-" + std::to_string(n);  // an earlier run's take
+    }
+    slot.ticket =
+        capture::OpenniThreads::run([result = slot.result, c, take, path = args.study,
+                                     seed = pending.seed, extra = args.virtual_options, noise] {
+          *result = record_cell(path, c, take, seed, extra, noise);
+        });
+    inflight.push_back(std::move(slot));
+  };
+  while (next < pending.cells.size() && inflight.size() < static_cast<std::size_t>(threads)) {
+    launch();
+  }
+  while (!inflight.empty()) {
+    Slot slot = std::move(inflight.front());
+    inflight.pop_front();
+    slot.ticket->wait();
+    const RecordedCell& r = *slot.result;
+    // The next cell records while this thread writes the truth.
+    if (failures.empty() && r.failure.empty() && next < pending.cells.size()) launch();
+    frames += r.frames;
+    if (r.failure.empty() && r.truth) {
+      const CellToSimulate& c = pending.cells[slot.index];
+      study.transaction([&] {
+        study.add_annotation(*r.truth, /*allow_reserved=*/true);
+        study.set_cell_status(c.cell.id, CellStatus::Recorded);
+      });
+      progress(++done, pending.cells.size());
+    } else {
+      failures.push_back("take " + r.key +
+                         (r.take_id != 0 ? " " + take_status_code(r.status) : " not recorded") +
+                         ": " + r.failure);
     }
   }
+  if (!failures.empty()) {
+    std::cerr << "\n";
+    std::ostringstream message;
+    message << failures.size() << " of " << (done + failures.size())
+            << " simulated takes failed (the cells stay pending; " << done << " recorded)";
+    for (const auto& f : failures) message << "\n  " << f;
+    throw std::runtime_error(message.str());
+  }
+  return frames;
+}
+
+void simulate(const SimulateArgs& args) {
+  if (args.direct && !args.virtual_options.empty()) {
+    throw UsageError("--virtual is for the virtual Kinect; --direct does not use it");
+  }
+  const bool noise = check_virtual_options(args.virtual_options);
+  const bool fresh = !std::filesystem::exists(args.study);
+  if (fresh) create_paper_study(args.study, args.seed);
+  Study study = open_study(args.study);
+  if (!args.direct) study.mark_stale_recordings_interrupted();
+  const Pending pending = pending_cells(study, args);
+
+  // A lockstep take spends most of its time handing each frame between the driver, the reader,
+  // its worker and the writer, so twice as many takes as cores keep the cores busy (measured:
+  // docs/decisions/2026-12-13-simulate-through-the-virtual-kinect.md).
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = args.threads > 0 ? args.threads : args.direct ? cores : 2 * cores;
+  const auto started = std::chrono::steady_clock::now();
+  const long long frames = args.direct ? simulate_direct(study, pending, threads)
+                                       : simulate_virtual(study, args, pending, threads, noise);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::cerr << "\n";
-  std::cout << "simulated " << written << " takes (" << frames << " frames) into " << args.study
-            << " in " << format_fixed(seconds, 1) << " s (seed " << seed << ")\n";
+  std::cout << "simulated " << pending.cells.size() << " takes (" << frames << " frames) into "
+            << args.study << (args.direct ? " in process" : " through the virtual Kinect") << " in "
+            << format_fixed(seconds, 1) << " s (seed " << pending.seed << ")\n";
 }
 
 void register_simulate(CLI::App& root) {
@@ -148,8 +401,15 @@ void register_simulate(CLI::App& root) {
   cmd->add_option("--takes", args->takes, "Record at most N takes (default: every pending cell)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", args->seed, "Simulator seed for a new study")->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Simulation threads (default: all cores)")
+  cmd->add_option("--threads", args->threads,
+                  "Takes recorded at once (default: twice the cores; --direct: the cores)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--direct", args->direct,
+                "Write the simulator's frames straight into the study, without the virtual "
+                "Kinect, the tracker and the recorder");
+  cmd->add_option("--virtual", args->virtual_options,
+                  "Extra virtual Kinect keys (faults, noise), e.g. noise=off&drop_frames=0,7 "
+                  "or disconnect_after=60");
   cmd->callback([args] { simulate(*args); });
 }
 

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 
+#include "dataset/layout.h"
 #include "dataset/study.h"
 #include "tests/cli/run_pairlab.h"
 
@@ -133,6 +136,131 @@ TEST(CommandLine, SplitIsThreeToOneAndItsNameIsUnique) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("30 train, 10 test"), std::string::npos) << run.output;
   EXPECT_EQ(run_pairlab("split " + study + " --name paper --seed 6").exit_code, 1);
+}
+
+// Distance of the hands a take names (both hands: the mean of the two crossing pairs), as the
+// simulator defines its contact frame; NaN where a hand is not known.
+double named_hands_distance(const Frame& f, const HandCombination& hands) {
+  const Layout& layout = kinect_v2_layout();
+  const int left = layout.index_of("HandLeft");
+  const int right = layout.index_of("HandRight");
+  auto between = [&](int ja, int jb) {
+    if (!f.a.known(ja) || !f.b.known(jb)) return std::numeric_limits<double>::quiet_NaN();
+    return static_cast<double>((f.a.position.col(ja) - f.b.position.col(jb)).norm());
+  };
+  auto joint = [&](Hand h) { return h == Hand::Left ? left : right; };
+  if (hands.a == Hand::Both) return 0.5 * (between(left, right) + between(right, left));
+  return between(joint(hands.a), joint(hands.b));
+}
+
+int closest_frame(const std::vector<Frame>& frames, const HandCombination& hands) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const Frame& f : frames) {
+    const double d = named_hands_distance(f, hands);
+    if (d < best_d) best_d = d, best = f.index;
+  }
+  return best;
+}
+
+TEST(CommandLine, SimulatedTakeThroughTheVirtualKinectIsTheCellTheInProcessOneIs) {
+  ScratchDir dir("pairlab-cli-virtual");
+  const std::string through = dir / "virtual.pairlab";
+  const std::string direct = dir / "direct.pairlab";
+  auto run = run_pairlab("simulate " + through + " --takes 6 --seed 4");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("through the virtual Kinect"), std::string::npos) << run.output;
+  ASSERT_EQ(run_pairlab("simulate " + direct + " --takes 6 --seed 4 --direct").exit_code, 0);
+
+  const Study v = Study::open(through);
+  const Study d = Study::open(direct);
+  const auto takes = v.takes();
+  ASSERT_EQ(takes.size(), 6u);
+  for (const auto& take : takes) {
+    const auto other = d.find_take(take.key);
+    ASSERT_TRUE(other) << take.key << " is not a key of the in-process study";
+    EXPECT_EQ(take.hands, other->hands) << take.key;
+    EXPECT_EQ(take.height, other->height) << take.key;
+    EXPECT_EQ(v.participant(take.participant_a).code, d.participant(other->participant_a).code);
+    EXPECT_EQ(v.participant(take.participant_b).code, d.participant(other->participant_b).code);
+    EXPECT_EQ(take.source, TakeSource::Virtual);
+    EXPECT_EQ(take.status, TakeStatus::Complete);
+    EXPECT_NE(take.source_detail.find("pairlab-virtual://"), std::string::npos);
+    // Takes last 3.6-4.7 s. The virtual pair keeps one placement (straight in front, 1 m
+    // apart), so its reach and with it the take's length differ a little from the in-process one.
+    const int frames = v.frame_count(take.id);
+    EXPECT_GE(frames, 100) << take.key;
+    EXPECT_LE(frames, 150) << take.key;
+    EXPECT_NEAR(frames, d.frame_count(other->id), 20) << take.key;
+    EXPECT_EQ(v.plan_cell(*take.plan_cell_id).status, CellStatus::Recorded);
+    const auto truth = v.current_annotation(take.id, kSimulatorAnnotator);
+    ASSERT_TRUE(truth) << take.key;
+    EXPECT_EQ(truth->hand_a, take.hands->a);
+    EXPECT_EQ(truth->hand_b, take.hands->b);
+    ASSERT_TRUE(truth->contact_frame);
+    EXPECT_GT(*truth->contact_frame, 0);
+    EXPECT_LT(*truth->contact_frame, frames);
+  }
+}
+
+// Without the sensor model's noise the recorded hands are the true hands, so the recorded
+// frame where they are closest is the true contact frame; frames the device never delivered
+// (the first three, and one before most contacts) move it earlier in the recording.
+TEST(CommandLine, TruthContactFrameOfAVirtualTakeIsWhereTheRecordedHandsMeet) {
+  ScratchDir dir("pairlab-cli-contact");
+  const std::string whole = dir / "whole.pairlab";
+  const std::string dropped = dir / "dropped.pairlab";
+  auto run = run_pairlab("simulate " + whole + " --takes 5 --virtual noise=off");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  run =
+      run_pairlab("simulate " + dropped + " --takes 5 --virtual 'noise=off&drop_frames=0,1,2,20'");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Study w = Study::open(whole);
+  const Study s = Study::open(dropped);
+  ASSERT_EQ(s.takes().size(), 5u);
+  for (const auto& take : s.takes()) {
+    const auto frames = s.frames(take.id);
+    const auto truth = s.current_annotation(take.id, kSimulatorAnnotator);
+    ASSERT_TRUE(truth && truth->contact_frame) << take.key;
+    EXPECT_NEAR(*truth->contact_frame, closest_frame(frames, *take.hands), 1) << take.key;
+
+    const auto full = w.find_take(take.key);
+    ASSERT_TRUE(full) << take.key;
+    const auto full_truth = w.current_annotation(full->id, kSimulatorAnnotator);
+    ASSERT_TRUE(full_truth && full_truth->contact_frame);
+    EXPECT_EQ(*full_truth->contact_frame, closest_frame(w.frames(full->id), *take.hands));
+    EXPECT_EQ(static_cast<int>(frames.size()), w.frame_count(full->id) - 4) << take.key;
+    const int shift = *full_truth->contact_frame > 20 ? 4 : 3;
+    EXPECT_EQ(*truth->contact_frame, *full_truth->contact_frame - shift) << take.key;
+  }
+}
+
+TEST(CommandLine, DeviceLostDuringASimulatedTakeLeavesItInterruptedAndFails) {
+  ScratchDir dir("pairlab-cli-lost");
+  const std::string study = dir / "s.pairlab";
+  const auto run =
+      run_pairlab("simulate " + study + " --takes 3 --threads 1 --virtual disconnect_after=40");
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("interrupted"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("device lost"), std::string::npos) << run.output;
+  const Study s = Study::open(study);
+  const auto takes = s.takes();
+  ASSERT_EQ(takes.size(), 1u);  // no further cell is started after a failure
+  EXPECT_EQ(takes[0].status, TakeStatus::Interrupted);
+  EXPECT_GT(s.frame_count(takes[0].id), 0);
+  EXPECT_LE(s.frame_count(takes[0].id), 40);
+  EXPECT_EQ(s.plan_cell(*takes[0].plan_cell_id).status, CellStatus::Pending);
+  EXPECT_FALSE(s.current_annotation(takes[0].id, kSimulatorAnnotator));
+}
+
+TEST(CommandLine, SimulateRefusesVirtualKeysThatWouldChangeTheCell) {
+  ScratchDir dir("pairlab-cli-cellkey");
+  const std::string study = dir / "s.pairlab";
+  const auto run = run_pairlab("simulate " + study + " --takes 1 --virtual hands=LL");
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_EQ(lines(run.output), 1) << run.output;
+  EXPECT_NE(run.output.find("hands"), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(study));
 }
 
 }  // namespace
