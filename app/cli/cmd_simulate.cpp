@@ -369,11 +369,20 @@ void simulate(const SimulateArgs& args) {
     throw UsageError("--virtual is for the virtual Kinect; --direct does not use it");
   }
   const bool noise = check_virtual_options(args.virtual_options);
+  constexpr std::uint64_t kVirtualSeedMax = 0xFFFFFFFFull;  // the driver's scenario key
+  auto check_seed = [&](std::uint64_t seed) {
+    if (!args.direct && seed > kVirtualSeedMax) {
+      throw UsageError("simulator seed " + std::to_string(seed) +
+                       " is larger than the virtual Kinect takes (4294967295); use --direct");
+    }
+  };
+  check_seed(args.seed);
   const bool fresh = !std::filesystem::exists(args.study);
   if (fresh) create_paper_study(args.study, args.seed);
   Study study = open_study(args.study);
   if (!args.direct) study.mark_stale_recordings_interrupted();
   const Pending pending = pending_cells(study, args);
+  check_seed(pending.seed);
 
   // A lockstep take spends most of its time handing each frame between the driver, the reader,
   // its worker and the writer, so twice as many takes as cores keep the cores busy (measured:
