@@ -7,6 +7,7 @@
 
 #include "capture/sim/performer.h"
 #include "trainer/generator.h"
+#include "trainer/kernels.h"
 #include "trainer/objective.h"
 #include "trainer/optimizer.h"
 #include "trainer/train.h"
@@ -55,6 +56,7 @@ void BM_GeneratorStep(benchmark::State& state) {
   const Model model = bench_model(clips, static_cast<int>(state.range(0)));
   Generator g(model);
   g.reset(clips[0].target[0], StartPose::TrueFirstFrame);
+  state.SetLabel(kernels<float>().name);
   std::size_t f = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(g.step(clips[0].input[f]).position.data());
@@ -91,6 +93,7 @@ void BM_ProposedEpoch(benchmark::State& state) {
   Eigen::VectorXf params = model.parameters, grad;
   std::vector<int> order(enc.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  state.SetLabel(kernels<float>().name);
   for (auto _ : state) {
     for (std::size_t s = 0; s < order.size(); s += 32) {
       std::vector<int> which(order.begin() + s, order.begin() + std::min(order.size(), s + 32));

@@ -1,16 +1,9 @@
 #include "trainer/generator.h"
 
+#include "trainer/kernels.h"
 #include "trainer/mlp.h"
 
 namespace pairlab::trainer {
-namespace {
-
-void sigmoid_in_place(Eigen::Ref<Eigen::VectorXf> x) {
-  x = ((x.array() * 0.5f).tanh() * 0.5f + 0.5f).matrix();
-}
-
-}  // namespace
-
 Generator::Generator(const Model& model)
     : model_(model), layout_(&layout_by_name(model.layout)), pose_(model.joints()) {
   dims_ = 3 * model.joints();
@@ -40,6 +33,7 @@ Generator::Generator(const Model& model)
     xh_.push_back(Eigen::VectorXf::Zero(layer.input + layer.hidden));
     gates_.push_back(Eigen::VectorXf::Zero(4 * layer.hidden));
     c_.push_back(Eigen::VectorXf::Zero(layer.hidden));
+    tc_.push_back(Eigen::VectorXf::Zero(layer.hidden));
   }
 }
 
@@ -61,6 +55,7 @@ void Generator::reset_at(const Eigen::Vector3f& root) {
 }
 
 void Generator::lstm_step() {
+  const Kernels<float>& k = kernels<float>();
   const int L = static_cast<int>(layers_.size());
   for (int l = 0; l < L; ++l) {
     const auto& p = layers_[l];
@@ -72,18 +67,17 @@ void Generator::lstm_step() {
     } else {
       xh.head(p.input) = xh_[l - 1].tail(layers_[l - 1].hidden);
     }
-    auto& z = gates_[l];
-    z.noalias() = p.weight * xh;
-    z += p.bias;
-    sigmoid_in_place(z.head(H));
-    sigmoid_in_place(z.segment(H, H));
-    z.segment(2 * H, H) = z.segment(2 * H, H).array().tanh();
-    sigmoid_in_place(z.tail(H));
-    c_[l] = z.segment(H, H).cwiseProduct(c_[l]) + z.head(H).cwiseProduct(z.segment(2 * H, H));
-    // h_t goes where the next step reads h_{t-1}.
-    xh.tail(H) = z.tail(H).array() * c_[l].array().tanh();
+    const int K = p.input + H;
+    k.gemv(4 * H, K, p.weight.data(), 4 * H, xh.data(), gates_[l].data(), odd_step_);
+    // c is updated in place (c_{t-1} is zero after reset); h_t goes where the next step reads
+    // h_{t-1}.
+    k.lstm_forward(H, 1, gates_[l].data(), 4 * H, p.bias.data(), c_[l].data(), c_[l].data(),
+                   tc_[l].data(), H, xh.data() + p.input, H);
   }
-  out_.noalias() = head_w_ * xh_[L - 1].tail(layers_[L - 1].hidden);
+  const int H = layers_[L - 1].hidden;
+  k.gemv(static_cast<int>(out_.size()), H, head_w_.data(), static_cast<int>(out_.size()),
+         xh_[L - 1].data() + layers_[L - 1].input, out_.data(), odd_step_);
+  odd_step_ = !odd_step_;
   out_ += head_b_;
   if (model_.method != Method::NoResidual) {
     prev_ += out_.cwiseProduct(model_.norm.step_scale);

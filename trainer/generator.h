@@ -26,8 +26,9 @@ class Generator {
   const Layout* layout_;
   int dims_ = 0;
   bool first_ = true;
+  bool odd_step_ = false;  // alternates the GEMVs' row order (trainer/kernels.h)
   Eigen::VectorXf held_, prev_, out_;
-  std::vector<Eigen::VectorXf> xh_, gates_, c_;
+  std::vector<Eigen::VectorXf> xh_, gates_, c_, tc_;
   std::vector<LstmParams<float>> layers_;
   Eigen::Map<const Eigen::MatrixXf> head_w_{nullptr, 0, 0};
   Eigen::Map<const Eigen::VectorXf> head_b_{nullptr, 0};

@@ -1,16 +1,8 @@
 #include "trainer/lstm.h"
 
+#include "trainer/kernels.h"
+
 namespace pairlab::trainer {
-namespace {
-
-// σ(x) = (1 + tanh(x/2)) / 2: Eigen vectorises tanh, and this form never overflows.
-template <class Derived>
-auto sigmoid(const Eigen::ArrayBase<Derived>& x) {
-  using S = typename Derived::Scalar;
-  return (S(0.5) * x).tanh() * S(0.5) + S(0.5);
-}
-
-}  // namespace
 
 template <class T>
 LstmParams<T>::LstmParams(int input_size, int hidden_size, T* data)
@@ -33,81 +25,65 @@ void LstmTape<T>::resize(int input, int hidden, int batch, int steps) {
   tc_.resize(hidden, cols);
   h_.resize(hidden, cols);
   dz_.resize(4 * hidden, cols);
-  dxh_.resize(input + hidden, batch);
+  wt_.resize(input + hidden, 4 * hidden);
+  dxh_.setZero(input + hidden, batch);
   dh_next_.resize(hidden, batch);
   dc_next_.resize(hidden, batch);
-  dc_.resize(hidden, batch);
 }
 
 template <class T>
-void LstmTape<T>::forward_step(const LstmParams<T>& p, int t) {
-  const int H = hidden_, B = batch_, c0 = t * B;
+void LstmTape<T>::precompute_input(const LstmParams<T>& p, int rows) {
+  kernels<T>().gemm(4 * hidden_, batch_ * steps_, rows, p.weight.data(), 4 * hidden_, xh_.data(),
+                    input_ + hidden_, false, gates_.data(), 4 * hidden_, false);
+}
+
+template <class T>
+void LstmTape<T>::forward_step(const LstmParams<T>& p, int t, int precomputed_rows) {
+  const Kernels<T>& k = kernels<T>();
+  const int H = hidden_, B = batch_, c0 = t * B, K = input_ + H, pre = precomputed_rows;
   auto xh = xh_.middleCols(c0, B);
   if (t == 0) {
     xh.bottomRows(H).setZero();
   } else {
     xh.bottomRows(H) = h_.middleCols(c0 - B, B);
   }
-  auto z = gates_.middleCols(c0, B);
-  z.noalias() = p.weight * xh;
-  z.colwise() += p.bias;
-  auto i = z.topRows(H).array();
-  auto f = z.middleRows(H, H).array();
-  auto g = z.middleRows(2 * H, H).array();
-  auto o = z.bottomRows(H).array();
-  i = sigmoid(i);
-  f = sigmoid(f);
-  g = g.tanh();
-  o = sigmoid(o);
-  auto c = c_.middleCols(c0, B).array();
-  if (t == 0) {
-    c = i * g;
-  } else {
-    c = f * c_.middleCols(c0 - B, B).array() + i * g;
-  }
-  auto tc = tc_.middleCols(c0, B).array();
-  tc = c.tanh();
-  h_.middleCols(c0, B).array() = o * tc;
+  T* z = gates_.data() + std::ptrdiff_t{c0} * 4 * H;
+  k.gemm(4 * H, B, K - pre, p.weight.data() + std::ptrdiff_t{pre} * 4 * H, 4 * H, xh.data() + pre,
+         K, false, z, 4 * H, pre > 0);
+  const std::ptrdiff_t at = std::ptrdiff_t{c0} * H;
+  k.lstm_forward(H, B, z, 4 * H, p.bias.data(), t == 0 ? nullptr : c_.data() + at - B * H,
+                 c_.data() + at, tc_.data() + at, H, h_.data() + at, H);
 }
 
 template <class T>
-void LstmTape<T>::begin_backward() {
+void LstmTape<T>::begin_backward(const LstmParams<T>& p) {
+  wt_ = p.weight.transpose();
   dh_next_.setZero();
   dc_next_.setZero();
 }
 
 template <class T>
 void LstmTape<T>::backward_step(const LstmParams<T>& p, int t,
-                                const Eigen::Ref<const Mat<T>>& dh_above) {
-  const int H = hidden_, B = batch_, c0 = t * B;
-  auto gates = gates_.middleCols(c0, B);
-  auto i = gates.topRows(H).array();
-  auto f = gates.middleRows(H, H).array();
-  auto g = gates.middleRows(2 * H, H).array();
-  auto o = gates.bottomRows(H).array();
-  auto tc = tc_.middleCols(c0, B).array();
-  auto dz = dz_.middleCols(c0, B);
+                                const Eigen::Ref<const Mat<T>>& dh_above, int needed_from) {
+  (void)p;  // Wᵀ was taken by begin_backward
+  const Kernels<T>& k = kernels<T>();
+  const int H = hidden_, B = batch_, c0 = t * B, K = input_ + H;
+  const std::ptrdiff_t at = std::ptrdiff_t{c0} * H;
+  T* dz = dz_.data() + std::ptrdiff_t{c0} * 4 * H;
   // dh_next_ holds Wₕᵀ dz_{t+1}; dc_next_ holds dc_{t+1} ⊙ f_{t+1}.
   dh_next_ += dh_above;
-  auto dh = dh_next_.array();
-  dz.bottomRows(H).array() = dh * tc * o * (T(1) - o);
-  dc_.array() = dh * o * (T(1) - tc * tc) + dc_next_.array();
-  auto dc = dc_.array();
-  dz.topRows(H).array() = dc * g * i * (T(1) - i);
-  dz.middleRows(2 * H, H).array() = dc * i * (T(1) - g * g);
-  if (t > 0) {
-    dz.middleRows(H, H).array() = dc * c_.middleCols(c0 - B, B).array() * f * (T(1) - f);
-  } else {
-    dz.middleRows(H, H).setZero();
-  }
-  dc_next_.array() = dc * f;
-  dxh_.noalias() = p.weight.transpose() * dz;
+  k.lstm_backward(H, B, gates_.data() + std::ptrdiff_t{c0} * 4 * H, 4 * H, tc_.data() + at,
+                  t > 0 ? c_.data() + at - B * H : nullptr, dh_next_.data(), dc_next_.data(), H, dz,
+                  4 * H);
+  k.gemm(K - needed_from, B, 4 * H, wt_.data() + needed_from, K, dz, 4 * H, false,
+         dxh_.data() + needed_from, K, false);
   dh_next_ = dxh_.bottomRows(H);
 }
 
 template <class T>
 void LstmTape<T>::accumulate_gradients(LstmParams<T>& grad) const {
-  grad.weight.noalias() += dz_ * xh_.transpose();
+  kernels<T>().gemm(4 * hidden_, input_ + hidden_, batch_ * steps_, dz_.data(), 4 * hidden_,
+                    xh_.data(), input_ + hidden_, true, grad.weight.data(), 4 * hidden_, true);
   grad.bias += dz_.rowwise().sum();
 }
 

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "trainer/kernels.h"
+
 namespace pairlab::trainer {
 
 template <class T>
@@ -44,25 +46,30 @@ void SequenceNet<T>::resize(Tape& tape, int batch, int steps) const {
   tape.gy.resize(shape_.output, batch);
   tape.carry.resize(shape_.output, batch);
   tape.dh.resize(shape_.hidden, batch);
+  tape.head_wt.resize(shape_.hidden, shape_.output);
 }
 
 template <class T>
 void SequenceNet<T>::forward(const View& p, Tape& tape, const Eigen::Ref<const Mat<T>>& x,
                              const Eigen::Ref<const Mat<T>>& y0, const Vec<T>& scale) const {
-  const int B = tape.batch, L = shape_.layers, Dx = shape_.input;
+  const Kernels<T>& k = kernels<T>();
+  const int B = tape.batch, L = shape_.layers, Dx = shape_.input, Dy = shape_.output,
+            H = shape_.hidden;
+  // The input person's part does not depend on the recurrence: one product for all steps.
+  for (int t = 0; t < tape.steps; ++t) tape.layers[0].input(t).topRows(Dx) = x.middleCols(t * B, B);
+  tape.layers[0].precompute_input(p.layers[0], Dx);
   for (int t = 0; t < tape.steps; ++t) {
     const Eigen::Ref<const Mat<T>> prev =
         t == 0 ? y0 : Eigen::Ref<const Mat<T>>(tape.output.middleCols((t - 1) * B, B));
-    auto in = tape.layers[0].input(t);
-    in.topRows(Dx) = x.middleCols(t * B, B);
-    in.bottomRows(shape_.output) = prev;
-    tape.layers[0].forward_step(p.layers[0], t);
+    tape.layers[0].input(t).bottomRows(Dy) = prev;
+    tape.layers[0].forward_step(p.layers[0], t, Dx);
     for (int l = 1; l < L; ++l) {
       tape.layers[l].input(t) = tape.layers[l - 1].hidden(t);
       tape.layers[l].forward_step(p.layers[l], t);
     }
     auto out = tape.output.middleCols(t * B, B);
-    out.noalias() = p.head_weight * tape.layers[L - 1].hidden(t);
+    k.gemm(Dy, B, H, p.head_weight.data(), Dy, tape.layers[L - 1].hidden(t).data(), H, false,
+           out.data(), Dy, false);
     out.colwise() += p.head_bias;
     if (shape_.residual) {
       out = (out.array().colwise() * scale.array()).matrix() + prev;
@@ -73,8 +80,11 @@ void SequenceNet<T>::forward(const View& p, Tape& tape, const Eigen::Ref<const M
 template <class T>
 void SequenceNet<T>::backward(const View& p, Tape& tape, const Eigen::Ref<const Mat<T>>& g,
                               const Vec<T>& scale, View& grad) const {
-  const int B = tape.batch, L = shape_.layers, Dy = shape_.output;
-  for (auto& layer : tape.layers) layer.begin_backward();
+  const Kernels<T>& k = kernels<T>();
+  const int B = tape.batch, L = shape_.layers, Dy = shape_.output, H = shape_.hidden,
+            TB = tape.batch * tape.steps;
+  for (int l = 0; l < L; ++l) tape.layers[l].begin_backward(p.layers[l]);
+  tape.head_wt = p.head_weight.transpose();
   tape.carry.setZero();
   for (int t = tape.steps - 1; t >= 0; --t) {
     tape.gy = g.middleCols(t * B, B) + tape.carry;
@@ -84,16 +94,19 @@ void SequenceNet<T>::backward(const View& p, Tape& tape, const Eigen::Ref<const 
     } else {
       gd = tape.gy;
     }
-    tape.dh.noalias() = p.head_weight.transpose() * gd;
-    tape.layers[L - 1].backward_step(p.layers[L - 1], t, tape.dh);
+    k.gemm(H, B, Dy, tape.head_wt.data(), H, gd.data(), Dy, false, tape.dh.data(), H, false);
+    // Layer 0's gradient wrt the input person's features is of no use to anyone.
+    const auto needed_from = [&](int l) { return l == 0 ? shape_.input : 0; };
+    tape.layers[L - 1].backward_step(p.layers[L - 1], t, tape.dh, needed_from(L - 1));
     for (int l = L - 2; l >= 0; --l) {
-      tape.layers[l].backward_step(p.layers[l], t, tape.layers[l + 1].d_input());
+      tape.layers[l].backward_step(p.layers[l], t, tape.layers[l + 1].d_input(), needed_from(l));
     }
     // What reaches ŷ_{t-1}: through the feedback input, and along the residual path.
     tape.carry = tape.layers[0].d_input().bottomRows(Dy);
     if (shape_.residual) tape.carry += tape.gy;
   }
-  grad.head_weight.noalias() += tape.gd * tape.layers[L - 1].all_hidden().transpose();
+  k.gemm(Dy, H, TB, tape.gd.data(), Dy, tape.layers[L - 1].all_hidden().data(), H, true,
+         grad.head_weight.data(), Dy, true);
   grad.head_bias += tape.gd.rowwise().sum();
   for (int l = 0; l < L; ++l) tape.layers[l].accumulate_gradients(grad.layers[l]);
 }

@@ -46,6 +46,7 @@ class SequenceNet {
     Mat<T> output;  // ŷ, [Dy x (T·B)]
     Mat<T> gd;      // head output gradients, [Dy x (T·B)]
     Mat<T> gy, carry, dh;
+    Mat<T> head_wt;  // W_oᵀ, [H x Dy], taken at the start of backward
     int batch = 0, steps = 0;
   };
   void resize(Tape& tape, int batch, int steps) const;

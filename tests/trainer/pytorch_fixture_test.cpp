@@ -43,7 +43,7 @@ TEST(PyTorchFixture, LstmForwardAndBackwardMatchTorchLstmCell) {
       }
     }
   }
-  tape.begin_backward();
+  tape.begin_backward(p);
   Mat<double> dh(H, B);
   for (int t = T - 1; t >= 0; --t) {
     for (int b = 0; b < B; ++b) {

@@ -1,0 +1,160 @@
+#include "trainer/kernels.h"
+
+#include <Eigen/Core>
+#include <cstdio>
+#include <cstdlib>
+#include <string_view>
+
+#include "trainer/kernels_x86.h"
+
+namespace pairlab::trainer {
+namespace {
+
+template <class T>
+using MatX = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+template <class T>
+using View = Eigen::Map<MatX<T>, 0, Eigen::OuterStride<>>;
+template <class T>
+using ConstView = Eigen::Map<const MatX<T>, 0, Eigen::OuterStride<>>;
+template <class T>
+using ConstVec = Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, 1>>;
+
+template <class T>
+void gemm(int m, int n, int k, const T* a, int lda, const T* b, int ldb, bool b_transposed, T* c,
+          int ldc, bool accumulate) {
+  View<T> C(c, m, n, Eigen::OuterStride<>(ldc));
+  const ConstView<T> A(a, m, k, Eigen::OuterStride<>(lda));
+  if (b_transposed) {
+    const ConstView<T> B(b, n, k, Eigen::OuterStride<>(ldb));
+    if (accumulate) {
+      C.noalias() += A * B.transpose();
+    } else {
+      C.noalias() = A * B.transpose();
+    }
+  } else {
+    const ConstView<T> B(b, k, n, Eigen::OuterStride<>(ldb));
+    if (accumulate) {
+      C.noalias() += A * B;
+    } else {
+      C.noalias() = A * B;
+    }
+  }
+}
+
+template <class T>
+void gemv(int m, int k, const T* a, int lda, const T* x, T* y, bool /*from_the_end*/) {
+  Eigen::Map<Eigen::Matrix<T, Eigen::Dynamic, 1>>(y, m).noalias() =
+      ConstView<T>(a, m, k, Eigen::OuterStride<>(lda)) * ConstVec<T>(x, k);
+}
+
+// σ(x) = (1 + tanh(x/2)) / 2: Eigen vectorises tanh, and this form never overflows.
+template <class Derived>
+auto sigmoid(const Eigen::ArrayBase<Derived>& x) {
+  using S = typename Derived::Scalar;
+  return (S(0.5) * x).tanh() * S(0.5) + S(0.5);
+}
+
+template <class T>
+void lstm_forward(int H, int B, T* zp, int ldz, const T* bias, const T* c_prev, T* cp, T* tcp,
+                  int ldc, T* hp, int ldh) {
+  View<T> z(zp, 4 * H, B, Eigen::OuterStride<>(ldz));
+  if (bias) z.colwise() += ConstVec<T>(bias, 4 * H);
+  auto i = z.topRows(H).array();
+  auto f = z.middleRows(H, H).array();
+  auto g = z.middleRows(2 * H, H).array();
+  auto o = z.bottomRows(H).array();
+  i = sigmoid(i);
+  f = sigmoid(f);
+  g = g.tanh();
+  o = sigmoid(o);
+  auto c = View<T>(cp, H, B, Eigen::OuterStride<>(ldc)).array();
+  if (c_prev) {
+    c = f * ConstView<T>(c_prev, H, B, Eigen::OuterStride<>(ldc)).array() + i * g;
+  } else {
+    c = i * g;
+  }
+  auto tc = View<T>(tcp, H, B, Eigen::OuterStride<>(ldc)).array();
+  tc = c.tanh();
+  View<T>(hp, H, B, Eigen::OuterStride<>(ldh)).array() = o * tc;
+}
+
+template <class T>
+void lstm_backward(int H, int B, const T* gp, int ldg, const T* tcp, const T* c_prev, const T* dhp,
+                   T* dc_next, int ld, T* dzp, int ldz) {
+  const ConstView<T> gates(gp, 4 * H, B, Eigen::OuterStride<>(ldg));
+  auto i = gates.topRows(H).array();
+  auto f = gates.middleRows(H, H).array();
+  auto g = gates.middleRows(2 * H, H).array();
+  auto o = gates.bottomRows(H).array();
+  auto tc = ConstView<T>(tcp, H, B, Eigen::OuterStride<>(ld)).array();
+  auto dh = ConstView<T>(dhp, H, B, Eigen::OuterStride<>(ld)).array();
+  auto carry = View<T>(dc_next, H, B, Eigen::OuterStride<>(ld)).array();
+  View<T> dz(dzp, 4 * H, B, Eigen::OuterStride<>(ldz));
+  dz.bottomRows(H).array() = dh * tc * o * (T(1) - o);
+  // dc is kept in dz's g rows until they are overwritten last.
+  auto dc = dz.middleRows(2 * H, H).array();
+  dc = dh * o * (T(1) - tc * tc) + carry;
+  dz.topRows(H).array() = dc * g * i * (T(1) - i);
+  if (c_prev) {
+    dz.middleRows(H, H).array() =
+        dc * ConstView<T>(c_prev, H, B, Eigen::OuterStride<>(ld)).array() * f * (T(1) - f);
+  } else {
+    dz.middleRows(H, H).setZero();
+  }
+  carry = dc * f;
+  dc = dc * i * (T(1) - g * g);
+}
+
+template <class T>
+const Kernels<T>& generic() {
+  static const Kernels<T> k{"generic", &gemm<T>, &gemv<T>, &lstm_forward<T>, &lstm_backward<T>};
+  return k;
+}
+
+const Kernels<float>& choose() {
+  const char* wanted = std::getenv("PAIRLAB_KERNELS");
+  if (wanted && *wanted) {
+    if (const Kernels<float>* k = kernel_variant(wanted)) return *k;
+    std::fprintf(stderr, "PAIRLAB_KERNELS=%s is not built in or not supported by this CPU\n",
+                 wanted);
+  }
+  for (const char* best : {"avx512", "avx2"}) {
+    if (const Kernels<float>* k = kernel_variant(best)) return *k;
+  }
+  return generic<float>();
+}
+
+}  // namespace
+
+template <>
+const Kernels<float>& kernels<float>() {
+  static const Kernels<float>& chosen = choose();
+  return chosen;
+}
+
+template <>
+const Kernels<double>& kernels<double>() {
+  return generic<double>();
+}
+
+const Kernels<float>* kernel_variant(const std::string& name) {
+  if (name == "generic") return &generic<float>();
+#if PAIRLAB_KERNELS_X86
+  __builtin_cpu_init();
+  if (name == "avx2" && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+    return &x86::avx2_kernels();
+  }
+  if (name == "avx512" && __builtin_cpu_supports("avx512f")) return &x86::avx512_kernels();
+#endif
+  return nullptr;
+}
+
+std::vector<std::string> kernel_variant_names() {
+#if PAIRLAB_KERNELS_X86
+  return {"generic", "avx2", "avx512"};
+#else
+  return {"generic"};
+#endif
+}
+
+}  // namespace pairlab::trainer
