@@ -25,6 +25,7 @@ void LstmTape<T>::resize(int input, int hidden, int batch, int steps) {
   tc_.resize(hidden, cols);
   h_.resize(hidden, cols);
   dz_.resize(4 * hidden, cols);
+  ones_.setOnes(cols);
   wt_.resize(input + hidden, 4 * hidden);
   dxh_.setZero(input + hidden, batch);
   dh_next_.resize(hidden, batch);
@@ -84,7 +85,9 @@ template <class T>
 void LstmTape<T>::accumulate_gradients(LstmParams<T>& grad) const {
   kernels<T>().gemm(4 * hidden_, input_ + hidden_, batch_ * steps_, dz_.data(), 4 * hidden_,
                     xh_.data(), input_ + hidden_, true, grad.weight.data(), 4 * hidden_, true);
-  grad.bias += dz_.rowwise().sum();
+  // As a product with ones: Eigen's rowwise sum of a column-major matrix walks it row by row.
+  kernels<T>().gemm(4 * hidden_, 1, batch_ * steps_, dz_.data(), 4 * hidden_, ones_.data(),
+                    batch_ * steps_, false, grad.bias.data(), 4 * hidden_, true);
 }
 
 template struct LstmParams<float>;

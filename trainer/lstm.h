@@ -83,6 +83,7 @@ class LstmTape {
   Mat<T> tc_;                 // tanh(c)
   Mat<T> h_;                  // [H x (T·B)]
   Mat<T> dz_;                 // [4H x (T·B)]
+  Vec<T> ones_;               // [T·B], for db
   Mat<T> wt_;                 // Wᵀ, [(I+H) x 4H]
   Mat<T> dxh_;                // [(I+H) x B], one step
   Mat<T> dh_next_, dc_next_;  // [H x B]
