@@ -4,6 +4,7 @@
 #include "trainer/mlp.h"
 
 namespace pairlab::trainer {
+
 Generator::Generator(const Model& model)
     : model_(model), layout_(&layout_by_name(model.layout)), pose_(model.joints()) {
   dims_ = 3 * model.joints();
