@@ -117,7 +117,9 @@ PAIRLAB_TARGET void micro_block(int rows, int cols, int k, const float* a, int l
 // x element kk at x[kk·incx].
 PAIRLAB_TARGET void gemv(int m, int k, const float* a, int lda, const float* x, long incx, float* y,
                          bool accumulate, bool from_the_end) {
-  constexpr int GC = 8, GP = 8 * W;
+  // 512 rows (2 KB runs of each column): of 128, 256, 384, 512, 640, 768 rows and whole columns,
+  // measured best for the Generator's 1024 rows (docs/decisions/2026-12-13-trainer-kernels.md).
+  constexpr int GC = 8, GP = 512;
   const int panels = (m + GP - 1) / GP;
   for (int p = 0; p < panels; ++p) {
     const int i0 = (from_the_end ? panels - 1 - p : p) * GP;
