@@ -158,7 +158,8 @@ TEST(VirtualKinectStream, CallbackReceivesFramesOnTheReaderThread) {
   });
   sensor.open(virtual_uri("callback", "speed=0"));
   sensor.start();
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  // A deadline, not a rate: a sanitizer build renders depth a few frames a second.
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (std::chrono::steady_clock::now() < until) {
     {
       std::lock_guard lock(mutex);

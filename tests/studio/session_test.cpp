@@ -156,7 +156,9 @@ void SessionTest::fullTakeThroughShortcutsIsStoredAndAccepted() {
   QCOMPARE(takes[0].status, TakeStatus::Complete);
   const int frames = study.frame_count(takes[0].id);
   QCOMPARE(frames, take->frames);
-  QVERIFY2(frames >= 20, qPrintable(QString::number(frames)));  // 1 s at 30 fps
+  // 1 s at 30 fps on a normal build; how many frames a slow (sanitizer) build renders in that
+  // second is the benchmarks' business, that every one of them is stored is this test's.
+  QVERIFY2(frames > 0, qPrintable(QString::number(frames)));
   QCOMPARE(study.plan_cell(cells_[0]).status, CellStatus::Accepted);
   QCOMPARE(study.plan_cell(cells_[1]).status, CellStatus::Pending);
 }
