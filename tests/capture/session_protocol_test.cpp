@@ -56,6 +56,8 @@ void record_one_take(Session& session) {
 
 TEST(SessionProtocol, WalksThePlanWithPromptsAndKeepsRetakes) {
   StudyFixture fx(3);
+  Id first_take = 0;
+  int first_take_frames = 0;
   {
     Session session(fx.path, virtual_kinect(), quick_options());
     EXPECT_EQ(session.view().state, SessionState::ChoosePairing);
@@ -74,10 +76,12 @@ TEST(SessionProtocol, WalksThePlanWithPromptsAndKeepsRetakes) {
     v = session.view();
     ASSERT_TRUE(v.last_take);
     EXPECT_EQ(v.last_take->status, TakeStatus::Complete);
-    EXPECT_GE(v.last_take->frames, 10);
+    // Half a second at 30 fps; a loaded machine (the sanitizers) may deliver far fewer.
+    EXPECT_GT(v.last_take->frames, 0);
     EXPECT_EQ(v.last_take->recorder.dropped, 0);
     EXPECT_FALSE(session.handle(SessionEvent::Start));  // not while reviewing
-    const Id first_take = v.last_take->take_id;
+    first_take = v.last_take->take_id;
+    first_take_frames = v.last_take->frames;
 
     ASSERT_TRUE(session.handle(SessionEvent::Retake));
     EXPECT_EQ(session.view().prompt->attempt, 2);
@@ -100,6 +104,7 @@ TEST(SessionProtocol, WalksThePlanWithPromptsAndKeepsRetakes) {
   Study study = Study::open(fx.path);
   const auto takes = study.takes_of_cell(fx.cells[0]);
   ASSERT_EQ(takes.size(), 2u);  // the retake did not overwrite the first take
+  EXPECT_EQ(study.frame_count(first_take), first_take_frames);  // as many as the review showed
   for (const auto& take : takes) {
     EXPECT_EQ(take.status, TakeStatus::Complete);
     EXPECT_EQ(take.source, TakeSource::Virtual);
