@@ -27,10 +27,11 @@ Generator::Generator(const Model& model)
   }
   auto view = net.view(model.parameters.data());
   layers_ = view.layers;
-  new (&head_w_)
-      Eigen::Map<const Eigen::MatrixXf>(view.head_weight.data(), shape.output, shape.hidden);
+  packed_head_ = pack_for_gemv(shape.output, shape.hidden, view.head_weight.data(), shape.output);
   new (&head_b_) Eigen::Map<const Eigen::VectorXf>(view.head_bias.data(), shape.output);
   for (const auto& layer : layers_) {
+    packed_layers_.push_back(pack_for_gemv(4 * layer.hidden, layer.input + layer.hidden,
+                                           layer.weight.data(), 4 * layer.hidden));
     xh_.push_back(Eigen::VectorXf::Zero(layer.input + layer.hidden));
     gates_.push_back(Eigen::VectorXf::Zero(4 * layer.hidden));
     c_.push_back(Eigen::VectorXf::Zero(layer.hidden));
@@ -69,14 +70,14 @@ void Generator::lstm_step() {
       xh.head(p.input) = xh_[l - 1].tail(layers_[l - 1].hidden);
     }
     const int K = p.input + H;
-    k.gemv(4 * H, K, p.weight.data(), 4 * H, xh.data(), gates_[l].data(), odd_step_);
+    k.gemv(4 * H, K, packed_layers_[l].data(), xh.data(), gates_[l].data(), odd_step_);
     // c is updated in place (c_{t-1} is zero after reset); h_t goes where the next step reads
     // h_{t-1}.
     k.lstm_forward(H, 1, gates_[l].data(), 4 * H, p.bias.data(), c_[l].data(), c_[l].data(),
                    tc_[l].data(), H, xh.data() + p.input, H);
   }
   const int H = layers_[L - 1].hidden;
-  k.gemv(static_cast<int>(out_.size()), H, head_w_.data(), static_cast<int>(out_.size()),
+  k.gemv(static_cast<int>(out_.size()), H, packed_head_.data(),
          xh_[L - 1].data() + layers_[L - 1].input, out_.data(), odd_step_);
   odd_step_ = !odd_step_;
   out_ += head_b_;

@@ -30,7 +30,9 @@ class Generator {
   Eigen::VectorXf held_, prev_, out_;
   std::vector<Eigen::VectorXf> xh_, gates_, c_, tc_;
   std::vector<LstmParams<float>> layers_;
-  Eigen::Map<const Eigen::MatrixXf> head_w_{nullptr, 0, 0};
+  // The LSTM and head weights as the step's GEMVs read them (pack_for_gemv, trainer/kernels.h).
+  std::vector<std::vector<float>> packed_layers_;
+  std::vector<float> packed_head_;
   Eigen::Map<const Eigen::VectorXf> head_b_{nullptr, 0};
   // Vogt: the last `window` input frames, oldest first after rotation by `ring_`.
   Eigen::VectorXf window_, centred_, coeff_, hidden_, vogt_out_;

@@ -42,9 +42,14 @@ void gemm(int m, int n, int k, const T* a, int lda, const T* b, int ldb, bool b_
 }
 
 template <class T>
-void gemv(int m, int k, const T* a, int lda, const T* x, T* y, bool /*from_the_end*/) {
-  Eigen::Map<Eigen::Matrix<T, Eigen::Dynamic, 1>>(y, m).noalias() =
-      ConstView<T>(a, m, k, Eigen::OuterStride<>(lda)) * ConstVec<T>(x, k);
+void gemv(int m, int k, const T* packed, const T* x, T* y, bool /*from_the_end*/) {
+  using Strip = Eigen::Map<const Eigen::Matrix<T, kGemvStrip, Eigen::Dynamic>>;
+  Eigen::Matrix<T, kGemvStrip, 1> sums;
+  for (int r = 0; r < m; r += kGemvStrip) {
+    sums.noalias() = Strip(packed + long{r} * k, kGemvStrip, k) * ConstVec<T>(x, k);
+    const int rows = m - r < kGemvStrip ? m - r : kGemvStrip;
+    for (int i = 0; i < rows; ++i) y[r + i] = sums[i];
+  }
 }
 
 // σ(x) = (1 + tanh(x/2)) / 2: Eigen vectorises tanh, and this form never overflows.
@@ -125,6 +130,21 @@ const Kernels<float>& choose() {
 }
 
 }  // namespace
+
+template <class T>
+std::vector<T> pack_for_gemv(int m, int k, const T* a, int lda) {
+  const int strips = (m + kGemvStrip - 1) / kGemvStrip;
+  std::vector<T> packed(std::size_t(strips) * k * kGemvStrip, T(0));
+  for (int j = 0; j < k; ++j) {
+    for (int i = 0; i < m; ++i) {
+      const int s = i / kGemvStrip;
+      packed[(std::size_t(s) * k + j) * kGemvStrip + i % kGemvStrip] = a[long{j} * lda + i];
+    }
+  }
+  return packed;
+}
+template std::vector<float> pack_for_gemv(int, int, const float*, int);
+template std::vector<double> pack_for_gemv(int, int, const double*, int);
 
 template <>
 const Kernels<float>& kernels<float>() {

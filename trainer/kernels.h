@@ -24,10 +24,11 @@ struct Kernels {
   // `b_transposed`, Bᵀ of a stored [n x k].
   void (*gemm)(int m, int n, int k, const T* a, int lda, const T* b, int ldb, bool b_transposed,
                T* c, int ldc, bool accumulate) = nullptr;
-  // y = A·x, A: [m x k]. The result does not depend on `from_the_end`; a caller that multiplies
-  // the same A again and again alternates it so that the rows read last are read first (they
-  // are still in cache: the Generator's LSTM weights are larger than L2).
-  void (*gemv)(int m, int k, const T* a, int lda, const T* x, T* y, bool from_the_end) = nullptr;
+  // y = A·x, A: [m x k] given as pack_for_gemv() lays it out. The result does not depend on
+  // `from_the_end`; a caller that multiplies the same A again and again alternates it so that
+  // the rows read last are read first (they are still in cache: the Generator's LSTM weights
+  // are larger than L2).
+  void (*gemv)(int m, int k, const T* packed, const T* x, T* y, bool from_the_end) = nullptr;
   // z [4H x B] (pre-activations, rows i f g o) becomes the activated gates in place, after
   // adding `bias` unless it is null. c = f ⊙ c_prev + i ⊙ g (c_prev null: no previous cell),
   // tc = tanh(c), h = o ⊙ tc. c_prev, c, tc share the leading dimension ldc.
@@ -39,6 +40,16 @@ struct Kernels {
   void (*lstm_backward)(int hidden, int batch, const T* gates, int ldg, const T* tc,
                         const T* c_prev, const T* dh, T* dc_next, int ld, T* dz, int ldz) = nullptr;
 };
+
+// The Generator's layout for a matrix it multiplies by one vector at every frame: strips of
+// kGemvStrip rows, strip after strip, and within a strip column after column (kGemvStrip
+// floats, one cache line), rows past m zero. The whole matrix is then one sequential read
+// whose result needs no horizontal sums; the column-major panels it replaced took 1.6 times as
+// long on a CPU whose L2 holds less than the matrix
+// (docs/decisions/2026-12-16-generator-gemv-layout.md).
+constexpr int kGemvStrip = 16;
+template <class T>
+std::vector<T> pack_for_gemv(int m, int k, const T* a, int lda);
 
 // The variant in use: chosen on first call (PAIRLAB_KERNELS, else the best the CPU runs).
 template <class T>

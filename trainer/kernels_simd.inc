@@ -110,52 +110,95 @@ PAIRLAB_TARGET void micro_block(int rows, int cols, int k, const float* a, int l
   micro_rows<1>(tail, cols, k, a, lda, b, bk, bn, c, ldc, accumulate);
 }
 
-// One column. A is read in panels of GP rows, within a panel column after column, GC columns per
-// pass (GC sequential streams, the panel of y in L1). Panels in reverse order with
-// `from_the_end`: a caller alternating it finds the panels it read last still in L2. The sums
-// run over the columns in the same order either way, so the result does not depend on it.
+// One column (the GEMMs' n = 1), GC columns per pass: GC sequential streams, y in L1.
 // x element kk at x[kk·incx].
 PAIRLAB_TARGET void gemv(int m, int k, const float* a, int lda, const float* x, long incx, float* y,
-                         bool accumulate, bool from_the_end) {
-  // 512 rows (2 KB runs of each column): of 128, 256, 384, 512, 640, 768 rows and whole columns,
-  // measured best for the Generator's 1024 rows (docs/decisions/2026-12-13-trainer-kernels.md).
-  constexpr int GC = 8, GP = 512;
-  const int panels = (m + GP - 1) / GP;
-  for (int p = 0; p < panels; ++p) {
-    const int i0 = (from_the_end ? panels - 1 - p : p) * GP;
-    const int i1 = m - i0 < GP ? m : i0 + GP;
-    for (int k0 = 0; k0 < k; k0 += GC) {
-      const int kc = k - k0 < GC ? k - k0 : GC;
-      const bool add_to_y = accumulate || k0 > 0;
-      V xs[GC];
-      const float* ac[GC];
+                         bool accumulate) {
+  constexpr int GC = 8;
+  for (int k0 = 0; k0 < k; k0 += GC) {
+    const int kc = k - k0 < GC ? k - k0 : GC;
+    const bool add_to_y = accumulate || k0 > 0;
+    V xs[GC];
+    const float* ac[GC];
 #pragma GCC unroll 8
-      for (int j = 0; j < GC; ++j) {
-        xs[j] = j < kc ? set1(x[(k0 + j) * incx]) : zero();
-        ac[j] = a + (k0 + (j < kc ? j : 0)) * long{lda};
-      }
-      int i = i0;
-      if (kc == GC) {
-        for (; i + W <= i1; i += W) {
-          V s = add_to_y ? load(y + i) : zero();
+    for (int j = 0; j < GC; ++j) {
+      xs[j] = j < kc ? set1(x[(k0 + j) * incx]) : zero();
+      ac[j] = a + (k0 + (j < kc ? j : 0)) * long{lda};
+    }
+    int i = 0;
+    if (kc == GC) {
+      for (; i + W <= m; i += W) {
+        V s = add_to_y ? load(y + i) : zero();
 #pragma GCC unroll 8
-          for (int j = 0; j < GC; ++j) s = fmadd(load(ac[j] + i), xs[j], s);
-          store(y + i, s);
-        }
+        for (int j = 0; j < GC; ++j) s = fmadd(load(ac[j] + i), xs[j], s);
+        store(y + i, s);
       }
-      for (; i < i1; i += W) {
-        const int rows = i1 - i < W ? i1 - i : W;
-        V s = add_to_y ? load_rows(y + i, rows) : zero();
-        for (int j = 0; j < kc; ++j) s = fmadd(load_rows(ac[j] + i, rows), xs[j], s);
-        store_rows(y + i, s, rows);
-      }
+    }
+    for (; i < m; i += W) {
+      const int rows = m - i < W ? m - i : W;
+      V s = add_to_y ? load_rows(y + i, rows) : zero();
+      for (int j = 0; j < kc; ++j) s = fmadd(load_rows(ac[j] + i, rows), xs[j], s);
+      store_rows(y + i, s, rows);
     }
   }
 }
 
-PAIRLAB_TARGET void gemv_table(int m, int k, const float* a, int lda, const float* x, float* y,
-                               bool from_the_end) {
-  gemv(m, k, a, lda, x, 1, y, false, from_the_end);
+// The Generator's y = A·x over pack_for_gemv's strips, S strips side by side (S sequential
+// streams), even and odd columns summed apart: 2·S·SV independent FMA chains, enough that the
+// loads and not the FMA latency set the pace. A strip's sums are the same whichever strips are
+// read with it and in whichever order.
+static_assert(kGemvStrip % W == 0, "a strip is whole vectors");
+constexpr int SV = kGemvStrip / W;
+
+// acc[s][v] += column kk of strip s, vector v, times x[kk].
+template <int S>
+PAIRLAB_TARGET inline void gemv_column(V (&acc)[S][SV], const float* base, long stride, float xk,
+                                       int kk) {
+  const V xv = set1(xk);
+#pragma GCC unroll 4
+  for (int s = 0; s < S; ++s) {
+#pragma GCC unroll 2
+    for (int v = 0; v < SV; ++v) {
+      acc[s][v] = fmadd(load(base + s * stride + long{kk} * kGemvStrip + v * W), xv, acc[s][v]);
+    }
+  }
+}
+
+template <int S>
+PAIRLAB_TARGET void gemv_strips(int m, int k, const float* packed, const float* x, float* y,
+                                int first) {
+  V even[S][SV], odd[S][SV];
+#pragma GCC unroll 4
+  for (int s = 0; s < S; ++s) {
+#pragma GCC unroll 2
+    for (int v = 0; v < SV; ++v) even[s][v] = odd[s][v] = zero();
+  }
+  const long stride = long{k} * kGemvStrip;
+  const float* base = packed + first * stride;
+  int kk = 0;
+  for (; kk + 2 <= k; kk += 2) {
+    gemv_column<S>(even, base, stride, x[kk], kk);
+    gemv_column<S>(odd, base, stride, x[kk + 1], kk + 1);
+  }
+  if (kk < k) gemv_column<S>(even, base, stride, x[kk], kk);
+  for (int s = 0; s < S; ++s) {
+    for (int v = 0; v < SV; ++v) {
+      const int row = (first + s) * kGemvStrip + v * W;
+      if (row >= m) return;
+      store_rows(y + row, add(even[s][v], odd[s][v]), m - row < W ? m - row : W);
+    }
+  }
+}
+
+PAIRLAB_TARGET void gemv_packed(int m, int k, const float* packed, const float* x, float* y,
+                                bool from_the_end) {
+  const int strips = (m + kGemvStrip - 1) / kGemvStrip, pairs = strips / 2;
+  const bool odd = strips % 2 == 1;
+  if (odd && from_the_end) gemv_strips<1>(m, k, packed, x, y, strips - 1);
+  for (int p = 0; p < pairs; ++p) {
+    gemv_strips<2>(m, k, packed, x, y, 2 * (from_the_end ? pairs - 1 - p : p));
+  }
+  if (odd && !from_the_end) gemv_strips<1>(m, k, packed, x, y, strips - 1);
 }
 
 PAIRLAB_TARGET void gemm(int m, int n, int k, const float* a, int lda, const float* b, int ldb,
@@ -170,7 +213,7 @@ PAIRLAB_TARGET void gemm(int m, int n, int k, const float* a, int lda, const flo
     return;
   }
   const long bk = b_transposed ? ldb : 1, bn = b_transposed ? 1 : ldb;
-  if (n == 1) return gemv(m, k, a, lda, b, bk, c, accumulate, false);
+  if (n == 1) return gemv(m, k, a, lda, b, bk, c, accumulate);
   for (int k0 = 0; k0 < k; k0 += KC) {
     const int kc = k - k0 < KC ? k - k0 : KC;
     const bool acc = accumulate || k0 > 0;
@@ -263,4 +306,4 @@ PAIRLAB_TARGET void lstm_backward(int H, int B, const float* gates, int ldg, con
   }
 }
 
-const Kernels<float> table{VARIANT_NAME, &gemm, &gemv_table, &lstm_forward, &lstm_backward};
+const Kernels<float> table{VARIANT_NAME, &gemm, &gemv_packed, &lstm_forward, &lstm_backward};

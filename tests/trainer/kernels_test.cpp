@@ -95,14 +95,16 @@ TEST_P(KernelVariant, GemmAgreesWithGenericOnOddShapesBothLayoutsAndAccumulation
 
 TEST_P(KernelVariant, GemvAgreesWithGenericAndDoesNotDependOnItsRowOrder) {
   std::mt19937 rng(9);
-  for (int m : {1, 13, 75, 130, 1024}) {
-    for (int k : {1, 7, 9, 406}) {
+  // Odd and even strip counts (a strip is kGemvStrip rows), partial last strips, odd k.
+  for (int m : {1, 13, 16, 33, 75, 130, 1024}) {
+    for (int k : {0, 1, 7, 9, 406}) {
       SCOPED_TRACE(testing::Message() << m << "x" << k);
       Padded a(m, k, rng), x(k, 1, rng), want(m, 1, rng), got = want, back = want;
-      generic_.gemv(m, k, a.ptr(), a.ld, x.ptr(), want.ptr(), false);
-      variant_->gemv(m, k, a.ptr(), a.ld, x.ptr(), got.ptr(), false);
-      variant_->gemv(m, k, a.ptr(), a.ld, x.ptr(), back.ptr(), true);
-      expect_close(got, want, 1e-6f * std::sqrt(float(k)), "y");
+      const std::vector<float> packed = pack_for_gemv(m, k, a.ptr(), a.ld);
+      generic_.gemv(m, k, packed.data(), x.ptr(), want.ptr(), false);
+      variant_->gemv(m, k, packed.data(), x.ptr(), got.ptr(), false);
+      variant_->gemv(m, k, packed.data(), x.ptr(), back.ptr(), true);
+      expect_close(got, want, 1e-6f * std::sqrt(float(k + 1)), "y");
       expect_padding_untouched(back, "y from the end");
       for (int i = 0; i < m; ++i) ASSERT_EQ(back.at(i, 0), got.at(i, 0)) << i;
     }
@@ -166,6 +168,33 @@ TEST(Kernels, TheRequestedVariantIsTheOneInUse) {
   }
   if (!kernel_variant(wanted)) GTEST_SKIP() << wanted << " is not supported by this CPU";
   EXPECT_STREQ(kernels<float>().name, wanted);
+}
+
+// The packed layout itself: the generic GEMV over it is the plain product of the matrix, in
+// float and in double (the variants are compared with the generic one above).
+TEST(Kernels, GemvOverThePackedLayoutIsTheProductOfTheMatrix) {
+  std::mt19937 rng(13);
+  for (int m : {1, 15, 16, 17, 75}) {
+    for (int k : {0, 3, 406}) {
+      SCOPED_TRACE(testing::Message() << m << "x" << k);
+      const int lda = m + 2;
+      const std::vector<float> af = random_values(std::size_t(lda) * k, rng);
+      const std::vector<float> xf = random_values(std::size_t(k), rng);
+      const std::vector<double> ad(af.begin(), af.end()), xd(xf.begin(), xf.end());
+      std::vector<float> yf(std::size_t(m), kUntouched);
+      std::vector<double> yd(std::size_t(m), kUntouched);
+      kernel_variant("generic")->gemv(m, k, pack_for_gemv(m, k, af.data(), lda).data(), xf.data(),
+                                      yf.data(), false);
+      kernels<double>().gemv(m, k, pack_for_gemv(m, k, ad.data(), lda).data(), xd.data(), yd.data(),
+                             true);
+      for (int i = 0; i < m; ++i) {
+        double want = 0.0;
+        for (int j = 0; j < k; ++j) want += ad[std::size_t(j) * lda + i] * xd[j];
+        ASSERT_NEAR(yd[i], want, 1e-12 * (1.0 + k)) << i;
+        ASSERT_NEAR(yf[i], want, 1e-5 * (1.0 + std::abs(want)) * std::sqrt(k + 1.0)) << i;
+      }
+    }
+  }
 }
 
 // The network in float through the kernels in use, against the same network in double through
