@@ -22,6 +22,13 @@ if(PAIRLAB_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+# ccache, when installed (scripts/install-deps.sh does), makes rebuilds and fresh clones cheap.
+find_program(PAIRLAB_CCACHE ccache)
+if(PAIRLAB_CCACHE)
+  set(CMAKE_C_COMPILER_LAUNCHER ${PAIRLAB_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${PAIRLAB_CCACHE})
+endif()
+
 include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
 include(cmake/Library.cmake)
