@@ -12,6 +12,7 @@ endif()
 
 option(PAIRLAB_WERROR "Treat warnings as errors" OFF)
 option(PAIRLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(PAIRLAB_TSAN "Build with ThreadSanitizer" OFF)
 option(PAIRLAB_BUILD_STUDIO "Build the Qt studio" ON)
 option(PAIRLAB_BUILD_BENCH "Build the benchmarks" ON)
 # Project-wide so every translation unit agrees on Eigen's alignment (a per-target -mavx2

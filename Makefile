@@ -3,11 +3,12 @@
 #   make test   install, build, run every test
 BUILD ?= build
 ASAN_BUILD ?= build-asan
+TSAN_BUILD ?= build-tsan
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 STUDY ?= demo.pairlab
 
-.PHONY: deps build demo test test-asan bench format clean
+.PHONY: deps build demo test test-asan test-tsan bench format clean
 
 deps:
 	./scripts/install-deps.sh
@@ -28,6 +29,14 @@ test-asan: deps
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) --timeout 900
 
+# ThreadSanitizer over the suites whose libraries run threads against the study file.
+test-tsan: deps
+	cmake -S . -B $(TSAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPAIRLAB_TSAN=ON \
+	  -DPAIRLAB_BUILD_BENCH=OFF -DPAIRLAB_BUILD_STUDIO=OFF $(CMAKE_FLAGS)
+	cmake --build $(TSAN_BUILD) -j $(JOBS) --target dataset_test capture_test pairlab
+	cd $(TSAN_BUILD) && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -j $(JOBS) \
+	  --timeout 900 -L '^(dataset_test|capture_test)$$'
+
 bench: build
 	./scripts/bench.sh $(BUILD)
 
@@ -35,4 +44,4 @@ format:
 	find schema dataset capture annotate trainer app tests bench -name '*.cpp' -o -name '*.h' | xargs clang-format -i
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD)

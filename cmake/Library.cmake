@@ -34,6 +34,6 @@ function(pairlab_gtest name)
   # Where tests find the programs and the committed fixtures. Compiled in as well as set in
   # the environment: gtest_discover_tests cannot carry more than one ENVIRONMENT entry.
   target_compile_definitions(${name} PRIVATE PAIRLAB_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name} ENVIRONMENT
                        "PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endfunction()

@@ -1,5 +1,13 @@
-# The test configuration `make test-asan` builds everything with ASan + UBSan.
+# The test configurations: `make test-asan` builds everything with ASan + UBSan, `make test-tsan`
+# the libraries and their suites with ThreadSanitizer (the two cannot be combined).
+if(PAIRLAB_SANITIZE AND PAIRLAB_TSAN)
+  message(FATAL_ERROR "PAIRLAB_SANITIZE and PAIRLAB_TSAN cannot be combined")
+endif()
 if(PAIRLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(PAIRLAB_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()

@@ -72,6 +72,7 @@ RecordingWriter this_writer(const std::string& token) {
 }
 
 bool writer_alive(const RecordingWriter& writer) {
+  if (writer.host.empty()) return false;  // written before writers were kept: long gone
   if (writer.host != host_name()) return true;
   const RecordingWriter self = this_writer("");
   if (writer.pid == self.pid && writer.start == self.start) {

@@ -3,6 +3,8 @@
 // study_records.cpp.
 #include "dataset/study.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <ctime>
 
@@ -15,11 +17,16 @@ namespace pairlab {
 
 // ---- internals ------------------------------------------------------------------------
 
-Study::Impl::Impl(const std::filesystem::path& file, int flags)
-    : path(file), db(file.string(), flags, 10000), token(register_connection_token()) {
+Study::Impl::Impl(const std::filesystem::path& file, bool can_write)
+    : path(file),
+      writable(can_write),
+      db(study_file::connect(file, can_write)),
+      token(register_connection_token()) {
   db.exec("PRAGMA foreign_keys = ON");
-  db.exec("PRAGMA journal_mode = WAL");
-  db.exec("PRAGMA synchronous = NORMAL");
+  if (writable) {
+    db.exec("PRAGMA journal_mode = WAL");
+    db.exec("PRAGMA synchronous = NORMAL");
+  }
 }
 
 Study::Impl::~Impl() {
@@ -33,6 +40,9 @@ Query Study::Impl::query(const std::string& sql) {
 }
 
 void Study::Impl::transaction(const std::function<void()>& work) {
+  if (!writable) {
+    throw StudyError("'" + path.string() + "' was opened for reading only; nothing was written");
+  }
   const std::string savepoint = "pairlab_" + std::to_string(depth);
   const bool outer = depth == 0;
   try {
@@ -121,7 +131,7 @@ int Study::schema_version() {
 Study Study::create(const std::filesystem::path& path, const StudyInfo& info) {
   study_file::create(path, schema::migrations());
   try {
-    Study study(std::make_unique<Impl>(path, SQLite::OPEN_READWRITE));
+    Study study(std::make_unique<Impl>(path, true));
     study.impl_->transaction([&] {
       auto q = study.impl_->query(
           "INSERT INTO study (id, name, sensor_height_m, sensor_distance_m, created_at) "
@@ -134,19 +144,58 @@ Study Study::create(const std::filesystem::path& path, const StudyInfo& info) {
     });
     return study;
   } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove(path, ec);
-    std::filesystem::remove(path.string() + "-wal", ec);
-    std::filesystem::remove(path.string() + "-shm", ec);
+    study_file::remove_unfinished(path);
     throw;
   }
 }
 
-Study Study::open(const std::filesystem::path& path) {
-  const int version = study_file::check(path, schema_version());
-  if (version < schema_version()) study_file::upgrade(path, schema::migrations());
+void Study::build(const std::filesystem::path& path, const StudyInfo& info,
+                  const std::function<void(Study&)>& fill) {
+  std::error_code ec;
+  if (std::filesystem::exists(std::filesystem::symlink_status(path, ec))) {
+    throw StudyError("'" + path.string() + "' already exists; not overwriting it");
+  }
+  const auto built = study_file::temporary_beside(path);
   try {
-    Study study(std::make_unique<Impl>(path, SQLite::OPEN_READWRITE));
+    Study study = create(built, info);
+    fill(study);
+  } catch (...) {
+    study_file::remove_unfinished(built);
+    throw;
+  }
+  try {
+    study_file::publish(built, path);
+  } catch (...) {
+    study_file::remove_unfinished(built);
+    throw;
+  }
+}
+
+Study Study::open(const std::filesystem::path& path, StudyAccess access) {
+  const int version = study_file::check(path, schema_version());
+  const bool write = access == StudyAccess::ReadWrite;
+  if (write) study_file::require_writable(path);
+  if (version < schema_version()) {
+    if (!write && ::access(path.c_str(), W_OK) != 0) {
+      throw StudyError("'" + path.string() + "' is at study schema version " +
+                       std::to_string(version) + " and read-only; this build reads version " +
+                       std::to_string(schema_version()) + ": upgrade a writable copy first");
+    }
+    study_file::upgrade(path, schema::migrations());
+  }
+  try {
+    Study study(std::make_unique<Impl>(path, write));
+    if (!write) return study;
+    // Damage found before anything is written into it (decision note of 2026-12-16).
+    const auto problems = study_file::quick_check_once(study.impl_->db, path);
+    if (!problems.empty()) {
+      throw StudyError("'" + path.string() + "' is damaged (" + problems.front() +
+                       (problems.size() > 1
+                            ? "; " + std::to_string(problems.size() - 1) + " more problems"
+                            : std::string()) +
+                       "); nothing was written. Run 'pairlab check " + path.string() +
+                       "' for the full report, and restore it from a backup");
+    }
     // A file that had no study row (created at version 0 by an older tool) gets one now.
     // Checked with a read first: opening must not wait for another connection's long write.
     bool has_row = false;

@@ -51,12 +51,24 @@ struct TakeFilter {
   bool include_generated = false;
 };
 
+// How a study is opened (see Study::open).
+enum class StudyAccess { ReadWrite, ReadOnly };
+
 class Study {
  public:
   // Creates a new study file; refuses an existing path (the file is never touched).
   static Study create(const std::filesystem::path& path, const StudyInfo& info);
+  // Makes a new study at `path` whole or not at all: created under a temporary name beside it,
+  // filled by `fill`, closed, then moved into place in one rename that never replaces a file.
+  // When `fill` throws, nothing is left behind and the error propagates.
+  static void build(const std::filesystem::path& path, const StudyInfo& info,
+                    const std::function<void(Study&)>& fill);
   // Opens and upgrades an existing study; refuses a missing file, a non-study, a newer version.
-  static Study open(const std::filesystem::path& path);
+  // ReadWrite (the default) also refuses a read-only file or folder and a damaged file (an
+  // SQLite quick_check, once per process and file), before anything is written.
+  // ReadOnly never writes: it works on read-only media and leaves no -shm behind there; every
+  // write through it throws StudyError. A read-only study of an older version is refused.
+  static Study open(const std::filesystem::path& path, StudyAccess access = StudyAccess::ReadWrite);
   // Latest schema version this build knows.
   static int schema_version();
 

@@ -1,14 +1,19 @@
 #include "dataset/study_file.h"
 
+#include <SQLiteCpp/Backup.h>
 #include <SQLiteCpp/SQLiteCpp.h>
+#include <sqlite3.h>
 #include <fcntl.h>
+#include <stdio.h>  // renameat2
 #include <unistd.h>
 
-#include <array>
+#include <atomic>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
+#include <mutex>
+#include <random>
+#include <set>
 
 #include "dataset/study.h"
 
@@ -65,28 +70,29 @@ int apply(SQLite::Database& db, const std::filesystem::path& path,
 
 int check(const std::filesystem::path& path, int latest_version) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw StudyError("no study file at " + quoted(path));
-  if (std::filesystem::is_directory(path, ec)) {
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw StudyError("no study file at " + quoted(path));
+  if (std::filesystem::is_directory(status)) {
     throw StudyError(quoted(path) + " is a folder, not a study file");
   }
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw StudyError("cannot read " + quoted(path));
-    std::array<char, 16> header{};
-    in.read(header.data(), header.size());
-    if (in.gcount() == 0) throw StudyError(quoted(path) + " is empty, not a PairLab study");
-    if (in.gcount() < 16 || std::memcmp(header.data(), "SQLite format 3", 16) != 0) {
-      throw StudyError(quoted(path) + " is not a PairLab study (not an SQLite database)");
-    }
+  if (!std::filesystem::is_regular_file(status)) {
+    // A FIFO or a device would block or never end; a study is always a plain file.
+    throw StudyError(quoted(path) + " is not a regular file, not a PairLab study");
+  }
+  if (std::filesystem::file_size(path, ec) == 0 && !ec) {
+    throw StudyError(quoted(path) + " is empty, not a PairLab study");
   }
   std::int32_t application_id = 0;
   int version = 0;
   try {
-    // A busy timeout here too: a reader of a WAL file can meet a writer's checkpoint or recovery.
-    SQLite::Database db(path.string(), SQLite::OPEN_READONLY, 10000);
+    // Through SQLite, never std::ifstream: see the rule in study_file.h.
+    auto db = connect(path, false);
     application_id = db.execAndGet("PRAGMA application_id").getInt();
     version = db.execAndGet("PRAGMA user_version").getInt();
   } catch (const SQLite::Exception& e) {
+    if (e.getErrorCode() == SQLITE_NOTADB) {
+      throw StudyError(quoted(path) + " is not a PairLab study (not an SQLite database)");
+    }
     throw StudyError(quoted(path) + " cannot be read as a study: " + e.what());
   }
   if (application_id != kApplicationId) {
@@ -110,28 +116,167 @@ int create(const std::filesystem::path& path, const std::vector<schema::Migratio
     if (errno == EEXIST) throw StudyError(quoted(path) + " already exists; not overwriting it");
     throw StudyError("cannot create " + quoted(path) + ": " + std::strerror(errno));
   }
-  ::close(fd);
+  ::close(fd);  // no connection to the new file exists yet, so no lock can be dropped
   try {
-    SQLite::Database db(path.string(), SQLite::OPEN_READWRITE);
+    auto db = connect(path, true);
     db.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
     db.exec("PRAGMA journal_mode = WAL");
     return apply(db, path, migrations);
   } catch (const SQLite::Exception& e) {
-    std::filesystem::remove(path);
+    remove_unfinished(path);
     throw StudyError("cannot create " + quoted(path) + ": " + e.what());
   } catch (...) {
-    std::filesystem::remove(path);
+    remove_unfinished(path);
     throw;
   }
 }
 
 int upgrade(const std::filesystem::path& path, const std::vector<schema::Migration>& migrations) {
   try {
-    SQLite::Database db(path.string(), SQLite::OPEN_READWRITE, 10000);
+    require_writable(path);
+    auto db = connect(path, true);
     return apply(db, path, migrations);
   } catch (const SQLite::Exception& e) {
     throw StudyError("cannot upgrade " + quoted(path) + ": " + e.what());
   }
+}
+
+void require_writable(const std::filesystem::path& path) {
+  if (::access(path.c_str(), W_OK) != 0) {
+    throw StudyError(quoted(path) + " is read-only (" + std::strerror(errno) +
+                     "); commands that only read it (info, report, export, check) still work");
+  }
+  const auto folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  if (::access(folder.c_str(), W_OK) != 0) {
+    throw StudyError(quoted(path) + " is in a read-only folder " + quoted(folder) +
+                     " (SQLite keeps its -wal and -shm beside the study); commands that only "
+                     "read it still work");
+  }
+}
+
+SQLite::Database connect(const std::filesystem::path& path, bool writable) {
+  if (writable) {
+    return SQLite::Database(path.string(), SQLite::OPEN_READWRITE, kBusyTimeoutMs);
+  }
+  const auto folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  const bool can_write = ::access(path.c_str(), W_OK) == 0 && ::access(folder.c_str(), W_OK) == 0;
+  std::error_code ec;
+  const auto wal_size = std::filesystem::file_size(path.string() + "-wal", ec);
+  const bool wal_has_frames = !ec && wal_size > 0;
+  if (can_write || wal_has_frames) {
+    // Shares the -shm with writers in other processes: the normal, live read.
+    return SQLite::Database(path.string(), SQLite::OPEN_READONLY, kBusyTimeoutMs);
+  }
+  // Nobody here can write the file, and no WAL holds unsaved pages: immutable reads need no
+  // locks and no -shm. Percent-encode what a URI would misread.
+  std::string uri = "file:";
+  for (const char c : std::filesystem::absolute(path).string()) {
+    if (c == '%' || c == '?' || c == '#') {
+      char buffer[4];
+      std::snprintf(buffer, sizeof buffer, "%%%02X", static_cast<unsigned char>(c));
+      uri += buffer;
+    } else {
+      uri += c;
+    }
+  }
+  uri += "?immutable=1";
+  return SQLite::Database(uri, SQLite::OPEN_READONLY | SQLite::OPEN_URI, kBusyTimeoutMs);
+}
+
+void remove_unfinished(const std::filesystem::path& path) {
+  std::error_code ec;
+  std::filesystem::remove(path, ec);
+  std::filesystem::remove(path.string() + "-wal", ec);
+  std::filesystem::remove(path.string() + "-shm", ec);
+}
+
+std::filesystem::path temporary_beside(const std::filesystem::path& path) {
+  static std::atomic<unsigned> counter{0};
+  std::random_device random;
+  return path.string() + ".partial-" + std::to_string(::getpid()) + "-" +
+         std::to_string(counter++) + "-" + std::to_string(random());
+}
+
+void publish(const std::filesystem::path& built, const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::file_size(built.string() + "-wal", ec) > 0 && !ec) {
+    throw StudyError("cannot move the new study " + quoted(built) + " to " + quoted(path) +
+                     ": its WAL still holds pages (is it still open?)");
+  }
+  std::filesystem::remove(built.string() + "-wal", ec);
+  std::filesystem::remove(built.string() + "-shm", ec);
+  if (::renameat2(AT_FDCWD, built.c_str(), AT_FDCWD, path.c_str(), RENAME_NOREPLACE) != 0) {
+    const int error = errno;
+    if (error == EEXIST) {
+      throw StudyError(quoted(path) +
+                       " appeared while the new study was being made; it was "
+                       "left as it is, and the new study was not kept");
+    }
+    throw StudyError("cannot move the new study " + quoted(built) + " to " + quoted(path) + ": " +
+                     std::strerror(error));
+  }
+}
+
+void backup(const std::filesystem::path& path, const std::filesystem::path& dest) {
+  std::error_code ec;
+  if (std::filesystem::exists(std::filesystem::symlink_status(dest, ec))) {
+    throw StudyError(quoted(dest) + " already exists; not overwriting it");
+  }
+  const auto built = temporary_beside(dest);
+  try {
+    {
+      SQLite::Database source = connect(path, false);
+      SQLite::Database copy(built.string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE,
+                            kBusyTimeoutMs);
+      SQLite::Backup step(copy, source);
+      // All pages in one step: one read snapshot of the source, so the copy is consistent.
+      while (step.executeStep(-1) != SQLITE_DONE) {
+        ::usleep(50 * 1000);  // BUSY or LOCKED: a writer is checkpointing; try again
+      }
+      std::vector<std::string> problems;
+      SQLite::Statement check(copy, "PRAGMA quick_check");
+      while (check.executeStep()) {
+        if (check.getColumn(0).getString() != "ok")
+          problems.push_back(check.getColumn(0).getString());
+      }
+      if (!problems.empty()) {
+        throw StudyError("the copy of " + quoted(path) + " is damaged: " + problems.front());
+      }
+    }
+    publish(built, dest);
+  } catch (const SQLite::Exception& e) {
+    remove_unfinished(built);
+    throw StudyError("cannot back up " + quoted(path) + " to " + quoted(dest) + ": " + e.what());
+  } catch (...) {
+    remove_unfinished(built);
+    throw;
+  }
+}
+
+std::vector<std::string> quick_check_once(SQLite::Database& db, const std::filesystem::path& path) {
+  static std::mutex mutex;
+  static std::set<std::string> passed;
+  std::error_code ec;
+  const std::string key = std::filesystem::weakly_canonical(path, ec).string();
+  {
+    std::lock_guard lock(mutex);
+    if (passed.count(key)) return {};
+  }
+  std::vector<std::string> problems;
+  try {
+    SQLite::Statement check(db, "PRAGMA quick_check");
+    while (check.executeStep()) {
+      const std::string line = check.getColumn(0).getString();
+      if (line != "ok") problems.push_back(line);
+    }
+  } catch (const SQLite::Exception& e) {
+    problems.push_back(e.what());  // damage bad enough that the check itself stops
+  }
+  if (problems.empty()) {
+    std::lock_guard lock(mutex);
+    passed.insert(key);
+  }
+  return problems;
 }
 
 }  // namespace pairlab::study_file

@@ -40,10 +40,11 @@ class Query {
 };
 
 struct Study::Impl {
-  Impl(const std::filesystem::path& file, int flags);
+  Impl(const std::filesystem::path& file, bool writable);
   ~Impl();
 
   std::filesystem::path path;
+  bool writable;
   SQLite::Database db;
   std::string token;  // this connection as a recording writer (recording_owner.h)
   int depth = 0;      // transaction nesting

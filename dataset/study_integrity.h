@@ -1,7 +1,8 @@
-// SQLite's own consistency check of a study file (PRAGMA integrity_check), for the crash tests
-// and for `pairlab info`-style diagnostics. Lives in dataset/ because only dataset speaks SQL.
-// A free function over the path (its own read-only connection) so the Study class is untouched;
-// the integrator may fold it into Study as Study::integrity_check().
+// Is a study intact? SQLite's own check of the file (PRAGMA integrity_check, foreign keys)
+// plus PairLab's invariants, each problem located (table, take, annotator, split). For
+// `pairlab check`, the crash tests and the multi-process torture test. In dataset/ because
+// only dataset speaks SQL; a free function over the path with its own read-only connection,
+// so it can look at a file another process is writing.
 #pragma once
 
 #include <filesystem>
@@ -10,8 +11,19 @@
 
 namespace pairlab {
 
-// The problems SQLite reports; empty when the file is intact ("ok"). Throws StudyError when
-// the file cannot be opened.
+struct StudyCheck {
+  std::vector<std::string> sqlite;      // integrity_check and foreign_key_check lines
+  std::vector<std::string> invariants;  // PairLab's own rules, one located line each
+  int takes = 0;
+  long long frames = 0;
+  int annotations = 0;
+  bool ok() const { return sqlite.empty() && invariants.empty(); }
+};
+
+// Reads the whole file. Throws StudyError when it is not a study or cannot be opened.
+StudyCheck check_study(const std::filesystem::path& path);
+
+// SQLite's integrity_check alone: the problems, empty when intact.
 std::vector<std::string> study_integrity_problems(const std::filesystem::path& path);
 
 }  // namespace pairlab

@@ -1,6 +1,7 @@
 // Annotations and cleaning recipes (append-only), splits, training runs, models and metrics.
 #include <set>
 
+#include "dataset/recording_owner.h"
 #include "dataset/study.h"
 #include "dataset/study_impl.h"
 
@@ -367,7 +368,8 @@ namespace {
 
 constexpr const char* kRunColumns =
     "SELECT id, split_id, method, hyperparameters, seed, status, started_at, finished_at, "
-    "seconds, log, code_version FROM training_run ";
+    "seconds, log, code_version, writer_host, writer_pid, writer_start, writer_token "
+    "FROM training_run ";
 
 TrainingRun read_run(SQLite::Statement& s) {
   TrainingRun r;
@@ -382,6 +384,12 @@ TrainingRun read_run(SQLite::Statement& s) {
   r.seconds = s.getColumn(8).getDouble();
   r.log = s.getColumn(9).getString();
   r.code_version = s.getColumn(10).getString();
+  // A run whose trainer died reads as interrupted, as a take whose recorder died does.
+  if (r.status == RunStatus::Running &&
+      !writer_alive({s.getColumn(11).getString(), s.getColumn(12).getInt64(),
+                     s.getColumn(13).getInt64(), s.getColumn(14).getString()})) {
+    r.status = RunStatus::Interrupted;
+  }
   return r;
 }
 
@@ -402,7 +410,8 @@ void check_run(Study::Impl& impl, const TrainingRun& run, const std::string& wha
   }
 }
 
-void bind_run(SQLite::Statement& q, const TrainingRun& run) {
+// A running run remembers this connection as its writer (dataset/recording_owner.h).
+void bind_run(SQLite::Statement& q, const TrainingRun& run, const std::string& token) {
   q.bind(1, static_cast<int64_t>(run.split_id));
   q.bind(2, run.method);
   q.bind(3, run.hyperparameters.empty() ? std::string("{}") : run.hyperparameters);
@@ -413,6 +422,12 @@ void bind_run(SQLite::Statement& q, const TrainingRun& run) {
   q.bind(8, run.seconds);
   q.bind(9, run.log);
   q.bind(10, run.code_version);
+  const bool running = run.status == RunStatus::Running;
+  const RecordingWriter writer = running ? this_writer(token) : RecordingWriter{};
+  q.bind(11, writer.host);
+  q.bind(12, static_cast<int64_t>(writer.pid));
+  q.bind(13, static_cast<int64_t>(writer.start));
+  q.bind(14, writer.token);
 }
 
 }  // namespace
@@ -423,8 +438,9 @@ Id Study::add_run(const TrainingRun& run) {
     check_run(*impl_, run, "training run");
     auto q = impl_->query(
         "INSERT INTO training_run (split_id, method, hyperparameters, seed, status, started_at, "
-        "finished_at, seconds, log, code_version) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-    bind_run(*q, run);
+        "finished_at, seconds, log, code_version, writer_host, writer_pid, writer_start, "
+        "writer_token) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    bind_run(*q, run, impl_->token);
     q->exec();
     id = impl_->db.getLastInsertRowid();
   });
@@ -437,10 +453,10 @@ void Study::update_run(const TrainingRun& run) {
     check_run(*impl_, run, what);
     auto q = impl_->query(
         "UPDATE training_run SET split_id = ?, method = ?, hyperparameters = ?, seed = ?, "
-        "status = ?, started_at = ?, finished_at = ?, seconds = ?, log = ?, code_version = ? "
-        "WHERE id = ?");
-    bind_run(*q, run);
-    q->bind(11, static_cast<int64_t>(run.id));
+        "status = ?, started_at = ?, finished_at = ?, seconds = ?, log = ?, code_version = ?, "
+        "writer_host = ?, writer_pid = ?, writer_start = ?, writer_token = ? WHERE id = ?");
+    bind_run(*q, run, impl_->token);
+    q->bind(15, static_cast<int64_t>(run.id));
     if (q->exec() == 0) throw StudyError(what + " does not exist");
   });
 }

@@ -13,7 +13,8 @@ namespace {
 constexpr const char* kTakeColumns =
     "SELECT id, key, plan_cell_id, participant_a, participant_b, hands, height, fps, layout, "
     "source, source_detail, status, started_at, oni_path, generated_from_take, "
-    "generated_by_model, frame_count FROM take ";
+    "generated_by_model, frame_count, writer_host, writer_pid, writer_start, writer_token "
+    "FROM take ";
 
 Take read_take(SQLite::Statement& s) {
   Take t;
@@ -34,6 +35,13 @@ Take read_take(SQLite::Statement& s) {
   t.generated_from_take = column_optional_id(s, 14);
   t.generated_by_model = column_optional_id(s, 15);
   t.frame_count = s.getColumn(16).getInt();
+  // A take whose recorder died reads as interrupted everywhere at once, not only after the
+  // next recording marks it (which needs a writer; readers may be read-only).
+  if (t.status == TakeStatus::Recording &&
+      !writer_alive({s.getColumn(17).getString(), s.getColumn(18).getInt64(),
+                     s.getColumn(19).getInt64(), s.getColumn(20).getString()})) {
+    t.status = TakeStatus::Interrupted;
+  }
   return t;
 }
 
@@ -251,7 +259,7 @@ std::vector<Take> Study::takes(const TakeFilter& filter) const {
   if (filter.participant) add("(participant_a = :participant OR participant_b = :participant)");
   if (filter.hands) add("hands = :hands");
   if (filter.height) add("height = :height");
-  if (filter.status) add("status = :status");
+  // Status is filtered after reading: a dead writer's `recording` take reads as interrupted.
   if (filter.source) add("source = :source");
   if (!filter.include_generated && filter.source != TakeSource::Generated) {
     add("source <> 'generated'");
@@ -262,10 +270,12 @@ std::vector<Take> Study::takes(const TakeFilter& filter) const {
     if (filter.participant) q->bind(":participant", static_cast<int64_t>(*filter.participant));
     if (filter.hands) q->bind(":hands", filter.hands->code());
     if (filter.height) q->bind(":height", height_code(*filter.height));
-    if (filter.status) q->bind(":status", take_status_code(*filter.status));
     if (filter.source) q->bind(":source", take_source_code(*filter.source));
     std::vector<Take> out;
-    while (q.step()) out.push_back(read_take(*q));
+    while (q.step()) {
+      Take t = read_take(*q);
+      if (!filter.status || t.status == *filter.status) out.push_back(std::move(t));
+    }
     return out;
   });
 }

@@ -55,11 +55,12 @@ constexpr std::array<std::pair<TakeStatus, const char*>, 3> kTakeStatus{
 constexpr std::array<std::pair<SplitKind, const char*>, 2> kSplitKind{
     {{SplitKind::Stratified, "stratified"},
      {SplitKind::ParticipantDisjoint, "participant-disjoint"}}};
-constexpr std::array<std::pair<RunStatus, const char*>, 4> kRunStatus{
+constexpr std::array<std::pair<RunStatus, const char*>, 5> kRunStatus{
     {{RunStatus::Running, "running"},
      {RunStatus::Complete, "complete"},
      {RunStatus::Cancelled, "cancelled"},
-     {RunStatus::Failed, "failed"}}};
+     {RunStatus::Failed, "failed"},
+     {RunStatus::Interrupted, "interrupted"}}};
 
 }  // namespace
 

@@ -165,8 +165,9 @@ struct Split {
 };
 
 // ---- training runs, models, metrics ----------------------------------------------------
-enum class RunStatus { Running, Complete, Cancelled, Failed };
-std::string run_status_code(RunStatus status);  // running complete cancelled failed
+// Interrupted: the training process died while running (read so when its writer is gone).
+enum class RunStatus { Running, Complete, Cancelled, Failed, Interrupted };
+std::string run_status_code(RunStatus status);  // running complete cancelled failed interrupted
 RunStatus run_status_from_code(const std::string& code);
 
 struct TrainingRun {

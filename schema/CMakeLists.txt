@@ -3,12 +3,15 @@
 file(GLOB PAIRLAB_MIGRATIONS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/[0-9][0-9][0-9][0-9]_*.sql)
 list(SORT PAIRLAB_MIGRATIONS)
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/migrations_embedded.cpp)
+# "|" between the files: a ";" list would be split by the shell running the command.
+string(REPLACE ";" "|" migration_files "${PAIRLAB_MIGRATIONS}")
 add_custom_command(
   OUTPUT ${generated}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${generated} "-DFILES=${PAIRLAB_MIGRATIONS}"
+  COMMAND ${CMAKE_COMMAND} -DOUT=${generated} "-DFILES=${migration_files}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   DEPENDS ${PAIRLAB_MIGRATIONS} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
-  COMMENT "Embedding schema migrations")
+  COMMENT "Embedding schema migrations"
+  VERBATIM)
 add_library(schema STATIC ${generated} migrations.h)
 add_library(pairlab::schema ALIAS schema)
 target_include_directories(schema PUBLIC ${PAIRLAB_INCLUDE_ROOT})

@@ -1,6 +1,7 @@
 # Writes OUT, a C++ file defining pairlab::schema::migrations() from the FILES given.
 set(body "#include \"schema/migrations.h\"\n\nnamespace pairlab::schema {\n\nconst std::vector<Migration>& migrations() {\n  static const std::vector<Migration> all = {\n")
-foreach(file IN LISTS FILES)
+string(REPLACE "|" ";" files "${FILES}")
+foreach(file IN LISTS files)
   get_filename_component(name ${file} NAME_WE)
   string(SUBSTRING ${name} 0 4 number)
   math(EXPR version "${number}")

@@ -8,12 +8,12 @@
 
 namespace pairlab::cli {
 
-Study open_study(const std::string& path) {
+Study open_study(const std::string& path, StudyAccess access) {
   if (!std::filesystem::exists(path)) {
     throw UsageError("no study file at '" + path + "' (create one with: pairlab init " + path +
                      ")");
   }
-  return Study::open(path);
+  return Study::open(path, access);
 }
 
 TextTable::TextTable(std::vector<std::string> header) { rows_.push_back(std::move(header)); }

@@ -10,8 +10,9 @@
 
 namespace pairlab::cli {
 
-// Opens an existing study; the error names the file.
-Study open_study(const std::string& path);
+// Opens an existing study; the error names the file. Commands that only read pass ReadOnly:
+// they then work on read-only media and never wait for, or get in the way of, a writer.
+Study open_study(const std::string& path, StudyAccess access = StudyAccess::ReadWrite);
 
 // A plain text table: the first row is the header; columns are padded to their widest cell.
 class TextTable {

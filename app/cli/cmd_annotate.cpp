@@ -161,7 +161,7 @@ void register_agreement(CLI::App& parent) {
     }
     const std::string first = args->annotators.substr(0, comma);
     const std::string second = args->annotators.substr(comma + 1);
-    Study study = open_study(args->study);
+    Study study = open_study(args->study, StudyAccess::ReadOnly);
     for (const auto& name : {first, second}) {
       const auto known = study.annotators();
       if (std::find(known.begin(), known.end(), name) == known.end()) {
@@ -203,7 +203,7 @@ void register_history(CLI::App& parent) {
   cmd->add_option("study", args->study, "Study file")->required();
   cmd->add_option("take", args->take, "Take key or id")->required();
   cmd->callback([args] {
-    Study study = open_study(args->study);
+    Study study = open_study(args->study, StudyAccess::ReadOnly);
     const Take take = find_take_arg(study, args->take);
     const auto history = annotation_history_view(study, take.id);
     if (history.empty()) {

@@ -29,20 +29,13 @@ void register_csv(CLI::App& root) {
     if (fresh) {
       StudyInfo info;
       info.name = std::filesystem::path(args->folder).filename().string();
-      // Built under a temporary name: a bad folder must not leave an empty study behind.
-      const std::filesystem::path partial = args->study + ".partial";
-      std::filesystem::remove(partial);
-      try {
-        Study study = Study::create(partial, info);
-        const CsvImportReport report = import_csv(study, args->folder);
-        std::cout << "imported " << report.takes << " takes, " << report.frames << " frames, "
-                  << report.annotations << " annotations (" << report.participants_created
-                  << " participants created) into " << args->study << "\n";
-      } catch (...) {
-        std::filesystem::remove(partial);
-        throw;
-      }
-      std::filesystem::rename(partial, args->study);
+      // Whole or not at all: a bad folder must not leave an empty study behind.
+      CsvImportReport report;
+      Study::build(args->study, info,
+                   [&](Study& study) { report = import_csv(study, args->folder); });
+      std::cout << "imported " << report.takes << " takes, " << report.frames << " frames, "
+                << report.annotations << " annotations (" << report.participants_created
+                << " participants created) into " << args->study << "\n";
       return;
     }
     Study study = open_study(args->study);
@@ -58,7 +51,7 @@ void register_csv(CLI::App& root) {
   exporter->add_option("--take", args->takes, "Export only these take keys (repeatable)");
   exporter->add_flag("--no-annotations", args->no_annotations, "Leave out annotations.csv");
   exporter->callback([args] {
-    Study study = open_study(args->study);
+    Study study = open_study(args->study, StudyAccess::ReadOnly);
     CsvExportOptions options;
     options.annotations = !args->no_annotations;
     if (!args->takes.empty()) {

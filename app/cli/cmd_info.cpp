@@ -99,7 +99,7 @@ void register_info(CLI::App& root) {
   auto* cmd = root.add_subcommand("info", "Summarise a study: grid coverage, takes by status");
   auto path = std::make_shared<std::string>();
   cmd->add_option("study", *path, "Study file")->required();
-  cmd->callback([path] { print_info(open_study(*path), std::cout); });
+  cmd->callback([path] { print_info(open_study(*path, StudyAccess::ReadOnly), std::cout); });
 }
 
 }  // namespace

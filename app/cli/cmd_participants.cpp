@@ -51,7 +51,7 @@ void register_participants(CLI::App& root) {
   auto* list = cmd->add_subcommand("list", "List the participants");
   list->add_option("study", args->study, "Study file")->required();
   list->callback([args] {
-    Study study = open_study(args->study);
+    Study study = open_study(args->study, StudyAccess::ReadOnly);
     TextTable table({"code", "height_m", "handedness", "consent", "note"});
     for (const auto& p : study.participants()) {
       table.add({p.code, format_fixed(p.height_m, 2), std::string(1, handedness_code(p.handedness)),

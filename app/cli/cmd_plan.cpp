@@ -54,8 +54,7 @@ void write(const PlanArgs& args) {
   }
   const WrittenPlan written = write_plan(study, ids, rule);
   std::cout << "planned " << written.cells.size() << " takes over " << written.pairings.size()
-            << " pairings (" << args.pairing << ", up to " << args.repetitions
-            << " repetitions)\n";
+            << " pairings (" << args.pairing << ", up to " << args.repetitions << " repetitions)\n";
 }
 
 void register_plan(CLI::App& root) {
@@ -74,7 +73,7 @@ void register_plan(CLI::App& root) {
       ->check(CLI::NonNegativeNumber);
   cmd->callback([args] {
     if (args->show) {
-      show_plan(open_study(args->study));
+      show_plan(open_study(args->study, StudyAccess::ReadOnly));
     } else {
       write(*args);
     }

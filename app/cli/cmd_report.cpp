@@ -2,6 +2,7 @@
 // paper's numbers beside; --csv for scripts.
 #include <cstdio>
 
+#include "app/cli/cli_util.h"
 #include "app/cli/command.h"
 #include "dataset/study.h"
 #include "trainer/method.h"
@@ -23,7 +24,7 @@ void register_report(CLI::App& root) {
       ->check(CLI::IsMember({"true", "mean"}));
   cmd->add_flag("--csv", args->csv, "one CSV row per method");
   cmd->callback([args] {
-    Study study = Study::open(args->study);
+    Study study = open_study(args->study, StudyAccess::ReadOnly);
     std::optional<Id> split;
     if (!args->split.empty()) {
       const auto s = study.find_split(args->split);

@@ -54,11 +54,8 @@ constexpr std::chrono::seconds kFrameWait{5};
 void create_paper_study(const std::string& path, std::uint64_t seed) {
   StudyInfo info;
   info.name = "fist bump (simulated performers)";
-  // Built under a temporary name so a failure leaves no half-made study behind.
-  const std::filesystem::path partial = path + ".partial";
-  std::filesystem::remove(partial);
-  try {
-    Study study = Study::create(partial, info);
+  // Whole or not at all: a failure leaves no half-made study behind.
+  Study::build(path, info, [&](Study& study) {
     study.transaction([&] {
       std::vector<Participant> people = sim::simulated_participants(kPaperParticipants, seed);
       std::vector<Id> ids;
@@ -66,11 +63,7 @@ void create_paper_study(const std::string& path, std::uint64_t seed) {
       write_plan(study, ids, PlanRule{});
       study.set_setting("simulator.seed", std::to_string(seed));
     });
-  } catch (...) {
-    std::filesystem::remove(partial);
-    throw;
-  }
-  std::filesystem::rename(partial, path);
+  });
 }
 
 // --virtual: keys that change how the device plays, never what it plays; the plan decides the

@@ -225,7 +225,7 @@ void TakesPage::startLoad() {
   loader_->run<LoadedTake>(
       [path, take_id](TaskContext&) {
         // A connection of its own: Study objects are not shared between threads.
-        const Study study = Study::open(path);
+        const Study study = Study::open(path, StudyAccess::ReadOnly);
         LoadedTake loaded;
         loaded.take_id = take_id;
         loaded.frames = study.frames(take_id);

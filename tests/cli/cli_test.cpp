@@ -124,8 +124,10 @@ TEST(CommandLine, CsvWithAMissingColumnIsRefusedWithFileAndColumn) {
   EXPECT_EQ(Study::open(target).takes().size(), 0u);
   // A failed import into a missing file leaves no study behind.
   EXPECT_EQ(run_pairlab("import " + (dir / "new.pairlab") + " " + (dir / "csv")).exit_code, 1);
-  EXPECT_FALSE(std::filesystem::exists(dir.path() / "new.pairlab"));
-  EXPECT_FALSE(std::filesystem::exists(dir.path() / "new.pairlab.partial"));
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    EXPECT_NE(entry.path().filename().string().rfind("new.pairlab", 0), 0u)
+        << "left behind: " << entry.path();
+  }
 }
 
 TEST(CommandLine, SplitIsThreeToOneAndItsNameIsUnique) {

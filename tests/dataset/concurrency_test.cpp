@@ -166,7 +166,8 @@ TEST(StaleRecordings, TakeOfADeadProcessIsInterrupted) {
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   Study study = Study::open(path);
   const Take dead = *study.find_take("dies");
-  EXPECT_EQ(dead.status, TakeStatus::Recording);
+  // Every reader sees it interrupted at once; marking then stores what they see.
+  EXPECT_EQ(dead.status, TakeStatus::Interrupted);
   EXPECT_EQ(study.mark_stale_recordings_interrupted(), std::vector<Id>{dead.id});
   EXPECT_EQ(study.take(dead.id).status, TakeStatus::Interrupted);
   EXPECT_EQ(study.frame_count(dead.id), 10);

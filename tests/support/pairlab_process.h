@@ -15,9 +15,17 @@
 
 namespace pairlab::test_support {
 
-inline std::filesystem::path pairlab_program() {
+inline std::filesystem::path build_dir() {
   const char* build = std::getenv("PAIRLAB_BUILD_DIR");
-  return std::filesystem::path(build ? build : "build") / "app" / "cli" / "pairlab";
+  return build ? build : "build";
+}
+
+inline std::filesystem::path pairlab_program() {
+  return build_dir() / "app" / "cli" / "pairlab";
+}
+
+inline std::filesystem::path studio_program() {
+  return build_dir() / "app" / "studio" / "pairlab-studio";
 }
 
 struct ProgramRun {
@@ -44,7 +52,12 @@ class PairlabProcess {
   enum class Stream { Stdout, Stderr };
 
   // Starts `pairlab arguments...`; `stream` is the output read_line() reads.
-  PairlabProcess(const std::vector<std::string>& arguments, Stream stream) {
+  PairlabProcess(const std::vector<std::string>& arguments, Stream stream)
+      : PairlabProcess(pairlab_program(), arguments, stream) {}
+
+  // Starts another program of the build (the studio, say) the same way.
+  PairlabProcess(const std::filesystem::path& program_path,
+                 const std::vector<std::string>& arguments, Stream stream) {
     int out[2];
     if (::pipe(out) != 0) return;
     pid_ = ::fork();
@@ -52,7 +65,7 @@ class PairlabProcess {
       ::dup2(out[1], stream == Stream::Stdout ? STDOUT_FILENO : STDERR_FILENO);
       ::close(out[0]);
       ::close(out[1]);
-      const std::string program = pairlab_program().string();
+      const std::string program = program_path.string();
       std::vector<char*> argv{const_cast<char*>(program.c_str())};
       for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
       argv.push_back(nullptr);
@@ -91,6 +104,7 @@ class PairlabProcess {
   }
 
   void send(int signal_number) { ::kill(pid_, signal_number); }
+  pid_t pid() const { return pid_; }
 
   // The raw wait status (WIFEXITED, WTERMSIG...).
   int wait() {
