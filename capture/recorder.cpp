@@ -114,8 +114,8 @@ struct Recorder::Impl {
       }
     } catch (const std::exception& e) {
       std::lock_guard lock(mutex);
-      error = "writing take " + std::to_string(take_id) + " to " + study.path().string() +
-              " failed: " + e.what();
+      // StudyError names the study and carries SQLite's reason ("database or disk is full").
+      error = std::string("take ") + std::to_string(take_id) + ": " + e.what();
     }
     queue.close();
     TakeStatus status;

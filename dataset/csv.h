@@ -10,9 +10,17 @@
 // participants.csv disagrees with the study about it.
 //
 // Export writes complete, non-generated takes (all of them, or the ones asked for), their
-// frames, every annotator's current annotation, and all participants. Numbers are written as
-// the shortest text that reads back bit-identical, so export then import gives the same
-// takes, frames and annotations.
+// frames, every annotator's current annotation, and the participants of those takes only;
+// free-text notes only when asked. Numbers are written as the shortest text that reads back
+// bit-identical, so export then import gives the same takes, frames and annotations. Text a
+// spreadsheet would evaluate is escaped (escape_cell) and import takes the escape off.
+//
+// The files are written into a new hidden folder beside the destination
+// (.<name>.incomplete-export-<pid>-<n>), takes.csv last, and that folder is renamed into place
+// only when complete: a failed or killed export never leaves a half-written folder at the
+// destination nor touches an earlier export there. An existing destination is replaced
+// atomically when it is empty or an earlier export (only the format's files, all regular
+// files); anything else - a symbolic link at or in it, another file - is refused.
 #pragma once
 
 #include <filesystem>
@@ -40,15 +48,18 @@ struct CsvExportOptions {
   std::optional<std::vector<Id>> takes;  // empty: every complete, non-generated take
   bool annotations = true;               // write annotations.csv
   bool participants = true;              // write participants.csv
+  bool notes = false;                    // the free-text note columns (participants, annotations)
 };
 
 struct CsvExportReport {
   int takes = 0;
   int frames = 0;
   int annotations = 0;
+  int participants = 0;
 };
 
-// Creates `folder` if needed; overwrites the CSV files of the format in it.
+// Throws StudyError for a destination it may not replace, or when writing fails (the
+// destination is then as it was).
 CsvExportReport export_csv(const Study& study, const std::filesystem::path& folder,
                            const CsvExportOptions& options = {});
 

@@ -26,8 +26,12 @@ struct Row {
   const std::string& name(int index) const {
     return header.names()[static_cast<std::size_t>(index)];
   }
+  // A text cell, without the spreadsheet escape export put in front of it (csv_text.h).
   std::string text(std::optional<int> index) const {
-    return index ? std::string(trim(at(*index))) : std::string();
+    return index ? std::string(trim(unescape_cell(at(*index)))) : std::string();
+  }
+  std::string free_text(std::optional<int> index) const {
+    return index ? std::string(unescape_cell(at(*index))) : std::string();
   }
   std::optional<double> number(std::optional<int> index) const {
     if (!index || trim(at(*index)).empty()) return std::nullopt;
@@ -194,7 +198,7 @@ void read_participants(const std::filesystem::path& folder, Folder& out) {
         p.participant.handedness = handedness_from_code(hand[0]);
       }
       p.participant.consent_date = row.text(consent);
-      p.participant.note = note ? row.at(*note) : std::string();
+      p.participant.note = row.free_text(note);
       out.participants[p.participant.code] = p;
     };
   });
@@ -352,6 +356,13 @@ void read_frames(const std::filesystem::path& folder, Folder& out) {
     };
   });
   for (const auto& t : out.takes) {
+    if (t.frames.empty()) {
+      throw CsvError(kTakes, t.line, "take",
+                     "take '" + t.take.key + "' has no rows in " + kFrames +
+                         " (a take needs at least one frame)");
+    }
+  }
+  for (const auto& t : out.takes) {
     int expected = 0;
     for (const auto& [index, frame] : t.frames) {
       if (index != expected) {
@@ -420,7 +431,7 @@ void read_annotations(const std::filesystem::path& folder, Folder& out) {
         if (accept != "0" && accept != "1") row.fail("accepted", "'" + accept + "' is not 1 or 0");
         a.accepted = accept == "1";
       }
-      a.note = note ? row.at(*note) : std::string();
+      a.note = row.free_text(note);
       out.annotations.push_back(std::move(r));
     };
   });

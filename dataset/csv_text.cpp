@@ -1,5 +1,9 @@
 #include "dataset/csv_text.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -176,50 +180,91 @@ int CsvHeader::require(const std::string& name) const {
 
 // ---- writer ---------------------------------------------------------------------------
 
-CsvWriter::CsvWriter(const std::filesystem::path& path)
-    : path_(path), out_(path, std::ios::binary) {
-  if (!out_) throw StudyError("cannot write " + path.string());
+std::string escape_cell(std::string_view text) {
+  if (!text.empty() && std::string_view("=+-@\t\r'").find(text.front()) != std::string_view::npos) {
+    return "'" + std::string(text);
+  }
+  return std::string(text);
+}
+
+std::string_view unescape_cell(std::string_view text) {
+  if (!text.empty() && text.front() == '\'') text.remove_prefix(1);
+  return text;
+}
+
+namespace {
+
+constexpr std::size_t kWriteChunk = 1 << 20;
+
+std::string system_error_text() {
+  return std::strerror(errno);
+}
+
+}  // namespace
+
+CsvWriter::CsvWriter(const std::filesystem::path& path) : path_(path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+  if (fd_ < 0) throw StudyError("cannot write " + path.string() + ": " + system_error_text());
+  buffer_.reserve(kWriteChunk + 4096);
+}
+
+CsvWriter::~CsvWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void CsvWriter::flush() {
+  std::size_t done = 0;
+  while (done < buffer_.size()) {
+    const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw StudyError("writing " + path_.string() + " failed: " + system_error_text());
+    done += static_cast<std::size_t>(n);
+  }
+  buffer_.clear();
 }
 
 void CsvWriter::separator() {
-  if (!first_) out_.put(',');
+  if (!first_) buffer_.push_back(',');
   first_ = false;
 }
 
-void CsvWriter::field(std::string_view text) {
+void CsvWriter::field(std::string_view raw) {
   separator();
-  const bool quote = text.find_first_of(",\"\r\n") != std::string_view::npos ||
+  const std::string text = escape_cell(raw);
+  const bool quote = text.find_first_of(",\"\r\n") != std::string::npos ||
                      (!text.empty() && (text.front() == ' ' || text.back() == ' '));
   if (!quote) {
-    out_ << text;
+    buffer_ += text;
     return;
   }
-  out_.put('"');
+  buffer_.push_back('"');
   for (char c : text) {
-    if (c == '"') out_.put('"');
-    out_.put(c);
+    if (c == '"') buffer_.push_back('"');
+    buffer_.push_back(c);
   }
-  out_.put('"');
+  buffer_.push_back('"');
 }
 
 // std::to_chars without a precision gives the shortest text that reads back bit-identical.
 void CsvWriter::field(float value) {
   separator();
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out_.write(buffer, result.ptr - buffer);
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  buffer_.append(text, result.ptr);
 }
 
 void CsvWriter::field(double value) {
   separator();
-  char buffer[40];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out_.write(buffer, result.ptr - buffer);
+  char text[40];
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  buffer_.append(text, result.ptr);
 }
 
 void CsvWriter::field(long long value) {
   separator();
-  out_ << value;
+  char text[24];
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  buffer_.append(text, result.ptr);
 }
 
 void CsvWriter::empty() {
@@ -227,14 +272,21 @@ void CsvWriter::empty() {
 }
 
 void CsvWriter::end_row() {
-  out_.put('\n');
+  buffer_.push_back('\n');
   first_ = true;
+  if (buffer_.size() >= kWriteChunk) flush();
 }
 
 void CsvWriter::close() {
-  out_.flush();
-  if (!out_) throw StudyError("writing " + path_.string() + " failed");
-  out_.close();
+  flush();
+  if (::fsync(fd_) != 0) {
+    throw StudyError("writing " + path_.string() + " failed: " + system_error_text());
+  }
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) {
+    throw StudyError("writing " + path_.string() + " failed: " + system_error_text());
+  }
 }
 
 }  // namespace pairlab

@@ -1,7 +1,8 @@
 // The text layer of PairLab CSV: an RFC 4180 reader (quoted fields, "" inside quotes, line
 // breaks inside quotes, CRLF or LF, an optional UTF-8 byte order mark), a writer that quotes
-// only when needed, and exact number conversions (shortest text that reads back to the same
-// float or double, so export then import is bit-identical).
+// only when needed and escapes text a spreadsheet would evaluate, and exact number
+// conversions (shortest text that reads back to the same float or double, so export then
+// import is bit-identical).
 #pragma once
 
 #include <filesystem>
@@ -66,10 +67,22 @@ class CsvHeader {
   std::vector<std::string> names_;
 };
 
+// A spreadsheet evaluates a cell that starts with = + - @, a tab or a carriage return (CSV
+// injection), so text cells starting with one of those - or with the escape mark ' itself -
+// are written with a ' in front; unescape_cell() takes exactly that one mark off again, so a
+// round trip is lossless.
+std::string escape_cell(std::string_view text);
+std::string_view unescape_cell(std::string_view text);
+
+// Writes a new file: refuses one that exists and never follows a symbolic link at `path`
+// (O_EXCL | O_NOFOLLOW); close() makes the bytes durable (fsync) before it returns.
 class CsvWriter {
  public:
   explicit CsvWriter(const std::filesystem::path& path);
-  void field(std::string_view text);
+  ~CsvWriter();
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+  void field(std::string_view text);  // text cells: escaped (escape_cell) and quoted as needed
   void field(float value);
   void field(double value);
   void field(long long value);
@@ -79,8 +92,10 @@ class CsvWriter {
 
  private:
   void separator();
+  void flush();
   std::filesystem::path path_;
-  std::ofstream out_;
+  int fd_ = -1;
+  std::string buffer_;
   bool first_ = true;
 };
 

@@ -9,6 +9,7 @@
 #include "dataset/recording_owner.h"
 #include "dataset/study_file.h"
 #include "dataset/study_impl.h"
+#include "dataset/study_vfs.h"
 #include "schema/migrations.h"
 
 namespace pairlab {
@@ -16,7 +17,9 @@ namespace pairlab {
 // ---- internals ------------------------------------------------------------------------
 
 Study::Impl::Impl(const std::filesystem::path& file, int flags)
-    : path(file), db(file.string(), flags, 10000), token(register_connection_token()) {
+    : path(file),
+      db(file.string(), flags, 10000, study_connection_vfs()),
+      token(register_connection_token()) {
   db.exec("PRAGMA foreign_keys = ON");
   db.exec("PRAGMA journal_mode = WAL");
   db.exec("PRAGMA synchronous = NORMAL");

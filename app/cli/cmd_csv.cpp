@@ -15,6 +15,7 @@ struct CsvArgs {
   std::string folder;
   std::vector<std::string> takes;  // keys; empty: all
   bool no_annotations = false;
+  bool with_notes = false;
 };
 
 void register_csv(CLI::App& root) {
@@ -54,13 +55,20 @@ void register_csv(CLI::App& root) {
 
   auto* exporter = root.add_subcommand("export", "Export takes to a PairLab CSV folder");
   exporter->add_option("study", args->study, "Study file")->required();
-  exporter->add_option("folder", args->folder, "CSV folder (created if missing)")->required();
+  exporter->add_option("folder", args->folder,
+                       "CSV folder: new, empty, or an earlier export (replaced as a whole when "
+                       "the new one is complete)")
+      ->required();
   exporter->add_option("--take", args->takes, "Export only these take keys (repeatable)");
   exporter->add_flag("--no-annotations", args->no_annotations, "Leave out annotations.csv");
+  exporter->add_flag("--with-notes", args->with_notes,
+                     "Include the free-text notes of participants and annotations (left out by "
+                     "default: they may identify people)");
   exporter->callback([args] {
     Study study = open_study(args->study);
     CsvExportOptions options;
     options.annotations = !args->no_annotations;
+    options.notes = args->with_notes;
     if (!args->takes.empty()) {
       std::vector<Id> ids;
       for (const auto& key : args->takes) {
@@ -72,7 +80,9 @@ void register_csv(CLI::App& root) {
     }
     const CsvExportReport report = export_csv(study, args->folder, options);
     std::cout << "exported " << report.takes << " takes, " << report.frames << " frames, "
-              << report.annotations << " annotations to " << args->folder << "\n";
+              << report.annotations << " annotations, " << report.participants
+              << " participants" << (args->with_notes ? " with notes" : "") << " to "
+              << args->folder << "\n";
   });
 }
 

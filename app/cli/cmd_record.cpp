@@ -85,7 +85,8 @@ void record(const RecordArgs& args) {
   std::signal(SIGTERM, request_stop);
   PairAssigner assigner(tracker->layout());
   std::string lost;
-  while (!g_stop_requested) {
+  // A failed write (a full disk) ends the take at once: later frames could not be kept.
+  while (!g_stop_requested && !recorder.error()) {
     std::optional<BodyFrame> frame;
     try {
       frame = tracker->next_frame(std::chrono::milliseconds(500));
@@ -98,8 +99,17 @@ void record(const RecordArgs& args) {
     if (args.duration_s > 0 && paired.frame.time_s >= args.duration_s) break;
     recorder.push(paired.frame);
   }
-  const TakeStatus status =
-      lost.empty() ? recorder.finish() : recorder.interrupt("device lost: " + lost);
+  TakeStatus status = TakeStatus::Interrupted;
+  try {
+    status = lost.empty() ? recorder.finish() : recorder.interrupt("device lost: " + lost);
+  } catch (const RecorderError&) {
+    if (!recorder.error()) throw;  // not a failed write (e.g. the disk too slow to finish)
+    // A failed write: reported below with the frames that were saved before it.
+  }
+  const std::optional<std::string> write_error = recorder.error();
+  // Whether or not the disk let the recorder write `interrupted`, the take ended here; with
+  // the writer gone every reader and the next recording treat it as interrupted.
+  if (write_error) status = TakeStatus::Interrupted;
   const RecorderStats stats = recorder.stats();
   std::lock_guard lock(out_mutex);
   std::cout << "take " << recorder.take_id() << " " << take.key << ": " << take_status_code(status)
@@ -108,6 +118,10 @@ void record(const RecordArgs& args) {
             << std::endl;
   for (const auto& warning : assigner.report().warnings()) {
     std::cout << "warning: " << warning << std::endl;
+  }
+  if (write_error) {
+    throw std::runtime_error("take " + take.key + " interrupted after " +
+                             std::to_string(stats.committed) + " saved frames: " + *write_error);
   }
   if (!lost.empty()) {
     throw std::runtime_error("take " + take.key + " interrupted: device lost: " + lost);

@@ -137,7 +137,9 @@ TEST(CsvRoundTrip, ExportThenImportGivesTheSameTakesFramesAndAnnotations) {
   TempDir dir;
   Study original = Study::create(dir / "original.pairlab", {});
   fill_realistic_study(original);
-  const CsvExportReport exported = export_csv(original, dir / "csv");
+  CsvExportOptions with_notes;
+  with_notes.notes = true;
+  const CsvExportReport exported = export_csv(original, dir / "csv", with_notes);
   EXPECT_EQ(exported.takes, 5);
   EXPECT_EQ(exported.annotations, 12);
 
@@ -181,7 +183,7 @@ TEST(CsvRoundTrip, ExportThenImportGivesTheSameTakesFramesAndAnnotations) {
     }
   }
   // And a second export of the copy is byte for byte the first.
-  export_csv(copy, dir / "csv2");
+  export_csv(copy, dir / "csv2", with_notes);
   for (const char* file : {"takes.csv", "frames.csv", "annotations.csv", "participants.csv"}) {
     EXPECT_EQ(file_bytes(dir / "csv2" / file), file_bytes(dir / "csv" / file)) << file;
   }
@@ -223,7 +225,9 @@ class BadCsv : public ::testing::Test {
     {
       Study source = Study::create(dir / "source.pairlab", {});
       fill_realistic_study(source);
-      export_csv(source, dir / "csv");
+      CsvExportOptions with_notes;  // the quoted, multi-comma notes are part of what is tested
+      with_notes.notes = true;
+      export_csv(source, dir / "csv", with_notes);
     }
     {
       Study target = Study::create(target_path, {});

@@ -41,22 +41,30 @@ inline ProgramRun run_pairlab(const std::string& arguments) {
 
 class PairlabProcess {
  public:
-  enum class Stream { Stdout, Stderr };
+  enum class Stream { Stdout, Stderr, Both };
 
-  // Starts `pairlab arguments...`; `stream` is the output read_line() reads.
-  PairlabProcess(const std::vector<std::string>& arguments, Stream stream) {
+  // Starts `pairlab arguments...`; `stream` is the output read_line() reads. `environment`
+  // ("NAME=value") is added to the child's environment only.
+  PairlabProcess(const std::vector<std::string>& arguments, Stream stream,
+                 const std::vector<std::string>& environment = {}) {
     int out[2];
     if (::pipe(out) != 0) return;
+    // Built before fork: the child may only call async-signal-safe functions.
+    const std::string program = pairlab_program().string();
+    std::vector<char*> argv{const_cast<char*>(program.c_str())};
+    for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    std::vector<char*> envp;
+    for (char** e = environ; *e; ++e) envp.push_back(*e);
+    for (const auto& e : environment) envp.push_back(const_cast<char*>(e.c_str()));
+    envp.push_back(nullptr);
     pid_ = ::fork();
     if (pid_ == 0) {
-      ::dup2(out[1], stream == Stream::Stdout ? STDOUT_FILENO : STDERR_FILENO);
+      if (stream != Stream::Stderr) ::dup2(out[1], STDOUT_FILENO);
+      if (stream != Stream::Stdout) ::dup2(out[1], STDERR_FILENO);
       ::close(out[0]);
       ::close(out[1]);
-      const std::string program = pairlab_program().string();
-      std::vector<char*> argv{const_cast<char*>(program.c_str())};
-      for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      ::execv(program.c_str(), argv.data());
+      ::execve(program.c_str(), argv.data(), envp.data());
       ::_exit(127);
     }
     ::close(out[1]);
