@@ -2,6 +2,7 @@
 // the earlier export as it was and nothing that looks like a finished one; a link as the
 // destination is refused; one take carries only its participants.
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/inotify.h>
 #include <sys/wait.h>
@@ -105,6 +106,9 @@ TEST_F(ExportFaults, AKilledExportLeavesTheEarlierExportAndNoFinishedLookingFold
     ASSERT_TRUE(child.started());
     bool seen = false;
     while (!seen) {
+      // Only a bound for an export that never makes its work folder (writes in place).
+      pollfd ready{watch, POLLIN, 0};
+      ASSERT_EQ(::poll(&ready, 1, 120000), 1) << "the export made no work folder beside " << csv;
       alignas(inotify_event) char events[4096];
       const ssize_t n = ::read(watch, events, sizeof events);
       ASSERT_GT(n, 0);
