@@ -16,6 +16,8 @@
 #include <set>
 
 #include "dataset/study.h"
+#include "dataset/study_vfs.h"
+#include "dataset/study_vfs.h"
 
 namespace pairlab::study_file {
 namespace {
@@ -156,7 +158,8 @@ void require_writable(const std::filesystem::path& path) {
 
 SQLite::Database connect(const std::filesystem::path& path, bool writable) {
   if (writable) {
-    return SQLite::Database(path.string(), SQLite::OPEN_READWRITE, kBusyTimeoutMs);
+    return SQLite::Database(path.string(), SQLite::OPEN_READWRITE, kBusyTimeoutMs,
+                            study_connection_vfs());
   }
   const auto folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   const bool can_write = ::access(path.c_str(), W_OK) == 0 && ::access(folder.c_str(), W_OK) == 0;
@@ -165,7 +168,8 @@ SQLite::Database connect(const std::filesystem::path& path, bool writable) {
   const bool wal_has_frames = !ec && wal_size > 0;
   if (can_write || wal_has_frames) {
     // Shares the -shm with writers in other processes: the normal, live read.
-    return SQLite::Database(path.string(), SQLite::OPEN_READONLY, kBusyTimeoutMs);
+    return SQLite::Database(path.string(), SQLite::OPEN_READONLY, kBusyTimeoutMs,
+                            study_connection_vfs());
   }
   // Nobody here can write the file, and no WAL holds unsaved pages: immutable reads need no
   // locks and no -shm. Percent-encode what a URI would misread.
