@@ -5,6 +5,7 @@
 
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
+#include "app/cli/formats_dispatch.h"
 #include "dataset/csv.h"
 
 namespace pairlab::cli {
@@ -23,8 +24,11 @@ void register_csv(CLI::App& root) {
   auto* import = root.add_subcommand(
       "import", "Import a PairLab CSV folder (takes.csv, frames.csv, annotations.csv)");
   import->add_option("study", args->study, "Study file (created if missing)")->required();
-  import->add_option("folder", args->folder, "CSV folder")->required()->check(CLI::ExistingDirectory);
-  import->callback([args] {
+  import->add_option("folder", args->folder, "CSV folder")->required()->check(CLI::ExistingPath);
+  // Other formats: cmd_formats.cpp.
+  auto import_format = add_import_format(*import);
+  import->callback([args, import_format] {
+    if (import_other_format(*import_format, args->study, args->folder)) return;
     const bool fresh = !std::filesystem::exists(args->study);
     if (fresh) {
       StudyInfo info;
@@ -57,7 +61,9 @@ void register_csv(CLI::App& root) {
   exporter->add_option("folder", args->folder, "CSV folder (created if missing)")->required();
   exporter->add_option("--take", args->takes, "Export only these take keys (repeatable)");
   exporter->add_flag("--no-annotations", args->no_annotations, "Leave out annotations.csv");
-  exporter->callback([args] {
+  auto export_format = add_export_format(*exporter);
+  exporter->callback([args, export_format] {
+    if (export_other_format(*export_format, args->study, args->folder, args->takes)) return;
     Study study = open_study(args->study);
     CsvExportOptions options;
     options.annotations = !args->no_annotations;

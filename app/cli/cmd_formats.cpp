@@ -1,0 +1,140 @@
+// pairlab import|export --format ntu|eaf|bvh: the interchange formats (formats/, docs/formats.md).
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "app/cli/cli_util.h"
+#include "app/cli/command.h"
+#include "app/cli/formats_dispatch.h"
+#include "formats/ntu.h"
+
+namespace pairlab::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A one-line counter on a terminal; nothing when stderr is a file or pipe.
+std::function<void(int, int)> progress_bar(const std::string& what) {
+  if (!::isatty(2)) return {};
+  return [what](int done, int total) {
+    std::cerr << "\r" << what << " " << done << "/" << total << (done == total ? "\n" : "")
+              << std::flush;
+  };
+}
+
+std::optional<std::vector<Id>> take_ids(const Study& study, const std::string& path,
+                                        const std::vector<std::string>& keys) {
+  if (keys.empty()) return std::nullopt;
+  std::vector<Id> ids;
+  for (const auto& key : keys) {
+    auto take = study.find_take(key);
+    if (!take) throw UsageError("no take '" + key + "' in " + path);
+    ids.push_back(take->id);
+  }
+  return ids;
+}
+
+std::string ntu_import_summary(const formats::NtuImportReport& r, const std::string& study) {
+  std::ostringstream out;
+  out << "imported " << r.takes << " takes, " << r.frames << " frames from " << r.files
+      << " NTU files (" << r.participants_created << " participants created) into " << study;
+  if (r.files_filtered) out << "; " << r.files_filtered << " files of other actions left out";
+  if (r.files_without_bodies)
+    out << "; " << r.files_without_bodies << " files without skeletons skipped";
+  if (r.files_damaged) out << "; " << r.files_damaged << " damaged files skipped";
+  if (r.frames_without_bodies)
+    out << "; " << r.frames_without_bodies << " frames without bodies kept empty";
+  if (r.frames_with_extra_bodies) {
+    out << "; a third body dropped in " << r.frames_with_extra_bodies << " frames of "
+        << r.takes_with_extra_bodies << " takes";
+  }
+  return out.str();
+}
+
+void import_ntu_into(Study& study, const FormatChoice& choice, const std::string& study_path,
+                     const std::string& path) {
+  formats::NtuImportOptions options;
+  for (const auto& text : choice.actions) {
+    std::stringstream list(text);
+    for (std::string item; std::getline(list, item, ',');) {
+      const auto action = formats::parse_ntu_action(item);
+      if (!action) throw UsageError("--action: '" + item + "' is not an NTU action (e.g. A058)");
+      options.actions.push_back(*action);
+    }
+  }
+  options.skip_damaged = choice.skip_damaged;
+  options.progress = progress_bar("NTU files");
+  const auto report = formats::import_ntu(study, path, options);
+  for (const auto& message : report.damaged) std::cerr << "pairlab: skipped " << message << "\n";
+  std::cout << ntu_import_summary(report, study_path) << "\n";
+}
+
+// A missing study is created, under a temporary name so a refused import leaves none behind.
+template <typename F>
+void with_study(const std::string& path, const std::string& name, F&& work) {
+  if (fs::exists(path)) {
+    Study study = open_study(path);
+    work(study);
+    return;
+  }
+  const fs::path partial = path + ".partial";
+  fs::remove(partial);
+  try {
+    StudyInfo info;
+    info.name = name;
+    Study study = Study::create(partial, info);
+    work(study);
+  } catch (...) {
+    fs::remove(partial);
+    fs::remove(partial.string() + "-wal");
+    fs::remove(partial.string() + "-shm");
+    throw;
+  }
+  fs::rename(partial, path);
+}
+
+}  // namespace
+
+std::shared_ptr<FormatChoice> add_import_format(CLI::App& import) {
+  auto choice = std::make_shared<FormatChoice>();
+  import.add_option("--format", choice->format, "csv (a folder), ntu (.skeleton files or folders)")
+      ->check(CLI::IsMember({"csv", "ntu"}));
+  import.add_option("--action", choice->actions, "NTU: only these actions, e.g. A058,A059")
+      ->delimiter(',');
+  import.add_flag("--skip-damaged", choice->skip_damaged,
+                  "NTU: skip truncated or unreadable files (counted) instead of refusing");
+  return choice;
+}
+
+std::shared_ptr<FormatChoice> add_export_format(CLI::App& exporter) {
+  auto choice = std::make_shared<FormatChoice>();
+  exporter.add_option("--format", choice->format, "csv, ntu (.skeleton files)")
+      ->check(CLI::IsMember({"csv", "ntu"}));
+  return choice;
+}
+
+bool import_other_format(const FormatChoice& choice, const std::string& study,
+                         const std::string& path) {
+  if (choice.format == "csv") {
+    if (!fs::is_directory(path)) throw UsageError("a PairLab CSV import needs a folder: " + path);
+    return false;
+  }
+  const std::string name = fs::path(path).filename().string();
+  with_study(study, name, [&](Study& s) { import_ntu_into(s, choice, study, path); });
+  return true;
+}
+
+bool export_other_format(const FormatChoice& choice, const std::string& study_path,
+                         const std::string& folder, const std::vector<std::string>& takes) {
+  if (choice.format == "csv") return false;
+  Study study = open_study(study_path);
+  const auto ids = take_ids(study, study_path, takes);
+  const auto report = formats::export_ntu(study, folder, ids);
+  std::cout << "exported " << report.takes << " takes, " << report.frames
+            << " frames as NTU RGB+D files to " << folder << "\n";
+  return true;
+}
+
+}  // namespace pairlab::cli

@@ -1,0 +1,29 @@
+// The --format option of `pairlab import` and `pairlab export` (cmd_csv.cpp owns those
+// commands): csv stays with cmd_csv.cpp, every other format is handled in cmd_formats.cpp.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pairlab::cli {
+
+struct FormatChoice {
+  std::string format = "csv";
+  std::vector<std::string> actions;  // NTU import: A058 A059 ...
+  bool skip_damaged = false;         // NTU import
+};
+
+// Adds --format and the options of the other formats to the command.
+std::shared_ptr<FormatChoice> add_import_format(CLI::App& import);
+std::shared_ptr<FormatChoice> add_export_format(CLI::App& exporter);
+
+// False for csv (the caller goes on); otherwise does the whole import or export and returns
+// true. `takes` are take keys; empty: every complete take.
+bool import_other_format(const FormatChoice& choice, const std::string& study,
+                         const std::string& path);
+bool export_other_format(const FormatChoice& choice, const std::string& study,
+                         const std::string& folder, const std::vector<std::string>& takes);
+
+}  // namespace pairlab::cli
