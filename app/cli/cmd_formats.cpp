@@ -1,4 +1,5 @@
-// pairlab import|export --format ntu|eaf|bvh: the interchange formats (formats/, docs/formats.md).
+// pairlab import --format ntu|eaf, export --format ntu|bvh|eaf: the interchange formats (formats/,
+// docs/formats.md).
 #include <unistd.h>
 
 #include <filesystem>
@@ -8,6 +9,8 @@
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
 #include "app/cli/formats_dispatch.h"
+#include "formats/bvh.h"
+#include "formats/eaf.h"
 #include "formats/ntu.h"
 
 namespace pairlab::cli {
@@ -99,8 +102,10 @@ void with_study(const std::string& path, const std::string& name, F&& work) {
 
 std::shared_ptr<FormatChoice> add_import_format(CLI::App& import) {
   auto choice = std::make_shared<FormatChoice>();
-  import.add_option("--format", choice->format, "csv (a folder), ntu (.skeleton files or folders)")
-      ->check(CLI::IsMember({"csv", "ntu"}));
+  import
+      .add_option("--format", choice->format,
+                  "csv (a folder), ntu (.skeleton files or folders), eaf (ELAN annotations)")
+      ->check(CLI::IsMember({"csv", "ntu", "eaf"}));
   import.add_option("--action", choice->actions, "NTU: only these actions, e.g. A058,A059")
       ->delimiter(',');
   import.add_flag("--skip-damaged", choice->skip_damaged,
@@ -110,8 +115,10 @@ std::shared_ptr<FormatChoice> add_import_format(CLI::App& import) {
 
 std::shared_ptr<FormatChoice> add_export_format(CLI::App& exporter) {
   auto choice = std::make_shared<FormatChoice>();
-  exporter.add_option("--format", choice->format, "csv, ntu (.skeleton files)")
-      ->check(CLI::IsMember({"csv", "ntu"}));
+  exporter
+      .add_option("--format", choice->format,
+                  "csv, ntu (.skeleton files), bvh (per person), eaf (ELAN)")
+      ->check(CLI::IsMember({"csv", "ntu", "bvh", "eaf"}));
   return choice;
 }
 
@@ -120,6 +127,18 @@ bool import_other_format(const FormatChoice& choice, const std::string& study,
   if (choice.format == "csv") {
     if (!fs::is_directory(path)) throw UsageError("a PairLab CSV import needs a folder: " + path);
     return false;
+  }
+  if (choice.format == "eaf") {
+    Study s = open_study(study);
+    const auto r = formats::import_eaf(s, path);
+    std::cout << "imported " << r.annotations << " annotations from " << r.files
+              << " ELAN files into " << study;
+    if (r.tiers_ignored) std::cout << "; " << r.tiers_ignored << " other tiers left out";
+    if (r.ground_truth_left_out) {
+      std::cout << "; " << r.ground_truth_left_out << " simulator ground truths left out";
+    }
+    std::cout << "\n";
+    return true;
   }
   const std::string name = fs::path(path).filename().string();
   with_study(study, name, [&](Study& s) { import_ntu_into(s, choice, study, path); });
@@ -131,9 +150,21 @@ bool export_other_format(const FormatChoice& choice, const std::string& study_pa
   if (choice.format == "csv") return false;
   Study study = open_study(study_path);
   const auto ids = take_ids(study, study_path, takes);
-  const auto report = formats::export_ntu(study, folder, ids);
-  std::cout << "exported " << report.takes << " takes, " << report.frames
-            << " frames as NTU RGB+D files to " << folder << "\n";
+  if (choice.format == "eaf") {
+    const auto r = formats::export_eaf(study, folder, ids);
+    std::cout << "exported " << r.annotations << " annotations of " << r.takes
+              << " takes as ELAN files to " << folder << "\n";
+  } else if (choice.format == "bvh") {
+    const auto r = formats::export_bvh(study, folder, ids);
+    std::cout << "exported " << r.files << " BVH files of " << r.takes << " takes to " << folder;
+    if (r.persons_absent)
+      std::cout << " (" << r.persons_absent << " persons never tracked: no file)";
+    std::cout << "\n";
+  } else {
+    const auto r = formats::export_ntu(study, folder, ids);
+    std::cout << "exported " << r.takes << " takes, " << r.frames
+              << " frames as NTU RGB+D files to " << folder << "\n";
+  }
   return true;
 }
 
