@@ -4,6 +4,6 @@ foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE pairlab::dataset pairlab::capture pairlab::annotate
-                        pairlab::trainer benchmark::benchmark)
+                        pairlab::trainer pairlab::formats benchmark::benchmark)
   pairlab_warnings(${name})
 endforeach()
