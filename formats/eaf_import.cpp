@@ -2,6 +2,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <map>
 
@@ -121,9 +122,8 @@ void import_document(Study& study, const fs::path& path, EafImportReport& report
   if (const XMLElement* order = doc.root->FirstChildElement("TIME_ORDER")) {
     for (const XMLElement* s = order->FirstChildElement("TIME_SLOT"); s;
          s = s->NextSiblingElement("TIME_SLOT")) {
-      long long ms = 0;
-      if (s->QueryInt64Attribute("TIME_VALUE", reinterpret_cast<int64_t*>(&ms)) ==
-          tinyxml2::XML_SUCCESS) {
+      int64_t ms = 0;
+      if (s->QueryInt64Attribute("TIME_VALUE", &ms) == tinyxml2::XML_SUCCESS) {
         slots[doc.attribute(s, "TIME_SLOT_ID")] = ms;
       }
     }

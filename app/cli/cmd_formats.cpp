@@ -1,5 +1,5 @@
-// pairlab import --format ntu|eaf, export --format ntu|bvh|eaf: the interchange formats (formats/,
-// docs/formats.md).
+// pairlab import --format ntu|eaf, export --format ntu|bvh|c3d|eaf: the interchange formats
+// (formats/, docs/formats.md).
 #include <unistd.h>
 
 #include <filesystem>
@@ -10,6 +10,7 @@
 #include "app/cli/command.h"
 #include "app/cli/formats_dispatch.h"
 #include "formats/bvh.h"
+#include "formats/c3d.h"
 #include "formats/eaf.h"
 #include "formats/ntu.h"
 
@@ -117,8 +118,8 @@ std::shared_ptr<FormatChoice> add_export_format(CLI::App& exporter) {
   auto choice = std::make_shared<FormatChoice>();
   exporter
       .add_option("--format", choice->format,
-                  "csv, ntu (.skeleton files), bvh (per person), eaf (ELAN)")
-      ->check(CLI::IsMember({"csv", "ntu", "bvh", "eaf"}));
+                  "csv, ntu (.skeleton files), bvh (per person), c3d, eaf (ELAN)")
+      ->check(CLI::IsMember({"csv", "ntu", "bvh", "c3d", "eaf"}));
   return choice;
 }
 
@@ -154,6 +155,10 @@ bool export_other_format(const FormatChoice& choice, const std::string& study_pa
     const auto r = formats::export_eaf(study, folder, ids);
     std::cout << "exported " << r.annotations << " annotations of " << r.takes
               << " takes as ELAN files to " << folder << "\n";
+  } else if (choice.format == "c3d") {
+    const auto r = formats::export_c3d(study, folder, ids);
+    std::cout << "exported " << r.takes << " takes, " << r.frames << " frames as C3D files to "
+              << folder << "\n";
   } else if (choice.format == "bvh") {
     const auto r = formats::export_bvh(study, folder, ids);
     std::cout << "exported " << r.files << " BVH files of " << r.takes << " takes to " << folder;

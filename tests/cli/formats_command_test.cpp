@@ -33,13 +33,14 @@ TEST(FormatsCommand, NtuFolderImportsOnlyTheActionsAskedForAndExportsToEveryForm
   EXPECT_NE(run.output.find("a third body dropped in 35 frames of 1 takes"), std::string::npos)
       << run.output;
 
-  for (const char* format : {"ntu", "bvh", "eaf", "csv"}) {
+  for (const char* format : {"ntu", "bvh", "c3d", "eaf", "csv"}) {
     run = run_pairlab("export " + study + " " + (dir / (std::string("out-") + format)) +
                       " --format " + format);
     ASSERT_EQ(run.exit_code, 0) << format << ": " << run.output;
   }
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "out-ntu" / "S001C001P008R001A058.skeleton"));
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "out-bvh" / "S001C001P008R001A058_A.bvh"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "out-c3d" / "S001C001P008R001A058.c3d"));
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "out-eaf" / "S001C002P008R001A059.eaf"));
   // An export never writes into a folder that has files.
   run = run_pairlab("export " + study + " " + (dir / "out-bvh") + " --format bvh");
