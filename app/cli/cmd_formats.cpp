@@ -75,7 +75,7 @@ void import_ntu_into(Study& study, const FormatChoice& choice, const std::string
   std::cout << ntu_import_summary(report, study_path) << "\n";
 }
 
-// A missing study is created, under a temporary name so a refused import leaves none behind.
+// A missing study is made whole or not at all (Study::build): a refused import leaves none behind.
 template <typename F>
 void with_study(const std::string& path, const std::string& name, F&& work) {
   if (fs::exists(path)) {
@@ -83,20 +83,9 @@ void with_study(const std::string& path, const std::string& name, F&& work) {
     work(study);
     return;
   }
-  const fs::path partial = path + ".partial";
-  fs::remove(partial);
-  try {
-    StudyInfo info;
-    info.name = name;
-    Study study = Study::create(partial, info);
-    work(study);
-  } catch (...) {
-    fs::remove(partial);
-    fs::remove(partial.string() + "-wal");
-    fs::remove(partial.string() + "-shm");
-    throw;
-  }
-  fs::rename(partial, path);
+  StudyInfo info;
+  info.name = name;
+  Study::build(path, info, [&](Study& study) { work(study); });
 }
 
 }  // namespace
