@@ -263,6 +263,14 @@ Annotation cleaned_view(Annotation annotation, const std::vector<CleaningStep>& 
   return annotation;
 }
 
+bool swaps_persons(const std::vector<CleaningStep>& steps) {
+  bool swapped = false;
+  for (const CleaningStep& step : steps) {
+    if (step.active && step.operation == kSwapPersons) swapped = !swapped;
+  }
+  return swapped;
+}
+
 CleaningStep swap_persons_step() {
   CleaningStep s;
   s.operation = kSwapPersons;

@@ -2,7 +2,7 @@
 // original frames and a recipe of CleaningStep rows; the cleaned take is the original with
 // the active steps replayed in order (replay()). Frames keep their original Frame::index
 // through every step, so annotations, which always use the original numbering, apply to the
-// cleaned frames unchanged; only training_takes() renumbers.
+// cleaned frames unchanged; only training_set() renumbers.
 //
 // Operations (CleaningStep::operation, parameters as JSON):
 //   swap-persons  {}                                   A becomes B and B becomes A
@@ -77,6 +77,8 @@ std::vector<Frame> replay(const Layout& layout, std::vector<Frame> frames,
 // An annotation (original numbering and persons) as it reads on the cleaned take: a person
 // swap exchanges hand_a and hand_b, a mirror exchanges L and R. Frame numbers do not change.
 Annotation cleaned_view(Annotation annotation, const std::vector<CleaningStep>& steps);
+// True when the active steps leave A and B exchanged (an odd number of person swaps).
+bool swaps_persons(const std::vector<CleaningStep>& steps);
 
 // Builders for the steps' parameters, so callers never write JSON by hand.
 CleaningStep swap_persons_step();

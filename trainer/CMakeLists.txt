@@ -1,5 +1,6 @@
 pairlab_library(trainer)
-target_link_libraries(trainer PUBLIC pairlab::dataset Threads::Threads
+# annotate builds the training set (annotate/training_set.h); it never links the trainer.
+target_link_libraries(trainer PUBLIC pairlab::dataset pairlab::annotate Threads::Threads
                       PRIVATE nlohmann_json::nlohmann_json)
 # AVX2/FMA for the trainer alone is not safe with Eigen: objects allocated with one alignment
 # convention and freed with another crash (measured: see

@@ -23,6 +23,9 @@ struct PaperRow {
 
 struct ReportRow {
   Method method = Method::Proposed;
+  // The runs' label policy code (run_configuration.h), "not recorded" for older runs: runs on
+  // other labels are other rows, never averaged together.
+  std::string labels;
   int runs = 0;
   Stat rmse_cm, bone_std_cm, contact_frame_error, hand_error_cm, jerk_cm;
   std::optional<PaperRow> paper;  // the seed paper's table 1, where it has the method
@@ -31,8 +34,8 @@ struct ReportRow {
 // The paper's table 1 row for a method, if it has one.
 std::optional<PaperRow> paper_row(Method method);
 
-// Rows in table order (all_methods()) for the methods with complete runs; `split` limits to
-// runs on that split; `start` picks the evaluation variant.
+// Rows in table order (all_methods(), then labels) for the methods with complete runs; `split`
+// limits to runs on that split; `start` picks the evaluation variant.
 std::vector<ReportRow> report_table(const Study& study, std::optional<Id> split = std::nullopt,
                                     StartPose start = StartPose::TrueFirstFrame);
 

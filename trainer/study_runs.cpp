@@ -12,10 +12,6 @@
 namespace pairlab::trainer {
 namespace {
 
-Hand hand_or(const std::optional<Hand>& h, Hand fallback) {
-  return h ? *h : fallback;
-}
-
 ClipMetrics mean_of(const std::vector<ClipMetrics>& all, const std::vector<int>& which) {
   std::vector<double> sum(metric_names().size(), 0.0), n(metric_names().size(), 0.0);
   for (int k : which) {
@@ -44,55 +40,22 @@ void push_rows(std::vector<Metric>& rows, Id run, std::optional<Id> take,
 
 }  // namespace
 
-std::vector<Clip> clips_from_study(const Study& study, const std::vector<Id>& takes,
-                                   const ClipOptions& options, std::vector<std::string>* skipped) {
+std::vector<Clip> clips_of(const annotate::TrainingSet& set, const ClipOptions& options) {
   std::vector<Clip> clips;
-  auto skip = [&](const Take& t, const std::string& why) {
-    if (skipped) skipped->push_back("take " + t.key + ": " + why);
-  };
-  for (Id id : takes) {
-    const Take take = study.take(id);
-    if (take.status != TakeStatus::Complete) {
-      skip(take, "not complete");
-      continue;
-    }
-    if (take.source == TakeSource::Generated) {
-      skip(take, "generated");
-      continue;
-    }
-    std::optional<Annotation> a = study.adjudicated_annotation(id);
-    if (!a) a = study.current_annotation(id, kSimulatorAnnotator);
-    if (!a) {
-      skip(take, "no adjudicated or simulator annotation");
-      continue;
-    }
-    if (a->accepted && !*a->accepted) {
-      skip(take, "rejected");
-      continue;
-    }
-    if (!take.hands && (!a->hand_a || !a->hand_b)) {
-      skip(take, "hands unknown");
-      continue;
-    }
-    const HandCombination hands = take.hands.value_or(HandCombination{});
-    std::vector<Frame> frames = study.frames(id);
-    const int first = std::max(0, a->trim_start.value_or(0));
-    const int last = std::min(static_cast<int>(frames.size()) - 1,
-                              a->trim_end.value_or(static_cast<int>(frames.size()) - 1));
-    if (last - first + 1 < 2) {
-      skip(take, "fewer than 2 frames");
-      continue;
-    }
+  for (const annotate::LabelledTake& t : set.takes) {
     Clip c;
-    c.take_id = id;
-    c.take_key = take.key;
-    c.hands = hands;
-    c.height = take.height.value_or(Height::Middle);
-    c.input_hand = hand_or(a->hand_a, hands.a);
-    c.target_hand = hand_or(a->hand_b, hands.b);
-    for (int f = first; f <= last; ++f) {
-      c.input.push_back(frames[f].a);
-      c.target.push_back(frames[f].b);
+    c.take_id = t.take.id;
+    c.take_key = t.take.key;
+    // training_set() fills both hands (from the take's condition when the labels leave them).
+    c.input_hand = t.annotation.hand_a.value_or(Hand::Right);
+    c.target_hand = t.annotation.hand_b.value_or(Hand::Right);
+    c.hands = t.take.hands.value_or(HandCombination{c.input_hand, c.target_hand});
+    c.height = t.take.height.value_or(Height::Middle);
+    c.input.reserve(t.frames.size());
+    c.target.reserve(t.frames.size());
+    for (const Frame& f : t.frames) {
+      c.input.push_back(f.a);
+      c.target.push_back(f.b);
     }
     if (options.both_directions) {
       Clip swapped = c;
@@ -106,6 +69,22 @@ std::vector<Clip> clips_from_study(const Study& study, const std::vector<Id>& ta
     }
   }
   return clips;
+}
+
+RunClips run_clips(const Study& study, const Split& split, const annotate::LabelPolicy& labels,
+                   const ClipOptions& options) {
+  RunClips out;
+  out.train_set = annotate::training_set(study, split.train, labels);
+  out.test_set = annotate::training_set(study, split.test, labels);
+  out.train = clips_of(out.train_set, options);
+  out.test = clips_of(out.test_set);  // tested A->B only, as the paper reports
+  return out;
+}
+
+annotate::LabelPolicy run_label_policy(const TrainingRun& run) {
+  annotate::LabelPolicy legacy;
+  legacy.source = annotate::LabelSource::Simulator;
+  return RunConfiguration::from_json(run.hyperparameters).labels.value_or(legacy);
 }
 
 Evaluation evaluate_model(const Model& model, const std::vector<Clip>& clips, StartPose start) {
@@ -148,13 +127,22 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
     throw std::invalid_argument("no split named '" + request.split + "' in " +
                                 study.path().string());
   RunOutcome outcome;
-  std::vector<Clip> train = clips_from_study(study, split->train, request.clips, &outcome.skipped);
+  RunClips clips = run_clips(study, *split, request.labels, request.clips);
+  outcome.train_left_out = clips.train_set.skipped;
+  outcome.test_left_out = clips.test_set.skipped;
+  const std::vector<Clip>& train = clips.train;
+  const std::vector<Clip>& test = clips.test;
   if (train.empty()) {
-    throw std::invalid_argument("split '" + request.split + "' has no usable training clips (" +
-                                std::to_string(split->train.size()) + " training takes, " +
-                                std::to_string(outcome.skipped.size()) + " skipped)");
+    const auto& left_out = clips.train_set.skipped;
+    std::string why = "split '" + request.split + "' has no usable training clips with labels " +
+                      request.labels.code() + " (" + request.labels.description() +
+                      "): " + std::to_string(left_out.size()) + " training takes left out";
+    if (!left_out.empty()) why += ": " + annotate::left_out_summary(left_out, request.labels);
+    const std::string fix =
+        annotate::left_out_remedy(left_out, request.labels, study.path().string());
+    if (!fix.empty()) why += ". To fix: " + fix;
+    throw std::invalid_argument(why);
   }
-  std::vector<Clip> test = clips_from_study(study, split->test, {}, &outcome.skipped);
   const std::string layout = study.take(train.front().take_id).layout;
   for (const auto* set : {&split->train, &split->test}) {
     for (Id id : *set) {
@@ -173,7 +161,7 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
   TrainingRun run;
   run.split_id = split->id;
   run.method = method_code(request.method);
-  run.hyperparameters = hyper.to_json();
+  run.hyperparameters = RunConfiguration{hyper, request.labels, request.clips}.to_json();
   run.seed = hyper.seed;
   run.status = RunStatus::Running;
   run.started_at = utc_now_iso();
@@ -226,7 +214,8 @@ std::vector<Evaluation> evaluate_run(Study& study, Id run_id) {
   const TrainingRun run = study.run(run_id);
   const Model model = load_run_model(study, run_id);
   const Split split = study.split(run.split_id);
-  const std::vector<Clip> test = clips_from_study(study, split.test);
+  const std::vector<Clip> test =
+      clips_of(annotate::training_set(study, split.test, run_label_policy(run)));
   std::vector<Evaluation> out;
   std::vector<Metric> rows;
   for (StartPose start : {StartPose::TrueFirstFrame, StartPose::MeanPose}) {

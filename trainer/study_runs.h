@@ -1,4 +1,5 @@
-// The trainer and the study file: clips from a split, a training run recorded with its model
+// The trainer and the study file: clips from a split (annotate::training_set, the one
+// builder), a training run recorded with its model
 // and metrics, evaluation of a stored model, generated takes. This is the API the CLI and the
 // studio's Train page call; see train.h for the threading contract of the callbacks.
 #pragma once
@@ -8,24 +9,30 @@
 #include <string>
 #include <vector>
 
+#include "annotate/training_set.h"
 #include "dataset/study.h"
 #include "trainer/metrics.h"
+#include "trainer/run_configuration.h"
 #include "trainer/train.h"
 
 namespace pairlab::trainer {
 
-struct ClipOptions {
-  // Also use every take with the roles swapped (B as input, A as target).
-  bool both_directions = false;
-};
+// The clips of a training set, person A the input and B the target (and B->A as well with
+// both_directions); the hands and the condition are the labels' as cleaned.
+std::vector<Clip> clips_of(const annotate::TrainingSet& set, const ClipOptions& options = {});
 
-// The usable clips of the given takes: complete, not generated, not rejected, with an
-// annotation (the adjudicated one if any, else the simulator's ground truth) that names the
-// hands. Trim marks of the annotation are applied. `skipped` (if given) receives one line per
-// take left out and why.
-std::vector<Clip> clips_from_study(const Study& study, const std::vector<Id>& takes,
-                                   const ClipOptions& options = {},
-                                   std::vector<std::string>* skipped = nullptr);
+// What a run on `split` learns from and is tested on: the split's training and test takes
+// through annotate::training_set() with the run's label policy.
+struct RunClips {
+  annotate::TrainingSet train_set, test_set;
+  std::vector<Clip> train, test;
+};
+RunClips run_clips(const Study& study, const Split& split, const annotate::LabelPolicy& labels,
+                   const ClipOptions& options = {});
+
+// The label policy a run stored; for runs from before label policies, the simulator's
+// ground truth (the labels they used when the study had no adjudicated annotations).
+annotate::LabelPolicy run_label_policy(const TrainingRun& run);
 
 struct Evaluation {
   StartPose start = StartPose::TrueFirstFrame;
@@ -42,6 +49,7 @@ struct RunRequest {
   Method method = Method::Proposed;
   HyperParameters hyper;
   ClipOptions clips;
+  annotate::LabelPolicy labels;  // stored with the run (run_configuration.h)
 };
 
 struct RunOutcome {
@@ -49,11 +57,12 @@ struct RunOutcome {
   Id model_id = 0;
   TrainResult result;
   std::vector<Evaluation> evaluations;  // y0=true, y0=mean on the test takes
-  std::vector<std::string> skipped;
+  std::vector<annotate::SkippedTake> train_left_out, test_left_out;
 };
 
 // Checks everything first (split exists and has training clips, hyper-parameters, data) and
-// throws std::invalid_argument without writing; then records a running TrainingRun, trains,
+// throws std::invalid_argument without writing (no training clips: the takes left out counted
+// by reason, and the commands that give them labels); then records a running TrainingRun, trains,
 // stores the best model and the test metrics, and marks the run complete (or cancelled, with
 // the best model so far). A failure during training marks the run failed and rethrows.
 RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCallback& progress = {},
@@ -62,7 +71,8 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
 // The model stored with a run (ModelFileError if none or unreadable).
 Model load_run_model(const Study& study, Id run_id);
 
-// Replaces the run's metrics with a fresh evaluation on its split's test takes.
+// Replaces the run's metrics with a fresh evaluation on its split's test takes, with the
+// run's label policy (runs from before label policies: the simulator's ground truth).
 std::vector<Evaluation> evaluate_run(Study& study, Id run_id);
 
 // Generates the partner for a take with a model and stores it as a generated take (person A

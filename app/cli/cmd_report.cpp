@@ -1,5 +1,6 @@
 // pairlab report: table 1 of the paper from the study's runs, mean ± sd over seeds, with the
-// paper's numbers beside; --csv for scripts.
+// paper's numbers beside, and the label policy of the runs (runs on other labels are other
+// rows); --csv for scripts.
 #include <cstdio>
 
 #include "app/cli/command.h"
@@ -37,21 +38,21 @@ void register_report(CLI::App& root) {
     if (args->csv) {
       std::printf(
           "method,runs,rmse_cm,rmse_cm_sd,bone_std_cm,bone_std_cm_sd,contact_frame_error,"
-          "contact_frame_error_sd,hand_error_cm,hand_error_cm_sd,jerk\n");
+          "contact_frame_error_sd,hand_error_cm,hand_error_cm_sd,jerk,labels\n");
     } else {
       std::printf(
-          "| method | runs | RMSE cm | bone-length std cm | contact-frame error | hand error at "
-          "contact cm | jerk cm | paper (RMSE / bone / frame / hand) |\n");
-      std::printf("|---|---|---|---|---|---|---|---|\n");
+          "| method | runs | labels | RMSE cm | bone-length std cm | contact-frame error | hand "
+          "error at contact cm | jerk cm | paper (RMSE / bone / frame / hand) |\n");
+      std::printf("|---|---|---|---|---|---|---|---|---|\n");
     }
     for (const auto& row : rows) {
       const std::string code = trainer::method_code(row.method);
       const trainer::Stat s[] = {row.rmse_cm, row.bone_std_cm, row.contact_frame_error,
                                  row.hand_error_cm, row.jerk_cm};
       if (args->csv) {
-        std::printf("%s,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", code.c_str(), row.runs,
-                    s[0].mean, s[0].sd, s[1].mean, s[1].sd, s[2].mean, s[2].sd, s[3].mean, s[3].sd,
-                    s[4].mean);
+        std::printf("%s,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%s\n", code.c_str(),
+                    row.runs, s[0].mean, s[0].sd, s[1].mean, s[1].sd, s[2].mean, s[2].sd, s[3].mean,
+                    s[3].sd, s[4].mean, row.labels.c_str());
         continue;
       }
       char paper[96] = "—";
@@ -61,9 +62,9 @@ void register_report(CLI::App& root) {
                       row.paper->hand_error_cm);
       }
       std::printf(
-          "| %s | %d | %.2f ± %.2f | %.2f ± %.2f | %.2f ± %.2f | %.1f ± %.1f | %.3f | %s |\n",
-          trainer::method_title(row.method).c_str(), row.runs, s[0].mean, s[0].sd, s[1].mean,
-          s[1].sd, s[2].mean, s[2].sd, s[3].mean, s[3].sd, s[4].mean, paper);
+          "| %s | %d | %s | %.2f ± %.2f | %.2f ± %.2f | %.2f ± %.2f | %.1f ± %.1f | %.3f | %s |\n",
+          trainer::method_title(row.method).c_str(), row.runs, row.labels.c_str(), s[0].mean,
+          s[0].sd, s[1].mean, s[1].sd, s[2].mean, s[2].sd, s[3].mean, s[3].sd, s[4].mean, paper);
     }
   });
 }

@@ -55,7 +55,8 @@ void register_train(CLI::App& root) {
   auto* cmd = root.add_subcommand(
       "train", "Train a method on a split and store the run, model and test metrics");
   struct Args {
-    std::string study, method = "proposed", split = "default", hyper_json;
+    std::string study, method = "proposed", split = "default", hyper_json,
+                       labels = "adjudicated-or-sole";
     int epochs = -1, hidden = -1, layers = -1, batch = -1, patience = -1, threads = -1;
     float lr = -1.0f;
     double w_rel = -1.0, w_abs = -1.0;
@@ -78,6 +79,10 @@ void register_train(CLI::App& root) {
   cmd->add_option("--threads", args->threads, "threads");
   cmd->add_option("--hyper", args->hyper_json, "hyper-parameters as JSON (flags override)");
   cmd->add_flag("--both-directions", args->both_directions, "also learn A from B");
+  cmd->add_option("--labels", args->labels,
+                  "where the labels come from: adjudicated-or-sole (default: the adjudicated "
+                  "version, else the only annotator's accepted one) | adjudicated | "
+                  "annotator:NAME | suggested | simulator");
   cmd->callback([args] {
     const auto method = trainer::method_from_code(args->method);
     auto h = args->hyper_json.empty() ? trainer::default_hyperparameters(method)
@@ -93,7 +98,13 @@ void register_train(CLI::App& root) {
     if (args->w_abs >= 0) h.w_abs = args->w_abs;
     if (args->seed >= 0) h.seed = static_cast<unsigned>(args->seed);
     Study study = Study::open(args->study);
-    trainer::RunRequest request{args->split, method, h, {args->both_directions}};
+    trainer::RunRequest request{args->split,
+                                method,
+                                h,
+                                {args->both_directions},
+                                annotate::LabelPolicy::from_code(args->labels)};
+    std::cerr << "labels: " << request.labels.code() << " (" << request.labels.description()
+              << ")\n";
     const bool terminal = isatty(STDERR_FILENO);
     g_cancel = false;
     auto previous = std::signal(SIGINT, on_interrupt);
@@ -109,7 +120,14 @@ void register_train(CLI::App& root) {
     }
     std::signal(SIGINT, previous);
     if (terminal) std::cerr << "\n";
-    for (const auto& s : outcome.skipped) std::cerr << "skipped " << s << "\n";
+    for (const auto* left_out : {&outcome.train_left_out, &outcome.test_left_out}) {
+      if (left_out->empty()) continue;
+      std::cerr << left_out->size() << (left_out == &outcome.train_left_out ? " training" : " test")
+                << " takes left out: " << annotate::left_out_summary(*left_out, request.labels)
+                << "\n";
+      for (const auto& s : *left_out)
+        std::cerr << "  take " << s.take_key << ": " << s.reason << "\n";
+    }
     std::printf("run %lld (%s, seed %u): %s after %zu epochs (best %d), %.1f s, model %lld\n",
                 outcome.run_id, args->method.c_str(), h.seed,
                 outcome.result.cancelled ? "cancelled, best model kept" : "complete",
@@ -126,7 +144,9 @@ void register_train(CLI::App& root) {
     Study study = Study::open(eargs->first);
     const auto evaluations = trainer::evaluate_run(study, eargs->second);
     const auto run = study.run(eargs->second);
-    std::printf("run %lld (%s, seed %u)\n", run.id, run.method.c_str(), run.seed);
+    std::printf(
+        "run %lld (%s, seed %u, labels %s)\n", run.id, run.method.c_str(), run.seed,
+        trainer::labels_text(trainer::RunConfiguration::from_json(run.hyperparameters)).c_str());
     for (const auto& e : evaluations) print_evaluation(e);
   });
 }

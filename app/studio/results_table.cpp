@@ -17,7 +17,7 @@ QString meanSd(const trainer::Stat& s, int decimals) {
 void setupResultsTable(QTableWidget* table) {
   table->setColumnCount(kResultColumns);
   table->setHorizontalHeaderLabels(
-      {QObject::tr("method"), QObject::tr("runs"), QObject::tr("RMSE cm"),
+      {QObject::tr("method"), QObject::tr("runs"), QObject::tr("labels"), QObject::tr("RMSE cm"),
        QObject::tr("bone std cm"), QObject::tr("contact-frame error"), QObject::tr("hand error cm"),
        QObject::tr("jerk cm"), QObject::tr("paper (RMSE / bone / frame / hand)")});
   table->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -41,6 +41,7 @@ void fillResultsTable(QTableWidget* table, const std::vector<trainer::ReportRow>
     const QString cells[kResultColumns] = {
         QString::fromStdString(trainer::method_title(row.method)),
         QString::number(row.runs),
+        QString::fromStdString(row.labels),
         meanSd(row.rmse_cm, 2),
         meanSd(row.bone_std_cm, 2),
         meanSd(row.contact_frame_error, 2),

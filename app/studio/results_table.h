@@ -14,6 +14,7 @@ namespace pairlab::studio {
 enum ResultColumn {
   kResultMethod,
   kResultRuns,
+  kResultLabels,
   kResultRmse,
   kResultBone,
   kResultFrame,

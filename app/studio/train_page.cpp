@@ -9,6 +9,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableWidget>
@@ -18,6 +19,8 @@
 #include <mutex>
 #include <stop_token>
 
+#include "annotate/label_policy.h"
+#include "annotate/training_set.h"
 #include "app/studio/background_task.h"
 #include "app/studio/loss_chart.h"
 #include "app/studio/results_table.h"
@@ -94,6 +97,8 @@ TrainPage::TrainPage(QWidget* parent)
     : Page(parent),
       split_(new QComboBox),
       method_(new QComboBox),
+      labels_(new QComboBox),
+      census_(new QLabel),
       hidden_(spin(1, 4096)),
       layers_(spin(1, 8)),
       learning_rate_(dspin(1e-6, 1.0, 6, 1e-4)),
@@ -116,13 +121,17 @@ TrainPage::TrainPage(QWidget* parent)
       view_(new SkeletonView),
       timeline_(new Timeline),
       train_task_(new BackgroundTask(this)),
-      play_task_(new BackgroundTask(this)) {
+      play_task_(new BackgroundTask(this)),
+      census_task_(new BackgroundTask(this)) {
   for (trainer::Method m : trainer::all_methods())
     method_->addItem(QString::fromStdString(trainer::method_title(m)),
                      QString::fromStdString(trainer::method_code(m)));
   method_->setCurrentIndex(method_->findData(QStringLiteral("proposed")));
   split_->setObjectName(QStringLiteral("trainSplit"));
   method_->setObjectName(QStringLiteral("trainMethod"));
+  labels_->setObjectName(QStringLiteral("trainLabels"));
+  census_->setWordWrap(true);
+  census_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   progress_->setRange(0, 1000);
   status_->setWordWrap(true);
   setupResultsTable(results_);
@@ -132,6 +141,8 @@ TrainPage::TrainPage(QWidget* parent)
   auto* form = new QFormLayout;
   form->addRow(tr("Split"), split_);
   form->addRow(tr("Method"), method_);
+  form->addRow(tr("Labels"), labels_);
+  form->addRow(census_);
   form->addRow(tr("Hidden"), hidden_);
   form->addRow(tr("Layers"), layers_);
   form->addRow(tr("Learning rate"), learning_rate_);
@@ -187,6 +198,14 @@ TrainPage::TrainPage(QWidget* parent)
 
   connect(method_, &QComboBox::currentIndexChanged, this, [this] { applyDefaults(); });
   connect(start_, &QPushButton::clicked, this, &TrainPage::start);
+  connect(split_, &QComboBox::currentIndexChanged, this, [this] { countLabels(); });
+  connect(labels_, &QComboBox::currentIndexChanged, this, [this] { countLabels(); });
+  connect(census_task_, &BackgroundTask::failed, this, [this](const QString& message) {
+    census_->setText(tr("Cannot count the labelled takes: %1").arg(message));
+  });
+  connect(census_task_, &BackgroundTask::finished, this, [this] {
+    if (census_again_) countLabels();
+  });
   connect(cancel_, &QPushButton::clicked, this, &TrainPage::cancel);
   connect(run_, &QComboBox::currentIndexChanged, this, [this] { fillTakes(); });
   connect(show_, &QPushButton::clicked, this, &TrainPage::showPlayback);
@@ -231,6 +250,7 @@ void TrainPage::setDocument(StudyDocument* document) {
   status_->setText(document_ ? tr("Idle.") : tr("No study open."));
   playback_info_->clear();
   if (document_) view_->setFloorY(-document_->snapshot().info.sensor_height_m);
+  fillLabels();
   fillSplits();
   fillRuns();
   refreshResults();
@@ -279,8 +299,8 @@ void TrainPage::setIdle(bool idle) {
   start_->setEnabled(idle && open && split_->count() > 0);
   cancel_->setEnabled(!idle);
   for (QWidget* w :
-       std::initializer_list<QWidget*>{split_, method_, hidden_, layers_, learning_rate_, epochs_,
-                                       batch_, w_rel_, w_abs_, patience_, seed_})
+       std::initializer_list<QWidget*>{split_, method_, labels_, hidden_, layers_, learning_rate_,
+                                       epochs_, batch_, w_rel_, w_abs_, patience_, seed_})
     w->setEnabled(idle && open);
   show_->setEnabled(open && take_->count() > 0);
 }
@@ -299,6 +319,81 @@ void TrainPage::fillSplits() {
     showError(this, tr("Cannot read the splits"), QString::fromUtf8(e.what()));
   }
   if (split_->count() == 0) status_->setText(tr("The study has no split; make one first."));
+}
+
+void TrainPage::fillLabels() {
+  const QVariant keep = labels_->currentData();
+  const QSignalBlocker quiet(labels_);  // one count after the list is complete
+  labels_->clear();
+  for (const auto& p : annotate::general_label_policies())
+    labels_->addItem(QString::fromStdString(p.code()), QString::fromStdString(p.code()));
+  if (document_) {
+    try {
+      for (const auto& name : document_->study().annotators()) {
+        if (name == kSimulatorAnnotator || name == kSuggestionAnnotator) continue;
+        const std::string code = annotate::LabelPolicy::annotator_named(name).code();
+        labels_->addItem(QString::fromStdString(code), QString::fromStdString(code));
+      }
+    } catch (const std::exception& e) {
+      showError(this, tr("Cannot read the annotators"), QString::fromUtf8(e.what()));
+    }
+  }
+  for (int i = 0; i < labels_->count(); ++i) {
+    labels_->setItemData(i,
+                         QString::fromStdString(annotate::LabelPolicy::from_code(
+                                                    labels_->itemData(i).toString().toStdString())
+                                                    .description()),
+                         Qt::ToolTipRole);
+  }
+  const int again = labels_->findData(keep);
+  labels_->setCurrentIndex(again >= 0 ? again : 0);
+}
+
+annotate::LabelPolicy TrainPage::labelPolicy() const {
+  return labels_->currentIndex() < 0
+             ? annotate::LabelPolicy{}
+             : annotate::LabelPolicy::from_code(labels_->currentData().toString().toStdString());
+}
+
+void TrainPage::countLabels() {
+  census_again_ = false;
+  if (!document_ || split_->currentIndex() < 0) {
+    census_->clear();
+    return;
+  }
+  if (census_task_->running()) {
+    census_again_ = true;
+    return;
+  }
+  const auto path = document_->path();
+  const std::string split = split_->currentData().toString().toStdString();
+  const annotate::LabelPolicy labels = labelPolicy();
+  census_->setText(tr("Counting the labelled training takes…"));
+  census_task_->run<QString>(
+      [path, split, labels](TaskContext&) {
+        Study study = Study::open(path);
+        const auto s = study.find_split(split);
+        if (!s) throw std::invalid_argument("no split named '" + split + "'");
+        const auto census = annotate::label_census(study, s->train, labels);
+        QString text = QObject::tr("%1 of %2 training takes have labels (%3).")
+                           .arg(census.labelled)
+                           .arg(s->train.size())
+                           .arg(QString::fromStdString(labels.description()));
+        if (!census.skipped.empty()) {
+          text +=
+              QObject::tr("\n%1 left out: %2.")
+                  .arg(census.skipped.size())
+                  .arg(QString::fromStdString(annotate::left_out_summary(census.skipped, labels)));
+          const std::string fix =
+              annotate::left_out_remedy(census.skipped, labels, path.filename().string());
+          if (!fix.empty()) text += QObject::tr("\nTo fix: %1").arg(QString::fromStdString(fix));
+        }
+        return text;
+      },
+      [this](QString text) {
+        census_->setText(text);
+        emit censusReady();
+      });
 }
 
 void TrainPage::fillRuns() {
@@ -357,6 +452,7 @@ void TrainPage::start() {
   request.split = split_->currentData().toString().toStdString();
   request.method = trainer::method_from_code(method_->currentData().toString().toStdString());
   request.hyper = hyperParameters();
+  request.labels = labelPolicy();
   const auto path = document_->path();
   live_ = std::make_shared<LiveRun>();
   shown_epochs_ = 0;
@@ -433,11 +529,14 @@ void TrainPage::showPlayback() {
       [path, run, take](TaskContext&) {
         Study study = Study::open(path);
         const trainer::Model model = trainer::load_run_model(study, run);
-        std::vector<std::string> skipped;
-        const auto clips = trainer::clips_from_study(study, {take}, {}, &skipped);
+        // The take as the run was tested on it: its labels, cleaned and trimmed.
+        const auto set =
+            annotate::training_set(study, {take}, trainer::run_label_policy(study.run(run)));
+        const auto clips = trainer::clips_of(set);
         if (clips.empty())
-          throw std::invalid_argument("take " + std::to_string(take) + " has no usable clip" +
-                                      (skipped.empty() ? "" : ": " + skipped.front()));
+          throw std::invalid_argument(
+              "take " + std::to_string(take) + " has no usable clip" +
+              (set.skipped.empty() ? "" : ": " + set.skipped.front().reason));
         const auto& clip = clips.front();
         auto p = std::make_shared<Playback>();
         p->layout = model.layout;

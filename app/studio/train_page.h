@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "annotate/label_policy.h"
 #include "app/studio/page.h"
 #include "trainer/method.h"
 
@@ -36,12 +37,17 @@ class TrainPage : public Page {
 
   // The hyper-parameters the form holds for the chosen method.
   trainer::HyperParameters hyperParameters() const;
+  annotate::LabelPolicy labelPolicy() const;
   bool training() const;
   int playbackFrames() const;  // frames of the shown take, 0 when none
 
   // For tests and the screenshot tool.
   QComboBox* splitBox() const { return split_; }
   QComboBox* methodBox() const { return method_; }
+  // The label policy (annotate/label_policy.h codes as item data) and what it leaves out of
+  // the chosen split's training takes, counted off the GUI thread before Start.
+  QComboBox* labelsBox() const { return labels_; }
+  QLabel* censusLabel() const { return census_; }
   QSpinBox* hiddenBox() const { return hidden_; }
   QSpinBox* epochsBox() const { return epochs_; }
   QSpinBox* batchBox() const { return batch_; }
@@ -65,10 +71,13 @@ class TrainPage : public Page {
 
  signals:
   void runFinished();    // the table and the run list are refreshed
+  void censusReady();    // censusLabel() shows the counts for the current choice
   void playbackReady();  // the generated partner is on the view
 
  private:
   void fillSplits();
+  void fillLabels();
+  void countLabels();
   void fillRuns();
   void fillTakes();
   void refreshResults();
@@ -80,6 +89,8 @@ class TrainPage : public Page {
   StudyDocument* document_ = nullptr;
   QComboBox* split_;
   QComboBox* method_;
+  QComboBox* labels_;
+  QLabel* census_;
   QSpinBox* hidden_;
   QSpinBox* layers_;
   QDoubleSpinBox* learning_rate_;
@@ -103,6 +114,8 @@ class TrainPage : public Page {
   Timeline* timeline_;
   BackgroundTask* train_task_;
   BackgroundTask* play_task_;
+  BackgroundTask* census_task_;
+  bool census_again_ = false;  // the choice changed while a count ran
   std::shared_ptr<LiveRun> live_;
   std::unique_ptr<Playback> playback_;
   std::size_t shown_epochs_ = 0;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/annotate/study_fixture.h"
+#include "trainer/study_runs.h"
 
 namespace pairlab::annotate {
 namespace {
@@ -80,8 +81,24 @@ TEST_F(RecordsTest, ParsedCodesAndFlagsRoundTrip) {
 TEST_F(RecordsTest, AdjudicationSavesANewVersionThatTrainingUses) {
   const Id take = add_take("T1");
   save_annotation(study(), by("alice", take, 40));
-  save_annotation(study(), by("bob", take, 46));
+  Annotation bobs = by("bob", take, 46);
+  bobs.hand_b = Hand::Left;
+  bobs.trim_start = 10;
+  bobs.trim_end = 79;
+  save_annotation(study(), bobs);
   EXPECT_FALSE(study().adjudicated_annotation(take));
+  Split split;
+  split.name = "one";
+  split.train = {take};
+  study().add_split(split);
+  trainer::HyperParameters tiny;
+  tiny.hidden = 4;
+  tiny.epochs = 1;
+  tiny.threads = 1;
+  const trainer::RunRequest request{"one", trainer::Method::Proposed, tiny, {}, {}};
+  // Two people disagree and nobody decided: nothing to train on.
+  EXPECT_THROW(trainer::train_run(study(), request), std::invalid_argument);
+
   auto chosen = *current_annotation(study(), take, "bob");
   chosen.accepted = true;
   adjudicate(study(), chosen, "carol");
@@ -92,6 +109,16 @@ TEST_F(RecordsTest, AdjudicationSavesANewVersionThatTrainingUses) {
   EXPECT_EQ(adjudicated->note, "adjudicated from bob");
   EXPECT_FALSE(current_annotation(study(), take, "bob")->adjudicated);
   EXPECT_EQ(study().annotation_history(take).size(), 3u);
+
+  // The trainer receives the adjudicated version: bob's hands and trim.
+  const auto clips = trainer::run_clips(study(), *study().find_split("one"), request.labels);
+  ASSERT_EQ(clips.train.size(), 1u);
+  EXPECT_EQ(clips.train[0].target_hand, Hand::Left);
+  EXPECT_EQ(clips.train[0].frames(), 70);
+  EXPECT_EQ(clips.train[0].input[0], study().frames(take)[10].a);
+  const auto outcome = trainer::train_run(study(), request);
+  EXPECT_EQ(study().run(outcome.run_id).status, RunStatus::Complete);
+  EXPECT_EQ(outcome.result.training_clips + outcome.result.validation_clips, 1);
 }
 
 TEST_F(RecordsTest, HistoryShowsWhoChangedWhat) {

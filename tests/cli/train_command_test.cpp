@@ -35,9 +35,10 @@ TEST(TrainCommand, CtrlCStopsCleanlyAndKeepsTheBestModelSoFar) {
   testing::ScratchDir dir("pairlab-train-interrupt");
   const std::string path = small_study(dir);
   // Far more epochs than the test waits for, and no early stop: only the signal ends it.
-  PairlabProcess train({"train", path, "--method", "lstm-rel", "--split", "main", "--epochs",
-                        "100000", "--patience", "100000", "--hidden", "8", "--batch", "4"},
-                       PairlabProcess::Stream::Stderr);
+  PairlabProcess train(
+      {"train", path, "--method", "lstm-rel", "--split", "main", "--epochs", "100000", "--patience",
+       "100000", "--hidden", "8", "--batch", "4", "--labels", "simulator"},
+      PairlabProcess::Stream::Stderr);
   ASSERT_TRUE(train.started());
   std::string line;
   int epochs_seen = 0;
@@ -70,13 +71,15 @@ TEST(ReportCommand, PrintsTableOneAndTheCsvScriptsRead) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("no complete runs"), std::string::npos) << r.output;
   for (const char* seed : {"1", "2"}) {
-    r = run_pairlab("train " + path + " --method vogt --split main --epochs 2 --seed " + seed);
+    r = run_pairlab("train " + path +
+                    " --method vogt --split main --epochs 2 --labels simulator --seed " + seed);
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
 
   r = run_pairlab("report " + path + " --split main");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("| conventional (Vogt et al.) | 2 | "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| conventional (Vogt et al.) | 2 | simulator | "), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("8.18 / 4.91 / 12.74 / 54.4"), std::string::npos) << r.output;
 
   r = run_pairlab("report " + path + " --csv");
@@ -88,9 +91,10 @@ TEST(ReportCommand, PrintsTableOneAndTheCsvScriptsRead) {
   EXPECT_FALSE(std::getline(lines, extra)) << "one row per method: " << r.output;
   EXPECT_EQ(header,
             "method,runs,rmse_cm,rmse_cm_sd,bone_std_cm,bone_std_cm_sd,contact_frame_error,"
-            "contact_frame_error_sd,hand_error_cm,hand_error_cm_sd,jerk");
+            "contact_frame_error_sd,hand_error_cm,hand_error_cm_sd,jerk,labels");
   const auto values = fields(row);
-  ASSERT_EQ(values.size(), 11u) << row;
+  ASSERT_EQ(values.size(), 12u) << row;
+  EXPECT_EQ(values[11], "simulator");
   EXPECT_EQ(values[0], "vogt");
   EXPECT_EQ(values[1], "2");
   const double rmse = std::stod(values[2]);
@@ -100,6 +104,52 @@ TEST(ReportCommand, PrintsTableOneAndTheCsvScriptsRead) {
   r = run_pairlab("report " + path + " --split nope");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("no split named 'nope'"), std::string::npos) << r.output;
+}
+
+// A lab's first recording: takes imported from CSV without annotations, then suggestions.
+// Training refuses until the labels are named, and says how many takes lack labels and why.
+TEST(TrainCommand, ImportedTakesWithoutAnnotationsTrainOnlyOnLabelsAskedFor) {
+  testing::ScratchDir dir("pairlab-train-labels");
+  const std::string simulated = small_study(dir);
+  auto r = run_pairlab("export " + simulated + " " + dir / "csv" + " --no-annotations");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string path = dir / "lab.pairlab";
+  r = run_pairlab("import " + path + " " + dir / "csv");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_pairlab("split " + path + " --name main --seed 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto training_takes = Study::open(path).find_split("main")->train.size();
+  const std::string n = std::to_string(training_takes);
+  const std::string train = "train " + path + " --method vogt --split main --epochs 2";
+
+  r = run_pairlab(train);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(
+      r.output.find(n + " training takes left out: " + n + " without an annotation by a person"),
+      std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("pairlab annotate suggest " + path + " then --labels suggested"),
+            std::string::npos)
+      << r.output;
+
+  r = run_pairlab("annotate suggest " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_pairlab(train);  // suggestions are not a person's labels
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find(n + " without an annotation by a person"), std::string::npos) << r.output;
+  EXPECT_TRUE(Study::open(path).runs().empty());
+
+  r = run_pairlab(train + " --labels suggested");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("labels: suggested"), std::string::npos) << r.output;
+  r = run_pairlab("report " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("| conventional (Vogt et al.) | 1 | suggested | "), std::string::npos)
+      << r.output;
+
+  r = run_pairlab(train + " --labels truth");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("unknown labels 'truth'"), std::string::npos) << r.output;
 }
 
 }  // namespace

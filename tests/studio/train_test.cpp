@@ -68,6 +68,25 @@ void TrainTest::trainCancelAndPlayBackATestTake() {
   QCOMPARE(page->hiddenBox()->value(),
            trainer::default_hyperparameters(trainer::Method::Proposed).hidden);
 
+  // Before Start: the default labels find no person's annotation; the page counts the takes
+  // left out and names the fix, like `pairlab train` would refuse.
+  const auto train_takes = QString::number(Study::open(path_).find_split("main")->train.size());
+  QCOMPARE(page->labelsBox()->currentData().toString(), QStringLiteral("adjudicated-or-sole"));
+  QTRY_VERIFY_WITH_TIMEOUT(page->censusLabel()->text().startsWith(QStringLiteral("0 of ")),
+                           kWaitMs);
+  QVERIFY2(page->censusLabel()->text().contains(
+               train_takes + QStringLiteral(" left out: ") + train_takes +
+               QStringLiteral(" without an annotation by a person")),
+           qPrintable(page->censusLabel()->text()));
+  QVERIFY(page->censusLabel()->text().contains(QStringLiteral("pairlab annotate suggest")));
+  QSignalSpy counted(page, &TrainPage::censusReady);
+  page->labelsBox()->setCurrentIndex(page->labelsBox()->findData(QStringLiteral("simulator")));
+  QTRY_VERIFY_WITH_TIMEOUT(counted.count() >= 1, kWaitMs);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      page->censusLabel()->text().startsWith(train_takes + QStringLiteral(" of ") + train_takes),
+      kWaitMs);
+  QCOMPARE(page->labelPolicy().code(), std::string("simulator"));
+
   // A tiny proposed run: progress, the chart's points, then the table's row.
   setTiny(page, 3);
   QCOMPARE(page->hyperParameters().hidden, 8);
@@ -86,6 +105,7 @@ void TrainTest::trainCancelAndPlayBackATestTake() {
   QCOMPARE(page->results()->item(0, kResultMethod)->data(Qt::UserRole).toString(),
            QStringLiteral("proposed"));
   QCOMPARE(page->results()->item(0, kResultRuns)->text(), QStringLiteral("1"));
+  QCOMPARE(page->results()->item(0, kResultLabels)->text(), QStringLiteral("simulator"));
   bool ok = false;
   const QString rmse = page->results()->item(0, kResultRmse)->text();
   const double rmse_cm = rmse.section(QStringLiteral(" ± "), 0, 0).toDouble(&ok);

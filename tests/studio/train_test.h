@@ -1,4 +1,5 @@
-// The Train page on a real study file of simulated takes with a 3:1 split: train a tiny model
+// The Train page on a real study file of simulated takes with a 3:1 split: count the takes the
+// chosen labels leave out before Start, train a tiny model
 // with live progress and loss curves, find it in the results table, cancel a long run (marked
 // cancelled in the file, the page idle again), and play a test take with both partners.
 #pragma once

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "trainer/loss.h"
+#include "trainer/mlp.h"
 #include "trainer/sequence_net.h"
 
 namespace pairlab::trainer {
@@ -116,6 +117,61 @@ TEST(GradientCheck, RelativeOnlyModelMatchesFiniteDifferences) {
 
 TEST(GradientCheck, NoResidualModelMatchesFiniteDifferences) {
   expect_gradients_match({5, 12, 6, 2, false}, {Representation::Relative, 1.0, 1.0, 0.5}, 5);
+}
+
+// The conventional method's loss as VogtObjective computes it: the MLP's PCA coefficients
+// through the output basis to a pose, masked mean squared error against the target.
+struct VogtProblem {
+  Mlp<double> mlp{7, 9, 4};
+  Md p, basis, y, mask;
+  Vd centre;
+  double w = 0.8;
+};
+
+double vogt_loss_and_grad(const VogtProblem& v, const Vd& params, Vd* grad) {
+  Md z, o;
+  v.mlp.forward(params.data(), v.p, z, o);
+  Md pose = v.basis * o;
+  pose.colwise() += v.centre;
+  const Md diff = (pose - v.y).cwiseProduct(v.mask);
+  const double count = std::max(1.0, v.mask.sum());
+  if (grad) {
+    grad->setZero(params.size());
+    const Md d_o = v.basis.transpose() * diff * (2.0 * v.w / count);
+    v.mlp.backward(params.data(), v.p, z, d_o, grad->data());
+  }
+  return v.w * diff.squaredNorm() / count;
+}
+
+TEST(GradientCheck, ConventionalMlpMatchesFiniteDifferences) {
+  std::mt19937 rng(6);
+  VogtProblem v;
+  const int frames = 11, pose_dims = 10;
+  v.p = random_matrix(v.mlp.input, frames, rng);
+  v.basis = random_matrix(pose_dims, v.mlp.output, rng, 0.5);
+  v.centre = random_matrix(pose_dims, 1, rng, 0.3);
+  v.y = random_matrix(pose_dims, frames, rng);
+  v.mask = random_mask(pose_dims, frames, rng);
+  Vd params = random_matrix(static_cast<int>(v.mlp.parameter_count()), 1, rng, 0.4);
+  Vd grad;
+  vogt_loss_and_grad(v, params, &grad);
+  const double h = 1e-5;
+  for (Eigen::Index k = 0; k < params.size(); ++k) {
+    Vd plus = params, minus = params;
+    plus[k] += h;
+    minus[k] -= h;
+    const double numeric =
+        (vogt_loss_and_grad(v, plus, nullptr) - vogt_loss_and_grad(v, minus, nullptr)) / (2 * h);
+    const double rel =
+        std::abs(numeric - grad[k]) / std::max(1e-3, std::abs(numeric) + std::abs(grad[k]));
+    ASSERT_LT(rel, 1e-5) << "parameter " << k << " analytic " << grad[k] << " numeric " << numeric;
+  }
+  // Not an empty check: every block (W1, b1, W2, b2) has a gradient to compare.
+  const auto blocks = {std::ptrdiff_t{0}, std::ptrdiff_t{v.mlp.hidden} * v.mlp.input,
+                       std::ptrdiff_t{v.mlp.hidden} * (v.mlp.input + 1),
+                       v.mlp.parameter_count() - v.mlp.output};
+  for (std::ptrdiff_t start : blocks)
+    EXPECT_GT(std::abs(grad[start]) + std::abs(grad[start + 1]), 1e-6);
 }
 
 }  // namespace

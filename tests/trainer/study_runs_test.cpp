@@ -31,6 +31,11 @@ struct DemoStudy {
   }
 };
 
+// The simulated takes carry only the simulator's ground truth.
+annotate::LabelPolicy simulator() {
+  return annotate::LabelPolicy::from_code("simulator");
+}
+
 HyperParameters tiny() {
   HyperParameters h;
   h.hidden = 16;
@@ -42,11 +47,14 @@ HyperParameters tiny() {
 
 TEST(StudyRuns, TrainingRunStoresModelMetricsAndCompleteStatus) {
   DemoStudy demo("pairlab_trainer_run");
-  const RunOutcome out = train_run(demo.study, RunRequest{"main", Method::Proposed, tiny(), {}});
+  const RunOutcome out =
+      train_run(demo.study, RunRequest{"main", Method::Proposed, tiny(), {}, simulator()});
   const TrainingRun run = demo.study.run(out.run_id);
   EXPECT_EQ(run.status, RunStatus::Complete);
   EXPECT_EQ(run.method, "proposed");
-  EXPECT_EQ(HyperParameters::from_json(run.hyperparameters).hidden, 16);
+  const RunConfiguration stored = RunConfiguration::from_json(run.hyperparameters);
+  EXPECT_EQ(stored.hyper.hidden, 16);
+  EXPECT_EQ(labels_text(stored), "simulator");
   ASSERT_TRUE(demo.study.model_of_run(out.run_id));
   const Model model = load_run_model(demo.study, out.run_id);
   EXPECT_EQ(model.parameters, out.result.model.parameters);
@@ -74,13 +82,13 @@ TEST(StudyRuns, SplitWithoutTrainingClipsIsRefusedAndWritesNothing) {
   empty.test = {demo.study.takes().front().id};
   demo.study.add_split(empty);
   try {
-    train_run(demo.study, RunRequest{"empty", Method::Proposed, tiny(), {}});
+    train_run(demo.study, RunRequest{"empty", Method::Proposed, tiny(), {}, simulator()});
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("no usable training clips"), std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(train_run(demo.study, RunRequest{"nope", Method::Proposed, tiny(), {}}),
+  EXPECT_THROW(train_run(demo.study, RunRequest{"nope", Method::Proposed, tiny(), {}, simulator()}),
                std::invalid_argument);
   EXPECT_TRUE(demo.study.runs().empty());
 }
@@ -88,7 +96,7 @@ TEST(StudyRuns, SplitWithoutTrainingClipsIsRefusedAndWritesNothing) {
 TEST(StudyRuns, GeneratedTakeIsStoredBesideTheRealOneAndOtherLayoutsAreRefused) {
   DemoStudy demo("pairlab_trainer_generate", 8);
   const RunOutcome out =
-      train_run(demo.study, RunRequest{"main", Method::LstmRelative, tiny(), {}});
+      train_run(demo.study, RunRequest{"main", Method::LstmRelative, tiny(), {}, simulator()});
   const Take real = demo.study.takes().front();
   const Model model = load_run_model(demo.study, out.run_id);
   const Id gen = generate_take(demo.study, out.model_id, model, real.id);
