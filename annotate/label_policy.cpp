@@ -39,7 +39,7 @@ std::string LabelPolicy::description() const {
     case LabelSource::Suggested:
       return "the stored suggestions, taken as they are";
     case LabelSource::Simulator:
-      return "the simulator's ground truth (no real recording has it)";
+      return "the simulator's ground truth, which no real recording has";
   }
   return "?";
 }
