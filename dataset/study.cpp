@@ -6,6 +6,7 @@
 #include <chrono>
 #include <ctime>
 
+#include "dataset/names.h"
 #include "dataset/recording_owner.h"
 #include "dataset/study_file.h"
 #include "dataset/study_impl.h"
@@ -229,25 +230,10 @@ Participant read_participant(SQLite::Statement& s) {
   return p;
 }
 
+// The one rule the studio shows too (dataset/names.h).
 void validate_participant(const Participant& p) {
-  if (p.code.empty() || p.code.size() > 32) {
-    throw StudyError("participant code '" + p.code + "' must have 1 to 32 characters");
-  }
-  if (!(p.height_m > 0.5 && p.height_m < 2.6)) {
-    throw StudyError("participant " + p.code + ": height " + std::to_string(p.height_m) +
-                     " m is not a body height in metres (0.5 to 2.6)");
-  }
-  if (!p.consent_date.empty()) {
-    const auto& d = p.consent_date;
-    const bool shape = d.size() == 10 && d[4] == '-' && d[7] == '-';
-    bool digits = shape;
-    for (std::size_t i = 0; digits && i < d.size(); ++i) {
-      if (i != 4 && i != 7 && (d[i] < '0' || d[i] > '9')) digits = false;
-    }
-    if (!digits) {
-      throw StudyError("participant " + p.code + ": consent date '" + d + "' is not yyyy-mm-dd");
-    }
-  }
+  const auto problems = participant_problems(p);
+  if (!problems.empty()) throw StudyError(problems.front());
 }
 
 }  // namespace

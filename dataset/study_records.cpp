@@ -1,6 +1,7 @@
 // Annotations and cleaning recipes (append-only), splits, training runs, models and metrics.
 #include <set>
 
+#include "dataset/names.h"
 #include "dataset/study.h"
 #include "dataset/study_impl.h"
 
@@ -53,8 +54,9 @@ std::optional<std::string> hand_text(const std::optional<Hand>& hand) {
 Id Study::add_annotation(const Annotation& annotation, bool allow_reserved) {
   const std::string what =
       "annotation of " + take_name(annotation.take_id) + " by '" + annotation.annotator + "'";
-  if (annotation.annotator.empty() || annotation.annotator.size() > 64) {
-    throw StudyError("an annotation needs an annotator name of 1 to 64 characters");
+  if (auto problem =
+          name_problem(annotation.annotator, "annotator name", kMaxAnnotatorNameLength)) {
+    throw StudyError("annotation of " + take_name(annotation.take_id) + ": " + *problem);
   }
   if (annotation.annotator == kSimulatorAnnotator && !allow_reserved) {
     throw StudyError("annotator '" + annotation.annotator +
@@ -196,6 +198,9 @@ CleaningStep read_step(SQLite::Statement& s) {
 Id Study::add_cleaning_step(const CleaningStep& step) {
   const std::string what = "cleaning step of " + take_name(step.take_id);
   if (step.operation.empty()) throw StudyError(what + " needs an operation");
+  if (auto problem = name_problem(step.annotator, "annotator name", kMaxAnnotatorNameLength)) {
+    throw StudyError(what + ": " + *problem);
+  }
   if (step.position < 0) throw StudyError(what + ": position must not be negative");
   Id id = 0;
   impl_->transaction([&] {

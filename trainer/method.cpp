@@ -1,7 +1,10 @@
 #include "trainer/method.h"
 
+#include <cmath>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <type_traits>
 
 namespace pairlab::trainer {
 
@@ -83,47 +86,87 @@ HyperParameters HyperParameters::from_json(const std::string& text) {
     throw std::invalid_argument(std::string("hyper-parameters are not JSON: ") + e.what());
   }
   if (!j.is_object()) throw std::invalid_argument("hyper-parameters must be a JSON object");
-  for (const auto& [key, value] : j.items()) {
-    try {
-      if (key == "hidden")
-        h.hidden = value.get<int>();
-      else if (key == "layers")
-        h.layers = value.get<int>();
-      else if (key == "learning_rate")
-        h.learning_rate = value.get<float>();
-      else if (key == "epochs")
-        h.epochs = value.get<int>();
-      else if (key == "batch")
-        h.batch = value.get<int>();
-      else if (key == "w_rel")
-        h.w_rel = value.get<double>();
-      else if (key == "w_abs")
-        h.w_abs = value.get<double>();
-      else if (key == "patience")
-        h.patience = value.get<int>();
-      else if (key == "seed")
-        h.seed = value.get<unsigned>();
-      else if (key == "threads")
-        h.threads = value.get<int>();
-      else if (key == "validation_fraction")
-        h.validation_fraction = value.get<double>();
-      else if (key == "clip_norm")
-        h.clip_norm = value.get<float>();
-      else if (key == "vogt_window")
-        h.vogt_window = value.get<int>();
-      else if (key == "vogt_pca_input")
-        h.vogt_pca_input = value.get<int>();
-      else if (key == "vogt_pca_output")
-        h.vogt_pca_output = value.get<int>();
-      else if (key == "vogt_hidden")
-        h.vogt_hidden = value.get<int>();
-      else
-        throw std::invalid_argument("unknown hyper-parameter '" + key + "'");
-    } catch (const nlohmann::json::exception&) {
-      throw std::invalid_argument("hyper-parameter '" + key + "' has the wrong type");
-    }
+  for (const auto& item : j.items()) {
+    // Plain names, not a structured binding: the lambdas below capture them.
+    const std::string key = item.key();
+    const nlohmann::json& value = item.value();
+    // Checked before reading: nlohmann's get<int>() of 1e10 or get<unsigned>() of -1 wraps.
+    auto whole = [&](int& out) {
+      if (!value.is_number_integer() || value.get<std::int64_t>() < INT32_MIN ||
+          value.get<std::int64_t>() > INT32_MAX) {
+        throw std::invalid_argument("hyper-parameter '" + key + "' must be a whole number");
+      }
+      out = static_cast<int>(value.get<std::int64_t>());
+    };
+    auto real = [&](auto& out) {
+      if (!value.is_number()) {
+        throw std::invalid_argument("hyper-parameter '" + key + "' must be a number");
+      }
+      out = value.get<std::remove_reference_t<decltype(out)>>();
+    };
+    if (key == "hidden")
+      whole(h.hidden);
+    else if (key == "layers")
+      whole(h.layers);
+    else if (key == "learning_rate")
+      real(h.learning_rate);
+    else if (key == "epochs")
+      whole(h.epochs);
+    else if (key == "batch")
+      whole(h.batch);
+    else if (key == "w_rel")
+      real(h.w_rel);
+    else if (key == "w_abs")
+      real(h.w_abs);
+    else if (key == "patience")
+      whole(h.patience);
+    else if (key == "seed") {
+      if (!value.is_number_unsigned() || value.get<std::uint64_t>() > UINT32_MAX) {
+        throw std::invalid_argument("hyper-parameter 'seed' must be a whole number 0..4294967295");
+      }
+      h.seed = static_cast<unsigned>(value.get<std::uint64_t>());
+    } else if (key == "threads")
+      whole(h.threads);
+    else if (key == "validation_fraction")
+      real(h.validation_fraction);
+    else if (key == "clip_norm")
+      real(h.clip_norm);
+    else if (key == "vogt_window")
+      whole(h.vogt_window);
+    else if (key == "vogt_pca_input")
+      whole(h.vogt_pca_input);
+    else if (key == "vogt_pca_output")
+      whole(h.vogt_pca_output);
+    else if (key == "vogt_hidden")
+      whole(h.vogt_hidden);
+    else
+      throw std::invalid_argument("unknown hyper-parameter '" + key + "'");
   }
   return h;
+}
+
+void check_hyperparameters(const HyperParameters& h) {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("hyper-parameter out of range: ") + what);
+  };
+  // Written so that NaN fails every comparison and is refused.
+  require(h.hidden >= 1 && h.hidden <= 4096, "hidden must be 1..4096");
+  require(h.layers >= 1 && h.layers <= 8, "layers must be 1..8");
+  require(h.learning_rate > 0.0f && h.learning_rate < 1.0f, "learning_rate must be in (0, 1)");
+  require(h.epochs >= 1, "epochs must be at least 1");
+  require(h.batch >= 1, "batch must be at least 1");
+  require(h.w_rel >= 0.0 && h.w_abs >= 0.0 && std::isfinite(h.w_rel) && std::isfinite(h.w_abs) &&
+              h.w_rel + h.w_abs > 0.0,
+          "loss weights must be finite, non-negative and not both 0");
+  require(h.patience >= 1, "patience must be at least 1");
+  require(h.threads >= 1 && h.threads <= 64, "threads must be 1..64");
+  require(h.validation_fraction >= 0.0 && h.validation_fraction < 1.0,
+          "validation_fraction must be in [0, 1)");
+  require(h.clip_norm >= 0.0f && std::isfinite(h.clip_norm), "clip_norm must be finite, 0 or more");
+  require(h.vogt_window >= 1 && h.vogt_window <= 1000, "vogt_window must be 1..1000");
+  require(h.vogt_pca_input >= 1 && h.vogt_pca_input <= 4096, "vogt_pca_input must be 1..4096");
+  require(h.vogt_pca_output >= 1 && h.vogt_pca_output <= 4096, "vogt_pca_output must be 1..4096");
+  require(h.vogt_hidden >= 1 && h.vogt_hidden <= 4096, "vogt_hidden must be 1..4096");
 }
 
 HyperParameters default_hyperparameters(Method method) {

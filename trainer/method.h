@@ -46,6 +46,11 @@ struct HyperParameters {
   static HyperParameters from_json(const std::string& json);
 };
 
+// Throws std::invalid_argument naming the first hyper-parameter out of its range. Training and
+// the model-file reader share it, so a model file cannot carry a size training would refuse;
+// the upper bounds keep every product of sizes far from overflow.
+void check_hyperparameters(const HyperParameters& h);
+
 // The defaults for a method (the measured choices of
 // docs/decisions/2026-12-13-trainer-defaults.md).
 HyperParameters default_hyperparameters(Method method);

@@ -1,9 +1,19 @@
 #include "trainer/model_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
+
+#include "trainer/mlp.h"
 
 namespace pairlab::trainer {
 namespace {
@@ -76,8 +86,30 @@ std::vector<unsigned char> serialize_model(const Model& model) {
   return out;
 }
 
+namespace {
+
+// A [rows, cols] pair from the description, each within what the file can hold.
+std::pair<Eigen::Index, Eigen::Index> shape_of(
+    const nlohmann::json& j, const char* key, std::uint64_t float_count,
+    const std::function<ModelFileError(std::string)>& fail) {
+  const auto& v = j.at(key);
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number_integer() || !v[1].is_number_integer()) {
+    throw fail(std::string(key) + " must be [rows, columns]");
+  }
+  const auto rows = v[0].get<std::int64_t>();
+  const auto cols = v[1].get<std::int64_t>();
+  const auto most = static_cast<std::int64_t>(float_count);
+  if (rows < 0 || cols < 0 || rows > most || cols > most) {
+    throw fail(std::string(key) + " [" + std::to_string(rows) + ", " + std::to_string(cols) +
+               "] does not fit the file's " + std::to_string(float_count) + " numbers");
+  }
+  return {rows, cols};
+}
+
+}  // namespace
+
 Model deserialize_model(const std::vector<unsigned char>& in, const std::string& source) {
-  auto fail = [&](const std::string& why) -> ModelFileError {
+  const std::function<ModelFileError(std::string)> fail = [&](const std::string& why) {
     return ModelFileError(source + ": " + why);
   };
   if (in.size() < kHeaderSize || std::memcmp(in.data(), kMagic, 8) != 0) {
@@ -88,10 +120,15 @@ Model deserialize_model(const std::vector<unsigned char>& in, const std::string&
     throw fail("model format version " + std::to_string(version) + ", this PairLab reads version " +
                std::to_string(kModelFormatVersion));
   }
+  if (in.size() > kMaxModelFileBytes) {
+    throw fail("larger than the largest model file PairLab reads (" +
+               std::to_string(kMaxModelFileBytes) + " bytes)");
+  }
   const auto header = get<std::uint32_t>(in, 12);
   const auto json_size = get<std::uint64_t>(in, 16);
   const auto float_count = get<std::uint64_t>(in, 24);
-  if (header != kHeaderSize || json_size > in.size() || float_count > in.size() ||
+  // Each size is bounded by the file's before any product, so nothing below can overflow.
+  if (header != kHeaderSize || json_size > kMaxModelJsonBytes || float_count > in.size() ||
       in.size() != header + json_size + float_count * sizeof(float)) {
     throw fail("truncated or damaged (sizes in the header do not match the file's " +
                std::to_string(in.size()) + " bytes)");
@@ -104,26 +141,72 @@ Model deserialize_model(const std::vector<unsigned char>& in, const std::string&
   std::memcpy(floats.data(), in.data() + header + json_size, float_count * sizeof(float));
   try {
     const auto j = nlohmann::json::parse(in.begin() + header, in.begin() + header + json_size);
+    if (!j.is_object()) throw fail("the description is not a JSON object");
     m.method = method_from_code(j.at("method").get<std::string>());
     m.layout = j.at("layout").get<std::string>();
     const Layout& layout = layout_by_name(m.layout);
     const int J = j.at("joints").get<int>();
     if (J != layout.joint_count()) throw fail("joint count does not match layout " + m.layout);
     m.hyper = HyperParameters::from_json(j.at("hyperparameters").dump());
+    check_hyperparameters(m.hyper);
     m.code_version = j.at("code_version").get<std::string>();
-    m.norm.representation = j.at("representation").get<std::string>() == "absolute"
-                                ? Representation::Absolute
-                                : Representation::Relative;
+    const auto representation = j.at("representation").get<std::string>();
+    if (representation != "absolute" && representation != "relative") {
+      throw fail("unknown representation '" + representation + "'");
+    }
+    m.norm.representation =
+        representation == "absolute" ? Representation::Absolute : Representation::Relative;
+    if (m.norm.representation != representation_of(m.method)) {
+      throw fail("a " + method_code(m.method) + " model cannot use the " + representation +
+                 " representation");
+    }
     m.norm.excluded = j.at("excluded").get<std::vector<bool>>();
-    const auto P = j.at("parameters").get<std::size_t>();
-    const auto vin = j.at("vogt_input_basis").get<std::vector<Eigen::Index>>();
-    const auto vout = j.at("vogt_output_basis").get<std::vector<Eigen::Index>>();
-    const std::size_t D = 3 * static_cast<std::size_t>(J);
-    const std::size_t expected =
-        5 * D + P +
-        static_cast<std::size_t>(vin[0] * vin[1] + vin[0] + vout[0] * vout[1] + vout[0]);
-    if (m.norm.excluded.size() != static_cast<std::size_t>(J) || expected != float_count) {
-      throw fail("inconsistent contents (sizes do not add up)");
+    if (m.norm.excluded.size() != static_cast<std::size_t>(J)) {
+      throw fail("excluded joints do not match layout " + m.layout);
+    }
+    const auto P = j.at("parameters").get<std::int64_t>();
+    if (P < 0 || static_cast<std::uint64_t>(P) > float_count) {
+      throw fail("parameter count " + std::to_string(P) + " does not fit the file");
+    }
+    const auto [in_rows, in_cols] = shape_of(j, "vogt_input_basis", float_count, fail);
+    const auto [out_rows, out_cols] = shape_of(j, "vogt_output_basis", float_count, fail);
+    const auto D = static_cast<Eigen::Index>(3 * J);
+    std::ptrdiff_t expected_parameters = 0;
+    if (m.method == Method::Vogt) {
+      const Eigen::Index window_rows = Eigen::Index{m.hyper.vogt_window} * D;
+      if (in_rows != window_rows || in_cols < 1 ||
+          in_cols > std::min<Eigen::Index>(m.hyper.vogt_pca_input, window_rows)) {
+        throw fail("vogt_input_basis [" + std::to_string(in_rows) + ", " + std::to_string(in_cols) +
+                   "] does not match vogt_window " + std::to_string(m.hyper.vogt_window) +
+                   " and vogt_pca_input " + std::to_string(m.hyper.vogt_pca_input));
+      }
+      if (out_rows != D || out_cols < 1 ||
+          out_cols > std::min<Eigen::Index>(m.hyper.vogt_pca_output, D)) {
+        throw fail("vogt_output_basis [" + std::to_string(out_rows) + ", " +
+                   std::to_string(out_cols) + "] does not match layout " + m.layout +
+                   " and vogt_pca_output " + std::to_string(m.hyper.vogt_pca_output));
+      }
+      expected_parameters =
+          Mlp<float>{static_cast<int>(in_cols), m.hyper.vogt_hidden, static_cast<int>(out_cols)}
+              .parameter_count();
+    } else {
+      if (in_rows != 0 || in_cols != 0 || out_rows != 0 || out_cols != 0) {
+        throw fail("a " + method_code(m.method) + " model has no PCA bases");
+      }
+      expected_parameters = SequenceNet<float>(m.net_shape()).parameter_count();
+    }
+    if (P != expected_parameters) {
+      throw fail("parameter count " + std::to_string(P) +
+                 " does not match the network described (" + std::to_string(expected_parameters) +
+                 ")");
+    }
+    const std::uint64_t expected = 5 * static_cast<std::uint64_t>(D) +
+                                   static_cast<std::uint64_t>(P) +
+                                   static_cast<std::uint64_t>(in_rows * in_cols + in_rows) +
+                                   static_cast<std::uint64_t>(out_rows * out_cols + out_rows);
+    if (expected != float_count) throw fail("inconsistent contents (sizes do not add up)");
+    for (std::size_t k = 0; k < floats.size(); ++k) {
+      if (!std::isfinite(floats[k])) throw fail("number " + std::to_string(k) + " is not finite");
     }
     const float* at = floats.data();
     auto take = [&](Eigen::Index rows, Eigen::Index cols) {
@@ -131,22 +214,20 @@ Model deserialize_model(const std::vector<unsigned char>& in, const std::string&
       at += rows * cols;
       return out;
     };
-    const auto d = static_cast<Eigen::Index>(D);
-    m.norm.input_mean = take(d, 1);
-    m.norm.input_std = take(d, 1);
-    m.norm.output_mean = take(d, 1);
-    m.norm.output_std = take(d, 1);
-    m.norm.step_scale = take(d, 1);
-    m.parameters = take(static_cast<Eigen::Index>(P), 1);
-    m.vogt.input_basis = take(vin[0], vin[1]);
-    m.vogt.input_centre = take(vin[0] > 0 ? vin[0] : 0, 1);
-    m.vogt.output_basis = take(vout[0], vout[1]);
-    m.vogt.output_centre = take(vout[0] > 0 ? vout[0] : 0, 1);
-    if (m.method != Method::Vogt) {
-      if (SequenceNet<float>(m.net_shape()).parameter_count() != m.parameters.size()) {
-        throw fail("parameter count does not match the network described");
-      }
+    m.norm.input_mean = take(D, 1);
+    m.norm.input_std = take(D, 1);
+    m.norm.output_mean = take(D, 1);
+    m.norm.output_std = take(D, 1);
+    m.norm.step_scale = take(D, 1);
+    // Features are divided by these.
+    for (const Eigen::VectorXf* v : {&m.norm.input_std, &m.norm.output_std, &m.norm.step_scale}) {
+      if ((v->array() <= 0.0f).any()) throw fail("a normalisation scale is not positive");
     }
+    m.parameters = take(P, 1);
+    m.vogt.input_basis = take(in_rows, in_cols);
+    m.vogt.input_centre = take(in_rows, 1);
+    m.vogt.output_basis = take(out_rows, out_cols);
+    m.vogt.output_centre = take(out_rows, 1);
   } catch (const nlohmann::json::exception& e) {
     throw fail(std::string("unreadable description: ") + e.what());
   } catch (const std::invalid_argument& e) {
@@ -165,11 +246,35 @@ void save_model_file(const Model& model, const std::filesystem::path& path) {
 }
 
 Model load_model_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelFileError(path.string() + ": cannot open");
-  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
-                                   std::istreambuf_iterator<char>());
-  return deserialize_model(bytes, path.string());
+  const std::string name = path.string();
+  // Non-blocking so a FIFO is refused here instead of waiting for a writer.
+  const int fd = ::open(name.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw ModelFileError(name + ": cannot open (" + std::strerror(errno) + ")");
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    throw ModelFileError(name + ": not a regular file");
+  }
+  const auto size = static_cast<std::uint64_t>(st.st_size);
+  if (size > kMaxModelFileBytes) {
+    throw ModelFileError(name + ": " + std::to_string(size) +
+                         " bytes, larger than the largest model file PairLab reads (" +
+                         std::to_string(kMaxModelFileBytes) + " bytes)");
+  }
+  std::vector<unsigned char> bytes(size);
+  std::size_t got = 0;
+  while (got < bytes.size()) {
+    const ssize_t n = ::read(fd, bytes.data() + got, bytes.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw ModelFileError(name + ": cannot read (" + std::strerror(errno) + ")");
+    if (n == 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  bytes.resize(got);
+  return deserialize_model(bytes, name);
 }
 
 void require_layout(const Model& model, const std::string& layout, const std::string& what) {

@@ -11,9 +11,12 @@
 //   40 JSON     method, layout, joints, hyper-parameters, code version, shapes, excluded joints
 //   .. f32[]    normalisation (5 x 3J), parameters, then the conventional method's PCA bases
 // Reading refuses a foreign file, another format version, a truncated or corrupted file with
-// ModelFileError naming the source and what is wrong.
+// ModelFileError naming the source and what is wrong. The checksum only catches accidents
+// (anyone can recompute it), so every size, shape and hyper-parameter is checked against the
+// method before a Model exists: a Model that deserialize_model returns is safe to generate with.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -29,12 +32,18 @@ class ModelFileError : public std::runtime_error {
 };
 
 inline constexpr unsigned kModelFormatVersion = 1;
+// A model is read whole into memory: files beyond these are refused before reading. 1 GiB holds
+// an LSTM of hidden 4096 with 2 layers; the description is a few hundred bytes.
+inline constexpr std::uint64_t kMaxModelFileBytes = std::uint64_t{1} << 30;
+inline constexpr std::uint64_t kMaxModelJsonBytes = std::uint64_t{1} << 20;
 
 std::vector<unsigned char> serialize_model(const Model& model);
 // `source` names the bytes in messages (a file name or "model 3 of study.pairlab").
 Model deserialize_model(const std::vector<unsigned char>& bytes, const std::string& source);
 
 void save_model_file(const Model& model, const std::filesystem::path& path);
+// Regular files only (a FIFO or a device is refused without reading), at most
+// kMaxModelFileBytes.
 Model load_model_file(const std::filesystem::path& path);
 
 // Throws ModelFileError when the model was trained on another skeleton layout.

@@ -166,6 +166,7 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
     }
   }
   // Everything that can be refused is checked before the first write.
+  check_hyperparameters(request.hyper);
   (void)compute_normalisation(layout_by_name(layout), representation_of(request.method), train);
   if (!test.empty())
     (void)compute_normalisation(layout_by_name(layout), representation_of(request.method), test);
@@ -256,7 +257,6 @@ Id generate_take(Study& study, Id model_id, const Model& model, Id take_id, Star
   for (std::size_t f = 0; f < out.size(); ++f) out[f].b = generated[f];
   Take t = real;
   t.id = 0;
-  t.key = real.key + "-gen-m" + std::to_string(model_id) + "-" + std::to_string(std::time(nullptr));
   t.plan_cell_id.reset();
   t.source = TakeSource::Generated;
   t.source_detail = method_code(model.method) + " model " + std::to_string(model_id) + ", " +
@@ -266,7 +266,18 @@ Id generate_take(Study& study, Id model_id, const Model& model, Id take_id, Star
   t.oni_path.clear();
   t.generated_from_take = take_id;
   t.generated_by_model = model_id;
-  return study.add_take(t, out);
+  // The first free "-gN": two generations in the same second, or by two processes at once, get
+  // two keys (the loser of a race sees its key taken and moves on).
+  const std::string base = real.key + "-gen-m" + std::to_string(model_id) + "-g";
+  for (int n = 1;; ++n) {
+    t.key = base + std::to_string(n);
+    if (study.find_take(t.key)) continue;
+    try {
+      return study.add_take(t, out);
+    } catch (const StudyError&) {
+      if (!study.find_take(t.key)) throw;
+    }
+  }
 }
 
 }  // namespace pairlab::trainer

@@ -14,26 +14,6 @@
 namespace pairlab::trainer {
 namespace {
 
-void check_hyper(const HyperParameters& h) {
-  auto require = [](bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string("hyper-parameter out of range: ") + what);
-  };
-  require(h.hidden >= 1 && h.hidden <= 4096, "hidden must be 1..4096");
-  require(h.layers >= 1 && h.layers <= 8, "layers must be 1..8");
-  require(h.learning_rate > 0.0f && h.learning_rate < 1.0f, "learning_rate must be in (0, 1)");
-  require(h.epochs >= 1, "epochs must be at least 1");
-  require(h.batch >= 1, "batch must be at least 1");
-  require(h.w_rel >= 0.0 && h.w_abs >= 0.0 && h.w_rel + h.w_abs > 0.0,
-          "loss weights must be non-negative and not both 0");
-  require(h.patience >= 1, "patience must be at least 1");
-  require(h.threads >= 1 && h.threads <= 64, "threads must be 1..64");
-  require(h.validation_fraction >= 0.0 && h.validation_fraction < 1.0,
-          "validation_fraction must be in [0, 1)");
-  require(
-      h.vogt_window >= 1 && h.vogt_pca_input >= 1 && h.vogt_pca_output >= 1 && h.vogt_hidden >= 1,
-      "vogt sizes must be positive");
-}
-
 // Principal directions of the columns of `data` (top k, as columns) and their centre.
 void pca(const Eigen::MatrixXf& data, int k, Eigen::MatrixXf& basis, Eigen::VectorXf& centre) {
   centre = data.rowwise().mean();
@@ -115,7 +95,7 @@ TrainResult train_model(Method method, const std::string& layout_name,
                         const ProgressCallback& progress, const std::atomic<bool>* cancel) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  check_hyper(hyper);
+  check_hyperparameters(hyper);
   const Layout& layout = layout_by_name(layout_name);
   if (clips.empty()) throw std::invalid_argument("no training clips");
   std::mt19937 rng(hyper.seed);

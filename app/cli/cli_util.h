@@ -2,6 +2,9 @@
 // printing aligned text tables.
 #pragma once
 
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <limits>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -12,6 +15,17 @@ namespace pairlab::cli {
 
 // Opens an existing study; the error names the file.
 Study open_study(const std::string& path);
+
+// Numeric flag checks. CLI11 alone reads "-1" into an unsigned as 2^64-1, clamps
+// 18446744073709551616, reads "010" as octal and lets NaN through every range; these read the
+// text as a decimal number, refuse what is out of [lo, hi] naming the bounds, and hand CLI11 the
+// number in its plain decimal spelling.
+CLI::Validator whole_number(std::int64_t lo,
+                            std::uint64_t hi = std::numeric_limits<std::int64_t>::max());
+// A seed: any whole number an unsigned of `bits` holds.
+CLI::Validator seed_number(int bits = 32);
+// Finite, and lo <= x <= hi (lo < x when `above_lo`).
+CLI::Validator real_number(double lo, double hi, bool above_lo = false);
 
 // A plain text table: the first row is the header; columns are padded to their widest cell.
 class TextTable {

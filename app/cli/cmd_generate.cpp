@@ -2,6 +2,7 @@
 // the study as a generated take; pairlab model-export / model-import move models as files.
 #include <cstdio>
 
+#include "app/cli/cli_util.h"
 #include "app/cli/command.h"
 #include "trainer/model_file.h"
 #include "trainer/study_runs.h"
@@ -29,12 +30,14 @@ void register_generate(CLI::App& root) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("study", args->study, "study file")->required();
-  cmd->add_option("--model", args->model, "model id (see the run's model)")->required();
+  cmd->add_option("--model", args->model, "model id (see the run's model)")
+      ->required()
+      ->check(whole_number(1));
   cmd->add_option("--take", args->take, "take key or id")->required();
   cmd->add_option("--y0", args->start, "start pose: true | mean")
       ->check(CLI::IsMember({"true", "mean"}));
   cmd->callback([args] {
-    Study study = Study::open(args->study);
+    Study study = open_study(args->study);
     const Id take = take_id_of(study, args->take);
     const trainer::Model model =
         trainer::deserialize_model(study.model_blob(args->model),
@@ -49,10 +52,10 @@ void register_generate(CLI::App& root) {
   auto* exp = root.add_subcommand("model-export", "Write a stored model to a file");
   auto eargs = std::make_shared<std::tuple<std::string, long long, std::string>>();
   exp->add_option("study", std::get<0>(*eargs), "study file")->required();
-  exp->add_option("--model", std::get<1>(*eargs), "model id")->required();
+  exp->add_option("--model", std::get<1>(*eargs), "model id")->required()->check(whole_number(1));
   exp->add_option("--out", std::get<2>(*eargs), "file to write")->required();
   exp->callback([eargs] {
-    Study study = Study::open(std::get<0>(*eargs));
+    Study study = open_study(std::get<0>(*eargs));
     const auto blob = study.model_blob(std::get<1>(*eargs));
     (void)trainer::deserialize_model(blob, "model " + std::to_string(std::get<1>(*eargs)));
     trainer::save_model_file(trainer::deserialize_model(blob, std::get<2>(*eargs)),
@@ -63,11 +66,19 @@ void register_generate(CLI::App& root) {
   auto* imp = root.add_subcommand("model-import", "Store a model file with a run of the study");
   auto iargs = std::make_shared<std::tuple<std::string, long long, std::string>>();
   imp->add_option("study", std::get<0>(*iargs), "study file")->required();
-  imp->add_option("--run", std::get<1>(*iargs), "run the model belongs to")->required();
+  imp->add_option("--run", std::get<1>(*iargs), "run the model belongs to")
+      ->required()
+      ->check(whole_number(1));
   imp->add_option("file", std::get<2>(*iargs), "model file")->required();
   imp->callback([iargs] {
     const trainer::Model model = trainer::load_model_file(std::get<2>(*iargs));
-    Study study = Study::open(std::get<0>(*iargs));
+    Study study = open_study(std::get<0>(*iargs));
+    const TrainingRun run = study.run(std::get<1>(*iargs));
+    if (run.method != trainer::method_code(model.method)) {
+      throw UsageError(std::get<2>(*iargs) + ": a " + trainer::method_code(model.method) +
+                       " model cannot belong to run " + std::to_string(run.id) + " (method " +
+                       run.method + ")");
+    }
     const Id id =
         study.add_model(std::get<1>(*iargs), trainer::method_code(model.method) + "-import",
                         trainer::serialize_model(model));

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/cli/cli_util.h"
 #include "app/cli/command.h"
 #include "dataset/study.h"
 
@@ -15,11 +16,11 @@ void register_init(CLI::App& root) {
   cmd->add_option("study", *path, "Study file to create (refuses an existing file)")->required();
   cmd->add_option("--name", info->name, "Study name")->capture_default_str();
   cmd->add_option("--sensor-height", info->sensor_height_m, "Sensor height above the floor [m]")
-      ->check(CLI::Range(0.1, 3.0))
+      ->check(real_number(0.1, 3.0))
       ->capture_default_str();
   cmd->add_option("--sensor-distance", info->sensor_distance_m,
                   "Distance from the sensor to the performers [m]")
-      ->check(CLI::Range(0.5, 4.5))
+      ->check(real_number(0.5, 4.5))
       ->capture_default_str();
   cmd->callback([path, info] {
     Study::create(*path, *info);

@@ -1,10 +1,10 @@
 // pairlab participants STUDY list|add|edit: the study's pseudonymous participants.
 #include <iostream>
 #include <memory>
-#include <regex>
 
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
+#include "dataset/names.h"
 
 namespace pairlab::cli {
 namespace {
@@ -19,9 +19,15 @@ struct ParticipantArgs {
 };
 
 void add_fields(CLI::App* cmd, ParticipantArgs& args) {
-  cmd->add_option("--height", args.height_m, "Body height [m]")->check(CLI::Range(1.0, 2.3));
+  cmd->add_option("--height", args.height_m, "Body height [m]")->check(real_number(1.0, 2.3));
   cmd->add_option("--handedness", args.handedness, "R, L or M (mixed)");
-  cmd->add_option("--consent", args.consent_date, "Consent date, YYYY-MM-DD");
+  cmd->add_option("--consent", args.consent_date, "Consent date, YYYY-MM-DD (empty: none)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            if (text.empty() || is_calendar_date(text)) return {};
+            return "'" + text.substr(0, 40) + "' is not a calendar date YYYY-MM-DD";
+          },
+          "YYYY-MM-DD", "calendar_date"));
   cmd->add_option("--note", args.note, "Free text");
 }
 
@@ -34,10 +40,6 @@ void apply_fields(const ParticipantArgs& args, Participant& p) {
     p.handedness = handedness_from_code((*args.handedness)[0]);
   }
   if (args.consent_date) {
-    static const std::regex iso_date(R"(\d{4}-\d{2}-\d{2})");
-    if (!args.consent_date->empty() && !std::regex_match(*args.consent_date, iso_date)) {
-      throw UsageError("--consent must be a date YYYY-MM-DD, not '" + *args.consent_date + "'");
-    }
     p.consent_date = *args.consent_date;
   }
   if (args.note) p.note = *args.note;

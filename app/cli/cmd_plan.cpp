@@ -54,8 +54,7 @@ void write(const PlanArgs& args) {
   }
   const WrittenPlan written = write_plan(study, ids, rule);
   std::cout << "planned " << written.cells.size() << " takes over " << written.pairings.size()
-            << " pairings (" << args.pairing << ", up to " << args.repetitions
-            << " repetitions)\n";
+            << " pairings (" << args.pairing << ", up to " << args.repetitions << " repetitions)\n";
 }
 
 void register_plan(CLI::App& root) {
@@ -67,11 +66,11 @@ void register_plan(CLI::App& root) {
       ->check(CLI::IsMember({"ring", "all-pairs"}))
       ->capture_default_str();
   cmd->add_option("--repetitions", args->repetitions, "Most takes per pairing and condition")
-      ->check(CLI::PositiveNumber)
+      ->check(whole_number(1, 1000))
       ->capture_default_str();
   cmd->add_option("--total", args->total,
                   "Takes in the plan (default: 636 for the paper's 22 participants, else all)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number(1, 10000000));
   cmd->callback([args] {
     if (args->show) {
       show_plan(open_study(args->study));

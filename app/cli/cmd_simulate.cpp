@@ -408,11 +408,13 @@ void register_simulate(CLI::App& root) {
   auto args = std::make_shared<SimulateArgs>();
   cmd->add_option("study", args->study, "Study file")->required();
   cmd->add_option("--takes", args->takes, "Record at most N takes (default: every pending cell)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", args->seed, "Simulator seed for a new study")->capture_default_str();
+      ->check(whole_number(1, 1000000));
+  cmd->add_option("--seed", args->seed, "Simulator seed for a new study")
+      ->check(seed_number(64))
+      ->capture_default_str();
   cmd->add_option("--threads", args->threads,
                   "Takes recorded at once (default: twice the cores; --direct: the cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number(1, 64));
   cmd->add_flag("--direct", args->direct,
                 "Write the simulator's frames straight into the study, without the virtual "
                 "Kinect, the tracker and the recorder");

@@ -20,9 +20,11 @@ void register_split(CLI::App& root) {
   cmd->add_option("--kind", *kind, "stratified (by condition) or participant-disjoint")
       ->check(CLI::IsMember({"stratified", "participant-disjoint"}))
       ->capture_default_str();
-  cmd->add_option("--seed", options->seed, "Seed of the shuffle")->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Seed of the shuffle")
+      ->check(seed_number(64))
+      ->capture_default_str();
   cmd->add_option("--test-fraction", options->test_fraction, "Share of takes in test")
-      ->check(CLI::Range(0.01, 0.99))
+      ->check(real_number(0.01, 0.99))
       ->capture_default_str();
   cmd->add_flag("--list", *list, "List the study's splits instead");
   cmd->callback([=] {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/cli/cli_util.h"
 #include "app/cli/command.h"
 #include "trainer/study_runs.h"
 
@@ -56,43 +57,58 @@ void register_train(CLI::App& root) {
       "train", "Train a method on a split and store the run, model and test metrics");
   struct Args {
     std::string study, method = "proposed", split = "default", hyper_json;
-    int epochs = -1, hidden = -1, layers = -1, batch = -1, patience = -1, threads = -1;
-    float lr = -1.0f;
-    double w_rel = -1.0, w_abs = -1.0;
-    long long seed = -1;
+    int epochs = 0, hidden = 0, layers = 0, batch = 0, patience = 0, threads = 0;
+    float lr = 0.0f;
+    double w_rel = 0.0, w_abs = 0.0;
+    unsigned seed = 0;
     bool both_directions = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("study", args->study, "study file")->required();
   cmd->add_option("--method", args->method, "proposed | lstm-abs | lstm-rel | no-residual | vogt");
   cmd->add_option("--split", args->split, "split name");
-  cmd->add_option("--epochs", args->epochs, "maximum epochs");
-  cmd->add_option("--hidden", args->hidden, "LSTM hidden size");
-  cmd->add_option("--layers", args->layers, "LSTM layers");
-  cmd->add_option("--batch", args->batch, "clips per mini-batch");
-  cmd->add_option("--lr", args->lr, "Adam learning rate");
-  cmd->add_option("--w-rel", args->w_rel, "weight of the representation's own loss term");
-  cmd->add_option("--w-abs", args->w_abs, "weight of the absolute-position loss term");
-  cmd->add_option("--patience", args->patience, "early-stopping patience in epochs");
-  cmd->add_option("--seed", args->seed, "random seed");
-  cmd->add_option("--threads", args->threads, "threads");
+  // Each flag given replaces its hyper-parameter; one not given keeps the default (or --hyper's).
+  auto* epochs =
+      cmd->add_option("--epochs", args->epochs, "maximum epochs")->check(whole_number(1, 1000000));
+  auto* hidden =
+      cmd->add_option("--hidden", args->hidden, "LSTM hidden size")->check(whole_number(1, 4096));
+  auto* layers =
+      cmd->add_option("--layers", args->layers, "LSTM layers")->check(whole_number(1, 8));
+  auto* batch = cmd->add_option("--batch", args->batch, "clips per mini-batch")
+                    ->check(whole_number(1, 100000));
+  auto* lr =
+      cmd->add_option("--lr", args->lr, "Adam learning rate")->check(real_number(0.0, 1.0, true));
+  auto* w_rel =
+      cmd->add_option("--w-rel", args->w_rel, "weight of the representation's own loss term")
+          ->check(real_number(0.0, 1e6));
+  auto* w_abs = cmd->add_option("--w-abs", args->w_abs, "weight of the absolute-position loss term")
+                    ->check(real_number(0.0, 1e6));
+  auto* patience =
+      cmd->add_option("--patience", args->patience, "early-stopping patience in epochs")
+          ->check(whole_number(1, 1000000));
+  auto* seed = cmd->add_option("--seed", args->seed, "random seed")->check(seed_number(32));
+  auto* threads =
+      cmd->add_option("--threads", args->threads, "threads")->check(whole_number(1, 64));
   cmd->add_option("--hyper", args->hyper_json, "hyper-parameters as JSON (flags override)");
   cmd->add_flag("--both-directions", args->both_directions, "also learn A from B");
-  cmd->callback([args] {
+  cmd->callback([=] {
     const auto method = trainer::method_from_code(args->method);
     auto h = args->hyper_json.empty() ? trainer::default_hyperparameters(method)
                                       : trainer::HyperParameters::from_json(args->hyper_json);
-    if (args->epochs > 0) h.epochs = args->epochs;
-    if (args->hidden > 0) h.hidden = args->hidden;
-    if (args->layers > 0) h.layers = args->layers;
-    if (args->batch > 0) h.batch = args->batch;
-    if (args->patience > 0) h.patience = args->patience;
-    if (args->threads > 0) h.threads = args->threads;
-    if (args->lr > 0) h.learning_rate = args->lr;
-    if (args->w_rel >= 0) h.w_rel = args->w_rel;
-    if (args->w_abs >= 0) h.w_abs = args->w_abs;
-    if (args->seed >= 0) h.seed = static_cast<unsigned>(args->seed);
-    Study study = Study::open(args->study);
+    auto given = [](const CLI::Option* option) { return option->count() > 0; };
+    if (given(epochs)) h.epochs = args->epochs;
+    if (given(hidden)) h.hidden = args->hidden;
+    if (given(layers)) h.layers = args->layers;
+    if (given(batch)) h.batch = args->batch;
+    if (given(patience)) h.patience = args->patience;
+    if (given(threads)) h.threads = args->threads;
+    if (given(lr)) h.learning_rate = args->lr;
+    if (given(w_rel)) h.w_rel = args->w_rel;
+    if (given(w_abs)) h.w_abs = args->w_abs;
+    if (given(seed)) h.seed = args->seed;
+    // Before the study is opened: a refused combination (both weights 0) writes no run.
+    trainer::check_hyperparameters(h);
+    Study study = open_study(args->study);
     trainer::RunRequest request{args->split, method, h, {args->both_directions}};
     const bool terminal = isatty(STDERR_FILENO);
     g_cancel = false;
@@ -121,9 +137,9 @@ void register_train(CLI::App& root) {
   auto* eval = root.add_subcommand("eval", "Evaluate a run's model on its split's test takes");
   auto eargs = std::make_shared<std::pair<std::string, long long>>();
   eval->add_option("study", eargs->first, "study file")->required();
-  eval->add_option("--run", eargs->second, "run id")->required();
+  eval->add_option("--run", eargs->second, "run id")->required()->check(whole_number(1));
   eval->callback([eargs] {
-    Study study = Study::open(eargs->first);
+    Study study = open_study(eargs->first);
     const auto evaluations = trainer::evaluate_run(study, eargs->second);
     const auto run = study.run(eargs->second);
     std::printf("run %lld (%s, seed %u)\n", run.id, run.method.c_str(), run.seed);

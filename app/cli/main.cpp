@@ -1,5 +1,8 @@
-// pairlab: the command line. Errors become one line on stderr and exit code 1.
+// pairlab: the command line. Every error is one line on stderr, `pairlab: <what, where>`;
+// exit code 1 for input that was refused (nothing changed), 2 for a command line that does not
+// parse (unknown command or flag, a value out of its range), 0 otherwise (docs/cli.md).
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <iostream>
 
 #include "app/cli/command.h"
@@ -10,6 +13,70 @@ namespace {
 std::vector<CommandSetup>& registry() {
   static std::vector<CommandSetup> commands;
   return commands;
+}
+
+constexpr int kBadInput = 1;
+constexpr int kUsage = 2;
+
+// A message as one line: a newline or control character a user typed (a name, a file name)
+// cannot split the error or hide its end.
+std::string one_line(const std::string& text) {
+  std::string out;
+  for (unsigned char c : text) {
+    if (c == '\n' || c == '\r') {
+      if (!out.empty() && out.back() != ' ') out += ' ';
+    } else if (c < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
+// The sub-commands that parsed, deepest last ("participants add").
+std::vector<CLI::App*> parsed_chain(CLI::App& root) {
+  std::vector<CLI::App*> chain{&root};
+  for (;;) {
+    const auto subs = chain.back()->get_subcommands();
+    if (subs.empty()) break;
+    chain.push_back(subs.front());
+  }
+  return chain;
+}
+
+std::string command_names(const CLI::App& app) {
+  std::string names;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (sub->get_name().empty()) continue;
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+  }
+  return names;
+}
+
+std::string usage_message(CLI::App& root, const CLI::ParseError& e) {
+  const auto chain = parsed_chain(root);
+  std::string where;
+  for (std::size_t k = 1; k < chain.size(); ++k) where += (k > 1 ? " " : "") + chain[k]->get_name();
+  CLI::App& deepest = *chain.back();
+  const std::string help = "pairlab" + (where.empty() ? "" : " " + where) + " --help";
+  // CLI11 says "A subcommand is required" both when none was given and when the word given is
+  // not one: name the word and the commands there are.
+  if (dynamic_cast<const CLI::RequiredError*>(&e) && deepest.get_require_subcommand_min() > 0 &&
+      deepest.get_subcommands().empty()) {
+    const auto left = deepest.remaining();
+    const std::string in = where.empty() ? "" : " of '" + where + "'";
+    if (!left.empty()) {
+      return "unknown command '" + left.front() + "'" + in +
+             " (commands: " + command_names(deepest) + "; see " + help + ")";
+    }
+    return "a command" + in + " is needed (commands: " + command_names(deepest) + "; see " + help +
+           ")";
+  }
+  return (where.empty() ? "" : where + ": ") + e.what() + " (see " + help + ")";
 }
 
 }  // namespace
@@ -26,17 +93,29 @@ void setup_commands(CLI::App& root) {
 }  // namespace pairlab::cli
 
 int main(int argc, char** argv) {
+  using namespace pairlab::cli;
   CLI::App app{"PairLab: record, annotate and learn two-person cooperative motion"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "pairlab 0.1.0");
-  pairlab::cli::setup_commands(app);
+  app.footer(
+      "Errors are one line on stderr, 'pairlab: <what, where>'. Exit code 0: done; 1: the input "
+      "was refused and nothing was changed; 2: the command line is wrong (unknown command or "
+      "flag, a value out of its range).");
+  setup_commands(app);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "pairlab: " << one_line(usage_message(app, e)) << std::endl;
+    return kUsage;
   } catch (const std::exception& e) {
-    std::cerr << "pairlab: " << e.what() << "\n";
-    return 1;
+    std::cerr << "pairlab: " << one_line(e.what()) << std::endl;
+    return kBadInput;
   }
   return 0;
 }

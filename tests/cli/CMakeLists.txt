@@ -1,2 +1,2 @@
-pairlab_gtest(cli_test DIRS ${CMAKE_CURRENT_SOURCE_DIR} LIBS pairlab::dataset pairlab::capture)
+pairlab_gtest(cli_test DIRS ${CMAKE_CURRENT_SOURCE_DIR} LIBS pairlab::dataset pairlab::capture nlohmann_json::nlohmann_json)
 add_dependencies(cli_test pairlab)

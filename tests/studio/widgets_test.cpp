@@ -11,6 +11,7 @@
 #include "app/studio/participant_rules.h"
 #include "app/studio/skeleton_view.h"
 #include "app/studio/timeline.h"
+#include "dataset/names.h"
 #include "tests/studio/pixels.h"
 #include "tests/studio/study_fixture.h"
 
@@ -309,8 +310,15 @@ void WidgetsTest::participantRulesRefuseDuplicatesHeightsAndDates() {
   QVERIFY(participant_problems(p, existing).empty());
   p.code = "";
   QCOMPARE(participant_problems(p, existing).size(), std::size_t{1});
-  QVERIFY(is_iso_date("2024-02-29"));
-  QVERIFY(!is_iso_date("2023-02-29"));
+  QVERIFY(is_calendar_date("2024-02-29"));
+  QVERIFY(!is_calendar_date("2023-02-29"));
+  // The store's own alphabet: what the store would refuse, the dialog refuses first.
+  for (const char* unsafe : {"P\n07", "../P07", "=HYPERLINK(1)", "-P07", "P 07"}) {
+    p.code = unsafe;
+    QCOMPARE(participant_problems(p, existing).size(), std::size_t{1});
+    QVERIFY(
+        QString::fromStdString(participant_problems(p, existing)[0]).contains("participant code"));
+  }
 }
 
 void WidgetsTest::gridSummaryCountsCellsByStatusHandsAndHeight() {

@@ -1,0 +1,83 @@
+#include "dataset/names.h"
+
+#include <chrono>
+#include <cstdio>
+
+namespace pairlab {
+namespace {
+
+bool safe_char(unsigned char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-' || c == '.';
+}
+
+// The text as it can be shown on one line: what is not printable ASCII becomes \xNN.
+std::string shown(const std::string& text) {
+  std::string out;
+  for (std::size_t k = 0; k < text.size() && k < 40; ++k) {
+    const auto c = static_cast<unsigned char>(text[k]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  return text.size() > 40 ? out + "..." : out;
+}
+
+}  // namespace
+
+std::optional<std::string> name_problem(const std::string& text, const std::string& what,
+                                        std::size_t max_length) {
+  if (text.empty()) return what + " is empty";
+  if (text.size() > max_length) {
+    return what + " '" + shown(text) + "' is longer than " + std::to_string(max_length) +
+           " characters";
+  }
+  for (unsigned char c : text) {
+    if (!safe_char(c)) {
+      return what + " '" + shown(text) + "' may only use letters, digits, '_', '-' and '.' (not '" +
+             shown(std::string(1, static_cast<char>(c))) + "')";
+    }
+  }
+  if (text[0] == '.' || text[0] == '-') {
+    return what + " '" + shown(text) + "' must not start with '" + text[0] + "'";
+  }
+  return std::nullopt;
+}
+
+bool is_calendar_date(const std::string& text) {
+  if (text.size() != 10 || text[4] != '-' || text[7] != '-') return false;
+  for (std::size_t i : {0u, 1u, 2u, 3u, 5u, 6u, 8u, 9u}) {
+    if (text[i] < '0' || text[i] > '9') return false;
+  }
+  const int y = std::stoi(text.substr(0, 4));
+  const auto m = static_cast<unsigned>(std::stoi(text.substr(5, 2)));
+  const auto d = static_cast<unsigned>(std::stoi(text.substr(8, 2)));
+  return std::chrono::year_month_day(std::chrono::year(y), std::chrono::month(m),
+                                     std::chrono::day(d))
+      .ok();
+}
+
+std::vector<std::string> participant_problems(const Participant& p) {
+  std::vector<std::string> problems;
+  if (auto problem = name_problem(p.code, "participant code", kMaxParticipantCodeLength)) {
+    problems.push_back(*problem);
+  }
+  if (!(p.height_m > kMinBodyHeightM && p.height_m < kMaxBodyHeightM)) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "participant %s: height %g m is not a body height in metres (%.1f to %.1f)",
+                  shown(p.code).c_str(), p.height_m, kMinBodyHeightM, kMaxBodyHeightM);
+    problems.push_back(text);
+  }
+  if (!p.consent_date.empty() && !is_calendar_date(p.consent_date)) {
+    problems.push_back("participant " + shown(p.code) + ": consent date '" + shown(p.consent_date) +
+                       "' is not a calendar date yyyy-mm-dd");
+  }
+  return problems;
+}
+
+}  // namespace pairlab

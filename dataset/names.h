@@ -1,0 +1,35 @@
+// What a participant code or an annotator name may be. These are typed by people and then end up
+// in CSV cells, file names, logs and table cells, so they are restricted on input to a safe
+// alphabet (ASCII letters, digits, `_`, `-`, `.`), do not start with `.` or `-` (no hidden files,
+// no option look-alikes, no spreadsheet formula), and are bounded. The store refuses anything
+// else; the studio shows the same sentences before it tries.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dataset/types.h"
+
+namespace pairlab {
+
+inline constexpr std::size_t kMaxParticipantCodeLength = 32;
+inline constexpr std::size_t kMaxAnnotatorNameLength = 64;
+// Body heights the store accepts (metres); the studio asks for a narrower plausible range.
+inline constexpr double kMinBodyHeightM = 0.5;
+inline constexpr double kMaxBodyHeightM = 2.6;
+
+// Why `text` cannot be a name of this kind, as one sentence naming it (`what` is e.g.
+// "participant code"); nullopt when it can.
+std::optional<std::string> name_problem(const std::string& text, const std::string& what,
+                                        std::size_t max_length);
+
+// A real calendar date written yyyy-mm-dd (2026-02-30 and 2026-13-45 are not).
+bool is_calendar_date(const std::string& text);
+
+// Every reason this participant alone cannot be stored (code, height, consent date), one
+// sentence each; empty when it can. Uniqueness is the store's to check.
+std::vector<std::string> participant_problems(const Participant& participant);
+
+}  // namespace pairlab
