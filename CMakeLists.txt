@@ -17,6 +17,7 @@ option(PAIRLAB_BUILD_BENCH "Build the benchmarks" ON)
 # Project-wide so every translation unit agrees on Eigen's alignment (a per-target -mavx2
 # crashes: docs/decisions/2026-12-13-trainer-threading-and-build.md). Binaries then run only on
 # CPUs like the build machine's, so it is off by default.
+option(PAIRLAB_FUZZ "Build the libFuzzer targets in fuzz/ (clang; all code with ASan+UBSan)" OFF)
 option(PAIRLAB_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
 if(PAIRLAB_NATIVE)
   add_compile_options(-march=native)
@@ -27,6 +28,17 @@ find_program(PAIRLAB_CCACHE ccache)
 if(PAIRLAB_CCACHE)
   set(CMAKE_C_COMPILER_LAUNCHER ${PAIRLAB_CCACHE})
   set(CMAKE_CXX_COMPILER_LAUNCHER ${PAIRLAB_CCACHE})
+endif()
+
+# The fuzz build instruments every library for coverage and the sanitizers; fuzz/ adds the
+# libFuzzer driver (scripts/fuzz.sh configures it in build-fuzz/).
+if(PAIRLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PAIRLAB_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 include(cmake/Warnings.cmake)
@@ -66,6 +78,9 @@ add_subdirectory(annotate)
 add_subdirectory(trainer)
 add_subdirectory(app)
 add_subdirectory(tests)
+if(PAIRLAB_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(PAIRLAB_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

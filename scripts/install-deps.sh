@@ -12,6 +12,7 @@ packages=(
   libopencv-dev
   qt6-base-dev qt6-charts-dev libqt6charts6 libqt6opengl6-dev libgl-dev libxkbcommon-dev
   xvfb xauth
+  clang libclang-rt-14-dev
 )
 # The PyTorch reference (bench/reference and tools/) is optional: tests never need Python.
 if [[ "${PAIRLAB_WITH_TORCH:-0}" == "1" ]]; then

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Runs each libFuzzer target (fuzz/) for SECONDS (default 60), starting from the checked-in
+# seed corpora in fuzz/corpus/<target>/. New inputs go to build-fuzz/fuzz-work/<target>/ (not
+# into the repository); a crash is written to build-fuzz/fuzz-findings/ and makes the script
+# exit 1: turn it into a unit test (tests/<library>/) and add it to the seed corpus.
+#   scripts/fuzz.sh [SECONDS] [TARGET...]     targets: model frame-blob csv
+set -euo pipefail
+seconds=${1:-60}
+shift || true
+targets=("$@")
+((${#targets[@]})) || targets=(model frame-blob csv)
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${PAIRLAB_FUZZ_BUILD:-$root/build-fuzz}
+
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DPAIRLAB_FUZZ=ON \
+  -DPAIRLAB_BUILD_STUDIO=OFF -DPAIRLAB_BUILD_BENCH=OFF >/dev/null
+cmake --build "$build" -j2 --target pairlab_fuzz
+
+failed=()
+for target in "${targets[@]}"; do
+  work=$build/fuzz-work/$target
+  findings=$build/fuzz-findings
+  mkdir -p "$work" "$findings"
+  echo "fuzz: $target for ${seconds}s"
+  if ! PAIRLAB_FUZZ_TARGET=$target "$build/fuzz/pairlab_fuzz" -max_total_time="$seconds" \
+    -print_final_stats=1 -artifact_prefix="$findings/$target-" "$work" \
+    "$root/fuzz/corpus/$target"; then
+    failed+=("$target")
+  fi
+done
+if ((${#failed[@]})); then
+  echo "fuzz: findings in ${failed[*]} (see $findings)" >&2
+  exit 1
+fi
+echo "fuzz: ${targets[*]} ran clean for ${seconds}s each"
