@@ -138,7 +138,10 @@ Model deserialize_model(const std::vector<unsigned char>& in, const std::string&
   }
   Model m;
   std::vector<float> floats(float_count);
-  std::memcpy(floats.data(), in.data() + header + json_size, float_count * sizeof(float));
+  // memcpy from or to an empty vector's null data() is undefined (found by fuzz/).
+  if (float_count > 0) {
+    std::memcpy(floats.data(), in.data() + header + json_size, float_count * sizeof(float));
+  }
   try {
     const auto j = nlohmann::json::parse(in.begin() + header, in.begin() + header + json_size);
     if (!j.is_object()) throw fail("the description is not a JSON object");

@@ -153,6 +153,12 @@ TEST(ModelFile, NonFiniteNumbersAndZeroScalesAreRefused) {
                  "sizes do not add up");
 }
 
+// Found by fuzz/ (model target): no numbers at all reached an undefined memcpy.
+TEST(ModelFile, DescriptionWithoutAnyNumbersIsRefused) {
+  expect_refused(edit_model(trained(Method::Proposed), [](ModelParts& p) { p.numbers.clear(); }),
+                 "lab.plm: ");
+}
+
 TEST(ModelFile, HeaderSizesBeyondTheFileAreRefusedWithoutAllocating) {
   auto bytes = trained(Method::Proposed);
   const std::uint64_t huge = std::uint64_t{1} << 61;
