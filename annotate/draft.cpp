@@ -1,11 +1,24 @@
 #include "annotate/draft.h"
 
-#include "annotate/records.h"
-
 namespace pairlab::annotate {
+namespace {
+
+// The fields a draft edits; the rest (confidence, adjudication) are not the annotator's edit.
+bool same_edit(const Annotation& a, const Annotation& b) {
+  return a.contact_frame == b.contact_frame && a.hand_a == b.hand_a && a.hand_b == b.hand_b &&
+         a.trim_start == b.trim_start && a.trim_end == b.trim_end && a.flags == b.flags &&
+         a.accepted == b.accepted && a.note == b.note;
+}
+
+std::string version_name(int version) {
+  return version == 0 ? std::string("no saved version") : "version " + std::to_string(version);
+}
+
+}  // namespace
 
 AnnotationDraft::AnnotationDraft(Take take, Annotation base, std::string annotator)
     : take_(std::move(take)) {
+  if (base.annotator == annotator && base.take_id == take_.id) base_version_ = base.version;
   base.id = 0;
   base.version = 0;
   base.created_at.clear();
@@ -92,10 +105,60 @@ void AnnotationDraft::redo() {
   if (can_redo()) ++at_;
 }
 
-Id AnnotationDraft::save(Study& study) {
-  const Id id = save_annotation(study, annotation());
+std::optional<Id> AnnotationDraft::save(Study& study) {
+  const Annotation& mine = annotation();
+  validate_annotation(take_, mine);
+  std::optional<Id> id;
+  int saved_version = base_version_;
+  // One transaction: a version another process saves after the check waits for this one, so
+  // the check cannot go stale before the append.
+  study.transaction([&] {
+    const auto current = study.current_annotation(take_.id, mine.annotator);
+    const int now = current ? current->version : 0;
+    if (now != base_version_) {
+      throw DraftConflict("take " + take_.key + ": '" + mine.annotator + "' saved " +
+                              version_name(now) + (current ? " at " + current->created_at : "") +
+                              " after this draft started from " + version_name(base_version_),
+                          current);
+    }
+    if (!current || !same_edit(*current, mine)) {
+      id = save_annotation(study, mine);
+      saved_version = now + 1;
+    }
+    study.discard_draft(take_.id, mine.annotator);
+  });
+  base_version_ = saved_version;
   saved_at_ = at_;
   return id;
+}
+
+void AnnotationDraft::rebase(const Annotation& current) {
+  base_version_ = current.version;
+}
+
+KeptDraft AnnotationDraft::kept() const {
+  KeptDraft k;
+  k.annotation = annotation();
+  k.annotation.take_id = take_.id;
+  k.base_version = base_version_;
+  return k;
+}
+
+void AnnotationDraft::restore(const KeptDraft& kept) {
+  Annotation next = annotation();
+  const Annotation& a = kept.annotation;
+  next.contact_frame = a.contact_frame;
+  next.hand_a = a.hand_a;
+  next.hand_b = a.hand_b;
+  next.trim_start = a.trim_start;
+  next.trim_end = a.trim_end;
+  next.flags = a.flags;
+  next.accepted = a.accepted;
+  next.note = a.note;
+  change(next);
+  // A kept state equal to the saved version is nothing to restore; otherwise the edits still
+  // apply to the version they were made on (a newer one is a conflict at save).
+  if (dirty()) base_version_ = kept.base_version;
 }
 
 }  // namespace pairlab::annotate

@@ -42,6 +42,15 @@ struct StudyInfo {
   int schema_version = 0;  // read only
 };
 
+// An annotator's edits of one take that are not saved yet, kept in the study so they survive a
+// crash of the studio. Never a saved version: the annotation table stays the truth, and a draft
+// becomes one only through add_annotation. One per (take, annotator); kept again replaces it.
+struct KeptDraft {
+  Annotation annotation;  // take_id, annotator and the fields being edited
+  int base_version = 0;   // the annotator's saved version the edits started from; 0: none
+  std::string kept_at;    // when last kept, e.g. "2026-12-16T18:40:00.123Z" (set by the store)
+};
+
 struct TakeFilter {
   std::optional<Id> participant;  // either person
   std::optional<HandCombination> hands;
@@ -129,6 +138,14 @@ class Study {
   // counts: a later version without the mark withdraws that annotator's adjudication.
   std::optional<Annotation> adjudicated_annotation(Id take_id) const;
   std::vector<std::string> annotators() const;
+
+  // ---- unsaved annotation drafts (dataset/study_drafts.cpp)
+  // Replaces the draft of (take, annotator); refuses an unknown take or an empty annotator.
+  void keep_draft(const KeptDraft& draft);
+  // Removes the draft of (take, annotator) if there is one.
+  void discard_draft(Id take_id, const std::string& annotator);
+  // Drafts of existing takes (all annotators when none is given), by take id then annotator.
+  std::vector<KeptDraft> kept_drafts(const std::optional<std::string>& annotator = {}) const;
 
   // ---- cleaning recipes: append-only
   Id add_cleaning_step(const CleaningStep& step);

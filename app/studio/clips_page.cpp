@@ -2,14 +2,18 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDateTime>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPushButton>
+#include <QSettings>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <cmath>
 #include <set>
@@ -19,6 +23,7 @@
 #include "annotate/suggest.h"
 #include "app/studio/background_task.h"
 #include "app/studio/distance_plot.h"
+#include "app/studio/draft_keeper.h"
 #include "app/studio/list_detail_layout.h"
 #include "app/studio/skeleton_view.h"
 #include "app/studio/study_document.h"
@@ -34,6 +39,11 @@ struct ClipsPage::Row {
   bool disagreement = false;
 };
 
+struct ClipsPage::LoadedRows {
+  std::vector<Row> rows;
+  std::vector<KeptDraft> kept;
+};
+
 struct ClipsPage::LoadedTake {
   Id take_id = 0;
   std::vector<Frame> frames;
@@ -43,7 +53,8 @@ struct ClipsPage::LoadedTake {
 
 namespace {
 
-QString session_annotator_name;
+const QString kAnnotatorSetting = QStringLiteral("clips/annotator");
+const QString kUnsavedMark = QString::fromUtf8("\u25CF");  // ●
 
 constexpr int kTakeIdRole = Qt::UserRole + 1;
 
@@ -77,20 +88,43 @@ QPushButton* button(const QString& text, const QString& tip, QWidget* parent) {
   return b;
 }
 
+// What a version or draft says, for the boxes: "contact 64, hands L R, glitch, accepted".
+QString annotationText(const Annotation& a) {
+  QStringList parts;
+  parts << QObject::tr("contact %1").arg(frameText(a.contact_frame));
+  parts << QObject::tr("hands %1 %2")
+               .arg(a.hand_a ? QString(hand_code(*a.hand_a)) : QString("-"),
+                    a.hand_b ? QString(hand_code(*a.hand_b)) : QString("-"));
+  if (a.trim_start || a.trim_end)
+    parts << QObject::tr("trim %1:%2").arg(frameText(a.trim_start), frameText(a.trim_end));
+  if (a.flags) parts << QString::fromStdString(annotate::flags_text(a.flags));
+  parts << (!a.accepted   ? QObject::tr("undecided")
+            : *a.accepted ? QObject::tr("accepted")
+                          : QObject::tr("rejected"));
+  return parts.join(QStringLiteral(", "));
+}
+
+QString keyList(const QStringList& keys) {
+  constexpr int kShown = 6;
+  QString text = keys.mid(0, kShown).join(QStringLiteral(", "));
+  if (keys.size() > kShown) text += QObject::tr(" and %1 more").arg(keys.size() - kShown);
+  return text;
+}
+
 }  // namespace
 
-QString ClipsPage::sessionAnnotator() {
-  return session_annotator_name;
+QString ClipsPage::rememberedAnnotator() {
+  return QSettings().value(kAnnotatorSetting).toString();
 }
-void ClipsPage::setSessionAnnotator(const QString& name) {
-  session_annotator_name = name;
+void ClipsPage::setRememberedAnnotator(const QString& name) {
+  QSettings().setValue(kAnnotatorSetting, name);
 }
 
 ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   table_ = new QTableWidget(0, Count, this);
   table_->setHorizontalHeaderLabels({tr("take"), tr("persons"), tr("hands"), tr("height"),
                                      tr("suggested"), tr("annotated"), tr("status"), tr("flags"),
-                                     tr("disagree")});
+                                     tr("disagree"), tr("draft")});
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -115,6 +149,14 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   info_->setWordWrap(true);
   edit_state_ = new QLabel(this);
   edit_state_->setWordWrap(true);
+  keep_state_ = new QLabel(this);
+  keep_state_->setWordWrap(true);
+  keep_state_->hide();  // only while keeping fails
+  me_label_ = new QLabel(this);
+  auto* switch_annotator =
+      button(tr("Switch…"), tr("Annotate under another name (your drafts are asked about)"), this);
+  switch_annotator->setObjectName(QStringLiteral("switchAnnotator"));
+  connect(switch_annotator, &QPushButton::clicked, this, &ClipsPage::askAnnotatorName);
   view_ = new SkeletonView(this);
   timeline_ = new Timeline(this);
   plot_ = new DistancePlot(this);
@@ -224,7 +266,13 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   const ListDetailLayout columns = makeListDetailLayout(this);
   columns.list->addLayout(filters);
   columns.list->addWidget(table_, 1);
-  columns.list->addWidget(count_);
+  // Beside the count, not above the filters: the page must fit the window's smallest height.
+  auto* who = new QHBoxLayout;
+  who->addWidget(count_, 1);
+  who->addWidget(me_label_);
+  who->addWidget(switch_annotator);
+  columns.list->addLayout(who);
+  columns.list->addWidget(keep_state_);
   columns.detail->addWidget(info_);
   columns.detail->addWidget(view_, 3);
   columns.detail->addWidget(timeline_);
@@ -241,14 +289,10 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   connect(table_, &QTableWidget::currentCellChanged, this, &ClipsPage::onCurrentRowChanged);
   connect(timeline_, &Timeline::frameChanged, this, &ClipsPage::showFrame);
   connect(plot_, &DistancePlot::contactDragged, this, &ClipsPage::setContact);
-  connect(plot_, &DistancePlot::trimStartDragged, this, [this](int f) {
-    if (auto* d = editableDraft()) d->set_trim_start(f);
-    showDraft();
-  });
-  connect(plot_, &DistancePlot::trimEndDragged, this, [this](int f) {
-    if (auto* d = editableDraft()) d->set_trim_end(f);
-    showDraft();
-  });
+  connect(plot_, &DistancePlot::trimStartDragged, this,
+          [this](int f) { edit([f](annotate::AnnotationDraft& d) { d.set_trim_start(f); }); });
+  connect(plot_, &DistancePlot::trimEndDragged, this,
+          [this](int f) { edit([f](annotate::AnnotationDraft& d) { d.set_trim_end(f); }); });
   for (BackgroundTask* task : {row_loader_, loader_}) {
     connect(task, &BackgroundTask::failed, this,
             [this](const QString& message) { showError(this, tr("Takes not loaded"), message); });
@@ -259,13 +303,32 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   setDocument(nullptr);
 }
 
-ClipsPage::~ClipsPage() = default;
+ClipsPage::~ClipsPage() {
+  keeper_.reset();  // writes what is pending while the page is still whole
+}
 
 void ClipsPage::setDocument(StudyDocument* document) {
   if (document_) disconnect(document_, nullptr, this, nullptr);
+  // Drafts not saved nor discarded stay in the file (a window closed without asking, a test):
+  // the keeper writes what is pending before it goes, and they are offered on the next open.
+  keeper_.reset();
   document_ = document;
+  ++document_generation_;
+  me_ = rememberedAnnotator();
   rows_.clear();
   drafts_.clear();
+  kept_.clear();
+  offered_ = false;
+  keep_state_->hide();
+  if (document_) {
+    keeper_ = std::make_unique<DraftKeeper>(document_->path());
+    connect(keeper_.get(), &DraftKeeper::failed, this, [this](const QString& message) {
+      keep_state_->setText(tr("Unsaved edits are not kept in the study file: %1").arg(message));
+      keep_state_->show();
+    });
+    connect(keeper_.get(), &DraftKeeper::kept, keep_state_, &QLabel::hide);
+  }
+  updateAnnotatorLabel();
   wanted_take_ = attempted_take_ = shown_take_ = 0;
   frames_.clear();
   suggested_contact_.reset();
@@ -289,10 +352,12 @@ void ClipsPage::loadRows() {
   std::map<Id, QString> codes;
   for (const auto& p : document_->snapshot().participants)
     codes[p.id] = QString::fromStdString(p.code);
-  row_loader_->run<std::vector<Row>>(
+  row_loader_->run<LoadedRows>(
       [path, takes, codes](TaskContext&) {
         const Study study = Study::open(path);
-        std::vector<Row> rows;
+        LoadedRows loaded;
+        loaded.kept = study.kept_drafts();
+        std::vector<Row>& rows = loaded.rows;
         for (const Take& take : takes) {
           Row row;
           row.take = take;
@@ -307,17 +372,21 @@ void ClipsPage::loadRows() {
           row.disagreement = peopleDisagree(row.current);
           rows.push_back(std::move(row));
         }
-        return rows;
+        return loaded;
       },
-      [this](std::vector<Row> rows) {
-        rows_ = std::move(rows);
+      [this](LoadedRows loaded) {
+        rows_ = std::move(loaded.rows);
+        kept_ = std::move(loaded.kept);
         fillTable();
         emit rowsLoaded();
+        // After this callback has returned: the offer is a modal box.
+        const unsigned generation = document_generation_;
+        QTimer::singleShot(0, this, [this, generation] { offerKeptDrafts(generation); });
       });
 }
 
 std::optional<Annotation> ClipsPage::shownAnnotation(const Row& row) const {
-  const std::string me = sessionAnnotator().toStdString();
+  const std::string me = me_.toStdString();
   if (auto it = row.current.find(me); !me.empty() && it != row.current.end()) return it->second;
   if (row.adjudicated) return row.adjudicated;
   for (const auto& [name, a] : row.current) {
@@ -353,12 +422,14 @@ void ClipsPage::fillTable() {
           frameText(shown ? shown->contact_frame : std::nullopt),
           statusText(row),
           shown ? QString::fromStdString(annotate::flags_text(shown->flags)) : QString(),
-          row.disagreement ? tr("yes") : QString()};
+          row.disagreement ? tr("yes") : QString(),
+          hasUnsavedDraft(row.take.id) ? kUnsavedMark : QString()};
       for (int c = 0; c < Count; ++c) {
         auto* item = new QTableWidgetItem(cells[c]);
         item->setData(kTakeIdRole, QVariant::fromValue(row.take.id));
         table_->setItem(r, c, item);
       }
+      table_->item(r, Unsaved)->setToolTip(tr("● edits not saved yet"));
     }
   }
   // Participants and annotators of the filters follow the study.
@@ -497,19 +568,7 @@ void ClipsPage::startLoad() {
         timeline_->setFrameCount(static_cast<int>(frames_.size()), row->take.fps);
         plot_->setDistances(std::move(loaded.distance_m));
         plot_->setSuggestedContact(suggested_contact_);
-        if (!drafts_.count(shown_take_)) {
-          // Start from the annotator's own version, else the suggestion's frame and hands.
-          Annotation base;
-          const std::string me = sessionAnnotator().toStdString();
-          if (auto it = row->current.find(me); !me.empty() && it != row->current.end()) {
-            base = it->second;
-          } else if (auto s = row->current.find(kSuggestionAnnotator); s != row->current.end()) {
-            base.contact_frame = s->second.contact_frame;
-            base.hand_a = s->second.hand_a;
-            base.hand_b = s->second.hand_b;
-          }
-          drafts_.emplace(shown_take_, annotate::AnnotationDraft(row->take, base, me));
-        }
+        ensureShownDraft();
         info_->setText(tr("%1   %2   %3 frames")
                            .arg(QString::fromStdString(row->take.key), row->persons)
                            .arg(frames_.size()));
@@ -526,27 +585,123 @@ void ClipsPage::showFrame(int frame) {
 }
 
 const annotate::AnnotationDraft* ClipsPage::draft() const {
-  auto it = drafts_.find(shown_take_);
+  return draftOf(shown_take_);
+}
+
+const annotate::AnnotationDraft* ClipsPage::draftOf(Id take_id) const {
+  auto it = drafts_.find(take_id);
   return it == drafts_.end() ? nullptr : &it->second;
 }
 
+bool ClipsPage::hasUnsavedDraft(Id take_id) const {
+  const auto* d = draftOf(take_id);
+  return d && d->dirty();
+}
+
+std::vector<Id> ClipsPage::unsavedTakes() const {
+  std::vector<Id> out;
+  for (const auto& [take, d] : drafts_) {
+    if (d.dirty()) out.push_back(take);
+  }
+  return out;
+}
+
+int ClipsPage::unsavedDrafts() const {
+  return static_cast<int>(unsavedTakes().size());
+}
+
+QString ClipsPage::takeKey(Id take_id) const {
+  const Row* row = rowOf(take_id);
+  return row ? QString::fromStdString(row->take.key) : QString::number(take_id);
+}
+
+annotate::AnnotationDraft ClipsPage::freshDraft(const Row& row) const {
+  // The annotator's own saved version, else the suggestion's frame and hands (no version).
+  Annotation base;
+  const std::string me = me_.toStdString();
+  if (auto it = row.current.find(me); !me.empty() && it != row.current.end()) {
+    base = it->second;
+  } else if (auto s = row.current.find(kSuggestionAnnotator); s != row.current.end()) {
+    base.contact_frame = s->second.contact_frame;
+    base.hand_a = s->second.hand_a;
+    base.hand_b = s->second.hand_b;
+  }
+  return annotate::AnnotationDraft(row.take, base, me);
+}
+
+void ClipsPage::ensureShownDraft() {
+  if (shown_take_ == 0 || drafts_.count(shown_take_)) return;
+  if (const Row* row = rowOf(shown_take_)) drafts_.emplace(shown_take_, freshDraft(*row));
+}
+
 annotate::AnnotationDraft* ClipsPage::editableDraft() {
-  auto it = drafts_.find(shown_take_);
-  if (it == drafts_.end()) return nullptr;
-  if (sessionAnnotator().isEmpty()) {
+  if (!drafts_.count(shown_take_)) return nullptr;
+  if (me_.isEmpty()) {
     bool ok = false;
     const QString name = QInputDialog::getText(this, tr("Annotator"), tr("Your name:"),
                                                QLineEdit::Normal, QString(), &ok)
                              .trimmed();
     if (!ok || name.isEmpty()) return nullptr;
-    setSessionAnnotator(name);
+    // Nothing can be unsaved without a name, so this asks nothing: every draft starts again
+    // from this annotator's saved version, and the edit applies to that.
+    if (!switchAnnotator(name)) return nullptr;
   }
-  const std::string me = sessionAnnotator().toStdString();
-  if (it->second.annotation().annotator != me) {
-    // The name was given just now: the draft becomes this annotator's (edits carry over).
-    it->second = annotate::AnnotationDraft(it->second.take(), it->second.annotation(), me);
+  auto it = drafts_.find(shown_take_);
+  return it == drafts_.end() ? nullptr : &it->second;
+}
+
+void ClipsPage::edit(const std::function<void(annotate::AnnotationDraft&)>& change) {
+  if (auto* d = editableDraft()) {
+    change(*d);
+    draftChanged(shown_take_);
   }
-  return &it->second;
+  showDraft();
+}
+
+void ClipsPage::draftChanged(Id take_id) {
+  const auto* d = draftOf(take_id);
+  if (d && keeper_ && !me_.isEmpty()) {
+    keeper_->keep(take_id, me_.toStdString(),
+                  d->dirty() ? std::optional<KeptDraft>(d->kept()) : std::nullopt);
+  }
+  updateMarker(take_id);
+}
+
+void ClipsPage::updateMarker(Id take_id) {
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    QTableWidgetItem* item = table_->item(r, Unsaved);
+    if (item && item->data(kTakeIdRole).toLongLong() == take_id)
+      item->setText(hasUnsavedDraft(take_id) ? kUnsavedMark : QString());
+  }
+}
+
+void ClipsPage::updateAnnotatorLabel() {
+  me_label_->setText(me_.isEmpty() ? tr("Annotator: (asked at the first edit)")
+                                   : tr("Annotator: %1").arg(me_));
+}
+
+void ClipsPage::askAnnotatorName() {
+  bool ok = false;
+  const QString name =
+      QInputDialog::getText(this, tr("Annotator"), tr("Your name:"), QLineEdit::Normal, me_, &ok)
+          .trimmed();
+  if (ok && !name.isEmpty()) switchAnnotator(name);
+}
+
+bool ClipsPage::switchAnnotator(const QString& name) {
+  if (name == me_) return true;
+  if (!maybeSave()) return false;
+  me_ = name;
+  setRememberedAnnotator(name);
+  updateAnnotatorLabel();
+  drafts_.clear();
+  offered_ = false;
+  ensureShownDraft();
+  fillTable();
+  showDraft();
+  // Reads this annotator's kept drafts again and offers them.
+  loadRows();
+  return true;
 }
 
 void ClipsPage::showDraft() {
@@ -596,8 +751,7 @@ void ClipsPage::showDraft() {
 }
 
 void ClipsPage::setContact(int frame) {
-  if (auto* d = editableDraft()) d->set_contact(frame);
-  showDraft();
+  edit([frame](annotate::AnnotationDraft& d) { d.set_contact(frame); });
 }
 
 void ClipsPage::setContactHere() {
@@ -609,70 +763,259 @@ void ClipsPage::jumpToSuggestedContact() {
 }
 
 void ClipsPage::setHandA(Hand hand) {
-  if (auto* d = editableDraft()) d->set_hand_a(hand);
-  showDraft();
+  edit([hand](annotate::AnnotationDraft& d) { d.set_hand_a(hand); });
 }
 
 void ClipsPage::setHandB(Hand hand) {
-  if (auto* d = editableDraft()) d->set_hand_b(hand);
-  showDraft();
+  edit([hand](annotate::AnnotationDraft& d) { d.set_hand_b(hand); });
 }
 
 void ClipsPage::toggleFlag(QualityFlag flag) {
-  if (auto* d = editableDraft()) d->toggle_flag(flag);
-  showDraft();
+  edit([flag](annotate::AnnotationDraft& d) { d.toggle_flag(flag); });
 }
 
 void ClipsPage::setTrimStartHere() {
-  if (auto* d = editableDraft()) d->set_trim_start(timeline_->frame());
-  showDraft();
+  const int f = timeline_->frame();
+  edit([f](annotate::AnnotationDraft& d) { d.set_trim_start(f); });
 }
 
 void ClipsPage::setTrimEndHere() {
-  if (auto* d = editableDraft()) d->set_trim_end(timeline_->frame());
-  showDraft();
+  const int f = timeline_->frame();
+  edit([f](annotate::AnnotationDraft& d) { d.set_trim_end(f); });
 }
 
 void ClipsPage::setAccepted(std::optional<bool> accepted) {
-  if (auto* d = editableDraft()) d->set_accepted(accepted);
-  showDraft();
+  edit([accepted](annotate::AnnotationDraft& d) { d.set_accepted(accepted); });
 }
 
 void ClipsPage::undo() {
-  if (auto it = drafts_.find(shown_take_); it != drafts_.end()) it->second.undo();
+  if (auto it = drafts_.find(shown_take_); it != drafts_.end()) {
+    it->second.undo();
+    draftChanged(shown_take_);
+  }
   showDraft();
 }
 
 void ClipsPage::redo() {
-  if (auto it = drafts_.find(shown_take_); it != drafts_.end()) it->second.redo();
+  if (auto it = drafts_.find(shown_take_); it != drafts_.end()) {
+    it->second.redo();
+    draftChanged(shown_take_);
+  }
   showDraft();
 }
 
 bool ClipsPage::save() {
-  auto* d = editableDraft();
-  if (!d || !document_) return false;
+  // Without a name this asks it; the draft then starts from that annotator's version.
+  if (!editableDraft()) return false;
+  return saveTake(shown_take_);
+}
+
+bool ClipsPage::saveTake(Id take_id) {
+  auto it = drafts_.find(take_id);
+  if (it == drafts_.end() || !document_ || me_.isEmpty()) return false;
+  annotate::AnnotationDraft& d = it->second;
+  if (!d.dirty()) {
+    // Saving an unchanged draft would only repeat (or, from the suggestion, invent) a version.
+    if (take_id == shown_take_) edit_state_->setText(edit_state_->text() + tr("  (no changes)"));
+    return true;
+  }
+  // The save discards the kept draft in its own transaction; a keep still on its way must
+  // neither outrun it nor bring the draft back after it.
+  keeper_->settle();
+  keeper_->forget(take_id, me_.toStdString());
   try {
-    d->save(document_->study());
+    d.save(document_->study());
+  } catch (const annotate::DraftConflict& conflict) {
+    return resolveConflict(take_id, conflict);
   } catch (const std::exception& e) {
+    draftChanged(take_id);
     showError(this, tr("Annotation not saved"), QString::fromUtf8(e.what()));
     return false;
   }
+  reloadRow(take_id);
+  fillTable();
+  showDraft();
+  emit saved(take_id);
+  return true;
+}
+
+bool ClipsPage::resolveConflict(Id take_id, const annotate::DraftConflict& conflict) {
+  annotate::AnnotationDraft& d = drafts_.at(take_id);
+  QMessageBox box(QMessageBox::Warning, tr("Saved elsewhere meanwhile"),
+                  QString::fromUtf8(conflict.what()), QMessageBox::NoButton, this);
+  box.setObjectName(QStringLiteral("draftConflictBox"));
+  QString details = tr("Yours (not saved): %1").arg(annotationText(d.annotation()));
+  if (conflict.current()) {
+    details = tr("Saved: %1\n%2").arg(annotationText(*conflict.current()), details);
+    box.addButton(QMessageBox::Save)->setText(tr("Save mine after it"));
+    box.addButton(QMessageBox::Discard)->setText(tr("Use the saved one"));
+  }
+  box.setInformativeText(details);
+  box.addButton(QMessageBox::Cancel);
+  box.setDefaultButton(QMessageBox::Cancel);
+  const int answer = box.exec();
+  if (answer == QMessageBox::Save && conflict.current()) {
+    // The user has seen the other version; theirs stays in the history before this one.
+    d.rebase(*conflict.current());
+    return saveTake(take_id);
+  }
+  if (answer == QMessageBox::Discard && conflict.current()) {
+    keeper_->settle();
+    keeper_->forget(take_id, me_.toStdString());
+    try {
+      document_->study().discard_draft(take_id, me_.toStdString());
+    } catch (const std::exception& e) {
+      showError(this, tr("Draft not discarded"), QString::fromUtf8(e.what()));
+      return false;
+    }
+    reloadRow(take_id);
+    drafts_.erase(take_id);
+    if (const Row* row = rowOf(take_id)) drafts_.emplace(take_id, freshDraft(*row));
+    fillTable();
+    showDraft();
+    return true;
+  }
+  // Cancel: the draft stays as it was, and kept.
+  draftChanged(take_id);
+  return false;
+}
+
+void ClipsPage::reloadRow(Id take_id) {
   // The row shows the stored state: read back this take's versions (one small query).
   for (Row& row : rows_) {
-    if (row.take.id != shown_take_) continue;
+    if (row.take.id != take_id) continue;
+    std::vector<Annotation> history;
+    try {
+      history = document_->study().annotation_history(row.take.id);
+    } catch (const std::exception& e) {
+      showError(this, tr("Annotations not read"), QString::fromUtf8(e.what()));
+      return;
+    }
     row.current.clear();
     row.adjudicated.reset();
-    for (Annotation& a : document_->study().annotation_history(row.take.id)) {
+    for (Annotation& a : history) {
       if (a.adjudicated) row.adjudicated = a;
       row.current[a.annotator] = std::move(a);
     }
     row.disagreement = peopleDisagree(row.current);
   }
-  const Id take = shown_take_;
+}
+
+bool ClipsPage::saveAll() {
+  for (Id take : unsavedTakes()) {
+    if (!saveTake(take)) return false;
+  }
+  return true;
+}
+
+void ClipsPage::discardAll() {
+  const std::vector<Id> takes = unsavedTakes();
+  const std::string me = me_.toStdString();
+  if (keeper_) keeper_->settle();
+  for (Id take : takes) {
+    if (keeper_) keeper_->forget(take, me);
+  }
+  if (document_ && !takes.empty()) {
+    try {
+      document_->study().transaction([&] {
+        for (Id take : takes) document_->study().discard_draft(take, me);
+      });
+    } catch (const std::exception& e) {
+      showError(this, tr("Drafts not discarded"), QString::fromUtf8(e.what()));
+    }
+  }
+  for (Id take : takes) drafts_.erase(take);
+  ensureShownDraft();
   fillTable();
   showDraft();
-  emit saved(take);
-  return true;
+}
+
+bool ClipsPage::maybeSave() {
+  const std::vector<Id> takes = unsavedTakes();
+  if (takes.empty()) return true;
+  QStringList keys;
+  for (Id take : takes) keys << takeKey(take);
+  QMessageBox box(QMessageBox::Question, tr("Unsaved annotations"),
+                  tr("Edits by %1 not saved yet in %2 %3: %4")
+                      .arg(me_)
+                      .arg(takes.size())
+                      .arg(takes.size() == 1 ? tr("take") : tr("takes"), keyList(keys)),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  box.setObjectName(QStringLiteral("unsavedDraftsBox"));
+  box.setInformativeText(tr("Save them as new versions, or discard the edits?"));
+  box.setDefaultButton(QMessageBox::Save);
+  switch (box.exec()) {
+    case QMessageBox::Save:
+      return saveAll();
+    case QMessageBox::Discard:
+      discardAll();
+      return true;
+    default:
+      return false;
+  }
+}
+
+void ClipsPage::offerKeptDrafts(unsigned generation) {
+  if (generation != document_generation_ || !document_ || me_.isEmpty() || offered_) return;
+  offered_ = true;  // before the box: rows may load again while it is open
+  const std::string me = me_.toStdString();
+  std::vector<KeptDraft> mine;
+  for (const KeptDraft& k : kept_) {
+    const Id take = k.annotation.take_id;
+    if (k.annotation.annotator == me && rowOf(take) && !hasUnsavedDraft(take)) mine.push_back(k);
+  }
+  if (mine.empty()) return;
+  QString latest;
+  QStringList keys;
+  for (const KeptDraft& k : mine) {
+    latest = std::max(latest, QString::fromStdString(k.kept_at));
+    keys << takeKey(k.annotation.take_id);
+  }
+  const QDateTime when = QDateTime::fromString(latest, Qt::ISODateWithMs);
+  QMessageBox box(
+      QMessageBox::Question, tr("Unsaved annotations"),
+      tr("Restore %1 unsaved %2 of %3 from %4?")
+          .arg(mine.size())
+          .arg(mine.size() == 1 ? tr("draft") : tr("drafts"), me_,
+               when.isValid() ? when.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm"))
+                              : latest),
+      QMessageBox::NoButton, this);
+  box.setObjectName(QStringLiteral("restoreDraftsBox"));
+  box.setInformativeText(
+      tr("The studio stopped before they were saved or discarded. Takes: %1").arg(keyList(keys)));
+  QPushButton* restore = box.addButton(QMessageBox::Yes);
+  restore->setText(tr("Restore"));
+  box.addButton(QMessageBox::Discard);
+  box.setDefaultButton(restore);
+  box.setEscapeButton(restore);  // closing the box must not throw work away
+  const int answer = box.exec();
+  if (generation != document_generation_ || !document_) return;
+  if (answer == QMessageBox::Discard) {
+    keeper_->settle();
+    try {
+      document_->study().transaction([&] {
+        for (const KeptDraft& k : mine) {
+          keeper_->forget(k.annotation.take_id, me);
+          document_->study().discard_draft(k.annotation.take_id, me);
+        }
+      });
+    } catch (const std::exception& e) {
+      showError(this, tr("Drafts not discarded"), QString::fromUtf8(e.what()));
+    }
+    return;
+  }
+  for (const KeptDraft& k : mine) {
+    const Id take = k.annotation.take_id;
+    const Row* row = rowOf(take);
+    if (!row || hasUnsavedDraft(take)) continue;  // edited while the box was open
+    drafts_.erase(take);
+    auto draft = freshDraft(*row);
+    draft.restore(k);
+    drafts_.emplace(take, std::move(draft));
+    draftChanged(take);  // one equal to the saved version is removed from the file
+  }
+  fillTable();
+  showDraft();
 }
 
 void ClipsPage::keyPressEvent(QKeyEvent* event) {

@@ -3,7 +3,7 @@
 // frame; for the selected take the skeleton viewer, the timeline and the hand-to-hand distance
 // plot with the contact marker and trim handles to drag; buttons and keys for hands, flags,
 // trim and accept/reject; undo and redo of every edit before it is saved; the annotator's name
-// asked once per session.
+// asked at the first edit ever, remembered (QSettings) and switchable.
 //
 // Keys: Left/Right one frame, Shift+Left/Right ten, Space play (the timeline's keys);
 // J jump to the suggested contact; C contact here; 1 2 3 hand of A L R B; 7 8 9 hand of B
@@ -11,11 +11,17 @@
 // other; A accept, X reject; Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo, Ctrl+S save.
 //
 // Edits live in an annotate::AnnotationDraft per take until saved, so moving to another take
-// and back keeps them (and their undo). Saving appends one version through the library's
-// validation; nothing else is written. Rows and frames load on workers.
+// and back keeps them (and their undo). A draft starts from the annotator's current saved
+// version (else the suggestion). Saving appends one version through the library's validation,
+// and only when something changed; a version the same annotator saved elsewhere meanwhile is
+// shown as a conflict, never silently superseded. Takes with unsaved edits are marked "●".
+// Unsaved drafts are kept in the study file as the annotator works (DraftKeeper), offered back
+// when the study opens again after a crash, and Close, Open and Quit ask to save or discard
+// them (maybeSave). Rows and frames load on workers.
 #pragma once
 
 #include <QString>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -34,6 +40,7 @@ class QTableWidget;
 namespace pairlab::studio {
 
 class BackgroundTask;
+class DraftKeeper;
 class DistancePlot;
 class SkeletonView;
 class Timeline;
@@ -41,15 +48,35 @@ class Timeline;
 class ClipsPage : public Page {
   Q_OBJECT
  public:
-  enum Column { Key, Persons, Hands, Height, Suggested, Annotated, Status, Flags, Disagree, Count };
+  enum Column {
+    Key,
+    Persons,
+    Hands,
+    Height,
+    Suggested,
+    Annotated,
+    Status,
+    Flags,
+    Disagree,
+    Unsaved,  // "●" while the take has edits not saved as a version
+    Count
+  };
 
   explicit ClipsPage(QWidget* parent = nullptr);
   ~ClipsPage() override;
   void setDocument(StudyDocument* document) override;
+  // Save / Discard / Cancel for the unsaved drafts, if any (a modal box "unsavedDraftsBox").
+  bool maybeSave() override;
 
-  // The annotator of this session; asked with a dialog at the first edit when empty.
-  static QString sessionAnnotator();
-  static void setSessionAnnotator(const QString& name);
+  // The annotator name remembered across restarts (QSettings "clips/annotator"); a page takes
+  // it when a study opens. Empty: asked with a dialog at the first edit.
+  static QString rememberedAnnotator();
+  static void setRememberedAnnotator(const QString& name);
+  QString annotator() const { return me_; }
+  // Asks to save or discard the current annotator's unsaved drafts first (false on Cancel),
+  // then every take's draft starts again from the new annotator's saved version and that
+  // annotator's kept drafts are offered back. The name is remembered.
+  bool switchAnnotator(const QString& name);
 
   QTableWidget* table() const { return table_; }
   QComboBox* participantFilter() const { return participant_; }
@@ -69,6 +96,11 @@ class ClipsPage : public Page {
   bool loading() const;
   // The draft of the shown take (nullptr when none).
   const annotate::AnnotationDraft* draft() const;
+  const annotate::AnnotationDraft* draftOf(Id take_id) const;
+  bool hasUnsavedDraft(Id take_id) const;
+  int unsavedDrafts() const;
+  // The keeper of this study's drafts (tests wait for it to be idle); nullptr without a study.
+  const DraftKeeper* keeper() const { return keeper_.get(); }
   std::optional<int> suggestedContact() const { return suggested_contact_; }
 
   // The edits behind the buttons and keys. Each asks for the annotator's name first if needed.
@@ -83,7 +115,8 @@ class ClipsPage : public Page {
   void setAccepted(std::optional<bool> accepted);
   void undo();
   void redo();
-  // Writes the shown take's draft as a new version; false (with an error dialog) when refused.
+  // Writes the shown take's draft as a new version if it changed; false (with an error dialog,
+  // or after Cancel on the conflict box "draftConflictBox") when nothing was saved.
   bool save();
 
  signals:
@@ -96,6 +129,7 @@ class ClipsPage : public Page {
 
  private:
   struct Row;
+  struct LoadedRows;
   struct LoadedTake;
   void loadRows();
   void fillTable();
@@ -105,13 +139,33 @@ class ClipsPage : public Page {
   void showFrame(int frame);
   void showDraft();
   annotate::AnnotationDraft* editableDraft();
+  annotate::AnnotationDraft freshDraft(const Row& row) const;
+  void ensureShownDraft();
+  void edit(const std::function<void(annotate::AnnotationDraft&)>& change);
+  void draftChanged(Id take_id);
+  void updateMarker(Id take_id);
+  void updateAnnotatorLabel();
+  void askAnnotatorName();
+  bool saveTake(Id take_id);
+  bool resolveConflict(Id take_id, const annotate::DraftConflict& conflict);
+  bool saveAll();
+  void discardAll();
+  void reloadRow(Id take_id);
+  void offerKeptDrafts(unsigned generation);
+  QString takeKey(Id take_id) const;
+  std::vector<Id> unsavedTakes() const;
   const Row* rowOf(Id take_id) const;
   QString statusText(const Row& row) const;
   std::optional<Annotation> shownAnnotation(const Row& row) const;
 
   StudyDocument* document_ = nullptr;
+  unsigned document_generation_ = 0;  // bumped by setDocument: late callbacks check it
+  QString me_;                        // the annotator of the drafts
   std::vector<Row> rows_;
-  std::map<Id, annotate::AnnotationDraft> drafts_;
+  std::map<Id, annotate::AnnotationDraft> drafts_;  // of me_
+  std::unique_ptr<DraftKeeper> keeper_;
+  std::vector<KeptDraft> kept_;  // in the file when the rows were read, every annotator's
+  bool offered_ = false;         // kept drafts of me_ offered back for this study
   QTableWidget* table_;
   QComboBox* participant_;
   QComboBox* hands_;
@@ -123,6 +177,8 @@ class ClipsPage : public Page {
   QLabel* count_;
   QLabel* info_;
   QLabel* edit_state_;
+  QLabel* keep_state_;
+  QLabel* me_label_;
   SkeletonView* view_;
   Timeline* timeline_;
   DistancePlot* plot_;

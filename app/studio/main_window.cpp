@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCloseEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -106,7 +107,7 @@ void MainWindow::buildMenus() {
   recent_menu_ = file->addMenu(tr("Open &recent"));
   connect(recent_menu_, &QMenu::aboutToShow, this, &MainWindow::updateRecentMenu);
   updateRecentMenu();
-  file->addAction(tr("&Close study"), QKeySequence::Close, this, &MainWindow::closeStudy);
+  file->addAction(tr("&Close study"), QKeySequence::Close, this, [this] { closeStudy(); });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 }
@@ -143,6 +144,7 @@ void MainWindow::startOpening(const QString& path, bool create) {
     showError(this, tr("Study not opened"), tr("Another study is still being opened."));
     return;
   }
+  if (!pagesMaySave()) return;
   status_->setText((create ? tr("Creating %1…") : tr("Opening %1…")).arg(path));
   const std::filesystem::path file = path.toStdString();
   opener_->run<std::shared_ptr<Opened>>(
@@ -182,10 +184,28 @@ void MainWindow::adopt(std::unique_ptr<StudyDocument> document) {
                              : tr("No study open."));
 }
 
-void MainWindow::closeStudy() {
-  if (!document_) return;
+bool MainWindow::closeStudy() {
+  if (!document_) return true;
+  if (!pagesMaySave()) return false;
   adopt(nullptr);
   emit studyClosed();
+  return true;
+}
+
+bool MainWindow::pagesMaySave() {
+  if (!document_) return true;
+  for (auto& [id, page] : pages_) {
+    if (!page->maybeSave()) return false;
+  }
+  return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!pagesMaySave()) {
+    event->ignore();
+    return;
+  }
+  QMainWindow::closeEvent(event);
 }
 
 Page* MainWindow::page(const QString& id) const {

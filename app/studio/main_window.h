@@ -27,11 +27,13 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // Opens a study file on a worker; studyOpened or an error dialog follows.
+  // Opens a study file on a worker; studyOpened or an error dialog follows. Like New and
+  // Close, it first lets the pages ask to save unsaved work; a Cancel there stops it.
   void openStudy(const QString& path);
   // Creates a new study file (refused if it exists), then opens it.
   void newStudy(const QString& path);
-  void closeStudy();
+  // False when the user cancelled (the study stays open).
+  bool closeStudy();
 
   StudyDocument* document() const { return document_.get(); }
   bool busy() const;
@@ -50,7 +52,13 @@ class MainWindow : public QMainWindow {
   void studyClosed();
   void studyFailed(const QString& path, const QString& message);
 
+ protected:
+  // Quit and the window's close button ask like Close study; Cancel keeps the window.
+  void closeEvent(QCloseEvent* event) override;
+
  private:
+  // Every page's maybeSave(); false as soon as one is cancelled.
+  bool pagesMaySave();
   void buildMenus();
   void updateRecentMenu();
   void adopt(std::unique_ptr<StudyDocument> document);

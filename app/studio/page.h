@@ -17,6 +17,10 @@ class Page : public QWidget {
   // The study just opened, or nullptr when it closed. The document stays valid until the next
   // call; pages connect to its change signals here and drop every pointer into it on nullptr.
   virtual void setDocument(StudyDocument* document) = 0;
+  // The study is about to close (Close study, opening another, Quit): the page asks the user
+  // to save or discard work not yet in the file. False when the user cancelled; the window
+  // then keeps the study open.
+  virtual bool maybeSave() { return true; }
 };
 
 // Shows a library error as a dialog; the one place pages turn exceptions into messages.

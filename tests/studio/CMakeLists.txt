@@ -6,4 +6,5 @@ add_executable(studio_test ${studio_test_sources})
 target_link_libraries(studio_test PRIVATE pairlab::studio Qt6::Test)
 pairlab_warnings(studio_test)
 add_test(NAME studio_test COMMAND studio_test)
-set_tests_properties(studio_test PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+set_tests_properties(studio_test PROPERTIES ENVIRONMENT
+                     "QT_QPA_PLATFORM=offscreen;PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300)

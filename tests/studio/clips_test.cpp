@@ -40,7 +40,7 @@ void dragPlot(DistancePlot* plot, int from_frame, int to_frame) {
 void ClipsTest::init() {
   fixture_ = std::make_unique<FixtureStudy>();
   build_fixture(*fixture_);
-  ClipsPage::setSessionAnnotator(QStringLiteral("tester"));
+  ClipsPage::setRememberedAnnotator(QStringLiteral("tester"));
   window_ = std::make_unique<MainWindow>();
   window_->resize(1300, 860);
   window_->show();

@@ -1,10 +1,12 @@
 // studio_test: every QTest class of the studio in one program, on the offscreen platform.
 #include <QApplication>
+#include <QFileInfo>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include "tests/studio/clips_test.h"
+#include "tests/studio/drafts_test.h"
 #include "tests/studio/session_test.h"
 #include "tests/studio/train_test.h"
 #include "tests/studio/widgets_test.h"
@@ -21,6 +23,15 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName(QStringLiteral("PairLabTest"));
   QApplication::setApplicationName(QStringLiteral("studio_test"));
 
+  // The studio process DraftsTest kills: `studio_test --crash-child STUDY TAKE`. Its settings
+  // go beside the study, which the test removes (a killed process cleans up nothing).
+  if (argc == 4 && QString::fromLocal8Bit(argv[1]) == QStringLiteral("--crash-child")) {
+    const QString study = QString::fromLocal8Bit(argv[2]);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
+                       QFileInfo(study).absolutePath() + QStringLiteral("/child-settings"));
+    return pairlab::studio::testing::runCrashChild(study, QString(argv[3]).toLongLong());
+  }
+
   int failures = 0;
   {
     pairlab::studio::testing::WidgetsTest test;
@@ -32,6 +43,10 @@ int main(int argc, char** argv) {
   }
   {
     pairlab::studio::testing::ClipsTest test;
+    failures += QTest::qExec(&test, argc, argv);
+  }
+  {
+    pairlab::studio::testing::DraftsTest test;
     failures += QTest::qExec(&test, argc, argv);
   }
   {
