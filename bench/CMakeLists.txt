@@ -4,6 +4,11 @@ foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE pairlab::dataset pairlab::capture pairlab::annotate
-                        pairlab::trainer benchmark::benchmark)
+                        pairlab::trainer pairlab::live cppzmq benchmark::benchmark)
   pairlab_warnings(${name})
 endforeach()
+
+# A subscriber of `pairlab live` for robots and engines to start from (docs/live.md).
+add_executable(live_subscriber live_subscriber.cpp)
+target_link_libraries(live_subscriber PRIVATE pairlab::live cppzmq)
+pairlab_warnings(live_subscriber)

@@ -23,6 +23,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "capture/frame_sink.h"
 #include "dataset/pose.h"
 #include "dataset/types.h"
 
@@ -52,17 +53,20 @@ struct RecorderOptions {
   std::function<void(const RecorderStats&)> on_commit;
 };
 
-class Recorder {
+// A frame sink too: attached to a LiveCapture it records the frames as pair assignment found
+// them.
+class Recorder : public FrameSink {
  public:
   // Opens `study_path`, begins `take` as `recording` and starts the writer. Throws StudyError
   // (from the store) when the take cannot be begun; nothing is started then.
   Recorder(const std::filesystem::path& study_path, const Take& take, RecorderOptions options = {});
-  ~Recorder();
+  ~Recorder() override;
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
   // Any thread; never blocks on the disk. Frames after finish()/interrupt() are dropped.
   void push(const Frame& frame);
+  void offer(const CapturedFrame& frame) override { push(frame.paired.frame); }
 
   // Commits what is queued, marks the take `complete`, returns the final status. When writing
   // failed, the take is `interrupted` and RecorderError says why.

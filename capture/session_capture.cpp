@@ -3,7 +3,7 @@
 namespace pairlab::capture {
 
 LiveCapture::LiveCapture(TrackerFactory factory, LiveCaptureOptions options)
-    : factory_(std::move(factory)), options_(std::move(options)) {
+    : factory_(std::move(factory)), options_(std::move(options)), sinks_(options_.sinks) {
   thread_ = OpenniThreads::run([this] { run(); });
 }
 
@@ -48,6 +48,16 @@ std::shared_ptr<Recorder> LiveCapture::detach() {
   return std::move(recorder_);
 }
 
+void LiveCapture::add_sink(std::shared_ptr<FrameSink> sink) {
+  std::lock_guard lock(mutex_);
+  sinks_.push_back(std::move(sink));
+}
+
+void LiveCapture::remove_sink(const FrameSink* sink) {
+  std::lock_guard lock(mutex_);
+  std::erase_if(sinks_, [&](const auto& s) { return s.get() == sink; });
+}
+
 void LiveCapture::perform(const std::string& cell_query) {
   std::lock_guard lock(mutex_);
   perform_query_ = cell_query;
@@ -78,15 +88,22 @@ void LiveCapture::run_perform() {
 void LiveCapture::handle(const BodyFrame& frame) {
   bool restart;
   std::shared_ptr<Recorder> recorder;
+  std::vector<std::shared_ptr<FrameSink>> sinks;
   {
     std::lock_guard lock(mutex_);
     restart = restart_;
     restart_ = false;
     recorder = recorder_;
+    sinks = sinks_;
   }
   if (restart) assigner_->restart_take();
   PairedFrame paired = assigner_->assign(frame);
-  if (recorder) recorder->push(paired.frame);
+  if (recorder || !sinks.empty()) {
+    CapturedFrame captured{paired, frame.sequence, frame.device_time_us, frame.host_time_us,
+                           frame.bodies};
+    if (recorder) recorder->offer(captured);
+    for (const auto& sink : sinks) sink->offer(captured);
+  }
   {
     std::lock_guard lock(mutex_);
     ++snapshot_.frames;

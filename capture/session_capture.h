@@ -14,8 +14,10 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "capture/body_tracker.h"
+#include "capture/frame_sink.h"
 #include "capture/openni_threads.h"
 #include "capture/pair_assignment.h"
 #include "capture/preflight.h"
@@ -30,6 +32,8 @@ struct LiveCaptureOptions {
   PairAssignmentOptions pairing;
   std::chrono::milliseconds frame_wait{200};       // one tracker wait; bounds stop latency
   std::chrono::milliseconds reconnect_every{500};  // between attempts to reopen the device
+  // Receive every frame from the first one on (add_sink() for later ones).
+  std::vector<std::shared_ptr<FrameSink>> sinks;
   // Both called on the capture thread: keep them short (the studio posts a queued signal).
   std::function<void()> on_frame;
   std::function<void(const std::string& why)> on_device_lost;
@@ -71,6 +75,11 @@ class LiveCapture {
   // Stops handing frames over; returns the recorder that was attached.
   std::shared_ptr<Recorder> detach();
 
+  // From the next frame on, `sink` gets every frame (besides the recorder of the take), until
+  // removed. The frames keep the numbering of the take under way.
+  void add_sink(std::shared_ptr<FrameSink> sink);
+  void remove_sink(const FrameSink* sink);
+
   // The virtual performers act this plan cell (virtual_cell_query) from the next frame. The
   // tracker belongs to the capture thread, so the request is run there before its next read,
   // and again on a tracker reopened after a device loss (a new device plays its URI's cell).
@@ -87,10 +96,12 @@ class LiveCapture {
   std::mutex wake_mutex_;
   std::condition_variable wake_;
 
-  mutable std::mutex mutex_;  // guards the snapshot, the recorder, restart_ and perform_*
+  mutable std::mutex
+      mutex_;  // guards the snapshot, the recorder, the sinks, restart_ and perform_*
   LiveSnapshot snapshot_;
   long long last_frame_host_us_ = 0;
   std::shared_ptr<Recorder> recorder_;
+  std::vector<std::shared_ptr<FrameSink>> sinks_;
   bool restart_ = false;
   std::string perform_query_;  // the last perform() request, kept for a reopened tracker
   bool perform_pending_ = false;

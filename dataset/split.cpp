@@ -133,7 +133,7 @@ void participant_disjoint(const std::vector<Take>& takes, double fraction, Rng& 
 std::vector<Take> splittable_takes(const std::vector<Take>& takes) {
   std::vector<Take> out;
   for (const Take& t : takes) {
-    if (t.status == TakeStatus::Complete && t.source != TakeSource::Generated) out.push_back(t);
+    if (t.status == TakeStatus::Complete && !t.has_generated_partner()) out.push_back(t);
   }
   return out;
 }

@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenni2-dev libopenni2-0 openni2-utils libusb-1.0-0-dev
   libopencv-dev
+  libzmq3-dev cppzmq-dev python3-zmq
   qt6-base-dev qt6-charts-dev libqt6charts6 libqt6opengl6-dev libgl-dev libxkbcommon-dev
   xvfb xauth
 )

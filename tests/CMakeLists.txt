@@ -1,5 +1,5 @@
 # One GoogleTest suite per library, in tests/<library>/; studio tests run under QTest.
-foreach(suite dataset capture annotate trainer cli)
+foreach(suite dataset capture annotate trainer live cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

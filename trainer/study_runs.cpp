@@ -56,7 +56,7 @@ std::vector<Clip> clips_from_study(const Study& study, const std::vector<Id>& ta
       skip(take, "not complete");
       continue;
     }
-    if (take.source == TakeSource::Generated) {
+    if (take.has_generated_partner()) {
       skip(take, "generated");
       continue;
     }

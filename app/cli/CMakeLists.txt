@@ -2,6 +2,6 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(pairlab ${cli_sources})
 target_link_libraries(pairlab PRIVATE pairlab::dataset pairlab::capture pairlab::annotate
-                      pairlab::trainer CLI11::CLI11 nlohmann_json::nlohmann_json)
+                      pairlab::trainer pairlab::live CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(pairlab PRIVATE ${PAIRLAB_INCLUDE_ROOT})
 pairlab_warnings(pairlab)

@@ -62,6 +62,10 @@ void apply(Scenario& s, const std::string& key, const std::string& value,
     if (value != "0" && value != "1" && value != "on" && value != "off")
       bad(where, key, value, "expected on/off or 1/0");
     s.noise = value == "1" || value == "on";
+  } else if (key == "b") {
+    if (value != "tracked" && value != "untracked")
+      bad(where, key, value, "expected tracked or untracked");
+    s.b_tracked = value == "tracked";
   } else if (key == "seed") {
     const long long v = to_int(where, key, value);
     if (v < 0 || v > 0xFFFFFFFFll) bad(where, key, value, "seed must be 0 .. 4294967295");
@@ -166,6 +170,7 @@ std::string Scenario::describe() const {
     for (int f : drop_frames) out << (first ? "" : ",") << f, first = false;
   }
   if (jump_at > 0) out << "&jump_at=" << jump_at << "&jump_us=" << jump_us;
+  if (!b_tracked) out << "&b=untracked";
   if (intruder_at >= 0)
     out << "&intruder_at=" << intruder_at << "&intruder_frames=" << intruder_frames;
   return out.str();

@@ -27,6 +27,9 @@ struct Scenario {
   std::string height = "middle";  // high middle low
   int repetition = 1;
   bool noise = true;  // the sensor model's jitter, Inferred and lost joints in the bodies
+  // false: only A is reported (B is a robot or a screen the tracker does not see), the scene
+  // a live partner works in.
+  bool b_tracked = true;
   // Playback.
   double speed = 1.0;  // 1 = real time; 0 = as fast as the consumer reads (lockstep)
   bool depth = true;   // false: frames carry zeros (bodies only, for batch recording)

@@ -117,7 +117,7 @@ SceneFrame Scene::frame(int sequence) {
   const Frame& truth = take_.truth[in_take];
   const Pose* seen_pose[2] = {&seen.a, &seen.b};
   const Pose* true_pose[2] = {&truth.a, &truth.b};
-  for (int who = 0; who < 2; ++who) {
+  for (int who = 0; who < (scenario_.b_tracked ? 2 : 1); ++who) {
     // Like a Kinect, a person who was lost entirely comes back under a new tracking id.
     const bool absent = seen_pose[who]->absent();
     if (!absent && was_absent_[who]) id_[who] = next_id();
