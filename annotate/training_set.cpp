@@ -69,7 +69,10 @@ Choice undecided_labels(const Study& study, Id take_id, const std::string& annot
 
 Choice choose(const Study& study, const Take& take, const LabelPolicy& labels) {
   if (take.status != TakeStatus::Complete) return left(LeftOut::NotComplete, "not complete");
-  if (take.source == TakeSource::Generated) return left(LeftOut::Generated, "generated");
+  // A live take's B is a model's output too: training on it would learn the model back.
+  if (take.source == TakeSource::Generated || take.has_generated_partner()) {
+    return left(LeftOut::Generated, "generated");
+  }
   switch (labels.source) {
     case LabelSource::AdjudicatedOrSole: {
       if (auto adjudicated = study.adjudicated_annotation(take.id))

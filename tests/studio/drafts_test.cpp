@@ -20,6 +20,7 @@
 #include "app/studio/study_document.h"
 #include "app/studio/timeline.h"
 #include "dataset/study.h"
+#include "tests/support/pairlab_process.h"
 
 namespace pairlab::studio::testing {
 namespace {
@@ -115,12 +116,13 @@ void annotateWithKeys(ClipsPage* page, int contact) {
 // its own: the annotator's previous version with the contact changed, appended. (Run through
 // the real `pairlab` process, the studio's connection currently fails with "disk I/O error":
 // issue 8 item 3, the lead's fix of how study files are opened.)
+// The same annotator in a terminal: a real `pairlab annotate set` next to the open studio.
 void annotateElsewhere(const std::filesystem::path& path, Id take, const std::string& annotator,
                        int contact) {
-  Study other = Study::open(path);
-  Annotation next = *other.current_annotation(take, annotator);
-  next.contact_frame = contact;
-  annotate::save_annotation(other, next);
+  const auto run = test_support::run_pairlab("annotate set " + path.string() + " " +
+                                             std::to_string(take) + " --annotator " + annotator +
+                                             " --contact " + std::to_string(contact));
+  if (run.exit_code != 0) QFAIL(qPrintable(QString::fromStdString(run.output)));
 }
 
 bool isTheAnnotatedVersion(const Annotation& a, int contact) {
