@@ -64,7 +64,16 @@ void get_person(const std::uint8_t* in, int joints, bool present, Pose& pose,
                                   std::to_string(states[j]));
     }
     pose.state[j] = static_cast<JointState>(states[j]);
-    for (int c = 0; c < 3; ++c) pose.position(c, j) = get_float(in + 12 * j + 4 * c);
+    for (int c = 0; c < 3; ++c) {
+      const float v = get_float(in + 12 * j + 4 * c);
+      // What encoding refuses is refused on the way back too: a damaged blob must not load
+      // as a NaN pose (found by the frame blob fuzzer).
+      if (states[j] != 0 && !std::isfinite(v)) {
+        throw std::invalid_argument(what + ": joint " + std::to_string(j) +
+                                    " has a non-finite coordinate");
+      }
+      pose.position(c, j) = v;
+    }
   }
 }
 

@@ -71,5 +71,25 @@ TEST(FrameBlob, RefusesNonFiniteCoordinatesOfKnownJoints) {
   EXPECT_NO_THROW(encode_frame_blob(frames[0].a, frames[0].b, 25));
 }
 
+TEST(FrameBlob, DamagedBlobWithANonFiniteCoordinateIsRefusedNamingTheFrame) {
+  auto frames = testing::sample_frames(1);
+  auto blob = encode_frame_blob(frames[0].a, frames[0].b, 25);
+  // Person A's joint 3, y: a quiet NaN written over the stored float (little-endian).
+  const std::size_t at = 4 + 12 * 3 + 4;
+  blob[at] = 0x00;
+  blob[at + 1] = 0x00;
+  blob[at + 2] = 0xC0;
+  blob[at + 3] = 0x7F;
+  Pose a, b;
+  try {
+    decode_frame_blob(blob.data(), blob.size(), 25, "frame 0 of take 9", a, b);
+    FAIL() << "a NaN coordinate of a tracked joint was decoded";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("frame 0 of take 9: joint 3 has a non-finite"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace pairlab
