@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "annotate/label_policy.h"
 #include "capture/frame_sink.h"
 #include "capture/session_capture.h"
 #include "capture/virtual_tracker.h"
@@ -49,8 +50,12 @@ struct TrainedStudy {
     h.hidden = 16;
     h.epochs = 2;
     h.batch = 4;
-    const auto out =
-        trainer::train_run(study, trainer::RunRequest{"main", trainer::Method::Proposed, h, {}});
+    const auto out = trainer::train_run(
+        study, trainer::RunRequest{"main",
+                                   trainer::Method::Proposed,
+                                   h,
+                                   {},
+                                   annotate::LabelPolicy::from_code("simulator")});
     model_id = out.model_id;
     model = trainer::deserialize_model(study.model_blob(model_id), "test model");
   }
