@@ -54,7 +54,8 @@ struct TrainedStudy {
   }
   std::string train(const std::string& method) {
     const auto r =
-        run("train " + study + " --split main --epochs 1 --hidden 8 --batch 4 --method " + method);
+        run("train " + study + " --labels simulator --split main --epochs 1 --hidden 8 --batch 4 " +
+            "--method " + method);
     EXPECT_EQ(r.exit_code, 0) << r.output;
     const Study s = Study::open(study);
     const Id run_id = s.runs().back().id;
@@ -136,7 +137,7 @@ TEST(UntrustedModelFile, DevicesAndFifosAsTheModelAreRefusedWithoutWaiting) {
                  "model.fifo: not a regular file");
   // The FIFO as the study: refused before SQLite would wait for a writer.
   expect_refused(run("generate " + fifo + " --model 1 --take T0"), 1,
-                 "model.fifo: not a regular file");
+                 "model.fifo' is not a regular file");
   EXPECT_EQ(file_bytes(t.study), before);
 }
 
@@ -203,7 +204,8 @@ TEST(UntrustedFlags, GivenTrainingFlagsAreStoredAsGiven) {
     test_support::add_simulated_takes(s, 8, 3);
   }
   const auto r = run("train " + study +
-                     " --split main --method vogt --epochs 1 --seed 0 --w-abs 0 --patience 3");
+                     " --labels simulator --split main --method vogt --epochs 1 --seed 0 "
+                     "--w-abs 0 --patience 3");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto stored = nlohmann::json::parse(Study::open(study).runs().at(0).hyperparameters);
   EXPECT_EQ(stored.at("epochs"), 1);
