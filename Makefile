@@ -41,7 +41,7 @@ bench: build
 	./scripts/bench.sh $(BUILD)
 
 format:
-	find schema dataset capture annotate trainer app tests bench -name '*.cpp' -o -name '*.h' | xargs clang-format -i
+	find schema dataset capture annotate formats trainer live app tests bench fuzz -name '*.cpp' -o -name '*.h' | xargs clang-format -i
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD)
