@@ -2,9 +2,11 @@
 
 #include <SQLiteCpp/Backup.h>
 #include <SQLiteCpp/SQLiteCpp.h>
-#include <sqlite3.h>
 #include <fcntl.h>
+#include <sqlite3.h>
 #include <stdio.h>  // renameat2
+#include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -16,7 +18,6 @@
 #include <set>
 
 #include "dataset/study.h"
-#include "dataset/study_vfs.h"
 #include "dataset/study_vfs.h"
 
 namespace pairlab::study_file {
@@ -156,24 +157,12 @@ void require_writable(const std::filesystem::path& path) {
   }
 }
 
-SQLite::Database connect(const std::filesystem::path& path, bool writable) {
-  if (writable) {
-    return SQLite::Database(path.string(), SQLite::OPEN_READWRITE, kBusyTimeoutMs,
-                            study_connection_vfs());
-  }
-  const auto folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  const bool can_write = ::access(path.c_str(), W_OK) == 0 && ::access(folder.c_str(), W_OK) == 0;
-  std::error_code ec;
-  const auto wal_size = std::filesystem::file_size(path.string() + "-wal", ec);
-  const bool wal_has_frames = !ec && wal_size > 0;
-  if (can_write || wal_has_frames) {
-    // Shares the -shm with writers in other processes: the normal, live read.
-    return SQLite::Database(path.string(), SQLite::OPEN_READONLY, kBusyTimeoutMs,
-                            study_connection_vfs());
-  }
-  // Nobody here can write the file, and no WAL holds unsaved pages: immutable reads need no
-  // locks and no -shm. Percent-encode what a URI would misread.
-  std::string uri = "file:";
+namespace {
+
+// An immutable connection takes no locks and creates no -shm: only for a file that nobody can
+// be writing, or SQLite could read a page torn by a writer's checkpoint.
+SQLite::Database immutable_connection(const std::filesystem::path& path) {
+  std::string uri = "file:";  // percent-encode what a URI would misread
   for (const char c : std::filesystem::absolute(path).string()) {
     if (c == '%' || c == '?' || c == '#') {
       char buffer[4];
@@ -185,6 +174,39 @@ SQLite::Database connect(const std::filesystem::path& path, bool writable) {
   }
   uri += "?immutable=1";
   return SQLite::Database(uri, SQLite::OPEN_READONLY | SQLite::OPEN_URI, kBusyTimeoutMs);
+}
+
+}  // namespace
+
+SQLite::Database connect(const std::filesystem::path& path, bool writable) {
+  if (writable) {
+    return SQLite::Database(path.string(), SQLite::OPEN_READWRITE, kBusyTimeoutMs,
+                            study_connection_vfs());
+  }
+  const auto folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  const auto wal_size = std::filesystem::file_size(path.string() + "-wal", ec);
+  const bool wal_has_frames = !ec && wal_size > 0;
+  struct statvfs volume {};
+  struct stat file {};
+  const bool read_only_medium =
+      ::statvfs(folder.c_str(), &volume) == 0 && (volume.f_flag & ST_RDONLY);
+  const bool write_protected = ::stat(path.c_str(), &file) == 0 && (file.st_mode & 0222) == 0;
+  // Nobody can be writing it: a read-only medium, or a file without write permission for anyone
+  // (reading it normally would leave a -shm with its permissions behind, blocking writers once
+  // it is made writable again).
+  if (!wal_has_frames && (read_only_medium || write_protected)) return immutable_connection(path);
+  // The normal, live read: shares the -shm with writers in other processes.
+  SQLite::Database db(path.string(), SQLite::OPEN_READONLY, kBusyTimeoutMs, study_connection_vfs());
+  try {
+    db.exec("SELECT 1 FROM sqlite_master LIMIT 1");  // opens the -wal and -shm now
+    return db;
+  } catch (const SQLite::Exception&) {
+    // A folder this process cannot write and no writer's -shm to share (SQLite cannot create
+    // one): no writer is at work, so the file is read as it is.
+    if (wal_has_frames || ::access(folder.c_str(), W_OK) == 0) throw;
+  }
+  return immutable_connection(path);
 }
 
 void remove_unfinished(const std::filesystem::path& path) {

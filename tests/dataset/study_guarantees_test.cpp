@@ -109,6 +109,26 @@ TEST(ReadOnlyStudy, IsReadFromAReadOnlyFolderWithoutLeavingFiles) {
   EXPECT_EQ(study.participants().size(), 2u);
 }
 
+TEST(ReadOnlyStudy, WriteProtectedStudyIsReadWithoutLeavingAShmThatWouldBlockWritersLater) {
+  TempDir dir;
+  const auto path = dir / "s.pairlab";
+  {
+    Study study = Study::create(path, {});
+    study.add_participant(participant("P01"));
+  }
+  ASSERT_EQ(::chmod(path.c_str(), 0444), 0);
+  {
+    Study reader = Study::open(path, StudyAccess::ReadOnly);
+    EXPECT_EQ(reader.participants().size(), 1u);
+    EXPECT_FALSE(std::filesystem::exists(path.string() + "-shm"));
+  }
+  EXPECT_FALSE(std::filesystem::exists(path.string() + "-shm"));
+  ASSERT_EQ(::chmod(path.c_str(), 0644), 0);
+  Study writer = Study::open(path);
+  writer.add_participant(participant("P02"));
+  EXPECT_EQ(Study::open(path, StudyAccess::ReadOnly).participants().size(), 2u);
+}
+
 TEST(ReadOnlyStudy, ReaderSeesWhatAWriterCommittedMeanwhile) {
   TempDir dir;
   const auto path = dir / "s.pairlab";
