@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <regex>
 #include <thread>
 
@@ -202,18 +203,21 @@ TEST(IntegrityTorture, EveryAcknowledgedWriteSurvivesRecordersAnnotatorsReadersA
     EXPECT_EQ(static_cast<int>(s.frames(take->id).size()), frames) << key;
   }
   ASSERT_FALSE(saved.empty());
+  // Each take's history read once: a soak acknowledges thousands of versions.
+  std::map<std::string, std::map<std::pair<std::string, int>, std::optional<int>>> stored;
+  for (const auto& key : keys) {
+    for (const auto& version : s.annotation_history(s.find_take(key)->id)) {
+      stored[key][{version.annotator, version.version}] = version.contact_frame;
+    }
+  }
   int lost = 0;
   for (const auto& a : saved) {
-    const Take take = *s.find_take(a.take);
-    bool found = false;
-    for (const auto& version : s.annotation_history(take.id)) {
-      if (version.annotator == a.annotator && version.version == a.version) {
-        found = version.contact_frame == a.contact;
-      }
-    }
-    lost += !found;
-    EXPECT_TRUE(found) << a.annotator << " was told version " << a.version << " of " << a.take
-                       << " (contact " << a.contact << ") was saved; the study does not have it";
+    const auto& versions = stored[a.take];
+    const auto found = versions.find({a.annotator, a.version});
+    const bool kept = found != versions.end() && found->second == a.contact;
+    lost += !kept;
+    EXPECT_TRUE(kept) << a.annotator << " was told version " << a.version << " of " << a.take
+                      << " (contact " << a.contact << ") was saved; the study does not have it";
   }
   long long frames = 0;
   for (const auto& [key, n] : recorded) frames += n;
