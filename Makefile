@@ -8,7 +8,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 STUDY ?= demo.pairlab
 
-.PHONY: deps build demo test test-asan test-tsan bench format clean
+.PHONY: deps build demo test test-asan test-tsan fuzz-short bench format format-check clean
 
 deps:
 	./scripts/install-deps.sh
@@ -40,8 +40,20 @@ test-tsan: deps
 bench: build
 	./scripts/bench.sh $(BUILD)
 
+SOURCES = find schema dataset capture annotate formats trainer live app tests bench fuzz tools \
+  \( -name '*.cpp' -o -name '*.h' \) -not -path '*/corpus/*'
+
 format:
-	find schema dataset capture annotate formats trainer live app tests bench fuzz -name '*.cpp' -o -name '*.h' | xargs clang-format -i
+	$(SOURCES) | xargs clang-format -i
+
+# What CI checks: every file already formatted (clang-format names the file and line otherwise).
+format-check:
+	$(SOURCES) | xargs clang-format --dry-run -Werror
+
+# Every libFuzzer target for FUZZ_SECONDS each, from the checked-in corpora (CI's short run).
+FUZZ_SECONDS ?= 30
+fuzz-short: deps
+	./scripts/fuzz.sh $(FUZZ_SECONDS)
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD)

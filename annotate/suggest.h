@@ -1,5 +1,5 @@
 // Suggestions for a take: the contact frame and the hand each person used, each with a
-// confidence in [0, 1]. The contact frame follows the paper (METHOD.md, metric 3): the frame
+// confidence in [0, 1]. The contact frame follows the paper (docs/method.md, metric 3): the frame
 // where the two persons' hands are closest. Raw Kinect hands jitter by a few centimetres and
 // drop out, so the distance of every hand pair is cleaned before the minimum is taken:
 //   1. per frame the distance of each (hand of A, hand of B) pair, weighted 1 when both hands

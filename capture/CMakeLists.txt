@@ -1,7 +1,6 @@
 pairlab_library(capture DIRS sim)
 target_link_libraries(capture PUBLIC pairlab::dataset Threads::Threads
-                      PRIVATE PkgConfig::OPENNI2 PkgConfig::LIBUSB ${OpenCV_LIBS} ${CMAKE_DL_LIBS})
-target_include_directories(capture PRIVATE ${OpenCV_INCLUDE_DIRS})
+                      PRIVATE PkgConfig::OPENNI2 PkgConfig::LIBUSB ${CMAKE_DL_LIBS})
 # The virtual Kinect driver plugin and the private OpenNI2 folder programs load it from.
 include(GNUInstallDirs)
 add_subdirectory(driver)

@@ -4,7 +4,9 @@ if(PAIRLAB_SANITIZE AND PAIRLAB_TSAN)
   message(FATAL_ERROR "PAIRLAB_SANITIZE and PAIRLAB_TSAN cannot be combined")
 endif()
 if(PAIRLAB_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1: ASan's own advice; at -O0 the suite runs several times slower and the CI budget is 60 min.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(PAIRLAB_TSAN)

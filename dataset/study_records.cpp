@@ -1,8 +1,8 @@
 // Annotations and cleaning recipes (append-only), splits, training runs, models and metrics.
 #include <set>
 
-#include "dataset/recording_owner.h"
 #include "dataset/names.h"
+#include "dataset/recording_owner.h"
 #include "dataset/study.h"
 #include "dataset/study_impl.h"
 

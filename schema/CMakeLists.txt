@@ -15,3 +15,16 @@ add_custom_command(
 add_library(schema STATIC ${generated} migrations.h)
 add_library(pairlab::schema ALIAS schema)
 target_include_directories(schema PUBLIC ${PAIRLAB_INCLUDE_ROOT})
+
+# The version and the commit (schema/version.h), refreshed by every build: a target that always
+# runs, writing the file only when the commit changed.
+set(version_cpp ${CMAKE_CURRENT_BINARY_DIR}/version_generated.cpp)
+add_custom_target(
+  pairlab_version_stamp
+  COMMAND ${CMAKE_COMMAND} -DOUT=${version_cpp} -DVERSION=${PROJECT_VERSION}
+          -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/version.cmake
+  BYPRODUCTS ${version_cpp}
+  COMMENT "Stamping the version and commit"
+  VERBATIM)
+target_sources(schema PRIVATE ${version_cpp} version.h)
+add_dependencies(schema pairlab_version_stamp)

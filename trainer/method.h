@@ -17,7 +17,7 @@ std::string method_title(Method method);  // the row label of table 1
 
 // How ŷ_0 is chosen when a sequence starts.
 enum class StartPose {
-  TrueFirstFrame,  // the target's recorded first frame (METHOD.md's default)
+  TrueFirstFrame,  // the target's recorded first frame (docs/method.md's default)
   MeanPose,        // the training mean pose placed at the target's first root position
 };
 std::string start_pose_code(StartPose start);  // "y0=true" "y0=mean"

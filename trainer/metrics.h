@@ -1,4 +1,4 @@
-// The paper's four metrics (METHOD.md, section "Metrics") plus smoothness, per clip.
+// The paper's four metrics (docs/method.md, section "Metrics") plus smoothness, per clip.
 // Positions are metres inside; the values are reported in cm (and frames).
 //   rmse_cm             sqrt(mean over frames f>=1 and known joints of |ŷ-y|²)
 //   bone_std_cm         per bone of the kinematic tree, std over frames of its generated length;

@@ -1,5 +1,7 @@
 #include "trainer/model.h"
 
+#include "schema/version.h"
+
 namespace pairlab::trainer {
 
 NetShape Model::net_shape() const {
@@ -8,7 +10,7 @@ NetShape Model::net_shape() const {
 }
 
 std::string trainer_code_version() {
-  return "pairlab-trainer 0.1.0 (model format 1)";
+  return code_version() + ", model format 1";
 }
 
 Representation representation_of(Method method) {

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/cli/command.h"
+#include "schema/version.h"
 
 namespace pairlab::cli {
 namespace {
@@ -96,7 +97,7 @@ int main(int argc, char** argv) {
   using namespace pairlab::cli;
   CLI::App app{"PairLab: record, annotate and learn two-person cooperative motion"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "pairlab 0.1.0");
+  app.set_version_flag("--version", pairlab::code_version());
   app.footer(
       "Errors are one line on stderr, 'pairlab: <what, where>'. Exit code 0: done; 1: the input "
       "was refused and nothing was changed; 2: the command line is wrong (unknown command or "

@@ -7,7 +7,7 @@ add_library(pairlab::studio ALIAS studio)
 target_include_directories(studio PUBLIC ${PAIRLAB_INCLUDE_ROOT})
 target_link_libraries(studio PUBLIC pairlab::dataset pairlab::capture pairlab::annotate
                       pairlab::trainer Qt6::Widgets Qt6::Charts)
-# The Session page colour-maps depth with OpenCV (already a dependency of capture).
+# The Session page colour-maps depth with OpenCV (capture itself does not use it).
 target_link_libraries(studio PRIVATE ${OpenCV_LIBS})
 target_include_directories(studio SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 pairlab_warnings(studio)

@@ -7,12 +7,13 @@
 
 #include "app/studio/main_window.h"
 #include "app/studio/screenshot.h"
+#include "schema/version.h"
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("PairLab"));
   QApplication::setApplicationName(QStringLiteral("studio"));
-  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  QApplication::setApplicationVersion(QString::fromStdString(pairlab::code_version()));
 
   QCommandLineParser parser;
   parser.setApplicationDescription(

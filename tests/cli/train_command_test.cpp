@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dataset/study.h"
+#include "schema/version.h"
 #include "tests/cli/run_pairlab.h"
 #include "tests/support/simulated_study.h"
 
@@ -100,6 +101,17 @@ TEST(ReportCommand, PrintsTableOneAndTheCsvScriptsRead) {
   const double rmse = std::stod(values[2]);
   EXPECT_GT(rmse, 0.0);
   EXPECT_LT(rmse, 100.0);  // centimetres: a fist bump's partner, not metres or millimetres
+
+  // Every stored run names the code that trained it, down to the commit, as --version does.
+  const Study study = Study::open(path, StudyAccess::ReadOnly);
+  for (const auto& run : study.runs()) {
+    EXPECT_EQ(run.code_version, code_version() + ", model format 1");
+    EXPECT_NE(run.code_version.find(source_commit()), std::string::npos);
+  }
+  r = run_pairlab("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.output, code_version() + "\n");
+  EXPECT_NE(source_commit(), "") << "a commit, or 'unknown' outside git";
 
   r = run_pairlab("report " + path + " --split nope");
   EXPECT_EQ(r.exit_code, 1);

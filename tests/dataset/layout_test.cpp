@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <regex>
+#include <string>
 
 #include "dataset/pose.h"
 
@@ -16,6 +19,42 @@ Pose sample_pose(const Layout& layout) {
     pose.state[j] = JointState::Tracked;
   }
   return pose;
+}
+
+// docs/layouts.md is what users read to map their data: its tables must be the code's.
+TEST(LayoutsMatchTheirSdks, TheTablesInDocsLayoutsAreTheCodes) {
+  std::ifstream doc(std::string(PAIRLAB_TEST_SOURCE_DIR) + "/docs/layouts.md");
+  ASSERT_TRUE(doc) << "docs/layouts.md is missing";
+  const std::regex heading(R"(^## (\w+) )");
+  const std::regex row(R"(^\| (\d+) \| (\w+) \| (\(root\)|\w+) \| (\w+) \|$)");
+  const Layout* layout = nullptr;
+  std::vector<int> rows_seen;
+  int tables = 0;
+  std::string line;
+  for (int number = 1; std::getline(doc, line); ++number) {
+    std::smatch m;
+    if (std::regex_search(line, m, heading)) {
+      if (layout) {
+        EXPECT_EQ(static_cast<int>(rows_seen.size()), layout->joint_count());
+      }
+      layout = &layout_by_name(m[1].str());
+      rows_seen.clear();
+      ++tables;
+    } else if (std::regex_match(line, m, row)) {
+      ASSERT_NE(layout, nullptr) << "docs/layouts.md:" << number << ": a row before a layout";
+      const int j = std::stoi(m[1].str());
+      ASSERT_LT(j, layout->joint_count()) << "docs/layouts.md:" << number;
+      EXPECT_EQ(m[2].str(), layout->joints[j]) << "docs/layouts.md:" << number;
+      const std::string parent =
+          layout->parent[j] < 0 ? "(root)" : layout->joints[layout->parent[j]];
+      EXPECT_EQ(m[3].str(), parent) << "docs/layouts.md:" << number;
+      EXPECT_EQ(m[4].str(), layout->joints[layout->mirror[j]]) << "docs/layouts.md:" << number;
+      rows_seen.push_back(j);
+    }
+  }
+  ASSERT_NE(layout, nullptr);
+  EXPECT_EQ(static_cast<int>(rows_seen.size()), layout->joint_count());
+  EXPECT_EQ(tables, static_cast<int>(layout_names().size())) << "one table per shipped layout";
 }
 
 TEST(LayoutsMatchTheirSdks, KinectV2HasTheSdkJointOrderAndTree) {
