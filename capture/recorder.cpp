@@ -11,6 +11,7 @@
 #include "capture/body_tracker.h"
 #include "capture/frame_queue.h"
 #include "dataset/study.h"
+#include "dataset/timeouts.h"
 
 namespace pairlab::capture {
 namespace {
@@ -148,11 +149,11 @@ struct Recorder::Impl {
       queue.close();
     }
     std::unique_lock lock(mutex);
-    if (!done_cv.wait_for(lock, options.stop_timeout, [&] { return done; })) {
+    if (!done_cv.wait_for(lock, scaled(options.stop_timeout), [&] { return done; })) {
       throw RecorderError("the study " + study.path().string() + " did not take the last " +
                           std::to_string(queue.size()) + " frames of take " +
                           std::to_string(take_id) + " within " +
-                          std::to_string(options.stop_timeout.count()) + " ms");
+                          std::to_string(scaled(options.stop_timeout).count()) + " ms");
     }
     return final_status;
   }

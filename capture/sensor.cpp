@@ -17,6 +17,7 @@
 
 #include "capture/oni_file_records.h"
 #include "capture/openni_threads.h"
+#include "dataset/timeouts.h"
 
 namespace pairlab::capture {
 namespace {
@@ -260,9 +261,9 @@ void Sensor::Impl::reader_loop() {
     if (waited == openni::STATUS_TIME_OUT) {
       const auto silent = Clock::now() - last_frame_at;
       const bool finished = playback && playback_total >= 0 && depth_delivered >= playback_total;
-      if (!playback && !finished && silent > request.stall_timeout) {
-        fail("no frames from " + info.uri + " for " +
-             std::to_string(request.stall_timeout.count()) + " ms");
+      const auto stall = scaled(request.stall_timeout);
+      if (!playback && !finished && silent > stall) {
+        fail("no frames from " + info.uri + " for " + std::to_string(stall.count()) + " ms");
       }
       {
         std::lock_guard lock(mutex);

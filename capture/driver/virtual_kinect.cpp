@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "capture/sim/depth_render.h"
+#include "dataset/timeouts.h"
 
 namespace pairlab::capture::driver {
 namespace {
@@ -313,7 +314,7 @@ bool VirtualDevice::pace(std::chrono::steady_clock::time_point& next) {
     // recording runs as fast as the consumer without frames overwritten in OpenNI's holder.
     // OpenNI2 enables a stream's frame holder only after the driver's start() returns, so the
     // first frame of a run also waits, for the consumer's "ready" (-1).
-    wake_.wait_for(lock, kLockstepPatience, [&] {
+    wake_.wait_for(lock, scaled(kLockstepPatience), [&] {
       return !running_ || (awaiting_ready_ ? consumer_ready_ : acknowledged_ >= last_delivered_);
     });
     awaiting_ready_ = false;
@@ -512,7 +513,7 @@ void VirtualDriver::disconnect(const OniDeviceInfo& info, int return_after_ms) {
   if (shutting_down_) return;
   returns_.emplace_back([this, info, return_after_ms] {
     std::unique_lock lock(mutex_);
-    if (wake_.wait_for(lock, std::chrono::milliseconds(return_after_ms),
+    if (wake_.wait_for(lock, scaled(std::chrono::milliseconds(return_after_ms)),
                        [&] { return shutting_down_; }))
       return;
     lock.unlock();

@@ -1,0 +1,41 @@
+// Wall-clock deadlines that hold on a slow machine. A deadline that decides an outcome (a
+// sensor silent for 3 s has failed; the virtual Kinect's patience; a device away for 500 ms)
+// is multiplied by one factor: PAIRLAB_TIMEOUT_SCALE when set (a number >= 1), else the build's
+// default (1; 5 in the sanitizer and fuzz builds, whose code runs several times slower). So the
+// same tests pass on a fast desktop and under ASan on a loaded 2-core CI machine, and a user on a
+// slow computer can widen every deadline at once.
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+
+#ifndef PAIRLAB_DEFAULT_TIMEOUT_SCALE
+#define PAIRLAB_DEFAULT_TIMEOUT_SCALE 1
+#endif
+
+namespace pairlab {
+
+// The factor a PAIRLAB_TIMEOUT_SCALE text asks for, or `fallback`: an unreadable value, one
+// below 1 (deadlines are only ever widened) or above 1000 is ignored.
+inline double parse_timeout_scale(const char* text, double fallback) {
+  if (!text || !*text) return fallback;
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end && *end == '\0' && std::isfinite(value) && value >= 1.0 && value <= 1000.0) return value;
+  return fallback;
+}
+
+inline double timeout_scale() {
+  static const double scale =
+      parse_timeout_scale(std::getenv("PAIRLAB_TIMEOUT_SCALE"), PAIRLAB_DEFAULT_TIMEOUT_SCALE);
+  return scale;
+}
+
+template <class Rep, class Period>
+std::chrono::milliseconds scaled(std::chrono::duration<Rep, Period> deadline) {
+  const auto ms = std::chrono::duration_cast<std::chrono::duration<double, std::milli>>(deadline);
+  return std::chrono::milliseconds(static_cast<long long>(std::ceil(ms.count() * timeout_scale())));
+}
+
+}  // namespace pairlab
