@@ -8,10 +8,8 @@ if(PAIRLAB_SANITIZE)
   add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
-  add_compile_definitions(PAIRLAB_DEFAULT_TIMEOUT_SCALE=5)  # dataset/timeouts.h
 endif()
 if(PAIRLAB_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
-  add_compile_definitions(PAIRLAB_DEFAULT_TIMEOUT_SCALE=5)
 endif()

@@ -10,6 +10,14 @@
 #include <cmath>
 #include <cstdlib>
 
+// The compilers say when the sanitizers are on (GCC's macros; clang's __has_feature).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define PAIRLAB_DEFAULT_TIMEOUT_SCALE 5
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define PAIRLAB_DEFAULT_TIMEOUT_SCALE 5
+#endif
+#endif
 #ifndef PAIRLAB_DEFAULT_TIMEOUT_SCALE
 #define PAIRLAB_DEFAULT_TIMEOUT_SCALE 1
 #endif
