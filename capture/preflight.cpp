@@ -1,5 +1,6 @@
 #include "capture/preflight.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace pairlab::capture {
@@ -35,10 +36,13 @@ PreflightReport run_preflight(const PreflightInput& in, const PreflightOptions& 
   add("sensor", in.sensor_open,
       in.sensor_open ? "open" : (in.sensor_error.empty() ? "no sensor open" : in.sensor_error));
   const bool streaming = in.sensor_open && in.since_last_frame_s <= options.max_frame_age_s;
+  // since_last_frame_s stays at its "never" value (1e9 s) until the first frame arrives.
+  const bool no_frame_yet = in.since_last_frame_s >= 1e8;
   add("streaming", streaming,
       streaming ? "frames arriving"
-                : "no frame for " + std::to_string(static_cast<int>(in.since_last_frame_s * 1000)) +
-                      " ms");
+      : no_frame_yet
+          ? "no frame yet"
+          : "no frame for " + std::to_string(std::llround(in.since_last_frame_s * 1000)) + " ms");
   add("tracker", in.tracker_running, in.tracker_running ? "running" : "body tracker not running");
 
   const bool two = in.bodies_in_view == 2 && in.a && in.b;

@@ -96,6 +96,9 @@ struct Session::Impl {
   std::shared_ptr<Recorder> recorder;
   RecorderStats last_stats;
   std::optional<SessionTakeSummary> last_take;
+  // Takes that ended while the disk refused even their final status: they read `recording`
+  // in the file until this connection can write `interrupted` (retried at every event).
+  std::vector<Id> unsettled_takes;
   std::string message;
   bool resumed = false;
   int accepted = 0;
@@ -200,7 +203,22 @@ struct Session::Impl {
     return s;
   }
 
+  // Writes `interrupted` for the takes whose status could not be written; keeps those the
+  // disk still refuses for the next try.
+  void settle_takes() {
+    std::vector<Id> still;
+    for (Id id : unsettled_takes) {
+      try {
+        study.set_take_status(id, TakeStatus::Interrupted);
+      } catch (const std::exception&) {
+        still.push_back(id);
+      }
+    }
+    unsettled_takes = std::move(still);
+  }
+
   void begin_recording() {
+    settle_takes();
     Take take;
     take.plan_cell_id = prompt->cell_id;
     take.participant_a = pairing.participant_a;
@@ -251,6 +269,11 @@ struct Session::Impl {
       s.note = e.what();
     }
     if (interrupted_because) s.note = *interrupted_because;
+    if (s.status == TakeStatus::Recording) {
+      // The recorder could not write the take's end: it is over all the same.
+      unsettled_takes.push_back(s.take_id);
+      s.status = TakeStatus::Interrupted;
+    }
     s.recorder = recorder->stats();
     s.frames = static_cast<int>(s.recorder.committed);
     s.seconds = seconds_between(record_start, options.now());
@@ -267,11 +290,25 @@ struct Session::Impl {
     last_stats = s.recorder;
     recorder.reset();
     taken.reset();
-    if (s.status == TakeStatus::Complete &&
-        study.plan_cell(prompt->cell_id).status == CellStatus::Pending) {
-      study.set_cell_status(prompt->cell_id, CellStatus::Recorded);
+    // The take itself is settled (its frames committed, its status written by the recorder).
+    // The session's own bookkeeping may fail on the same full disk: the review must still
+    // come, so the operator reads why and can retake once space returns.
+    try {
+      settle_takes();
+      if (s.status == TakeStatus::Complete &&
+          study.plan_cell(prompt->cell_id).status == CellStatus::Pending) {
+        study.set_cell_status(prompt->cell_id, CellStatus::Recorded);
+      }
+      store("review", std::to_string(s.take_id));
+    } catch (const std::exception& e) {
+      s.warnings.push_back(std::string("the session's progress was not saved: ") + e.what());
     }
-    store("review", std::to_string(s.take_id));
+    if (std::find(unsettled_takes.begin(), unsettled_takes.end(), s.take_id) !=
+        unsettled_takes.end()) {
+      s.warnings.push_back(
+          "the study still says this take is recording: it is marked "
+          "interrupted once the disk accepts writes again");
+    }
     last_take = s;
     state = SessionState::Review;
     message = s.status == TakeStatus::Complete ? "take complete: accept, retake or skip"
@@ -308,6 +345,7 @@ struct Session::Impl {
   }
 
   bool handle(SessionEvent event) {
+    if (!unsettled_takes.empty()) settle_takes();
     const auto ok = allowed();
     if (std::find(ok.begin(), ok.end(), event) == ok.end()) {
       return refuse(session_event_name(event) + " is not possible while " +
@@ -454,6 +492,10 @@ struct Session::Impl {
           why = lost_reason;
         }
         end_recording("device lost: " + why);
+      } else if (auto failed = recorder->error()) {
+        // Nothing more of this take can be saved: stop now rather than let the performers
+        // go on for the rest of the take while the disk refuses every frame.
+        end_recording("saving failed: " + *failed);
       } else if (options.duration_s > 0.0 &&
                  seconds_between(record_start, now) >= options.duration_s) {
         end_recording(std::nullopt);
@@ -523,6 +565,10 @@ Session::~Session() {
       } catch (const std::exception&) {
         // The take stays `recording`; the next opening of the study marks it interrupted.
       }
+    }
+    try {
+      impl_->settle_takes();
+    } catch (const std::exception&) {
     }
   }
   impl_->live.reset();

@@ -36,6 +36,13 @@ TEST(SessionPreflight, StalledStreamIsNotReady) {
   const auto report = run_preflight(in);
   EXPECT_FALSE(check(report, "streaming").ok);
   EXPECT_EQ(report.summary().rfind("streaming:", 0), 0u);
+  EXPECT_EQ(check(report, "streaming").detail, "no frame for 2000 ms");
+}
+
+TEST(SessionPreflight, SensorOpenButNoFrameYetSaysSoInsteadOfANonsenseDuration) {
+  auto in = all_good();
+  in.since_last_frame_s = PreflightInput{}.since_last_frame_s;  // no frame has arrived
+  EXPECT_EQ(check(run_preflight(in), "streaming").detail, "no frame yet");
 }
 
 TEST(SessionPreflight, MissingSensorSaysWhy) {

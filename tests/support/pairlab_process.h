@@ -53,16 +53,20 @@ class PairlabProcess {
 
   // Starts `pairlab arguments...`; `stream` is the output read_line() reads. `environment`
   // ("NAME=value") is added to the child's environment only.
+  // With `input`, the child's stdin is a pipe that write_line() feeds (an operator's keys);
+  // without, it inherits the test's stdin.
   PairlabProcess(const std::vector<std::string>& arguments, Stream stream,
-                 const std::vector<std::string>& environment = {})
-      : PairlabProcess(pairlab_program(), arguments, stream, environment) {}
+                 const std::vector<std::string>& environment = {}, bool input = false)
+      : PairlabProcess(pairlab_program(), arguments, stream, environment, input) {}
 
   // Starts another program of the build (the studio, say) the same way.
   PairlabProcess(const std::filesystem::path& program_path,
                  const std::vector<std::string>& arguments, Stream stream,
-                 const std::vector<std::string>& environment = {}) {
+                 const std::vector<std::string>& environment = {}, bool input = false) {
     int out[2];
+    int in[2] = {-1, -1};
     if (::pipe(out) != 0) return;
+    if (input && ::pipe(in) != 0) return;
     // Built before fork: the child may only call async-signal-safe functions.
     const std::string program = program_path.string();
     std::vector<char*> argv{const_cast<char*>(program.c_str())};
@@ -76,6 +80,11 @@ class PairlabProcess {
     if (pid_ == 0) {
       if (stream != Stream::Stderr) ::dup2(out[1], STDOUT_FILENO);
       if (stream != Stream::Stdout) ::dup2(out[1], STDERR_FILENO);
+      if (input) {
+        ::dup2(in[0], STDIN_FILENO);
+        ::close(in[0]);
+        ::close(in[1]);
+      }
       ::close(out[0]);
       ::close(out[1]);
       ::execve(program.c_str(), argv.data(), envp.data());
@@ -83,6 +92,10 @@ class PairlabProcess {
     }
     ::close(out[1]);
     fd_ = out[0];
+    if (input) {
+      ::close(in[0]);
+      input_fd_ = in[1];
+    }
   }
   PairlabProcess(const PairlabProcess&) = delete;
   PairlabProcess& operator=(const PairlabProcess&) = delete;
@@ -92,6 +105,7 @@ class PairlabProcess {
       wait();
     }
     if (fd_ >= 0) ::close(fd_);
+    close_input();
   }
 
   bool started() const { return pid_ > 0 && fd_ >= 0; }
@@ -112,6 +126,18 @@ class PairlabProcess {
     }
   }
 
+  // One line on the child's stdin (needs `input`); false when the child no longer reads it.
+  bool write_line(const std::string& text) {
+    if (input_fd_ < 0) return false;
+    ::signal(SIGPIPE, SIG_IGN);  // a child that has exited gives EPIPE, not a dead test
+    const std::string line = text + "\n";
+    return ::write(input_fd_, line.data(), line.size()) == static_cast<ssize_t>(line.size());
+  }
+  void close_input() {
+    if (input_fd_ >= 0) ::close(input_fd_);
+    input_fd_ = -1;
+  }
+
   void send(int signal_number) { ::kill(pid_, signal_number); }
   pid_t pid() const { return pid_; }
 
@@ -127,6 +153,7 @@ class PairlabProcess {
  private:
   pid_t pid_ = -1;
   int fd_ = -1;
+  int input_fd_ = -1;
   int status_ = 0;
   bool waited_ = false;
   std::string buffer_;
