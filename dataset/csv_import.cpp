@@ -4,6 +4,7 @@
 #include <set>
 
 #include "dataset/csv.h"
+#include "dataset/names.h"
 
 namespace pairlab {
 namespace {
@@ -185,7 +186,7 @@ void read_participants(const std::filesystem::path& folder, Folder& out) {
                              std::to_string(out.participants[p.participant.code].line) + ")");
       }
       if (auto h_m = row.number(height)) {
-        if (!(*h_m > 0.5 && *h_m < 2.6)) {
+        if (!(*h_m >= kMinBodyHeightM && *h_m <= kMaxBodyHeightM)) {
           row.fail("height_m", "'" + row.text(height) + "' is not a body height in metres");
         }
         p.participant.height_m = *h_m;

@@ -1,5 +1,7 @@
 #include "dataset/names.h"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 
@@ -66,7 +68,7 @@ std::vector<std::string> participant_problems(const Participant& p) {
   if (auto problem = name_problem(p.code, "participant code", kMaxParticipantCodeLength)) {
     problems.push_back(*problem);
   }
-  if (!(p.height_m > kMinBodyHeightM && p.height_m < kMaxBodyHeightM)) {
+  if (!(p.height_m >= kMinBodyHeightM && p.height_m <= kMaxBodyHeightM)) {
     char text[160];
     std::snprintf(text, sizeof text,
                   "participant %s: height %g m is not a body height in metres (%.1f to %.1f)",
@@ -76,6 +78,27 @@ std::vector<std::string> participant_problems(const Participant& p) {
   if (!p.consent_date.empty() && !is_calendar_date(p.consent_date)) {
     problems.push_back("participant " + shown(p.code) + ": consent date '" + shown(p.consent_date) +
                        "' is not a calendar date yyyy-mm-dd");
+  }
+  return problems;
+}
+
+std::vector<std::string> participant_problems(const Participant& candidate,
+                                              const std::vector<Participant>& existing) {
+  std::vector<std::string> problems = participant_problems(candidate);
+  if (name_problem(candidate.code, "participant code", kMaxParticipantCodeLength)) return problems;
+  auto lower = [](std::string text) {
+    std::transform(text.begin(), text.end(), text.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return text;
+  };
+  for (const Participant& other : existing) {
+    if (candidate.id != 0 && other.id == candidate.id) continue;
+    if (lower(other.code) != lower(candidate.code)) continue;
+    problems.push_back(other.code == candidate.code
+                           ? "participant code '" + candidate.code + "' already exists"
+                           : "participant code '" + candidate.code + "' is already used by " +
+                                 other.code + " (codes ignore case)");
+    break;
   }
   return problems;
 }

@@ -16,9 +16,10 @@ namespace pairlab {
 
 inline constexpr std::size_t kMaxParticipantCodeLength = 32;
 inline constexpr std::size_t kMaxAnnotatorNameLength = 64;
-// Body heights the store accepts (metres); the studio asks for a narrower plausible range.
-inline constexpr double kMinBodyHeightM = 0.5;
-inline constexpr double kMaxBodyHeightM = 2.6;
+// Standing heights (metres, both inclusive) a participant may have: the one range the store,
+// the CSV import, the CLI and the studio's dialog all apply.
+inline constexpr double kMinBodyHeightM = 1.0;
+inline constexpr double kMaxBodyHeightM = 2.3;
 
 // Why `text` cannot be a name of this kind, as one sentence naming it (`what` is e.g.
 // "participant code"); nullopt when it can.
@@ -29,7 +30,14 @@ std::optional<std::string> name_problem(const std::string& text, const std::stri
 bool is_calendar_date(const std::string& text);
 
 // Every reason this participant alone cannot be stored (code, height, consent date), one
-// sentence each; empty when it can. Uniqueness is the store's to check.
+// sentence each; empty when it can.
 std::vector<std::string> participant_problems(const Participant& participant);
+
+// The same, and the code must not be taken by another of `existing` (the study's
+// participants), ignoring case, so "p07" cannot sneak in beside "P07". The candidate's own row
+// (same non-zero id) is skipped, so editing a participant keeps its code. The store refuses
+// with the first of these; the studio's dialog lists them all before it tries.
+std::vector<std::string> participant_problems(const Participant& candidate,
+                                              const std::vector<Participant>& existing);
 
 }  // namespace pairlab

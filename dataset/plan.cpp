@@ -118,4 +118,31 @@ WrittenPlan write_plan(Study& study, const std::vector<Id>& participants, const 
   return written;
 }
 
+PlanRule plan_rule_for(int participants, PairingRule pairing, int repetitions,
+                       std::optional<int> total) {
+  PlanRule rule;
+  rule.participants = participants;
+  rule.pairing = pairing;
+  rule.repetitions = repetitions;
+  const PlanRule paper;
+  rule.total = total ? *total
+               : (participants == paper.participants && pairing == paper.pairing &&
+                  repetitions == paper.repetitions)
+                   ? paper.total
+                   : 0;
+  return rule;
+}
+
+WrittenPlan write_study_plan(Study& study, PairingRule pairing, int repetitions,
+                             std::optional<int> total) {
+  std::vector<Id> ids;
+  for (const auto& p : study.participants()) ids.push_back(p.id);
+  if (ids.size() < 2) {
+    throw StudyError("the study has " + std::to_string(ids.size()) +
+                     " participants; a plan needs at least 2");
+  }
+  return write_plan(study, ids,
+                    plan_rule_for(static_cast<int>(ids.size()), pairing, repetitions, total));
+}
+
 }  // namespace pairlab

@@ -9,6 +9,7 @@
 // repetition r of every cell.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,5 +66,16 @@ struct WrittenPlan {
 // participants[i]) in one transaction. Refuses a study that already has plan cells, or a
 // participant count that differs from the rule's (StudyError).
 WrittenPlan write_plan(Study& study, const std::vector<Id>& participants, const PlanRule& rule);
+
+// The rule for a study's `participants` as `pairlab plan` and the studio make it: the paper's
+// 636 takes when participants, pairing and repetitions are the paper's, else every pairing x
+// condition x repetition; `total` overrides both.
+PlanRule plan_rule_for(int participants, PairingRule pairing, int repetitions,
+                       std::optional<int> total = {});
+
+// Writes the plan for every participant of the study (in code order, the first is index 0)
+// with plan_rule_for. StudyError when there are fewer than 2 participants or a plan exists.
+WrittenPlan write_study_plan(Study& study, PairingRule pairing, int repetitions,
+                             std::optional<int> total = {});
 
 }  // namespace pairlab

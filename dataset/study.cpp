@@ -279,21 +279,18 @@ Participant read_participant(SQLite::Statement& s) {
   return p;
 }
 
-// The one rule the studio shows too (dataset/names.h).
-void validate_participant(const Participant& p) {
-  const auto problems = participant_problems(p);
+// The one rule the studio shows too (dataset/names.h), against the stored participants.
+void validate_participant(const Participant& p, const std::vector<Participant>& existing) {
+  const auto problems = participant_problems(p, existing);
   if (!problems.empty()) throw StudyError(problems.front());
 }
 
 }  // namespace
 
 Id Study::add_participant(const Participant& participant) {
-  validate_participant(participant);
   Id id = 0;
   impl_->transaction([&] {
-    if (find_participant(participant.code)) {
-      throw StudyError("participant code '" + participant.code + "' already exists");
-    }
+    validate_participant(participant, participants());
     auto q = impl_->query(
         "INSERT INTO participant (code, height_m, handedness, consent_date, note) "
         "VALUES (?, ?, ?, ?, ?)");
@@ -309,14 +306,9 @@ Id Study::add_participant(const Participant& participant) {
 }
 
 void Study::update_participant(const Participant& participant) {
-  validate_participant(participant);
   impl_->transaction([&] {
-    const Participant old = this->participant(participant.id);  // throws if missing
-    if (old.code != participant.code) {
-      if (find_participant(participant.code)) {
-        throw StudyError("participant code '" + participant.code + "' already exists");
-      }
-    }
+    this->participant(participant.id);  // throws if missing
+    validate_participant(participant, participants());
     auto q = impl_->query(
         "UPDATE participant SET code = ?, height_m = ?, handedness = ?, consent_date = ?, "
         "note = ? WHERE id = ?");

@@ -4,37 +4,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "trainer/contact_frame.h"
+
 namespace pairlab::trainer {
-namespace {
-
-struct HandPair {
-  int x, y;
-};
-
-std::vector<HandPair> hand_pairs(const Layout& layout, const Clip& clip) {
-  auto joint = [&](Hand h) { return h == Hand::Left ? layout.hand_left : layout.hand_right; };
-  if (clip.input_hand == Hand::Both || clip.target_hand == Hand::Both) {
-    return {{layout.hand_left, layout.hand_right}, {layout.hand_right, layout.hand_left}};
-  }
-  return {{joint(clip.input_hand), joint(clip.target_hand)}};
-}
-
-// argmin_f |x_f,hx - p_f,hy| over frames where both are known; -1 if none.
-int closest_frame(const std::vector<Pose>& x, const std::vector<Pose>& p, const HandPair& h) {
-  int best = -1;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (std::size_t f = 0; f < x.size(); ++f) {
-    if (!x[f].known(h.x) || !p[f].known(h.y)) continue;
-    const double d = (x[f].position.col(h.x) - p[f].position.col(h.y)).norm();
-    if (d < best_d) {
-      best_d = d;
-      best = static_cast<int>(f);
-    }
-  }
-  return best;
-}
-
-}  // namespace
 
 const std::vector<std::string>& metric_names() {
   static const std::vector<std::string> names{"rmse_cm",       "bone_std_cm", "contact_frame_error",
@@ -90,7 +62,7 @@ ClipMetrics clip_metrics(const Layout& layout, const Clip& clip, const std::vect
 
   double frame_err = 0.0, hand_err = 0.0;
   int pairs = 0;
-  for (const HandPair& h : hand_pairs(layout, clip)) {
+  for (const HandPair& h : contact_hand_pairs(layout, clip)) {
     const int f_col = closest_frame(clip.input, clip.target, h);
     const int f_hat = closest_frame(clip.input, gen, h);
     if (f_col < 0 || f_hat < 0) continue;

@@ -7,6 +7,7 @@
 #include "annotate/agreement.h"
 #include "annotate/records.h"
 #include "annotate/suggest.h"
+#include "annotate/suggest_study.h"
 #include "app/cli/annotate_util.h"
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
@@ -29,11 +30,6 @@ std::string status_text(const std::optional<bool>& accepted) {
   return accepted ? (*accepted ? "accepted" : "rejected") : "-";
 }
 
-bool same_suggestion(const Annotation& a, const Annotation& b) {
-  return a.contact_frame == b.contact_frame && a.hand_a == b.hand_a && a.hand_b == b.hand_b &&
-         std::abs(a.confidence - b.confidence) < 1e-9;
-}
-
 void register_suggest(CLI::App& parent) {
   struct Args {
     std::string study;
@@ -49,28 +45,19 @@ void register_suggest(CLI::App& parent) {
     Study study = open_study(args->study);
     std::vector<Take> takes;
     if (args->takes.empty()) {
-      TakeFilter filter;
-      filter.status = TakeStatus::Complete;
-      takes = study.takes(filter);
+      takes = takes_to_suggest(study);
     } else {
       for (const auto& t : args->takes) takes.push_back(find_take_arg(study, t));
     }
+    const SuggestReport report = suggest_and_save(study, takes);
     TextTable table({"take", "contact", "hands", "confidence", "saved"});
-    int saved = 0;
-    for (const Take& take : takes) {
-      const Suggestion s = suggest(layout_by_name(take.layout), study.frames(take.id));
-      const Annotation a = suggestion_annotation(take.id, s);
-      const auto previous = study.current_annotation(take.id, kSuggestionAnnotator);
-      // Running suggest twice adds no version when nothing changed.
-      const bool changed = !previous || !same_suggestion(*previous, a);
-      if (changed) {
-        save_annotation(study, a, /*allow_reserved=*/true);
-        ++saved;
-      }
-      table.add({take.key, optional_text(a.contact_frame), hands_text(a),
-                 format_fixed(a.confidence, 2), changed ? "new version" : "unchanged"});
+    for (const SuggestedTake& done : report.takes) {
+      const Annotation& a = done.annotation;
+      table.add({done.take.key, optional_text(a.contact_frame), hands_text(a),
+                 format_fixed(a.confidence, 2), done.saved ? "new version" : "unchanged"});
     }
     table.print(std::cout);
+    const int saved = report.saved;
     std::cout << takes.size() << " takes, " << saved << " new suggestions\n";
   });
 }

@@ -1,10 +1,12 @@
 // pairlab info STUDY: what is in a study, with the grid coverage as hands x heights.
+#include <array>
 #include <iostream>
 #include <map>
 #include <memory>
 
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
+#include "dataset/grid_summary.h"
 
 namespace pairlab::cli {
 namespace {
@@ -23,47 +25,32 @@ void print_info(const Study& study, std::ostream& out) {
   out << participants.size() << " participants, " << pairings.size() << " pairings, "
       << cells.size() << " plan cells, " << takes.size() << " takes\n\n";
 
-  // Coverage: complete takes against planned cells, per hand combination and height.
-  std::map<Id, Condition> conditions;
-  for (const auto& c : study.conditions()) conditions[c.id] = c;
-  std::map<std::pair<std::string, std::string>, int> planned, recorded;
-  for (const auto& cell : cells) {
-    const Condition& c = conditions.at(cell.condition_id);
-    ++planned[{c.hands.code(), height_code(c.height)}];
-  }
-  for (const auto& t : takes) {
-    if (t.status != TakeStatus::Complete || !t.hands || !t.height) continue;
-    ++recorded[{t.hands->code(), height_code(*t.height)}];
-  }
+  // Coverage: the same summary as the studio's Grid page (dataset/grid_summary.h).
+  const GridSummary summary =
+      summarize_grid(participants, pairings, study.conditions(), cells, takes);
   out << "grid coverage (complete takes / planned cells)\n";
-  const std::vector<Height> heights = {Height::High, Height::Middle, Height::Low};
+  auto ratio = [](int r, int p) { return std::to_string(r) + "/" + std::to_string(p); };
   TextTable grid({"hands", "high", "middle", "low", "total"});
-  int all_recorded = 0, all_planned = 0;
-  for (const auto& hands : HandCombination::all()) {
-    std::vector<std::string> row = {hands.code()};
-    int row_recorded = 0, row_planned = 0;
-    for (Height h : heights) {
-      const std::pair<std::string, std::string> key{hands.code(), height_code(h)};
-      const int r = recorded[key], p = planned[key];
-      row.push_back(std::to_string(r) + "/" + std::to_string(p));
-      row_recorded += r;
-      row_planned += p;
+  std::array<Coverage, 3> by_height{};
+  Coverage all;
+  const auto hands = HandCombination::all();
+  for (std::size_t h = 0; h < hands.size(); ++h) {
+    std::vector<std::string> row = {hands[h].code()};
+    Coverage row_total;
+    for (std::size_t v = 0; v < 3; ++v) {
+      const Coverage& c = summary.coverage[h][v];
+      row.push_back(ratio(c.complete_takes, c.planned_cells));
+      for (Coverage* sum : {&row_total, &by_height[v], &all}) {
+        sum->complete_takes += c.complete_takes;
+        sum->planned_cells += c.planned_cells;
+      }
     }
-    row.push_back(std::to_string(row_recorded) + "/" + std::to_string(row_planned));
-    all_recorded += row_recorded;
-    all_planned += row_planned;
+    row.push_back(ratio(row_total.complete_takes, row_total.planned_cells));
     grid.add(std::move(row));
   }
   std::vector<std::string> total = {"total"};
-  for (Height h : heights) {
-    int r = 0, p = 0;
-    for (const auto& hands : HandCombination::all()) {
-      r += recorded[{hands.code(), height_code(h)}];
-      p += planned[{hands.code(), height_code(h)}];
-    }
-    total.push_back(std::to_string(r) + "/" + std::to_string(p));
-  }
-  total.push_back(std::to_string(all_recorded) + "/" + std::to_string(all_planned));
+  for (const Coverage& c : by_height) total.push_back(ratio(c.complete_takes, c.planned_cells));
+  total.push_back(ratio(all.complete_takes, all.planned_cells));
   grid.add(std::move(total));
   grid.print(out);
 

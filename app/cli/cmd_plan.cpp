@@ -36,23 +36,14 @@ void show_plan(const Study& study) {
 
 void write(const PlanArgs& args) {
   Study study = open_study(args.study);
-  std::vector<Id> ids;
-  for (const auto& p : study.participants()) ids.push_back(p.id);
-  PlanRule rule;
-  rule.participants = static_cast<int>(ids.size());
-  rule.pairing = pairing_rule_from_code(args.pairing);
-  rule.repetitions = args.repetitions;
-  const PlanRule paper;
-  rule.total = args.total >= 0 ? args.total
-               : (rule.participants == paper.participants && rule.pairing == paper.pairing &&
-                  rule.repetitions == paper.repetitions)
-                   ? paper.total
-                   : 0;
-  if (ids.size() < 2) {
-    throw UsageError(args.study + " has " + std::to_string(ids.size()) +
+  const auto participants = study.participants().size();
+  if (participants < 2) {
+    throw UsageError(args.study + " has " + std::to_string(participants) +
                      " participants; a plan needs at least 2 (pairlab participants add)");
   }
-  const WrittenPlan written = write_plan(study, ids, rule);
+  const WrittenPlan written =
+      write_study_plan(study, pairing_rule_from_code(args.pairing), args.repetitions,
+                       args.total >= 0 ? std::optional<int>(args.total) : std::nullopt);
   std::cout << "planned " << written.cells.size() << " takes over " << written.pairings.size()
             << " pairings (" << args.pairing << ", up to " << args.repetitions << " repetitions)\n";
 }

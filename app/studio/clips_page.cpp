@@ -15,11 +15,13 @@
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <set>
 
 #include "annotate/agreement.h"
 #include "annotate/records.h"
+#include "annotate/review.h"
 #include "annotate/suggest.h"
 #include "app/studio/background_task.h"
 #include "app/studio/distance_plot.h"
@@ -60,25 +62,6 @@ constexpr int kTakeIdRole = Qt::UserRole + 1;
 
 QString frameText(const std::optional<int>& f) {
   return f ? QString::number(*f) : QString("-");
-}
-
-bool isPerson(const std::string& annotator) {
-  return annotator != kSimulatorAnnotator && annotator != kSuggestionAnnotator;
-}
-
-// People who annotated the take disagree (contact beyond +-2 frames or hands).
-bool peopleDisagree(const std::map<std::string, Annotation>& current) {
-  std::vector<annotate::AnnotationPair> pairs;
-  std::vector<const Annotation*> people;
-  for (const auto& [name, a] : current) {
-    if (isPerson(name) && !a.adjudicated) people.push_back(&a);
-  }
-  for (std::size_t i = 0; i < people.size(); ++i) {
-    for (std::size_t k = i + 1; k < people.size(); ++k) {
-      pairs.push_back({Take{}, *people[i], *people[k]});
-    }
-  }
-  return !annotate::agreement(pairs).disagreements.empty();
 }
 
 QPushButton* button(const QString& text, const QString& tip, QWidget* parent) {
@@ -122,9 +105,17 @@ void ClipsPage::setRememberedAnnotator(const QString& name) {
 
 ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   table_ = new QTableWidget(0, Count, this);
-  table_->setHorizontalHeaderLabels({tr("take"), tr("persons"), tr("hands"), tr("height"),
-                                     tr("suggested"), tr("annotated"), tr("status"), tr("flags"),
-                                     tr("disagree"), tr("draft")});
+  // What the annotator decides by comes first: the status, flags and disagreement stay in view
+  // beside the key at 1280 px; persons and height are last.
+  table_->setHorizontalHeaderLabels({tr("take"), tr("status"), kUnsavedMark, tr("!"), tr("flags"),
+                                     tr("contact"), tr("sugg."), tr("hands"), tr("persons"),
+                                     tr("height")});
+  table_->horizontalHeaderItem(Unsaved)->setToolTip(tr("● edits not saved yet"));
+  table_->horizontalHeaderItem(Disagree)->setToolTip(tr("people who annotated it disagree"));
+  table_->horizontalHeaderItem(Annotated)->setToolTip(tr("annotated contact frame"));
+  table_->horizontalHeaderItem(Suggested)->setToolTip(tr("suggested contact frame"));
+  table_->horizontalHeaderItem(Hands)->setToolTip(
+      tr("planned hands; LL≠BB: annotated BB on a take planned LL"));
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -149,6 +140,10 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   info_->setWordWrap(true);
   edit_state_ = new QLabel(this);
   edit_state_->setWordWrap(true);
+  hands_warning_ = new QLabel(this);
+  hands_warning_->setObjectName(QStringLiteral("handsWarning"));
+  hands_warning_->setStyleSheet(QStringLiteral("color: #b35900; font-weight: bold;"));
+  hands_warning_->hide();
   keep_state_ = new QLabel(this);
   keep_state_->setWordWrap(true);
   keep_state_->hide();  // only while keeping fails
@@ -160,6 +155,7 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   view_ = new SkeletonView(this);
   timeline_ = new Timeline(this);
   plot_ = new DistancePlot(this);
+  plot_->setMinimumHeight(110);
   row_loader_ = new BackgroundTask(this);
   loader_ = new BackgroundTask(this);
 
@@ -232,21 +228,39 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
     ++flag_cell;
     flag_buttons_.push_back(f);
   }
-  auto* actions = new QGridLayout;
-  auto* contact = button(tr("Contact"), tr("Contact frame = current frame (C)"), this);
-  auto* jump = button(tr("Suggested"), tr("Jump to the suggested contact (J)"), this);
+  // The actions: two compact rows under the hands and flags, their keys in their labels, so
+  // the viewer keeps the page's height.
+  auto* contact = button(tr("Contact C"), tr("Contact frame = current frame (C)"), this);
+  auto* jump = button(tr("Suggested J"), tr("Jump to the suggested contact (J)"), this);
   auto* trim_start = button(tr("Trim ["), tr("First frame kept = current frame ([)"), this);
   auto* trim_end = button(tr("Trim ]"), tr("Last frame kept = current frame (])"), this);
-  accept_ = button(tr("Accept"), tr("Accept the take for training (A)"), this);
-  reject_ = button(tr("Reject"), tr("Reject the take (X)"), this);
+  accept_ = button(tr("Accept A"), tr("Accept the take for training (A)"), this);
+  reject_ = button(tr("Reject X"), tr("Reject the take (X)"), this);
   undo_ = button(tr("Undo"), tr("Undo the last edit (Ctrl+Z)"), this);
   redo_ = button(tr("Redo"), tr("Redo (Ctrl+Y)"), this);
   save_ = button(tr("Save"), tr("Save a new version (Ctrl+S)"), this);
+  auto* save_next = button(tr("Save, next ⏎"), tr("Save and go to the next clip (Enter)"), this);
+  save_next->setObjectName(QStringLiteral("saveAndNext"));
   accept_->setCheckable(true);
   reject_->setCheckable(true);
+  auto* actions = new QGridLayout;
+  actions->addWidget(contact, 0, 0);
+  actions->addWidget(jump, 0, 1);
+  actions->addWidget(trim_start, 0, 2);
+  actions->addWidget(trim_end, 0, 3);
+  actions->addWidget(save_, 0, 4);
+  actions->addWidget(accept_, 1, 0);
+  actions->addWidget(reject_, 1, 1);
+  actions->addWidget(undo_, 1, 2);
+  actions->addWidget(redo_, 1, 3);
+  actions->addWidget(save_next, 1, 4);
+  actions->setColumnStretch(5, 1);
+  edits->setColumnStretch(8, 1);
   for (QPushButton* b :
-       {contact, jump, trim_start, trim_end, accept_, reject_, undo_, redo_, save_})
-    actions->addWidget(b);
+       {contact, jump, trim_start, trim_end, accept_, reject_, undo_, redo_, save_, save_next})
+    b->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Fixed);
+  for (QPushButton* b : flag_buttons_) b->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Fixed);
+  connect(save_next, &QPushButton::clicked, this, &ClipsPage::saveAndNext);
   connect(contact, &QPushButton::clicked, this, &ClipsPage::setContactHere);
   connect(jump, &QPushButton::clicked, this, &ClipsPage::jumpToSuggestedContact);
   connect(trim_start, &QPushButton::clicked, this, &ClipsPage::setTrimStartHere);
@@ -280,8 +294,14 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   edits->setColumnMinimumWidth(4, 12);
   columns.detail->addLayout(edits);
   columns.detail->addLayout(actions);
+  columns.detail->addWidget(hands_warning_);
   columns.detail->addWidget(edit_state_);
   setFocusPolicy(Qt::StrongFocus);
+  // The page's keys work while the list (or a filter) has the focus: the list keeps only what
+  // moves in it (Up/Down, Page Up/Down), every other key is the page's.
+  table_->installEventFilter(this);
+  for (QComboBox* b : {participant_, hands_, height_, status_, flag_, annotator_})
+    connect(b, &QComboBox::activated, table_, [this] { table_->setFocus(); });
 
   for (QComboBox* b : {participant_, hands_, height_, status_, flag_, annotator_})
     connect(b, &QComboBox::currentIndexChanged, this, &ClipsPage::applyFilter);
@@ -337,6 +357,7 @@ void ClipsPage::setDocument(StudyDocument* document) {
   plot_->setDistances({});
   info_->setText(document_ ? tr("Select a take.") : tr("No study open."));
   if (document_) {
+    document_->setAnnotator(me_);
     connect(document_, &StudyDocument::takesChanged, this, &ClipsPage::loadRows);
     view_->setFloorY(-document_->snapshot().info.sensor_height_m);
   }
@@ -369,7 +390,7 @@ void ClipsPage::loadRows() {
             if (a.adjudicated) row.adjudicated = a;
             row.current[a.annotator] = std::move(a);
           }
-          row.disagreement = peopleDisagree(row.current);
+          row.disagreement = annotate::people_disagree(row.current);
           rows.push_back(std::move(row));
         }
         return loaded;
@@ -386,19 +407,36 @@ void ClipsPage::loadRows() {
 }
 
 std::optional<Annotation> ClipsPage::shownAnnotation(const Row& row) const {
-  const std::string me = me_.toStdString();
-  if (auto it = row.current.find(me); !me.empty() && it != row.current.end()) return it->second;
-  if (row.adjudicated) return row.adjudicated;
-  for (const auto& [name, a] : row.current) {
-    if (isPerson(name)) return a;
+  return annotate::speaking_annotation(row.current, me_.toStdString());
+}
+
+QString ClipsPage::handsText(const Row& row) const {
+  const QString planned =
+      row.take.hands ? QString::fromStdString(row.take.hands->code()) : QString("-");
+  // The draft when there is one (what the annotator just set), else the version shown.
+  std::optional<Annotation> a;
+  if (const auto* d = draftOf(row.take.id)) {
+    a = d->annotation();
+  } else {
+    a = shownAnnotation(row);
   }
-  return std::nullopt;
+  if (a && annotate::hands_differ_from_plan(row.take, *a)) {
+    return planned + QString::fromUtf8("\u2260") +  // ≠
+           QString(hand_code(*a->hand_a)) + QString(hand_code(*a->hand_b));
+  }
+  return planned;
 }
 
 QString ClipsPage::statusText(const Row& row) const {
   const auto a = shownAnnotation(row);
   if (!a || !a->accepted) return QStringLiteral("undecided");
   return *a->accepted ? QStringLiteral("accepted") : QStringLiteral("rejected");
+}
+
+void ClipsPage::publishUnsaved() {
+  if (!document_) return;
+  const std::vector<Id> takes = unsavedTakes();
+  document_->setUnsavedTakes(std::set<Id>(takes.begin(), takes.end()));
 }
 
 void ClipsPage::fillTable() {
@@ -413,17 +451,19 @@ void ClipsPage::fillTable() {
       auto suggested = row.current.find(kSuggestionAnnotator);
       const std::optional<int> suggested_contact =
           suggested != row.current.end() ? suggested->second.contact_frame : std::nullopt;
-      const QStringList cells = {
-          QString::fromStdString(row.take.key),
-          row.persons,
-          row.take.hands ? QString::fromStdString(row.take.hands->code()) : QString("-"),
-          row.take.height ? QString::fromStdString(height_code(*row.take.height)) : QString("-"),
-          frameText(suggested_contact),
-          frameText(shown ? shown->contact_frame : std::nullopt),
-          statusText(row),
-          shown ? QString::fromStdString(annotate::flags_text(shown->flags)) : QString(),
-          row.disagreement ? tr("yes") : QString(),
-          hasUnsavedDraft(row.take.id) ? kUnsavedMark : QString()};
+      QStringList cells;
+      for (int c = 0; c < Count; ++c) cells << QString();
+      cells[Key] = QString::fromStdString(row.take.key);
+      cells[Status] = statusText(row);
+      cells[Unsaved] = hasUnsavedDraft(row.take.id) ? kUnsavedMark : QString();
+      cells[Disagree] = row.disagreement ? QStringLiteral("!") : QString();
+      cells[Flags] = shown ? QString::fromStdString(annotate::flags_text(shown->flags)) : QString();
+      cells[Annotated] = frameText(shown ? shown->contact_frame : std::nullopt);
+      cells[Suggested] = frameText(suggested_contact);
+      cells[Hands] = handsText(row);
+      cells[Persons] = row.persons;
+      cells[Height] =
+          row.take.height ? QString::fromStdString(height_code(*row.take.height)) : QString("-");
       for (int c = 0; c < Count; ++c) {
         auto* item = new QTableWidgetItem(cells[c]);
         item->setData(kTakeIdRole, QVariant::fromValue(row.take.id));
@@ -572,7 +612,14 @@ void ClipsPage::startLoad() {
         info_->setText(tr("%1   %2   %3 frames")
                            .arg(QString::fromStdString(row->take.key), row->persons)
                            .arg(frames_.size()));
-        showFrame(0);
+        // Open where the work is: the draft's contact (the annotator's own, else the
+        // suggestion's), else the suggested contact, else the first frame.
+        const auto* d = draft();
+        const int open_at = d && d->annotation().contact_frame ? *d->annotation().contact_frame
+                                                               : suggested_contact_.value_or(0);
+        timeline_->setFrame(
+            std::clamp(open_at, 0, std::max(0, static_cast<int>(frames_.size()) - 1)));
+        showFrame(timeline_->frame());
         showDraft();
         emit takeShown(shown_take_);
       });
@@ -665,13 +712,16 @@ void ClipsPage::draftChanged(Id take_id) {
                   d->dirty() ? std::optional<KeptDraft>(d->kept()) : std::nullopt);
   }
   updateMarker(take_id);
+  publishUnsaved();
 }
 
 void ClipsPage::updateMarker(Id take_id) {
+  const Row* row = rowOf(take_id);
   for (int r = 0; r < table_->rowCount(); ++r) {
     QTableWidgetItem* item = table_->item(r, Unsaved);
-    if (item && item->data(kTakeIdRole).toLongLong() == take_id)
-      item->setText(hasUnsavedDraft(take_id) ? kUnsavedMark : QString());
+    if (!item || item->data(kTakeIdRole).toLongLong() != take_id) continue;
+    item->setText(hasUnsavedDraft(take_id) ? kUnsavedMark : QString());
+    if (row && table_->item(r, Hands)) table_->item(r, Hands)->setText(handsText(*row));
   }
 }
 
@@ -693,6 +743,7 @@ bool ClipsPage::switchAnnotator(const QString& name) {
   if (!maybeSave()) return false;
   me_ = name;
   setRememberedAnnotator(name);
+  if (document_) document_->setAnnotator(me_);
   updateAnnotatorLabel();
   drafts_.clear();
   offered_ = false;
@@ -714,6 +765,7 @@ void ClipsPage::showDraft() {
   undo_->setEnabled(has && d->can_undo());
   redo_->setEnabled(has && d->can_redo());
   save_->setEnabled(has && d->dirty());
+  hands_warning_->hide();
   if (!has) {
     edit_state_->clear();
     plot_->setContact(std::nullopt);
@@ -721,6 +773,14 @@ void ClipsPage::showDraft() {
     return;
   }
   const Annotation& a = d->annotation();
+  if (const Row* row = rowOf(shown_take_)) {
+    if (auto differ = annotate::hands_differ_from_plan(row->take, a)) {
+      hands_warning_->setText(
+          tr("⚠ Hands %1: check the hands, or the take was performed otherwise than planned.")
+              .arg(QString::fromStdString(*differ)));
+      hands_warning_->show();
+    }
+  }
   const Hand hands[] = {Hand::Left, Hand::Right, Hand::Both};
   for (int i = 0; i < 3; ++i) {
     hand_a_buttons_[i]->setChecked(a.hand_a == hands[i]);
@@ -835,6 +895,8 @@ bool ClipsPage::saveTake(Id take_id) {
   reloadRow(take_id);
   fillTable();
   showDraft();
+  publishUnsaved();
+  document_->reloadReviews();
   emit saved(take_id);
   return true;
 }
@@ -897,7 +959,7 @@ void ClipsPage::reloadRow(Id take_id) {
       if (a.adjudicated) row.adjudicated = a;
       row.current[a.annotator] = std::move(a);
     }
-    row.disagreement = peopleDisagree(row.current);
+    row.disagreement = annotate::people_disagree(row.current);
   }
 }
 
@@ -928,6 +990,7 @@ void ClipsPage::discardAll() {
   ensureShownDraft();
   fillTable();
   showDraft();
+  publishUnsaved();
 }
 
 bool ClipsPage::maybeSave() {
@@ -1018,8 +1081,69 @@ void ClipsPage::offerKeptDrafts(unsigned generation) {
   showDraft();
 }
 
+bool ClipsPage::moveClip(int delta) {
+  const int from = table_->currentRow();
+  for (int r = from + delta; r >= 0 && r < table_->rowCount(); r += delta) {
+    if (table_->isRowHidden(r)) continue;
+    table_->selectRow(r);
+    table_->setCurrentCell(r, 0);
+    return true;
+  }
+  return false;
+}
+
+bool ClipsPage::nextClip() {
+  return moveClip(1);
+}
+
+bool ClipsPage::previousClip() {
+  return moveClip(-1);
+}
+
+bool ClipsPage::saveAndNext() {
+  if (!save()) return false;
+  nextClip();
+  return true;
+}
+
+void ClipsPage::openTake(Id take_id) {
+  selectTake(take_id);
+  table_->setFocus();
+}
+
+bool ClipsPage::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == table_ && event->type() == QEvent::KeyPress) {
+    auto* key = static_cast<QKeyEvent*>(event);
+    switch (key->key()) {
+      case Qt::Key_Up:
+      case Qt::Key_Down:
+      case Qt::Key_PageUp:
+      case Qt::Key_PageDown:
+      case Qt::Key_Tab:
+      case Qt::Key_Backtab:
+        break;  // the list's own
+      default:
+        keyPressEvent(key);
+        return true;
+    }
+  }
+  return Page::eventFilter(watched, event);
+}
+
 void ClipsPage::keyPressEvent(QKeyEvent* event) {
   const auto mods = event->modifiers();
+  if (event->key() == Qt::Key_Down && !(mods & Qt::ControlModifier)) {
+    nextClip();
+    return;
+  }
+  if (event->key() == Qt::Key_Up && !(mods & Qt::ControlModifier)) {
+    previousClip();
+    return;
+  }
+  if (event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter) {
+    saveAndNext();
+    return;
+  }
   const bool ctrl = mods & Qt::ControlModifier;
   if (ctrl && event->key() == Qt::Key_Z) {
     (mods & Qt::ShiftModifier) ? redo() : undo();

@@ -8,7 +8,10 @@
 // Keys: Left/Right one frame, Shift+Left/Right ten, Space play (the timeline's keys);
 // J jump to the suggested contact; C contact here; 1 2 3 hand of A L R B; 7 8 9 hand of B
 // L R B; [ ] trim start/end here; G O S N T flags glitch, occlusion, swapped, incomplete,
-// other; A accept, X reject; Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo, Ctrl+S save.
+// other; A accept, X reject; Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo, Ctrl+S save; Down / Up
+// next / previous clip; Enter save and next. They work while the clip list has the focus (it
+// keeps only Up/Down and Page Up/Down); each clip opens at its contact frame (the draft's, else
+// the suggestion's). The list of keys the Help sheet shows is shortcuts.cpp.
 //
 // Edits live in an annotate::AnnotationDraft per take until saved, so moving to another take
 // and back keeps them (and their undo). A draft starts from the annotator's current saved
@@ -50,15 +53,15 @@ class ClipsPage : public Page {
  public:
   enum Column {
     Key,
-    Persons,
-    Hands,
-    Height,
-    Suggested,
-    Annotated,
     Status,
-    Flags,
-    Disagree,
     Unsaved,  // "●" while the take has edits not saved as a version
+    Disagree,
+    Flags,
+    Annotated,
+    Suggested,
+    Hands,  // planned; "LL≠BB" when the annotation's hands differ
+    Persons,
+    Height,
     Count
   };
 
@@ -92,6 +95,15 @@ class ClipsPage : public Page {
   int visibleRows() const;
 
   bool selectTake(Id take_id);
+  // Selects the take (clearing filters that hide it) and gives the list the focus; the clip
+  // opens at its contact frame. The way in from the Takes page.
+  void openTake(Id take_id);
+  // The next / previous visible clip in the list; false at the end.
+  bool nextClip();
+  bool previousClip();
+  // Saves the shown clip (if changed) and moves to the next; false when the save failed.
+  bool saveAndNext();
+  QLabel* handsWarning() const { return hands_warning_; }
   Id shownTakeId() const { return shown_take_; }
   bool loading() const;
   // The draft of the shown take (nullptr when none).
@@ -126,6 +138,7 @@ class ClipsPage : public Page {
 
  protected:
   void keyPressEvent(QKeyEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   struct Row;
@@ -156,6 +169,10 @@ class ClipsPage : public Page {
   std::vector<Id> unsavedTakes() const;
   const Row* rowOf(Id take_id) const;
   QString statusText(const Row& row) const;
+  QString handsText(const Row& row) const;
+  bool moveClip(int delta);
+  // Tells the document which takes have unsaved edits (the Grid and Takes pages show them).
+  void publishUnsaved();
   std::optional<Annotation> shownAnnotation(const Row& row) const;
 
   StudyDocument* document_ = nullptr;
@@ -177,6 +194,7 @@ class ClipsPage : public Page {
   QLabel* count_;
   QLabel* info_;
   QLabel* edit_state_;
+  QLabel* hands_warning_;
   QLabel* keep_state_;
   QLabel* me_label_;
   SkeletonView* view_;

@@ -9,7 +9,11 @@
 namespace pairlab::studio {
 namespace {
 
-constexpr int kMargin = 8;
+// Room for the axes' labels: distance on the left, frame numbers below.
+constexpr int kLeft = 40;
+constexpr int kRight = 8;
+constexpr int kTop = 6;
+constexpr int kBottom = 18;
 constexpr int kGrab = 6;  // pixels either side of a marker that pick it up
 
 }  // namespace
@@ -45,15 +49,32 @@ void DistancePlot::setCurrentFrame(int frame) {
   update();
 }
 
+std::vector<double> DistancePlot::ticks(double range, int max_ticks, double min_step) {
+  std::vector<double> out;
+  if (!(range > 0) || max_ticks < 1) return {0.0};
+  const double raw = std::max(range / max_ticks, min_step);
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = 10 * power;
+  for (double m : {1.0, 2.0, 5.0}) {
+    if (m * power >= raw - 1e-12) {
+      step = m * power;
+      break;
+    }
+  }
+  step = std::max(step, min_step);
+  for (int k = 0; k * step <= range + 1e-9; ++k) out.push_back(k * step);
+  return out;
+}
+
 int DistancePlot::frameX(int frame) const {
   const int n = std::max(1, frameCount() - 1);
-  return kMargin +
-         static_cast<int>(std::lround(static_cast<double>(frame) * (width() - 2 * kMargin) / n));
+  return kLeft +
+         static_cast<int>(std::lround(static_cast<double>(frame) * (width() - kLeft - kRight) / n));
 }
 
 int DistancePlot::frameAt(int x) const {
   const int n = std::max(1, frameCount() - 1);
-  const double f = static_cast<double>(x - kMargin) * n / std::max(1, width() - 2 * kMargin);
+  const double f = static_cast<double>(x - kLeft) * n / std::max(1, width() - kLeft - kRight);
   return std::clamp(static_cast<int>(std::lround(f)), 0, std::max(0, frameCount() - 1));
 }
 
@@ -75,11 +96,39 @@ void DistancePlot::paintEvent(QPaintEvent*) {
     if (std::isfinite(d)) top = std::max(top, d);
   }
   top = std::max(top, 0.1);
-  auto y = [&](double d) { return height() - kMargin - d / top * (height() - 2 * kMargin); };
+  const int bottom = height() - kBottom;
+  auto y = [&](double d) { return bottom - d / top * (bottom - kTop); };
+  // Axes: distance ticks on the left, frame ticks below, faint grid lines across.
+  p.setFont([this] {
+    QFont f = font();
+    f.setPointSizeF(std::max(6.0, f.pointSizeF() * 0.8));
+    return f;
+  }());
+  const QColor grid(200, 200, 200);
+  const QColor label = palette().text().color();
+  for (double d : ticks(top, std::max(1, (bottom - kTop) / 24))) {
+    const int yy = static_cast<int>(std::lround(y(d)));
+    p.setPen(QPen(grid, 1, Qt::DotLine));
+    p.drawLine(kLeft, yy, width() - kRight, yy);
+    p.setPen(label);
+    p.drawText(QRect(0, yy - 8, kLeft - 4, 16), Qt::AlignRight | Qt::AlignVCenter,
+               QStringLiteral("%1 m").arg(d, 0, 'g', 3));
+  }
+  for (double f : ticks(frameCount() - 1, std::max(1, (width() - kLeft - kRight) / 50), 1.0)) {
+    const int xx = frameX(static_cast<int>(std::lround(f)));
+    p.setPen(QPen(grid, 1));
+    p.drawLine(xx, bottom, xx, bottom + 3);
+    p.setPen(label);
+    p.drawText(QRect(xx - 25, bottom + 2, 50, kBottom - 2), Qt::AlignHCenter | Qt::AlignTop,
+               QString::number(static_cast<int>(std::lround(f))));
+  }
+  p.setPen(QPen(label, 1));
+  p.drawLine(kLeft, kTop, kLeft, bottom);
+  p.drawLine(kLeft, bottom, width() - kRight, bottom);
   if (trim_start_ || trim_end_) {
     const int a = frameX(trim_start_.value_or(0));
     const int b = frameX(trim_end_.value_or(frameCount() - 1));
-    p.fillRect(QRect(QPoint(a, 0), QPoint(b, height())), QColor(44, 160, 44, 30));
+    p.fillRect(QRect(QPoint(a, kTop), QPoint(b, bottom)), QColor(44, 160, 44, 30));
   }
   QPainterPath path;
   bool pen_down = false;
@@ -99,17 +148,17 @@ void DistancePlot::paintEvent(QPaintEvent*) {
   p.setPen(QPen(palette().text().color(), 1.5));
   p.drawPath(path);
   p.setPen(QPen(QColor(120, 120, 120), 1));
-  p.drawLine(frameX(current_), 0, frameX(current_), height());
+  p.drawLine(frameX(current_), kTop, frameX(current_), bottom);
   if (suggested_) {
     p.setPen(QPen(QColor(120, 120, 120), 2, Qt::DashLine));
-    p.drawLine(frameX(*suggested_), 0, frameX(*suggested_), height());
+    p.drawLine(frameX(*suggested_), kTop, frameX(*suggested_), bottom);
   }
   p.setPen(QPen(QColor(44, 160, 44), 3));
-  if (trim_start_) p.drawLine(frameX(*trim_start_), 0, frameX(*trim_start_), height());
-  if (trim_end_) p.drawLine(frameX(*trim_end_), 0, frameX(*trim_end_), height());
+  if (trim_start_) p.drawLine(frameX(*trim_start_), kTop, frameX(*trim_start_), bottom);
+  if (trim_end_) p.drawLine(frameX(*trim_end_), kTop, frameX(*trim_end_), bottom);
   if (contact_) {
     p.setPen(QPen(QColor(214, 39, 40), 3));
-    p.drawLine(frameX(*contact_), 0, frameX(*contact_), height());
+    p.drawLine(frameX(*contact_), kTop, frameX(*contact_), bottom);
   }
 }
 

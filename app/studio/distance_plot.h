@@ -1,6 +1,8 @@
 // The hand-to-hand distance of a take over time, with the annotated contact frame as a red
 // marker the user drags, the suggested contact as a grey dashed line, the trim range as two
-// green handles (dragged too) and the current frame as a thin line. Painted with QPainter.
+// green handles (dragged too) and the current frame as a thin line; axes with the frame
+// number below and the distance in metres on the left (ticks at 1, 2 or 5 x 10^n). Painted
+// with QPainter.
 #pragma once
 
 #include <QWidget>
@@ -28,6 +30,10 @@ class DistancePlot : public QWidget {
   // x of a frame in widget coordinates, and the frame nearest to an x (tests, mouse).
   int frameX(int frame) const;
   int frameAt(int x) const;
+
+  // Tick values for an axis from 0 to `range` with at most `max_ticks` steps of 1, 2 or 5 x 10^n
+  // (at least `min_step`: frames tick at whole numbers).
+  static std::vector<double> ticks(double range, int max_ticks, double min_step = 0.0);
 
   QSize sizeHint() const override { return {480, 120}; }
   QSize minimumSizeHint() const override { return {160, 80}; }

@@ -23,7 +23,48 @@ QString statusName(CellStatus status) {
   return QString::fromStdString(cell_status_code(status));
 }
 
+QString CellReview::marks(int takes) const {
+  QString m;
+  if (takes > 0 && accepted == takes) m += QString::fromUtf8("\u2713");  // ✓
+  if (rejected > 0) m += QString::fromUtf8("\u2717");                    // ✗
+  if (disagreements > 0) m += QStringLiteral("!");
+  if (unsaved > 0) m += QString::fromUtf8("\u25CF");  // ●
+  return m;
+}
+
+QString CellReview::text() const {
+  QStringList parts;
+  if (accepted) parts << QObject::tr("%1 accepted").arg(accepted);
+  if (rejected) parts << QObject::tr("%1 rejected").arg(rejected);
+  if (undecided) parts << QObject::tr("%1 undecided").arg(undecided);
+  QString line = parts.isEmpty() ? QObject::tr("not annotated") : parts.join(QStringLiteral(", "));
+  if (disagreements) line += QObject::tr("; %1 with disagreement").arg(disagreements);
+  if (unsaved) line += QObject::tr("; %1 with unsaved edits").arg(unsaved);
+  return line;
+}
+
 GridModel::GridModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void GridModel::setReviews(std::map<Id, CellReview> reviews) {
+  reviews_ = std::move(reviews);
+  if (rowCount() > 0 && columnCount() > 0)
+    emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
+}
+
+CellReview GridModel::reviewAt(int row, int column) const {
+  CellReview sum;
+  if (row < 0 || row >= rowCount() || column < 0 || column >= columnCount()) return sum;
+  for (Id id : summary_.cells[row][column].plan_cell_ids) {
+    auto it = reviews_.find(id);
+    if (it == reviews_.end()) continue;
+    sum.accepted += it->second.accepted;
+    sum.rejected += it->second.rejected;
+    sum.undecided += it->second.undecided;
+    sum.disagreements += it->second.disagreements;
+    sum.unsaved += it->second.unsaved;
+  }
+  return sum;
+}
 
 void GridModel::setSummary(GridSummary summary) {
   beginResetModel();
@@ -45,7 +86,18 @@ QVariant GridModel::data(const QModelIndex& index, int role) const {
   switch (role) {
     case Qt::DisplayRole:
       if (!cell.planned()) return QString();
-      return cell.counts.takes > 0 ? QString::number(cell.counts.takes) : QStringLiteral("·");
+      return cell.counts.takes > 0
+                 ? QString::number(cell.counts.takes) +
+                       reviewAt(index.row(), index.column()).marks(cell.counts.takes)
+                 : QStringLiteral("·");
+    case PlanCellsRole: {
+      QList<qint64> ids;
+      for (Id id : cell.plan_cell_ids) ids << id;
+      return QVariant::fromValue(ids);
+    }
+    case LabelRole:
+      return QString::fromStdString(summary_.rows[index.row()].label + " " +
+                                    summary_.columns[index.column()].code());
     case Qt::BackgroundRole:
       return cell.planned() ? statusColor(cell.shown_status()) : QColor(255, 255, 255);
     case Qt::TextAlignmentRole:
@@ -62,12 +114,13 @@ QVariant GridModel::data(const QModelIndex& index, int role) const {
         if (cell.counts.of(s) > 0)
           parts << QStringLiteral("%1 %2").arg(cell.counts.of(s)).arg(statusName(s));
       }
-      return tr("%1, %2\n%3 repetition(s): %4\n%5 take(s)")
+      return tr("%1, %2\n%3 repetition(s): %4\n%5 take(s): %6\nDouble-click or Enter: its takes")
           .arg(QString::fromStdString(summary_.rows[index.row()].label))
           .arg(QString::fromStdString(summary_.columns[index.column()].code()))
           .arg(cell.plan_cell_ids.size())
           .arg(parts.join(QStringLiteral(", ")))
-          .arg(cell.counts.takes);
+          .arg(cell.counts.takes)
+          .arg(reviewAt(index.row(), index.column()).text());
     }
     default:
       return {};
@@ -107,6 +160,10 @@ int GridTotalsModel::columnCount(const QModelIndex& parent) const {
 QVariant GridTotalsModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= rowCount()) return {};
   const StatusCounts& c = rows_[index.row()].counts;
+  if (role == Qt::DisplayRole && index.column() == Complete)
+    return rows_[index.row()].complete_takes;
+  if (role == Qt::ToolTipRole && index.column() == Complete)
+    return tr("complete takes (recorded or imported), as `pairlab info` counts coverage");
   if (role == Qt::TextAlignmentRole) return QVariant(Qt::AlignRight | Qt::AlignVCenter);
   if (role == Qt::FontRole && index.row() == rowCount() - 1) {
     QFont bold;
@@ -141,7 +198,8 @@ QVariant GridTotalsModel::headerData(int section, Qt::Orientation orientation, i
     if (section < 0 || section >= rowCount()) return {};
     return QString::fromStdString(rows_[section].label);
   }
-  static const char* names[] = {"cells", "pending", "recorded", "accepted", "rejected", "takes"};
+  static const char* names[] = {"cells",    "pending", "recorded", "accepted",
+                                "rejected", "takes",   "complete"};
   if (section < 0 || section >= ColumnCount) return {};
   return tr(names[section]);
 }

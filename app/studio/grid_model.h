@@ -4,13 +4,27 @@
 
 #include <QAbstractTableModel>
 #include <QColor>
+#include <map>
 
-#include "app/studio/grid_summary.h"
+#include "dataset/grid_summary.h"
 
 namespace pairlab::studio {
 
 QColor statusColor(CellStatus status);
 QString statusName(CellStatus status);
+
+// Where the takes of one grid cell stand in annotation (annotate/review.h, counted per take).
+struct CellReview {
+  int accepted = 0;
+  int rejected = 0;
+  int undecided = 0;
+  int disagreements = 0;
+  int unsaved = 0;  // takes with edits in Clips not saved yet
+  // Appended to the cell's number: ✓ every take accepted, ✗ one rejected, ! people disagree,
+  // ● unsaved edits.
+  QString marks(int takes) const;
+  QString text() const;  // "1 accepted, 1 undecided; 1 disagreement" for the tooltip
+};
 
 class GridModel : public QAbstractTableModel {
   Q_OBJECT
@@ -18,8 +32,14 @@ class GridModel : public QAbstractTableModel {
   static constexpr int StatusRole = Qt::UserRole + 1;  // CellStatus as int; empty if unplanned
   static constexpr int TakeCountRole = Qt::UserRole + 2;
 
+  static constexpr int PlanCellsRole = Qt::UserRole + 3;  // QList<qint64> of the repetitions
+  static constexpr int LabelRole = Qt::UserRole + 4;      // "P01–P02 RR-high"
+
   explicit GridModel(QObject* parent = nullptr);
   void setSummary(GridSummary summary);
+  // Per plan cell id.
+  void setReviews(std::map<Id, CellReview> reviews);
+  CellReview reviewAt(int row, int column) const;
   const GridSummary& summary() const { return summary_; }
 
   int rowCount(const QModelIndex& parent = {}) const override;
@@ -30,16 +50,18 @@ class GridModel : public QAbstractTableModel {
 
  private:
   GridSummary summary_;
+  std::map<Id, CellReview> reviews_;
 };
 
 class GridTotalsModel : public QAbstractTableModel {
   Q_OBJECT
  public:
-  enum Column { Cells, Pending, Recorded, Accepted, Rejected, Takes, ColumnCount };
+  enum Column { Cells, Pending, Recorded, Accepted, Rejected, Takes, Complete, ColumnCount };
 
   explicit GridTotalsModel(QObject* parent = nullptr);
   void setSummary(const GridSummary& summary);
-  // Rows: RR RL LR LL BB, high middle low, all.
+  // Rows: RR RL LR LL BB, high middle low, all. Complete: complete takes of that hand
+  // combination / height (the coverage `pairlab info` prints against the cells).
   const std::vector<GridTotal>& totals() const { return rows_; }
 
   int rowCount(const QModelIndex& parent = {}) const override;

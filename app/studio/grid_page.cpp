@@ -3,9 +3,11 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QPushButton>
 #include <QTableView>
 #include <QVBoxLayout>
 
+#include "annotate/review.h"
 #include "app/studio/grid_model.h"
 #include "app/studio/study_document.h"
 
@@ -25,7 +27,8 @@ GridPage::GridPage(QWidget* parent) : Page(parent) {
   grid_view_ = new QTableView(this);
   grid_view_->setModel(grid_);
   grid_view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  grid_view_->setSelectionMode(QAbstractItemView::NoSelection);
+  // One cell at a time: Enter or a double-click opens its takes.
+  grid_view_->setSelectionMode(QAbstractItemView::SingleSelection);
   grid_view_->horizontalHeader()->setSectionResizeMode(QHeaderView::Fixed);
   grid_view_->horizontalHeader()->setDefaultSectionSize(46);
   grid_view_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
@@ -38,6 +41,14 @@ GridPage::GridPage(QWidget* parent) : Page(parent) {
   totals_view_->setFixedWidth(440);  // its labels and six columns; the rest goes to the grid
   totals_view_->verticalHeader()->setDefaultSectionSize(22);
   caption_ = new QLabel(this);
+  hint_ = new QLabel(this);
+  hint_->setObjectName(QStringLiteral("gridHint"));
+  hint_->setWordWrap(true);
+  plan_button_ = new QPushButton(tr("Make plan…"), this);
+  plan_button_->setObjectName(QStringLiteral("makePlan"));
+  connect(plan_button_, &QPushButton::clicked, this, &GridPage::planRequested);
+  connect(grid_view_, &QTableView::activated, this, &GridPage::onActivated);
+  connect(grid_view_, &QTableView::doubleClicked, this, &GridPage::onActivated);
 
   auto* legend = new QHBoxLayout;
   legend->addWidget(new QLabel(tr("Cell colour: most urgent repetition; number: takes."), this));
@@ -54,6 +65,10 @@ GridPage::GridPage(QWidget* parent) : Page(parent) {
   body->addLayout(right, 0);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(caption_);
+  auto* empty = new QHBoxLayout;
+  empty->addWidget(hint_, 1);
+  empty->addWidget(plan_button_);
+  layout->addLayout(empty);
   layout->addLayout(legend);
   layout->addLayout(body, 1);
   setDocument(nullptr);
@@ -65,8 +80,52 @@ void GridPage::setDocument(StudyDocument* document) {
   if (document_) {
     connect(document_, &StudyDocument::planChanged, this, &GridPage::refresh);
     connect(document_, &StudyDocument::participantsChanged, this, &GridPage::refresh);
+    connect(document_, &StudyDocument::reviewsChanged, this, &GridPage::refreshReviews);
   }
   refresh();
+}
+
+void GridPage::refreshReviews() {
+  std::map<Id, CellReview> reviews;
+  if (document_) {
+    for (const Take& t : document_->snapshot().takes) {
+      if (!t.plan_cell_id || t.source == TakeSource::Generated) continue;
+      CellReview& r = reviews[*t.plan_cell_id];
+      if (const auto* review = document_->review(t.id)) {
+        switch (review->state) {
+          case annotate::ReviewState::Accepted:
+            ++r.accepted;
+            break;
+          case annotate::ReviewState::Rejected:
+            ++r.rejected;
+            break;
+          case annotate::ReviewState::Undecided:
+            ++r.undecided;
+            break;
+          case annotate::ReviewState::Unannotated:
+            break;
+        }
+        r.disagreements += review->disagreement ? 1 : 0;
+      }
+      r.unsaved += document_->unsaved(t.id) ? 1 : 0;
+    }
+  }
+  grid_->setReviews(std::move(reviews));
+}
+
+bool GridPage::activate(int row, int column) {
+  const QModelIndex index = grid_->index(row, column);
+  if (!index.isValid() ||
+      grid_->data(index, GridModel::PlanCellsRole).value<QList<qint64>>().isEmpty())
+    return false;
+  onActivated(index);
+  return true;
+}
+
+void GridPage::onActivated(const QModelIndex& index) {
+  const auto cells = grid_->data(index, GridModel::PlanCellsRole).value<QList<qint64>>();
+  if (cells.isEmpty()) return;
+  emit cellActivated(cells, grid_->data(index, GridModel::LabelRole).toString());
 }
 
 void GridPage::refresh() {
@@ -83,6 +142,18 @@ void GridPage::refresh() {
                                     .arg(summary.total.counts.takes)
                               : tr("No study open."));
   grid_->setSummary(std::move(summary));
+  refreshReviews();
+  // What to do next when there is nothing to show yet.
+  const bool no_plan = document_ && document_->snapshot().cells.empty();
+  const int people = document_ ? static_cast<int>(document_->snapshot().participants.size()) : 0;
+  plan_button_->setVisible(no_plan);
+  plan_button_->setEnabled(people >= 2);
+  hint_->setVisible(no_plan);
+  hint_->setText(people >= 2 ? tr("No plan yet: Make plan… pairs the %1 participants and lays "
+                                  "out the 15 conditions.")
+                                   .arg(people)
+                             : tr("No plan yet: add at least 2 participants on the Participants "
+                                  "page, then Make plan…"));
 }
 
 }  // namespace pairlab::studio

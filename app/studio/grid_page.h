@@ -6,6 +6,8 @@
 #include "app/studio/page.h"
 
 class QLabel;
+class QModelIndex;
+class QPushButton;
 class QTableView;
 
 namespace pairlab::studio {
@@ -21,9 +23,21 @@ class GridPage : public Page {
 
   GridModel* gridModel() const { return grid_; }
   GridTotalsModel* totalsModel() const { return totals_; }
+  QTableView* gridView() const { return grid_view_; }
+  QPushButton* planButton() const { return plan_button_; }
+  // Opens a cell as a double-click or Enter would (cellActivated); false for an unplanned one.
+  bool activate(int row, int column);
+
+ signals:
+  // "Make plan…": the window asks for the rule and writes the plan.
+  void planRequested();
+  // A cell's repetitions (plan cell ids) and its label, for the Takes page.
+  void cellActivated(const QList<qint64>& plan_cells, const QString& label);
 
  private:
   void refresh();
+  void refreshReviews();
+  void onActivated(const QModelIndex& index);
 
   StudyDocument* document_ = nullptr;
   GridModel* grid_;
@@ -31,6 +45,8 @@ class GridPage : public Page {
   QTableView* grid_view_;
   QTableView* totals_view_;
   QLabel* caption_;
+  QLabel* hint_;
+  QPushButton* plan_button_;
 };
 
 }  // namespace pairlab::studio

@@ -4,33 +4,61 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTextStream>
+#include <memory>
 
 #include "app/studio/main_window.h"
+#include "app/studio/pages.h"
 #include "app/studio/screenshot.h"
 
+namespace {
+// --help and --version print and exit before any window exists: they must work without a
+// display (over ssh, in CI), where a QApplication would abort.
+bool onlyAsksForText(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const QString arg = QString::fromLocal8Bit(argv[i]);
+    if (arg == "-h" || arg == "--help" || arg == "--help-all" || arg == "-?" || arg == "-v" ||
+        arg == "--version")
+      return true;
+  }
+  return false;
+}
+
+QString pageIds() {
+  QStringList ids;
+  for (const auto& entry : pairlab::studio::registeredPages()) ids << entry.id;
+  return ids.join(QStringLiteral(", "));
+}
+}  // namespace
+
 int main(int argc, char** argv) {
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName(QStringLiteral("PairLab"));
-  QApplication::setApplicationName(QStringLiteral("studio"));
-  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  std::unique_ptr<QCoreApplication> app;
+  if (onlyAsksForText(argc, argv)) {
+    app = std::make_unique<QCoreApplication>(argc, argv);
+  } else {
+    app = std::make_unique<QApplication>(argc, argv);
+  }
+  QCoreApplication::setOrganizationName(QStringLiteral("PairLab"));
+  QCoreApplication::setApplicationName(QStringLiteral("studio"));
+  QCoreApplication::setApplicationVersion(QStringLiteral("0.1.0"));
 
   QCommandLineParser parser;
   parser.setApplicationDescription(
-      QStringLiteral("PairLab Studio: participants, grid and takes "
-                     "of a study file."));
+      QStringLiteral("PairLab Studio: a study file from participants and plan to annotation, "
+                     "recording and training. Pages: %1.")
+          .arg(pageIds()));
   parser.addHelpOption();
   parser.addVersionOption();
   parser.addPositionalArgument(QStringLiteral("study"), QStringLiteral("Study file to open."),
                                QStringLiteral("[study]"));
   const QCommandLineOption open({"o", "open"}, "Study file to open.", "study");
-  const QCommandLineOption page({"p", "page"}, "Page to show (participants, grid, takes, session).",
+  const QCommandLineOption page({"p", "page"}, QStringLiteral("Page to show: %1.").arg(pageIds()),
                                 "page");
   const QCommandLineOption screenshot("screenshot", "Render the window to a PNG and exit.", "png");
   const QCommandLineOption take("take", "With --screenshot: the take to show (key).", "key");
   const QCommandLineOption frame("frame", "With --screenshot: the frame to show.", "n");
   const QCommandLineOption size("size", "With --screenshot: window size WxH.", "WxH", "1400x820");
   parser.addOptions({open, page, screenshot, take, frame, size});
-  parser.process(app);
+  parser.process(*app);
 
   QString study = parser.value(open);
   if (study.isEmpty() && !parser.positionalArguments().isEmpty())
@@ -73,5 +101,5 @@ int main(int argc, char** argv) {
   window.show();
   if (!study.isEmpty()) window.openStudy(study);
   if (parser.isSet(page)) window.showPage(parser.value(page));
-  return app.exec();
+  return app->exec();
 }

@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDialog>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -13,13 +14,20 @@
 #include <QProgressBar>
 #include <QStackedWidget>
 #include <QStatusBar>
+#include <QTableView>
 #include <QToolButton>
 
 #include "app/studio/background_task.h"
+#include "app/studio/clips_page.h"
+#include "app/studio/grid_page.h"
 #include "app/studio/page.h"
 #include "app/studio/pages.h"
 #include "app/studio/recent_files.h"
+#include "app/studio/shortcuts.h"
+#include "app/studio/study_actions.h"
 #include "app/studio/study_document.h"
+#include "app/studio/study_settings.h"
+#include "app/studio/takes_page.h"
 
 namespace pairlab::studio {
 namespace {
@@ -67,23 +75,27 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->addPermanentWidget(cancel_);
 
   opener_ = new BackgroundTask(this);
-  connect(opener_, &BackgroundTask::started, this, [this] {
-    progress_->setValue(0);
-    progress_->show();
-    cancel_->show();
-  });
-  connect(opener_, &BackgroundTask::progress, this, [this](double f, const QString& message) {
-    progress_->setValue(static_cast<int>(f * 1000));
-    if (!message.isEmpty()) status_->setText(message);
-  });
-  connect(opener_, &BackgroundTask::finished, this, [this] {
-    progress_->hide();
-    cancel_->hide();
-  });
+  actions_ = new StudyActions(this, this);
+  watch(opener_);
+  watch(actions_->task());
   connect(opener_, &BackgroundTask::cancelled, this, [this] {
     status_->setText(document_ ? document_->displayName() : tr("No study open."));
   });
+  connect(actions_, &StudyActions::done, status_, &QLabel::setText);
+  connect(actions_, &StudyActions::cancelled, this,
+          [this](const QString& what) { status_->setText(tr("%1 cancelled.").arg(what)); });
   connect(cancel_, &QToolButton::clicked, opener_, &BackgroundTask::cancel);
+  connect(cancel_, &QToolButton::clicked, actions_, &StudyActions::cancel);
+
+  if (auto* grid = page<GridPage>(QStringLiteral("grid"))) {
+    connect(grid, &GridPage::planRequested, actions_, &StudyActions::askPlan);
+    connect(grid, &GridPage::cellActivated, this, &MainWindow::showTakesOfCells);
+  }
+  if (auto* takes = page<TakesPage>(QStringLiteral("takes")))
+    connect(takes, &TakesPage::openInClipsRequested, this, &MainWindow::openInClips);
+  connect(page_list_, &QListWidget::currentRowChanged, this, [this] {
+    if (document_) setStudySetting(document_->path(), QStringLiteral("page"), currentPageId());
+  });
 
   buildMenus();
   resize(1280, 800);
@@ -92,6 +104,51 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() {
   // Pages drop their pointers into the document before it goes.
   for (auto& [id, page] : pages_) page->setDocument(nullptr);
+}
+
+void MainWindow::watch(BackgroundTask* task) {
+  connect(task, &BackgroundTask::started, this, [this] {
+    progress_->setRange(0, 1000);
+    progress_->setValue(0);
+    progress_->show();
+    cancel_->show();
+  });
+  connect(task, &BackgroundTask::progress, this, [this](double f, const QString& message) {
+    // A negative fraction: the work cannot tell how far it is (a busy bar).
+    if (f < 0) {
+      progress_->setRange(0, 0);
+    } else {
+      progress_->setRange(0, 1000);
+      progress_->setValue(static_cast<int>(f * 1000));
+    }
+    if (!message.isEmpty()) status_->setText(message);
+  });
+  connect(task, &BackgroundTask::finished, this, [this] {
+    if (opener_->running() || actions_->busy()) return;
+    progress_->hide();
+    cancel_->hide();
+  });
+}
+
+void MainWindow::showShortcuts() {
+  if (!shortcut_sheet_) shortcut_sheet_ = makeShortcutSheet(this);
+  shortcut_sheet_->show();
+  shortcut_sheet_->raise();
+}
+
+void MainWindow::showTakesOfCells(const QList<qint64>& plan_cells, const QString& label) {
+  auto* takes = page<TakesPage>(QStringLiteral("takes"));
+  if (!takes) return;
+  takes->showCells(std::vector<Id>(plan_cells.begin(), plan_cells.end()), label);
+  showPage(QStringLiteral("takes"));
+  takes->tableView()->setFocus();
+}
+
+void MainWindow::openInClips(Id take_id) {
+  auto* clips = page<ClipsPage>(QStringLiteral("clips"));
+  if (!clips) return;
+  showPage(QStringLiteral("clips"));
+  clips->openTake(take_id);
 }
 
 void MainWindow::buildMenus() {
@@ -107,9 +164,31 @@ void MainWindow::buildMenus() {
   recent_menu_ = file->addMenu(tr("Open &recent"));
   connect(recent_menu_, &QMenu::aboutToShow, this, &MainWindow::updateRecentMenu);
   updateRecentMenu();
+  file->addSeparator();
+  file->addAction(tr("&Import…"), this, [this] { actions_->askImport(); })
+      ->setObjectName(QStringLiteral("importAction"));
+  file->addAction(tr("&Export…"), this, [this] { actions_->askExport(); })
+      ->setObjectName(QStringLiteral("exportAction"));
+  file->addSeparator();
   file->addAction(tr("&Close study"), QKeySequence::Close, this, [this] { closeStudy(); });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* study = menuBar()->addMenu(tr("&Study"));
+  study->addAction(tr("Make &plan…"), this, [this] { actions_->askPlan(); })
+      ->setObjectName(QStringLiteral("planAction"));
+  study->addAction(tr("Make &split…"), this, [this] { actions_->askSplit(); })
+      ->setObjectName(QStringLiteral("splitAction"));
+  study->addAction(tr("S&uggest contacts for all takes"), this, [this] { actions_->suggestAll(); })
+      ->setObjectName(QStringLiteral("suggestAction"));
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  QAction* keys = help->addAction(tr("&Keyboard shortcuts"), this, &MainWindow::showShortcuts);
+  keys->setObjectName(QStringLiteral("shortcutsAction"));
+  // `?` too; a line edit that has the focus keeps its own '?' (it overrides shortcuts for text).
+  keys->setShortcuts({QKeySequence(Qt::Key_Question), QKeySequence::HelpContents});
+  keys->setShortcutContext(Qt::WindowShortcut);
+  addAction(keys);
 }
 
 void MainWindow::updateRecentMenu() {
@@ -136,7 +215,7 @@ void MainWindow::newStudy(const QString& path) {
 }
 
 bool MainWindow::busy() const {
-  return opener_->running();
+  return opener_->running() || actions_->busy();
 }
 
 void MainWindow::startOpening(const QString& path, bool create) {
@@ -175,9 +254,16 @@ void MainWindow::startOpening(const QString& path, bool create) {
 }
 
 void MainWindow::adopt(std::unique_ptr<StudyDocument> document) {
+  actions_->setDocument(nullptr);
   for (auto& [id, page] : pages_) page->setDocument(nullptr);
   document_ = std::move(document);
   for (auto& [id, page] : pages_) page->setDocument(document_.get());
+  actions_->setDocument(document_.get());
+  // The page this study was last worked on (per study: another study's never carries over).
+  if (document_) {
+    const QString last = studySetting(document_->path(), QStringLiteral("page")).toString();
+    if (!last.isEmpty()) showPage(last);
+  }
   const QString name = document_ ? document_->displayName() : QString();
   setWindowTitle(document_ ? tr("%1 — PairLab Studio").arg(name) : tr("PairLab Studio"));
   status_->setText(document_ ? QString::fromStdString(document_->path().string())

@@ -8,6 +8,8 @@
 #include <memory>
 #include <vector>
 
+#include "dataset/types.h"
+
 class QLabel;
 class QListWidget;
 class QMenu;
@@ -19,6 +21,7 @@ namespace pairlab::studio {
 
 class BackgroundTask;
 class Page;
+class StudyActions;
 class StudyDocument;
 
 class MainWindow : public QMainWindow {
@@ -36,7 +39,16 @@ class MainWindow : public QMainWindow {
   bool closeStudy();
 
   StudyDocument* document() const { return document_.get(); }
+  // Plan, split, suggestions, import and export (the Study and File menus run these).
+  StudyActions* actions() const { return actions_; }
   bool busy() const;
+  // Help > Keyboard shortcuts (and `?`): the non-modal sheet, made on first use.
+  void showShortcuts();
+
+  // Page to page: a grid cell's takes on the Takes page; a take opened in Clips at its
+  // contact frame.
+  void showTakesOfCells(const QList<qint64>& plan_cells, const QString& label);
+  void openInClips(Id take_id);
 
   // Pages by registry id ("participants", "grid", "takes"); nullptr when unknown.
   Page* page(const QString& id) const;
@@ -63,12 +75,16 @@ class MainWindow : public QMainWindow {
   void updateRecentMenu();
   void adopt(std::unique_ptr<StudyDocument> document);
   void startOpening(const QString& path, bool create);
+  // Shows a task's progress and Cancel in the status bar while it runs.
+  void watch(BackgroundTask* task);
 
   QListWidget* page_list_;
   QStackedWidget* stack_;
   std::vector<std::pair<QString, Page*>> pages_;
   std::unique_ptr<StudyDocument> document_;
   BackgroundTask* opener_;
+  StudyActions* actions_;
+  QWidget* shortcut_sheet_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QLabel* status_;
   QProgressBar* progress_;

@@ -12,7 +12,7 @@
 #include <QVBoxLayout>
 
 #include "app/studio/participant_model.h"
-#include "app/studio/participant_rules.h"
+#include "dataset/names.h"
 
 namespace pairlab::studio {
 

@@ -10,8 +10,11 @@
 #include <QObject>
 #include <QString>
 #include <filesystem>
+#include <map>
+#include <set>
 #include <vector>
 
+#include "annotate/review.h"
 #include "dataset/study.h"
 
 namespace pairlab::studio {
@@ -27,6 +30,8 @@ struct StudySnapshot {
 
 // Reads every table of the snapshot through one connection.
 StudySnapshot read_snapshot(const Study& study);
+
+class BackgroundTask;
 
 class StudyDocument : public QObject {
   Q_OBJECT
@@ -45,14 +50,35 @@ class StudyDocument : public QObject {
   void reloadPlan();   // pairings, plan cells
   void reloadTakes();  // takes and the plan cells their status touches
 
+  // Where each take stands in annotation (annotate/review.h), as the Grid, Takes and Clips
+  // pages show it. Read on a worker after open, after reloadTakes and reloadReviews; empty
+  // until the first read is done (reviewsChanged).
+  const std::map<Id, annotate::TakeReview>& reviews() const { return reviews_; }
+  const annotate::TakeReview* review(Id take_id) const;
+  // Reads the reviews again (the latest request wins; one read at a time).
+  void reloadReviews();
+  bool reviewsLoading() const;
+  // Whose own version speaks for a take (the Clips page's annotator); reloads the reviews.
+  void setAnnotator(const QString& name);
+  QString annotator() const { return annotator_; }
+  // Takes with edits in the Clips page not saved as a version yet.
+  void setUnsavedTakes(std::set<Id> takes);
+  bool unsaved(Id take_id) const { return unsaved_.count(take_id) > 0; }
+
  signals:
   void participantsChanged();
   void planChanged();
   void takesChanged();
+  void reviewsChanged();
 
  private:
   Study study_;
   StudySnapshot snapshot_;
+  QString annotator_;
+  std::map<Id, annotate::TakeReview> reviews_;
+  std::set<Id> unsaved_;
+  BackgroundTask* review_loader_;
+  bool review_again_ = false;
 };
 
 }  // namespace pairlab::studio

@@ -23,6 +23,23 @@ void TakeModel::setTakes(std::vector<Take> takes, std::map<Id, QString> codes) {
   endResetModel();
 }
 
+void TakeModel::setReviews(std::map<Id, annotate::TakeReview> reviews, std::set<Id> unsaved) {
+  reviews_ = std::move(reviews);
+  unsaved_ = std::move(unsaved);
+  if (rowCount() > 0) emit dataChanged(index(0, Review), index(rowCount() - 1, Review));
+}
+
+QString TakeModel::reviewText(Id take_id) const {
+  QString text = QStringLiteral("-");
+  auto it = reviews_.find(take_id);
+  if (it != reviews_.end()) {
+    text = QString::fromStdString(annotate::review_state_text(it->second.state));
+    if (it->second.disagreement) text += QStringLiteral(" !");
+  }
+  if (unsaved_.count(take_id)) text += QString::fromUtf8(" \u25CF");
+  return text;
+}
+
 int TakeModel::rowCount(const QModelIndex& parent) const {
   return parent.isValid() ? 0 : static_cast<int>(takes_.size());
 }
@@ -40,6 +57,8 @@ QVariant TakeModel::data(const QModelIndex& index, int role) const {
     if (index.column() == Key) return QVariant::fromValue(t.id);
     return data(index, Qt::DisplayRole);
   }
+  if (role == Qt::ToolTipRole && index.column() == Review)
+    return tr("annotation: accepted / rejected / undecided; ! people disagree; ● unsaved edits");
   if (role == Qt::TextAlignmentRole && index.column() == Frames)
     return QVariant(Qt::AlignRight | Qt::AlignVCenter);
   if (role != Qt::DisplayRole) return {};
@@ -60,6 +79,8 @@ QVariant TakeModel::data(const QModelIndex& index, int role) const {
       return t.height ? QString::fromStdString(height_code(*t.height)) : QStringLiteral("–");
     case Status:
       return QString::fromStdString(take_status_code(t.status));
+    case Review:
+      return reviewText(t.id);
     case Source:
       return QString::fromStdString(take_source_code(t.source));
     case Frames:
@@ -71,7 +92,8 @@ QVariant TakeModel::data(const QModelIndex& index, int role) const {
 
 QVariant TakeModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
-  static const char* names[] = {"Take", "A", "B", "Hands", "Height", "Status", "Source", "Frames"};
+  static const char* names[] = {"Take",   "A",      "B",      "Hands", "Height",
+                                "Status", "Review", "Source", "Frames"};
   if (section < 0 || section >= ColumnCount) return {};
   return tr(names[section]);
 }
@@ -85,10 +107,17 @@ void TakeFilterModel::setTakeFilter(const TakeFilter& filter) {
   invalidateFilter();
 }
 
+void TakeFilterModel::setPlanCells(std::optional<std::set<Id>> cells) {
+  cells_ = std::move(cells);
+  invalidateFilter();
+}
+
 bool TakeFilterModel::filterAcceptsRow(int source_row, const QModelIndex&) const {
   const auto* model = qobject_cast<const TakeModel*>(sourceModel());
   if (!model || source_row >= model->rowCount()) return false;
-  return take_matches(filter_, model->takeAt(source_row));
+  const Take& take = model->takeAt(source_row);
+  if (cells_ && (!take.plan_cell_id || !cells_->count(*take.plan_cell_id))) return false;
+  return take_matches(filter_, take);
 }
 
 }  // namespace pairlab::studio

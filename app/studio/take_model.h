@@ -6,8 +6,11 @@
 #include <QAbstractTableModel>
 #include <QSortFilterProxyModel>
 #include <map>
+#include <optional>
+#include <set>
 #include <vector>
 
+#include "annotate/review.h"
 #include "dataset/study.h"
 
 namespace pairlab::studio {
@@ -18,7 +21,20 @@ bool take_matches(const TakeFilter& filter, const Take& take);
 class TakeModel : public QAbstractTableModel {
   Q_OBJECT
  public:
-  enum Column { Key, PersonA, PersonB, Hands, HeightCol, Status, Source, Frames, ColumnCount };
+  // Review: where the take stands in annotation (accepted, rejected, undecided, "-"), with
+  // "!" when people disagree and "●" for edits in Clips not saved yet.
+  enum Column {
+    Key,
+    PersonA,
+    PersonB,
+    Hands,
+    HeightCol,
+    Status,
+    Review,
+    Source,
+    Frames,
+    ColumnCount
+  };
   static constexpr int TakeIdRole = Qt::UserRole + 1;
   static constexpr int SortRole = Qt::UserRole + 2;  // numbers sort as numbers
 
@@ -27,6 +43,9 @@ class TakeModel : public QAbstractTableModel {
   void setTakes(std::vector<Take> takes, std::map<Id, QString> codes);
   const std::vector<Take>& takes() const { return takes_; }
   const Take& takeAt(int row) const { return takes_.at(row); }
+  void setReviews(std::map<Id, annotate::TakeReview> reviews, std::set<Id> unsaved);
+  // "accepted", "rejected !", "undecided ●", "-".
+  QString reviewText(Id take_id) const;
 
   int rowCount(const QModelIndex& parent = {}) const override;
   int columnCount(const QModelIndex& parent = {}) const override;
@@ -37,6 +56,8 @@ class TakeModel : public QAbstractTableModel {
  private:
   std::vector<Take> takes_;
   std::map<Id, QString> codes_;
+  std::map<Id, annotate::TakeReview> reviews_;
+  std::set<Id> unsaved_;
 };
 
 class TakeFilterModel : public QSortFilterProxyModel {
@@ -45,12 +66,16 @@ class TakeFilterModel : public QSortFilterProxyModel {
   explicit TakeFilterModel(QObject* parent = nullptr);
   void setTakeFilter(const TakeFilter& filter);
   const TakeFilter& takeFilter() const { return filter_; }
+  // Only the takes of these plan cells (a grid cell's repetitions); nullopt: every cell.
+  void setPlanCells(std::optional<std::set<Id>> cells);
+  const std::optional<std::set<Id>>& planCells() const { return cells_; }
 
  protected:
   bool filterAcceptsRow(int source_row, const QModelIndex& source_parent) const override;
 
  private:
   TakeFilter filter_;
+  std::optional<std::set<Id>> cells_;
 };
 
 }  // namespace pairlab::studio

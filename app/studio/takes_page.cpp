@@ -6,9 +6,12 @@
 #include <QHeaderView>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QPushButton>
 #include <QTableView>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <map>
+#include <set>
 
 #include "app/studio/background_task.h"
 #include "app/studio/list_detail_layout.h"
@@ -67,6 +70,17 @@ TakesPage::TakesPage(QWidget* parent) : Page(parent) {
   status_ = filterBox(this);
   source_ = filterBox(this);
   count_ = new QLabel(this);
+  cell_label_ = new QLabel(this);
+  cell_label_->setObjectName(QStringLiteral("cellLabel"));
+  clear_cells_ = new QToolButton(this);
+  clear_cells_->setText(tr("All takes"));
+  clear_cells_->setFocusPolicy(Qt::NoFocus);
+  connect(clear_cells_, &QToolButton::clicked, this, &TakesPage::clearCells);
+  open_in_clips_ = new QPushButton(tr("Open in Clips"), this);
+  open_in_clips_->setObjectName(QStringLiteral("openInClips"));
+  open_in_clips_->setToolTip(tr("Annotate this take, at its contact frame (Enter, double-click)"));
+  open_in_clips_->setFocusPolicy(Qt::NoFocus);
+  connect(open_in_clips_, &QPushButton::clicked, this, &TakesPage::openSelectedInClips);
   info_ = new QLabel(this);
   info_->setTextFormat(Qt::RichText);
   info_->setWordWrap(true);  // long keys must not widen the window
@@ -87,8 +101,18 @@ TakesPage::TakesPage(QWidget* parent) : Page(parent) {
   filters->setColumnStretch(4, 1);
   const ListDetailLayout columns = makeListDetailLayout(this);
   columns.list->addLayout(filters);
+  auto* cell_row = new QHBoxLayout;
+  cell_row->addWidget(cell_label_, 1);
+  cell_row->addWidget(clear_cells_);
+  columns.list->addLayout(cell_row);
   columns.list->addWidget(table_, 1);
-  columns.list->addWidget(count_);
+  auto* under = new QHBoxLayout;
+  under->addWidget(count_, 1);
+  under->addWidget(open_in_clips_);
+  columns.list->addLayout(under);
+  clearCells();
+  table_->installEventFilter(this);
+  connect(table_, &QTableView::doubleClicked, this, &TakesPage::openSelectedInClips);
   columns.detail->addWidget(info_);
   columns.detail->addWidget(view_, 1);
   columns.detail->addWidget(timeline_);
@@ -114,6 +138,7 @@ void TakesPage::setDocument(StudyDocument* document) {
   if (document_) {
     connect(document_, &StudyDocument::takesChanged, this, &TakesPage::refresh);
     connect(document_, &StudyDocument::participantsChanged, this, &TakesPage::refresh);
+    connect(document_, &StudyDocument::reviewsChanged, this, &TakesPage::refreshReviews);
     view_->setFloorY(-document_->snapshot().info.sensor_height_m);
   }
   wanted_take_ = 0;
@@ -124,6 +149,7 @@ void TakesPage::setDocument(StudyDocument* document) {
   timeline_->setFrameCount(0, 30.0);
   timeline_->setMarkers({});
   info_->setText(document_ ? tr("Select a take.") : tr("No study open."));
+  clearCells();
   refresh();
   if (document_ && filter_->rowCount() > 0) table_->selectRow(0);
 }
@@ -159,6 +185,7 @@ void TakesPage::refresh() {
     takes = document_->snapshot().takes;
   }
   takes_->setTakes(std::move(takes), std::move(codes));
+  refreshReviews();
   {
     const QSignalBlocker block(participant_);
     while (participant_->count() > 1) participant_->removeItem(1);
@@ -184,6 +211,67 @@ void TakesPage::applyFilter() {
   count_->setText(tr("%1 of %2 takes").arg(filter_->rowCount()).arg(takes_->rowCount()));
 }
 
+void TakesPage::refreshReviews() {
+  std::set<Id> unsaved;
+  std::map<Id, annotate::TakeReview> reviews;
+  if (document_) {
+    reviews = document_->reviews();
+    for (const Take& t : document_->snapshot().takes) {
+      if (document_->unsaved(t.id)) unsaved.insert(t.id);
+    }
+  }
+  takes_->setReviews(std::move(reviews), std::move(unsaved));
+}
+
+void TakesPage::showCells(const std::vector<Id>& plan_cells, const QString& label) {
+  for (QComboBox* box : {participant_, hands_, height_, status_, source_}) {
+    const QSignalBlocker block(box);
+    box->setCurrentIndex(0);
+  }
+  filter_->setPlanCells(std::set<Id>(plan_cells.begin(), plan_cells.end()));
+  cell_label_->setText(tr("Cell %1").arg(label));
+  cell_label_->show();
+  clear_cells_->show();
+  applyFilter();
+  if (filter_->rowCount() > 0) table_->selectRow(0);
+}
+
+void TakesPage::clearCells() {
+  filter_->setPlanCells(std::nullopt);
+  cell_label_->clear();
+  cell_label_->hide();
+  clear_cells_->hide();
+  applyFilter();
+}
+
+QString TakesPage::cellLabel() const {
+  return filter_->planCells() ? cell_label_->text() : QString();
+}
+
+void TakesPage::openSelectedInClips() {
+  const QModelIndex current = table_->selectionModel()->currentIndex();
+  if (!current.isValid()) return;
+  emit openInClipsRequested(current.data(TakeModel::TakeIdRole).toLongLong());
+}
+
+bool TakesPage::handlePageKey(int key, Qt::KeyboardModifiers modifiers) {
+  if (key == Qt::Key_Return || key == Qt::Key_Enter) {
+    openSelectedInClips();
+    return true;
+  }
+  return timeline_->handleKey(key, modifiers);
+}
+
+bool TakesPage::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == table_ && event->type() == QEvent::KeyPress) {
+    auto* key = static_cast<QKeyEvent*>(event);
+    if (key->key() != Qt::Key_Up && key->key() != Qt::Key_Down &&
+        handlePageKey(key->key(), key->modifiers()))
+      return true;
+  }
+  return Page::eventFilter(watched, event);
+}
+
 bool TakesPage::selectTake(Id take_id) {
   auto find_row = [&] {
     for (int r = 0; r < filter_->rowCount(); ++r) {
@@ -195,6 +283,7 @@ bool TakesPage::selectTake(Id take_id) {
   if (row < 0) {
     for (QComboBox* box : {participant_, hands_, height_, status_, source_})
       box->setCurrentIndex(0);
+    if (filter_->planCells()) clearCells();
     row = find_row();
   }
   if (row < 0) return false;
@@ -283,7 +372,15 @@ void TakesPage::showFrame(int frame) {
 }
 
 void TakesPage::keyPressEvent(QKeyEvent* event) {
-  if (!timeline_->handleKey(event->key(), event->modifiers())) Page::keyPressEvent(event);
+  const QModelIndex current = table_->selectionModel()->currentIndex();
+  if (event->key() == Qt::Key_Down || event->key() == Qt::Key_Up) {
+    // From anywhere on the page, as from the list: the next or previous take.
+    const int row =
+        (current.isValid() ? current.row() : -1) + (event->key() == Qt::Key_Down ? 1 : -1);
+    if (row >= 0 && row < filter_->rowCount()) table_->selectRow(row);
+    return;
+  }
+  if (!handlePageKey(event->key(), event->modifiers())) Page::keyPressEvent(event);
 }
 
 }  // namespace pairlab::studio

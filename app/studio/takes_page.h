@@ -4,6 +4,7 @@
 // selection is loaded next (the window never waits for a stale one).
 #pragma once
 
+#include <QList>
 #include <vector>
 
 #include "app/studio/page.h"
@@ -11,7 +12,9 @@
 
 class QComboBox;
 class QLabel;
+class QPushButton;
 class QTableView;
+class QToolButton;
 
 namespace pairlab::studio {
 
@@ -40,6 +43,14 @@ class TakesPage : public Page {
 
   // Selects a take in the table (clearing filters that hide it); loading follows.
   bool selectTake(Id take_id);
+  // Only the takes of these plan cells (a grid cell), labelled "P01–P02 RR-high"; the other
+  // filters are cleared. The first of them is selected.
+  void showCells(const std::vector<Id>& plan_cells, const QString& label);
+  void clearCells();
+  QString cellLabel() const;
+  // Enter, a double-click or "Open in Clips": openInClipsRequested for the selected take.
+  void openSelectedInClips();
+  QPushButton* openInClipsButton() const { return open_in_clips_; }
   // The take whose frames are shown (0: none yet) and its frames.
   Id shownTakeId() const { return shown_take_; }
   const std::vector<Frame>& frames() const { return frames_; }
@@ -49,9 +60,13 @@ class TakesPage : public Page {
  signals:
   // After the frames of a take are on screen (tests, screenshots wait for it).
   void takeShown(Id take_id);
+  void openInClipsRequested(Id take_id);
 
  protected:
   void keyPressEvent(QKeyEvent* event) override;
+  // The table keeps Up/Down (previous/next take); the page's keys (frames, play, Enter) reach
+  // the page even while the table has the focus.
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void refresh();
@@ -61,6 +76,8 @@ class TakesPage : public Page {
   void requestTake(Id take_id);
   void startLoad();
   void showFrame(int frame);
+  void refreshReviews();
+  bool handlePageKey(int key, Qt::KeyboardModifiers modifiers);
 
   StudyDocument* document_ = nullptr;
   TakeModel* takes_;
@@ -72,6 +89,9 @@ class TakesPage : public Page {
   QComboBox* status_;
   QComboBox* source_;
   QLabel* count_;
+  QLabel* cell_label_;
+  QToolButton* clear_cells_;
+  QPushButton* open_in_clips_;
   QLabel* info_;
   SkeletonView* view_;
   Timeline* timeline_;

@@ -64,6 +64,10 @@ void ClipsTest::annotateATakeEndToEndUndoSaveReopenAndFindIt() {
   QVERIFY(page);
   QVERIFY(page->draft());
   page->setFocus();
+  // The clip opens at its suggested contact, not at frame 0.
+  QVERIFY(page->suggestedContact());
+  QCOMPARE(page->timeline()->frame(), *page->suggestedContact());
+  QTest::keyClick(page, Qt::Key_Home);
 
   // Step three frames, mark the contact there, then the hands.
   for (int i = 0; i < 3; ++i) QTest::keyClick(page, Qt::Key_Right);

@@ -6,11 +6,10 @@
 #include <thread>
 
 #include "app/studio/background_task.h"
-#include "app/studio/grid_summary.h"
 #include "app/studio/orbit_camera.h"
-#include "app/studio/participant_rules.h"
 #include "app/studio/skeleton_view.h"
 #include "app/studio/timeline.h"
+#include "dataset/grid_summary.h"
 #include "dataset/names.h"
 #include "tests/studio/pixels.h"
 #include "tests/studio/study_fixture.h"

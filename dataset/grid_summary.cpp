@@ -1,9 +1,11 @@
-#include "app/studio/grid_summary.h"
+#include "dataset/grid_summary.h"
 
 #include <algorithm>
 #include <map>
 
-namespace pairlab::studio {
+#include "dataset/study.h"
+
+namespace pairlab {
 namespace {
 
 int handsRank(const HandCombination& hands) {
@@ -98,7 +100,27 @@ GridSummary summarize_grid(const std::vector<Participant>& participants,
     target.counts.add(one);
     target.plan_cell_ids.push_back(cell.id);
   }
+  for (const PlanCell& cell : cells) {
+    auto c = condition_by_id.find(cell.condition_id);
+    if (c == condition_by_id.end()) continue;
+    ++g.coverage[handsRank(c->second->hands)][static_cast<int>(c->second->height)].planned_cells;
+  }
+  for (const Take& t : takes) {
+    if (t.source == TakeSource::Generated || t.status != TakeStatus::Complete || !t.hands ||
+        !t.height)
+      continue;
+    const int h = handsRank(*t.hands), v = static_cast<int>(*t.height);
+    ++g.coverage[h][v].complete_takes;
+    ++g.by_hands[h].complete_takes;
+    ++g.by_height[v].complete_takes;
+    ++g.total.complete_takes;
+  }
   return g;
 }
 
-}  // namespace pairlab::studio
+GridSummary summarize_grid(const Study& study) {
+  return summarize_grid(study.participants(), study.pairings(), study.conditions(),
+                        study.plan_cells(), study.takes());
+}
+
+}  // namespace pairlab

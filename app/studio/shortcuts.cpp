@@ -1,0 +1,66 @@
+#include "app/studio/shortcuts.h"
+
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QHeaderView>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace pairlab::studio {
+
+const std::vector<ShortcutEntry>& shortcutList() {
+  static const std::vector<ShortcutEntry> list = {
+      {"Everywhere", "Ctrl+N / Ctrl+O / Ctrl+W / Ctrl+Q", "new, open, close study; quit"},
+      {"Everywhere", "? or F1", "this sheet"},
+      {"Clips", "Down / Up (also from the list)", "next / previous clip"},
+      {"Clips", "Enter", "save and go to the next clip"},
+      {"Clips", "Left / Right, Shift+Left / Right", "one frame / ten frames"},
+      {"Clips", "Home / End", "first / last frame"},
+      {"Clips", "Space", "play / pause"},
+      {"Clips", "J", "jump to the suggested contact"},
+      {"Clips", "C", "contact frame = this frame"},
+      {"Clips", "1 2 3", "hand of A: left, right, both"},
+      {"Clips", "7 8 9", "hand of B: left, right, both"},
+      {"Clips", "[ ]", "trim start / end = this frame"},
+      {"Clips", "G O S N T", "flags: glitch, occlusion, swapped, incomplete, other"},
+      {"Clips", "A / X", "accept / reject"},
+      {"Clips", "Ctrl+Z, Ctrl+Y (Ctrl+Shift+Z)", "undo, redo"},
+      {"Clips", "Ctrl+S", "save a new version"},
+      {"Takes", "Down / Up", "next / previous take"},
+      {"Takes", "Enter or double-click", "open the take in Clips at its contact frame"},
+      {"Takes", "Left / Right, Shift+Left / Right, Home / End, Space", "frames and playback"},
+      {"Grid", "Enter or double-click a cell", "its takes on the Takes page"},
+      {"Session", "Space", "record / stop"},
+      {"Session", "F", "start anyway (pre-flight failed)"},
+      {"Session", "A / R / S", "accept / retake / skip"},
+  };
+  return list;
+}
+
+QDialog* makeShortcutSheet(QWidget* parent) {
+  auto* dialog = new QDialog(parent);
+  dialog->setObjectName(QStringLiteral("shortcutSheet"));
+  dialog->setWindowTitle(QObject::tr("Keyboard shortcuts"));
+  const auto& list = shortcutList();
+  auto* table = new QTableWidget(static_cast<int>(list.size()), 3, dialog);
+  table->setObjectName(QStringLiteral("shortcutTable"));
+  table->setHorizontalHeaderLabels({QObject::tr("page"), QObject::tr("keys"), QObject::tr("does")});
+  table->verticalHeader()->hide();
+  table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  for (int r = 0; r < static_cast<int>(list.size()); ++r) {
+    table->setItem(r, 0, new QTableWidgetItem(list[r].page));
+    table->setItem(r, 1, new QTableWidgetItem(list[r].keys));
+    table->setItem(r, 2, new QTableWidgetItem(list[r].what));
+  }
+  table->resizeColumnsToContents();
+  table->horizontalHeader()->setStretchLastSection(true);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dialog);
+  QObject::connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::hide);
+  auto* layout = new QVBoxLayout(dialog);
+  layout->addWidget(table);
+  layout->addWidget(buttons);
+  dialog->resize(640, 560);
+  return dialog;
+}
+
+}  // namespace pairlab::studio

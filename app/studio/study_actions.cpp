@@ -1,0 +1,453 @@
+#include "app/studio/study_actions.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <filesystem>
+#include <sstream>
+
+#include "annotate/suggest_study.h"
+#include "app/studio/background_task.h"
+#include "app/studio/page.h"
+#include "app/studio/study_document.h"
+#include "dataset/csv.h"
+#include "formats/bvh.h"
+#include "formats/c3d.h"
+#include "formats/eaf.h"
+#include "formats/ntu.h"
+
+namespace pairlab::studio {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Thrown inside a job that notices the cancel in the middle of a transaction: the transaction
+// rolls back, the job returns nothing and the task ends as cancelled.
+struct Stopped {};
+
+QString text(const std::ostringstream& out) {
+  return QString::fromStdString(out.str());
+}
+
+// OK / Cancel under a form; returns the form to fill.
+QFormLayout* dialogForm(QDialog& dialog, const QString& name, const QString& title) {
+  dialog.setObjectName(name);
+  dialog.setWindowTitle(title);
+  auto* layout = new QVBoxLayout(&dialog);
+  auto* form = new QFormLayout;
+  layout->addLayout(form);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  layout->addWidget(buttons);
+  return form;
+}
+
+// A line edit with a Browse… button beside it.
+QLineEdit* pathRow(QDialog& dialog, QFormLayout* form, const QString& label,
+                   const std::function<QString()>& browse) {
+  auto* edit = new QLineEdit(&dialog);
+  edit->setObjectName(QStringLiteral("path"));
+  edit->setMinimumWidth(320);
+  auto* pick = new QPushButton(QObject::tr("Browse…"), &dialog);
+  QObject::connect(pick, &QPushButton::clicked, &dialog, [edit, browse] {
+    const QString chosen = browse();
+    if (!chosen.isEmpty()) edit->setText(chosen);
+  });
+  auto* row = new QHBoxLayout;
+  row->addWidget(edit, 1);
+  row->addWidget(pick);
+  form->addRow(label, row);
+  return edit;
+}
+
+}  // namespace
+
+QStringList importFormats() {
+  return {QStringLiteral("csv"), QStringLiteral("ntu"), QStringLiteral("eaf")};
+}
+QStringList exportFormats() {
+  return {QStringLiteral("csv"), QStringLiteral("ntu"), QStringLiteral("bvh"),
+          QStringLiteral("c3d"), QStringLiteral("eaf")};
+}
+
+StudyActions::StudyActions(QWidget* dialogs, QObject* parent)
+    : QObject(parent), dialogs_(dialogs), task_(new BackgroundTask(this)) {
+  connect(task_, &BackgroundTask::failed, this, [this](const QString& message) {
+    showError(dialogs_, tr("%1 failed").arg(running_), message);
+    emit failed(message);
+  });
+  connect(task_, &BackgroundTask::cancelled, this, [this] { emit cancelled(running_); });
+  // What a job wrote is in the file whether it ended, failed or was cancelled part-way
+  // (suggestions keep the takes done): the pages show the file.
+  connect(task_, &BackgroundTask::finished, this, [this] {
+    if (!document_) return;
+    document_->reloadParticipants();
+    document_->reloadPlan();
+    document_->reloadTakes();
+  });
+}
+
+void StudyActions::setDocument(StudyDocument* document) {
+  if (document_ != document && task_->running()) task_->cancel();
+  document_ = document;
+}
+
+bool StudyActions::busy() const {
+  return task_->running();
+}
+
+void StudyActions::cancel() {
+  task_->cancel();
+}
+
+bool StudyActions::ready(const QString& what) {
+  if (!document_) {
+    showError(dialogs_, tr("%1: no study").arg(what), tr("Open or create a study first."));
+    return false;
+  }
+  if (task_->running()) {
+    showError(dialogs_, tr("%1: busy").arg(what),
+              tr("%1 is still running; wait for it or cancel it.").arg(running_));
+    return false;
+  }
+  running_ = what;
+  return true;
+}
+
+bool StudyActions::makePlan(PairingRule pairing, int repetitions, std::optional<int> total) {
+  if (!ready(tr("Make plan"))) return false;
+  const auto path = document_->path();
+  return task_->run<QString>(
+      [path, pairing, repetitions, total](TaskContext& ctx) {
+        ctx.report(0.2, "Writing the plan…");
+        Study study = Study::open(path);
+        const WrittenPlan written = write_study_plan(study, pairing, repetitions, total);
+        std::ostringstream out;
+        out << "planned " << written.cells.size() << " takes over " << written.pairings.size()
+            << " pairings (" << pairing_rule_code(pairing) << ", up to " << repetitions
+            << " repetitions)";
+        return text(out);
+      },
+      [this](QString summary) { emit done(summary); });
+}
+
+bool StudyActions::makeSplit(const SplitOptions& options) {
+  if (!ready(tr("Make split"))) return false;
+  const auto path = document_->path();
+  return task_->run<QString>(
+      [path, options](TaskContext& ctx) {
+        ctx.report(0.2, "Writing the split…");
+        Study study = Study::open(path);
+        const Split split = write_split(study, options);
+        std::ostringstream out;
+        out << "split " << split.name << ": " << split.train.size() << " train, "
+            << split.test.size() << " test takes (" << split_kind_code(split.kind) << ", seed "
+            << split.seed << ")";
+        return text(out);
+      },
+      [this](QString summary) {
+        emit splitsChanged();
+        emit done(summary);
+      });
+}
+
+bool StudyActions::suggestAll() {
+  if (!ready(tr("Suggest contacts"))) return false;
+  const auto path = document_->path();
+  return task_->run<QString>(
+      [path](TaskContext& ctx) {
+        Study study = Study::open(path);
+        const std::vector<Take> takes = annotate::takes_to_suggest(study);
+        ctx.report(0.0, "Suggesting contact frames and hands of " + std::to_string(takes.size()) +
+                            " takes…");
+        const auto report = annotate::suggest_and_save(
+            study, takes,
+            [&ctx](int done, int total) {
+              ctx.report(
+                  static_cast<double>(done) / total,
+                  "Suggested " + std::to_string(done) + " of " + std::to_string(total) + " takes…");
+            },
+            ctx.stop_token());
+        std::ostringstream out;
+        out << report.takes.size() << " takes, " << report.saved << " new suggestions";
+        return text(out);
+      },
+      [this](QString summary) { emit done(summary); });
+}
+
+bool StudyActions::importInto(const ImportRequest& request) {
+  if (!ready(tr("Import"))) return false;
+  if (!importFormats().contains(request.format)) {
+    showError(dialogs_, tr("Import"), tr("Unknown import format '%1'.").arg(request.format));
+    return false;
+  }
+  const auto path = document_->path();
+  const fs::path from = request.path.toStdString();
+  const std::string format = request.format.toStdString();
+  formats::NtuImportOptions ntu;
+  for (const QString& code : request.ntu_actions) {
+    const auto action = formats::parse_ntu_action(code.trimmed().toStdString());
+    if (!action) {
+      showError(dialogs_, tr("Import"), tr("'%1' is not an NTU action (e.g. A058).").arg(code));
+      return false;
+    }
+    ntu.actions.push_back(*action);
+  }
+  ntu.skip_damaged = request.skip_damaged;
+  return task_->run<std::optional<QString>>(
+      [path, from, format, ntu](TaskContext& ctx) mutable -> std::optional<QString> {
+        Study study = Study::open(path);
+        std::ostringstream out;
+        ctx.report(-1, "Importing " + from.filename().string() + " (" + format + ")…");
+        try {
+          // One transaction: a cancel (or a refusal) leaves the study as it was.
+          study.transaction([&] {
+            if (format == "csv") {
+              if (!fs::is_directory(from))
+                throw StudyError("a PairLab CSV import needs a folder: " + from.string());
+              const auto r = import_csv(study, from);
+              out << "imported " << r.takes << " takes, " << r.frames << " frames, "
+                  << r.annotations << " annotations (" << r.participants_created
+                  << " participants created)";
+            } else if (format == "eaf") {
+              const auto r = formats::import_eaf(study, from);
+              out << "imported " << r.annotations << " annotations from " << r.files
+                  << " ELAN files";
+            } else {
+              ntu.progress = [&ctx](int done, int total) {
+                if (ctx.cancelled()) throw Stopped{};
+                ctx.report(static_cast<double>(done) / total,
+                           "NTU files " + std::to_string(done) + "/" + std::to_string(total));
+              };
+              const auto r = formats::import_ntu(study, from, ntu);
+              out << "imported " << r.takes << " takes, " << r.frames << " frames from " << r.files
+                  << " NTU files (" << r.participants_created << " participants created)";
+              if (r.files_damaged) out << "; " << r.files_damaged << " damaged files skipped";
+            }
+            if (ctx.cancelled()) throw Stopped{};
+          });
+        } catch (const Stopped&) {
+          return std::nullopt;
+        }
+        return text(out) + QStringLiteral(" from ") + QString::fromStdString(from.string());
+      },
+      [this](std::optional<QString> summary) {
+        if (summary) emit done(*summary);
+      });
+}
+
+bool StudyActions::exportTo(const ExportRequest& request) {
+  if (!ready(tr("Export"))) return false;
+  if (!exportFormats().contains(request.format)) {
+    showError(dialogs_, tr("Export"), tr("Unknown export format '%1'.").arg(request.format));
+    return false;
+  }
+  const fs::path folder = request.folder.toStdString();
+  if (request.folder.isEmpty() || fs::exists(folder)) {
+    running_.clear();
+    showError(dialogs_, tr("Export"),
+              tr("Export into a new folder: '%1' already exists.").arg(request.folder));
+    return false;
+  }
+  const auto path = document_->path();
+  const std::string format = request.format.toStdString();
+  const bool notes = request.with_notes;
+  return task_->run<std::optional<QString>>(
+      [path, folder, format, notes](TaskContext& ctx) -> std::optional<QString> {
+        const Study study = Study::open(path, StudyAccess::ReadOnly);
+        ctx.report(-1, "Exporting as " + format + " to " + folder.string() + "…");
+        std::ostringstream out;
+        if (format == "csv") {
+          CsvExportOptions options;
+          options.notes = notes;
+          const auto r = export_csv(study, folder, options);
+          out << "exported " << r.takes << " takes, " << r.frames << " frames, " << r.annotations
+              << " annotations";
+        } else if (format == "eaf") {
+          const auto r = formats::export_eaf(study, folder);
+          out << "exported " << r.annotations << " annotations of " << r.takes
+              << " takes as ELAN files";
+        } else if (format == "c3d") {
+          const auto r = formats::export_c3d(study, folder);
+          out << "exported " << r.takes << " takes as C3D files";
+        } else if (format == "bvh") {
+          const auto r = formats::export_bvh(study, folder);
+          out << "exported " << r.files << " BVH files of " << r.takes << " takes";
+        } else {
+          const auto r = formats::export_ntu(study, folder);
+          out << "exported " << r.takes << " takes as NTU RGB+D files";
+        }
+        // The folder is new (checked above): a cancelled export leaves nothing behind.
+        if (ctx.cancelled()) {
+          std::error_code ignored;
+          fs::remove_all(folder, ignored);
+          return std::nullopt;
+        }
+        return text(out) + QStringLiteral(" to ") + QString::fromStdString(folder.string());
+      },
+      [this](std::optional<QString> summary) {
+        if (summary) emit done(*summary);
+      });
+}
+
+void StudyActions::askPlan() {
+  if (!document_) return;
+  QDialog dialog(dialogs_);
+  QFormLayout* form = dialogForm(dialog, QStringLiteral("planDialog"), tr("Make plan"));
+  const int people = static_cast<int>(document_->snapshot().participants.size());
+  auto* pairing = new QComboBox(&dialog);
+  pairing->setObjectName(QStringLiteral("pairing"));
+  pairing->addItem(tr("ring: each person once A, once B"), QStringLiteral("ring"));
+  pairing->addItem(tr("all pairs"), QStringLiteral("all-pairs"));
+  auto* repetitions = new QSpinBox(&dialog);
+  repetitions->setObjectName(QStringLiteral("repetitions"));
+  repetitions->setRange(1, 1000);
+  repetitions->setValue(PlanRule{}.repetitions);
+  auto* total = new QSpinBox(&dialog);
+  total->setObjectName(QStringLiteral("total"));
+  total->setRange(0, 10000000);
+  total->setSpecialValueText(tr("default"));
+  auto* preview = new QLabel(&dialog);
+  preview->setObjectName(QStringLiteral("preview"));
+  form->addRow(tr("Participants"), new QLabel(QString::number(people), &dialog));
+  form->addRow(tr("Pairings"), pairing);
+  form->addRow(tr("Repetitions"), repetitions);
+  form->addRow(tr("Takes (0: default)"), total);
+  form->addRow(preview);
+  auto rule = [=] {
+    return plan_rule_for(people,
+                         pairing_rule_from_code(pairing->currentData().toString().toStdString()),
+                         repetitions->value(),
+                         total->value() > 0 ? std::optional<int>(total->value()) : std::nullopt);
+  };
+  auto update = [=, this, &dialog] {
+    QString line;
+    bool ok = false;
+    try {
+      const Plan plan = make_plan(rule());
+      line = tr("%1 pairings, %2 takes to record").arg(plan.pairings.size()).arg(plan.cells.size());
+      ok = true;
+    } catch (const std::exception& e) {
+      line = QString::fromUtf8(e.what());
+    }
+    if (!document_->snapshot().cells.empty()) {
+      line = tr("The study already has a plan (%1 cells).").arg(document_->snapshot().cells.size());
+      ok = false;
+    }
+    preview->setText(line);
+    if (auto* box = dialog.findChild<QDialogButtonBox*>())
+      box->button(QDialogButtonBox::Ok)->setEnabled(ok);
+  };
+  connect(pairing, &QComboBox::currentIndexChanged, &dialog, update);
+  connect(repetitions, &QSpinBox::valueChanged, &dialog, update);
+  connect(total, &QSpinBox::valueChanged, &dialog, update);
+  update();
+  if (dialog.exec() != QDialog::Accepted) return;
+  makePlan(pairing_rule_from_code(pairing->currentData().toString().toStdString()),
+           repetitions->value(),
+           total->value() > 0 ? std::optional<int>(total->value()) : std::nullopt);
+}
+
+void StudyActions::askSplit() {
+  if (!document_) return;
+  QDialog dialog(dialogs_);
+  QFormLayout* form = dialogForm(dialog, QStringLiteral("splitDialog"), tr("Make split"));
+  auto* name = new QLineEdit(&dialog);
+  name->setObjectName(QStringLiteral("name"));
+  name->setPlaceholderText(tr("kind-seed"));
+  auto* kind = new QComboBox(&dialog);
+  kind->setObjectName(QStringLiteral("kind"));
+  kind->addItem(tr("stratified by condition"), QStringLiteral("stratified"));
+  kind->addItem(tr("participant-disjoint"), QStringLiteral("participant-disjoint"));
+  auto* seed = new QSpinBox(&dialog);
+  seed->setObjectName(QStringLiteral("seed"));
+  seed->setRange(0, 1000000);
+  auto* fraction = new QDoubleSpinBox(&dialog);
+  fraction->setObjectName(QStringLiteral("testFraction"));
+  fraction->setRange(0.01, 0.99);
+  fraction->setSingleStep(0.05);
+  fraction->setValue(SplitOptions{}.test_fraction);
+  int complete = 0;
+  for (const Take& t : document_->snapshot().takes)
+    complete += t.status == TakeStatus::Complete ? 1 : 0;
+  form->addRow(tr("Complete takes"), new QLabel(QString::number(complete), &dialog));
+  form->addRow(tr("Name"), name);
+  form->addRow(tr("Kind"), kind);
+  form->addRow(tr("Seed"), seed);
+  form->addRow(tr("Test share"), fraction);
+  if (dialog.exec() != QDialog::Accepted) return;
+  SplitOptions options;
+  options.name = name->text().trimmed().toStdString();
+  options.kind = split_kind_from_code(kind->currentData().toString().toStdString());
+  options.seed = static_cast<unsigned>(seed->value());
+  options.test_fraction = fraction->value();
+  makeSplit(options);
+}
+
+void StudyActions::askImport() {
+  if (!document_) return;
+  QDialog dialog(dialogs_);
+  QFormLayout* form = dialogForm(dialog, QStringLiteral("importDialog"), tr("Import"));
+  auto* format = new QComboBox(&dialog);
+  format->setObjectName(QStringLiteral("format"));
+  format->addItem(tr("PairLab CSV folder"), QStringLiteral("csv"));
+  format->addItem(tr("NTU RGB+D .skeleton files"), QStringLiteral("ntu"));
+  format->addItem(tr("ELAN annotations (.eaf)"), QStringLiteral("eaf"));
+  form->addRow(tr("Format"), format);
+  QLineEdit* path = pathRow(dialog, form, tr("From"), [&dialog] {
+    return QFileDialog::getExistingDirectory(&dialog, tr("Import from folder"));
+  });
+  auto* actions = new QLineEdit(&dialog);
+  actions->setObjectName(QStringLiteral("actions"));
+  actions->setPlaceholderText(tr("NTU: A058,A059 (empty: all)"));
+  auto* skip = new QCheckBox(tr("NTU: skip damaged files"), &dialog);
+  skip->setObjectName(QStringLiteral("skipDamaged"));
+  form->addRow(tr("Actions"), actions);
+  form->addRow(skip);
+  if (dialog.exec() != QDialog::Accepted) return;
+  ImportRequest request;
+  request.format = format->currentData().toString();
+  request.path = path->text();
+  if (!actions->text().trimmed().isEmpty())
+    request.ntu_actions = actions->text().split(',', Qt::SkipEmptyParts);
+  request.skip_damaged = skip->isChecked();
+  importInto(request);
+}
+
+void StudyActions::askExport() {
+  if (!document_) return;
+  QDialog dialog(dialogs_);
+  QFormLayout* form = dialogForm(dialog, QStringLiteral("exportDialog"), tr("Export"));
+  auto* format = new QComboBox(&dialog);
+  format->setObjectName(QStringLiteral("format"));
+  format->addItem(tr("PairLab CSV"), QStringLiteral("csv"));
+  format->addItem(tr("NTU RGB+D .skeleton"), QStringLiteral("ntu"));
+  format->addItem(tr("BVH, one per person per take"), QStringLiteral("bvh"));
+  format->addItem(tr("C3D, one per take"), QStringLiteral("c3d"));
+  format->addItem(tr("ELAN annotations (.eaf)"), QStringLiteral("eaf"));
+  form->addRow(tr("Format"), format);
+  QLineEdit* folder = pathRow(dialog, form, tr("New folder"), [&dialog] {
+    return QFileDialog::getSaveFileName(&dialog, tr("Export to a new folder"));
+  });
+  auto* notes = new QCheckBox(tr("CSV: include free-text notes (may identify people)"), &dialog);
+  notes->setObjectName(QStringLiteral("withNotes"));
+  form->addRow(notes);
+  if (dialog.exec() != QDialog::Accepted) return;
+  ExportRequest request;
+  request.format = format->currentData().toString();
+  request.folder = folder->text();
+  request.with_notes = notes->isChecked();
+  exportTo(request);
+}
+
+}  // namespace pairlab::studio

@@ -1,0 +1,80 @@
+// The study's work beyond one page, run from the window's menus and the pages' buttons: the
+// plan, a split, suggestions for every take, import and export. Each calls the library code the
+// CLI calls (dataset/plan.h, dataset/split.h, annotate/suggest_study.h, dataset/csv.h,
+// formats/) on a worker with its own Study connection, reports progress, can be cancelled, and
+// reloads the open document when done. One job at a time; a second is refused with a message.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <optional>
+#include <vector>
+
+#include "dataset/plan.h"
+#include "dataset/split.h"
+
+class QWidget;
+
+namespace pairlab::studio {
+
+class BackgroundTask;
+class StudyDocument;
+
+// Import and export formats, by the CLI's --format codes: csv ntu eaf (import), csv ntu bvh c3d
+// eaf (export).
+QStringList importFormats();
+QStringList exportFormats();
+
+struct ImportRequest {
+  QString format = QStringLiteral("csv");
+  QString path;             // a folder (csv), files or a folder (ntu, eaf)
+  QStringList ntu_actions;  // "A058" ...; empty: all
+  bool skip_damaged = false;
+};
+
+struct ExportRequest {
+  QString format = QStringLiteral("csv");
+  QString folder;  // must not exist yet: a cancelled export removes what it wrote
+  bool with_notes = false;
+};
+
+class StudyActions : public QObject {
+  Q_OBJECT
+ public:
+  // `dialogs`: the parent of the error boxes.
+  explicit StudyActions(QWidget* dialogs, QObject* parent = nullptr);
+  void setDocument(StudyDocument* document);
+  BackgroundTask* task() const { return task_; }
+  bool busy() const;
+
+  // Each returns false (with an error box) when it cannot start: no study, a job running.
+  bool makePlan(PairingRule pairing, int repetitions, std::optional<int> total = {});
+  bool makeSplit(const SplitOptions& options);
+  bool suggestAll();
+  bool importInto(const ImportRequest& request);
+  bool exportTo(const ExportRequest& request);
+  void cancel();
+
+  // Dialogs in front of the jobs (modal; object names planDialog, splitDialog, importDialog,
+  // exportDialog); they start the job on OK.
+  void askPlan();
+  void askSplit();
+  void askImport();
+  void askExport();
+
+ signals:
+  // One line for the status bar: what the job did ("planned 30 takes over 2 pairings").
+  void done(const QString& summary);
+  void failed(const QString& message);
+  void cancelled(const QString& what);
+  void splitsChanged();
+
+ private:
+  bool ready(const QString& what);
+  QWidget* dialogs_;
+  StudyDocument* document_ = nullptr;
+  BackgroundTask* task_;
+  QString running_;  // what the job is, for messages
+};
+
+}  // namespace pairlab::studio

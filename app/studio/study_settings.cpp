@@ -1,0 +1,26 @@
+#include "app/studio/study_settings.h"
+
+#include <QSettings>
+
+namespace pairlab::studio {
+
+QString studySettingsGroup(const std::filesystem::path& study) {
+  std::error_code error;
+  std::filesystem::path canonical = std::filesystem::weakly_canonical(study, error);
+  if (error) canonical = std::filesystem::absolute(study);
+  // Hex, not the path itself: QSettings keys must not contain '/' runs or odd characters.
+  return QStringLiteral("studies/") +
+         QString::fromLatin1(QByteArray::fromStdString(canonical.string()).toHex());
+}
+
+QVariant studySetting(const std::filesystem::path& study, const QString& key,
+                      const QVariant& fallback) {
+  return QSettings().value(studySettingsGroup(study) + QLatin1Char('/') + key, fallback);
+}
+
+void setStudySetting(const std::filesystem::path& study, const QString& key,
+                     const QVariant& value) {
+  QSettings().setValue(studySettingsGroup(study) + QLatin1Char('/') + key, value);
+}
+
+}  // namespace pairlab::studio
