@@ -145,3 +145,34 @@ TEST(WritePlan, StoresPairingsAndCellsInPlanOrder) {
 
 }  // namespace
 }  // namespace pairlab
+
+namespace pairlab {
+namespace {
+
+TEST(StudyPlan, ThePapersTotalOnlyForThePapersRuleElseEveryCell) {
+  EXPECT_EQ(plan_rule_for(22, PairingRule::Ring, 2).total, 636);
+  EXPECT_EQ(plan_rule_for(21, PairingRule::Ring, 2).total, 0);
+  EXPECT_EQ(plan_rule_for(22, PairingRule::AllPairs, 2).total, 0);
+  EXPECT_EQ(plan_rule_for(22, PairingRule::Ring, 2, 100).total, 100);
+}
+
+TEST(StudyPlan, WritesThePlanOfTheStudysParticipantsAndRefusesTooFew) {
+  testing::TempDir dir;
+  Study study = Study::create(dir / "s.pairlab", {});
+  Participant p;
+  p.code = "P01";
+  study.add_participant(p);
+  EXPECT_THROW(write_study_plan(study, PairingRule::Ring, 2), StudyError);
+  EXPECT_TRUE(study.plan_cells().empty());
+  p.code = "P02";
+  study.add_participant(p);
+  const WrittenPlan written = write_study_plan(study, PairingRule::Ring, 1);
+  // Two people in a ring: P01 as A once, as B once; every condition once each.
+  EXPECT_EQ(written.pairings.size(), 2u);
+  EXPECT_EQ(written.cells.size(), 30u);
+  EXPECT_EQ(study.plan_cells().size(), 30u);
+  EXPECT_THROW(write_study_plan(study, PairingRule::Ring, 1), StudyError);  // a plan exists
+}
+
+}  // namespace
+}  // namespace pairlab
