@@ -62,6 +62,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(central);
 
   status_ = new QLabel(tr("No study open."), this);
+  status_->setObjectName(QStringLiteral("statusText"));
   status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // long paths elide
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 1000);

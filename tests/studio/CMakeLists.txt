@@ -5,7 +5,8 @@ file(GLOB studio_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 add_executable(studio_test ${studio_test_sources})
 target_link_libraries(studio_test PRIVATE pairlab::studio Qt6::Test)
 pairlab_warnings(studio_test)
-add_dependencies(studio_test pairlab)  # the drafts test annotates with the real CLI beside it
+add_dependencies(studio_test pairlab pairlab-studio)  # the CLI beside it; --help of the program
+target_compile_definitions(studio_test PRIVATE PAIRLAB_STUDIO_BIN="$<TARGET_FILE:pairlab-studio>")
 add_test(NAME studio_test COMMAND studio_test)
 set_tests_properties(studio_test PROPERTIES ENVIRONMENT
                      "QT_QPA_PLATFORM=offscreen;PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300)

@@ -11,6 +11,7 @@
 #include "tests/studio/train_test.h"
 #include "tests/studio/widgets_test.h"
 #include "tests/studio/window_test.h"
+#include "tests/studio/workflow_test.h"
 
 int main(int argc, char** argv) {
   qputenv("QT_QPA_PLATFORM",
@@ -43,6 +44,10 @@ int main(int argc, char** argv) {
   }
   {
     pairlab::studio::testing::ClipsTest test;
+    failures += QTest::qExec(&test, argc, argv);
+  }
+  {
+    pairlab::studio::testing::WorkflowTest test;
     failures += QTest::qExec(&test, argc, argv);
   }
   {

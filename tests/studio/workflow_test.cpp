@@ -1,0 +1,457 @@
+#include "tests/studio/workflow_test.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDialog>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QProcess>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTableView>
+#include <QTableWidget>
+#include <QTimer>
+#include <QtTest>
+#include <filesystem>
+#include <functional>
+
+#include "app/studio/background_task.h"
+#include "app/studio/clips_page.h"
+#include "app/studio/grid_model.h"
+#include "app/studio/grid_page.h"
+#include "app/studio/pages.h"
+#include "app/studio/participant_dialog.h"
+#include "app/studio/participants_page.h"
+#include "app/studio/shortcuts.h"
+#include "app/studio/skeleton_view.h"
+#include "app/studio/study_actions.h"
+#include "app/studio/study_document.h"
+#include "app/studio/study_settings.h"
+#include "app/studio/take_model.h"
+#include "app/studio/takes_page.h"
+#include "app/studio/timeline.h"
+#include "capture/sim/performer.h"
+#include "dataset/plan.h"
+#include "dataset/study.h"
+
+namespace pairlab::studio::testing {
+namespace {
+
+constexpr int kWaitMs = 20000;
+
+// Answers the next modal dialog named `name` (fill, then OK) once the event loop shows it.
+void whenDialog(const QString& name, std::function<void(QDialog*)> fill) {
+  auto* timer = new QTimer;
+  timer->setInterval(10);
+  QObject::connect(timer, &QTimer::timeout, [timer, name, fill] {
+    auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+    if (!dialog || dialog->objectName() != name) return;
+    timer->stop();
+    timer->deleteLater();
+    fill(dialog);
+    dialog->accept();
+  });
+  timer->start();
+}
+
+QAction* action(MainWindow& window, const char* name) {
+  return window.findChild<QAction*>(QString::fromLatin1(name));
+}
+
+int suggestions(const std::filesystem::path& path) {
+  const Study study = Study::open(path);
+  int n = 0;
+  for (const Take& t : study.takes())
+    n += study.current_annotation(t.id, kSuggestionAnnotator) ? 1 : 0;
+  return n;
+}
+
+void addParticipant(ParticipantsPage* page, const QString& code, double height) {
+  ParticipantDialog* dialog = page->openAddDialog();
+  dialog->codeEdit()->setText(code);
+  dialog->heightEdit()->setValue(height);
+  dialog->accept();
+}
+
+ClipsPage* clipsShowing(MainWindow& window) {
+  auto* page = window.page<ClipsPage>(QStringLiteral("clips"));
+  window.showPage(QStringLiteral("clips"));
+  if (!QTest::qWaitFor([&] { return page->shownTakeId() != 0 && !page->loading(); }, kWaitMs))
+    return nullptr;
+  return page;
+}
+
+bool columnVisible(QTableWidget* table, int column) {
+  const int x = table->columnViewportPosition(column);
+  return x >= 0 && x + table->columnWidth(column) <= table->viewport()->width() &&
+         !table->isColumnHidden(column);
+}
+
+}  // namespace
+
+void WorkflowTest::init() {
+  fixture_ = std::make_unique<FixtureStudy>();
+  build_fixture(*fixture_);
+  ClipsPage::setRememberedAnnotator(QStringLiteral("tester"));
+  window_ = std::make_unique<MainWindow>();
+  window_->resize(1280, 800);
+  window_->show();
+  window_->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+}
+
+void WorkflowTest::cleanup() {
+  window_.reset();
+  fixture_.reset();
+}
+
+void WorkflowTest::openFixture() {
+  QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
+  window_->openStudy(QString::fromStdString(fixture_->path.string()));
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->document()->reviewsLoading(), kWaitMs);
+}
+
+void WorkflowTest::newStudyReachesAPlanSuggestionsAndASplitWithoutTheCli() {
+  const std::filesystem::path path = fixture_->path.parent_path() / "fresh.pairlab";
+  QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
+  window_->newStudy(QString::fromStdString(path.string()));
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
+
+  // A new study tells what to do next on the Grid, and cannot plan for one person.
+  auto* grid = window_->page<GridPage>(QStringLiteral("grid"));
+  window_->showPage(QStringLiteral("grid"));
+  QVERIFY(grid->planButton()->isVisible());
+  QVERIFY(!grid->planButton()->isEnabled());
+  auto* people = window_->page<ParticipantsPage>(QStringLiteral("participants"));
+  addParticipant(people, QStringLiteral("P01"), 1.72);
+  addParticipant(people, QStringLiteral("P02"), 1.65);
+  QVERIFY(grid->planButton()->isEnabled());
+  QVERIFY(grid->findChild<QLabel*>(QStringLiteral("gridHint"))->text().contains("Make plan"));
+
+  // Make plan…: the dialog previews what the library will write, OK writes it.
+  const Plan expected = make_plan(plan_rule_for(2, PairingRule::Ring, 2));
+  QString preview;
+  whenDialog(QStringLiteral("planDialog"), [&](QDialog* d) {
+    preview = d->findChild<QLabel*>(QStringLiteral("preview"))->text();
+  });
+  QTest::mouseClick(grid->planButton(), Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->busy(), kWaitMs);
+  QCOMPARE(preview, QStringLiteral("%1 pairings, %2 takes to record")
+                        .arg(expected.pairings.size())
+                        .arg(expected.cells.size()));
+  QCOMPARE(Study::open(path).plan_cells().size(), expected.cells.size());
+  QCOMPARE(grid->gridModel()->rowCount(), static_cast<int>(expected.pairings.size()));
+  QCOMPARE(grid->gridModel()->columnCount(), 15);
+  QVERIFY(!grid->planButton()->isVisible());
+
+  // The performers: recorded on the Session page (SessionTest); here the simulator's takes go
+  // into the first eight cells through the library, as a recording would leave them.
+  constexpr int kTakes = 8;
+  {
+    Study study = Study::open(path);
+    const auto cells = study.plan_cells();
+    for (int i = 0; i < kTakes; ++i) {
+      const Pairing pairing = study.pairing(cells[i].pairing_id);
+      const Condition condition = study.condition(cells[i].condition_id);
+      const auto simulated = sim::simulate_cell(
+          study.participant(pairing.participant_a), study.participant(pairing.participant_b),
+          condition.hands, condition.height, cells[i].repetition, 7);
+      Take take;
+      take.key = "take-" + std::to_string(i);
+      take.plan_cell_id = cells[i].id;
+      study.add_take(take, simulated.frames);
+    }
+  }
+  window_->document()->reloadTakes();
+
+  // Study > Suggest contacts: progress, then a suggestion for every take in the file.
+  QSignalSpy progress(window_->actions()->task(), &BackgroundTask::progress);
+  action(*window_, "suggestAction")->trigger();
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->busy(), kWaitMs);
+  QVERIFY(progress.count() >= 1);
+  QCOMPARE(suggestions(path), kTakes);
+  QVERIFY(window_->findChild<QLabel*>(QStringLiteral("statusText"))
+              ->text()
+              .contains(QStringLiteral("%1 takes, %1 new suggestions").arg(kTakes)));
+  // The Clips page shows them as the suggested contact of each take.
+  ClipsPage* clips = clipsShowing(*window_);
+  QVERIFY(clips);
+  QVERIFY(clips->suggestedContact());
+
+  // Study > Make split: 3:1 of the complete takes, stored under the name given.
+  whenDialog(QStringLiteral("splitDialog"), [](QDialog* d) {
+    d->findChild<QLineEdit*>(QStringLiteral("name"))->setText(QStringLiteral("first"));
+    d->findChild<QSpinBox*>(QStringLiteral("seed"))->setValue(3);
+  });
+  QSignalSpy splits(window_->actions(), &StudyActions::splitsChanged);
+  action(*window_, "splitAction")->trigger();
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->busy(), kWaitMs);
+  QCOMPARE(splits.count(), 1);
+  const auto split = Study::open(path).find_split("first");
+  QVERIFY(split);
+  QCOMPARE(split->train.size() + split->test.size(), std::size_t{kTakes});
+  QCOMPARE(split->test.size(), std::size_t{2});
+}
+
+void WorkflowTest::cancelledSuggestionsKeepWhatIsDoneAndSayCancelled() {
+  openFixture();
+  const int takes = static_cast<int>(window_->document()->snapshot().takes.size());
+  QSignalSpy cancelled(window_->actions(), &StudyActions::cancelled);
+  QSignalSpy done(window_->actions(), &StudyActions::done);
+  QVERIFY(window_->actions()->suggestAll());
+  window_->actions()->cancel();
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->busy(), kWaitMs);
+  QCOMPARE(cancelled.count(), 1);
+  QCOMPARE(done.count(), 0);
+  QVERIFY(suggestions(fixture_->path) < takes);
+  // And the same again, not cancelled, does them all.
+  QVERIFY(window_->actions()->suggestAll());
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->busy(), kWaitMs);
+  QCOMPARE(suggestions(fixture_->path), 5);  // the fixture's five complete takes
+}
+
+void WorkflowTest::exportAndImportRunFromTheFileMenu() {
+  openFixture();
+  const std::filesystem::path out = fixture_->path.parent_path() / "export-csv";
+  whenDialog(QStringLiteral("exportDialog"), [&](QDialog* d) {
+    d->findChild<QLineEdit*>(QStringLiteral("path"))->setText(QString::fromStdString(out.string()));
+  });
+  action(*window_, "exportAction")->trigger();
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->busy(), kWaitMs);
+  QVERIFY(std::filesystem::exists(out / "takes.csv"));
+  // Another format into the same folder is refused before anything is written.
+  ExportRequest again;
+  again.format = QStringLiteral("bvh");
+  again.folder = QString::fromStdString(out.string());
+  QVERIFY(!window_->actions()->exportTo(again));
+  QVERIFY(window_->findChild<QMessageBox*>(QStringLiteral("errorBox")));
+  ExportRequest bvh = again;
+  bvh.folder = QString::fromStdString((out.parent_path() / "export-bvh").string());
+  QVERIFY(window_->actions()->exportTo(bvh));
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->busy(), kWaitMs);
+  QVERIFY(!std::filesystem::is_empty(out.parent_path() / "export-bvh"));
+
+  // File > Import into a new study: the same takes and participants come back.
+  const std::filesystem::path copy = fixture_->path.parent_path() / "copy.pairlab";
+  QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
+  window_->newStudy(QString::fromStdString(copy.string()));
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
+  whenDialog(QStringLiteral("importDialog"), [&](QDialog* d) {
+    d->findChild<QLineEdit*>(QStringLiteral("path"))->setText(QString::fromStdString(out.string()));
+  });
+  action(*window_, "importAction")->trigger();
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->busy(), kWaitMs);
+  const Study original = Study::open(fixture_->path);
+  QCOMPARE(window_->document()->snapshot().takes.size(), original.takes().size());
+  QCOMPARE(window_->document()->snapshot().participants.size(), original.participants().size());
+  QCOMPARE(Study::open(copy).takes().size(), original.takes().size());
+}
+
+void WorkflowTest::gridCellLeadsToItsTakesAndOnToClipsAtTheContactFrame() {
+  openFixture();
+  window_->showPage(QStringLiteral("grid"));
+  auto* grid = window_->page<GridPage>(QStringLiteral("grid"));
+  // P01–P02 x RR-high: the first row and column, one accepted take.
+  QCOMPARE(grid->gridModel()->headerData(0, Qt::Horizontal).toString(), QStringLiteral("RR\nhigh"));
+  QTRY_VERIFY(grid->gridView()->isVisible() &&
+              grid->gridView()->visualRect(grid->gridModel()->index(0, 0)).isValid());
+  const QPoint cell = grid->gridView()->visualRect(grid->gridModel()->index(0, 0)).center();
+  QTest::mouseClick(grid->gridView()->viewport(), Qt::LeftButton, {}, cell);
+  QTest::mouseDClick(grid->gridView()->viewport(), Qt::LeftButton, {}, cell);
+  QCOMPARE(window_->currentPageId(), QStringLiteral("takes"));
+  auto* takes = window_->page<TakesPage>(QStringLiteral("takes"));
+  QCOMPARE(takes->filterModel()->rowCount(), 1);
+  QVERIFY(takes->cellLabel().contains(QStringLiteral("RR-high")));
+  QCOMPARE(takes->filterModel()->index(0, 0).data(TakeModel::TakeIdRole).toLongLong(),
+           fixture_->first_take);
+
+  // Enter on the take row: Clips, that take, at its contact frame.
+  takes->tableView()->setFocus();
+  QTest::keyClick(takes->tableView(), Qt::Key_Return);
+  QCOMPARE(window_->currentPageId(), QStringLiteral("clips"));
+  auto* clips = window_->page<ClipsPage>(QStringLiteral("clips"));
+  QTRY_VERIFY_WITH_TIMEOUT(clips->shownTakeId() == fixture_->first_take && !clips->loading(),
+                           kWaitMs);
+  QVERIFY(clips->suggestedContact());
+  QVERIFY(std::abs(*clips->suggestedContact() - kContactFrame) <= 3);
+  QCOMPARE(clips->timeline()->frame(), *clips->suggestedContact());
+  QVERIFY(clips->table()->hasFocus());
+
+  // The RR-middle cell has two takes (a retake): both listed.
+  window_->showPage(QStringLiteral("grid"));
+  QVERIFY(grid->activate(0, 1));
+  QCOMPARE(takes->filterModel()->rowCount(), 2);
+}
+
+void WorkflowTest::threeClipsAnnotatedWithTheKeyboardFromTheList() {
+  openFixture();
+  ClipsPage* page = clipsShowing(*window_);
+  QVERIFY(page);
+  QTableWidget* list = page->table();
+  list->setFocus();
+  QVERIFY(list->hasFocus());
+  // Space from the list plays and pauses (the list would select with it).
+  QTest::keyClick(list, Qt::Key_Space);
+  QVERIFY(page->timeline()->playing());
+  QTest::keyClick(list, Qt::Key_Space);
+  QVERIFY(!page->timeline()->playing());
+
+  std::vector<std::pair<Id, int>> done;  // take, contact set
+  for (int clip = 0; clip < 3; ++clip) {
+    QTRY_VERIFY_WITH_TIMEOUT(page->shownTakeId() != 0 && !page->loading(), kWaitMs);
+    const Id take = page->shownTakeId();
+    QVERIFY(page->suggestedContact());
+    const int suggested = *page->suggestedContact();
+    QCOMPARE(page->timeline()->frame(), suggested);  // opened at the suggested contact
+    QTest::keyClick(list, Qt::Key_Home);
+    QTest::keyClick(list, Qt::Key_J);  // back to the suggestion
+    QCOMPARE(page->timeline()->frame(), suggested);
+    QTest::keyClick(list, Qt::Key_Right);
+    QTest::keyClick(list, Qt::Key_Right);
+    QTest::keyClick(list, Qt::Key_C);
+    QTest::keyClick(list, Qt::Key_2);
+    QTest::keyClick(list, Qt::Key_8);
+    QTest::keyClick(list, Qt::Key_A);
+    QCOMPARE(page->draft()->annotation().contact_frame, suggested + 2);
+    QVERIFY(page->hasUnsavedDraft(take));
+    QTest::keyClick(list, Qt::Key_Return);  // save and next
+    QVERIFY(!page->hasUnsavedDraft(take));
+    done.emplace_back(take, suggested + 2);
+    QTRY_VERIFY_WITH_TIMEOUT(page->shownTakeId() != take, kWaitMs);
+    QVERIFY(list->hasFocus());
+  }
+  // Up goes back to the previous clip.
+  const Id fourth = page->shownTakeId();
+  QTest::keyClick(list, Qt::Key_Up);
+  QTRY_VERIFY_WITH_TIMEOUT(page->shownTakeId() == done.back().first, kWaitMs);
+  QVERIFY(fourth != done.back().first);
+
+  const Study study = Study::open(fixture_->path);
+  for (const auto& [take, contact] : done) {
+    const auto a = study.current_annotation(take, "tester");
+    QVERIFY(a);
+    QCOMPARE(a->contact_frame, contact);
+    QCOMPARE(a->hand_a, Hand::Right);
+    QCOMPARE(a->hand_b, Hand::Right);
+    QCOMPARE(a->accepted, true);
+  }
+  // The decision shows wherever the takes are listed.
+  auto* takes = window_->page<TakesPage>(QStringLiteral("takes"));
+  QTRY_COMPARE_WITH_TIMEOUT(takes->takeModel()->reviewText(done[0].first),
+                            QStringLiteral("accepted"), kWaitMs);
+  auto* grid = window_->page<GridPage>(QStringLiteral("grid"));
+  int accepted = 0;
+  for (int r = 0; r < grid->gridModel()->rowCount(); ++r) {
+    for (int c = 0; c < grid->gridModel()->columnCount(); ++c)
+      accepted += grid->gridModel()->reviewAt(r, c).accepted;
+  }
+  QCOMPARE(accepted, 3);
+}
+
+void WorkflowTest::takesPageKeysWorkWhileTheListHasTheFocus() {
+  openFixture();
+  window_->showPage(QStringLiteral("takes"));
+  auto* takes = window_->page<TakesPage>(QStringLiteral("takes"));
+  QTRY_VERIFY_WITH_TIMEOUT(takes->shownTakeId() != 0 && !takes->loading(), kWaitMs);
+  const Id first = takes->shownTakeId();
+  QTableView* list = takes->tableView();
+  list->setFocus();
+  QTest::keyClick(list, Qt::Key_Right);
+  QTest::keyClick(list, Qt::Key_Right, Qt::ShiftModifier);
+  QCOMPARE(takes->timeline()->frame(), 11);
+  QTest::keyClick(list, Qt::Key_Down);  // the list's own key: the next take
+  QTRY_VERIFY_WITH_TIMEOUT(takes->shownTakeId() != first && !takes->loading(), kWaitMs);
+}
+
+void WorkflowTest::handsThatDifferFromThePlanAreWarned() {
+  openFixture();
+  ClipsPage* page = clipsShowing(*window_);
+  QVERIFY(page);
+  QVERIFY(page->selectTake(fixture_->first_take));  // planned RR
+  QTRY_VERIFY_WITH_TIMEOUT(page->shownTakeId() == fixture_->first_take && !page->loading(),
+                           kWaitMs);
+  QVERIFY(page->handsWarning()->isHidden());
+  QTest::keyClick(page->table(), Qt::Key_3);  // A: both
+  QTest::keyClick(page->table(), Qt::Key_9);  // B: both
+  QVERIFY(!page->handsWarning()->isHidden());
+  QVERIFY(page->handsWarning()->text().contains(QStringLiteral("annotated BB, planned RR")));
+  const int row = page->table()->currentRow();
+  QCOMPARE(page->table()->item(row, ClipsPage::Hands)->text(), QString::fromUtf8("RR≠BB"));
+  QTest::keyClick(page->table(), Qt::Key_Z, Qt::ControlModifier);
+  QTest::keyClick(page->table(), Qt::Key_Z, Qt::ControlModifier);
+  QVERIFY(page->handsWarning()->isHidden());
+}
+
+void WorkflowTest::clipsPageShowsItsColumnsAndGivesTheViewerRoomAt1280x800() {
+  openFixture();
+  ClipsPage* page = clipsShowing(*window_);
+  QVERIFY(page);
+  QCOMPARE(window_->size(), QSize(1280, 800));
+  for (int column : {ClipsPage::Key, ClipsPage::Status, ClipsPage::Unsaved, ClipsPage::Disagree,
+                     ClipsPage::Flags, ClipsPage::Annotated})
+    QVERIFY2(columnVisible(page->table(), column), qPrintable(QString::number(column)));
+  // The viewer keeps most of the height (nine full-width buttons used to leave it 150-250 px).
+  QVERIFY2(page->skeletonView()->height() >= 330,
+           qPrintable(QString::number(page->skeletonView()->height())));
+  // And the window still fits a 1024 px wide screen.
+  QVERIFY2(window_->minimumSizeHint().width() <= 1024,
+           qPrintable(QString::number(window_->minimumSizeHint().width())));
+}
+
+void WorkflowTest::questionMarkOpensTheShortcutSheet() {
+  openFixture();
+  ClipsPage* page = clipsShowing(*window_);
+  QVERIFY(page);
+  page->table()->setFocus();
+  QTest::keyClick(page->table(), Qt::Key_Question);
+  auto* sheet = window_->findChild<QDialog*>(QStringLiteral("shortcutSheet"));
+  QVERIFY(sheet);
+  QVERIFY(sheet->isVisible());
+  auto* table = sheet->findChild<QTableWidget*>(QStringLiteral("shortcutTable"));
+  QCOMPARE(table->rowCount(), static_cast<int>(shortcutList().size()));
+  QVERIFY(!table->findItems(QStringLiteral("save and go to the next clip"), Qt::MatchExactly)
+               .isEmpty());
+  sheet->hide();
+  action(*window_, "shortcutsAction")->trigger();  // Help > Keyboard shortcuts
+  QVERIFY(sheet->isVisible());
+}
+
+void WorkflowTest::theLastPageIsRememberedPerStudy() {
+  openFixture();
+  window_->showPage(QStringLiteral("clips"));
+  const std::filesystem::path other = fixture_->path.parent_path() / "other.pairlab";
+  QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
+  window_->newStudy(QString::fromStdString(other.string()));
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
+  window_->showPage(QStringLiteral("participants"));
+  QCOMPARE(studySetting(other, QStringLiteral("page")).toString(), QStringLiteral("participants"));
+  QCOMPARE(studySetting(fixture_->path, QStringLiteral("page")).toString(),
+           QStringLiteral("clips"));
+  window_->openStudy(QString::fromStdString(fixture_->path.string()));
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 2, kWaitMs);
+  QCOMPARE(window_->currentPageId(), QStringLiteral("clips"));
+}
+
+void WorkflowTest::helpNeedsNoDisplayAndListsEveryPage() {
+  QProcess studio;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.remove(QStringLiteral("DISPLAY"));
+  env.remove(QStringLiteral("WAYLAND_DISPLAY"));
+  env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("xcb"));  // aborts without X
+  studio.setProcessEnvironment(env);
+  studio.start(QStringLiteral(PAIRLAB_STUDIO_BIN), {QStringLiteral("--help")});
+  QVERIFY(studio.waitForFinished(kWaitMs));
+  QCOMPARE(studio.exitStatus(), QProcess::NormalExit);
+  QCOMPARE(studio.exitCode(), 0);
+  const QString help = QString::fromLocal8Bit(studio.readAllStandardOutput());
+  for (const auto& entry : registeredPages())
+    QVERIFY2(help.contains(entry.id), qPrintable(entry.id));
+  QVERIFY(help.contains(QStringLiteral("--screenshot")));
+}
+
+}  // namespace pairlab::studio::testing
