@@ -108,7 +108,7 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   // What the annotator decides by comes first: the status, flags and disagreement stay in view
   // beside the key at 1280 px; persons and height are last.
   table_->setHorizontalHeaderLabels({tr("take"), tr("status"), kUnsavedMark, tr("!"), tr("flags"),
-                                     tr("contact"), tr("sugg."), tr("hands"), tr("persons"),
+                                     tr("hands"), tr("contact"), tr("sugg."), tr("persons"),
                                      tr("height")});
   table_->horizontalHeaderItem(Unsaved)->setToolTip(tr("● edits not saved yet"));
   table_->horizontalHeaderItem(Disagree)->setToolTip(tr("people who annotated it disagree"));
@@ -169,6 +169,7 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
     const QString code = QString::fromStdString(height_code(h));
     height_->addItem(code, code);
   }
+  status_->addItem(tr("not annotated"), QStringLiteral("-"));
   for (const char* s : {"undecided", "accepted", "rejected"}) status_->addItem(s, QString(s));
   flag_->addItem(tr("flagged"), QVariant::fromValue(~0u));
   for (auto [bit, name] : {std::pair{kFlagTrackingGlitch, "glitch"},
@@ -428,9 +429,13 @@ QString ClipsPage::handsText(const Row& row) const {
 }
 
 QString ClipsPage::statusText(const Row& row) const {
+  // The same words as the Takes page's review column (annotate/review.h).
   const auto a = shownAnnotation(row);
-  if (!a || !a->accepted) return QStringLiteral("undecided");
-  return *a->accepted ? QStringLiteral("accepted") : QStringLiteral("rejected");
+  const annotate::ReviewState state = !a             ? annotate::ReviewState::Unannotated
+                                      : !a->accepted ? annotate::ReviewState::Undecided
+                                      : *a->accepted ? annotate::ReviewState::Accepted
+                                                     : annotate::ReviewState::Rejected;
+  return QString::fromStdString(annotate::review_state_text(state));
 }
 
 void ClipsPage::publishUnsaved() {

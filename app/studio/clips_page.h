@@ -57,9 +57,9 @@ class ClipsPage : public Page {
     Unsaved,  // "●" while the take has edits not saved as a version
     Disagree,
     Flags,
+    Hands,  // planned; "LL≠BB" when the annotation's hands differ
     Annotated,
     Suggested,
-    Hands,  // planned; "LL≠BB" when the annotation's hands differ
     Persons,
     Height,
     Count

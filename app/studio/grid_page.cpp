@@ -37,8 +37,8 @@ GridPage::GridPage(QWidget* parent) : Page(parent) {
   totals_view_->setModel(totals_);
   totals_view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   totals_view_->setSelectionMode(QAbstractItemView::NoSelection);
-  totals_view_->horizontalHeader()->setDefaultSectionSize(62);
-  totals_view_->setFixedWidth(440);  // its labels and six columns; the rest goes to the grid
+  totals_view_->horizontalHeader()->setDefaultSectionSize(56);
+  totals_view_->setFixedWidth(460);  // its labels and seven columns; the rest goes to the grid
   totals_view_->verticalHeader()->setDefaultSectionSize(22);
   caption_ = new QLabel(this);
   hint_ = new QLabel(this);

@@ -42,7 +42,7 @@ struct Opened {
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("PairLab Studio"));
   page_list_ = new QListWidget(this);
-  page_list_->setFixedWidth(140);
+  page_list_->setFixedWidth(112);  // the pages get the room
   page_list_->setObjectName(QStringLiteral("pageList"));
   stack_ = new QStackedWidget(this);
   for (const PageEntry& entry : registeredPages()) {

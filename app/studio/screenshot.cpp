@@ -7,6 +7,7 @@
 #include <QPixmap>
 #include <QTimer>
 
+#include "app/studio/clips_page.h"
 #include "app/studio/live_view.h"
 #include "app/studio/main_window.h"
 #include "app/studio/session_page.h"
@@ -78,6 +79,26 @@ QString takeScreenshot(MainWindow& window, const ScreenshotOptions& options) {
       timeline->setFrame(timeline->frameCount() / 2);
     }
   }
+  // Clips: the first take (or --take) at its contact frame, as it opens; Grid: with the
+  // annotation marks read.
+  if (auto* clips = window.page<ClipsPage>(QStringLiteral("clips"));
+      clips && options.page == QLatin1String("clips")) {
+    const bool any = !window.document()->snapshot().takes.empty();
+    if (any && !waitFor([&] { return clips->shownTakeId() != 0 && !clips->loading(); },
+                        options.timeout_ms))
+      return QStringLiteral("timed out loading the clip");
+    if (!options.take.isEmpty()) {
+      const auto take = window.document()->study().find_take(options.take.toStdString());
+      if (!take || !clips->selectTake(take->id))
+        return QStringLiteral("no take '%1' in %2").arg(options.take, options.study);
+      if (!waitFor([&] { return clips->shownTakeId() == take->id && !clips->loading(); },
+                   options.timeout_ms))
+        return QStringLiteral("timed out loading the clip");
+    }
+    if (options.frame) clips->timeline()->setFrame(*options.frame);
+  }
+  if (options.page == QLatin1String("grid"))
+    waitFor([&] { return !window.document()->reviewsLoading(); }, options.timeout_ms);
   if (auto* session = window.page<SessionPage>(QStringLiteral("session"));
       session && options.page == QLatin1String("session")) {
     // The live view of the first pairing on the default (virtual) device, pre-flight done.

@@ -92,8 +92,8 @@ QVariant TakeModel::data(const QModelIndex& index, int role) const {
 
 QVariant TakeModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
-  static const char* names[] = {"Take",   "A",      "B",      "Hands", "Height",
-                                "Status", "Review", "Source", "Frames"};
+  static const char* names[] = {"Take",   "Review", "A",      "B",     "Hands",
+                                "Height", "Status", "Source", "Frames"};
   if (section < 0 || section >= ColumnCount) return {};
   return tr(names[section]);
 }

@@ -25,12 +25,12 @@ class TakeModel : public QAbstractTableModel {
   // "!" when people disagree and "●" for edits in Clips not saved yet.
   enum Column {
     Key,
+    Review,  // beside the key: the list is narrow at 1280 px
     PersonA,
     PersonB,
     Hands,
     HeightCol,
     Status,
-    Review,
     Source,
     Frames,
     ColumnCount
