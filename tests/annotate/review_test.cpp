@@ -28,8 +28,7 @@ class Review : public StudyTest {};
 
 TEST_F(Review, TheAnnotatorsOwnVersionSpeaksElseThePersonsNotTheSuggestion) {
   const Id take = add_take("t1");
-  EXPECT_EQ(review_take(study().annotation_history(take), "ana").state,
-            ReviewState::Unannotated);
+  EXPECT_EQ(review_take(study().annotation_history(take), "ana").state, ReviewState::Unannotated);
   suggest_and_save(study(), {study().take(take)});
   auto r = review_take(study().annotation_history(take), "ana");
   EXPECT_EQ(r.state, ReviewState::Unannotated);  // a suggestion is nobody's decision
@@ -85,8 +84,7 @@ TEST_F(SuggestStudy, AStopKeepsTheTakesDoneAndLeavesTheRest) {
   const Id second = add_take("t2");
   std::stop_source stop;
   const auto report = suggest_and_save(
-      study(), takes_to_suggest(study()), [&](int, int) { stop.request_stop(); },
-      stop.get_token());
+      study(), takes_to_suggest(study()), [&](int, int) { stop.request_stop(); }, stop.get_token());
   EXPECT_TRUE(report.stopped);
   EXPECT_EQ(report.takes.size(), 1u);
   EXPECT_TRUE(study().current_annotation(first, kSuggestionAnnotator));
