@@ -22,6 +22,7 @@
 #include "app/studio/grid_page.h"
 #include "app/studio/page.h"
 #include "app/studio/pages.h"
+#include "app/studio/participants_page.h"
 #include "app/studio/recent_files.h"
 #include "app/studio/shortcuts.h"
 #include "app/studio/study_actions.h"
@@ -92,6 +93,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(grid, &GridPage::planRequested, actions_, &StudyActions::askPlan);
     connect(grid, &GridPage::cellActivated, this, &MainWindow::showTakesOfCells);
   }
+  if (auto* people = page<ParticipantsPage>(QStringLiteral("participants")))
+    connect(people, &ParticipantsPage::planRequested, actions_, &StudyActions::askPlan);
   if (auto* takes = page<TakesPage>(QStringLiteral("takes")))
     connect(takes, &TakesPage::openInClipsRequested, this, &MainWindow::openInClips);
   connect(page_list_, &QListWidget::currentRowChanged, this, [this] {

@@ -28,8 +28,14 @@ ParticipantsPage::ParticipantsPage(QWidget* parent) : Page(parent) {
 
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(new QLabel(tr("Participants are kept by pseudonymous code only."), this), 1);
+  // The next step of a new study, where the user just added the people.
+  plan_ = new QPushButton(tr("Make plan…"), this);
+  plan_->setObjectName(QStringLiteral("participantsMakePlan"));
+  plan_->setToolTip(tr("Pair the participants and lay out the 15 conditions (Study > Make plan)"));
+  connect(plan_, &QPushButton::clicked, this, &ParticipantsPage::planRequested);
   buttons->addWidget(add_);
   buttons->addWidget(edit_);
+  buttons->addWidget(plan_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(buttons);
   layout->addWidget(view_, 1);
@@ -47,8 +53,10 @@ ParticipantsPage::ParticipantsPage(QWidget* parent) : Page(parent) {
 void ParticipantsPage::setDocument(StudyDocument* document) {
   if (document_) disconnect(document_, nullptr, this, nullptr);
   document_ = document;
-  if (document_)
+  if (document_) {
     connect(document_, &StudyDocument::participantsChanged, this, &ParticipantsPage::refresh);
+    connect(document_, &StudyDocument::planChanged, this, &ParticipantsPage::refresh);
+  }
   add_->setEnabled(document_ != nullptr);
   edit_->setEnabled(document_ != nullptr);
   refresh();
@@ -58,6 +66,8 @@ void ParticipantsPage::refresh() {
   model_->setParticipants(document_ ? document_->snapshot().participants
                                     : std::vector<Participant>{});
   view_->resizeColumnsToContents();
+  plan_->setVisible(document_ && document_->snapshot().cells.empty() &&
+                    document_->snapshot().participants.size() >= 2);
 }
 
 ParticipantDialog* ParticipantsPage::openAddDialog() {

@@ -31,6 +31,11 @@ class ParticipantsPage : public Page {
   // Stores a participant (id 0: new) through the Study; false (with an error dialog) when
   // the store refuses it.
   bool store(const Participant& participant);
+  // "Make plan…", shown once two participants exist and the study has no plan yet.
+  QPushButton* planButton() const { return plan_; }
+
+ signals:
+  void planRequested();
 
  private:
   void refresh();
@@ -41,6 +46,7 @@ class ParticipantsPage : public Page {
   QTableView* view_;
   QPushButton* add_;
   QPushButton* edit_;
+  QPushButton* plan_;
 };
 
 }  // namespace pairlab::studio

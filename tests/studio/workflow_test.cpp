@@ -129,7 +129,9 @@ void WorkflowTest::newStudyReachesAPlanSuggestionsAndASplitWithoutTheCli() {
   QVERIFY(!grid->planButton()->isEnabled());
   auto* people = window_->page<ParticipantsPage>(QStringLiteral("participants"));
   addParticipant(people, QStringLiteral("P01"), 1.72);
+  QVERIFY(people->planButton()->isHidden());
   addParticipant(people, QStringLiteral("P02"), 1.65);
+  QVERIFY(!people->planButton()->isHidden());  // the next step, where the people were added
   QVERIFY(grid->planButton()->isEnabled());
   QVERIFY(grid->findChild<QLabel*>(QStringLiteral("gridHint"))->text().contains("Make plan"));
 
@@ -148,6 +150,7 @@ void WorkflowTest::newStudyReachesAPlanSuggestionsAndASplitWithoutTheCli() {
   QCOMPARE(grid->gridModel()->rowCount(), static_cast<int>(expected.pairings.size()));
   QCOMPARE(grid->gridModel()->columnCount(), 15);
   QVERIFY(!grid->planButton()->isVisible());
+  QVERIFY(people->planButton()->isHidden());
 
   // The performers: recorded on the Session page (SessionTest); here the simulator's takes go
   // into the first eight cells through the library, as a recording would leave them.
