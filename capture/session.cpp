@@ -20,6 +20,12 @@ double seconds_between(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
 }
 
+std::string seconds_text(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f s", s);
+  return text;
+}
+
 std::string hand_words(Hand hand) {
   switch (hand) {
     case Hand::Left:
@@ -66,13 +72,16 @@ std::string session_event_name(SessionEvent event) {
       return "retake";
     case SessionEvent::Skip:
       return "skip";
+    case SessionEvent::UndoSkip:
+      return "undo-skip";
   }
   return "?";
 }
 
 std::optional<SessionEvent> session_event_from_name(const std::string& name) {
-  for (auto event : {SessionEvent::Start, SessionEvent::StartAnyway, SessionEvent::Stop,
-                     SessionEvent::Accept, SessionEvent::Retake, SessionEvent::Skip}) {
+  for (auto event :
+       {SessionEvent::Start, SessionEvent::StartAnyway, SessionEvent::Stop, SessionEvent::Accept,
+        SessionEvent::Retake, SessionEvent::Skip, SessionEvent::UndoSkip}) {
     if (session_event_name(event) == name) return event;
   }
   return std::nullopt;
@@ -90,10 +99,12 @@ struct Session::Impl {
   Pairing pairing;
   std::vector<Id> order;
   std::set<Id> skipped;
+  std::vector<Id> skipped_now;  // this session's skips, latest last: what UndoSkip undoes
   std::optional<SessionPrompt> prompt;
   Clock::time_point countdown_end;
   Clock::time_point record_start;
   std::shared_ptr<Recorder> recorder;
+  std::string recording_key;
   RecorderStats last_stats;
   std::optional<SessionTakeSummary> last_take;
   std::string message;
@@ -193,6 +204,7 @@ struct Session::Impl {
     const Take take = study.take(take_id);
     SessionTakeSummary s;
     s.take_id = take_id;
+    s.key = take.key;
     s.status = take.status;
     s.frames = study.frame_count(take_id);
     s.seconds = s.frames / (take.fps > 0 ? take.fps : options.fps);
@@ -233,6 +245,7 @@ struct Session::Impl {
     // take holds one whole performance from its first frame.
     ask_to_perform();
     live->attach(recorder);
+    recording_key = take.key;
     record_start = options.now();
     state = SessionState::Recording;
     message = "recording take " + take.key;
@@ -243,6 +256,7 @@ struct Session::Impl {
     const LiveSnapshot live_now = live->snapshot();
     SessionTakeSummary s;
     s.take_id = recorder->take_id();
+    s.key = recording_key;
     try {
       s.status =
           interrupted_because ? recorder->interrupt(*interrupted_because) : recorder->finish();
@@ -281,7 +295,14 @@ struct Session::Impl {
   std::vector<SessionEvent> allowed() const {
     switch (state) {
       case SessionState::Preparing:
+        if (!skipped_now.empty()) {
+          return {SessionEvent::Start, SessionEvent::StartAnyway, SessionEvent::Skip,
+                  SessionEvent::UndoSkip};
+        }
         return {SessionEvent::Start, SessionEvent::StartAnyway, SessionEvent::Skip};
+      case SessionState::Finished:
+        if (!skipped_now.empty()) return {SessionEvent::UndoSkip};
+        return {};
       case SessionState::Countdown:
         return {SessionEvent::Stop};
       case SessionState::Recording:
@@ -337,6 +358,10 @@ struct Session::Impl {
         if (state == SessionState::Countdown) {
           state = SessionState::Preparing;
           message = "countdown cancelled";
+        } else if (const double took = seconds_between(record_start, options.now());
+                   took < options.min_take_s) {
+          end_recording("stopped after " + seconds_text(took) + ", under the minimum take length " +
+                        seconds_text(options.min_take_s));
         } else {
           end_recording(std::nullopt);
         }
@@ -358,12 +383,23 @@ struct Session::Impl {
         return true;
       case SessionEvent::Skip:
         skipped.insert(prompt->cell_id);
+        skipped_now.push_back(prompt->cell_id);
         store_skipped();
         store("review", "");
         last_take.reset();
         message = "skipped " + prompt->condition;
         go_to_next_cell();
         return true;
+      case SessionEvent::UndoSkip: {
+        const Id cell = skipped_now.back();
+        skipped_now.pop_back();
+        skipped.erase(cell);
+        store_skipped();
+        show_prompt(cell);
+        state = SessionState::Preparing;
+        message = "skip undone: " + prompt->condition + " again";
+        return true;
+      }
     }
     return false;
   }
@@ -412,6 +448,7 @@ struct Session::Impl {
       });
     }
     skipped.clear();
+    skipped_now.clear();
     if (auto stored_skipped = stored("skipped")) {
       for (Id cell : split_ids(*stored_skipped, session_setting_key(id, "skipped"))) {
         skipped.insert(cell);
@@ -483,6 +520,7 @@ struct Session::Impl {
     v.cells_total = static_cast<int>(order.size());
     v.cells_accepted = accepted;
     v.cells_skipped = static_cast<int>(skipped.size());
+    if (!skipped_now.empty()) v.undo_skip_cell = skipped_now.back();
     v.resumed = resumed;
     v.message = message;
     v.allowed = allowed();

@@ -11,6 +11,10 @@
 //   Review     --Accept (complete takes only)--> Preparing (next cell) | Finished
 //   Review     --Retake--> Preparing (same cell; the old take is kept)
 //   Review     --Skip--> Preparing (next cell) | Finished
+//   Preparing / Finished --UndoSkip (a cell skipped in this session)--> Preparing (that cell)
+//
+// A take the operator stops before min_take_s is kept but ends interrupted ("stopped after
+// 0.5 s"): a stray key never offers a fragment for acceptance as a complete take.
 //
 // Progress lives in the study as it goes: plan cell statuses (recorded, accepted) and the
 // settings session/<pairing>/{order,seed,skipped,review}; choosing the same pairing again
@@ -45,8 +49,8 @@ class SessionError : public std::runtime_error {
 enum class SessionState { ChoosePairing, Preparing, Countdown, Recording, Review, Finished };
 std::string session_state_name(SessionState state);  // choose-pairing preparing ... finished
 
-enum class SessionEvent { Start, StartAnyway, Stop, Accept, Retake, Skip };
-std::string session_event_name(SessionEvent event);  // start start-anyway stop accept ...
+enum class SessionEvent { Start, StartAnyway, Stop, Accept, Retake, Skip, UndoSkip };
+std::string session_event_name(SessionEvent event);  // start start-anyway stop accept ... undo-skip
 std::optional<SessionEvent> session_event_from_name(const std::string& name);
 
 enum class ConditionOrder { Plan, Shuffled };
@@ -56,6 +60,8 @@ struct SessionOptions {
   unsigned seed = 0;  // for Shuffled; stored in the study with the order
   double countdown_s = 3.0;
   double duration_s = 5.0;  // 0: record until Stop
+  // A take stopped (Stop) sooner than this ends interrupted; 0: any length is complete.
+  double min_take_s = 0.0;
   double fps = 30.0;
   RecorderOptions recorder;    // fps is set from `fps`
   PreflightOptions preflight;  // a_side is taken from the pair assignment options
@@ -83,6 +89,7 @@ struct SessionPrompt {
 
 struct SessionTakeSummary {
   Id take_id = 0;
+  std::string key;  // the take's name, "P01-P02-RR-high-r1-t1"
   TakeStatus status = TakeStatus::Recording;
   int frames = 0;
   double seconds = 0.0;
@@ -106,6 +113,7 @@ struct SessionView {
   int cells_total = 0;
   int cells_accepted = 0;
   int cells_skipped = 0;
+  std::optional<Id> undo_skip_cell;   // the cell UndoSkip brings back, when there is one
   bool resumed = false;               // progress for this pairing was found in the study
   std::string message;                // the last refusal or notice, for the status line
   std::vector<SessionEvent> allowed;  // events handle() accepts now

@@ -67,6 +67,7 @@ std::optional<SessionEvent> event_for_key(const std::string& key) {
   if (key == "a" || key == "accept") return SessionEvent::Accept;
   if (key == "r" || key == "retake") return SessionEvent::Retake;
   if (key == "k" || key == "skip") return SessionEvent::Skip;
+  if (key == "u" || key == "undo") return SessionEvent::UndoSkip;
   return session_event_from_name(key);
 }
 
@@ -83,13 +84,13 @@ void print_view(const SessionView& v) {
     case SessionState::Preparing:
       if (v.prompt) std::cout << "  " << v.prompt->text << "\n";
       std::cout << "  pre-flight: " << v.preflight.summary()
-                << "  (s start, f start anyway, k skip, p pre-flight, q quit)\n";
+                << "  (s start, f start anyway, k skip, u undo skip, p pre-flight, q quit)\n";
       break;
     case SessionState::Review:
       if (v.last_take) {
         const auto& t = *v.last_take;
-        std::cout << "  take " << t.take_id << ": " << take_status_code(t.status) << ", "
-                  << t.frames << " frames (" << format_fixed(t.seconds, 1) << " s), "
+        std::cout << "  take " << t.key << " (" << t.take_id << "): " << take_status_code(t.status)
+                  << ", " << t.frames << " frames (" << format_fixed(t.seconds, 1) << " s), "
                   << t.recorder.dropped << " dropped\n";
         for (const auto& w : t.warnings) std::cout << "  warning: " << w << "\n";
       }

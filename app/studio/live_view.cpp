@@ -66,7 +66,8 @@ ProjectedSkeleton projectSkeleton(const Layout& layout, const Pose& pose, int wi
   return out;
 }
 
-LiveView::LiveView(QWidget* parent) : QWidget(parent) {
+LiveView::LiveView(QWidget* parent)
+    : QWidget(parent), colour_b_(kColourB), label_b_(QStringLiteral("B")) {
   setObjectName(QStringLiteral("liveView"));
   setAttribute(Qt::WA_OpaquePaintEvent);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
@@ -88,10 +89,38 @@ void LiveView::setSkeletons(ProjectedSkeleton a, ProjectedSkeleton b) {
   update();
 }
 
+void LiveView::setPersonB(const QColor& colour, const QString& label) {
+  colour_b_ = colour;
+  label_b_ = label;
+  update();
+}
+
+void LiveView::setMarker(std::optional<QPointF> pixel, const QString& label) {
+  if (marker_ == pixel && marker_label_ == label) return;
+  marker_ = pixel;
+  marker_label_ = label;
+  update();
+}
+
+void LiveView::setNoSignal(const QString& text) {
+  if (no_signal_ == text) return;
+  no_signal_ = text;
+  update();
+}
+
+void LiveView::setCaption(const QString& text) {
+  if (caption_ == text) return;
+  caption_ = text;
+  update();
+}
+
 void LiveView::clear() {
   depth_ = QImage();
   a_ = {};
   b_ = {};
+  marker_.reset();
+  no_signal_.clear();
+  caption_.clear();
   update();
 }
 
@@ -107,15 +136,56 @@ void LiveView::paintEvent(QPaintEvent*) {
     painter.drawImage(target, depth_);
   } else {
     painter.setPen(QColor(150, 150, 150));
-    painter.drawText(rect(), Qt::AlignCenter,
-                     a_.empty() && b_.empty() ? tr("No picture from the sensor")
-                                              : tr("No depth stream: skeletons only"));
+    if (no_signal_.isEmpty())
+      painter.drawText(rect(), Qt::AlignCenter,
+                       a_.empty() && b_.empty() ? tr("No picture from the sensor")
+                                                : tr("No depth stream: skeletons only"));
+  }
+  if (!no_signal_.isEmpty()) {
+    // The last picture, greyed out, under a banner: what the operator sees is not live.
+    painter.fillRect(rect(), QColor(40, 40, 40, 210));
+    QFont font = painter.font();
+    font.setPixelSize(std::max(16, height() / 9));
+    font.setBold(true);
+    painter.setFont(font);
+    painter.setPen(QColor(255, 90, 90));
+    painter.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap,
+                     no_signal_);
+    return;
   }
   painter.setRenderHint(QPainter::Antialiasing);
+  painter.save();
   painter.translate(target.topLeft());
   painter.scale(scaled.width() / image_size_.width(), scaled.height() / image_size_.height());
   drawSkeleton(painter, a_, kColourA, QStringLiteral("A"));
-  drawSkeleton(painter, b_, kColourB, QStringLiteral("B"));
+  drawSkeleton(painter, b_, colour_b_, label_b_);
+  if (marker_) {
+    painter.setPen(QPen(Qt::white, 3.0));
+    painter.setBrush(QColor(255, 220, 0, 160));
+    painter.drawEllipse(*marker_, 12.0, 12.0);
+    if (!marker_label_.isEmpty()) {
+      QFont font = painter.font();
+      font.setPixelSize(20);
+      font.setBold(true);
+      painter.setFont(font);
+      painter.setPen(Qt::white);
+      painter.drawText(QRectF(marker_->x() + 16, marker_->y() - 14, 200, 28),
+                       Qt::AlignLeft | Qt::AlignVCenter, marker_label_);
+    }
+  }
+  painter.restore();
+  if (!caption_.isEmpty()) {
+    QFont font = painter.font();
+    font.setPixelSize(16);
+    font.setBold(true);
+    painter.setFont(font);
+    const QRectF box(8, 8, width() - 16, 26);
+    painter.fillRect(
+        QRectF(box.topLeft(), QSizeF(painter.fontMetrics().horizontalAdvance(caption_) + 16, 26)),
+        QColor(0, 0, 0, 170));
+    painter.setPen(Qt::white);
+    painter.drawText(box.adjusted(8, 0, 0, 0), Qt::AlignLeft | Qt::AlignVCenter, caption_);
+  }
 }
 
 }  // namespace pairlab::studio

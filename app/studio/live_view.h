@@ -1,11 +1,15 @@
 // The Session page's live picture: the colour-mapped depth image with both tracked skeletons
 // projected onto it through the Kinect v2 depth camera model (capture/sim/depth_render.h) and
 // labelled A and B. It only paints what it is given; the page feeds it from its 30 Hz timer.
+// The Live page uses it for A tracked and B generated (another colour and label) with the
+// predicted contact as a marker; both pages put a "no signal" overlay on it when the sensor stops,
+// so a frozen picture is never taken for a live one.
 #pragma once
 
 #include <QImage>
 #include <QPointF>
 #include <QWidget>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -33,7 +37,19 @@ class LiveView : public QWidget {
   // `depth` may be null (no depth stream): skeletons are drawn on black at the image size.
   void setDepth(const capture::DepthImage* depth);
   void setSkeletons(ProjectedSkeleton a, ProjectedSkeleton b);
+  // B's colour and label ("B", orange by default; the Live page's generated partner: purple).
+  void setPersonB(const QColor& colour, const QString& label);
+  // The predicted contact: a ring at `pixel` (depth-image pixels) with `label`; nullopt hides it.
+  void setMarker(std::optional<QPointF> pixel, const QString& label = {});
+  // Non-empty: the picture is greyed, skeletons are not drawn, and `text` is written across it.
+  void setNoSignal(const QString& text);
+  // A caption in the top-left corner ("Replay of take ...").
+  void setCaption(const QString& text);
   void clear();
+
+  const QString& noSignal() const { return no_signal_; }
+  const QString& caption() const { return caption_; }
+  const std::optional<QPointF>& marker() const { return marker_; }
 
   const QImage& depthImage() const { return depth_; }
   const ProjectedSkeleton& skeletonA() const { return a_; }
@@ -49,6 +65,12 @@ class LiveView : public QWidget {
   QSize image_size_{512, 424};
   ProjectedSkeleton a_;
   ProjectedSkeleton b_;
+  QColor colour_b_;
+  QString label_b_;
+  std::optional<QPointF> marker_;
+  QString marker_label_;
+  QString no_signal_;
+  QString caption_;
 };
 
 }  // namespace pairlab::studio

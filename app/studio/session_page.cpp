@@ -11,6 +11,7 @@
 #include <QShortcut>
 #include <QShowEvent>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -20,9 +21,11 @@
 
 #include "app/studio/background_task.h"
 #include "app/studio/live_view.h"
+#include "app/studio/prompt_view.h"
 #include "app/studio/study_document.h"
 #include "capture/device_list.h"
 #include "capture/virtual_tracker.h"
+#include "dataset/study.h"
 
 namespace pairlab::studio {
 
@@ -67,6 +70,8 @@ const std::vector<ButtonSpec>& buttonSpecs() {
       {SessionEvent::Accept, "acceptButton", QT_TR_NOOP("Accept  [A]"), QKeySequence(Qt::Key_A)},
       {SessionEvent::Retake, "retakeButton", QT_TR_NOOP("Retake  [R]"), QKeySequence(Qt::Key_R)},
       {SessionEvent::Skip, "skipButton", QT_TR_NOOP("Skip  [S]"), QKeySequence(Qt::Key_S)},
+      {SessionEvent::UndoSkip, "undoSkipButton", QT_TR_NOOP("Undo skip  [U]"),
+       QKeySequence(Qt::Key_U)},
   };
   return specs;
 }
@@ -113,8 +118,10 @@ SessionPage::SessionPage(QWidget* parent)
     : Page(parent),
       opener_(new BackgroundTask(this)),
       closer_(new BackgroundTask(this)),
-      lister_(new BackgroundTask(this)) {
+      lister_(new BackgroundTask(this)),
+      replayer_(new BackgroundTask(this)) {
   setObjectName(QStringLiteral("sessionPage"));
+  options_.min_take_s = kDefaultMinTakeS;
 
   pairing_ = new QComboBox;
   pairing_->setObjectName(QStringLiteral("pairingBox"));
@@ -122,7 +129,8 @@ SessionPage::SessionPage(QWidget* parent)
   uri_ = new QComboBox;
   uri_->setObjectName(QStringLiteral("deviceUriBox"));
   uri_->setEditable(true);
-  uri_->setMinimumContentsLength(20);
+  uri_->setMinimumContentsLength(14);
+  uri_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   uri_->addItem(QString::fromLatin1(kDefaultUri));
   uri_->setToolTip(tr("OpenNI2 device URI; the virtual Kinect takes seed=, speed=, faults"));
   refresh_ = new QPushButton(tr("Refresh devices"));
@@ -134,18 +142,21 @@ SessionPage::SessionPage(QWidget* parent)
   duration_->setSuffix(tr(" s"));
   duration_->setSpecialValueText(tr("until Stop"));
   duration_->setValue(options_.duration_s);
+  duration_->setToolTip(
+      tr("Take length; a take stopped before the minimum length is kept as "
+         "interrupted"));
   begin_ = new QPushButton(tr("Begin session"));
   begin_->setObjectName(QStringLiteral("beginButton"));
 
   auto* top = new QHBoxLayout;
   top->addWidget(new QLabel(tr("Pairing")));
   top->addWidget(pairing_);
-  top->addSpacing(12);
+  top->addSpacing(8);
   top->addWidget(new QLabel(tr("Device")));
   top->addWidget(uri_, 1);
   top->addWidget(refresh_);
-  top->addSpacing(12);
-  top->addWidget(new QLabel(tr("Take length")));
+  top->addSpacing(8);
+  top->addWidget(new QLabel(tr("Take")));
   top->addWidget(duration_);
   top->addWidget(begin_);
 
@@ -154,17 +165,18 @@ SessionPage::SessionPage(QWidget* parent)
   status_ = new QLabel(tr("No session: choose a pairing and a device, then Begin session."));
   status_->setObjectName(QStringLiteral("sessionStatus"));
   status_->setWordWrap(true);
-  prompt_ = new QLabel;
-  prompt_->setObjectName(QStringLiteral("promptLabel"));
-  prompt_->setWordWrap(true);
-  prompt_->setTextFormat(Qt::RichText);
-  QFont big = prompt_->font();
-  big.setPointSizeF(big.pointSizeF() * 1.8);
-  prompt_->setFont(big);
+  state_ = new QLabel;
+  state_->setObjectName(QStringLiteral("stateLabel"));
+  state_->setWordWrap(true);
+  QFont bold = state_->font();
+  bold.setPointSizeF(bold.pointSizeF() * 1.3);
+  bold.setBold(true);
+  state_->setFont(bold);
+  prompt_ = new PromptView;
   countdown_ = new QLabel;
   countdown_->setObjectName(QStringLiteral("countdownLabel"));
   QFont huge = countdown_->font();
-  huge.setPointSizeF(huge.pointSizeF() * 2.6);
+  huge.setPointSizeF(huge.pointSizeF() * 2.2);
   huge.setBold(true);
   countdown_->setFont(huge);
 
@@ -176,17 +188,19 @@ SessionPage::SessionPage(QWidget* parent)
   preflight_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   preflight_->setSelectionMode(QAbstractItemView::NoSelection);
   preflight_->setFocusPolicy(Qt::NoFocus);
-  preflight_->setMinimumHeight(120);
-  preflight_->verticalHeader()->setDefaultSectionSize(28);
-  auto* preflight_box = new QGroupBox(tr("Pre-flight"));
-  (new QVBoxLayout(preflight_box))->addWidget(preflight_);
+  preflight_->verticalHeader()->setDefaultSectionSize(24);
 
   counters_ = new QLabel;
   counters_->setObjectName(QStringLiteral("countersLabel"));
   counters_->setWordWrap(true);
+  counters_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   review_ = new QLabel;
   review_->setObjectName(QStringLiteral("reviewLabel"));
   review_->setWordWrap(true);
+  summary_ = new QLabel;
+  summary_->setObjectName(QStringLiteral("sessionSummary"));
+  summary_->setWordWrap(true);
+  summary_->hide();
 
   auto* buttons = new QGridLayout;
   int index = 0;
@@ -195,10 +209,10 @@ SessionPage::SessionPage(QWidget* parent)
     b->setObjectName(QString::fromLatin1(spec.object_name));
     // The keys belong to the shortcuts, so a focused button never eats Space.
     b->setFocusPolicy(Qt::NoFocus);
-    b->setMinimumHeight(36);
+    b->setMinimumHeight(32);
     b->setEnabled(false);
     connect(b, &QPushButton::clicked, this, [this, event = spec.event] { sendEvent(event); });
-    buttons->addWidget(b, index / 3, index % 3);
+    buttons->addWidget(b, index / 4, index % 4);
     buttons_.emplace_back(spec.event, b);
     if (!spec.key.isEmpty()) {
       auto* shortcut = new QShortcut(spec.key, this);
@@ -207,6 +221,26 @@ SessionPage::SessionPage(QWidget* parent)
     }
     ++index;
   }
+  replay_ = new QPushButton(tr("Replay  [P]"));
+  replay_->setObjectName(QStringLiteral("replayButton"));
+  replay_->setFocusPolicy(Qt::NoFocus);
+  replay_->setMinimumHeight(32);
+  replay_->setEnabled(false);
+  replay_->setToolTip(tr("Play the take under review before accepting it"));
+  connect(replay_, &QPushButton::clicked, this, [this] {
+    if (replaying())
+      stopReplay();
+    else
+      replayTake();
+  });
+  buttons->addWidget(replay_, index / 4, index % 4);
+  auto* replay_key = new QShortcut(QKeySequence(Qt::Key_P), this);
+  connect(replay_key, &QShortcut::activated, this, [this] {
+    if (replaying())
+      stopReplay();
+    else
+      replayTake();
+  });
   // Space is record and stop: one key for the operator's free hand.
   auto* space = new QShortcut(QKeySequence(Qt::Key_Space), this);
   connect(space, &QShortcut::activated, this, [this] {
@@ -217,45 +251,55 @@ SessionPage::SessionPage(QWidget* parent)
       sendEvent(SessionEvent::Stop);
   });
 
+  // The right-hand side reads from across the room: the prompt takes what the rest leaves.
   auto* side = new QWidget;
   auto* side_layout = new QVBoxLayout(side);
   side_layout->setContentsMargins(0, 0, 0, 0);
-  side_layout->addWidget(prompt_);
+  side_layout->addWidget(state_);
+  side_layout->addWidget(prompt_, 1);
   side_layout->addWidget(countdown_);
-  side_layout->addWidget(status_);
+  side_layout->addWidget(summary_);
   side_layout->addLayout(buttons);
   side_layout->addWidget(review_);
-  side_layout->addWidget(counters_);
-  side_layout->addWidget(preflight_box);
-  side_layout->addStretch(1);
+  side_layout->addWidget(status_);
 
   progress_ = new QTableWidget(0, 5);
   progress_->setObjectName(QStringLiteral("progressTable"));
   progress_->setHorizontalHeaderLabels(
       {tr("#"), tr("Condition"), tr("Repetition"), tr("Status"), tr("Takes")});
   progress_->horizontalHeader()->setStretchLastSection(true);
+  progress_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   progress_->verticalHeader()->hide();
   progress_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   progress_->setSelectionMode(QAbstractItemView::NoSelection);
   progress_->setFocusPolicy(Qt::NoFocus);
-  progress_->verticalHeader()->setDefaultSectionSize(24);
-  auto* progress_box = new QGroupBox(tr("This session's cells"));
-  (new QVBoxLayout(progress_box))->addWidget(progress_);
+  progress_->verticalHeader()->setDefaultSectionSize(20);
+  progress_->setMinimumHeight(150);
 
-  auto* upper = new QSplitter(Qt::Horizontal);
-  upper->addWidget(live_);
-  upper->addWidget(side);
-  upper->setStretchFactor(0, 3);
-  upper->setStretchFactor(1, 2);
-  auto* vertical = new QSplitter(Qt::Vertical);
-  vertical->addWidget(upper);
-  vertical->addWidget(progress_box);
-  vertical->setStretchFactor(0, 3);
-  vertical->setStretchFactor(1, 1);
+  tabs_ = new QTabWidget;
+  tabs_->setObjectName(QStringLiteral("sessionTabs"));
+  tabs_->setFocusPolicy(Qt::NoFocus);
+  tabs_->addTab(progress_, tr("This session's cells"));
+  tabs_->addTab(preflight_, tr("Pre-flight"));
+  auto* counters_scroll = new QWidget;
+  (new QVBoxLayout(counters_scroll))->addWidget(counters_, 1);
+  tabs_->addTab(counters_scroll, tr("Counters"));
+
+  auto* left = new QSplitter(Qt::Vertical);
+  left->addWidget(live_);
+  left->addWidget(tabs_);
+  left->setStretchFactor(0, 3);
+  left->setStretchFactor(1, 2);
+  auto* split = new QSplitter(Qt::Horizontal);
+  split->addWidget(left);
+  split->addWidget(side);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 1);
+  side->setMinimumWidth(340);
 
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(top);
-  layout->addWidget(vertical, 1);
+  layout->addWidget(split, 1);
 
   connect(begin_, &QPushButton::clicked, this, [this] {
     if (session_)
@@ -271,14 +315,19 @@ SessionPage::SessionPage(QWidget* parent)
     if (link_) link_->release();
     link_.reset();
     status_->setText(tr("The session could not begin: %1").arg(message));
+    status_->setStyleSheet(QStringLiteral("color: #b00000;"));
     showError(this, tr("Session"), message);
   });
   connect(lister_, &BackgroundTask::failed, this, [this](const QString& message) {
     status_->setText(tr("Listing devices failed: %1").arg(message));
   });
+  connect(replayer_, &BackgroundTask::failed, this, [this](const QString& message) {
+    status_->setText(tr("Replay failed: %1").arg(message));
+  });
 
   timer_.setInterval(kTimerMs);
   connect(&timer_, &QTimer::timeout, this, &SessionPage::onTimer);
+  connect(&replay_timer_, &QTimer::timeout, this, &SessionPage::onReplayTimer);
   updateControls();
 }
 
@@ -360,6 +409,25 @@ void SessionPage::beginSession() {
   status_->setText(tr("Opening %1 ...").arg(QString::fromStdString(uri)));
   opener_->run<std::shared_ptr<capture::Session>>(
       [path, uri, options, pairing, link](TaskContext&) {
+        // The device is tried once before the session exists: a wrong address is one clear
+        // message, never an open session whose Record does nothing.
+        if (uri.rfind("pairlab-virtual://", 0) != 0) {
+          const auto listing = capture::list_devices(false);
+          const bool known = std::any_of(listing.devices.begin(), listing.devices.end(),
+                                         [&](const auto& d) { return d.uri == uri; });
+          if (!known) {
+            std::string found;
+            for (const auto& d : listing.devices) found += (found.empty() ? "" : ", ") + d.uri;
+            throw std::runtime_error("no OpenNI2 device at " + uri +
+                                     " (found: " + (found.empty() ? std::string("none") : found) +
+                                     "; Refresh devices lists them)");
+          }
+        }
+        try {
+          capture::open_tracker(uri).reset();
+        } catch (const std::exception& e) {
+          throw std::runtime_error("the device " + uri + " could not be opened: " + e.what());
+        }
         auto session = std::make_shared<capture::Session>(
             path, [uri] { return capture::open_tracker(uri); }, options);
         session->set_on_change([link] { link->notify(); });
@@ -374,6 +442,10 @@ void SessionPage::adopt(std::shared_ptr<capture::Session> session) {
   session_ = std::move(session);
   view_.reset();
   shown_state_.reset();
+  seen_takes_.clear();
+  began_at_ = std::chrono::steady_clock::now();
+  summary_->hide();
+  status_->setStyleSheet({});
   shown_depth_ = nullptr;
   dirty_ = true;
   timer_.start();
@@ -384,12 +456,16 @@ void SessionPage::adopt(std::shared_ptr<capture::Session> session) {
 
 void SessionPage::endSession() {
   timer_.stop();
+  stopReplay();
   if (link_) link_->release();
   link_.reset();
   if (session_) {
     // Closing ends a take under way and joins the capture thread: off the GUI thread.
     auto holder = std::make_shared<std::shared_ptr<capture::Session>>(std::move(session_));
     if (!closer_->start([holder](TaskContext&) { holder->reset(); })) holder->reset();
+    // What this session did stays on screen after it ended.
+    summary_->setText(summaryText());
+    summary_->show();
     emit closed();
   }
   session_.reset();
@@ -397,6 +473,7 @@ void SessionPage::endSession() {
   shown_state_.reset();
   live_->clear();
   prompt_->clear();
+  state_->clear();
   countdown_->clear();
   review_->clear();
   counters_->clear();
@@ -479,39 +556,30 @@ void SessionPage::refresh() {
 
   if (shown_state_ != view.state) {
     // The session wrote cell and take statuses through its own connection: re-read them.
+    if (shown_state_ == SessionState::Review) stopReplay();
     shown_state_ = view.state;
     if (document_) document_->reloadTakes();
   }
+  if (view.last_take) noteTake(*view.last_take);
 
-  QString status = stateText(view.state);
+  QString status;
   if (!view.live.sensor_open) {
-    status += QStringLiteral(" — ") +
-              tr("<b>sensor not streaming</b>%1; the session goes on and reconnects by itself")
-                  .arg(view.live.error.empty()
-                           ? QString()
-                           : QStringLiteral(": ") +
-                                 QString::fromStdString(view.live.error).toHtmlEscaped());
+    status = tr("<b>sensor not streaming</b>%1; the session goes on and reconnects by itself")
+                 .arg(view.live.error.empty()
+                          ? QString()
+                          : QStringLiteral(": ") +
+                                QString::fromStdString(view.live.error).toHtmlEscaped());
     status_->setStyleSheet(QStringLiteral("color: #b00000;"));
   } else {
     status_->setStyleSheet({});
   }
   if (!view.message.empty())
-    status += QStringLiteral("<br>") + QString::fromStdString(view.message).toHtmlEscaped();
+    status += (status.isEmpty() ? QString() : QStringLiteral("<br>")) +
+              QString::fromStdString(view.message).toHtmlEscaped();
   status_->setText(status);
 
-  if (view.prompt) {
-    const auto& p = *view.prompt;
-    prompt_->setText(tr("<b>%1 · cell %2 of %3 · attempt %4</b><br>%5")
-                         .arg(QString::fromStdString(p.condition))
-                         .arg(p.cell_number)
-                         .arg(p.cell_total)
-                         .arg(p.attempt)
-                         .arg(QString::fromStdString(p.text).toHtmlEscaped()));
-  } else {
-    prompt_->setText(view.state == SessionState::Finished
-                         ? tr("<b>Every cell of this pairing is done.</b>")
-                         : QString());
-  }
+  showState(view);
+  showPrompt(view);
 
   switch (view.state) {
     case SessionState::Countdown:
@@ -528,27 +596,197 @@ void SessionPage::refresh() {
     default:
       countdown_->clear();
   }
+  countdown_->setVisible(!countdown_->text().isEmpty());
 
   if (view.state == SessionState::Review && view.last_take) {
     const auto& t = *view.last_take;
-    QString text = tr("Take %1: <b>%2</b>, %3 frames, %4 s")
-                       .arg(t.take_id)
+    const QString name =
+        t.key.empty() ? tr("Take %1").arg(t.take_id) : QString::fromStdString(t.key);
+    QString text = tr("%1: <b>%2</b>, %3 frames, %4 s")
+                       .arg(name.toHtmlEscaped())
                        .arg(QString::fromStdString(take_status_code(t.status)))
                        .arg(t.frames)
                        .arg(t.seconds, 0, 'f', 1);
-    if (!t.note.empty()) text += QStringLiteral("<br>") + QString::fromStdString(t.note);
     for (const auto& w : t.warnings)
       text += QStringLiteral("<br>⚠ ") + QString::fromStdString(w).toHtmlEscaped();
+    if (t.warnings.empty() && !t.note.empty())
+      text += QStringLiteral("<br>") + QString::fromStdString(t.note).toHtmlEscaped();
     review_->setText(text);
   } else {
     review_->clear();
   }
+  review_->setVisible(!review_->text().isEmpty());
+
+  if (view.state == SessionState::Finished) {
+    summary_->setText(summaryText());
+    summary_->show();
+  } else {
+    summary_->hide();
+  }
 
   showPreflight(view.preflight);
   showCounters(view);
-  showLive(view);
-  for (const auto& [event, b] : buttons_) b->setEnabled(allowed(view, event));
+  if (!replaying()) showLive(view);
+  for (const auto& [event, b] : buttons_) {
+    b->setEnabled(allowed(view, event));
+    // Undo skip is only there when there is a skip to undo.
+    if (event == SessionEvent::UndoSkip) b->setVisible(allowed(view, event));
+  }
+  replay_->setEnabled(view.state == SessionState::Review && view.last_take &&
+                      view.last_take->frames > 0);
   fillProgress();
+}
+
+void SessionPage::showState(const capture::SessionView& view) {
+  QString text = stateText(view.state);
+  QString colour = QStringLiteral("#202020");
+  if (view.state == SessionState::Preparing) {
+    // The state follows the checks: ready when every check is ok, else what is awaited.
+    QStringList failed;
+    for (const auto& check : view.preflight.checks)
+      if (!check.ok) failed << QString::fromStdString(check.name);
+    if (!view.live.sensor_open) {
+      text = tr("No signal from the sensor");
+      colour = QStringLiteral("#b00000");
+    } else if (failed.isEmpty() && !view.preflight.checks.empty()) {
+      text = tr("Ready: Space records");
+      colour = QStringLiteral("#007000");
+    } else {
+      text = tr("Waiting for: %1 (F starts anyway)").arg(failed.join(QStringLiteral(", ")));
+      colour = QStringLiteral("#a06000");
+    }
+    tabs_->setTabText(
+        1, failed.isEmpty() ? tr("Pre-flight ✓") : tr("Pre-flight ✗ %1").arg(failed.size()));
+  } else if (view.state == SessionState::Recording) {
+    colour = QStringLiteral("#b00000");
+  } else if (view.state == SessionState::Review && view.last_take &&
+             view.last_take->status != TakeStatus::Complete) {
+    text = tr("Take interrupted: retake or skip");
+    colour = QStringLiteral("#b00000");
+  }
+  state_->setText(text);
+  state_->setStyleSheet(QStringLiteral("color: %1;").arg(colour));
+}
+
+void SessionPage::showPrompt(const capture::SessionView& view) {
+  if (view.prompt) {
+    const auto& p = *view.prompt;
+    prompt_->setHtml(tr("<b>%1 · cell %2 of %3 · attempt %4</b><br>%5")
+                         .arg(QString::fromStdString(p.condition))
+                         .arg(p.cell_number)
+                         .arg(p.cell_total)
+                         .arg(p.attempt)
+                         .arg(QString::fromStdString(p.text).toHtmlEscaped()));
+  } else {
+    prompt_->setHtml(view.state == SessionState::Finished
+                         ? tr("<b>Every cell of this pairing is done.</b>")
+                         : QString());
+  }
+}
+
+void SessionPage::noteTake(const capture::SessionTakeSummary& take) {
+  seen_takes_[take.take_id] = SeenTake{take.status, take.recorder.dropped};
+}
+
+QString SessionPage::summaryText() const {
+  int complete = 0, interrupted = 0;
+  long long dropped = 0;
+  for (const auto& [id, t] : seen_takes_) {
+    (t.status == TakeStatus::Complete ? complete : interrupted) += 1;
+    dropped += t.dropped;
+  }
+  const auto minutes =
+      std::chrono::duration_cast<std::chrono::seconds>(std::chrono::steady_clock::now() - began_at_)
+          .count();
+  QString cells;
+  if (view_)
+    cells = tr("%1 of %2 cells accepted, %3 skipped")
+                .arg(view_->cells_accepted)
+                .arg(view_->cells_total)
+                .arg(view_->cells_skipped);
+  return tr("<b>Session summary</b>: %1 · %2 takes recorded (%3 complete, %4 interrupted) · "
+            "%5 frames dropped · %6 min %7 s")
+      .arg(cells)
+      .arg(seen_takes_.size())
+      .arg(complete)
+      .arg(interrupted)
+      .arg(dropped)
+      .arg(minutes / 60)
+      .arg(minutes % 60);
+}
+
+bool SessionPage::replayTake() {
+  if (!session_ || !view_ || view_->state != SessionState::Review || !view_->last_take ||
+      !document_ || replayer_->running())
+    return false;
+  const Id take_id = view_->last_take->take_id;
+  const std::filesystem::path path = document_->path();
+  struct Loaded {
+    std::vector<Frame> frames;
+    std::string layout;
+    std::string key;
+    double fps = 30.0;
+  };
+  replayer_->run<Loaded>(
+      [path, take_id](TaskContext&) {
+        const Study study = Study::open(path);
+        const Take take = study.take(take_id);
+        return Loaded{study.frames(take_id), take.layout, take.key, take.fps > 0 ? take.fps : 30.0};
+      },
+      [this](Loaded loaded) {
+        if (!view_ || view_->state != SessionState::Review || loaded.frames.empty()) return;
+        replay_frames_ = std::move(loaded.frames);
+        replay_layout_ = loaded.layout;
+        replay_key_ = QString::fromStdString(loaded.key);
+        replay_index_ = 0;
+        replayed_frames_ = 0;
+        replay_->setText(tr("Stop replay  [P]"));
+        replay_timer_.start(static_cast<int>(std::lround(1000.0 / loaded.fps)));
+        onReplayTimer();
+      });
+  return true;
+}
+
+bool SessionPage::replaying() const {
+  return replay_timer_.isActive() || replayer_->running();
+}
+
+void SessionPage::stopReplay() {
+  const bool was = replay_timer_.isActive();
+  replay_timer_.stop();
+  replay_frames_.clear();
+  replay_index_ = -1;
+  replay_->setText(tr("Replay  [P]"));
+  live_->setCaption({});
+  if (was) {
+    shown_depth_ = nullptr;
+    dirty_ = true;
+    emit replayFinished();
+  }
+}
+
+void SessionPage::onReplayTimer() {
+  if (replay_index_ < 0 || replay_index_ >= static_cast<int>(replay_frames_.size())) {
+    stopReplay();
+    return;
+  }
+  const Layout* layout = nullptr;
+  try {
+    layout = &layout_by_name(replay_layout_);
+  } catch (const std::invalid_argument&) {
+    stopReplay();
+    return;
+  }
+  const Frame& frame = replay_frames_[static_cast<std::size_t>(replay_index_)];
+  live_->setDepth(nullptr);
+  live_->setNoSignal({});
+  live_->setSkeletons(projectSkeleton(*layout, frame.a, 512, 424),
+                      projectSkeleton(*layout, frame.b, 512, 424));
+  live_->setCaption(tr("Replay of %1 · frame %2 / %3")
+                        .arg(replay_key_)
+                        .arg(replay_index_ + 1)
+                        .arg(replay_frames_.size()));
+  replayed_frames_ = ++replay_index_;
 }
 
 void SessionPage::showPreflight(const capture::PreflightReport& report) {
@@ -593,6 +831,18 @@ void SessionPage::showLive(const capture::SessionView& view) {
     shown_depth_ = depth;
     live_->setDepth(depth);
   }
+  // A sensor that stopped (or a picture older than half a second) is not live: say so over the
+  // last picture rather than leave skeletons that look as if someone stood still.
+  if (!view.live.sensor_open || view.live.since_last_frame_s > 0.5) {
+    live_->setNoSignal(
+        !view.live.sensor_open ? tr("NO SIGNAL\nthe sensor is not streaming")
+        : view.live.frames == 0
+            ? tr("NO SIGNAL\nwaiting for the first frame")
+            : tr("NO SIGNAL\nno frame for %1 s").arg(view.live.since_last_frame_s, 0, 'f', 1));
+    live_->setSkeletons({}, {});
+    return;
+  }
+  live_->setNoSignal({});
   if (!view.live.latest || view.live.layout.empty()) {
     live_->setSkeletons({}, {});
     return;

@@ -7,10 +7,17 @@
 // call); a 33 ms timer on the GUI thread ticks the session and, when something changed, pulls
 // view() once and repaints. Opening and closing a session (OpenNI2, the study connection, the
 // capture thread) and listing devices run in BackgroundTasks.
+//
+// Layout (docs/studio.md): the live picture over a tab of this session's cells, pre-flight and
+// counters on the left; the prompt (PromptView: the largest type that fits), the countdown, the
+// state, the buttons and the review on the right. Replay reads the take under review on a
+// worker and plays it in the live picture before the operator accepts it.
 #pragma once
 
 #include <QString>
 #include <QTimer>
+#include <chrono>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -23,11 +30,13 @@ class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
 class QTableWidget;
+class QTabWidget;
 
 namespace pairlab::studio {
 
 class BackgroundTask;
 class LiveView;
+class PromptView;
 struct SessionLink;
 
 class SessionPage : public Page {
@@ -65,11 +74,28 @@ class SessionPage : public Page {
   LiveView* liveView() const { return live_; }
   QPushButton* button(capture::SessionEvent event) const;
   QTableWidget* progressTable() const { return progress_; }
+  PromptView* promptView() const { return prompt_; }
+  QLabel* stateLabel() const { return state_; }
+  QLabel* summaryLabel() const { return summary_; }
+  QPushButton* replayButton() const { return replay_; }
+
+  // Plays the take under review in the live picture (frames read on a worker); false when no
+  // take is under review.
+  bool replayTake();
+  void stopReplay();
+  bool replaying() const;
+  // Frames the last (or current) replay has shown.
+  int replayedFrames() const { return replayed_frames_; }
+
+  // The take length a Stop must reach before the take counts as complete (capture's
+  // SessionOptions::min_take_s); the page's default keeps a stray Space from ending a take.
+  static constexpr double kDefaultMinTakeS = 1.5;
 
  signals:
   void opened();
   void closed();
   void devicesListed(int count);
+  void replayFinished();
 
  private slots:
   void onSessionChanged();
@@ -87,6 +113,11 @@ class SessionPage : public Page {
   void showLive(const capture::SessionView& view);
   void updateControls();
   void adopt(std::shared_ptr<capture::Session> session);
+  void showState(const capture::SessionView& view);
+  void showPrompt(const capture::SessionView& view);
+  void noteTake(const capture::SessionTakeSummary& take);
+  QString summaryText() const;
+  void onReplayTimer();
 
   StudyDocument* document_ = nullptr;
   capture::SessionOptions options_;
@@ -101,6 +132,22 @@ class SessionPage : public Page {
   BackgroundTask* opener_;
   BackgroundTask* closer_;
   BackgroundTask* lister_;
+  BackgroundTask* replayer_;
+  QTimer replay_timer_;
+  std::vector<Frame> replay_frames_;
+  std::string replay_layout_;
+  QString replay_key_;
+  int replay_index_ = -1;
+  int replayed_frames_ = 0;
+
+  // This session's takes as they came to review (id -> status, frames dropped), for the
+  // end-of-session summary.
+  struct SeenTake {
+    TakeStatus status;
+    long long dropped;
+  };
+  std::map<Id, SeenTake> seen_takes_;
+  std::chrono::steady_clock::time_point began_at_;
 
   QComboBox* pairing_;
   QComboBox* uri_;
@@ -109,8 +156,12 @@ class SessionPage : public Page {
   QPushButton* begin_;
   LiveView* live_;
   QLabel* status_;
-  QLabel* prompt_;
+  PromptView* prompt_;
+  QLabel* state_;
   QLabel* countdown_;
+  QLabel* summary_;
+  QPushButton* replay_;
+  QTabWidget* tabs_;
   QTableWidget* preflight_;
   QLabel* counters_;
   QLabel* review_;

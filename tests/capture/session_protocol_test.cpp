@@ -248,6 +248,54 @@ TEST(SessionProtocol, VirtualPerformersActTheCellThePromptAsksFor) {
   }
 }
 
+TEST(SessionProtocol, ATakeStoppedUnderTheMinimumLengthIsKeptButNotOfferedAsComplete) {
+  StudyFixture fx(1);
+  SessionOptions options = quick_options();
+  options.duration_s = 0.0;     // until Stop
+  options.min_take_s = 3600.0;  // any Stop is early, however slow the machine
+  Session session(fx.path, virtual_kinect(), options);
+  session.choose_pairing(fx.pairing);
+  ASSERT_TRUE(run_until(session, ready)) << session.view().preflight.summary();
+  ASSERT_TRUE(session.handle(SessionEvent::Start));
+  ASSERT_TRUE(run_until(session, [](const SessionView& v) {
+    return v.state == SessionState::Recording && v.recorder.committed >= 3;
+  }));
+  ASSERT_TRUE(session.handle(SessionEvent::Stop));
+  const auto v = session.view();
+  ASSERT_EQ(v.state, SessionState::Review);
+  ASSERT_TRUE(v.last_take);
+  EXPECT_EQ(v.last_take->status, TakeStatus::Interrupted);
+  EXPECT_NE(v.last_take->note.find("under the minimum take length"), std::string::npos)
+      << v.last_take->note;
+  EXPECT_EQ(v.last_take->key.rfind("P01-P02-", 0), 0u) << v.last_take->key;
+  EXPECT_FALSE(session.handle(SessionEvent::Accept));
+  Study study = Study::open(fx.path);
+  EXPECT_EQ(study.take(v.last_take->take_id).status, TakeStatus::Interrupted);
+  EXPECT_GT(study.frame_count(v.last_take->take_id), 0);  // kept, not thrown away
+  EXPECT_EQ(study.plan_cell(fx.cells[0]).status, CellStatus::Pending);
+}
+
+TEST(SessionProtocol, UndoSkipBringsTheSkippedCellBackAndForgetsTheSkip) {
+  StudyFixture fx(2);
+  Session session(fx.path, virtual_kinect(), quick_options());
+  session.choose_pairing(fx.pairing);
+  EXPECT_FALSE(session.handle(SessionEvent::UndoSkip));  // nothing skipped yet
+  ASSERT_TRUE(session.handle(SessionEvent::Skip));
+  ASSERT_TRUE(session.handle(SessionEvent::Skip));
+  auto v = session.view();
+  ASSERT_EQ(v.state, SessionState::Finished);
+  EXPECT_EQ(v.cells_skipped, 2);
+  ASSERT_TRUE(v.undo_skip_cell);
+  EXPECT_EQ(*v.undo_skip_cell, fx.cells[1]);
+  ASSERT_TRUE(session.handle(SessionEvent::UndoSkip));
+  v = session.view();
+  EXPECT_EQ(v.state, SessionState::Preparing);
+  EXPECT_EQ(v.prompt->cell_id, fx.cells[1]);
+  EXPECT_EQ(v.cells_skipped, 1);
+  Study study = Study::open(fx.path);
+  EXPECT_EQ(study.setting(session_setting_key(fx.pairing, "skipped")), std::to_string(fx.cells[0]));
+}
+
 TEST(SessionProtocol, UnknownPairingIsRefusedNamingIt) {
   StudyFixture fx(1);
   Session session(fx.path, virtual_kinect(), quick_options());
@@ -270,8 +318,9 @@ TEST(SessionProtocol, ShuffleIsDeterministicForASeed) {
 }
 
 TEST(SessionProtocol, EventNamesRoundTripForTheTerminal) {
-  for (auto e : {SessionEvent::Start, SessionEvent::StartAnyway, SessionEvent::Stop,
-                 SessionEvent::Accept, SessionEvent::Retake, SessionEvent::Skip}) {
+  for (auto e :
+       {SessionEvent::Start, SessionEvent::StartAnyway, SessionEvent::Stop, SessionEvent::Accept,
+        SessionEvent::Retake, SessionEvent::Skip, SessionEvent::UndoSkip}) {
     EXPECT_EQ(session_event_from_name(session_event_name(e)), e);
   }
   EXPECT_FALSE(session_event_from_name("jump"));

@@ -32,30 +32,20 @@ int main(int argc, char** argv) {
     return pairlab::studio::testing::runCrashChild(study, QString(argv[3]).toLongLong());
   }
 
+  // PAIRLAB_STUDIO_TESTS=SessionTest,LiveTest runs only those classes (a quicker loop).
+  const QStringList only = QString::fromLocal8Bit(qgetenv("PAIRLAB_STUDIO_TESTS"))
+                               .split(QLatin1Char(','), Qt::SkipEmptyParts);
   int failures = 0;
-  {
-    pairlab::studio::testing::WidgetsTest test;
-    failures += QTest::qExec(&test, argc, argv);
-  }
-  {
-    pairlab::studio::testing::WindowTest test;
-    failures += QTest::qExec(&test, argc, argv);
-  }
-  {
-    pairlab::studio::testing::ClipsTest test;
-    failures += QTest::qExec(&test, argc, argv);
-  }
-  {
-    pairlab::studio::testing::DraftsTest test;
-    failures += QTest::qExec(&test, argc, argv);
-  }
-  {
-    pairlab::studio::testing::SessionTest test;
-    failures += QTest::qExec(&test, argc, argv);
-  }
-  {
-    pairlab::studio::testing::TrainTest test;
-    failures += QTest::qExec(&test, argc, argv);
-  }
+  auto run = [&](auto&& test, const char* name) {
+    if (only.isEmpty() || only.contains(QLatin1String(name)))
+      failures += QTest::qExec(&test, argc, argv);
+  };
+  using namespace pairlab::studio::testing;
+  run(WidgetsTest{}, "WidgetsTest");
+  run(WindowTest{}, "WindowTest");
+  run(ClipsTest{}, "ClipsTest");
+  run(DraftsTest{}, "DraftsTest");
+  run(SessionTest{}, "SessionTest");
+  run(TrainTest{}, "TrainTest");
   return failures == 0 ? 0 : 1;
 }

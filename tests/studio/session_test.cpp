@@ -2,6 +2,7 @@
 
 #include <QComboBox>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -9,6 +10,7 @@
 #include <algorithm>
 
 #include "app/studio/live_view.h"
+#include "app/studio/prompt_view.h"
 #include "app/studio/session_page.h"
 #include "dataset/study.h"
 
@@ -40,7 +42,54 @@ int colouredPixels(const QImage& image) {
   return n;
 }
 
+// The prompt fits (whole, word-wrapped) at both window sizes the lab uses, in a readable size.
+void checkPromptFits(MainWindow* window, SessionPage* page, const char* state) {
+  for (const QSize size : {QSize(1280, 800), QSize(1024, 700)}) {
+    window->resize(size);
+    QTRY_COMPARE_WITH_TIMEOUT(window->size(), size, kWaitMs);
+    QCoreApplication::processEvents();
+    PromptView* prompt = page->promptView();
+    QVERIFY2(!prompt->plainText().isEmpty(), state);
+    QVERIFY2(prompt->isVisible(), state);
+    QVERIFY2(prompt->textFits(), qPrintable(QStringLiteral("%1 at %2x%3: %4")
+                                                .arg(state)
+                                                .arg(size.width())
+                                                .arg(size.height())
+                                                .arg(prompt->plainText())));
+    QVERIFY2(prompt->fittedPointSize() >= 14.0,
+             qPrintable(QStringLiteral("%1: %2 pt").arg(state).arg(prompt->fittedPointSize())));
+    // Inside the window, not under its edge.
+    const QRect shown(prompt->mapTo(window, QPoint(0, 0)), prompt->size());
+    QVERIFY2(window->rect().contains(shown), state);
+  }
+}
+
 }  // namespace
+
+void SessionTest::addCells(int count) {
+  Study study = Study::open(path_);
+  const auto conditions = study.conditions();
+  for (int i = 0; i < count; ++i) {
+    PlanCell cell;
+    cell.pairing_id = pairing_;
+    const std::size_t n = cells_.size();
+    cell.condition_id = conditions.at(n % conditions.size()).id;
+    cell.repetition = static_cast<int>(n / conditions.size()) + 1;
+    cell.position = static_cast<int>(n);
+    cells_.push_back(study.add_plan_cell(cell));
+  }
+}
+
+SessionPage* SessionTest::beginOn(const QString& uri, double duration_s,
+                                  capture::SessionOptions options) {
+  SessionPage* page = openSessionPage(uri, duration_s, options);
+  if (!page) return nullptr;
+  auto* begin = page->findChild<QPushButton*>(QStringLiteral("beginButton"));
+  if (!QTest::qWaitFor([&] { return begin->isEnabled(); }, kWaitMs)) return nullptr;
+  QTest::mouseClick(begin, Qt::LeftButton);
+  if (!QTest::qWaitFor([&] { return page->sessionOpen(); }, kWaitMs)) return nullptr;
+  return page;
+}
 
 void SessionTest::init() {
   QVERIFY(dir_.isValid());
@@ -71,15 +120,15 @@ void SessionTest::cleanup() {
   window_.reset();
 }
 
-SessionPage* SessionTest::openSessionPage(const QString& uri, double duration_s) {
+SessionPage* SessionTest::openSessionPage(const QString& uri, double duration_s,
+                                          capture::SessionOptions options) {
   QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
   window_->openStudy(QString::fromStdString(path_.string()));
   if (!QTest::qWaitFor([&] { return opened.count() == 1; }, kWaitMs)) return nullptr;
   if (!window_->showPage(QStringLiteral("session"))) return nullptr;
   auto* page = window_->page<SessionPage>(QStringLiteral("session"));
   if (!page) return nullptr;
-  capture::SessionOptions options;
-  options.countdown_s = 0.3;
+  if (options.countdown_s == capture::SessionOptions{}.countdown_s) options.countdown_s = 0.3;
   options.duration_s = duration_s;
   page->setSessionOptions(options);
   page->setDeviceUri(uri);
@@ -108,9 +157,9 @@ void SessionTest::fullTakeThroughShortcutsIsStoredAndAccepted() {
   auto* preflight = page->findChild<QTableWidget*>(QStringLiteral("preflightTable"));
   QCOMPARE(preflight->rowCount(), 6);
   for (int row = 0; row < 6; ++row) QCOMPARE(preflight->item(row, 1)->text(), QString("ok"));
-  auto* prompt = page->findChild<QLabel*>(QStringLiteral("promptLabel"));
-  QVERIFY2(prompt->text().contains("P01"), qPrintable(prompt->text()));
-  QVERIFY(prompt->text().contains("cell 1 of 2"));
+  auto* prompt = page->promptView();
+  QVERIFY2(prompt->plainText().contains("P01"), qPrintable(prompt->plainText()));
+  QVERIFY(prompt->plainText().contains("cell 1 of 2"));
 
   // A key that is not allowed now changes nothing.
   QTest::keyClick(page, Qt::Key_A);
@@ -188,6 +237,152 @@ void SessionTest::lostDeviceShowsStatusAndTheSessionGoesOn() {
   QCOMPARE(page->lastView()->last_take->status, TakeStatus::Complete);
   auto* counters = page->findChild<QLabel*>(QStringLiteral("countersLabel"));
   QVERIFY2(counters->text().contains("disconnects 1"), qPrintable(counters->text()));
+}
+
+void SessionTest::promptIsNeverCutAndTheStateFollowsTheChecks() {
+  addCells(27);  // 29 cells, as a pairing of the paper's plan has
+  capture::SessionOptions options;
+  options.countdown_s = 3600.0;  // the countdown holds still while it is looked at
+  options.min_take_s = 3600.0;   // any Stop ends the take interrupted
+  SessionPage* page = beginOn(QStringLiteral("pairlab-virtual://kinect/0?seed=11"), 0.0, options);
+  QVERIFY(page);
+  QTRY_VERIFY_WITH_TIMEOUT(page->lastView() && page->lastView()->preflight.ok(), kWaitMs);
+  // All checks ok: the state says ready, not "Preparing".
+  QTRY_VERIFY_WITH_TIMEOUT(page->stateLabel()->text().startsWith("Ready"), kWaitMs);
+  checkPromptFits(window_.get(), page, "preparing");
+
+  // The cell list shows many of the 29 cells at the smaller size.
+  window_->resize(1024, 700);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->size(), QSize(1024, 700), kWaitMs);
+  QCOMPARE(page->progressTable()->rowCount(), 29);
+  int visible = 0;
+  QTableWidget* table = page->progressTable();
+  for (int row = 0; row < table->rowCount(); ++row)
+    if (table->viewport()->rect().contains(table->visualItemRect(table->item(row, 0)))) ++visible;
+  QVERIFY2(visible >= 6, qPrintable(QString::number(visible)));
+
+  QTest::keyClick(page, Qt::Key_Space);
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Countdown), kWaitMs);
+  checkPromptFits(window_.get(), page, "countdown");
+  QTest::keyClick(page, Qt::Key_Space);  // cancels the countdown
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Preparing), kWaitMs);
+
+  // Recording and review: the next session has a short countdown.
+  page->endSession();
+  QTRY_VERIFY_WITH_TIMEOUT(!page->busy(), kWaitMs);
+  options.countdown_s = 0.3;
+  page->setSessionOptions(options);
+  QTest::mouseClick(page->findChild<QPushButton*>(QStringLiteral("beginButton")), Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(page->sessionOpen(), kWaitMs);
+  QTRY_VERIFY_WITH_TIMEOUT(page->lastView() && page->lastView()->preflight.ok(), kWaitMs);
+  QTest::keyClick(page, Qt::Key_Space);
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Recording), kWaitMs);
+  checkPromptFits(window_.get(), page, "recording");
+  QTest::keyClick(page, Qt::Key_Space);
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Review), kWaitMs);
+  checkPromptFits(window_.get(), page, "review of an interrupted take");
+  QTest::keyClick(page, Qt::Key_R);
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Preparing), kWaitMs);
+  QVERIFY2(page->promptView()->plainText().contains("the last take was interrupted"),
+           qPrintable(page->promptView()->plainText()));
+  checkPromptFits(window_.get(), page, "after an interrupted take");
+}
+
+void SessionTest::badDeviceAddressIsRefusedWithAClearMessage() {
+  SessionPage* page = openSessionPage(QStringLiteral("freenect2://9"), 1.0);
+  QVERIFY(page);
+  auto* begin = page->findChild<QPushButton*>(QStringLiteral("beginButton"));
+  QTRY_VERIFY_WITH_TIMEOUT(begin->isEnabled(), kWaitMs);
+  QTest::mouseClick(begin, Qt::LeftButton);
+  QMessageBox* box = nullptr;
+  QTRY_VERIFY_WITH_TIMEOUT(
+      (box = window_->findChild<QMessageBox*>(QStringLiteral("errorBox"))) != nullptr, kWaitMs);
+  QVERIFY2(box->text().contains("freenect2://9"), qPrintable(box->text()));
+  box->close();
+  QTRY_VERIFY_WITH_TIMEOUT(!page->busy(), kWaitMs);
+  QVERIFY(!page->sessionOpen());
+  QVERIFY(!page->button(SessionEvent::Start)->isEnabled());
+  auto* status = page->findChild<QLabel*>(QStringLiteral("sessionStatus"));
+  QVERIFY2(status->text().contains("freenect2://9"), qPrintable(status->text()));
+  // A good address afterwards begins normally.
+  page->setDeviceUri(QStringLiteral("pairlab-virtual://kinect/0?seed=11&depth=off"));
+  QTest::mouseClick(begin, Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(page->sessionOpen(), kWaitMs);
+}
+
+void SessionTest::sensorThatStopsShowsNoSignalNotAFrozenSkeleton() {
+  // The device goes away after 40 frames and stays away for the rest of the test.
+  SessionPage* page =
+      beginOn(QStringLiteral(
+                  "pairlab-virtual://kinect/0?seed=12&disconnect_after=40&return_after_ms=600000"),
+              0.0, {});
+  QVERIFY(page);
+  QTRY_VERIFY_WITH_TIMEOUT(!page->liveView()->skeletonA().empty(), kWaitMs);
+  QTRY_VERIFY_WITH_TIMEOUT(page->lastView()->live.disconnects >= 1, kWaitMs);
+  QTRY_VERIFY_WITH_TIMEOUT(page->liveView()->noSignal().contains("NO SIGNAL"), kWaitMs);
+  QVERIFY(page->liveView()->skeletonA().empty());
+  QVERIFY(page->liveView()->skeletonB().empty());
+  QTRY_VERIFY_WITH_TIMEOUT(page->stateLabel()->text().contains("No signal"), kWaitMs);
+  QVERIFY(!page->button(SessionEvent::Start)->isEnabled() || !page->lastView()->preflight.ok());
+  // The overlay is drawn: a grab is mostly the grey of the overlay, not the depth colours.
+  const QImage shown = page->liveView()->grab().toImage();
+  QVERIFY(colouredPixels(shown) < shown.width() * shown.height() / 10);
+}
+
+void SessionTest::shortTakeReplaySkipUndoAndSummary() {
+  capture::SessionOptions options;
+  options.min_take_s = 3600.0;  // a Stop always comes before the minimum
+  SessionPage* page =
+      beginOn(QStringLiteral("pairlab-virtual://kinect/0?seed=11&depth=off"), 0.0, options);
+  QVERIFY(page);
+  QTRY_VERIFY_WITH_TIMEOUT(page->lastView() && page->lastView()->preflight.ok(), kWaitMs);
+  QTest::keyClick(page, Qt::Key_Space);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      inState(page, SessionState::Recording) && page->lastView()->recorder.committed >= 5, kWaitMs);
+  QTest::keyClick(page, Qt::Key_Space);  // the stray Space
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Review), kWaitMs);
+  const auto take = *page->lastView()->last_take;
+  QCOMPARE(take.status, TakeStatus::Interrupted);
+  QVERIFY(!page->button(SessionEvent::Accept)->isEnabled());
+  auto* review = page->findChild<QLabel*>(QStringLiteral("reviewLabel"));
+  // Named by its name, not its row id.
+  QVERIFY2(review->text().contains(QString::fromStdString(take.key)), qPrintable(review->text()));
+  QVERIFY2(review->text().contains("minimum take length"), qPrintable(review->text()));
+  QVERIFY(!review->text().contains(QStringLiteral("Take %1").arg(take.take_id)));
+
+  // Replay before deciding: the take's frames play in the live picture.
+  QVERIFY(page->replayButton()->isEnabled());
+  QSignalSpy replayed(page, &SessionPage::replayFinished);
+  QTest::keyClick(page, Qt::Key_P);
+  QTRY_VERIFY_WITH_TIMEOUT(page->replayedFrames() > 0, kWaitMs);
+  QVERIFY2(page->liveView()->caption().contains(QString::fromStdString(take.key)),
+           qPrintable(page->liveView()->caption()));
+  QVERIFY(!page->liveView()->skeletonA().empty());
+  QTRY_COMPARE_WITH_TIMEOUT(replayed.count(), 1, kWaitMs);
+  QCOMPARE(page->replayedFrames(), Study::open(path_).frame_count(take.take_id));
+
+  // Skip is undoable.
+  QTest::keyClick(page, Qt::Key_S);
+  QTRY_VERIFY_WITH_TIMEOUT(page->lastView()->prompt->cell_id == cells_[1], kWaitMs);
+  QVERIFY(page->button(SessionEvent::UndoSkip)->isEnabled());
+  QTest::keyClick(page, Qt::Key_U);
+  QTRY_VERIFY_WITH_TIMEOUT(page->lastView()->prompt->cell_id == cells_[0], kWaitMs);
+  QCOMPARE(page->lastView()->cells_skipped, 0);
+
+  // Skipping both ends the session with its summary.
+  QTest::keyClick(page, Qt::Key_S);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      page->lastView()->prompt && page->lastView()->prompt->cell_id == cells_[1], kWaitMs);
+  QTest::keyClick(page, Qt::Key_S);
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Finished), kWaitMs);
+  checkPromptFits(window_.get(), page, "finished");
+  QVERIFY(page->summaryLabel()->isVisible());
+  const QString summary = page->summaryLabel()->text();
+  QVERIFY2(summary.contains("0 of 2 cells accepted, 2 skipped"), qPrintable(summary));
+  QVERIFY2(summary.contains("1 takes recorded (0 complete, 1 interrupted)"), qPrintable(summary));
+  page->endSession();
+  QTRY_VERIFY_WITH_TIMEOUT(!page->busy(), kWaitMs);
+  QVERIFY(page->summaryLabel()->isVisible());  // still there after End session
 }
 
 }  // namespace pairlab::studio::testing

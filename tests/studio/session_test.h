@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/studio/main_window.h"
+#include "capture/session.h"
 #include "dataset/types.h"
 
 namespace pairlab::studio {
@@ -24,9 +25,16 @@ class SessionTest : public QObject {
   void cleanup();
   void fullTakeThroughShortcutsIsStoredAndAccepted();
   void lostDeviceShowsStatusAndTheSessionGoesOn();
+  void promptIsNeverCutAndTheStateFollowsTheChecks();
+  void badDeviceAddressIsRefusedWithAClearMessage();
+  void sensorThatStopsShowsNoSignalNotAFrozenSkeleton();
+  void shortTakeReplaySkipUndoAndSummary();
 
  private:
-  SessionPage* openSessionPage(const QString& uri, double duration_s);
+  SessionPage* openSessionPage(const QString& uri, double duration_s,
+                               capture::SessionOptions options = {});
+  SessionPage* beginOn(const QString& uri, double duration_s, capture::SessionOptions options);
+  void addCells(int count);
   QTemporaryDir dir_;
   std::filesystem::path path_;
   Id pairing_ = 0;
