@@ -23,7 +23,7 @@ std::vector<HandPair> hand_pairs(const Layout& layout, const Clip& clip) {
 int closest_frame(const std::vector<Pose>& x, const std::vector<Pose>& p, const HandPair& h) {
   int best = -1;
   double best_d = std::numeric_limits<double>::infinity();
-  for (std::size_t f = 0; f < x.size(); ++f) {
+  for (std::size_t f = 0; f < x.size() && f < p.size(); ++f) {
     if (!x[f].known(h.x) || !p[f].known(h.y)) continue;
     const double d = (x[f].position.col(h.x) - p[f].position.col(h.y)).norm();
     if (d < best_d) {
@@ -35,6 +35,10 @@ int closest_frame(const std::vector<Pose>& x, const std::vector<Pose>& p, const 
 }
 
 }  // namespace
+
+int contact_frame(const Layout& layout, const Clip& clip, const std::vector<Pose>& partner) {
+  return closest_frame(clip.input, partner, hand_pairs(layout, clip).front());
+}
 
 const std::vector<std::string>& metric_names() {
   static const std::vector<std::string> names{"rmse_cm",       "bone_std_cm", "contact_frame_error",

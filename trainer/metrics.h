@@ -38,4 +38,10 @@ std::vector<double> metric_values(const ClipMetrics& m);
 ClipMetrics clip_metrics(const Layout& layout, const Clip& clip, const std::vector<Pose>& generated,
                          const std::vector<bool>& excluded);
 
+// The contact frame as the metrics define it: argmin_f |x_hand - partner_hand| over frames
+// where both hands are known, -1 if none. `partner` is the clip's target (f_col) or a generated
+// B (f̂_col). With both hands, the first of the two measured pairs (x.left with y.right): what
+// the studio marks on a timeline.
+int contact_frame(const Layout& layout, const Clip& clip, const std::vector<Pose>& partner);
+
 }  // namespace pairlab::trainer

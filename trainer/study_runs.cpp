@@ -181,6 +181,8 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
         auto part = metric_rows(run.id, test, outcome.evaluations.back());
         rows.insert(rows.end(), part.begin(), part.end());
       }
+      const auto curve = loss_curve_rows(run.id, outcome.result.history);
+      rows.insert(rows.end(), curve.begin(), curve.end());
       study.add_metrics(rows);
       run.status = outcome.result.cancelled ? RunStatus::Cancelled : RunStatus::Complete;
       run.finished_at = utc_now_iso();
@@ -202,6 +204,37 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
     throw;
   }
   return outcome;
+}
+
+std::vector<Metric> loss_curve_rows(Id run_id, const std::vector<EpochReport>& history) {
+  std::vector<Metric> rows;
+  for (const EpochReport& e : history) {
+    const std::string variant = "epoch=" + std::to_string(e.epoch);
+    rows.push_back(Metric{run_id, std::nullopt, "train_loss", variant, e.train_loss});
+    rows.push_back(Metric{run_id, std::nullopt, "validation_loss", variant, e.validation_loss});
+  }
+  return rows;
+}
+
+std::vector<EpochLoss> run_loss_curve(const Study& study, Id run_id) {
+  std::map<int, EpochLoss> by_epoch;
+  for (const Metric& m : study.metrics(run_id)) {
+    if (m.take_id || m.variant.rfind("epoch=", 0) != 0) continue;
+    const bool train = m.name == "train_loss";
+    if (!train && m.name != "validation_loss") continue;
+    int epoch = 0;
+    try {
+      epoch = std::stoi(m.variant.substr(6));
+    } catch (const std::exception&) {
+      continue;  // not a curve point this version wrote
+    }
+    EpochLoss& point = by_epoch[epoch];
+    point.epoch = epoch;
+    (train ? point.train_loss : point.validation_loss) = m.value;
+  }
+  std::vector<EpochLoss> curve;
+  for (const auto& [epoch, point] : by_epoch) curve.push_back(point);
+  return curve;
 }
 
 Model load_run_model(const Study& study, Id run_id) {

@@ -68,6 +68,17 @@ struct RunOutcome {
 RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCallback& progress = {},
                      const std::atomic<bool>* cancel = nullptr);
 
+// The loss curve of a stored run: one point per epoch trained, kept with the run's metrics as
+// "train_loss" / "validation_loss" with variant "epoch=N" (so table 1, which reads the y0=
+// variants, never sees them). Empty for runs stored before curves were kept.
+struct EpochLoss {
+  int epoch = 0;
+  double train_loss = 0.0;
+  double validation_loss = 0.0;
+};
+std::vector<Metric> loss_curve_rows(Id run_id, const std::vector<EpochReport>& history);
+std::vector<EpochLoss> run_loss_curve(const Study& study, Id run_id);
+
 // The model stored with a run (ModelFileError if none or unreadable).
 Model load_run_model(const Study& study, Id run_id);
 

@@ -1,6 +1,7 @@
 // pairlab report: table 1 of the paper from the study's runs, mean ± sd over seeds, with the
 // paper's numbers beside, and the label policy of the runs (runs on other labels are other
 // rows); --csv for scripts.
+#include <algorithm>
 #include <cstdio>
 
 #include "app/cli/cli_util.h"
@@ -56,6 +57,11 @@ void register_report(CLI::App& root) {
                     s[3].sd, s[4].mean, row.labels.c_str());
         continue;
       }
+      // A method with runs of several configurations has a row per configuration: say which.
+      std::string labels = row.labels;
+      if (std::count_if(rows.begin(), rows.end(),
+                        [&](const trainer::ReportRow& r) { return r.method == row.method; }) > 1)
+        labels += "; " + row.configuration;
       char paper[96] = "—";
       if (row.paper) {
         std::snprintf(paper, sizeof paper, "%.2f / %.2f / %.2f / %.1f", row.paper->rmse_cm,
@@ -64,8 +70,8 @@ void register_report(CLI::App& root) {
       }
       std::printf(
           "| %s | %d | %s | %.2f ± %.2f | %.2f ± %.2f | %.2f ± %.2f | %.1f ± %.1f | %.3f | %s |\n",
-          trainer::method_title(row.method).c_str(), row.runs, row.labels.c_str(), s[0].mean,
-          s[0].sd, s[1].mean, s[1].sd, s[2].mean, s[2].sd, s[3].mean, s[3].sd, s[4].mean, paper);
+          trainer::method_title(row.method).c_str(), row.runs, labels.c_str(), s[0].mean, s[0].sd,
+          s[1].mean, s[1].sd, s[2].mean, s[2].sd, s[3].mean, s[3].sd, s[4].mean, paper);
     }
   });
 }

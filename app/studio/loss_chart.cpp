@@ -4,8 +4,25 @@
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 #include <algorithm>
+#include <cmath>
+
+#include "trainer/study_runs.h"
 
 namespace pairlab::studio {
+
+double niceTickStep(double span, int ticks, bool whole) {
+  if (!(span > 0.0) || ticks < 1) return 1.0;
+  const double raw = span / ticks;
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = power * 10.0;
+  for (const double m : {1.0, 2.0, 5.0}) {
+    if (m * power >= raw) {
+      step = m * power;
+      break;
+    }
+  }
+  return whole ? std::max(1.0, std::round(step)) : step;
+}
 
 LossChart::LossChart(QWidget* parent)
     : QChartView(parent),
@@ -13,6 +30,7 @@ LossChart::LossChart(QWidget* parent)
       validation_(new QLineSeries),
       x_(new QValueAxis),
       y_(new QValueAxis) {
+  setObjectName(QStringLiteral("lossChart"));
   auto* chart = new QChart;
   train_->setName(tr("train loss"));
   validation_->setName(tr("validation loss"));
@@ -20,7 +38,10 @@ LossChart::LossChart(QWidget* parent)
   chart->addSeries(validation_);
   x_->setTitleText(tr("epoch"));
   x_->setLabelFormat(QStringLiteral("%d"));
+  x_->setTickType(QValueAxis::TicksDynamic);
+  x_->setMinorTickCount(0);
   y_->setTitleText(tr("loss"));
+  y_->setTickType(QValueAxis::TicksDynamic);
   chart->addAxis(x_, Qt::AlignBottom);
   chart->addAxis(y_, Qt::AlignLeft);
   for (auto* s : {train_, validation_}) {
@@ -39,16 +60,41 @@ void LossChart::clear() {
   train_->clear();
   validation_->clear();
   max_loss_ = 0.0;
-  x_->setRange(1, 2);
-  y_->setRange(0, 1);
+  updateAxes(1);
+}
+
+void LossChart::setTitle(const QString& title) {
+  chart()->setTitle(title);
 }
 
 void LossChart::addEpoch(int epoch, double train_loss, double validation_loss) {
   train_->append(epoch, train_loss);
   validation_->append(epoch, validation_loss);
   max_loss_ = std::max({max_loss_, train_loss, validation_loss});
-  x_->setRange(1, std::max(2, epoch));
-  y_->setRange(0, max_loss_ * 1.05);
+  updateAxes(epoch);
+}
+
+void LossChart::setCurve(const std::vector<trainer::EpochLoss>& curve, const QString& title) {
+  clear();
+  for (const auto& point : curve) addEpoch(point.epoch, point.train_loss, point.validation_loss);
+  setTitle(title);
+}
+
+void LossChart::updateAxes(int last_epoch) {
+  // Epochs 1..N on whole-number ticks (anchored at 0, so 5, 10, 15 rather than 1, 6, 11).
+  const int last = std::max(2, last_epoch);
+  const double x_step = niceTickStep(last - 1, 6, true);
+  x_->setRange(1, last);
+  x_->setTickAnchor(0);
+  x_->setTickInterval(x_step);
+  // Loss from 0 to a round value above the largest point, with ticks on round values.
+  const double top = max_loss_ > 0.0 ? max_loss_ : 1.0;
+  const double y_step = niceTickStep(top, 5, false);
+  y_->setRange(0, std::ceil(top / y_step * (1.0 + 1e-9)) * y_step);
+  y_->setTickAnchor(0);
+  y_->setTickInterval(y_step);
+  const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(y_step) - 1e-9)));
+  y_->setLabelFormat(QStringLiteral("%.%1f").arg(decimals));
 }
 
 int LossChart::points() const {

@@ -1,5 +1,6 @@
-// The results table of the Train page: table 1's layout (trainer::report_table), our mean ± sd
-// over runs beside the paper's numbers.
+// The results table of the Train page: table 1's rows (trainer::report_table: one per method
+// and configuration), our mean ± sd over runs with the paper's number under it in each metric
+// cell, so the whole table reads at 1280 px wide without a horizontal scroll.
 #pragma once
 
 #include <vector>
@@ -15,14 +16,18 @@ enum ResultColumn {
   kResultMethod,
   kResultRuns,
   kResultLabels,
+  kResultConfiguration,
   kResultRmse,
   kResultBone,
   kResultFrame,
   kResultHand,
   kResultJerk,
-  kResultPaper,
   kResultColumns
 };
+
+// Item data of the method cell: the method code (Qt::UserRole) and the runs' ids, newest last
+// (kRunIdsRole, a QVariantList).
+constexpr int kRunIdsRole = 0x0100 + 1;  // Qt::UserRole + 1
 
 void setupResultsTable(QTableWidget* table);
 void fillResultsTable(QTableWidget* table, const std::vector<trainer::ReportRow>& rows);

@@ -12,6 +12,7 @@
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <atomic>
@@ -29,6 +30,7 @@
 #include "app/studio/timeline.h"
 #include "dataset/layout.h"
 #include "trainer/generator.h"
+#include "trainer/metrics.h"
 #include "trainer/report.h"
 #include "trainer/study_runs.h"
 
@@ -42,7 +44,7 @@ struct LiveRun {
 };
 
 // What the playback worker hands back: the clip's two people, the generated partner, and the
-// contact frames (argmin of the hand distance, as metrics.h defines f_col and f̂_col).
+// contact frames (trainer::contact_frame: f_col and f̂_col as the metrics compute them).
 struct Playback {
   std::string layout;
   std::string take_key;
@@ -51,25 +53,6 @@ struct Playback {
 };
 
 namespace {
-
-int closestFrame(const Layout& layout, const trainer::Clip& clip,
-                 const std::vector<Pose>& partner) {
-  // With both hands the metrics average two pairs; the marker uses one of them (x.right, y.left).
-  const bool both = clip.input_hand == Hand::Both || clip.target_hand == Hand::Both;
-  const int hx = clip.input_hand == Hand::Left ? layout.hand_left : layout.hand_right;
-  const int hy = both || clip.target_hand == Hand::Left ? layout.hand_left : layout.hand_right;
-  int best = -1;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (std::size_t f = 0; f < partner.size() && f < clip.input.size(); ++f) {
-    if (!clip.input[f].known(hx) || !partner[f].known(hy)) continue;
-    const double d = (clip.input[f].position.col(hx) - partner[f].position.col(hy)).norm();
-    if (d < best_d) {
-      best_d = d;
-      best = static_cast<int>(f);
-    }
-  }
-  return best;
-}
 
 QString duration(double seconds) {
   const int s = static_cast<int>(seconds + 0.5);
@@ -108,6 +91,12 @@ TrainPage::TrainPage(QWidget* parent)
       w_abs_(dspin(0.0, 100.0, 3, 0.1)),
       patience_(spin(1, 100000)),
       seed_(spin(0, std::numeric_limits<int>::max())),
+      vogt_window_(spin(1, 1000)),
+      vogt_pca_input_(spin(1, 10000)),
+      vogt_pca_output_(spin(1, 10000)),
+      vogt_hidden_(spin(1, 4096)),
+      legend_(new QLabel),
+      tabs_(new QTabWidget),
       start_(new QPushButton(tr("Start"))),
       cancel_(new QPushButton(tr("Cancel"))),
       progress_(new QProgressBar),
@@ -135,10 +124,23 @@ TrainPage::TrainPage(QWidget* parent)
   progress_->setRange(0, 1000);
   status_->setWordWrap(true);
   setupResultsTable(results_);
-  view_->setLabels(SkeletonView::Set::Primary, tr("A"), tr("B (real)"));
-  view_->setLabels(SkeletonView::Set::Secondary, QString(), tr("B (generated)"));
+  // The legend names the colours; labels in the view would overlap where the partners meet.
+  view_->setLabels(SkeletonView::Set::Primary, tr("A"), QString());
+  view_->setLabels(SkeletonView::Set::Secondary, QString(), QString());
+  const auto swatch = [](SkeletonView::Set set, SkeletonView::Person person, const QString& text) {
+    return QStringLiteral("<span style=\"color:%1; font-size:large\">■</span> %2")
+        .arg(SkeletonView::color(set, person).name(), text);
+  };
+  legend_->setObjectName(QStringLiteral("playbackLegend"));
+  legend_->setText(
+      swatch(SkeletonView::Set::Primary, SkeletonView::Person::A, tr("A (input)")) +
+      QStringLiteral("&nbsp;&nbsp;&nbsp;") +
+      swatch(SkeletonView::Set::Primary, SkeletonView::Person::B, tr("B real (recorded)")) +
+      QStringLiteral("&nbsp;&nbsp;&nbsp;") +
+      swatch(SkeletonView::Set::Secondary, SkeletonView::Person::B, tr("B generated")));
 
   auto* form = new QFormLayout;
+  form_ = form;
   form->addRow(tr("Split"), split_);
   form->addRow(tr("Method"), method_);
   form->addRow(tr("Labels"), labels_);
@@ -150,6 +152,10 @@ TrainPage::TrainPage(QWidget* parent)
   form->addRow(tr("Batch"), batch_);
   form->addRow(tr("Weight relative"), w_rel_);
   form->addRow(tr("Weight absolute"), w_abs_);
+  form->addRow(tr("Window (frames)"), vogt_window_);
+  form->addRow(tr("PCA input"), vogt_pca_input_);
+  form->addRow(tr("PCA output"), vogt_pca_output_);
+  form->addRow(tr("Hidden (MLP)"), vogt_hidden_);
   form->addRow(tr("Patience"), patience_);
   form->addRow(tr("Seed"), seed_);
   auto* buttons = new QHBoxLayout;
@@ -168,9 +174,11 @@ TrainPage::TrainPage(QWidget* parent)
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setMinimumWidth(settings->sizeHint().width() + 20);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  auto* top = new QHBoxLayout;
-  top->addWidget(scroll, 0);
-  top->addWidget(chart_, 1);
+  auto* top = new QWidget;
+  auto* top_layout = new QHBoxLayout(top);
+  top_layout->setContentsMargins(0, 0, 0, 0);
+  top_layout->addWidget(scroll, 0);
+  top_layout->addWidget(chart_, 1);
 
   auto* pick = new QHBoxLayout;
   pick->addWidget(new QLabel(tr("Run")));
@@ -180,23 +188,31 @@ TrainPage::TrainPage(QWidget* parent)
   pick->addWidget(show_);
   auto* play = new QVBoxLayout;
   play->addLayout(pick);
+  play->addWidget(legend_);
   play->addWidget(playback_info_);
   play->addWidget(view_, 1);
   play->addWidget(timeline_);
-  auto* playBox = new QGroupBox(tr("Test take: real and generated partner"));
-  playBox->setLayout(play);
+  auto* playPage = new QWidget;
+  playPage->setLayout(play);
 
-  auto* bottom = new QSplitter(Qt::Horizontal);
-  bottom->addWidget(results_);
-  bottom->addWidget(playBox);
-  bottom->setStretchFactor(0, 1);
-  bottom->setStretchFactor(1, 1);
+  // Table 1 and the test take each get the page's whole width.
+  tabs_->setObjectName(QStringLiteral("trainTabs"));
+  tabs_->addTab(results_, tr("Table 1"));
+  tabs_->addTab(playPage, tr("Test take: real and generated partner"));
+
+  auto* split = new QSplitter(Qt::Vertical);
+  split->addWidget(top);
+  split->addWidget(tabs_);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 1);
 
   auto* layout = new QVBoxLayout(this);
-  layout->addLayout(top, 0);
-  layout->addWidget(bottom, 1);
+  layout->addWidget(split, 1);
 
-  connect(method_, &QComboBox::currentIndexChanged, this, [this] { applyDefaults(); });
+  connect(method_, &QComboBox::currentIndexChanged, this, [this] {
+    applyDefaults();
+    followMethod();
+  });
   connect(start_, &QPushButton::clicked, this, &TrainPage::start);
   connect(split_, &QComboBox::currentIndexChanged, this, [this] { countLabels(); });
   connect(labels_, &QComboBox::currentIndexChanged, this, [this] { countLabels(); });
@@ -207,7 +223,20 @@ TrainPage::TrainPage(QWidget* parent)
     if (census_again_) countLabels();
   });
   connect(cancel_, &QPushButton::clicked, this, &TrainPage::cancel);
-  connect(run_, &QComboBox::currentIndexChanged, this, [this] { fillTakes(); });
+  connect(run_, &QComboBox::currentIndexChanged, this, [this] {
+    fillTakes();
+    showStoredCurve();
+  });
+  // A row of table 1 picks its newest run: its curve and its test takes.
+  connect(results_, &QTableWidget::itemSelectionChanged, this, [this] {
+    const auto selected = results_->selectedItems();
+    if (selected.isEmpty()) return;
+    const auto* item = results_->item(selected.front()->row(), kResultMethod);
+    const QVariantList runs = item ? item->data(kRunIdsRole).toList() : QVariantList{};
+    if (runs.isEmpty()) return;
+    const int index = run_->findData(runs.back());
+    if (index >= 0) run_->setCurrentIndex(index);
+  });
   connect(show_, &QPushButton::clicked, this, &TrainPage::showPlayback);
   connect(timeline_, &Timeline::frameChanged, this, &TrainPage::showFrame);
   connect(train_task_, &BackgroundTask::progress, this, [this](double fraction, const QString&) {
@@ -220,11 +249,26 @@ TrainPage::TrainPage(QWidget* parent)
   });
   connect(train_task_, &BackgroundTask::cancelled, this, [this] {
     onProgress();
-    status_->setText(status_->text() + tr("\nCancelled: the best model so far is kept."));
+    // The bar stays where the run stopped (5 of 40 epochs is 12 %, not 100 %).
+    int done = 0, total = 0;
+    if (live_) {
+      std::lock_guard lock(live_->mutex);
+      if (!live_->epochs.empty()) {
+        done = live_->epochs.back().epoch;
+        total = live_->epochs.back().epochs;
+      }
+    }
+    if (total > 0) progress_->setValue(done * 1000 / total);
+    status_->setText(status_->text() +
+                     tr("\nCancelled after epoch %1 of %2: the best model so far is kept.")
+                         .arg(done)
+                         .arg(total));
   });
   connect(train_task_, &BackgroundTask::finished, this, [this] {
     setIdle(true);
     fillRuns();
+    // The run just made is the one to look at (runs are listed oldest first).
+    run_->setCurrentIndex(run_->count() - 1);
     refreshResults();
     emit runFinished();
   });
@@ -233,7 +277,50 @@ TrainPage::TrainPage(QWidget* parent)
     showError(this, tr("Generation failed"), message);
   });
   applyDefaults();
+  followMethod();
   setDocument(nullptr);
+}
+
+bool TrainPage::fieldShown(QWidget* field) const {
+  int row = -1;
+  QFormLayout::ItemRole role;
+  form_->getWidgetPosition(field, &row, &role);
+  return row >= 0 && form_->isRowVisible(row);
+}
+
+void TrainPage::followMethod() {
+  const auto method = trainer::method_from_code(method_->currentData().toString().toStdString());
+  const bool vogt = method == trainer::Method::Vogt;
+  // The single-representation LSTMs have one loss term (w_rel weighs their own representation).
+  const bool two_terms =
+      method == trainer::Method::Proposed || method == trainer::Method::NoResidual;
+  for (QWidget* w : {static_cast<QWidget*>(hidden_), static_cast<QWidget*>(layers_),
+                     static_cast<QWidget*>(w_rel_)})
+    form_->setRowVisible(w, !vogt);
+  form_->setRowVisible(w_abs_, two_terms);
+  for (QWidget* w : {vogt_window_, vogt_pca_input_, vogt_pca_output_, vogt_hidden_})
+    form_->setRowVisible(w, vogt);
+  if (auto* label = qobject_cast<QLabel*>(form_->labelForField(w_rel_)))
+    label->setText(two_terms ? tr("Weight relative") : tr("Loss weight"));
+}
+
+QString TrainPage::etaText(double eta_s, int epoch, int epochs) {
+  if (epoch >= epochs) return tr("done");
+  if (eta_s < 1.0) return tr("under 1 s");
+  return duration(eta_s);
+}
+
+void TrainPage::showStoredCurve() {
+  if (!document_ || training() || run_->currentIndex() < 0) return;
+  const Id run = run_->currentData().toLongLong();
+  try {
+    const auto curve = trainer::run_loss_curve(document_->study(), run);
+    chart_->setCurve(curve, curve.empty() ? tr("Run #%1: no curve stored (an older run)").arg(run)
+                                          : tr("Run #%1").arg(run));
+  } catch (const std::exception& e) {
+    showError(this, tr("Cannot read the run's curve"), QString::fromUtf8(e.what()));
+  }
+  emit curveShown();
 }
 
 TrainPage::~TrainPage() = default;
@@ -269,6 +356,10 @@ void TrainPage::applyDefaults() {
   w_abs_->setValue(h.w_abs);
   patience_->setValue(h.patience);
   seed_->setValue(static_cast<int>(h.seed));
+  vogt_window_->setValue(h.vogt_window);
+  vogt_pca_input_->setValue(h.vogt_pca_input);
+  vogt_pca_output_->setValue(h.vogt_pca_output);
+  vogt_hidden_->setValue(h.vogt_hidden);
 }
 
 trainer::HyperParameters TrainPage::hyperParameters() const {
@@ -283,6 +374,10 @@ trainer::HyperParameters TrainPage::hyperParameters() const {
   h.w_abs = w_abs_->value();
   h.patience = patience_->value();
   h.seed = static_cast<unsigned>(seed_->value());
+  h.vogt_window = vogt_window_->value();
+  h.vogt_pca_input = vogt_pca_input_->value();
+  h.vogt_pca_output = vogt_pca_output_->value();
+  h.vogt_hidden = vogt_hidden_->value();
   return h;
 }
 
@@ -298,9 +393,9 @@ void TrainPage::setIdle(bool idle) {
   const bool open = document_ != nullptr;
   start_->setEnabled(idle && open && split_->count() > 0);
   cancel_->setEnabled(!idle);
-  for (QWidget* w :
-       std::initializer_list<QWidget*>{split_, method_, labels_, hidden_, layers_, learning_rate_,
-                                       epochs_, batch_, w_rel_, w_abs_, patience_, seed_})
+  for (QWidget* w : std::initializer_list<QWidget*>{
+           split_, method_, labels_, hidden_, layers_, learning_rate_, epochs_, batch_, w_rel_,
+           w_abs_, patience_, seed_, vogt_window_, vogt_pca_input_, vogt_pca_output_, vogt_hidden_})
     w->setEnabled(idle && open);
   show_->setEnabled(open && take_->count() > 0);
 }
@@ -398,6 +493,7 @@ void TrainPage::countLabels() {
 
 void TrainPage::fillRuns() {
   const QVariant keep = run_->currentData();
+  const QSignalBlocker quiet(run_);  // one refresh once the list is complete
   run_->clear();
   if (!document_) return;
   try {
@@ -416,6 +512,7 @@ void TrainPage::fillRuns() {
   const int again = run_->findData(keep);
   run_->setCurrentIndex(again >= 0 ? again : run_->count() - 1);
   fillTakes();
+  showStoredCurve();
 }
 
 void TrainPage::fillTakes() {
@@ -457,6 +554,7 @@ void TrainPage::start() {
   live_ = std::make_shared<LiveRun>();
   shown_epochs_ = 0;
   chart_->clear();
+  chart_->setTitle(tr("Training %1…").arg(method_->currentText()));
   progress_->setValue(0);
   status_->setText(tr("Loading the clips…"));
   auto live = live_;
@@ -476,7 +574,7 @@ void TrainPage::start() {
               ctx.report(e.epochs ? static_cast<double>(e.epoch) / e.epochs : 0.0);
             },
             &cancel);
-        ctx.report(1.0);
+        if (!outcome.result.cancelled) ctx.report(1.0);
         return outcome.run_id;
       },
       [this](Id run) {
@@ -515,7 +613,7 @@ void TrainPage::onProgress() {
                        .arg(e.best_validation_loss, 0, 'g', 4)
                        .arg(e.best_epoch)
                        .arg(duration(e.elapsed_s))
-                       .arg(duration(e.eta_s)));
+                       .arg(etaText(e.eta_s, e.epoch, e.epochs)));
 }
 
 void TrainPage::showPlayback() {
@@ -545,8 +643,8 @@ void TrainPage::showPlayback() {
         p->target = clip.target;
         p->generated = trainer::generate_clip(model, clip, trainer::StartPose::TrueFirstFrame);
         const Layout& layout = layout_by_name(model.layout);
-        p->true_contact = closestFrame(layout, clip, clip.target);
-        p->generated_contact = closestFrame(layout, clip, p->generated);
+        p->true_contact = trainer::contact_frame(layout, clip, clip.target);
+        p->generated_contact = trainer::contact_frame(layout, clip, p->generated);
         return p;
       },
       [this](std::shared_ptr<Playback> p) {

@@ -15,7 +15,9 @@ class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
+class QFormLayout;
 class QSpinBox;
+class QTabWidget;
 class QTableWidget;
 
 namespace pairlab::studio {
@@ -63,6 +65,16 @@ class TrainPage : public Page {
   QPushButton* showButton() const { return show_; }
   SkeletonView* view() const { return view_; }
   Timeline* timeline() const { return timeline_; }
+  QLabel* legend() const { return legend_; }
+  QTabWidget* tabs() const { return tabs_; }
+  // Whether the form shows the row of this field (it follows the method: no LSTM sizes for
+  // the conventional method, no window or PCA sizes for the LSTMs).
+  bool fieldShown(QWidget* field) const;
+  QSpinBox* layersBox() const { return layers_; }
+  QSpinBox* vogtWindowBox() const { return vogt_window_; }
+  QDoubleSpinBox* weightAbsBox() const { return w_abs_; }
+  // The ETA text for an epoch report: "under 1 s" rather than "0 s" while epochs remain.
+  static QString etaText(double eta_s, int epoch, int epochs);
 
  public slots:
   void start();
@@ -73,6 +85,7 @@ class TrainPage : public Page {
   void runFinished();    // the table and the run list are refreshed
   void censusReady();    // censusLabel() shows the counts for the current choice
   void playbackReady();  // the generated partner is on the view
+  void curveShown();     // the chart shows the chosen stored run's curve
 
  private:
   void fillSplits();
@@ -82,6 +95,8 @@ class TrainPage : public Page {
   void fillTakes();
   void refreshResults();
   void applyDefaults();
+  void followMethod();
+  void showStoredCurve();
   void onProgress();
   void showFrame(int frame);
   void setIdle(bool idle);
@@ -100,6 +115,13 @@ class TrainPage : public Page {
   QDoubleSpinBox* w_abs_;
   QSpinBox* patience_;
   QSpinBox* seed_;
+  QSpinBox* vogt_window_;
+  QSpinBox* vogt_pca_input_;
+  QSpinBox* vogt_pca_output_;
+  QSpinBox* vogt_hidden_;
+  QFormLayout* form_ = nullptr;
+  QLabel* legend_;
+  QTabWidget* tabs_;
   QPushButton* start_;
   QPushButton* cancel_;
   QProgressBar* progress_;

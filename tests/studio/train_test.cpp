@@ -4,10 +4,13 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTableWidget>
+#include <QtCharts/QValueAxis>
 #include <QtTest>
+#include <cmath>
 
 #include "app/studio/loss_chart.h"
 #include "app/studio/results_table.h"
@@ -17,6 +20,7 @@
 #include "dataset/study.h"
 #include "tests/studio/pixels.h"
 #include "tests/support/simulated_study.h"
+#include "trainer/study_runs.h"
 
 namespace pairlab::studio::testing {
 namespace {
@@ -110,8 +114,9 @@ void TrainTest::trainCancelAndPlayBackATestTake() {
   const QString rmse = page->results()->item(0, kResultRmse)->text();
   const double rmse_cm = rmse.section(QStringLiteral(" ± "), 0, 0).toDouble(&ok);
   QVERIFY2(ok && rmse_cm > 0.0, qPrintable(rmse));
-  QCOMPARE(page->results()->item(0, kResultPaper)->text(),
-           QStringLiteral("3.64 / 3.10 / 3.69 / 13.4"));
+  QVERIFY2(rmse.endsWith(QStringLiteral("\npaper 3.64")), qPrintable(rmse));
+  QVERIFY2(page->results()->item(0, kResultConfiguration)->text().contains("3 epochs"),
+           qPrintable(page->results()->item(0, kResultConfiguration)->text()));
   QCOMPARE(page->runBox()->count(), 1);
 
   // A long run, cancelled after its first epoch: kept as cancelled, the page idle again.
@@ -126,6 +131,9 @@ void TrainTest::trainCancelAndPlayBackATestTake() {
   QVERIFY(page->startButton()->isEnabled());
   QVERIFY(!page->cancelButton()->isEnabled());
   QVERIFY(page->statusLabel()->text().contains(QStringLiteral("Cancelled")));
+  // The bar shows how far the run got, not 100 %.
+  QVERIFY2(page->progressBar()->value() < page->progressBar()->maximum() / 2,
+           qPrintable(QString::number(page->progressBar()->value())));
   {
     const Study study = Study::open(path_);
     const auto runs = study.runs();
@@ -138,6 +146,10 @@ void TrainTest::trainCancelAndPlayBackATestTake() {
 
   // Figure 7: the complete run on a test take, real and generated partner, contact marked.
   page->runBox()->setCurrentIndex(0);
+  page->tabs()->setCurrentIndex(1);
+  QVERIFY(page->legend()->isVisible());
+  QVERIFY(page->legend()->text().contains(QStringLiteral("B generated")));
+  QVERIFY(page->legend()->text().contains(QStringLiteral("B real")));
   QVERIFY(page->takeBox()->count() > 0);
   QSignalSpy ready(page, &TrainPage::playbackReady);
   QTest::mouseClick(page->showButton(), Qt::LeftButton);
@@ -154,6 +166,112 @@ void TrainTest::trainCancelAndPlayBackATestTake() {
   QVERIFY(pixels_of(page->view()->render(QSize(480, 360)),
                     SkeletonView::color(SkeletonView::Set::Secondary, SkeletonView::Person::B)) >
           20);
+}
+
+void TrainTest::runsOfTwoConfigurationsAreTwoRowsReadableAt1280WithTheirCurves() {
+  window_->resize(1280, 800);
+  QVERIFY(window_->showPage(QStringLiteral("train")));
+  auto* page = window_->page<TrainPage>(QStringLiteral("train"));
+  page->labelsBox()->setCurrentIndex(page->labelsBox()->findData(QStringLiteral("simulator")));
+  QSignalSpy finished(page, &TrainPage::runFinished);
+  for (const int epochs : {2, 4}) {
+    setTiny(page, epochs);
+    QTest::mouseClick(page->startButton(), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), epochs == 2 ? 1 : 2, kWaitMs);
+  }
+  // One method, two configurations: two rows, each naming its epochs.
+  QCOMPARE(page->results()->rowCount(), 2);
+  QStringList configurations;
+  for (int row = 0; row < 2; ++row) {
+    QCOMPARE(page->results()->item(row, kResultRuns)->text(), QStringLiteral("1"));
+    configurations << page->results()->item(row, kResultConfiguration)->text();
+  }
+  QVERIFY2(configurations[0].contains("2 epochs") && configurations[1].contains("4 epochs"),
+           qPrintable(configurations.join(" | ")));
+
+  // At 1280x800 the whole table fits its width: nothing to scroll to, no column squeezed.
+  page->tabs()->setCurrentIndex(0);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->size(), QSize(1280, 800), kWaitMs);
+  QCoreApplication::processEvents();
+  QTableWidget* table = page->results();
+  QCOMPARE(table->horizontalScrollBar()->maximum(), 0);
+  for (int c = 0; c < kResultColumns; ++c) {
+    const QString header = table->horizontalHeaderItem(c)->text();
+    QVERIFY2(
+        table->columnWidth(c) >= table->fontMetrics().horizontalAdvance(header.section(' ', 0, 0)),
+        qPrintable(header));
+  }
+  const QString rmse = table->item(0, kResultRmse)->text().section('\n', 0, 0);
+  QVERIFY2(table->columnWidth(kResultRmse) >= table->fontMetrics().horizontalAdvance(rmse),
+           qPrintable(rmse));
+
+  // A stored run's curve: picking the 2-epoch row shows its 2 points, read from the file.
+  QSignalSpy shown(page, &TrainPage::curveShown);
+  int two = configurations[0].contains("2 epochs") ? 0 : 1;
+  table->selectRow(two);
+  QTRY_VERIFY2_WITH_TIMEOUT(shown.count() >= 1 && page->chart()->points() == 2,
+                            qPrintable(QStringLiteral("%1 curves shown, %2 points, run box %3")
+                                           .arg(shown.count())
+                                           .arg(page->chart()->points())
+                                           .arg(page->runBox()->currentText())),
+                            kWaitMs);
+  table->selectRow(1 - two);
+  QTRY_COMPARE_WITH_TIMEOUT(page->chart()->points(), 4, kWaitMs);
+  const Study study = Study::open(path_);
+  const auto runs = study.runs();
+  QCOMPARE(trainer::run_loss_curve(study, runs.back().id).size(), std::size_t{4});
+}
+
+void TrainTest::formFollowsTheMethod() {
+  QVERIFY(window_->showPage(QStringLiteral("train")));
+  auto* page = window_->page<TrainPage>(QStringLiteral("train"));
+  auto choose = [&](const char* code) {
+    page->methodBox()->setCurrentIndex(page->methodBox()->findData(QString::fromLatin1(code)));
+  };
+  choose("vogt");
+  QVERIFY(!page->fieldShown(page->hiddenBox()));
+  QVERIFY(!page->fieldShown(page->layersBox()));
+  QVERIFY(!page->fieldShown(page->weightAbsBox()));
+  QVERIFY(page->fieldShown(page->vogtWindowBox()));
+  QCOMPARE(page->hyperParameters().vogt_window,
+           trainer::default_hyperparameters(trainer::Method::Vogt).vogt_window);
+  page->vogtWindowBox()->setValue(7);
+  QCOMPARE(page->hyperParameters().vogt_window, 7);
+  choose("lstm-abs");
+  QVERIFY(page->fieldShown(page->hiddenBox()));
+  QVERIFY(!page->fieldShown(page->weightAbsBox()));  // one loss term
+  QVERIFY(!page->fieldShown(page->vogtWindowBox()));
+  choose("proposed");
+  QVERIFY(page->fieldShown(page->layersBox()));
+  QVERIFY(page->fieldShown(page->weightAbsBox()));
+}
+
+void TrainTest::ticksAndEtaReadAsAPersonWouldWrite() {
+  // Epoch ticks are whole numbers; loss ticks round values.
+  for (const int epochs : {2, 3, 5, 7, 40, 137}) {
+    const double step = niceTickStep(epochs - 1, 6, true);
+    QVERIFY2(step >= 1.0 && step == std::round(step), qPrintable(QString::number(step)));
+    QVERIFY((epochs - 1) / step <= 7.0);
+  }
+  for (const double top : {0.0123, 1.53, 0.77, 42.0}) {
+    const double step = niceTickStep(top, 5, false);
+    const double mantissa = step / std::pow(10.0, std::floor(std::log10(step)));
+    QVERIFY2(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 ||
+                 std::abs(mantissa - 5) < 1e-9,
+             qPrintable(QString::number(step)));
+    QVERIFY(top / step <= 6.0 && top / step >= 2.0);
+  }
+  LossChart chart;
+  chart.addEpoch(1, 1.53, 1.60);
+  chart.addEpoch(2, 0.9, 1.1);
+  chart.addEpoch(3, 0.77, 0.95);
+  QCOMPARE(chart.epochAxis()->tickInterval(), 1.0);
+  QCOMPARE(chart.lossAxis()->tickInterval(), 0.5);
+  QCOMPARE(chart.lossAxis()->max(), 2.0);
+  // ETA: never "0 s" while epochs remain.
+  QCOMPARE(TrainPage::etaText(0.3, 25, 40), QStringLiteral("under 1 s"));
+  QCOMPARE(TrainPage::etaText(0.0, 40, 40), QStringLiteral("done"));
+  QCOMPARE(TrainPage::etaText(75.0, 2, 40), QStringLiteral("1 min 15 s"));
 }
 
 }  // namespace pairlab::studio::testing

@@ -19,6 +19,9 @@ class TrainTest : public QObject {
   void init();
   void cleanup();
   void trainCancelAndPlayBackATestTake();
+  void runsOfTwoConfigurationsAreTwoRowsReadableAt1280WithTheirCurves();
+  void formFollowsTheMethod();
+  void ticksAndEtaReadAsAPersonWouldWrite();
 
  private:
   QTemporaryDir dir_;
