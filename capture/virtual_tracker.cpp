@@ -1,8 +1,10 @@
 #include "capture/virtual_tracker.h"
 
 #include <cstdio>
+#include <exception>
 
 #include "capture/nite2_tracker.h"
+#include "capture/openni_threads.h"
 
 namespace pairlab::capture {
 
@@ -94,6 +96,22 @@ std::string virtual_kinect_uri(const Participant& a, const Participant& b,
 std::unique_ptr<BodyTracker> open_tracker(const std::string& uri) {
   if (uri.rfind("pairlab-virtual://", 0) == 0) return std::make_unique<VirtualTracker>(uri);
   return std::make_unique<Nite2Tracker>();
+}
+
+TrackerProbe probe_tracker(const std::string& uri) {
+  TrackerProbe probe;
+  std::exception_ptr failure;
+  OpenniThreads::run([&] {
+    try {
+      auto tracker = open_tracker(uri);
+      probe.layout = tracker->layout().name;
+      probe.description = tracker->description();
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  })->wait();
+  if (failure) std::rethrow_exception(failure);
+  return probe;
 }
 
 }  // namespace pairlab::capture

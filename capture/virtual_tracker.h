@@ -55,4 +55,13 @@ std::string virtual_kinect_uri(const Participant& a, const Participant& b,
 // URIs, NiTE2 (on OpenNI2's default device) for anything else.
 std::unique_ptr<BodyTracker> open_tracker(const std::string& uri);
 
+// Opens the tracker for `uri` once and closes it again, on a pooled OpenNI2 thread (callers may
+// be threads that end: capture/openni_threads.h), to check an address before anything starts.
+// Returns its layout name and description; throws what opening it threw.
+struct TrackerProbe {
+  std::string layout;
+  std::string description;
+};
+TrackerProbe probe_tracker(const std::string& uri);
+
 }  // namespace pairlab::capture

@@ -6,7 +6,7 @@ add_library(studio STATIC ${studio_sources})
 add_library(pairlab::studio ALIAS studio)
 target_include_directories(studio PUBLIC ${PAIRLAB_INCLUDE_ROOT})
 target_link_libraries(studio PUBLIC pairlab::dataset pairlab::capture pairlab::annotate
-                      pairlab::trainer Qt6::Widgets Qt6::Charts)
+                      pairlab::trainer pairlab::live Qt6::Widgets Qt6::Charts)
 # The Session page colour-maps depth with OpenCV (already a dependency of capture).
 target_link_libraries(studio PRIVATE ${OpenCV_LIBS})
 target_include_directories(studio SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

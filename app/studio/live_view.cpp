@@ -66,6 +66,13 @@ ProjectedSkeleton projectSkeleton(const Layout& layout, const Pose& pose, int wi
   return out;
 }
 
+std::optional<QPointF> projectPoint(const Eigen::Vector3f& point, int width, int height) {
+  const Eigen::Vector3d p = point.cast<double>();
+  if (p.z() <= 0.05) return std::nullopt;
+  const Eigen::Vector2d uv = sim::DepthIntrinsics::kinect_v2(width, height).project(p);
+  return QPointF(uv.x(), uv.y());
+}
+
 LiveView::LiveView(QWidget* parent)
     : QWidget(parent), colour_b_(kColourB), label_b_(QStringLiteral("B")) {
   setObjectName(QStringLiteral("liveView"));

@@ -28,6 +28,8 @@ struct ProjectedSkeleton {
 
 // Projects `pose` (camera space, metres) into a depth image of width x height pixels.
 ProjectedSkeleton projectSkeleton(const Layout& layout, const Pose& pose, int width, int height);
+// One camera-space point (metres) in depth-image pixels; nothing at or behind the sensor plane.
+std::optional<QPointF> projectPoint(const Eigen::Vector3f& point, int width, int height);
 
 class LiveView : public QWidget {
   Q_OBJECT

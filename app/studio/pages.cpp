@@ -4,6 +4,7 @@
 
 #include "app/studio/clips_page.h"
 #include "app/studio/grid_page.h"
+#include "app/studio/live_page.h"
 #include "app/studio/participants_page.h"
 #include "app/studio/session_page.h"
 #include "app/studio/takes_page.h"
@@ -25,6 +26,7 @@ const std::vector<PageEntry>& registeredPages() {
       {"clips", QObject::tr("Clips"), make<ClipsPage>},
       {"session", QObject::tr("Session"), make<SessionPage>},
       {"train", QObject::tr("Train"), make<TrainPage>},
+      {"live", QObject::tr("Live"), make<LivePage>},
   };
   return kPages;
 }

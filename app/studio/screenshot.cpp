@@ -4,9 +4,11 @@
 #include <QDir>
 #include <QEventLoop>
 #include <QFileInfo>
+#include <QLineEdit>
 #include <QPixmap>
 #include <QTimer>
 
+#include "app/studio/live_page.h"
 #include "app/studio/live_view.h"
 #include "app/studio/main_window.h"
 #include "app/studio/session_page.h"
@@ -107,9 +109,35 @@ QString takeScreenshot(MainWindow& window, const ScreenshotOptions& options) {
       return QStringLiteral("timed out generating the partner");
     if (options.frame) train->timeline()->setFrame(*options.frame);
   }
+  // Live: the newest stored model against the first cell's virtual Kinect, watched only
+  // (nothing is written), grabbed once the partner runs and, if it comes, a contact is forecast.
+  auto* live = window.page<LivePage>(QStringLiteral("live"));
+  const bool on_live = live && options.page == QLatin1String("live");
+  if (on_live) {
+    live->publishEdit()->setText(QStringLiteral("tcp://127.0.0.1:*"));
+    if (!live->startLive(false))
+      return QStringLiteral("no stored model to run live in %1").arg(options.study);
+    const auto frames = [live] { return live->lastView() ? live->lastView()->stats.frames : 0LL; };
+    if (!waitFor([&] { return frames() >= 30 || (!live->busy() && !live->running()); },
+                 options.timeout_ms) ||
+        frames() < 30)
+      return QStringLiteral("timed out waiting for the live partner");
+    const long long until = frames() + 150;  // ~5 s of sensor frames at most
+    waitFor(
+        [&] {
+          const auto& view = live->lastView();
+          return frames() >= until || (view && view->latest && view->latest->contact &&
+                                       view->latest->contact->frames_ahead > 3);
+        },
+        options.timeout_ms);
+  }
   // Let layouts settle and paint once before grabbing.
   waitFor([] { return false; }, 200);
   const QPixmap shot = window.grab();
+  if (on_live) {
+    live->stopLive();
+    waitFor([live] { return !live->busy(); }, options.timeout_ms);
+  }
   QDir().mkpath(QFileInfo(options.output).absolutePath());
   if (!shot.save(options.output, "PNG"))
     return QStringLiteral("could not write %1").arg(options.output);

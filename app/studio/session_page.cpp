@@ -424,7 +424,7 @@ void SessionPage::beginSession() {
           }
         }
         try {
-          capture::open_tracker(uri).reset();
+          capture::probe_tracker(uri);
         } catch (const std::exception& e) {
           throw std::runtime_error("the device " + uri + " could not be opened: " + e.what());
         }

@@ -7,6 +7,7 @@
 
 #include "tests/studio/clips_test.h"
 #include "tests/studio/drafts_test.h"
+#include "tests/studio/live_test.h"
 #include "tests/studio/session_test.h"
 #include "tests/studio/train_test.h"
 #include "tests/studio/widgets_test.h"
@@ -47,5 +48,6 @@ int main(int argc, char** argv) {
   run(DraftsTest{}, "DraftsTest");
   run(SessionTest{}, "SessionTest");
   run(TrainTest{}, "TrainTest");
+  run(LiveTest{}, "LiveTest");
   return failures == 0 ? 0 : 1;
 }

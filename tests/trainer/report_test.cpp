@@ -40,11 +40,12 @@ struct ReportStudy : ::testing::Test {
 
   // A run with the four metrics and jerk, each `value`, for both start-pose variants (the
   // mean-pose one shifted by 100 so a mix-up shows), plus a per-take value that must not count.
-  Id add_run(Method method, Id split, double value, RunStatus status = RunStatus::Complete) {
+  Id add_run(Method method, Id split, double value, RunStatus status = RunStatus::Complete,
+             const std::string& hyperparameters = "{}") {
     TrainingRun run;
     run.split_id = split;
     run.method = method_code(method);
-    run.hyperparameters = "{}";
+    run.hyperparameters = hyperparameters;
     run.status = status;
     const Id id = study.add_run(run);
     std::vector<Metric> metrics;
@@ -103,6 +104,32 @@ TEST_F(ReportStudy, SplitAndStartPoseSelectTheirOwnRuns) {
   const auto mean_start = report_table(study, main_split, StartPose::MeanPose);
   ASSERT_EQ(mean_start.size(), 1u);
   EXPECT_DOUBLE_EQ(mean_start[0].rmse_cm.mean, 104.0);
+}
+
+TEST_F(ReportStudy, RunsOfOtherConfigurationsAreOtherRowsAndSeedsAreAveraged) {
+  const auto complete = RunStatus::Complete;
+  add_run(Method::Proposed, main_split, 3.0, complete, R"({"epochs": 4, "seed": 1})");
+  add_run(Method::Proposed, main_split, 5.0, complete, R"({"epochs": 30, "seed": 1})");
+  add_run(Method::Proposed, main_split, 7.0, complete, R"({"epochs": 30, "seed": 2})");
+
+  const auto rows = report_table(study, main_split);
+  ASSERT_EQ(rows.size(), 2u);  // a 4-epoch run is never averaged with 30-epoch ones
+  EXPECT_EQ(rows[0].runs, 1);
+  EXPECT_DOUBLE_EQ(rows[0].rmse_cm.mean, 3.0);
+  EXPECT_NE(rows[0].configuration.find("4 epochs"), std::string::npos) << rows[0].configuration;
+  EXPECT_EQ(rows[1].runs, 2);
+  EXPECT_DOUBLE_EQ(rows[1].rmse_cm.mean, 6.0);
+  EXPECT_NE(rows[1].configuration.find("30 epochs"), std::string::npos) << rows[1].configuration;
+  EXPECT_EQ(rows[1].run_ids.size(), 2u);
+}
+
+TEST(ReportConfiguration, NamesWhatTheMethodUses) {
+  const auto vogt = configuration_text(Method::Vogt, default_hyperparameters(Method::Vogt));
+  EXPECT_NE(vogt.find("window"), std::string::npos) << vogt;
+  EXPECT_EQ(vogt.find("layer"), std::string::npos) << vogt;
+  const auto lstm = configuration_text(Method::Proposed, default_hyperparameters(Method::Proposed));
+  EXPECT_NE(lstm.find("layer"), std::string::npos) << lstm;
+  EXPECT_EQ(lstm.find("window"), std::string::npos) << lstm;
 }
 
 TEST_F(ReportStudy, AStudyWithoutCompleteRunsHasAnEmptyTable) {

@@ -70,6 +70,14 @@ TEST(StudyRuns, TrainingRunStoresModelMetricsAndCompleteStatus) {
   EXPECT_EQ(aggregate, 2 * 6);
   EXPECT_GE(per_take, 4 * 6);
   EXPECT_GT(breakdown, 0);
+  // The loss curve is kept with the run, one point per epoch trained, as training reported it.
+  const auto curve = run_loss_curve(demo.study, out.run_id);
+  ASSERT_EQ(curve.size(), out.result.history.size());
+  for (std::size_t e = 0; e < curve.size(); ++e) {
+    EXPECT_EQ(curve[e].epoch, out.result.history[e].epoch);
+    EXPECT_DOUBLE_EQ(curve[e].train_loss, out.result.history[e].train_loss);
+    EXPECT_DOUBLE_EQ(curve[e].validation_loss, out.result.history[e].validation_loss);
+  }
   // Re-evaluating the stored model reproduces the stored numbers.
   const auto again = evaluate_run(demo.study, out.run_id);
   EXPECT_DOUBLE_EQ(again[0].mean.rmse_cm, out.evaluations[0].mean.rmse_cm);
