@@ -97,6 +97,7 @@ LivePage::LivePage(QWidget* parent)
                                "<span style=\"color:#e0c000\">●</span> predicted contact")
                                 .arg(kGenerated.name()));
   legend->setObjectName(QStringLiteral("liveLegend"));
+  legend->setWordWrap(true);
 
   auto* side = new QWidget;
   auto* side_layout = new QVBoxLayout(side);

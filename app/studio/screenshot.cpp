@@ -122,6 +122,8 @@ QString takeScreenshot(MainWindow& window, const ScreenshotOptions& options) {
                  options.timeout_ms) ||
         frames() < 30)
       return QStringLiteral("timed out waiting for the live partner");
+    // The grab follows the check at once: what the page shows is the view just tested.
+    waitFor([] { return false; }, 200);
     const long long until = frames() + 150;  // ~5 s of sensor frames at most
     waitFor(
         [&] {
@@ -130,9 +132,10 @@ QString takeScreenshot(MainWindow& window, const ScreenshotOptions& options) {
                                        view->latest->contact->frames_ahead > 3);
         },
         options.timeout_ms);
+  } else {
+    // Let layouts settle and paint once before grabbing.
+    waitFor([] { return false; }, 200);
   }
-  // Let layouts settle and paint once before grabbing.
-  waitFor([] { return false; }, 200);
   const QPixmap shot = window.grab();
   if (on_live) {
     live->stopLive();
