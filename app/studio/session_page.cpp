@@ -212,7 +212,7 @@ SessionPage::SessionPage(QWidget* parent)
     b->setMinimumHeight(32);
     b->setEnabled(false);
     connect(b, &QPushButton::clicked, this, [this, event = spec.event] { sendEvent(event); });
-    buttons->addWidget(b, index / 4, index % 4);
+    buttons->addWidget(b, index / 3, index % 3);
     buttons_.emplace_back(spec.event, b);
     if (!spec.key.isEmpty()) {
       auto* shortcut = new QShortcut(spec.key, this);
@@ -233,7 +233,7 @@ SessionPage::SessionPage(QWidget* parent)
     else
       replayTake();
   });
-  buttons->addWidget(replay_, index / 4, index % 4);
+  buttons->addWidget(replay_, index / 3, index % 3);
   auto* replay_key = new QShortcut(QKeySequence(Qt::Key_P), this);
   connect(replay_key, &QShortcut::activated, this, [this] {
     if (replaying())

@@ -61,6 +61,16 @@ void checkPromptFits(MainWindow* window, SessionPage* page, const char* state) {
     // Inside the window, not under its edge.
     const QRect shown(prompt->mapTo(window, QPoint(0, 0)), prompt->size());
     QVERIFY2(window->rect().contains(shown), state);
+    // The buttons' words are whole too.
+    for (auto* button : page->findChildren<QPushButton*>()) {
+      if (!button->isVisible()) continue;
+      QVERIFY2(button->width() >= button->fontMetrics().horizontalAdvance(button->text()),
+               qPrintable(QStringLiteral("%1: '%2' in %3 px at %4x%5")
+                              .arg(state, button->text())
+                              .arg(button->width())
+                              .arg(size.width())
+                              .arg(size.height())));
+    }
   }
 }
 
