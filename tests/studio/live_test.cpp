@@ -146,6 +146,17 @@ void LiveTest::recordNeedsACellAndStartWatchesWithout() {
   page->cellBox()->setCurrentIndex(page->cellBox()->findData(QVariant::fromValue<qlonglong>(0)));
   QVERIFY(!page->recordButton()->isEnabled());
   QVERIFY(page->startButton()->isEnabled());
+  // A device that cannot be opened: one message with its reason, nothing runs.
+  page->uriEdit()->setText(QStringLiteral("pairlab-virtual://kinect/0?speed=fast"));
+  QTest::mouseClick(page->startButton(), Qt::LeftButton);
+  QMessageBox* box = nullptr;
+  QTRY_VERIFY_WITH_TIMEOUT(
+      (box = window_->findChild<QMessageBox*>(QStringLiteral("errorBox"))) != nullptr, kWaitMs);
+  QVERIFY2(box->text().contains("speed=fast"), qPrintable(box->text()));
+  delete box;
+  QTRY_VERIFY_WITH_TIMEOUT(!page->busy(), kWaitMs);
+  QVERIFY(!page->running());
+  page->uriEdit()->setText(QStringLiteral("pairlab-virtual://kinect/0?b=untracked"));
   page->publishEdit()->clear();  // publish nothing
   const int takes_before = static_cast<int>(Study::open(path_).takes().size());
   QSignalSpy started(page, &LivePage::started);

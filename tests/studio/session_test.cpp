@@ -309,11 +309,21 @@ void SessionTest::badDeviceAddressIsRefusedWithAClearMessage() {
       (box = window_->findChild<QMessageBox*>(QStringLiteral("errorBox"))) != nullptr, kWaitMs);
   QVERIFY2(box->text().contains("freenect2://9"), qPrintable(box->text()));
   box->close();
+  delete box;  // WA_DeleteOnClose defers it; the next look must not find this one
   QTRY_VERIFY_WITH_TIMEOUT(!page->busy(), kWaitMs);
   QVERIFY(!page->sessionOpen());
   QVERIFY(!page->button(SessionEvent::Start)->isEnabled());
   auto* status = page->findChild<QLabel*>(QStringLiteral("sessionStatus"));
   QVERIFY2(status->text().contains("freenect2://9"), qPrintable(status->text()));
+  // A virtual Kinect address with a malformed value: the device's own reason is shown.
+  page->setDeviceUri(QStringLiteral("pairlab-virtual://kinect/0?speed=fast"));
+  QTest::mouseClick(begin, Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      (box = window_->findChild<QMessageBox*>(QStringLiteral("errorBox"))) != nullptr, kWaitMs);
+  QVERIFY2(box->text().contains("speed=fast: not a number"), qPrintable(box->text()));
+  box->close();
+  QTRY_VERIFY_WITH_TIMEOUT(!page->busy(), kWaitMs);
+  QVERIFY(!page->sessionOpen());
   // A good address afterwards begins normally.
   page->setDeviceUri(QStringLiteral("pairlab-virtual://kinect/0?seed=11&depth=off"));
   QTest::mouseClick(begin, Qt::LeftButton);
