@@ -7,6 +7,7 @@
 
 #include "tests/studio/clips_test.h"
 #include "tests/studio/drafts_test.h"
+#include "tests/studio/live_test.h"
 #include "tests/studio/session_test.h"
 #include "tests/studio/train_test.h"
 #include "tests/studio/widgets_test.h"
@@ -33,34 +34,22 @@ int main(int argc, char** argv) {
     return pairlab::studio::testing::runCrashChild(study, QString(argv[3]).toLongLong());
   }
 
+  // PAIRLAB_STUDIO_TESTS=SessionTest,LiveTest runs only those classes (a quicker loop).
+  const QStringList only = QString::fromLocal8Bit(qgetenv("PAIRLAB_STUDIO_TESTS"))
+                               .split(QLatin1Char(','), Qt::SkipEmptyParts);
   int failures = 0;
-  {
-    pairlab::studio::testing::WidgetsTest test;
-    failures += QTest::qExec(&test, argc, argv);
-  }
-  {
-    pairlab::studio::testing::WindowTest test;
-    failures += QTest::qExec(&test, argc, argv);
-  }
-  {
-    pairlab::studio::testing::ClipsTest test;
-    failures += QTest::qExec(&test, argc, argv);
-  }
-  {
-    pairlab::studio::testing::WorkflowTest test;
-    failures += QTest::qExec(&test, argc, argv);
-  }
-  {
-    pairlab::studio::testing::DraftsTest test;
-    failures += QTest::qExec(&test, argc, argv);
-  }
-  {
-    pairlab::studio::testing::SessionTest test;
-    failures += QTest::qExec(&test, argc, argv);
-  }
-  {
-    pairlab::studio::testing::TrainTest test;
-    failures += QTest::qExec(&test, argc, argv);
-  }
+  auto run = [&](auto&& test, const char* name) {
+    if (only.isEmpty() || only.contains(QLatin1String(name)))
+      failures += QTest::qExec(&test, argc, argv);
+  };
+  using namespace pairlab::studio::testing;
+  run(WidgetsTest{}, "WidgetsTest");
+  run(WindowTest{}, "WindowTest");
+  run(ClipsTest{}, "ClipsTest");
+  run(WorkflowTest{}, "WorkflowTest");
+  run(DraftsTest{}, "DraftsTest");
+  run(SessionTest{}, "SessionTest");
+  run(TrainTest{}, "TrainTest");
+  run(LiveTest{}, "LiveTest");
   return failures == 0 ? 0 : 1;
 }
