@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "dataset/csv_text.h"
+#include "dataset/progress.h"
 #include "dataset/study.h"
 
 namespace pairlab {
@@ -42,13 +43,17 @@ struct CsvImportReport {
 
 // Throws CsvError for a bad folder (nothing written), StudyError for a conflict with the
 // study (e.g. a take key it already has; nothing written).
-CsvImportReport import_csv(Study& study, const std::filesystem::path& folder);
+// `progress` is called after each of the four files is read and checked (done 1..4 of 4);
+// false cancels (Cancelled) before anything is written.
+CsvImportReport import_csv(Study& study, const std::filesystem::path& folder,
+                           const Progress& progress = {});
 
 struct CsvExportOptions {
   std::optional<std::vector<Id>> takes;  // empty: every complete, non-generated take
   bool annotations = true;               // write annotations.csv
   bool participants = true;              // write participants.csv
   bool notes = false;                    // the free-text note columns (participants, annotations)
+  Progress progress;                     // after each take's frames; false cancels (Cancelled)
 };
 
 struct CsvExportReport {

@@ -1,21 +1,12 @@
 // PairLab CSV v1 export (csv.h), written into a fresh folder beside the destination and
 // renamed into place when complete (docs/decisions/2026-12-16-export-replace.md).
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
-#include <cerrno>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <iterator>
 #include <map>
 #include <set>
 
 #include "dataset/csv.h"
+#include "dataset/export_folder.h"
 
 namespace pairlab {
 namespace fs = std::filesystem;
@@ -23,96 +14,6 @@ namespace {
 
 constexpr const char* kFormatFiles[] = {"takes.csv", "frames.csv", "annotations.csv",
                                         "participants.csv"};
-constexpr const char* kIncomplete = ".incomplete-export-";
-
-// An existing destination is replaced only when it is empty or an earlier export: nothing but
-// the format's files, each a regular file. Anything else - a link, a stray file - is refused,
-// so an export can never delete a user's folder or write through a planted link.
-void check_destination(const fs::path& folder) {
-  std::error_code ec;
-  const auto status = fs::symlink_status(folder, ec);
-  if (ec || status.type() == fs::file_type::not_found) return;
-  if (status.type() == fs::file_type::symlink) {
-    throw StudyError(folder.string() +
-                     " is a symbolic link; export writes only into a real folder (remove the "
-                     "link or choose another folder)");
-  }
-  if (status.type() != fs::file_type::directory) {
-    throw StudyError(folder.string() + " exists and is not a folder");
-  }
-  for (const auto& entry : fs::directory_iterator(folder)) {
-    const std::string name = entry.path().filename().string();
-    const auto type = entry.symlink_status().type();
-    if (type == fs::file_type::symlink) {
-      throw StudyError(entry.path().string() +
-                       " is a symbolic link; export never writes through links (remove it or "
-                       "export into a new folder)");
-    }
-    const bool ours =
-        std::find_if(std::begin(kFormatFiles), std::end(kFormatFiles),
-                     [&](const char* f) { return name == f; }) != std::end(kFormatFiles);
-    if (type != fs::file_type::regular || !ours) {
-      throw StudyError(folder.string() + " holds '" + name +
-                       "', which is not a file of a PairLab export; export into a new or empty "
-                       "folder");
-    }
-  }
-}
-
-// Folders a killed export left beside the destination: hidden, named incomplete, and
-// removed by the next export once their process is gone.
-void remove_stale_incomplete(const fs::path& parent, const std::string& prefix) {
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(parent, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) != 0) continue;
-    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-    if (pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)) continue;
-    fs::remove_all(entry.path(), ec);
-  }
-}
-
-void sync_folder(const fs::path& folder) {
-  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
-}
-
-// A new, empty folder of ours beside `folder` (same file system, so rename is atomic).
-fs::path make_incomplete_folder(const fs::path& parent, const std::string& prefix) {
-  static std::atomic<int> counter{0};
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    const fs::path path =
-        parent / (prefix + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1)));
-    if (::mkdir(path.c_str(), 0777) == 0) return path;
-    if (errno != EEXIST) {
-      throw StudyError("cannot create a folder in " + parent.string() + ": " +
-                       std::strerror(errno));
-    }
-  }
-  throw StudyError("cannot create a folder in " + parent.string() + ": too many exports at once");
-}
-
-// Puts the complete `ready` folder at `folder`: a plain no-replace rename when there is
-// nothing there, else an atomic exchange with the earlier export, which is then deleted.
-void publish(const fs::path& ready, const fs::path& folder) {
-  const int dir = AT_FDCWD;
-  if (::renameat2(dir, ready.c_str(), dir, folder.c_str(), RENAME_NOREPLACE) == 0) return;
-  if (errno == EINVAL && !fs::exists(fs::symlink_status(folder)) &&
-      ::rename(ready.c_str(), folder.c_str()) == 0) {
-    return;  // a file system without renameat2 flags
-  }
-  if (errno == EEXIST || errno == ENOTEMPTY) {
-    check_destination(folder);  // whatever appeared meanwhile must still be ours to replace
-    if (::renameat2(dir, ready.c_str(), dir, folder.c_str(), RENAME_EXCHANGE) == 0) {
-      std::error_code ec;
-      fs::remove_all(ready, ec);  // now the earlier export
-      return;
-    }
-  }
-  throw StudyError("cannot move the export into " + folder.string() + ": " + std::strerror(errno));
-}
 
 // The joint columns: the joints of every layout used, first layout first, shared names once.
 std::vector<std::string> joint_columns(const std::vector<Take>& takes) {
@@ -193,6 +94,7 @@ CsvExportReport write_files(const Study& study, const fs::path& folder,
     // A PairLab extension after the format's columns: v1 readers ignore it.
     out.field(std::string_view("host_time_us"));
     out.end_row();
+    int done = 0;
     for (const Take& t : takes) {
       const Layout& layout = layout_by_name(t.layout);
       std::vector<int> joint_of_column;
@@ -202,6 +104,7 @@ CsvExportReport write_files(const Study& study, const fs::path& folder,
         write_person(out, t, frame, 'B', joint_of_column);
         ++report.frames;
       }
+      report_progress(options.progress, ++done, static_cast<int>(takes.size()));
     }
     out.close();
   }
@@ -281,50 +184,28 @@ CsvExportReport write_files(const Study& study, const fs::path& folder,
   return report;
 }
 
-// "out/" and "out" name the same destination; its parent is where the work folder goes.
-fs::path destination_of(const fs::path& given) {
-  std::string text = given.string();
-  while (text.size() > 1 && text.back() == '/') text.pop_back();
-  if (text.empty() || text == "/" || text == "." || text == "..") {
-    throw StudyError("export needs a folder of its own, not '" + given.string() + "'");
-  }
-  return fs::path(text);
-}
-
 }  // namespace
 
-CsvExportReport export_csv(const Study& study, const std::filesystem::path& given,
+CsvExportReport export_csv(const Study& study, const std::filesystem::path& folder,
                            const CsvExportOptions& options) {
-  const fs::path folder = destination_of(given);
-  check_destination(folder);
-  std::vector<Take> takes;
-  if (options.takes) {
-    for (Id id : *options.takes) takes.push_back(study.take(id));
-  } else {
-    TakeFilter filter;
-    filter.status = TakeStatus::Complete;
-    takes = study.takes(filter);
-  }
-  const fs::path parent = folder.has_parent_path() ? folder.parent_path() : fs::path(".");
-  const std::string prefix = "." + folder.filename().string() + kIncomplete;
-  remove_stale_incomplete(parent, prefix);
-  const fs::path work = make_incomplete_folder(parent, prefix);
-  try {
-    const CsvExportReport report = write_files(study, work, takes, options);
-    sync_folder(work);
-    publish(work, folder);
-    sync_folder(parent);
-    return report;
-  } catch (const StudyError& e) {
-    std::error_code ec;
-    fs::remove_all(work, ec);
-    throw StudyError("export to " + folder.string() +
-                     " failed and changed nothing there: " + e.what());
-  } catch (...) {
-    std::error_code ec;
-    fs::remove_all(work, ec);
-    throw;
-  }
+  ExportFolderRules rules;
+  rules.earlier_export_file = [](const std::string& name) {
+    return std::find_if(std::begin(kFormatFiles), std::end(kFormatFiles),
+                        [&](const char* f) { return name == f; }) != std::end(kFormatFiles);
+  };
+  CsvExportReport report;
+  write_export_folder(folder, rules, [&](const fs::path& work) {
+    std::vector<Take> takes;
+    if (options.takes) {
+      for (Id id : *options.takes) takes.push_back(study.take(id));
+    } else {
+      TakeFilter filter;
+      filter.status = TakeStatus::Complete;
+      takes = study.takes(filter);
+    }
+    report = write_files(study, work, takes, options);
+  });
+  return report;
 }
 
 }  // namespace pairlab

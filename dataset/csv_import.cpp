@@ -36,7 +36,7 @@ struct Row {
   std::optional<double> number(std::optional<int> index) const {
     if (!index || trim(at(*index)).empty()) return std::nullopt;
     auto v = parse_double(at(*index));
-    if (!v) fail(name(*index), "'" + at(*index) + "' is not a number");
+    if (!v) fail(name(*index), number_problem(at(*index), false, "a number"));
     return v;
   }
   std::optional<int> frame_number(std::optional<int> index) const {
@@ -335,7 +335,9 @@ void read_frames(const std::filesystem::path& folder, Folder& out) {
             continue;
           }
           const auto v = parse_float(field);
-          if (!v) row.fail(row.name(coords[k]), "'" + field + "' is not a number");
+          if (!v) {
+            row.fail(row.name(coords[k]), number_problem(field, true, "a coordinate in metres"));
+          }
           if (state > 0) pose.position(k, j) = *v;
         }
         if (state_text.empty() && !trim(row.at(c->x)).empty()) {
@@ -458,7 +460,8 @@ void parse_csv_source(const std::string& text, Take& take) {
   take.source_detail = text;
 }
 
-CsvImportReport import_csv(Study& study, const std::filesystem::path& folder) {
+CsvImportReport import_csv(Study& study, const std::filesystem::path& folder,
+                           const Progress& progress) {
   if (!std::filesystem::is_directory(folder)) {
     throw StudyError("no CSV folder at '" + folder.string() + "'");
   }
@@ -469,9 +472,13 @@ CsvImportReport import_csv(Study& study, const std::filesystem::path& folder) {
   }
   Folder parsed;
   read_takes(folder, study, parsed);
+  report_progress(progress, 1, 4);
   read_participants(folder, parsed);
+  report_progress(progress, 2, 4);
   read_frames(folder, parsed);
+  report_progress(progress, 3, 4);
   read_annotations(folder, parsed);
+  report_progress(progress, 4, 4);
 
   // Participants: reuse the study's, check them against participants.csv, create the rest.
   std::map<std::string, std::optional<Participant>> people;  // code -> existing (or not)

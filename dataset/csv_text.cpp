@@ -35,7 +35,21 @@ std::optional<T> parse_number(std::string_view text) {
   return value;
 }
 
+template <typename T>
+bool out_of_range(std::string_view text) {
+  text = trim(text);
+  T value{};
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return ec == std::errc::result_out_of_range && ptr == text.data() + text.size();
+}
+
 }  // namespace
+
+std::string number_problem(std::string_view text, bool as_float, const std::string& what) {
+  const bool range = as_float ? out_of_range<float>(text) : out_of_range<double>(text);
+  return "'" + std::string(text) + "' " +
+         (range ? "is out of range for " + what : std::string("is not a number"));
+}
 
 CsvError::CsvError(std::string file, int line, std::string column, const std::string& message)
     : StudyError(error_text(file, line, column, message)),

@@ -105,5 +105,8 @@ std::optional<float> parse_float(std::string_view text);
 std::optional<double> parse_double(std::string_view text);
 std::optional<long long> parse_integer(std::string_view text);
 std::string_view trim(std::string_view text);
+// Why parse_float (as_float) or parse_double refused `text`: "'1e39' is out of range for
+// WHAT" when it is a number too large (or too small) for the type, else "'abc' is not a number".
+std::string number_problem(std::string_view text, bool as_float, const std::string& what);
 
 }  // namespace pairlab

@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "dataset/progress.h"
 #include "dataset/study.h"
 
 namespace pairlab::formats {
@@ -24,7 +25,8 @@ struct BvhExportReport {
 };
 
 BvhExportReport export_bvh(const Study& study, const std::filesystem::path& folder,
-                           const std::optional<std::vector<Id>>& takes = std::nullopt);
+                           const std::optional<std::vector<Id>>& takes = std::nullopt,
+                           const Progress& progress = {});
 
 // The text of one person's BVH for the frames given (exposed for tests). Empty when the
 // person is never tracked.

@@ -8,8 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "dataset/export_folder.h"
 #include "formats/bvh.h"
-#include "formats/export_folder.h"
 #include "formats/export_takes.h"
 
 namespace pairlab::formats {
@@ -198,10 +198,10 @@ std::string bvh_text(const Layout& layout, const std::vector<Frame>& frames, boo
 }
 
 BvhExportReport export_bvh(const Study& study, const std::filesystem::path& folder,
-                           const std::optional<std::vector<Id>>& ids) {
+                           const std::optional<std::vector<Id>>& ids, const Progress& progress) {
   const std::vector<Take> takes = takes_to_export(study, ids);
   BvhExportReport report;
-  write_folder_atomically(folder, [&](const std::filesystem::path& out_folder) {
+  write_export_folder(folder, {}, [&](const std::filesystem::path& out_folder) {
     std::set<std::string> names;
     for (const Take& t : takes) {
       const Layout& layout = layout_by_name(t.layout);
@@ -222,6 +222,7 @@ BvhExportReport export_bvh(const Study& study, const std::filesystem::path& fold
         ++report.files;
       }
       ++report.takes;
+      report_progress(progress, report.takes, static_cast<int>(takes.size()));
     }
   });
   return report;

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "dataset/progress.h"
 #include "dataset/study.h"
 
 namespace pairlab::formats {
@@ -18,6 +19,7 @@ struct C3dExportReport {
 // Takes longer than 65535 frames are refused before anything is written (the header counts
 // frames in 16 bits).
 C3dExportReport export_c3d(const Study& study, const std::filesystem::path& folder,
-                           const std::optional<std::vector<Id>>& takes = std::nullopt);
+                           const std::optional<std::vector<Id>>& takes = std::nullopt,
+                           const Progress& progress = {});
 
 }  // namespace pairlab::formats

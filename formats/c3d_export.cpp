@@ -5,8 +5,8 @@
 #include <fstream>
 #include <set>
 
+#include "dataset/export_folder.h"
 #include "formats/c3d.h"
-#include "formats/export_folder.h"
 #include "formats/export_takes.h"
 
 namespace pairlab::formats {
@@ -176,7 +176,7 @@ void write_take(const std::filesystem::path& path, const Take& take,
 }  // namespace
 
 C3dExportReport export_c3d(const Study& study, const std::filesystem::path& folder,
-                           const std::optional<std::vector<Id>>& ids) {
+                           const std::optional<std::vector<Id>>& ids, const Progress& progress) {
   const std::vector<Take> takes = takes_to_export(study, ids);
   for (const Take& t : takes) {
     if (t.frame_count > 65535) {
@@ -185,7 +185,7 @@ C3dExportReport export_c3d(const Study& study, const std::filesystem::path& fold
     }
   }
   C3dExportReport report;
-  write_folder_atomically(folder, [&](const std::filesystem::path& out) {
+  write_export_folder(folder, {}, [&](const std::filesystem::path& out) {
     std::set<std::string> names;
     for (const Take& t : takes) {
       std::string stem = file_stem(t);
@@ -194,6 +194,7 @@ C3dExportReport export_c3d(const Study& study, const std::filesystem::path& fold
       write_take(out / (stem + ".c3d"), t, frames);
       ++report.takes;
       report.frames += static_cast<int>(frames.size());
+      report_progress(progress, report.takes, static_cast<int>(takes.size()));
     }
   });
   return report;

@@ -16,6 +16,7 @@
 #include <optional>
 #include <vector>
 
+#include "dataset/progress.h"
 #include "dataset/study.h"
 
 namespace pairlab::formats {
@@ -26,7 +27,8 @@ struct EafExportReport {
 };
 
 EafExportReport export_eaf(const Study& study, const std::filesystem::path& folder,
-                           const std::optional<std::vector<Id>>& takes = std::nullopt);
+                           const std::optional<std::vector<Id>>& takes = std::nullopt,
+                           const Progress& progress = {});
 
 struct EafImportReport {
   int files = 0;
@@ -36,6 +38,8 @@ struct EafImportReport {
   std::vector<Id> annotation_ids;
 };
 
-EafImportReport import_eaf(Study& study, const std::filesystem::path& path);
+// `progress` is called after each document; false cancels (Cancelled, nothing written).
+EafImportReport import_eaf(Study& study, const std::filesystem::path& path,
+                           const Progress& progress = {});
 
 }  // namespace pairlab::formats

@@ -5,9 +5,9 @@
 #include <set>
 
 #include "annotate/records.h"
+#include "dataset/export_folder.h"
 #include "formats/eaf.h"
 #include "formats/eaf_tiers.h"
-#include "formats/export_folder.h"
 #include "formats/export_takes.h"
 
 namespace pairlab::formats {
@@ -134,10 +134,10 @@ void write_document(const std::filesystem::path& path, const Take& take,
 }  // namespace
 
 EafExportReport export_eaf(const Study& study, const std::filesystem::path& folder,
-                           const std::optional<std::vector<Id>>& ids) {
+                           const std::optional<std::vector<Id>>& ids, const Progress& progress) {
   const std::vector<Take> takes = takes_to_export(study, ids);
   EafExportReport report;
-  write_folder_atomically(folder, [&](const std::filesystem::path& out) {
+  write_export_folder(folder, {}, [&](const std::filesystem::path& out) {
     std::set<std::string> names;
     for (const Take& t : takes) {
       std::set<std::string> annotators;
@@ -149,6 +149,7 @@ EafExportReport export_eaf(const Study& study, const std::filesystem::path& fold
       write_document(out / (stem + ".eaf"), t, current, FrameTimes(study.frames(t.id), t.fps));
       ++report.takes;
       report.annotations += static_cast<int>(current.size());
+      report_progress(progress, report.takes, static_cast<int>(takes.size()));
     }
   });
   return report;

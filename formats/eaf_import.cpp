@@ -189,7 +189,7 @@ void import_document(Study& study, const fs::path& path, EafImportReport& report
 
 }  // namespace
 
-EafImportReport import_eaf(Study& study, const fs::path& path) {
+EafImportReport import_eaf(Study& study, const fs::path& path, const Progress& progress) {
   std::vector<fs::path> files;
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
@@ -206,7 +206,11 @@ EafImportReport import_eaf(Study& study, const fs::path& path) {
   }
   EafImportReport report;
   study.transaction([&] {
-    for (const fs::path& file : files) import_document(study, file, report);
+    int done = 0;
+    for (const fs::path& file : files) {
+      import_document(study, file, report);
+      report_progress(progress, ++done, static_cast<int>(files.size()));
+    }
   });
   return report;
 }

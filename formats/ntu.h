@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "dataset/progress.h"
 #include "dataset/study.h"
 
 namespace pairlab::formats {
@@ -48,8 +49,9 @@ struct NtuImportOptions {
   std::vector<int> actions;   // empty: every action
   bool skip_damaged = false;  // truncated or unreadable files: skip and count instead of refuse
   double fps = 30.0;          // NTU RGB+D is recorded at 30 frames per second
-  // Called after each file with (files done, files in all); for progress display.
-  std::function<void(int, int)> progress;
+  // Called after each file with (files done, files in all); returning false cancels the
+  // import (Cancelled; nothing written).
+  Progress progress;
 };
 
 struct NtuImportReport {
@@ -78,8 +80,9 @@ struct NtuExportReport {
 };
 
 // Complete, non-generated takes (or the ones given) into the new folder `folder`
-// (formats/export_folder.h). Only kinect_v2 takes can be written; others are refused.
+// (dataset/export_folder.h). Only kinect_v2 takes can be written; others are refused.
 NtuExportReport export_ntu(const Study& study, const std::filesystem::path& folder,
-                           const std::optional<std::vector<Id>>& takes = std::nullopt);
+                           const std::optional<std::vector<Id>>& takes = std::nullopt,
+                           const Progress& progress = {});
 
 }  // namespace pairlab::formats

@@ -3,7 +3,7 @@
 #include <set>
 
 #include "dataset/csv.h"
-#include "formats/export_folder.h"
+#include "dataset/export_folder.h"
 #include "formats/export_takes.h"
 #include "formats/ntu.h"
 #include "formats/ntu_file.h"
@@ -11,7 +11,7 @@
 namespace pairlab::formats {
 
 NtuExportReport export_ntu(const Study& study, const std::filesystem::path& folder,
-                           const std::optional<std::vector<Id>>& ids) {
+                           const std::optional<std::vector<Id>>& ids, const Progress& progress) {
   const std::vector<Take> takes = takes_to_export(study, ids);
   for (const Take& t : takes) {
     if (t.layout != "kinect_v2") {
@@ -21,7 +21,7 @@ NtuExportReport export_ntu(const Study& study, const std::filesystem::path& fold
   }
   const auto codes = participant_codes(study);
   NtuExportReport report;
-  write_folder_atomically(folder, [&](const std::filesystem::path& out_folder) {
+  write_export_folder(folder, {}, [&](const std::filesystem::path& out_folder) {
     CsvWriter manifest(out_folder / kNtuManifest);
     for (const char* column :
          {"file", "take", "participant_a", "participant_b", "fps", "hands", "height", "source"}) {
@@ -58,6 +58,7 @@ NtuExportReport export_ntu(const Study& study, const std::filesystem::path& fold
       manifest.end_row();
       ++report.takes;
       report.frames += static_cast<int>(frames.size());
+      report_progress(progress, report.takes, static_cast<int>(takes.size()));
     }
     manifest.close();
   });

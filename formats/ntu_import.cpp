@@ -234,7 +234,7 @@ NtuImportReport import_ntu(Study& study, const fs::path& path, const NtuImportOp
     for (const fs::path& file : files) {
       const auto row = manifest.find(file.filename().string());
       importer.file(file, row == manifest.end() ? nullptr : &row->second);
-      if (options.progress) options.progress(++done, static_cast<int>(files.size()));
+      report_progress(options.progress, ++done, static_cast<int>(files.size()));
     }
   });
   return importer.report;

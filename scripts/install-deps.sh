@@ -11,6 +11,7 @@ packages=(
   libopenni2-dev libopenni2-0 openni2-utils libusb-1.0-0-dev
   libopencv-dev
   libtinyxml2-dev
+  libhdf5-dev python3-h5py
   libzmq3-dev cppzmq-dev python3-zmq
   qt6-base-dev qt6-charts-dev libqt6charts6 libqt6opengl6-dev libgl-dev libxkbcommon-dev
   xvfb xauth
@@ -19,6 +20,10 @@ packages=(
 # The PyTorch reference (bench/reference and tools/) is optional: tests never need Python.
 if [[ "${PAIRLAB_WITH_TORCH:-0}" == "1" ]]; then
   packages+=(python3-torch python3-numpy libopenblas0-pthread)
+fi
+# Blender is only for the independent BVH check (tools/blender_check.py), never for tests.
+if [[ "${PAIRLAB_WITH_BLENDER:-0}" == "1" ]]; then
+  packages+=(blender)
 fi
 
 missing=()

@@ -30,61 +30,63 @@ void register_csv(CLI::App& root) {
   auto import_format = add_import_format(*import);
   import->callback([args, import_format] {
     if (import_other_format(*import_format, args->study, args->folder)) return;
-    const bool fresh = !std::filesystem::exists(args->study);
-    if (fresh) {
-      StudyInfo info;
-      info.name = std::filesystem::path(args->folder).filename().string();
-      // Whole or not at all: a bad folder must not leave an empty study behind.
-      CsvImportReport report;
-      Study::build(args->study, info,
-                   [&](Study& study) { report = import_csv(study, args->folder); });
-      std::cout << "imported " << report.takes << " takes, " << report.frames << " frames, "
-                << report.annotations << " annotations (" << report.participants_created
-                << " participants created) into " << args->study << "\n";
-      return;
-    }
-    Study study = open_study(args->study);
-    const CsvImportReport report = import_csv(study, args->folder);
+  const bool fresh = !std::filesystem::exists(args->study);
+  if (fresh) {
+    StudyInfo info;
+    info.name = std::filesystem::path(args->folder).filename().string();
+    // Whole or not at all: a bad folder must not leave an empty study behind.
+    CsvImportReport report;
+    Study::build(args->study, info, [&](Study& study) {
+      report = import_csv(study, args->folder, progress_bar("CSV files"));
+    });
     std::cout << "imported " << report.takes << " takes, " << report.frames << " frames, "
               << report.annotations << " annotations (" << report.participants_created
               << " participants created) into " << args->study << "\n";
-  });
+    return;
+  }
+  Study study = open_study(args->study);
+  const CsvImportReport report = import_csv(study, args->folder, progress_bar("CSV files"));
+  std::cout << "imported " << report.takes << " takes, " << report.frames << " frames, "
+            << report.annotations << " annotations (" << report.participants_created
+            << " participants created) into " << args->study << "\n";
+});
 
-  auto* exporter = root.add_subcommand("export", "Export takes to a PairLab CSV folder");
-  exporter->add_option("study", args->study, "Study file")->required();
-  exporter->add_option("folder", args->folder,
-                       "CSV folder: new, empty, or an earlier export (replaced as a whole when "
-                       "the new one is complete)")
-      ->required();
-  exporter->add_option("--take", args->takes, "Export only these take keys (repeatable)");
-  exporter->add_flag("--no-annotations", args->no_annotations, "Leave out annotations.csv");
-  exporter->add_flag("--with-notes", args->with_notes,
-                     "Include the free-text notes of participants and annotations (left out by "
-                     "default: they may identify people)");
-  auto export_format = add_export_format(*exporter);
-  exporter->callback([args, export_format] {
-    if (export_other_format(*export_format, args->study, args->folder, args->takes)) return;
-    Study study = open_study(args->study, StudyAccess::ReadOnly);
-    CsvExportOptions options;
-    options.annotations = !args->no_annotations;
-    options.notes = args->with_notes;
-    if (!args->takes.empty()) {
-      std::vector<Id> ids;
-      for (const auto& key : args->takes) {
-        auto take = study.find_take(key);
-        if (!take) throw UsageError("no take '" + key + "' in " + args->study);
-        ids.push_back(take->id);
-      }
-      options.takes = ids;
+auto* exporter = root.add_subcommand("export", "Export takes to a PairLab CSV folder");
+exporter->add_option("study", args->study, "Study file")->required();
+exporter
+    ->add_option("folder", args->folder,
+                 "CSV folder: new, empty, or an earlier export (replaced as a whole when "
+                 "the new one is complete)")
+    ->required();
+exporter->add_option("--take", args->takes, "Export only these take keys (repeatable)");
+exporter->add_flag("--no-annotations", args->no_annotations, "Leave out annotations.csv");
+exporter->add_flag("--with-notes", args->with_notes,
+                   "Include the free-text notes of participants and annotations (left out by "
+                   "default: they may identify people)");
+auto export_format = add_export_format(*exporter);
+exporter->callback([args, export_format] {
+  if (export_other_format(*export_format, args->study, args->folder, args->takes)) return;
+  Study study = open_study(args->study, StudyAccess::ReadOnly);
+  CsvExportOptions options;
+  options.annotations = !args->no_annotations;
+  options.notes = args->with_notes;
+  options.progress = progress_bar("takes");
+  if (!args->takes.empty()) {
+    std::vector<Id> ids;
+    for (const auto& key : args->takes) {
+      auto take = study.find_take(key);
+      if (!take) throw UsageError("no take '" + key + "' in " + args->study);
+      ids.push_back(take->id);
     }
-    const CsvExportReport report = export_csv(study, args->folder, options);
-    std::cout << "exported " << report.takes << " takes, " << report.frames << " frames, "
-              << report.annotations << " annotations, " << report.participants
-              << " participants" << (args->with_notes ? " with notes" : "") << " to "
-              << args->folder << "\n";
-  });
-}
-
+    options.takes = ids;
+  }
+  const CsvExportReport report = export_csv(study, args->folder, options);
+  std::cout << "exported " << report.takes << " takes, " << report.frames << " frames, "
+            << report.annotations << " annotations, " << report.participants << " participants"
+            << (args->with_notes ? " with notes" : "") << " to " << args->folder << "\n";
+});
 }  // namespace
+
+}  // namespace pairlab::cli
 PAIRLAB_COMMAND(register_csv);
 }  // namespace pairlab::cli

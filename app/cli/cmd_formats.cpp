@@ -1,5 +1,5 @@
-// pairlab import --format ntu|eaf, export --format ntu|bvh|c3d|eaf: the interchange formats
-// (formats/, docs/formats.md).
+// pairlab import --format ntu|eaf, export --format ntu|bvh|c3d|hdf5|eaf: the interchange
+// formats (formats/interchange.h, docs/formats.md).
 #include <unistd.h>
 
 #include <filesystem>
@@ -9,24 +9,12 @@
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
 #include "app/cli/formats_dispatch.h"
-#include "formats/bvh.h"
-#include "formats/c3d.h"
-#include "formats/eaf.h"
 #include "formats/ntu.h"
 
 namespace pairlab::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A one-line counter on a terminal; nothing when stderr is a file or pipe.
-std::function<void(int, int)> progress_bar(const std::string& what) {
-  if (!::isatty(2)) return {};
-  return [what](int done, int total) {
-    std::cerr << "\r" << what << " " << done << "/" << total << (done == total ? "\n" : "")
-              << std::flush;
-  };
-}
 
 std::optional<std::vector<Id>> take_ids(const Study& study, const std::string& path,
                                         const std::vector<std::string>& keys) {
@@ -40,39 +28,17 @@ std::optional<std::vector<Id>> take_ids(const Study& study, const std::string& p
   return ids;
 }
 
-std::string ntu_import_summary(const formats::NtuImportReport& r, const std::string& study) {
-  std::ostringstream out;
-  out << "imported " << r.takes << " takes, " << r.frames << " frames from " << r.files
-      << " NTU files (" << r.participants_created << " participants created) into " << study;
-  if (r.files_filtered) out << "; " << r.files_filtered << " files of other actions left out";
-  if (r.files_without_bodies)
-    out << "; " << r.files_without_bodies << " files without skeletons skipped";
-  if (r.files_damaged) out << "; " << r.files_damaged << " damaged files skipped";
-  if (r.frames_without_bodies)
-    out << "; " << r.frames_without_bodies << " frames without bodies kept empty";
-  if (r.frames_with_extra_bodies) {
-    out << "; a third body dropped in " << r.frames_with_extra_bodies << " frames of "
-        << r.takes_with_extra_bodies << " takes";
-  }
-  return out.str();
-}
-
-void import_ntu_into(Study& study, const FormatChoice& choice, const std::string& study_path,
-                     const std::string& path) {
-  formats::NtuImportOptions options;
-  for (const auto& text : choice.actions) {
+std::vector<int> ntu_actions(const std::vector<std::string>& texts) {
+  std::vector<int> actions;
+  for (const auto& text : texts) {
     std::stringstream list(text);
     for (std::string item; std::getline(list, item, ',');) {
       const auto action = formats::parse_ntu_action(item);
       if (!action) throw UsageError("--action: '" + item + "' is not an NTU action (e.g. A058)");
-      options.actions.push_back(*action);
+      actions.push_back(*action);
     }
   }
-  options.skip_damaged = choice.skip_damaged;
-  options.progress = progress_bar("NTU files");
-  const auto report = formats::import_ntu(study, path, options);
-  for (const auto& message : report.damaged) std::cerr << "pairlab: skipped " << message << "\n";
-  std::cout << ntu_import_summary(report, study_path) << "\n";
+  return actions;
 }
 
 // A missing study is made whole or not at all (Study::build): a refused import leaves none behind.
@@ -90,12 +56,21 @@ void with_study(const std::string& path, const std::string& name, F&& work) {
 
 }  // namespace
 
+Progress progress_bar(const std::string& what) {
+  if (!::isatty(2)) return {};
+  return [what](int done, int total) {
+    std::cerr << "\r" << what << " " << done << "/" << total << (done == total ? "\n" : "")
+              << std::flush;
+    return true;
+  };
+}
+
 std::shared_ptr<FormatChoice> add_import_format(CLI::App& import) {
   auto choice = std::make_shared<FormatChoice>();
   import
       .add_option("--format", choice->format,
                   "csv (a folder), ntu (.skeleton files or folders), eaf (ELAN annotations)")
-      ->check(CLI::IsMember({"csv", "ntu", "eaf"}));
+      ->check(CLI::IsMember(formats::import_formats()));
   import.add_option("--action", choice->actions, "NTU: only these actions, e.g. A058,A059")
       ->delimiter(',');
   import.add_flag("--skip-damaged", choice->skip_damaged,
@@ -107,8 +82,9 @@ std::shared_ptr<FormatChoice> add_export_format(CLI::App& exporter) {
   auto choice = std::make_shared<FormatChoice>();
   exporter
       .add_option("--format", choice->format,
-                  "csv, ntu (.skeleton files), bvh (per person), c3d, eaf (ELAN)")
-      ->check(CLI::IsMember({"csv", "ntu", "bvh", "c3d", "eaf"}));
+                  "csv, ntu (.skeleton files), bvh (per person), c3d, hdf5 (one pairlab.h5), "
+                  "eaf (ELAN)")
+      ->check(CLI::IsMember(formats::export_formats()));
   return choice;
 }
 
@@ -118,47 +94,36 @@ bool import_other_format(const FormatChoice& choice, const std::string& study,
     if (!fs::is_directory(path)) throw UsageError("a PairLab CSV import needs a folder: " + path);
     return false;
   }
+  formats::ImportRequest request;
+  request.format = choice.format;
+  request.path = path;
+  request.ntu_actions = ntu_actions(choice.actions);
+  request.skip_damaged = choice.skip_damaged;
+  request.progress = progress_bar(choice.format == "ntu" ? "NTU files" : "ELAN files");
+  formats::InterchangeResult result;
   if (choice.format == "eaf") {
     Study s = open_study(study);
-    const auto r = formats::import_eaf(s, path);
-    std::cout << "imported " << r.annotations << " annotations from " << r.files
-              << " ELAN files into " << study;
-    if (r.tiers_ignored) std::cout << "; " << r.tiers_ignored << " other tiers left out";
-    if (r.ground_truth_left_out) {
-      std::cout << "; " << r.ground_truth_left_out << " simulator ground truths left out";
-    }
-    std::cout << "\n";
-    return true;
+    result = formats::import_into(s, request);
+  } else {
+    const std::string name = fs::path(path).filename().string();
+    with_study(study, name, [&](Study& s) { result = formats::import_into(s, request); });
   }
-  const std::string name = fs::path(path).filename().string();
-  with_study(study, name, [&](Study& s) { import_ntu_into(s, choice, study, path); });
+  for (const auto& message : result.skipped) std::cerr << "pairlab: skipped " << message << "\n";
+  std::cout << result.summary << " into " << study << result.details << "\n";
   return true;
 }
 
 bool export_other_format(const FormatChoice& choice, const std::string& study_path,
                          const std::string& folder, const std::vector<std::string>& takes) {
   if (choice.format == "csv") return false;
-  Study study = open_study(study_path);
-  const auto ids = take_ids(study, study_path, takes);
-  if (choice.format == "eaf") {
-    const auto r = formats::export_eaf(study, folder, ids);
-    std::cout << "exported " << r.annotations << " annotations of " << r.takes
-              << " takes as ELAN files to " << folder << "\n";
-  } else if (choice.format == "c3d") {
-    const auto r = formats::export_c3d(study, folder, ids);
-    std::cout << "exported " << r.takes << " takes, " << r.frames << " frames as C3D files to "
-              << folder << "\n";
-  } else if (choice.format == "bvh") {
-    const auto r = formats::export_bvh(study, folder, ids);
-    std::cout << "exported " << r.files << " BVH files of " << r.takes << " takes to " << folder;
-    if (r.persons_absent)
-      std::cout << " (" << r.persons_absent << " persons never tracked: no file)";
-    std::cout << "\n";
-  } else {
-    const auto r = formats::export_ntu(study, folder, ids);
-    std::cout << "exported " << r.takes << " takes, " << r.frames
-              << " frames as NTU RGB+D files to " << folder << "\n";
-  }
+  Study study = open_study(study_path, StudyAccess::ReadOnly);
+  formats::ExportRequest request;
+  request.format = choice.format;
+  request.folder = folder;
+  request.takes = take_ids(study, study_path, takes);
+  request.progress = progress_bar("takes");
+  const auto result = formats::export_from(study, request);
+  std::cout << result.summary << result.details << "\n";
   return true;
 }
 

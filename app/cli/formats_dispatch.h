@@ -1,11 +1,19 @@
 // The --format option of `pairlab import` and `pairlab export` (cmd_csv.cpp owns those
 // commands): csv stays with cmd_csv.cpp, every other format is handled in cmd_formats.cpp.
+//
+// The formats themselves are behind formats/interchange.h: formats::import_into and
+// formats::export_from take the format by name, a pairlab::Progress callback
+// `(done, total) -> bool keep_going` and give the summary line. The studio's File menu calls
+// them on a worker thread (its cancel button makes the callback return false: Cancelled is
+// thrown and nothing changes); this command line passes its progress bar (progress_bar below).
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "formats/interchange.h"
 
 namespace pairlab::cli {
 
@@ -18,6 +26,10 @@ struct FormatChoice {
 // Adds --format and the options of the other formats to the command.
 std::shared_ptr<FormatChoice> add_import_format(CLI::App& import);
 std::shared_ptr<FormatChoice> add_export_format(CLI::App& exporter);
+
+// A one-line counter "WHAT done/total" on stderr when it is a terminal; an empty callback
+// otherwise. Never cancels.
+Progress progress_bar(const std::string& what);
 
 // False for csv (the caller goes on); otherwise does the whole import or export and returns
 // true. `takes` are take keys; empty: every complete take.

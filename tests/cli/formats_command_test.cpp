@@ -33,7 +33,7 @@ TEST(FormatsCommand, NtuFolderImportsOnlyTheActionsAskedForAndExportsToEveryForm
   EXPECT_NE(run.output.find("a third body dropped in 35 frames of 1 takes"), std::string::npos)
       << run.output;
 
-  for (const char* format : {"ntu", "bvh", "c3d", "eaf", "csv"}) {
+  for (const char* format : {"ntu", "bvh", "c3d", "hdf5", "eaf", "csv"}) {
     run = run_pairlab("export " + study + " " + (dir / (std::string("out-") + format)) +
                       " --format " + format);
     ASSERT_EQ(run.exit_code, 0) << format << ": " << run.output;
@@ -42,6 +42,7 @@ TEST(FormatsCommand, NtuFolderImportsOnlyTheActionsAskedForAndExportsToEveryForm
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "out-bvh" / "S001C001P008R001A058_A.bvh"));
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "out-c3d" / "S001C001P008R001A058.c3d"));
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "out-eaf" / "S001C002P008R001A059.eaf"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "out-hdf5" / "pairlab.h5"));
   // An export never writes into a folder that has files.
   run = run_pairlab("export " + study + " " + (dir / "out-bvh") + " --format bvh");
   EXPECT_EQ(run.exit_code, 1);

@@ -311,6 +311,25 @@ TEST_F(BadCsv, NonNumericCoordinateIsNamedWithItsLine) {
   EXPECT_EQ(import_error(), "frames.csv line 17, column HandLeft_x: 'abc' is not a number");
 }
 
+TEST_F(BadCsv, ACoordinateBeyondFloatRangeIsSaidToBeOutOfRangeNotNotANumber) {
+  set_field("frames.csv", 17, "HandLeft_x", "1e39");
+  EXPECT_EQ(import_error(),
+            "frames.csv line 17, column HandLeft_x: '1e39' is out of range for a coordinate in "
+            "metres");
+  set_field("frames.csv", 17, "HandLeft_x", "-1e39");
+  EXPECT_EQ(import_error(),
+            "frames.csv line 17, column HandLeft_x: '-1e39' is out of range for a coordinate in "
+            "metres");
+  set_field("frames.csv", 17, "HandLeft_x", "nan");  // not finite: not a number to PairLab
+  EXPECT_EQ(import_error(), "frames.csv line 17, column HandLeft_x: 'nan' is not a number");
+}
+
+TEST_F(BadCsv, ATimeBeyondDoubleRangeIsSaidToBeOutOfRange) {
+  set_field("frames.csv", 17, "time_s", "1e400");
+  EXPECT_EQ(import_error(),
+            "frames.csv line 17, column time_s: '1e400' is out of range for a number");
+}
+
 TEST_F(BadCsv, DuplicateParticipantCodeIsNamed) {
   edit("participants.csv", [](std::vector<std::string>& lines) { lines.push_back(lines[2]); });
   EXPECT_EQ(import_error(),
