@@ -1,10 +1,12 @@
 // NTU RGB+D import (ntu.h): every file read and checked inside one transaction.
 #include <algorithm>
+#include <cctype>
 #include <map>
 
 #include "capture/pair_assignment.h"
 #include "dataset/csv.h"
 #include "dataset/layout.h"
+#include "dataset/names.h"
 #include "formats/format_error.h"
 #include "formats/ntu.h"
 #include "formats/ntu_file.h"
@@ -81,6 +83,18 @@ std::vector<fs::path> skeleton_files(const fs::path& path) {
   return files;
 }
 
+// A file name that is not a sample name as part of a participant code: characters outside the
+// codes' alphabet become '_', and it is cut so that "NTU-" + it + "-partner" fits a code.
+std::string code_part(const fs::path& stem) {
+  constexpr std::size_t kRoom = kMaxParticipantCodeLength - 4 - 8;
+  std::string part = stem.string().substr(0, kRoom);
+  for (char& c : part) {
+    const auto u = static_cast<unsigned char>(c);
+    if (!std::isalnum(u) && c != '-' && c != '_' && c != '.') c = '_';
+  }
+  return part;
+}
+
 class Importer {
  public:
   Importer(Study& study, const NtuImportOptions& options) : study_(study), options_(options) {}
@@ -128,16 +142,20 @@ class Importer {
     }
     take.layout = kinect_v2_layout().name;
     take.status = TakeStatus::Complete;
-    if (manifest) {
-      take.participant_a = participant(manifest->code_a, "from an NTU RGB+D export's manifest");
-      take.participant_b = participant(manifest->code_b, "from an NTU RGB+D export's manifest");
-    } else {
-      const std::string performer =
-          sample ? "NTU-P" + sample->text().substr(9, 3) : "NTU-" + path.stem().string();
-      take.participant_a = participant(
-          performer, "NTU RGB+D performer; the sample names one performer and not which body");
-      take.participant_b =
-          participant(performer + "-partner", "the unnamed partner of NTU RGB+D " + performer);
+    try {
+      if (manifest) {
+        take.participant_a = participant(manifest->code_a, "from an NTU RGB+D export's manifest");
+        take.participant_b = participant(manifest->code_b, "from an NTU RGB+D export's manifest");
+      } else {
+        const std::string performer =
+            sample ? "NTU-P" + sample->text().substr(9, 3) : "NTU-" + code_part(path.stem());
+        take.participant_a = participant(
+            performer, "NTU RGB+D performer; the sample names one performer and not which body");
+        take.participant_b =
+            participant(performer + "-partner", "the unnamed partner of NTU RGB+D " + performer);
+      }
+    } catch (const StudyError& e) {
+      throw FormatError(name, 0, e.what());
     }
 
     const std::vector<Frame> paired =

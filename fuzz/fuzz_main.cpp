@@ -22,8 +22,13 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     g_target = pairlab::fuzz::frame_blob;
   } else if (target == "csv") {
     g_target = pairlab::fuzz::csv_import;
+  } else if (target == "ntu") {
+    g_target = pairlab::fuzz::ntu_import;
+  } else if (target == "eaf") {
+    g_target = pairlab::fuzz::eaf_import;
   } else {
-    std::fprintf(stderr, "pairlab_fuzz: set PAIRLAB_FUZZ_TARGET to model, frame-blob or csv\n");
+    std::fprintf(stderr,
+                 "pairlab_fuzz: set PAIRLAB_FUZZ_TARGET to model, frame-blob, csv, ntu or eaf\n");
     std::exit(2);
   }
   return 0;

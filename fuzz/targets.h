@@ -20,4 +20,10 @@ void frame_blob(const std::uint8_t* data, std::size_t size);
 // annotations.csv, participants.csv), imported into a fresh study.
 void csv_import(const std::uint8_t* data, std::size_t size);
 
+// An NTU RGB+D .skeleton file, imported into a study (rolled back after each input).
+void ntu_import(const std::uint8_t* data, std::size_t size);
+
+// An ELAN .eaf document, imported against a study with take T1 (rolled back after each input).
+void eaf_import(const std::uint8_t* data, std::size_t size);
+
 }  // namespace pairlab::fuzz

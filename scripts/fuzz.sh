@@ -3,12 +3,33 @@
 # seed corpora in fuzz/corpus/<target>/. New inputs go to build-fuzz/fuzz-work/<target>/ (not
 # into the repository); a crash is written to build-fuzz/fuzz-findings/ and makes the script
 # exit 1: turn it into a unit test (tests/<library>/) and add it to the seed corpus.
-#   scripts/fuzz.sh [SECONDS] [TARGET...]     targets: model frame-blob csv
+#   scripts/fuzz.sh [--seconds N | N] [TARGET...]
+#   targets: model frame-blob csv ntu eaf (default: all)
+#   CI: scripts/fuzz.sh --seconds 30     (make fuzz-ci; every target, 30 s each)
 set -euo pipefail
-seconds=${1:-60}
-shift || true
-targets=("$@")
-((${#targets[@]})) || targets=(model frame-blob csv)
+seconds=60
+targets=()
+while (($#)); do
+  case "$1" in
+    --seconds) seconds=${2:?--seconds needs a number}; shift 2 ;;
+    --seconds=*) seconds=${1#--seconds=}; shift ;;
+    -h | --help) sed -n '2,8p' "$0"; exit 0 ;;
+    *[!0-9]*) targets+=("$1"); shift ;;
+    *) seconds=$1; shift ;;
+  esac
+done
+if ! [[ $seconds =~ ^[0-9]+$ ]] || ((seconds == 0)); then
+  echo "fuzz: --seconds needs a whole number of seconds above 0, not '$seconds'" >&2
+  exit 2
+fi
+all=(model frame-blob csv ntu eaf)
+((${#targets[@]})) || targets=("${all[@]}")
+for target in "${targets[@]}"; do
+  if [[ " ${all[*]} " != *" $target "* ]]; then
+    echo "fuzz: no target '$target' (targets: ${all[*]})" >&2
+    exit 2
+  fi
+done
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${PAIRLAB_FUZZ_BUILD:-$root/build-fuzz}
 

@@ -218,6 +218,18 @@ TEST_F(NtuImport, TakeKeyTheStudyHasIsRefusedNamingTheFile) {
   EXPECT_EQ(study.takes().size(), 1u);
 }
 
+// Found while making the fuzzer's seed corpus: a long file name that is not a sample name made
+// a participant code longer than a code may be, refused without naming the file.
+TEST_F(NtuImport, ALongNonSampleFileNameGivesCodesThatFitAndTheFileAsKey) {
+  sample("three_bodies_2_frames recorded at the lab");
+  const NtuImportReport report = import_ntu(study, input);
+  ASSERT_EQ(report.takes, 1);
+  const Take take = study.take(report.take_ids[0]);
+  EXPECT_EQ(take.key, "three_bodies_2_frames recorded at the lab");
+  EXPECT_EQ(study.participant(take.participant_a).code, "NTU-three_bodies_2_frame");
+  EXPECT_EQ(study.participant(take.participant_b).code, "NTU-three_bodies_2_frame-partner");
+}
+
 void expect_same_takes(const Study& from, const Study& to) {
   const auto takes = from.takes();
   ASSERT_EQ(to.takes().size(), takes.size());
