@@ -8,7 +8,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 STUDY ?= demo.pairlab
 
-.PHONY: deps build demo test test-asan test-tsan bench format clean
+.PHONY: deps build demo test test-asan test-tsan fuzz fuzz-ci bench format clean
 
 deps:
 	./scripts/install-deps.sh
@@ -36,6 +36,13 @@ test-tsan: deps
 	cmake --build $(TSAN_BUILD) -j $(JOBS) --target dataset_test capture_test pairlab
 	cd $(TSAN_BUILD) && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -j $(JOBS) \
 	  --timeout 900 -L '^(dataset_test|capture_test)$$'
+
+# libFuzzer targets (clang, ASan+UBSan, build-fuzz/): every importer, 60 s each; fuzz-ci 30 s.
+fuzz: deps
+	./scripts/fuzz.sh --seconds 60
+
+fuzz-ci: deps
+	./scripts/fuzz.sh --seconds 30
 
 bench: build
 	./scripts/bench.sh $(BUILD)
