@@ -305,5 +305,33 @@ with h5py.File(sys.argv[1], "r") as f:
   EXPECT_NE(output.find("train ['T1']\ntest ['T2']\n"), std::string::npos) << output;
 }
 
+// docs/formats.md's snippet as written there, on this export.
+TEST(Hdf5Export, TheSnippetInTheDocsRunsAsWritten) {
+  int status = 0;
+  run(std::string(kPython) + " -c 'import h5py, numpy' 2>/dev/null", status);
+  if (status != 0) {
+    GTEST_SKIP() << kPython
+                 << " cannot import h5py (install python3-h5py: scripts/install-deps.sh)";
+  }
+  const std::string docs = pairlab::testing::file_bytes(
+      std::filesystem::path(PAIRLAB_TEST_SOURCE_DIR) / "docs" / "formats.md");
+  const auto section = docs.find("## HDF5");
+  ASSERT_NE(section, std::string::npos);
+  const auto start = docs.find("```python\n", section);
+  ASSERT_NE(start, std::string::npos);
+  const auto end = docs.find("```", start + 10);
+  std::string snippet = docs.substr(start + 10, end - start - 10);
+  Fixture fx;
+  export_hdf5(fx.study, fx.dir / "out-h5");
+  std::ofstream(fx.dir / "snippet.py") << snippet;
+  const std::string output =
+      run("cd " + fx.dir.path().string() + " && " + kPython + " snippet.py 2>&1", status);
+  ASSERT_EQ(status, 0) << output;
+  // The train part of split "paper" is T1 and T3; T1's adjudicated contact frame is 9.
+  EXPECT_EQ(output.rfind("T1 P01 (20, 25, 3) [", 0), 0u) << output;
+  EXPECT_NE(output.find("] 9\nT3 P01 (5, 25, 3) ["), std::string::npos) << output;
+  EXPECT_NE(output.find("] None\n"), std::string::npos) << output;
+}
+
 }  // namespace
 }  // namespace pairlab::formats
