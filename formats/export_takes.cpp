@@ -22,12 +22,16 @@ std::map<Id, std::string> participant_codes(const Study& study) {
 }
 
 std::string file_stem(const Take& take) {
-  std::string stem = take.key;
+  return safe_name(take.key);
+}
+
+std::string safe_name(const std::string& name) {
+  std::string stem = name;
   for (char& c : stem) {
     const auto u = static_cast<unsigned char>(c);
     if (!std::isalnum(u) && c != '-' && c != '_' && c != '.') c = '_';
   }
-  if (stem.empty() || stem[0] == '.') stem = "take" + stem;
+  if (stem.empty() || stem[0] == '.') stem = "take" + stem;  // never hidden, "." or ".."
   return stem;
 }
 

@@ -16,5 +16,7 @@ std::map<Id, std::string> participant_codes(const Study& study);
 // A file name for the take: its key with anything but letters, digits, '-', '_' and '.'
 // replaced by '_'.
 std::string file_stem(const Take& take);
+// The same rule for any name (a split's): usable as a file or HDF5 group name.
+std::string safe_name(const std::string& name);
 
 }  // namespace pairlab::formats

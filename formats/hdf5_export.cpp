@@ -184,8 +184,15 @@ void write_take(hid_t takes_group, const std::string& name, const Study& study, 
 void write_splits(hid_t file, const Study& study, const std::map<Id, std::string>& group_of,
                   Hdf5ExportReport& report) {
   Handle splits = group(file, "splits");
+  std::set<std::string> names;
   for (const Split& s : study.splits()) {
-    Handle g = group(splits, s.name);
+    std::string name = safe_name(s.name);
+    if (!names.insert(name).second) {
+      name += "-" + std::to_string(s.id);
+      names.insert(name);
+    }
+    Handle g = group(splits, name);
+    attribute(g, "name", s.name);
     attribute(g, "kind", split_kind_code(s.kind));
     int_attribute(g, "seed", s.seed);
     double_attribute(g, "test_fraction", s.test_fraction);

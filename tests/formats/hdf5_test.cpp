@@ -212,6 +212,20 @@ TEST(Hdf5Export, ReadBackGivesBothPersonsInMetresWithStatesTimesAnnotationAndSpl
   EXPECT_EQ(bytes.find("lives next to the lab"), std::string::npos);
 }
 
+TEST(Hdf5Export, ASplitNameThatIsNoGroupNameIsMadeOneAndKeptAsAnAttribute) {
+  Fixture fx;
+  Split split;
+  split.name = "by/participant 2";
+  split.train = {fx.t2};
+  split.test = {fx.t1, fx.t3};
+  fx.study.add_split(split);
+  export_hdf5(fx.study, fx.dir / "h5");
+  H5 file(H5Fopen((fx.dir / "h5" / kHdf5File).c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  H5 group(H5Gopen2(file, "splits/by_participant_2", H5P_DEFAULT));
+  EXPECT_EQ(string_attribute(group, "name"), "by/participant 2");
+  EXPECT_EQ(string_dataset(group, "test"), (std::vector<std::string>{"T1", "T3"}));
+}
+
 TEST(Hdf5Export, ACancelledExportLeavesNothingAtTheDestination) {
   Fixture fx;
   int calls = 0;
