@@ -227,7 +227,11 @@ Hdf5ExportReport export_hdf5(const Study& study, const std::filesystem::path& fo
     } restore{old_handler, old_data};
 
     const std::string path = (out / kHdf5File).string();
-    Handle file(H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+    // No file locks: the file is in a work folder only this export knows, and locks fail on
+    // file systems without them (some network mounts).
+    Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "make file access properties");
+    check(H5Pset_file_locking(access, false, true), "turn off file locking");
+    Handle file(H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, access), H5Fclose,
                 "create " + path);
     attribute(file, "format", "pairlab-hdf5");
     int_attribute(file, "format_version", kHdf5LayoutVersion);

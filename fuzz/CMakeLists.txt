@@ -6,3 +6,9 @@ add_executable(pairlab_fuzz fuzz_main.cpp model_file_target.cpp frame_blob_targe
 target_link_libraries(pairlab_fuzz PRIVATE pairlab::trainer pairlab::formats pairlab::dataset)
 target_link_options(pairlab_fuzz PRIVATE -fsanitize=fuzzer)
 pairlab_warnings(pairlab_fuzz)
+# formats/ (NTU pair assignment) brings capture/ and with it the virtual Kinect driver, a shared
+# module linked with -z defs. Clang leaves the sanitizer runtimes out of shared objects (the
+# fuzzing program provides them), so in this build the module may have undefined symbols.
+if(TARGET pairlab_virtual_kinect)
+  target_link_options(pairlab_virtual_kinect PRIVATE "LINKER:-z,undefs")
+endif()
