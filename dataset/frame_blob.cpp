@@ -112,6 +112,12 @@ void decode_frame_blob(const void* data, std::size_t size, int joint_count, cons
                                 " is not known (expected " + std::to_string(kFrameBlobVersion) +
                                 ")");
   }
+  // What encode refuses, decode refuses too (found by fuzz/, frame-blob target: a blob of 0
+  // joints decoded, then could not be stored again).
+  if (joint_count <= 0 || joint_count > 255) {
+    throw std::invalid_argument(what + ": joint count " + std::to_string(joint_count) +
+                                " does not fit a frame blob");
+  }
   if (bytes[1] != joint_count) {
     throw std::invalid_argument(what + ": frame blob has " + std::to_string(bytes[1]) +
                                 " joints, the take's layout has " + std::to_string(joint_count));

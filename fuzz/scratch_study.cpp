@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <string>
@@ -11,11 +12,24 @@ namespace {
 
 struct RollBack {};
 
+using Folders = std::map<std::string, std::filesystem::path>;
+
+// Kept alive past exit like the studies; the folders go when the fuzzer exits normally.
+Folders& folders() {
+  static Folders* map = [] {
+    std::atexit([] {
+      std::error_code ec;
+      for (const auto& [name, folder] : folders()) std::filesystem::remove_all(folder, ec);
+    });
+    return new Folders();
+  }();
+  return *map;
+}
+
 }  // namespace
 
 const std::filesystem::path& scratch_folder(const char* target) {
-  static std::map<std::string, std::filesystem::path> folders;
-  auto [it, fresh] = folders.try_emplace(target);
+  auto [it, fresh] = folders().try_emplace(target);
   if (fresh) {
     it->second = std::filesystem::temp_directory_path() /
                  ("pairlab-fuzz-" + std::string(target) + "-" + std::to_string(::getpid()));
@@ -26,8 +40,10 @@ const std::filesystem::path& scratch_folder(const char* target) {
 }
 
 Study& scratch_study(const char* target) {
-  static std::map<std::string, std::unique_ptr<Study>> studies;
-  auto& study = studies[target];
+  // Never destroyed: closing a Study at exit would run after dataset/'s own statics are gone
+  // (found by the first run: a use after free in release_connection_token at exit).
+  static auto* studies = new std::map<std::string, std::unique_ptr<Study>>();
+  auto& study = (*studies)[target];
   if (study) return *study;
   study = std::make_unique<Study>(
       Study::create(scratch_folder(target) / "scratch.pairlab", StudyInfo{}));

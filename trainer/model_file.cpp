@@ -88,6 +88,15 @@ std::vector<unsigned char> serialize_model(const Model& model) {
 
 namespace {
 
+// A whole number from the description; nlohmann's get<int>() of 2.6e62 is undefined (found by
+// fuzz/, model target), so anything but an integer is refused first.
+std::int64_t whole_number(const nlohmann::json& j, const char* key,
+                          const std::function<ModelFileError(std::string)>& fail) {
+  const auto& v = j.at(key);
+  if (!v.is_number_integer()) throw fail(std::string(key) + " is not a whole number");
+  return v.get<std::int64_t>();
+}
+
 // A [rows, cols] pair from the description, each within what the file can hold.
 std::pair<Eigen::Index, Eigen::Index> shape_of(
     const nlohmann::json& j, const char* key, std::uint64_t float_count,
@@ -148,8 +157,11 @@ Model deserialize_model(const std::vector<unsigned char>& in, const std::string&
     m.method = method_from_code(j.at("method").get<std::string>());
     m.layout = j.at("layout").get<std::string>();
     const Layout& layout = layout_by_name(m.layout);
-    const int J = j.at("joints").get<int>();
-    if (J != layout.joint_count()) throw fail("joint count does not match layout " + m.layout);
+    const std::int64_t joints = whole_number(j, "joints", fail);
+    if (joints != layout.joint_count()) {
+      throw fail("joint count does not match layout " + m.layout);
+    }
+    const int J = layout.joint_count();
     m.hyper = HyperParameters::from_json(j.at("hyperparameters").dump());
     check_hyperparameters(m.hyper);
     m.code_version = j.at("code_version").get<std::string>();
@@ -167,7 +179,7 @@ Model deserialize_model(const std::vector<unsigned char>& in, const std::string&
     if (m.norm.excluded.size() != static_cast<std::size_t>(J)) {
       throw fail("excluded joints do not match layout " + m.layout);
     }
-    const auto P = j.at("parameters").get<std::int64_t>();
+    const auto P = whole_number(j, "parameters", fail);
     if (P < 0 || static_cast<std::uint64_t>(P) > float_count) {
       throw fail("parameter count " + std::to_string(P) + " does not fit the file");
     }

@@ -63,6 +63,21 @@ TEST(FrameBlob, WrongJointCountOrSizeNamesTheFrame) {
   EXPECT_THROW(decode_frame_blob(blob.data(), blob.size(), 25, "f", a, b), std::invalid_argument);
 }
 
+// Found by fuzz/ (frame-blob target): a 4-byte blob claiming 0 joints decoded, and encoding
+// what it gave back threw; a blob is for 1..255 joints both ways.
+TEST(FrameBlob, ABlobOfNoJointsIsRefusedAsEncodeRefusesIt) {
+  const std::uint8_t blob[] = {1, 0, 0, 9};
+  Pose a;
+  Pose b;
+  try {
+    decode_frame_blob(blob, sizeof blob, 0, "frame 2 of take 7", a, b);
+    FAIL() << "a blob of 0 joints was decoded";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "frame 2 of take 7: joint count 0 does not fit a frame blob");
+  }
+  EXPECT_THROW(encode_frame_blob(Pose(), Pose(), 0), std::invalid_argument);
+}
+
 TEST(FrameBlob, RefusesNonFiniteCoordinatesOfKnownJoints) {
   auto frames = testing::sample_frames(1);
   frames[0].a.position(1, 3) = std::numeric_limits<float>::quiet_NaN();

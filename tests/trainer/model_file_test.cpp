@@ -153,6 +153,17 @@ TEST(ModelFile, NonFiniteNumbersAndZeroScalesAreRefused) {
                  "sizes do not add up");
 }
 
+// Found by fuzz/ (model target): a joint count of 2.6e62 was converted to int (undefined).
+TEST(ModelFile, CountsThatAreNotWholeNumbersAreRefused) {
+  const auto& proposed = trained(Method::Proposed);
+  expect_refused(edit_model(proposed, [](ModelParts& p) { p.description["joints"] = 2.6e62; }),
+                 "joints is not a whole number");
+  expect_refused(edit_model(proposed, [](ModelParts& p) { p.description["joints"] = 25.5; }),
+                 "joints is not a whole number");
+  expect_refused(edit_model(proposed, [](ModelParts& p) { p.description["parameters"] = 1e300; }),
+                 "parameters is not a whole number");
+}
+
 // Found by fuzz/ (model target): no numbers at all reached an undefined memcpy.
 TEST(ModelFile, DescriptionWithoutAnyNumbersIsRefused) {
   expect_refused(edit_model(trained(Method::Proposed), [](ModelParts& p) { p.numbers.clear(); }),
