@@ -1,27 +1,18 @@
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "dataset/csv.h"
+#include "fuzz/scratch_study.h"
 #include "fuzz/targets.h"
 
 namespace pairlab::fuzz {
-namespace {
-
-const std::filesystem::path& scratch() {
-  static const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("pairlab-fuzz-csv-" + std::to_string(::getpid()));
-  return dir;
-}
-
-}  // namespace
 
 void csv_import(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  const std::filesystem::path folder = scratch() / "csv";
-  std::filesystem::remove_all(scratch());
+  const std::filesystem::path scratch = scratch_folder("csv") / "input";
+  const std::filesystem::path folder = scratch / "csv";
+  std::filesystem::remove_all(scratch);
   std::filesystem::create_directories(folder);
   // Only the format's file names: a section cannot write elsewhere.
   std::size_t at = text.rfind("### ", 0) == 0 ? 0 : text.find("\n### ");
@@ -38,7 +29,7 @@ void csv_import(const std::uint8_t* data, std::size_t size) {
     }
     at = next;
   }
-  Study study = Study::create(scratch() / "s.pairlab", StudyInfo{});
+  Study study = Study::create(scratch / "s.pairlab", StudyInfo{});
   try {
     (void)import_csv(study, folder);
   } catch (const StudyError&) {  // CsvError is one
