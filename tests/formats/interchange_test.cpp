@@ -1,0 +1,93 @@
+// The one interface the command line and the studio's File menu use for every format: progress
+// is reported, and a cancel changes nothing.
+#include "formats/interchange.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/dataset/fixtures.h"
+#include "tests/formats/ntu_generator.h"
+
+namespace pairlab::formats {
+namespace {
+
+using pairlab::testing::TempDir;
+
+struct Interchange : ::testing::Test {
+  TempDir dir;
+  Study study = Study::create(dir / "s.study", StudyInfo{});
+  void SetUp() override {
+    const auto [a, b] = pairlab::testing::add_two_participants(study);
+    study.add_take(pairlab::testing::sample_take("T1", a, b), pairlab::testing::sample_frames(8));
+    study.add_take(pairlab::testing::sample_take("T2", a, b), pairlab::testing::sample_frames(6));
+  }
+  int entries() const {
+    int n = 0;
+    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) ++n;
+    return n;
+  }
+};
+
+TEST_F(Interchange, EveryExportReportsEachTakeAndACancelLeavesNoFolder) {
+  const int before = entries();
+  for (const auto& format : export_formats()) {
+    ExportRequest request;
+    request.format = format;
+    request.folder = dir / ("out-" + format);
+    std::vector<std::pair<int, int>> calls;
+    request.progress = [&](int done, int total) {
+      calls.emplace_back(done, total);
+      return false;
+    };
+    EXPECT_THROW(export_from(study, request), Cancelled) << format;
+    ASSERT_FALSE(calls.empty()) << format;
+    EXPECT_EQ(calls.back().first, 1) << format;
+    EXPECT_FALSE(std::filesystem::exists(request.folder)) << format;
+    EXPECT_EQ(entries(), before) << format << ": a work folder was left behind";
+
+    calls.clear();
+    request.progress = [&](int done, int total) {
+      calls.emplace_back(done, total);
+      return true;
+    };
+    const auto result = export_from(study, request);
+    EXPECT_TRUE(std::filesystem::exists(request.folder)) << format;
+    EXPECT_NE(result.summary.find(" to " + request.folder.string()), std::string::npos)
+        << result.summary;
+    EXPECT_EQ(calls, (std::vector<std::pair<int, int>>{{1, 2}, {2, 2}})) << format;
+    std::filesystem::remove_all(request.folder);
+  }
+}
+
+TEST_F(Interchange, ACancelledNtuImportStoresNothing) {
+  std::filesystem::create_directories(dir / "ntu");
+  pairlab::testing::write_ntu_file(dir / "ntu" / "S001C001P001R001A058.skeleton", {});
+  pairlab::testing::write_ntu_file(dir / "ntu" / "S001C001P002R001A058.skeleton", {});
+  ImportRequest request;
+  request.format = "ntu";
+  request.path = dir / "ntu";
+  request.progress = [](int done, int) { return done < 2; };
+  EXPECT_THROW(import_into(study, request), Cancelled);
+  EXPECT_EQ(study.takes().size(), 2u);  // T1 and T2 only
+  EXPECT_FALSE(study.find_participant("NTU-P001"));
+
+  request.progress = {};
+  const auto result = import_into(study, request);
+  EXPECT_EQ(result.take_ids.size(), 2u);
+  EXPECT_EQ(result.summary,
+            "imported 2 takes, 80 frames from 2 NTU files (4 participants created)");
+}
+
+TEST_F(Interchange, AnUnknownFormatIsRefusedByName) {
+  ExportRequest request;
+  request.format = "fbx";
+  request.folder = dir / "out";
+  try {
+    export_from(study, request);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "no export format 'fbx'");
+  }
+}
+
+}  // namespace
+}  // namespace pairlab::formats
