@@ -8,7 +8,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 STUDY ?= demo.pairlab
 
-.PHONY: deps build demo test test-asan test-tsan fuzz-short bench format format-check clean
+.PHONY: deps build demo test test-asan test-tsan fuzz fuzz-ci bench format format-check clean
 
 deps:
 	./scripts/install-deps.sh
@@ -37,6 +37,13 @@ test-tsan: deps
 	cd $(TSAN_BUILD) && TSAN_OPTIONS="halt_on_error=1 suppressions=$(CURDIR)/tests/tsan.supp" ctest --output-on-failure -j $(JOBS) \
 	  --timeout 900 -L '^(dataset_test|capture_test)$$'
 
+# libFuzzer targets (clang, ASan+UBSan, build-fuzz/): every importer, 60 s each; fuzz-ci 30 s.
+fuzz: deps
+	./scripts/fuzz.sh --seconds 60
+
+fuzz-ci: deps
+	./scripts/fuzz.sh --seconds 30
+
 bench: build
 	./scripts/bench.sh $(BUILD)
 
@@ -50,10 +57,6 @@ format:
 format-check:
 	$(SOURCES) | xargs clang-format --dry-run -Werror
 
-# Every libFuzzer target for FUZZ_SECONDS each, from the checked-in corpora (CI's short run).
-FUZZ_SECONDS ?= 30
-fuzz-short: deps
-	./scripts/fuzz.sh $(FUZZ_SECONDS)
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD)

@@ -36,15 +36,16 @@ void register_csv(CLI::App& root) {
     info.name = std::filesystem::path(args->folder).filename().string();
     // Whole or not at all: a bad folder must not leave an empty study behind.
     CsvImportReport report;
-    Study::build(args->study, info,
-                 [&](Study& study) { report = import_csv(study, args->folder); });
+    Study::build(args->study, info, [&](Study& study) {
+      report = import_csv(study, args->folder, progress_bar("CSV files"));
+    });
     std::cout << "imported " << report.takes << " takes, " << report.frames << " frames, "
               << report.annotations << " annotations (" << report.participants_created
               << " participants created) into " << args->study << "\n";
     return;
   }
   Study study = open_study(args->study);
-  const CsvImportReport report = import_csv(study, args->folder);
+  const CsvImportReport report = import_csv(study, args->folder, progress_bar("CSV files"));
   std::cout << "imported " << report.takes << " takes, " << report.frames << " frames, "
             << report.annotations << " annotations (" << report.participants_created
             << " participants created) into " << args->study << "\n";
@@ -69,6 +70,7 @@ exporter->callback([args, export_format] {
   CsvExportOptions options;
   options.annotations = !args->no_annotations;
   options.notes = args->with_notes;
+  options.progress = progress_bar("takes");
   if (!args->takes.empty()) {
     std::vector<Id> ids;
     for (const auto& key : args->takes) {
