@@ -23,16 +23,13 @@
 #include "formats/bvh.h"
 #include "formats/c3d.h"
 #include "formats/eaf.h"
+#include "formats/interchange.h"
 #include "formats/ntu.h"
 
 namespace pairlab::studio {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Thrown inside a job that notices the cancel in the middle of a transaction: the transaction
-// rolls back, the job returns nothing and the task ends as cancelled.
-struct Stopped {};
 
 QString text(const std::ostringstream& out) {
   return QString::fromStdString(out.str());
@@ -193,53 +190,37 @@ bool StudyActions::importInto(const ImportRequest& request) {
   }
   const auto path = document_->path();
   const fs::path from = request.path.toStdString();
-  const std::string format = request.format.toStdString();
-  formats::NtuImportOptions ntu;
+  formats::ImportRequest job;
+  job.format = request.format.toStdString();
+  job.path = from;
+  job.skip_damaged = request.skip_damaged;
   for (const QString& code : request.ntu_actions) {
     const auto action = formats::parse_ntu_action(code.trimmed().toStdString());
     if (!action) {
       showError(dialogs_, tr("Import"), tr("'%1' is not an NTU action (e.g. A058).").arg(code));
       return false;
     }
-    ntu.actions.push_back(*action);
+    job.ntu_actions.push_back(*action);
   }
-  ntu.skip_damaged = request.skip_damaged;
   return task_->run<std::optional<QString>>(
-      [path, from, format, ntu](TaskContext& ctx) mutable -> std::optional<QString> {
+      [path, job](TaskContext& ctx) mutable -> std::optional<QString> {
         Study study = Study::open(path);
-        std::ostringstream out;
-        ctx.report(-1, "Importing " + from.filename().string() + " (" + format + ")…");
+        ctx.report(-1, "Importing " + job.path.filename().string() + " (" + job.format + ")…");
+        job.progress = [&ctx](int done, int total) {
+          if (total > 0)
+            ctx.report(static_cast<double>(done) / total,
+                       "files " + std::to_string(done) + "/" + std::to_string(total));
+          return !ctx.cancelled();
+        };
         try {
-          // One transaction: a cancel (or a refusal) leaves the study as it was.
-          study.transaction([&] {
-            if (format == "csv") {
-              if (!fs::is_directory(from))
-                throw StudyError("a PairLab CSV import needs a folder: " + from.string());
-              const auto r = import_csv(study, from);
-              out << "imported " << r.takes << " takes, " << r.frames << " frames, "
-                  << r.annotations << " annotations (" << r.participants_created
-                  << " participants created)";
-            } else if (format == "eaf") {
-              const auto r = formats::import_eaf(study, from);
-              out << "imported " << r.annotations << " annotations from " << r.files
-                  << " ELAN files";
-            } else {
-              ntu.progress = [&ctx](int done, int total) {
-                if (ctx.cancelled()) throw Stopped{};
-                ctx.report(static_cast<double>(done) / total,
-                           "NTU files " + std::to_string(done) + "/" + std::to_string(total));
-              };
-              const auto r = formats::import_ntu(study, from, ntu);
-              out << "imported " << r.takes << " takes, " << r.frames << " frames from " << r.files
-                  << " NTU files (" << r.participants_created << " participants created)";
-              if (r.files_damaged) out << "; " << r.files_damaged << " damaged files skipped";
-            }
-            if (ctx.cancelled()) throw Stopped{};
-          });
-        } catch (const Stopped&) {
+          // The same call as `pairlab import`: one transaction, so a cancel (or a refusal)
+          // leaves the study as it was.
+          const auto result = formats::import_into(study, job);
+          return QString::fromStdString(result.summary + result.details) +
+                 QStringLiteral(" from ") + QString::fromStdString(job.path.string());
+        } catch (const Cancelled&) {
           return std::nullopt;
         }
-        return text(out) + QStringLiteral(" from ") + QString::fromStdString(from.string());
       },
       [this](std::optional<QString> summary) {
         if (summary) emit done(*summary);
@@ -260,40 +241,28 @@ bool StudyActions::exportTo(const ExportRequest& request) {
     return false;
   }
   const auto path = document_->path();
-  const std::string format = request.format.toStdString();
-  const bool notes = request.with_notes;
+  formats::ExportRequest job;
+  job.format = request.format.toStdString();
+  job.folder = folder;
+  job.csv_notes = request.with_notes;
   return task_->run<std::optional<QString>>(
-      [path, folder, format, notes](TaskContext& ctx) -> std::optional<QString> {
+      [path, job](TaskContext& ctx) mutable -> std::optional<QString> {
         const Study study = Study::open(path, StudyAccess::ReadOnly);
-        ctx.report(-1, "Exporting as " + format + " to " + folder.string() + "…");
-        std::ostringstream out;
-        if (format == "csv") {
-          CsvExportOptions options;
-          options.notes = notes;
-          const auto r = export_csv(study, folder, options);
-          out << "exported " << r.takes << " takes, " << r.frames << " frames, " << r.annotations
-              << " annotations";
-        } else if (format == "eaf") {
-          const auto r = formats::export_eaf(study, folder);
-          out << "exported " << r.annotations << " annotations of " << r.takes
-              << " takes as ELAN files";
-        } else if (format == "c3d") {
-          const auto r = formats::export_c3d(study, folder);
-          out << "exported " << r.takes << " takes as C3D files";
-        } else if (format == "bvh") {
-          const auto r = formats::export_bvh(study, folder);
-          out << "exported " << r.files << " BVH files of " << r.takes << " takes";
-        } else {
-          const auto r = formats::export_ntu(study, folder);
-          out << "exported " << r.takes << " takes as NTU RGB+D files";
-        }
-        // The folder is new (checked above): a cancelled export leaves nothing behind.
-        if (ctx.cancelled()) {
-          std::error_code ignored;
-          fs::remove_all(folder, ignored);
+        ctx.report(-1, "Exporting as " + job.format + " to " + job.folder.string() + "…");
+        job.progress = [&ctx](int done, int total) {
+          if (total > 0)
+            ctx.report(static_cast<double>(done) / total,
+                       "takes " + std::to_string(done) + "/" + std::to_string(total));
+          return !ctx.cancelled();
+        };
+        try {
+          // The same call as `pairlab export`: written into a new folder renamed into place,
+          // so a cancel leaves nothing behind.
+          const auto result = formats::export_from(study, job);
+          return QString::fromStdString(result.summary);
+        } catch (const Cancelled&) {
           return std::nullopt;
         }
-        return text(out) + QStringLiteral(" to ") + QString::fromStdString(folder.string());
       },
       [this](std::optional<QString> summary) {
         if (summary) emit done(*summary);
