@@ -2,8 +2,10 @@
 // is allocated in the constructor; step() allocates nothing.
 #pragma once
 
+#include <memory>
 #include <vector>
 
+#include "trainer/method_type.h"
 #include "trainer/model.h"
 
 namespace pairlab::trainer {
@@ -20,23 +22,11 @@ class Generator {
   const Layout& layout() const { return *layout_; }
 
  private:
-  void lstm_step();
-  void vogt_step();
   const Model& model_;
   const Layout* layout_;
-  int dims_ = 0;
   bool first_ = true;
-  bool odd_step_ = false;  // alternates the GEMVs' row order (trainer/kernels.h)
-  Eigen::VectorXf held_, prev_, out_;
-  std::vector<Eigen::VectorXf> xh_, gates_, c_, tc_;
-  std::vector<LstmParams<float>> layers_;
-  // The LSTM and head weights as the step's GEMVs read them (pack_for_gemv, trainer/kernels.h).
-  std::vector<std::vector<float>> packed_layers_;
-  std::vector<float> packed_head_;
-  Eigen::Map<const Eigen::VectorXf> head_b_{nullptr, 0};
-  // Vogt: the last `window` input frames, oldest first after rotation by `ring_`.
-  Eigen::VectorXf window_, centred_, coeff_, hidden_, vogt_out_;
-  int ring_ = 0;
+  Eigen::VectorXf held_, prev_;
+  std::unique_ptr<GeneratorStep> step_;  // the method's own (method_type.h)
   Pose pose_;
 };
 

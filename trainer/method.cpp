@@ -1,5 +1,7 @@
 #include "trainer/method.h"
 
+#include "trainer/method_type.h"
+
 #include <cmath>
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -9,48 +11,45 @@
 namespace pairlab::trainer {
 
 std::string method_code(Method method) {
-  switch (method) {
-    case Method::Proposed:
-      return "proposed";
-    case Method::LstmAbsolute:
-      return "lstm-abs";
-    case Method::LstmRelative:
-      return "lstm-rel";
-    case Method::NoResidual:
-      return "no-residual";
-    case Method::Vogt:
-      return "vogt";
-  }
-  return "?";
+  return method_type(method).code();
 }
 
 std::vector<Method> all_methods() {
-  return {Method::Vogt, Method::LstmAbsolute, Method::LstmRelative, Method::Proposed,
-          Method::NoResidual};
+  std::vector<Method> out;
+  for (const MethodType* type : method_table()) out.push_back(type->id());
+  return out;
 }
 
 Method method_from_code(const std::string& code) {
-  for (Method m : all_methods()) {
-    if (method_code(m) == code) return m;
+  std::string codes;
+  const auto& table = method_table();
+  for (std::size_t k = 0; k < table.size(); ++k) {
+    if (table[k]->code() == code) return table[k]->id();
+    codes += (k == 0 ? "" : k + 1 == table.size() ? " or " : ", ") + table[k]->code();
   }
-  throw std::invalid_argument("unknown method '" + code +
-                              "' (use proposed, lstm-abs, lstm-rel, no-residual or vogt)");
+  throw std::invalid_argument("unknown method '" + code + "' (use " + codes + ")");
 }
 
 std::string method_title(Method method) {
-  switch (method) {
-    case Method::Proposed:
-      return "proposed (residual LSTM + both losses)";
-    case Method::LstmAbsolute:
-      return "LSTM + absolute representation";
-    case Method::LstmRelative:
-      return "LSTM + relative representation";
-    case Method::NoResidual:
-      return "proposed loss, no residual path";
-    case Method::Vogt:
-      return "conventional (Vogt et al.)";
+  return method_type(method).title();
+}
+
+const std::vector<const MethodType*>& method_table() {
+  // Table 1's order: the conventional method first, the proposed one's ablations after it.
+  static const std::vector<const MethodType*> table = [] {
+    std::vector<const MethodType*> t{vogt_method_type()};
+    for (const MethodType* m : lstm_method_types()) t.push_back(m);
+    return t;
+  }();
+  return table;
+}
+
+const MethodType& method_type(Method method) {
+  for (const MethodType* type : method_table()) {
+    if (type->id() == method) return *type;
   }
-  return "?";
+  throw std::invalid_argument("method " + std::to_string(static_cast<int>(method)) +
+                              " is not registered");
 }
 
 std::string start_pose_code(StartPose start) {

@@ -1,10 +1,12 @@
 #include "trainer/model.h"
 
+#include "trainer/method_type.h"
+
 namespace pairlab::trainer {
 
 NetShape Model::net_shape() const {
   const int d = 3 * joints();
-  return NetShape{d, d, hyper.hidden, hyper.layers, method != Method::NoResidual};
+  return NetShape{d, d, hyper.hidden, hyper.layers, method_type(method).residual_path()};
 }
 
 std::string trainer_code_version() {
@@ -12,16 +14,11 @@ std::string trainer_code_version() {
 }
 
 Representation representation_of(Method method) {
-  return method == Method::LstmAbsolute || method == Method::Vogt ? Representation::Absolute
-                                                                  : Representation::Relative;
+  return method_type(method).representation();
 }
 
 LossSpec loss_spec(Method method, const HyperParameters& hyper) {
-  LossSpec spec;
-  spec.representation = representation_of(method);
-  spec.w_rep = hyper.w_rel;
-  spec.w_abs = (method == Method::Proposed || method == Method::NoResidual) ? hyper.w_abs : 0.0;
-  return spec;
+  return method_type(method).loss(hyper);
 }
 
 }  // namespace pairlab::trainer

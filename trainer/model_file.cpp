@@ -13,7 +13,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
-#include "trainer/mlp.h"
+#include "trainer/method_type.h"
 
 namespace pairlab::trainer {
 namespace {
@@ -174,30 +174,8 @@ Model deserialize_model(const std::vector<unsigned char>& in, const std::string&
     const auto [in_rows, in_cols] = shape_of(j, "vogt_input_basis", float_count, fail);
     const auto [out_rows, out_cols] = shape_of(j, "vogt_output_basis", float_count, fail);
     const auto D = static_cast<Eigen::Index>(3 * J);
-    std::ptrdiff_t expected_parameters = 0;
-    if (m.method == Method::Vogt) {
-      const Eigen::Index window_rows = Eigen::Index{m.hyper.vogt_window} * D;
-      if (in_rows != window_rows || in_cols < 1 ||
-          in_cols > std::min<Eigen::Index>(m.hyper.vogt_pca_input, window_rows)) {
-        throw fail("vogt_input_basis [" + std::to_string(in_rows) + ", " + std::to_string(in_cols) +
-                   "] does not match vogt_window " + std::to_string(m.hyper.vogt_window) +
-                   " and vogt_pca_input " + std::to_string(m.hyper.vogt_pca_input));
-      }
-      if (out_rows != D || out_cols < 1 ||
-          out_cols > std::min<Eigen::Index>(m.hyper.vogt_pca_output, D)) {
-        throw fail("vogt_output_basis [" + std::to_string(out_rows) + ", " +
-                   std::to_string(out_cols) + "] does not match layout " + m.layout +
-                   " and vogt_pca_output " + std::to_string(m.hyper.vogt_pca_output));
-      }
-      expected_parameters =
-          Mlp<float>{static_cast<int>(in_cols), m.hyper.vogt_hidden, static_cast<int>(out_cols)}
-              .parameter_count();
-    } else {
-      if (in_rows != 0 || in_cols != 0 || out_rows != 0 || out_cols != 0) {
-        throw fail("a " + method_code(m.method) + " model has no PCA bases");
-      }
-      expected_parameters = SequenceNet<float>(m.net_shape()).parameter_count();
-    }
+    const std::ptrdiff_t expected_parameters = method_type(m.method).check_model_section(
+        m, SectionShape{in_rows, in_cols}, SectionShape{out_rows, out_cols});
     if (P != expected_parameters) {
       throw fail("parameter count " + std::to_string(P) +
                  " does not match the network described (" + std::to_string(expected_parameters) +

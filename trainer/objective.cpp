@@ -1,5 +1,7 @@
 #include "trainer/objective.h"
 
+#include "trainer/method_type.h"
+
 namespace pairlab::trainer {
 namespace {
 
@@ -110,56 +112,6 @@ class LstmObjective : public Objective {
   std::vector<double> rep_count_, abs_count_;
 };
 
-class VogtObjective : public Objective {
- public:
-  VogtObjective(const Model& model, const std::vector<EncodedClip>& clips)
-      : model_(model),
-        mlp_{static_cast<int>(model.vogt.input_basis.cols()), model.hyper.vogt_hidden,
-             static_cast<int>(model.vogt.output_basis.cols())} {
-    for (const EncodedClip& c : clips) {
-      coefficients_.push_back(
-          model.vogt.input_basis.transpose() *
-          (vogt_windows(c, model.hyper.vogt_window).colwise() - model.vogt.input_centre));
-      target_.push_back(c.output);
-      mask_.push_back(c.output_mask);
-    }
-  }
-
-  double evaluate(const Eigen::VectorXf& params, const std::vector<int>& which,
-                  Eigen::VectorXf* grad) override {
-    int n = 0;
-    for (int c : which) n += static_cast<int>(coefficients_[c].cols());
-    Eigen::MatrixXf p(mlp_.input, n), y(target_[0].rows(), n), m(y.rows(), n);
-    int at = 0;
-    for (int c : which) {
-      const int F = static_cast<int>(coefficients_[c].cols());
-      p.middleCols(at, F) = coefficients_[c];
-      y.middleCols(at, F) = target_[c];
-      m.middleCols(at, F) = mask_[c];
-      at += F;
-    }
-    Eigen::MatrixXf z, o;
-    mlp_.forward(params.data(), p, z, o);
-    Eigen::MatrixXf pose = model_.vogt.output_basis * o;
-    pose.colwise() += model_.vogt.output_centre;
-    const Eigen::MatrixXf diff = (pose - y).cwiseProduct(m);
-    const double count = std::max(1.0, static_cast<double>(m.sum()));
-    const double loss = model_.hyper.w_rel * diff.squaredNorm() / count;
-    if (grad) {
-      grad->setZero(params.size());
-      const Eigen::MatrixXf d_o = model_.vogt.output_basis.transpose() * diff *
-                                  static_cast<float>(2.0 * model_.hyper.w_rel / count);
-      mlp_.backward(params.data(), p, z, d_o, grad->data());
-    }
-    return loss;
-  }
-
- private:
-  const Model& model_;
-  Mlp<float> mlp_;
-  std::vector<Eigen::MatrixXf> coefficients_, target_, mask_;
-};
-
 }  // namespace
 
 Eigen::MatrixXf vogt_windows(const EncodedClip& clip, int window) {
@@ -174,10 +126,15 @@ Eigen::MatrixXf vogt_windows(const EncodedClip& clip, int window) {
   return w;
 }
 
+std::unique_ptr<Objective> make_lstm_objective(const Model& model,
+                                               const std::vector<EncodedClip>& clips,
+                                               ThreadPool& pool) {
+  return std::make_unique<LstmObjective>(model, clips, pool);
+}
+
 std::unique_ptr<Objective> make_objective(const Model& model, const std::vector<EncodedClip>& clips,
                                           ThreadPool& pool) {
-  if (model.method == Method::Vogt) return std::make_unique<VogtObjective>(model, clips);
-  return std::make_unique<LstmObjective>(model, clips, pool);
+  return method_type(model.method).objective(model, clips, pool);
 }
 
 }  // namespace pairlab::trainer

@@ -24,6 +24,11 @@ class Objective {
 std::unique_ptr<Objective> make_objective(const Model& model, const std::vector<EncodedClip>& clips,
                                           ThreadPool& pool);
 
+// The recurrent network's objective, shared by the four LSTM methods (method_lstm.cpp).
+std::unique_ptr<Objective> make_lstm_objective(const Model& model,
+                                               const std::vector<EncodedClip>& clips,
+                                               ThreadPool& pool);
+
 // Window features of the conventional method for every frame of a clip: [window·3J x F],
 // column f holds frames f-window+1 .. f (clamped at the first frame), oldest first.
 Eigen::MatrixXf vogt_windows(const EncodedClip& clip, int window);

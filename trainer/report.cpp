@@ -4,6 +4,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "trainer/method_type.h"
 #include "trainer/run_configuration.h"
 
 namespace pairlab::trainer {
@@ -33,19 +34,7 @@ std::string labels_of(const TrainingRun& run) {
 }  // namespace
 
 std::optional<PaperRow> paper_row(Method method) {
-  switch (method) {
-    case Method::Vogt:
-      return PaperRow{8.18, 4.91, 12.74, 54.4};
-    case Method::LstmAbsolute:
-      return PaperRow{3.96, 3.58, 4.45, 17.6};
-    case Method::LstmRelative:
-      return PaperRow{3.92, 3.32, 4.39, 16.3};
-    case Method::Proposed:
-      return PaperRow{3.64, 3.10, 3.69, 13.4};
-    case Method::NoResidual:
-      return std::nullopt;
-  }
-  return std::nullopt;
+  return method_type(method).paper_row();
 }
 
 std::vector<ReportRow> report_table(const Study& study, std::optional<Id> split, StartPose start) {

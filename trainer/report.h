@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "dataset/study.h"
-#include "trainer/method.h"
+#include "trainer/method_type.h"
 
 namespace pairlab::trainer {
 
@@ -17,9 +17,6 @@ struct Stat {
   int n = 0;
 };
 
-struct PaperRow {
-  double rmse_cm, bone_std_cm, contact_frame_error, hand_error_cm;
-};
 
 struct ReportRow {
   Method method = Method::Proposed;

@@ -1,6 +1,5 @@
 #include "trainer/train.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -8,74 +7,12 @@
 #include <random>
 #include <stdexcept>
 
+#include "trainer/method_type.h"
 #include "trainer/objective.h"
 #include "trainer/optimizer.h"
 
 namespace pairlab::trainer {
 namespace {
-
-// Principal directions of the columns of `data` (top k, as columns) and their centre.
-void pca(const Eigen::MatrixXf& data, int k, Eigen::MatrixXf& basis, Eigen::VectorXf& centre) {
-  centre = data.rowwise().mean();
-  const Eigen::MatrixXf centred = data.colwise() - centre;
-  const Eigen::MatrixXd cov =
-      (centred * centred.transpose()).cast<double>() / std::max<double>(1.0, data.cols() - 1.0);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(cov);
-  k = std::min<int>(k, static_cast<int>(data.rows()));
-  // Eigenvalues come in increasing order: the last k columns, largest first.
-  basis = solver.eigenvectors().rightCols(k).rowwise().reverse().cast<float>();
-}
-
-void initialise(Model& model, std::mt19937& rng) {
-  if (model.method == Method::Vogt) {
-    Mlp<float> mlp{static_cast<int>(model.vogt.input_basis.cols()), model.hyper.vogt_hidden,
-                   static_cast<int>(model.vogt.output_basis.cols())};
-    model.parameters.resize(mlp.parameter_count());
-    std::uniform_real_distribution<float> u1(-1.0f, 1.0f);
-    const float a1 = 1.0f / std::sqrt(static_cast<float>(mlp.input));
-    const float a2 = 1.0f / std::sqrt(static_cast<float>(mlp.hidden));
-    const std::ptrdiff_t first = std::ptrdiff_t{mlp.hidden} * mlp.input + mlp.hidden;
-    for (Eigen::Index k = 0; k < model.parameters.size(); ++k) {
-      model.parameters[k] = u1(rng) * (k < first ? a1 : a2);
-    }
-    return;
-  }
-  SequenceNet<float> net(model.net_shape());
-  model.parameters.resize(net.parameter_count());
-  auto view = net.view(model.parameters.data());
-  const float a = 1.0f / std::sqrt(static_cast<float>(model.hyper.hidden));
-  std::uniform_real_distribution<float> u(-a, a);
-  for (Eigen::Index k = 0; k < model.parameters.size(); ++k) model.parameters[k] = u(rng);
-  // A forget bias of 1 lets the cell keep its state early in training.
-  for (auto& layer : view.layers) layer.bias.segment(layer.hidden, layer.hidden).array() += 1.0f;
-  // A quiet head: the first residual steps barely move the start pose.
-  view.head_weight *= 0.1f;
-  view.head_bias.setZero();
-}
-
-void prepare_vogt(Model& model, const std::vector<EncodedClip>& train) {
-  Eigen::Index cols = 0;
-  for (const auto& c : train) cols += c.frames();
-  // Every third frame is plenty for the covariance and keeps it cheap.
-  const int stride = 3;
-  std::vector<Eigen::MatrixXf> windows;
-  const int D = static_cast<int>(train[0].input.rows());
-  Eigen::MatrixXf in(static_cast<Eigen::Index>(model.hyper.vogt_window) * D,
-                     (cols + stride - 1) / stride + static_cast<Eigen::Index>(train.size()));
-  Eigen::MatrixXf out(D, in.cols());
-  Eigen::Index at = 0;
-  for (const auto& c : train) {
-    const Eigen::MatrixXf w = vogt_windows(c, model.hyper.vogt_window);
-    for (int f = 0; f < c.frames(); f += stride) {
-      in.col(at) = w.col(f);
-      out.col(at) = c.output.col(f);
-      ++at;
-    }
-  }
-  pca(in.leftCols(at), model.hyper.vogt_pca_input, model.vogt.input_basis, model.vogt.input_centre);
-  pca(out.leftCols(at), model.hyper.vogt_pca_output, model.vogt.output_basis,
-      model.vogt.output_centre);
-}
 
 double mean_loss(Objective& objective, const Eigen::VectorXf& params, int count, int batch) {
   if (count == 0) return 0.0;
@@ -123,8 +60,9 @@ TrainResult train_model(Method method, const std::string& layout_name,
   std::vector<EncodedClip> train_enc, val_enc;
   for (const Clip& c : train_clips) train_enc.push_back(encode_clip(layout, model.norm, c));
   for (const Clip& c : val_clips) val_enc.push_back(encode_clip(layout, model.norm, c));
-  if (method == Method::Vogt) prepare_vogt(model, train_enc);
-  initialise(model, rng);
+  const MethodType& type = method_type(method);
+  type.prepare(model, train_enc);
+  type.initialise(model, rng);
 
   ThreadPool pool(hyper.threads);
   auto train_objective = make_objective(model, train_enc, pool);

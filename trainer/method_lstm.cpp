@@ -1,0 +1,194 @@
+// The four LSTM methods of table 1: one recurrent network (sequence_net.h), differing in the
+// representation it generates, the loss terms and the residual path.
+#include <cmath>
+
+#include "trainer/kernels.h"
+#include "trainer/method_type.h"
+#include "trainer/model.h"
+#include "trainer/objective.h"
+
+namespace pairlab::trainer {
+namespace {
+
+// One step of the recurrent network on the live path: packed weights (pack_for_gemv) so a
+// step is one stream through memory.
+class LstmStep : public GeneratorStep {
+ public:
+  explicit LstmStep(const Model& model) : model_(model), dims_(3 * model.joints()) {
+    const NetShape shape = model.net_shape();
+    SequenceNet<float> net(shape);
+    if (model.parameters.size() != net.parameter_count()) {
+      throw std::invalid_argument("model parameters do not match its shape");
+    }
+    residual_ = shape.residual;
+    auto view = net.view(model.parameters.data());
+    layers_ = view.layers;
+    packed_head_ =
+        pack_for_gemv(shape.output, shape.hidden, view.head_weight.data(), shape.output);
+    head_b_ = Eigen::VectorXf(view.head_bias);
+    out_.setZero(shape.output);
+    for (const auto& layer : layers_) {
+      packed_layers_.push_back(pack_for_gemv(4 * layer.hidden, layer.input + layer.hidden,
+                                             layer.weight.data(), 4 * layer.hidden));
+      xh_.push_back(Eigen::VectorXf::Zero(layer.input + layer.hidden));
+      gates_.push_back(Eigen::VectorXf::Zero(4 * layer.hidden));
+      c_.push_back(Eigen::VectorXf::Zero(layer.hidden));
+      tc_.push_back(Eigen::VectorXf::Zero(layer.hidden));
+    }
+  }
+
+  void reset() override {
+    for (auto& v : xh_) v.setZero();
+    for (auto& v : c_) v.setZero();
+  }
+
+  void step(const Eigen::VectorXf& held, Eigen::VectorXf& prev, bool first) override {
+    if (first) return;  // the first frame's output is the start pose itself
+    const Kernels<float>& k = kernels<float>();
+    const int L = static_cast<int>(layers_.size());
+    for (int l = 0; l < L; ++l) {
+      const auto& p = layers_[l];
+      const int H = p.hidden;
+      auto& xh = xh_[l];
+      if (l == 0) {
+        xh.head(dims_) = held;
+        xh.segment(dims_, dims_) = prev;
+      } else {
+        xh.head(p.input) = xh_[l - 1].tail(layers_[l - 1].hidden);
+      }
+      const int K = p.input + H;
+      k.gemv(4 * H, K, packed_layers_[l].data(), xh.data(), gates_[l].data(), odd_step_);
+      // c is updated in place (c_{t-1} is zero after reset); h_t goes where the next step
+      // reads h_{t-1}.
+      k.lstm_forward(H, 1, gates_[l].data(), 4 * H, p.bias.data(), c_[l].data(), c_[l].data(),
+                     tc_[l].data(), H, xh.data() + p.input, H);
+    }
+    const int H = layers_[L - 1].hidden;
+    k.gemv(static_cast<int>(out_.size()), H, packed_head_.data(),
+           xh_[L - 1].data() + layers_[L - 1].input, out_.data(), odd_step_);
+    odd_step_ = !odd_step_;
+    out_ += head_b_;
+    if (residual_) {
+      prev += out_.cwiseProduct(model_.norm.step_scale);
+    } else {
+      prev = out_;
+    }
+  }
+
+ private:
+  const Model& model_;
+  int dims_ = 0;
+  bool residual_ = true;
+  bool odd_step_ = false;  // alternates the GEMVs' row order (trainer/kernels.h)
+  std::vector<LstmParams<float>> layers_;
+  std::vector<std::vector<float>> packed_layers_;
+  std::vector<float> packed_head_;
+  Eigen::VectorXf head_b_, out_;
+  std::vector<Eigen::VectorXf> xh_, gates_, c_, tc_;
+};
+
+class LstmMethod : public MethodType {
+ public:
+  bool residual_path() const override { return true; }
+  LossSpec loss(const HyperParameters& hyper) const override {
+    LossSpec spec;
+    spec.representation = representation();
+    spec.w_rep = hyper.w_rel;
+    spec.w_abs = both_terms() ? hyper.w_abs : 0.0;
+    return spec;
+  }
+  void prepare(Model&, const std::vector<EncodedClip>&) const override {}
+  void initialise(Model& model, std::mt19937& rng) const override {
+    SequenceNet<float> net(model.net_shape());
+    model.parameters.resize(net.parameter_count());
+    auto view = net.view(model.parameters.data());
+    const float a = 1.0f / std::sqrt(static_cast<float>(model.hyper.hidden));
+    std::uniform_real_distribution<float> u(-a, a);
+    for (Eigen::Index k = 0; k < model.parameters.size(); ++k) model.parameters[k] = u(rng);
+    // A forget bias of 1 lets the cell keep its state early in training.
+    for (auto& layer : view.layers) layer.bias.segment(layer.hidden, layer.hidden).array() += 1.0f;
+    // A quiet head: the first residual steps barely move the start pose.
+    view.head_weight *= 0.1f;
+    view.head_bias.setZero();
+  }
+  std::unique_ptr<Objective> objective(const Model& model, const std::vector<EncodedClip>& clips,
+                                       ThreadPool& pool) const override {
+    return make_lstm_objective(model, clips, pool);
+  }
+  std::unique_ptr<GeneratorStep> generator_step(const Model& model) const override {
+    return std::make_unique<LstmStep>(model);
+  }
+  std::ptrdiff_t check_model_section(const Model& model, SectionShape input_basis,
+                                     SectionShape output_basis) const override {
+    if (input_basis.rows != 0 || input_basis.cols != 0 || output_basis.rows != 0 ||
+        output_basis.cols != 0) {
+      throw std::invalid_argument("a " + code() + " model has no PCA bases");
+    }
+    return SequenceNet<float>(model.net_shape()).parameter_count();
+  }
+
+ protected:
+  // The absolute term of the proposed loss besides the representation's own.
+  virtual bool both_terms() const = 0;
+};
+
+class Proposed final : public LstmMethod {
+ public:
+  Method id() const override { return Method::Proposed; }
+  std::string code() const override { return "proposed"; }
+  std::string title() const override { return "proposed (residual LSTM + both losses)"; }
+  std::optional<PaperRow> paper_row() const override { return PaperRow{3.64, 3.10, 3.69, 13.4}; }
+  Representation representation() const override { return Representation::Relative; }
+
+ private:
+  bool both_terms() const override { return true; }
+};
+
+class LstmAbsolute final : public LstmMethod {
+ public:
+  Method id() const override { return Method::LstmAbsolute; }
+  std::string code() const override { return "lstm-abs"; }
+  std::string title() const override { return "LSTM + absolute representation"; }
+  std::optional<PaperRow> paper_row() const override { return PaperRow{3.96, 3.58, 4.45, 17.6}; }
+  Representation representation() const override { return Representation::Absolute; }
+
+ private:
+  bool both_terms() const override { return false; }
+};
+
+class LstmRelative final : public LstmMethod {
+ public:
+  Method id() const override { return Method::LstmRelative; }
+  std::string code() const override { return "lstm-rel"; }
+  std::string title() const override { return "LSTM + relative representation"; }
+  std::optional<PaperRow> paper_row() const override { return PaperRow{3.92, 3.32, 4.39, 16.3}; }
+  Representation representation() const override { return Representation::Relative; }
+
+ private:
+  bool both_terms() const override { return false; }
+};
+
+class NoResidual final : public LstmMethod {
+ public:
+  Method id() const override { return Method::NoResidual; }
+  std::string code() const override { return "no-residual"; }
+  std::string title() const override { return "proposed loss, no residual path"; }
+  std::optional<PaperRow> paper_row() const override { return std::nullopt; }
+  Representation representation() const override { return Representation::Relative; }
+  bool residual_path() const override { return false; }
+
+ private:
+  bool both_terms() const override { return true; }
+};
+
+}  // namespace
+
+std::vector<const MethodType*> lstm_method_types() {
+  static const LstmAbsolute absolute;
+  static const LstmRelative relative;
+  static const Proposed proposed;
+  static const NoResidual no_residual;
+  return {&absolute, &relative, &proposed, &no_residual};
+}
+
+}  // namespace pairlab::trainer

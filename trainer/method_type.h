@@ -1,0 +1,79 @@
+// A method as one object: everything that makes the five methods of table 1 differ lives in
+// one MethodType each, registered in one table (method_table()). The trainer, the generator,
+// the model file and the report ask the method's type instead of testing which method it is,
+// so adding a method is one new type and one line in the table.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "trainer/features.h"
+#include "trainer/loss.h"
+#include "trainer/method.h"
+#include "trainer/threads.h"
+
+namespace pairlab::trainer {
+
+struct Model;
+class Objective;
+
+// The paper's table 1 numbers for a method (test split).
+struct PaperRow {
+  double rmse_cm, bone_std_cm, contact_frame_error, hand_error_cm;
+};
+
+// One generated frame at a time, for the live Generator: `held` is the encoded input pose,
+// `prev` the generated features of the previous frame (ŷ_{f-1}, the start pose on the first
+// call), overwritten with this frame's. Every buffer is allocated in the constructor.
+class GeneratorStep {
+ public:
+  virtual ~GeneratorStep() = default;
+  virtual void reset() = 0;
+  virtual void step(const Eigen::VectorXf& held, Eigen::VectorXf& prev, bool first) = 0;
+};
+
+// Rows and columns of one of the model file's PCA matrices.
+struct SectionShape {
+  Eigen::Index rows = 0, cols = 0;
+};
+
+class MethodType {
+ public:
+  virtual ~MethodType() = default;
+  virtual Method id() const = 0;
+  virtual std::string code() const = 0;   // "proposed"
+  virtual std::string title() const = 0;  // the row label of table 1
+  virtual std::optional<PaperRow> paper_row() const = 0;
+  virtual Representation representation() const = 0;
+  // The LSTM's residual path: ŷ_f = ŷ_{f-1} + change (false for methods without one).
+  virtual bool residual_path() const = 0;
+  // The loss terms the objective minimises.
+  virtual LossSpec loss(const HyperParameters& hyper) const = 0;
+  // Everything fitted to the training clips before the parameters exist (Vogt's PCA).
+  virtual void prepare(Model& model, const std::vector<EncodedClip>& train) const = 0;
+  // Sizes and draws model.parameters.
+  virtual void initialise(Model& model, std::mt19937& rng) const = 0;
+  // The objective on `clips` (which must outlive it).
+  virtual std::unique_ptr<Objective> objective(const Model& model,
+                                               const std::vector<EncodedClip>& clips,
+                                               ThreadPool& pool) const = 0;
+  virtual std::unique_ptr<GeneratorStep> generator_step(const Model& model) const = 0;
+  // The model file's section of this method: checks the PCA shapes read from a file against
+  // the hyper-parameters (std::invalid_argument naming what is wrong) and returns the
+  // parameter count the network described must have.
+  virtual std::ptrdiff_t check_model_section(const Model& model, SectionShape input_basis,
+                                             SectionShape output_basis) const = 0;
+};
+
+// Every method, in table 1's order (conventional first).
+const std::vector<const MethodType*>& method_table();
+const MethodType& method_type(Method method);
+
+// The registered types (trainer/method_lstm.cpp, trainer/method_vogt.cpp).
+std::vector<const MethodType*> lstm_method_types();
+const MethodType* vogt_method_type();
+
+}  // namespace pairlab::trainer
