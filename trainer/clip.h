@@ -19,6 +19,8 @@ struct Clip {
   Hand target_hand = Hand::Right;  // the hand y bumps with
   HandCombination hands;           // condition as recorded (first letter: A)
   Height height = Height::Middle;
+  // Who performs x and y (0 when unknown): validation holds back whole participants.
+  Id input_participant = 0, target_participant = 0;
   int frames() const { return static_cast<int>(input.size()); }
 };
 

@@ -41,6 +41,10 @@ struct EncodedClip {
   Eigen::MatrixXf absolute_mask;
   Eigen::VectorXf start_true;  // normalised representation of the start pose (ŷ_0)
   Eigen::VectorXf start_mean;
+  // The multi-answer loss's other answer, B mirrored (augment.h, mirrored_partner), for a
+  // clip where B may use either hand.
+  bool has_alternative = false;
+  Eigen::MatrixXf alt_output, alt_output_mask, alt_absolute, alt_absolute_mask;
   int frames() const { return static_cast<int>(input.cols()); }
 };
 

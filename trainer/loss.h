@@ -56,10 +56,24 @@ template <class T>
 void relative_to_absolute(const Tree& tree, const Vec<T>& mean, const Vec<T>& stdev,
                           const Mat<T>& normalised, Mat<T>& absolute);
 
-// Returns this part's contribution to the loss and writes dL/dȳ into `grad`.
+// Returns this part's contribution to the loss and writes dL/dȳ into `grad`. With
+// `per_column`, also each column's share of the loss (they sum to the result).
 template <class T>
 double sequence_loss(const LossSpec& spec, const Tree& tree, const Vec<T>& mean,
                      const Vec<T>& stdev, const Mat<T>& generated, const Targets<T>& targets,
-                     const LossCounts& counts, Mat<T>& grad, Mat<T>& scratch);
+                     const LossCounts& counts, Mat<T>& grad, Mat<T>& scratch,
+                     std::vector<double>* per_column = nullptr);
+
+// The multi-answer loss (the paper's first open problem): where B may use either hand, B and
+// B mirrored are both right, and a network fitted to their average meets A with neither
+// hand. So for every sequence b of the batch (columns t·B + b) with has_alternative[b], the
+// loss is the lower of the loss against `targets` and against `alternative`, and the gradient
+// is that answer's; the other sequences use `targets`. Counts are the targets' (the mirror
+// knows as many entries: it is a permutation of the joints).
+template <class T>
+double min_answer_loss(const LossSpec& spec, const Tree& tree, const Vec<T>& mean,
+                       const Vec<T>& stdev, const Mat<T>& generated, const Targets<T>& targets,
+                       const Targets<T>& alternative, const std::vector<bool>& has_alternative,
+                       const LossCounts& counts, Mat<T>& grad, Mat<T>& scratch);
 
 }  // namespace pairlab::trainer

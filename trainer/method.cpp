@@ -1,12 +1,12 @@
 #include "trainer/method.h"
 
-#include "trainer/method_type.h"
-
 #include <cmath>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <type_traits>
+
+#include "trainer/method_type.h"
 
 namespace pairlab::trainer {
 
@@ -72,7 +72,17 @@ std::string HyperParameters::to_json() const {
                    {"vogt_window", vogt_window},
                    {"vogt_pca_input", vogt_pca_input},
                    {"vogt_pca_output", vogt_pca_output},
-                   {"vogt_hidden", vogt_hidden}};
+                   {"vogt_hidden", vogt_hidden},
+                   {"augment", augment},
+                   {"aug_mirror", aug_mirror},
+                   {"aug_rotate_deg", aug_rotate_deg},
+                   {"aug_time_warp", aug_time_warp},
+                   {"aug_bone_scale", aug_bone_scale},
+                   {"aug_translate_m", aug_translate_m},
+                   {"input_dropout", input_dropout},
+                   {"weight_decay", weight_decay},
+                   {"multi_answer", multi_answer},
+                   {"validate_by_participant", validate_by_participant}};
   return j.dump();
 }
 
@@ -102,6 +112,12 @@ HyperParameters HyperParameters::from_json(const std::string& text) {
         throw std::invalid_argument("hyper-parameter '" + key + "' must be a number");
       }
       out = value.get<std::remove_reference_t<decltype(out)>>();
+    };
+    auto flag = [&](bool& out) {
+      if (!value.is_boolean()) {
+        throw std::invalid_argument("hyper-parameter '" + key + "' must be true or false");
+      }
+      out = value.get<bool>();
     };
     if (key == "hidden")
       whole(h.hidden);
@@ -138,6 +154,26 @@ HyperParameters HyperParameters::from_json(const std::string& text) {
       whole(h.vogt_pca_output);
     else if (key == "vogt_hidden")
       whole(h.vogt_hidden);
+    else if (key == "augment")
+      flag(h.augment);
+    else if (key == "aug_mirror")
+      real(h.aug_mirror);
+    else if (key == "aug_rotate_deg")
+      real(h.aug_rotate_deg);
+    else if (key == "aug_time_warp")
+      real(h.aug_time_warp);
+    else if (key == "aug_bone_scale")
+      real(h.aug_bone_scale);
+    else if (key == "aug_translate_m")
+      real(h.aug_translate_m);
+    else if (key == "input_dropout")
+      real(h.input_dropout);
+    else if (key == "weight_decay")
+      real(h.weight_decay);
+    else if (key == "multi_answer")
+      flag(h.multi_answer);
+    else if (key == "validate_by_participant")
+      flag(h.validate_by_participant);
     else
       throw std::invalid_argument("unknown hyper-parameter '" + key + "'");
   }
@@ -166,11 +202,22 @@ void check_hyperparameters(const HyperParameters& h) {
   require(h.vogt_pca_input >= 1 && h.vogt_pca_input <= 4096, "vogt_pca_input must be 1..4096");
   require(h.vogt_pca_output >= 1 && h.vogt_pca_output <= 4096, "vogt_pca_output must be 1..4096");
   require(h.vogt_hidden >= 1 && h.vogt_hidden <= 4096, "vogt_hidden must be 1..4096");
+  require(h.aug_mirror >= 0.0 && h.aug_mirror <= 1.0, "aug_mirror must be in [0, 1]");
+  require(h.aug_rotate_deg >= 0.0 && h.aug_rotate_deg <= 180.0, "aug_rotate_deg must be 0..180");
+  require(h.aug_time_warp >= 0.0 && h.aug_time_warp <= 0.5, "aug_time_warp must be 0..0.5");
+  require(h.aug_bone_scale >= 0.0 && h.aug_bone_scale <= 0.3, "aug_bone_scale must be 0..0.3");
+  require(h.aug_translate_m >= 0.0 && h.aug_translate_m <= 2.0, "aug_translate_m must be 0..2");
+  require(h.input_dropout >= 0.0 && h.input_dropout < 1.0, "input_dropout must be in [0, 1)");
+  require(h.weight_decay >= 0.0 && h.weight_decay <= 1.0, "weight_decay must be 0..1");
 }
 
 HyperParameters default_hyperparameters(Method method) {
-  (void)method;  // one set for all five: measured in docs/decisions/2026-12-13-trainer-defaults.md
-  return HyperParameters{};
+  // One set for all five: docs/decisions/2026-12-13-trainer-defaults.md, and for small studies
+  // docs/decisions/2026-12-20-small-data-defaults.md.
+  (void)method;
+  HyperParameters h;
+  h.validate_by_participant = true;
+  return h;
 }
 
 }  // namespace pairlab::trainer

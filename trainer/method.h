@@ -40,6 +40,20 @@ struct HyperParameters {
   int vogt_pca_input = 30;
   int vogt_pca_output = 15;
   int vogt_hidden = 128;
+  // Small-data training. A run or model stored before these existed reads them as here (off);
+  // default_hyperparameters() holds the chosen values.
+  bool augment = false;          // per-epoch augmentation (trainer/augment.h)
+  double aug_mirror = 0.5;       // probability of the mirrored scene (RL <-> LR)
+  double aug_rotate_deg = 20.0;  // largest rotation about the vertical through the pair
+  double aug_time_warp = 0.15;   // largest relative change of speed
+  double aug_bone_scale = 0.03;  // largest relative change of one person's bone lengths
+  double aug_translate_m = 0.2;  // largest horizontal shift of the pair
+  double input_dropout = 0.0;    // per epoch, per frame and joint of A: the joint is lost
+  double weight_decay = 0.0;     // decoupled from Adam's step (AdamW): θ -= lr·wd·θ
+  // Where B may use either hand (BB), the loss is the lower of B's and B mirrored (loss.h).
+  bool multi_answer = false;
+  // Early stopping on held-back participants (every clip of theirs) instead of random clips.
+  bool validate_by_participant = false;
 
   std::string to_json() const;
   // Unknown keys are refused so a typo does not silently train with a default.

@@ -23,8 +23,7 @@ class LstmStep : public GeneratorStep {
     residual_ = shape.residual;
     auto view = net.view(model.parameters.data());
     layers_ = view.layers;
-    packed_head_ =
-        pack_for_gemv(shape.output, shape.hidden, view.head_weight.data(), shape.output);
+    packed_head_ = pack_for_gemv(shape.output, shape.hidden, view.head_weight.data(), shape.output);
     head_b_ = Eigen::VectorXf(view.head_bias);
     out_.setZero(shape.output);
     for (const auto& layer : layers_) {

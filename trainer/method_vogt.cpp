@@ -199,8 +199,8 @@ class Vogt final : public MethodType {
     if (out.rows != D || out.cols < 1 ||
         out.cols > std::min<Eigen::Index>(m.hyper.vogt_pca_output, D)) {
       throw std::invalid_argument("vogt_output_basis [" + std::to_string(out.rows) + ", " +
-                                  std::to_string(out.cols) + "] does not match layout " +
-                                  m.layout + " and vogt_pca_output " +
+                                  std::to_string(out.cols) + "] does not match layout " + m.layout +
+                                  " and vogt_pca_output " +
                                   std::to_string(m.hyper.vogt_pca_output));
     }
     return Mlp<float>{static_cast<int>(in.cols), m.hyper.vogt_hidden, static_cast<int>(out.cols)}

@@ -52,7 +52,8 @@ class LstmObjective : public Objective {
   struct Worker {
     SequenceNet<float>::Tape tape;
     Mat<float> x, y0, g, scratch;
-    Targets<float> targets;
+    Targets<float> targets, alternative;
+    std::vector<bool> has_alternative;
     Eigen::VectorXf grad;
     double loss = 0.0;
   };
@@ -70,6 +71,13 @@ class LstmObjective : public Objective {
     w.targets.rep_mask.resize(D, T * B);
     w.targets.abs.resize(D, T * B);
     w.targets.abs_mask.resize(D, T * B);
+    w.has_alternative.assign(B, false);
+    bool any_alternative = false;
+    for (int b = 0; b < B; ++b) {
+      w.has_alternative[b] = model_.hyper.multi_answer && clips_[mine[b]].has_alternative;
+      any_alternative = any_alternative || w.has_alternative[b];
+    }
+    if (any_alternative) w.alternative = w.targets;  // sized like it
     for (int b = 0; b < B; ++b) {
       const EncodedClip& c = clips_[mine[b]];
       const int F = c.frames();
@@ -83,18 +91,37 @@ class LstmObjective : public Objective {
           w.targets.rep_mask.col(col) = c.output_mask.col(f);
           w.targets.abs.col(col) = c.absolute.col(f);
           w.targets.abs_mask.col(col) = c.absolute_mask.col(f);
+          if (any_alternative) {
+            const bool alt = w.has_alternative[b];
+            w.alternative.rep.col(col) = alt ? c.alt_output.col(f) : c.output.col(f);
+            w.alternative.rep_mask.col(col) = alt ? c.alt_output_mask.col(f) : c.output_mask.col(f);
+            w.alternative.abs.col(col) = alt ? c.alt_absolute.col(f) : c.absolute.col(f);
+            w.alternative.abs_mask.col(col) =
+                alt ? c.alt_absolute_mask.col(f) : c.absolute_mask.col(f);
+          }
         } else {  // padding after the clip's end: generated, but counts for nothing
           w.targets.rep.col(col).setZero();
           w.targets.rep_mask.col(col).setZero();
           w.targets.abs.col(col).setZero();
           w.targets.abs_mask.col(col).setZero();
+          if (any_alternative) {
+            w.alternative.rep.col(col).setZero();
+            w.alternative.abs.col(col).setZero();
+            w.alternative.rep_mask.col(col).setZero();
+            w.alternative.abs_mask.col(col).setZero();
+          }
         }
       }
     }
     const auto view = net_.view(params.data());
     net_.forward(view, w.tape, w.x, w.y0, model_.norm.step_scale);
-    w.loss = sequence_loss<float>(spec_, tree_, model_.norm.output_mean, model_.norm.output_std,
-                                  w.tape.output, w.targets, counts, w.g, w.scratch);
+    w.loss =
+        any_alternative
+            ? min_answer_loss<float>(spec_, tree_, model_.norm.output_mean, model_.norm.output_std,
+                                     w.tape.output, w.targets, w.alternative, w.has_alternative,
+                                     counts, w.g, w.scratch)
+            : sequence_loss<float>(spec_, tree_, model_.norm.output_mean, model_.norm.output_std,
+                                   w.tape.output, w.targets, counts, w.g, w.scratch);
     if (with_grad) {
       w.grad.setZero(params.size());
       auto gview = net_.view(w.grad.data());

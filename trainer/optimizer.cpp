@@ -17,6 +17,7 @@ void Adam::step(Eigen::Ref<Eigen::VectorXf> parameters,
   const float c2 = 1.0f - std::pow(s.beta2, static_cast<float>(t_));
   const float step = s.learning_rate / c1;
   const float root_c2 = std::sqrt(c2);
+  if (s.weight_decay > 0.0f) parameters *= 1.0f - s.learning_rate * s.weight_decay;
   parameters.array() -= step * m_.array() / (v_.array().sqrt() / root_c2 + s.epsilon);
 }
 

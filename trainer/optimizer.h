@@ -10,6 +10,9 @@ struct AdamSettings {
   float beta1 = 0.9f;
   float beta2 = 0.999f;
   float epsilon = 1e-8f;
+  // Decoupled weight decay (AdamW): every step also shrinks θ by lr·weight_decay·θ, the same
+  // for every parameter whatever its gradient's scale.
+  float weight_decay = 0.0f;
 };
 
 class Adam {

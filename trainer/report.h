@@ -17,7 +17,6 @@ struct Stat {
   int n = 0;
 };
 
-
 struct ReportRow {
   Method method = Method::Proposed;
   // The runs' label policy code (run_configuration.h), "not recorded" for older runs: runs on

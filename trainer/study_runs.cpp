@@ -51,6 +51,8 @@ std::vector<Clip> clips_of(const annotate::TrainingSet& set, const ClipOptions& 
     c.target_hand = t.annotation.hand_b.value_or(Hand::Right);
     c.hands = t.take.hands.value_or(HandCombination{c.input_hand, c.target_hand});
     c.height = t.take.height.value_or(Height::Middle);
+    c.input_participant = t.take.participant_a;
+    c.target_participant = t.take.participant_b;
     c.input.reserve(t.frames.size());
     c.target.reserve(t.frames.size());
     for (const Frame& f : t.frames) {
@@ -61,6 +63,7 @@ std::vector<Clip> clips_of(const annotate::TrainingSet& set, const ClipOptions& 
       Clip swapped = c;
       std::swap(swapped.input, swapped.target);
       std::swap(swapped.input_hand, swapped.target_hand);
+      std::swap(swapped.input_participant, swapped.target_participant);
       swapped.take_key += " (B->A)";
       clips.push_back(std::move(c));
       clips.push_back(std::move(swapped));
@@ -188,8 +191,12 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
       run.log = std::to_string(outcome.result.history.size()) + " epochs, best " +
                 std::to_string(outcome.result.best_epoch) + ", " +
                 std::to_string(outcome.result.training_clips) + " training / " +
-                std::to_string(outcome.result.validation_clips) + " validation / " +
-                std::to_string(test.size()) + " test clips" +
+                std::to_string(outcome.result.validation_clips) + " validation" +
+                (outcome.result.validation_participants.empty()
+                     ? std::string()
+                     : " (" + std::to_string(outcome.result.validation_participants.size()) +
+                           " participants held back)") +
+                " / " + std::to_string(test.size()) + " test clips" +
                 (outcome.result.stopped_early ? ", stopped early" : "") +
                 (outcome.result.cancelled ? ", cancelled" : "");
       study.update_run(run);

@@ -7,11 +7,29 @@
 #include <random>
 #include <stdexcept>
 
+#include "trainer/augment.h"
 #include "trainer/method_type.h"
 #include "trainer/objective.h"
 #include "trainer/optimizer.h"
+#include "trainer/validation.h"
 
 namespace pairlab::trainer {
+
+EncodedClip encode_for_training(const Layout& layout, const Model& model, const Clip& clip) {
+  EncodedClip e = encode_clip(layout, model.norm, clip);
+  if (model.hyper.multi_answer && clip.target_hand == Hand::Both) {
+    Clip other = clip;
+    other.target = mirrored_partner(layout, clip);
+    EncodedClip m = encode_clip(layout, model.norm, other);
+    e.has_alternative = true;
+    e.alt_output = std::move(m.output);
+    e.alt_output_mask = std::move(m.output_mask);
+    e.alt_absolute = std::move(m.absolute);
+    e.alt_absolute_mask = std::move(m.absolute_mask);
+  }
+  return e;
+}
+
 namespace {
 
 double mean_loss(Objective& objective, const Eigen::VectorXf& params, int count, int batch) {
@@ -36,21 +54,16 @@ TrainResult train_model(Method method, const std::string& layout_name,
   const Layout& layout = layout_by_name(layout_name);
   if (clips.empty()) throw std::invalid_argument("no training clips");
   std::mt19937 rng(hyper.seed);
-  std::vector<int> order(clips.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::shuffle(order.begin(), order.end(), rng);
-  int n_val =
-      static_cast<int>(std::lround(hyper.validation_fraction * static_cast<double>(clips.size())));
-  if (hyper.validation_fraction > 0.0 && clips.size() >= 2) n_val = std::max(1, n_val);
-  n_val = std::min<int>(n_val, static_cast<int>(clips.size()) - 1);
+  const ValidationSplit parts =
+      validation_split(clips, hyper.validation_fraction, hyper.validate_by_participant, rng);
   std::vector<Clip> train_clips, val_clips;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    (static_cast<int>(k) < n_val ? val_clips : train_clips).push_back(clips[order[k]]);
-  }
+  for (int k : parts.train) train_clips.push_back(clips[k]);
+  for (int k : parts.validation) val_clips.push_back(clips[k]);
 
   TrainResult result;
   result.training_clips = static_cast<int>(train_clips.size());
   result.validation_clips = static_cast<int>(val_clips.size());
+  result.validation_participants = parts.held_back;
   Model& model = result.model;
   model.method = method;
   model.layout = layout.name;
@@ -58,22 +71,34 @@ TrainResult train_model(Method method, const std::string& layout_name,
   model.code_version = trainer_code_version();
   model.norm = compute_normalisation(layout, representation_of(method), train_clips);
   std::vector<EncodedClip> train_enc, val_enc;
-  for (const Clip& c : train_clips) train_enc.push_back(encode_clip(layout, model.norm, c));
-  for (const Clip& c : val_clips) val_enc.push_back(encode_clip(layout, model.norm, c));
+  for (const Clip& c : train_clips) train_enc.push_back(encode_for_training(layout, model, c));
+  for (const Clip& c : val_clips) val_enc.push_back(encode_for_training(layout, model, c));
   const MethodType& type = method_type(method);
   type.prepare(model, train_enc);
   type.initialise(model, rng);
 
   ThreadPool pool(hyper.threads);
+  // The PCA and the normalisation above saw the recorded clips; each epoch's objective sees
+  // that epoch's augmented copies.
+  const bool per_epoch = hyper.augment || hyper.input_dropout > 0.0;
+  std::vector<EncodedClip> epoch_enc;
   auto train_objective = make_objective(model, train_enc, pool);
   auto val_objective = make_objective(model, val_enc, pool);
-  Adam adam(model.parameters.size(), AdamSettings{hyper.learning_rate});
+  AdamSettings settings{hyper.learning_rate};
+  settings.weight_decay = static_cast<float>(hyper.weight_decay);
+  Adam adam(model.parameters.size(), settings);
   Eigen::VectorXf params = model.parameters, grad, best = params;
   double best_val = std::numeric_limits<double>::infinity();
   std::vector<int> shuffled(train_enc.size());
   std::iota(shuffled.begin(), shuffled.end(), 0);
   for (int epoch = 1; epoch <= hyper.epochs; ++epoch) {
     std::shuffle(shuffled.begin(), shuffled.end(), rng);
+    if (per_epoch) {
+      epoch_enc.clear();
+      for (const Clip& c : augmented_epoch(layout, train_clips, hyper, epoch))
+        epoch_enc.push_back(encode_for_training(layout, model, c));
+      train_objective = make_objective(model, epoch_enc, pool);
+    }
     double train_sum = 0.0;
     int train_n = 0;
     for (std::size_t start = 0; start < shuffled.size(); start += hyper.batch) {

@@ -33,6 +33,7 @@ struct TrainResult {
   bool stopped_early = false;
   double seconds = 0.0;
   int training_clips = 0, validation_clips = 0;
+  std::vector<Id> validation_participants;  // held back for early stopping (validation.h)
 };
 
 using ProgressCallback = std::function<void(const EpochReport&)>;
@@ -42,6 +43,10 @@ using ProgressCallback = std::function<void(const EpochReport&)>;
 TrainResult train_model(Method method, const std::string& layout, const std::vector<Clip>& clips,
                         const HyperParameters& hyper, const ProgressCallback& progress = {},
                         const std::atomic<bool>* cancel = nullptr);
+
+// A clip in feature space as training sees it: with B mirrored as the other answer
+// (EncodedClip::alt_*) when B may use either hand and hyper.multi_answer is on.
+EncodedClip encode_for_training(const Layout& layout, const Model& model, const Clip& clip);
 
 // Mean loss of a model on clips (the same loss it was trained with, ŷ_0 = true first frame).
 double evaluate_loss(const Model& model, const std::vector<Clip>& clips);

@@ -119,6 +119,64 @@ TEST(GradientCheck, NoResidualModelMatchesFiniteDifferences) {
   expect_gradients_match({5, 12, 6, 2, false}, {Representation::Relative, 1.0, 1.0, 0.5}, 5);
 }
 
+// The multi-answer loss: per sequence the lower of two answers, its gradient that answer's.
+double min_answer_loss_and_grad(const Problem& p, const Targets<double>& alternative,
+                                const std::vector<bool>& has, const SequenceNet<double>& net,
+                                const Vd& params, Vd* grad) {
+  typename SequenceNet<double>::Tape tape;
+  net.resize(tape, p.batch, p.steps);
+  auto view = net.view(params.data());
+  net.forward(view, tape, p.x, p.y0, p.scale);
+  Md g, scratch;
+  const double loss = min_answer_loss(p.spec, p.tree, p.mean, p.stdev, tape.output, p.targets,
+                                      alternative, has, count_known(p.targets), g, scratch);
+  if (grad) {
+    grad->setZero(params.size());
+    auto gview = net.view(grad->data());
+    net.backward(view, tape, g, p.scale, gview);
+  }
+  return loss;
+}
+
+TEST(GradientCheck, MultiAnswerLossMatchesFiniteDifferences) {
+  std::mt19937 rng(7);
+  const NetShape shape{5, 12, 6, 1, true};
+  Problem p = make_problem(shape, {Representation::Relative, 1.0, 0.7, 0.5}, rng);
+  SequenceNet<double> net(shape);
+  const Vd params = random_matrix(static_cast<int>(net.parameter_count()), 1, rng, 0.4);
+  // Sequence 0's other answer is close to what the network generates (so it is chosen),
+  // sequence 1 has none, sequence 2's is random (the recorded one may win).
+  typename SequenceNet<double>::Tape tape;
+  net.resize(tape, p.batch, p.steps);
+  net.forward(net.view(params.data()), tape, p.x, p.y0, p.scale);
+  Targets<double> alt = p.targets;
+  Md abs_generated;
+  relative_to_absolute(p.tree, p.mean, p.stdev, tape.output, abs_generated);
+  alt.rep = random_matrix(shape.output, p.batch * p.steps, rng);
+  alt.abs = random_matrix(shape.output, p.batch * p.steps, rng, 0.3);
+  for (int t = 0; t < p.steps; ++t) {
+    alt.rep.col(t * p.batch) = tape.output.col(t * p.batch) + 0.05 * Vd::Ones(shape.output);
+    alt.abs.col(t * p.batch) = abs_generated.col(t * p.batch);
+  }
+  const std::vector<bool> has{true, false, true};
+  Vd grad;
+  const double loss = min_answer_loss_and_grad(p, alt, has, net, params, &grad);
+  EXPECT_LT(loss, loss_and_grad(p, net, params, nullptr));  // the other answer was taken
+  const double h = 1e-5;
+  for (Eigen::Index k = 0; k < params.size(); ++k) {
+    Vd plus = params, minus = params;
+    plus[k] += h;
+    minus[k] -= h;
+    const double numeric = (min_answer_loss_and_grad(p, alt, has, net, plus, nullptr) -
+                            min_answer_loss_and_grad(p, alt, has, net, minus, nullptr)) /
+                           (2 * h);
+    const double rel =
+        std::abs(numeric - grad[k]) / std::max(1e-3, std::abs(numeric) + std::abs(grad[k]));
+    ASSERT_LT(rel, 1e-5) << "parameter " << k << " analytic " << grad[k] << " numeric " << numeric;
+  }
+  EXPECT_GT(grad.norm(), 1e-3);
+}
+
 // The conventional method's loss as VogtObjective computes it: the MLP's PCA coefficients
 // through the output basis to a pose, masked mean squared error against the target.
 struct VogtProblem {

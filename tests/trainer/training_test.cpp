@@ -1,10 +1,9 @@
 #include <gtest/gtest.h>
 
-#include <limits>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "sim_clips.h"
 #include "trainer/generator.h"
