@@ -1,0 +1,145 @@
+// pairlab crossval: participant-disjoint K-fold cross-validation over training sizes, methods
+// and augmentation, every run stored; a summary table, CSV and a learning-curve PNG.
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "app/cli/cli_util.h"
+#include "app/cli/command.h"
+#include "app/cli/learning_curve_png.h"
+#include "trainer/crossval.h"
+
+namespace pairlab::cli {
+namespace {
+
+std::vector<std::string> comma_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+std::vector<int> parse_sizes(const std::string& text) {
+  std::vector<int> out;
+  for (const std::string& s : comma_list(text)) {
+    if (s == "all") {
+      out.push_back(0);
+      continue;
+    }
+    if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos ||
+        std::stoi(s) < 1) {
+      throw UsageError("--train-sizes: " + std::string() + "'" + s +
+                       "' is not a number of takes 1..999999 or 'all'");
+    }
+    out.push_back(std::stoi(s));
+  }
+  if (out.empty()) throw UsageError("--train-sizes: " + std::string() + "no sizes given");
+  return out;
+}
+
+std::string cell(double v, int digits = 2) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string with_interval(const trainer::Interval& i) {
+  return cell(i.mean) + " [" + cell(i.low) + ", " + cell(i.high) + "]";
+}
+
+void register_crossval(CLI::App& root) {
+  auto* cmd = root.add_subcommand(
+      "crossval", "Participant-disjoint cross-validation: a learning curve per method");
+  struct Args {
+    std::string study, sizes = "9,24,48,all", methods = "proposed,vogt", augment = "both",
+                       labels = "adjudicated-or-sole", csv, plot;
+    int folds = 5, epochs = 0, hidden = 0, patience = 0, threads = 0;
+    unsigned seed = 1;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("study", args->study, "study file")->required();
+  cmd->add_option("--folds", args->folds, "folds (participant-disjoint)")
+      ->check(whole_number(2, 100));
+  cmd->add_option("--train-sizes", args->sizes, "training takes per run, e.g. 9,24,48,all");
+  cmd->add_option("--methods", args->methods, "comma-separated method codes");
+  cmd->add_option("--augment", args->augment, "on | off | both")
+      ->check(CLI::IsMember({"on", "off", "both"}));
+  cmd->add_option("--labels", args->labels, "label policy, as for train");
+  auto* epochs =
+      cmd->add_option("--epochs", args->epochs, "maximum epochs")->check(whole_number(1, 1000000));
+  auto* hidden =
+      cmd->add_option("--hidden", args->hidden, "LSTM hidden size")->check(whole_number(1, 4096));
+  auto* patience = cmd->add_option("--patience", args->patience, "early-stopping patience")
+                       ->check(whole_number(1, 1000000));
+  auto* threads =
+      cmd->add_option("--threads", args->threads, "threads")->check(whole_number(1, 64));
+  cmd->add_option("--seed", args->seed, "seed of the folds' training order and of every run")
+      ->check(seed_number(32));
+  cmd->add_option("--csv", args->csv, "write every fold's row and the summary as CSV");
+  cmd->add_option("--plot", args->plot, "write the learning curve as a PNG");
+  cmd->callback([=] {
+    trainer::CrossvalRequest request;
+    request.folds = args->folds;
+    request.train_sizes = parse_sizes(args->sizes);
+    for (const std::string& code : comma_list(args->methods)) {
+      try {
+        request.methods.push_back(trainer::method_from_code(code));
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--methods: ") + e.what());
+      }
+    }
+    if (request.methods.empty()) throw UsageError("--methods: no methods given");
+    request.augment = args->augment == "both" ? std::vector<bool>{false, true}
+                      : args->augment == "on" ? std::vector<bool>{true}
+                                              : std::vector<bool>{false};
+    request.labels = annotate::LabelPolicy::from_code(args->labels);
+    request.seed = args->seed;
+    const bool e = epochs->count() > 0, h = hidden->count() > 0, p = patience->count() > 0,
+               t = threads->count() > 0;
+    request.hyper = [=](trainer::Method m) {
+      auto hp = trainer::default_hyperparameters(m);
+      if (e) hp.epochs = args->epochs;
+      if (h) hp.hidden = args->hidden;
+      if (p) hp.patience = args->patience;
+      if (t) hp.threads = args->threads;
+      hp.seed = args->seed;
+      return hp;
+    };
+    for (trainer::Method m : request.methods) trainer::check_hyperparameters(request.hyper(m));
+    Study study = open_study(args->study);
+    const auto rows = trainer::run_crossval(
+        study, request, [](const std::string& what) { std::cerr << what << "\n"; });
+    const auto summary = trainer::summarise(rows);
+    TextTable table({"method", "augment", "size", "train takes", "folds", "RMSE cm [95%]",
+                     "hand error cm [95%]", "contact-frame error"});
+    for (const auto& s : summary) {
+      table.add({trainer::method_code(s.method), s.augment ? "on" : "off",
+                 trainer::size_label(s.size), cell(s.train_takes, 1), std::to_string(s.rmse_cm.n),
+                 with_interval(s.rmse_cm), with_interval(s.hand_error_cm),
+                 cell(s.contact_frame_error.mean)});
+    }
+    table.print(std::cout);
+    if (!args->csv.empty()) {
+      std::ofstream out(args->csv, std::ios::trunc);
+      out << trainer::crossval_csv(rows, summary);
+      if (!out) throw std::runtime_error(args->csv + ": cannot write");
+    }
+    if (!args->plot.empty()) {
+      write_learning_curve_png(summary, args->plot,
+                               "PairLab learning curve: " + std::to_string(args->folds) +
+                                   " participant-disjoint folds of " + args->study);
+    }
+  });
+}
+
+}  // namespace
+
+PAIRLAB_COMMAND(register_crossval);
+
+}  // namespace pairlab::cli
