@@ -82,7 +82,8 @@ std::string HyperParameters::to_json() const {
                    {"input_dropout", input_dropout},
                    {"weight_decay", weight_decay},
                    {"multi_answer", multi_answer},
-                   {"validate_by_participant", validate_by_participant}};
+                   {"validate_by_participant", validate_by_participant},
+                   {"epoch_clips", epoch_clips}};
   return j.dump();
 }
 
@@ -174,6 +175,8 @@ HyperParameters HyperParameters::from_json(const std::string& text) {
       flag(h.multi_answer);
     else if (key == "validate_by_participant")
       flag(h.validate_by_participant);
+    else if (key == "epoch_clips")
+      whole(h.epoch_clips);
     else
       throw std::invalid_argument("unknown hyper-parameter '" + key + "'");
   }
@@ -209,6 +212,7 @@ void check_hyperparameters(const HyperParameters& h) {
   require(h.aug_translate_m >= 0.0 && h.aug_translate_m <= 2.0, "aug_translate_m must be 0..2");
   require(h.input_dropout >= 0.0 && h.input_dropout < 1.0, "input_dropout must be in [0, 1)");
   require(h.weight_decay >= 0.0 && h.weight_decay <= 1.0, "weight_decay must be 0..1");
+  require(h.epoch_clips >= 0 && h.epoch_clips <= 1000000, "epoch_clips must be 0..1000000");
 }
 
 HyperParameters default_hyperparameters(Method method) {
@@ -217,6 +221,9 @@ HyperParameters default_hyperparameters(Method method) {
   (void)method;
   HyperParameters h;
   h.validate_by_participant = true;
+  h.augment = true;
+  h.epoch_clips = 96;
+  h.multi_answer = true;
   return h;
 }
 

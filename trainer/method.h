@@ -54,6 +54,8 @@ struct HyperParameters {
   bool multi_answer = false;
   // Early stopping on held-back participants (every clip of theirs) instead of random clips.
   bool validate_by_participant = false;
+  // At least this many clips per epoch: a small study's clips repeated (0: one pass).
+  int epoch_clips = 0;
 
   std::string to_json() const;
   // Unknown keys are refused so a typo does not silently train with a default.

@@ -80,7 +80,19 @@ TrainResult train_model(Method method, const std::string& layout_name,
   ThreadPool pool(hyper.threads);
   // The PCA and the normalisation above saw the recorded clips; each epoch's objective sees
   // that epoch's augmented copies.
+  // An epoch of a small study repeats its clips up to `epoch_clips` (each copy augmented on
+  // its own), so ten takes get as many optimiser steps per epoch as a large study's pass.
+  const int repeats =
+      std::max(1, static_cast<int>((hyper.epoch_clips + train_clips.size() - 1) /
+                                   std::max<std::size_t>(1, train_clips.size())));
+  std::vector<Clip> repeated;
+  for (int r = 0; r < repeats; ++r)
+    repeated.insert(repeated.end(), train_clips.begin(), train_clips.end());
   const bool per_epoch = hyper.augment || hyper.input_dropout > 0.0;
+  if (repeats > 1 && !per_epoch) {
+    train_enc.clear();
+    for (const Clip& c : repeated) train_enc.push_back(encode_for_training(layout, model, c));
+  }
   std::vector<EncodedClip> epoch_enc;
   auto train_objective = make_objective(model, train_enc, pool);
   auto val_objective = make_objective(model, val_enc, pool);
@@ -89,13 +101,13 @@ TrainResult train_model(Method method, const std::string& layout_name,
   Adam adam(model.parameters.size(), settings);
   Eigen::VectorXf params = model.parameters, grad, best = params;
   double best_val = std::numeric_limits<double>::infinity();
-  std::vector<int> shuffled(train_enc.size());
+  std::vector<int> shuffled(repeated.size());
   std::iota(shuffled.begin(), shuffled.end(), 0);
   for (int epoch = 1; epoch <= hyper.epochs; ++epoch) {
     std::shuffle(shuffled.begin(), shuffled.end(), rng);
     if (per_epoch) {
       epoch_enc.clear();
-      for (const Clip& c : augmented_epoch(layout, train_clips, hyper, epoch))
+      for (const Clip& c : augmented_epoch(layout, repeated, hyper, epoch))
         epoch_enc.push_back(encode_for_training(layout, model, c));
       train_objective = make_objective(model, epoch_enc, pool);
     }

@@ -34,12 +34,12 @@ std::vector<int> parse_sizes(const std::string& text) {
     }
     if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos ||
         std::stoi(s) < 1) {
-      throw UsageError("--train-sizes: " + std::string() + "'" + s +
-                       "' is not a number of takes 1..999999 or 'all'");
+      throw CLI::ValidationError("--train-sizes",
+                                 "'" + s + "' is not a number of takes 1..999999 or 'all'");
     }
     out.push_back(std::stoi(s));
   }
-  if (out.empty()) throw UsageError("--train-sizes: " + std::string() + "no sizes given");
+  if (out.empty()) throw CLI::ValidationError("--train-sizes", "no sizes given");
   return out;
 }
 
@@ -91,10 +91,10 @@ void register_crossval(CLI::App& root) {
       try {
         request.methods.push_back(trainer::method_from_code(code));
       } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--methods: ") + e.what());
+        throw CLI::ValidationError("--methods", e.what());
       }
     }
-    if (request.methods.empty()) throw UsageError("--methods: no methods given");
+    if (request.methods.empty()) throw CLI::ValidationError("--methods", "no methods given");
     request.augment = args->augment == "both" ? std::vector<bool>{false, true}
                       : args->augment == "on" ? std::vector<bool>{true}
                                               : std::vector<bool>{false};

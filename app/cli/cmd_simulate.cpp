@@ -41,7 +41,8 @@ struct SimulateArgs {
   std::uint64_t seed = 1;
   int threads = 0;
   bool direct = false;
-  std::string virtual_options;  // extra scenario keys (faults, noise) for the virtual Kinect
+  std::string virtual_options;   // extra scenario keys (faults, noise) for the virtual Kinect
+  std::string sensor = "ideal";  // sim::NoiseModel::from_mode
 };
 
 constexpr int kPaperParticipants = 22;
@@ -127,14 +128,15 @@ struct RecordedCell {
 
 // Runs on a pooled OpenNI2 thread: the device, the tracker and the recorder of one cell.
 RecordedCell record_cell(const std::string& study_path, const CellToSimulate& c, Take take,
-                         std::uint64_t seed, const std::string& extra, bool noise) {
+                         std::uint64_t seed, const std::string& extra, bool noise,
+                         const std::string& sensor) {
   using namespace capture;
   RecordedCell out;
   out.key = take.key;
   try {
     const std::string uri = virtual_kinect_uri(
         c.a, c.b, c.condition, c.cell.repetition, static_cast<unsigned>(seed),
-        extra.empty() ? kBatchPlayback : std::string(kBatchPlayback) + "&" + extra);
+        std::string(kBatchPlayback) + "&sensor=" + sensor + (extra.empty() ? "" : "&" + extra));
     VirtualTracker tracker(uri);
     take.source_detail = tracker.description();
     Recorder recorder(study_path, take);
@@ -194,7 +196,7 @@ RecordedCell record_cell(const std::string& study_path, const CellToSimulate& c,
 
     // The truth annotation is the simulator's, of the take the driver performed: the same
     // scenario rebuilt here, checked against what the device said of it.
-    sim::NoiseModel noise_model;
+    sim::NoiseModel noise_model = sim::NoiseModel::from_mode(sensor);
     noise_model.enabled = noise;
     const sim::SimulatedTake performed = sim::simulate_take(sim::performed_cell_scenario(
         sim::cell_scenario(c.a, c.b, c.condition.hands, c.condition.height, c.cell.repetition, seed,
@@ -259,15 +261,16 @@ void progress(std::size_t done, std::size_t total) {
 }
 
 // The in-process path: simulated on worker threads, written by this thread.
-long long simulate_direct(Study& study, const Pending& pending, int threads) {
+long long simulate_direct(Study& study, const Pending& pending, int threads,
+                          const std::string& sensor) {
   std::deque<std::future<sim::SimulatedTake>> inflight;
   std::size_t next = 0, written = 0;
   long long frames = 0;
   auto launch = [&] {
     const CellToSimulate c = pending.cells[next++];
-    inflight.push_back(std::async(std::launch::async, [c, seed = pending.seed] {
+    inflight.push_back(std::async(std::launch::async, [c, seed = pending.seed, sensor] {
       return sim::simulate_cell(c.a, c.b, c.condition.hands, c.condition.height, c.cell.repetition,
-                                seed);
+                                seed, sim::NoiseModel::from_mode(sensor));
     }));
   };
   while (next < pending.cells.size() && inflight.size() < static_cast<std::size_t>(threads)) {
@@ -315,11 +318,11 @@ long long simulate_virtual(Study& study, const SimulateArgs& args, const Pending
     for (int n = 2; study.find_take(take.key); ++n) {
       take.key = simulated_take(c).key + "-" + std::to_string(n);  // an earlier run's take
     }
-    slot.ticket =
-        capture::OpenniThreads::run([result = slot.result, c, take, path = args.study,
-                                     seed = pending.seed, extra = args.virtual_options, noise] {
-          *result = record_cell(path, c, take, seed, extra, noise);
-        });
+    slot.ticket = capture::OpenniThreads::run([result = slot.result, c, take, path = args.study,
+                                               seed = pending.seed, extra = args.virtual_options,
+                                               noise, sensor = args.sensor] {
+      *result = record_cell(path, c, take, seed, extra, noise, sensor);
+    });
     inflight.push_back(std::move(slot));
   };
   while (next < pending.cells.size() && inflight.size() < static_cast<std::size_t>(threads)) {
@@ -383,7 +386,7 @@ void simulate(const SimulateArgs& args) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int threads = args.threads > 0 ? args.threads : args.direct ? cores : 2 * cores;
   const auto started = std::chrono::steady_clock::now();
-  const long long frames = args.direct ? simulate_direct(study, pending, threads)
+  const long long frames = args.direct ? simulate_direct(study, pending, threads, args.sensor)
                                        : simulate_virtual(study, args, pending, threads, noise);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -411,6 +414,11 @@ void register_simulate(CLI::App& root) {
   cmd->add_flag("--direct", args->direct,
                 "Write the simulator's frames straight into the study, without the virtual "
                 "Kinect, the tracker and the recorder");
+  cmd->add_option("--sensor", args->sensor,
+                  "The sensor model: ideal (the default) or realistic (bone lengths that vary, "
+                  "depth-dependent jitter, hands lost at contact, arms lost for seconds, A on "
+                  "either side; docs/simulator.md)")
+      ->check(CLI::IsMember({"ideal", "realistic"}));
   cmd->add_option("--virtual", args->virtual_options,
                   "Extra virtual Kinect keys (faults, noise), e.g. noise=off&drop_frames=0,7 "
                   "or disconnect_after=60");

@@ -62,6 +62,10 @@ void apply(Scenario& s, const std::string& key, const std::string& value,
     if (value != "0" && value != "1" && value != "on" && value != "off")
       bad(where, key, value, "expected on/off or 1/0");
     s.noise = value == "1" || value == "on";
+  } else if (key == "sensor") {
+    if (value != "ideal" && value != "realistic")
+      bad(where, key, value, "expected ideal or realistic");
+    s.sensor = value;
   } else if (key == "b") {
     if (value != "tracked" && value != "untracked")
       bad(where, key, value, "expected tracked or untracked");
@@ -192,7 +196,7 @@ Scenario apply_query(Scenario base, const std::string& query, const std::string&
 Scenario apply_cell_query(Scenario base, const std::string& query, const std::string& where) {
   static const std::set<std::string> cell = {"seed",     "a_code",       "b_code",       "a_height",
                                              "b_height", "a_handedness", "b_handedness", "hands",
-                                             "height",   "repetition",   "noise"};
+                                             "height",   "repetition",   "noise",        "sensor"};
   std::stringstream in(query);
   std::string pair;
   while (std::getline(in, pair, '&')) {
@@ -201,7 +205,7 @@ Scenario apply_cell_query(Scenario base, const std::string& query, const std::st
     if (!key.empty() && !cell.count(key))
       bad(where, key, eq == std::string::npos ? "" : pair.substr(eq + 1),
           "not a plan-cell key (seed, a_code, b_code, a_height, b_height, a_handedness, "
-          "b_handedness, hands, height, repetition, noise)");
+          "b_handedness, hands, height, repetition, noise, sensor)");
   }
   return apply_query(std::move(base), query, where);
 }

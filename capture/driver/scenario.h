@@ -27,6 +27,7 @@ struct Scenario {
   std::string height = "middle";  // high middle low
   int repetition = 1;
   bool noise = true;  // the sensor model's jitter, Inferred and lost joints in the bodies
+  std::string sensor = "ideal";  // the sensor model's mode: ideal | realistic (sensor_model.h)
   // false: only A is reported (B is a robot or a screen the tracker does not see), the scene
   // a live partner works in.
   bool b_tracked = true;

@@ -85,7 +85,7 @@ void Scene::simulate_cycle() {
   b.code = scenario_.b_code;
   b.height_m = scenario_.b_height_m;
   b.handedness = handedness_from_code(scenario_.b_handedness);
-  sim::NoiseModel noise;
+  sim::NoiseModel noise = sim::NoiseModel::from_mode(scenario_.sensor);
   noise.enabled = scenario_.noise;
   take_ = sim::simulate_take(sim::performed_cell_scenario(
       sim::cell_scenario(a, b, HandCombination::from_code(scenario_.hands),

@@ -136,7 +136,12 @@ TakePlan plan_take(const TakeScenario& sc) {
   }
   const double floor_y = -sc.sensor_height_m;
   const Eigen::Vector3d centre(place.centre_x_m, floor_y, place.distance_m);
-  const Eigen::Vector3d axis_ab = -Eigen::Vector3d::UnitX();  // from A toward B
+  // A stands at +x (the plan's convention) unless the realistic sensor's study lets the cell
+  // put A on either side (its own draw, so the ideal study's takes are unchanged).
+  Rng side_rng(derive_seed(sc.seed, "side"));
+  const bool a_at_minus_x = sc.noise.enabled && sc.noise.either_side && side_rng.chance(0.5);
+  const Eigen::Vector3d axis_ab =
+      a_at_minus_x ? Eigen::Vector3d::UnitX() : Eigen::Vector3d(-Eigen::Vector3d::UnitX());
   for (int who = 0; who < 2; ++who) {
     PersonPlan& p = plan.people[who];
     p.body = who == 0 ? sc.a : sc.b;

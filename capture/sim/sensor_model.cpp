@@ -93,6 +93,11 @@ struct JointNoise {
 
 struct PersonNoise {
   std::array<JointNoise, kJoints> joints;
+  std::array<double, kJoints> bone{};  // length error of the bone ending at each joint
+  int arm_loss_left = 0;               // frames of a long arm loss still to come
+  bool arm_left = false;               // which arm
+  bool contact = false;                // the hands are in a contact occlusion episode
+  Eigen::Vector3d jump = Eigen::Vector3d::Zero();
   int loss_left = 0;      // frames of tracking loss still to come
   int since_loss = 1000;  // frames since the last loss ended
   std::array<bool, kJoints> lost{};
@@ -109,6 +114,15 @@ void NoiseModel::validate() const {
   require(in(jitter_m, 0, 0.05), "jitter_m " + std::to_string(jitter_m) + " is outside 0-0.05 m");
   require(in(depth_jitter_m, 0, 0.05),
           "depth_jitter_m " + std::to_string(depth_jitter_m) + " is outside 0-0.05 m");
+  require(in(bone_jitter_m, 0, 0.05),
+          "bone_jitter_m " + std::to_string(bone_jitter_m) + " is outside 0-0.05 m");
+  require(in(bone_jitter_correlation, 0, 0.95), "bone_jitter_correlation is outside 0-0.95");
+  require(in(jitter_reference_depth_m, 0, 10), "jitter_reference_depth_m is outside 0-10 m");
+  require(in(contact_occlusion_m, 0, 0.5), "contact_occlusion_m is outside 0-0.5 m");
+  require(in(contact_jump_m, 0, 0.2), "contact_jump_m is outside 0-0.2 m");
+  require(in(arm_loss_per_s, 0, 1), "arm_loss_per_s is outside 0-1");
+  require(arm_loss_min_s > 0 && arm_loss_max_s >= arm_loss_min_s && arm_loss_max_s <= 30,
+          "arm loss seconds must be 0 < min <= max <= 30");
   require(in(jitter_correlation, 0, 0.95),
           "jitter_correlation " + std::to_string(jitter_correlation) + " is outside 0-0.95");
   require(in(extremity_factor, 1, 5),
@@ -195,11 +209,117 @@ std::vector<bool> occluded_joints(const Frame& truth, int who, const Body& a, co
   return hidden;
 }
 
+NoiseModel NoiseModel::realistic() {
+  NoiseModel n;
+  n.bone_jitter_m = 0.015;
+  n.jitter_reference_depth_m = 3.0;
+  n.contact_occlusion_m = 0.12;
+  n.contact_jump_m = 0.04;
+  n.arm_loss_per_s = 0.02;
+  n.either_side = true;
+  return n;
+}
+
+NoiseModel NoiseModel::from_mode(const std::string& mode) {
+  if (mode == "ideal") return ideal();
+  if (mode == "realistic") return realistic();
+  throw std::invalid_argument("sensor mode '" + mode + "' is not ideal or realistic");
+}
+
+namespace {
+
+const std::array<int, 5> kArmLeft = {kElbowLeft, kWristLeft, kHandLeft, kHandTipLeft, kThumbLeft};
+const std::array<int, 5> kArmRight = {kElbowRight, kWristRight, kHandRight, kHandTipRight,
+                                      kThumbRight};
+
+// The realistic sensor's effects on one observed pose (see NoiseModel), from their own stream.
+void realistic_effects(const NoiseModel& noise, const Pose& truth, const Pose& partner_truth,
+                       double fps, bool first, Rng& rng, PersonNoise& person, Pose& observed) {
+  // Long arm losses: the tracker gives up on an arm for seconds (a person turned sideways).
+  if (person.arm_loss_left == 0 && rng.chance(noise.arm_loss_per_s / fps)) {
+    person.arm_loss_left =
+        static_cast<int>(rng.uniform(noise.arm_loss_min_s, noise.arm_loss_max_s) * fps);
+    person.arm_left = rng.chance(0.5);
+  }
+  if (person.arm_loss_left > 0) {
+    --person.arm_loss_left;
+    for (int j : person.arm_left ? kArmLeft : kArmRight) {
+      observed.state[j] = JointState::NotTracked;
+      observed.position.col(j).setZero();
+    }
+  }
+  // Hands at contact: the two fists merge in the depth image, so the tracker infers both hands
+  // and their guesses jump (one offset per episode).
+  if (noise.contact_occlusion_m > 0.0) {
+    double closest = std::numeric_limits<double>::infinity();
+    int hand = kHandRight;
+    for (int h : {kHandLeft, kHandRight}) {
+      for (int o : {kHandLeft, kHandRight}) {
+        const double d =
+            (truth.position.col(h) - partner_truth.position.col(o)).cast<double>().norm();
+        if (d < closest) {
+          closest = d;
+          hand = h;
+        }
+      }
+    }
+    const bool contact = closest < noise.contact_occlusion_m;
+    if (contact && !person.contact)
+      person.jump =
+          Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()) * noise.contact_jump_m;
+    person.contact = contact;
+    if (contact) {
+      const auto& arm = hand == kHandLeft ? kArmLeft : kArmRight;
+      for (std::size_t k = 1; k < arm.size(); ++k) {  // wrist, hand, tip, thumb
+        const int j = arm[k];
+        if (!observed.known(j)) continue;
+        observed.state[j] = JointState::Inferred;
+        observed.position.col(j) += person.jump.cast<float>();
+      }
+    }
+  }
+  // Bone lengths that change frame to frame: each bone's length error is an AR(1) process;
+  // the pose is rebuilt from the root along the tree with the changed bones.
+  if (noise.bone_jitter_m > 0.0) {
+    const Layout& layout = layout_by_name("kinect_v2");
+    const double rho = noise.bone_jitter_correlation;
+    const double innovation = std::sqrt(1.0 - rho * rho);
+    Positions rebuilt = observed.position;
+    std::vector<int> order;  // every joint after its parent
+    std::vector<bool> placed(kJoints, false);
+    while (static_cast<int>(order.size()) < kJoints) {
+      for (int j = 0; j < kJoints; ++j) {
+        if (placed[j] || (layout.parent[j] >= 0 && !placed[layout.parent[j]])) continue;
+        placed[j] = true;
+        order.push_back(j);
+      }
+    }
+    for (int j : order) {
+      const int p = layout.parent[j];
+      person.bone[j] = first
+                           ? noise.bone_jitter_m * rng.normal()
+                           : rho * person.bone[j] + innovation * noise.bone_jitter_m * rng.normal();
+      if (p < 0 || !observed.known(j) || !observed.known(p)) continue;
+      const Eigen::Vector3f bone = observed.position.col(j) - observed.position.col(p);
+      const float length = bone.norm();
+      if (length < 1e-4f) continue;
+      const float changed = std::max(0.2f * length, length + static_cast<float>(person.bone[j]));
+      rebuilt.col(j) = rebuilt.col(p) + bone * (changed / length);
+    }
+    for (int j = 0; j < kJoints; ++j)
+      if (observed.known(j)) observed.position.col(j) = rebuilt.col(j);
+  }
+}
+
+}  // namespace
+
 std::vector<Frame> observe(const std::vector<Frame>& truth, const Body& a, const Body& b,
                            const NoiseModel& noise, std::uint64_t seed) {
   noise.validate();
   if (!noise.enabled) return truth;
   Rng rng(seed);
+  Rng realistic_rng(derive_seed(seed, "realistic-sensor"));
+  std::array<PersonNoise, 2> realistic_people;
   const double fps = truth.size() > 1 && truth[1].time_s > truth[0].time_s
                          ? 1.0 / (truth[1].time_s - truth[0].time_s)
                          : 30.0;
@@ -254,7 +374,12 @@ std::vector<Frame> observe(const std::vector<Frame>& truth, const Body& a, const
 
       for (int j = 0; j < kJoints; ++j) {
         JointNoise& jn = person.joints[j];
-        const double scale = extremity(j) ? noise.extremity_factor : 1.0;
+        double scale = extremity(j) ? noise.extremity_factor : 1.0;
+        if (noise.jitter_reference_depth_m > 0.0) {
+          // Time-of-flight noise grows about with the square of the distance.
+          const double z = std::max(0.5, at(pose, j).z());
+          scale *= (z / noise.jitter_reference_depth_m) * (z / noise.jitter_reference_depth_m);
+        }
         const Eigen::Vector3d sd(noise.jitter_m * scale, noise.jitter_m * scale,
                                  noise.depth_jitter_m * scale);
         const Eigen::Vector3d draw(rng.normal(), rng.normal(), rng.normal());
@@ -301,6 +426,8 @@ std::vector<Frame> observe(const std::vector<Frame>& truth, const Body& a, const
         jn.last = position;
         jn.has_last = true;
       }
+      realistic_effects(noise, pose, who == 0 ? t.b : t.a, fps, f == 0, realistic_rng,
+                        realistic_people[who], observed);
       (who == 0 ? seen.a : seen.b) = std::move(observed);
     }
     out.push_back(std::move(seen));

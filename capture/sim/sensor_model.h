@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "capture/sim/body.h"
@@ -33,6 +34,24 @@ struct NoiseModel {
   double tracking_loss_per_s = 0.05;  // events per person per second
   int tracking_loss_min_frames = 2;
   int tracking_loss_max_frames = 6;
+
+  // The realistic sensor (docs/simulator.md, "Realistic mode"): all off here, the ideal
+  // sensor, so studies and tests made before them keep their numbers. They draw from a random
+  // stream of their own, so switching one on does not move the others.
+  double bone_jitter_m = 0.0;  // std of each bone's length, frame to frame (AR(1))
+  double bone_jitter_correlation = 0.8;
+  double jitter_reference_depth_m = 0.0;  // > 0: jitter x (depth / this)^2
+  double contact_occlusion_m = 0.0;       // hands closer than this: both hands Inferred, jumping
+  double contact_jump_m = 0.04;           // std of the jump of an occluded hand (per episode)
+  double arm_loss_per_s = 0.0;            // long losses: an arm NotTracked for seconds
+  double arm_loss_min_s = 1.0, arm_loss_max_s = 3.0;
+  bool either_side = false;  // the cell's seed puts A on the sensor's left or right
+
+  // The ideal sensor (the defaults above) and the realistic one.
+  static NoiseModel ideal() { return NoiseModel{}; }
+  static NoiseModel realistic();
+  // "ideal" or "realistic"; throws std::invalid_argument naming the mode otherwise.
+  static NoiseModel from_mode(const std::string& mode);
 
   // Throws std::invalid_argument naming the field when a value is out of range.
   void validate() const;

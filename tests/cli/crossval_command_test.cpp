@@ -1,0 +1,43 @@
+// `pairlab crossval` as a researcher runs it: a table on stdout, CSV for scripts and a
+// learning-curve PNG, all from the command line; a wrong size or method is a usage error.
+#include <gtest/gtest.h>
+
+#include "dataset/study.h"
+#include "tests/cli/run_pairlab.h"
+#include "tests/support/simulated_study.h"
+
+namespace pairlab {
+namespace {
+
+using test_support::run_pairlab;
+
+TEST(CrossvalCommand, WritesTheTableTheCsvAndTheLearningCurvePng) {
+  testing::ScratchDir dir("pairlab-crossval");
+  const std::string path = dir / "study.pairlab";
+  {
+    Study study = Study::create(path, StudyInfo{});
+    test_support::add_simulated_takes(study, 16, 5);
+  }
+  const std::string csv = dir / "cv.csv", png = dir / "cv.png";
+  const auto r = run_pairlab("crossval " + path +
+                             " --folds 2 --train-sizes 2,all --methods proposed,vogt --augment "
+                             "off --epochs 1 --hidden 8 --labels simulator --csv " +
+                             csv + " --plot " + png);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("RMSE cm [95%]"), std::string::npos) << r.output;
+  const std::string table = testing::file_bytes(csv);
+  EXPECT_NE(table.find("proposed,off,all,mean"), std::string::npos) << table;
+  EXPECT_NE(table.find("vogt,off,2,1,2,"), std::string::npos) << table;
+  const std::string image = testing::file_bytes(png);
+  ASSERT_GT(image.size(), 1000u);
+  EXPECT_EQ(image.substr(1, 3), "PNG");
+
+  EXPECT_EQ(run_pairlab("crossval " + path + " --train-sizes 0").exit_code, 2);
+  EXPECT_EQ(run_pairlab("crossval " + path + " --methods nope").exit_code, 2);
+  const auto too_many = run_pairlab("crossval " + path + " --folds 9 --labels simulator");
+  EXPECT_EQ(too_many.exit_code, 1) << too_many.output;
+  EXPECT_NE(too_many.output.find("participants"), std::string::npos) << too_many.output;
+}
+
+}  // namespace
+}  // namespace pairlab
