@@ -17,7 +17,7 @@ fi
 step() { echo; echo "== $*"; }
 
 step "simulating the paper's study (22 participants, 636 takes)"
-"$pairlab" simulate "$study" --seed 1
+"$pairlab" simulate "$study" --seed 1 --sensor "${PAIRLAB_DEMO_SENSOR:-ideal}"
 step "summary"
 "$pairlab" info "$study"
 if "$pairlab" annotate --help >/dev/null 2>&1; then
