@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "app/cli/cli_util.h"
@@ -58,7 +59,7 @@ void register_crossval(CLI::App& root) {
       "crossval", "Participant-disjoint cross-validation: a learning curve per method");
   struct Args {
     std::string study, sizes = "9,24,48,all", methods = "proposed,vogt", augment = "both",
-                       labels = "adjudicated-or-sole", csv, plot;
+                       labels = "adjudicated-or-sole", csv, plot, hyper_json;
     int folds = 5, epochs = 0, hidden = 0, patience = 0, threads = 0;
     unsigned seed = 1;
   };
@@ -81,6 +82,8 @@ void register_crossval(CLI::App& root) {
       cmd->add_option("--threads", args->threads, "threads")->check(whole_number(1, 64));
   cmd->add_option("--seed", args->seed, "seed of the folds' training order and of every run")
       ->check(seed_number(32));
+  cmd->add_option("--hyper", args->hyper_json,
+                  "hyper-parameters as JSON over each method's defaults (flags override)");
   cmd->add_option("--csv", args->csv, "write every fold's row and the summary as CSV");
   cmd->add_option("--plot", args->plot, "write the learning curve as a PNG");
   cmd->callback([=] {
@@ -104,6 +107,12 @@ void register_crossval(CLI::App& root) {
                t = threads->count() > 0;
     request.hyper = [=](trainer::Method m) {
       auto hp = trainer::default_hyperparameters(m);
+      if (!args->hyper_json.empty()) {
+        // Keys given replace the defaults; the others keep them.
+        auto defaults = nlohmann::json::parse(hp.to_json());
+        defaults.update(nlohmann::json::parse(args->hyper_json));
+        hp = trainer::HyperParameters::from_json(defaults.dump());
+      }
       if (e) hp.epochs = args->epochs;
       if (h) hp.hidden = args->hidden;
       if (p) hp.patience = args->patience;
@@ -111,7 +120,11 @@ void register_crossval(CLI::App& root) {
       hp.seed = args->seed;
       return hp;
     };
-    for (trainer::Method m : request.methods) trainer::check_hyperparameters(request.hyper(m));
+    try {
+      for (trainer::Method m : request.methods) trainer::check_hyperparameters(request.hyper(m));
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument(std::string("--hyper is not a JSON object: ") + e.what());
+    }
     Study study = open_study(args->study);
     const auto rows = trainer::run_crossval(
         study, request, [](const std::string& what) { std::cerr << what << "\n"; });
