@@ -82,9 +82,8 @@ TrainResult train_model(Method method, const std::string& layout_name,
   // that epoch's augmented copies.
   // An epoch of a small study repeats its clips up to `epoch_clips` (each copy augmented on
   // its own), so ten takes get as many optimiser steps per epoch as a large study's pass.
-  const int repeats =
-      std::max(1, static_cast<int>((hyper.epoch_clips + train_clips.size() - 1) /
-                                   std::max<std::size_t>(1, train_clips.size())));
+  const int repeats = std::max(1, static_cast<int>((hyper.epoch_clips + train_clips.size() - 1) /
+                                                   std::max<std::size_t>(1, train_clips.size())));
   std::vector<Clip> repeated;
   for (int r = 0; r < repeats; ++r)
     repeated.insert(repeated.end(), train_clips.begin(), train_clips.end());
