@@ -156,6 +156,7 @@ TrainResult train_model(Method method, const std::string& layout_name,
     }
   }
   model.parameters = best;
+  result.steps = adam.steps();
   result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
 }

@@ -33,7 +33,8 @@ struct TrainResult {
   bool stopped_early = false;
   double seconds = 0.0;
   int training_clips = 0, validation_clips = 0;
-  std::vector<Id> validation_participants;  // held back for early stopping (validation.h)
+  std::vector<Id> validation_participants;
+  long long steps = 0;  // optimiser steps taken  // held back for early stopping (validation.h)
 };
 
 using ProgressCallback = std::function<void(const EpochReport&)>;

@@ -57,7 +57,7 @@ void register_train(CLI::App& root) {
       "train", "Train a method on a split and store the run, model and test metrics");
   struct Args {
     std::string study, method = "proposed", split = "default", hyper_json,
-                       labels = "adjudicated-or-sole";
+                       labels = "adjudicated-or-sole", augment;
     int epochs = 0, hidden = 0, layers = 0, batch = 0, patience = 0, threads = 0;
     float lr = 0.0f;
     double w_rel = 0.0, w_abs = 0.0;
@@ -91,6 +91,10 @@ void register_train(CLI::App& root) {
   auto* threads =
       cmd->add_option("--threads", args->threads, "threads")->check(whole_number(1, 64));
   cmd->add_option("--hyper", args->hyper_json, "hyper-parameters as JSON (flags override)");
+  auto* augment =
+      cmd->add_option("--augment", args->augment,
+                      "per-epoch augmentation (docs/trainer.md): on (the default) | off")
+          ->check(CLI::IsMember({"on", "off"}));
   cmd->add_flag("--both-directions", args->both_directions, "also learn A from B");
   cmd->add_option("--labels", args->labels,
                   "where the labels come from: adjudicated-or-sole (default: the adjudicated "
@@ -111,6 +115,7 @@ void register_train(CLI::App& root) {
     if (given(w_rel)) h.w_rel = args->w_rel;
     if (given(w_abs)) h.w_abs = args->w_abs;
     if (given(seed)) h.seed = args->seed;
+    if (given(augment)) h.augment = args->augment == "on";
     // Before the study is opened: a refused combination (both weights 0) writes no run.
     trainer::check_hyperparameters(h);
     const auto labels = annotate::LabelPolicy::from_code(args->labels);

@@ -170,6 +170,21 @@ TEST(EarlyStopping, TrainingReportsTheParticipantsItHeldBack) {
                   .validation_participants.empty());
 }
 
+TEST(EpochClips, ASmallStudysEpochRepeatsItsClipsToTheCountAsked) {
+  HyperParameters h;
+  h.hidden = 8;
+  h.epochs = 1;
+  h.batch = 4;
+  h.threads = 1;
+  h.validation_fraction = 0.0;
+  const auto clips = testing::simulated_clips(4);
+  EXPECT_EQ(train_model(Method::Proposed, "kinect_v2", clips, h).steps, 1);
+  h.epoch_clips = 40;  // 4 clips x 10: ten mini-batches of 4
+  EXPECT_EQ(train_model(Method::Proposed, "kinect_v2", clips, h).steps, 10);
+  h.augment = true;  // each copy augmented on its own, still ten
+  EXPECT_EQ(train_model(Method::Proposed, "kinect_v2", clips, h).steps, 10);
+}
+
 TEST(WeightDecay, ShrinksParametersEvenWithoutAGradient) {
   Eigen::VectorXf p = Eigen::VectorXf::Constant(4, 2.0f), zero = Eigen::VectorXf::Zero(4);
   AdamSettings s{0.1f};
