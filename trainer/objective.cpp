@@ -1,5 +1,7 @@
 #include "trainer/objective.h"
 
+#include "trainer/method_type.h"
+
 namespace pairlab::trainer {
 namespace {
 
@@ -50,7 +52,8 @@ class LstmObjective : public Objective {
   struct Worker {
     SequenceNet<float>::Tape tape;
     Mat<float> x, y0, g, scratch;
-    Targets<float> targets;
+    Targets<float> targets, alternative;
+    std::vector<bool> has_alternative;
     Eigen::VectorXf grad;
     double loss = 0.0;
   };
@@ -68,6 +71,13 @@ class LstmObjective : public Objective {
     w.targets.rep_mask.resize(D, T * B);
     w.targets.abs.resize(D, T * B);
     w.targets.abs_mask.resize(D, T * B);
+    w.has_alternative.assign(B, false);
+    bool any_alternative = false;
+    for (int b = 0; b < B; ++b) {
+      w.has_alternative[b] = model_.hyper.multi_answer && clips_[mine[b]].has_alternative;
+      any_alternative = any_alternative || w.has_alternative[b];
+    }
+    if (any_alternative) w.alternative = w.targets;  // sized like it
     for (int b = 0; b < B; ++b) {
       const EncodedClip& c = clips_[mine[b]];
       const int F = c.frames();
@@ -81,18 +91,37 @@ class LstmObjective : public Objective {
           w.targets.rep_mask.col(col) = c.output_mask.col(f);
           w.targets.abs.col(col) = c.absolute.col(f);
           w.targets.abs_mask.col(col) = c.absolute_mask.col(f);
+          if (any_alternative) {
+            const bool alt = w.has_alternative[b];
+            w.alternative.rep.col(col) = alt ? c.alt_output.col(f) : c.output.col(f);
+            w.alternative.rep_mask.col(col) = alt ? c.alt_output_mask.col(f) : c.output_mask.col(f);
+            w.alternative.abs.col(col) = alt ? c.alt_absolute.col(f) : c.absolute.col(f);
+            w.alternative.abs_mask.col(col) =
+                alt ? c.alt_absolute_mask.col(f) : c.absolute_mask.col(f);
+          }
         } else {  // padding after the clip's end: generated, but counts for nothing
           w.targets.rep.col(col).setZero();
           w.targets.rep_mask.col(col).setZero();
           w.targets.abs.col(col).setZero();
           w.targets.abs_mask.col(col).setZero();
+          if (any_alternative) {
+            w.alternative.rep.col(col).setZero();
+            w.alternative.abs.col(col).setZero();
+            w.alternative.rep_mask.col(col).setZero();
+            w.alternative.abs_mask.col(col).setZero();
+          }
         }
       }
     }
     const auto view = net_.view(params.data());
     net_.forward(view, w.tape, w.x, w.y0, model_.norm.step_scale);
-    w.loss = sequence_loss<float>(spec_, tree_, model_.norm.output_mean, model_.norm.output_std,
-                                  w.tape.output, w.targets, counts, w.g, w.scratch);
+    w.loss =
+        any_alternative
+            ? min_answer_loss<float>(spec_, tree_, model_.norm.output_mean, model_.norm.output_std,
+                                     w.tape.output, w.targets, w.alternative, w.has_alternative,
+                                     counts, w.g, w.scratch)
+            : sequence_loss<float>(spec_, tree_, model_.norm.output_mean, model_.norm.output_std,
+                                   w.tape.output, w.targets, counts, w.g, w.scratch);
     if (with_grad) {
       w.grad.setZero(params.size());
       auto gview = net_.view(w.grad.data());
@@ -110,56 +139,6 @@ class LstmObjective : public Objective {
   std::vector<double> rep_count_, abs_count_;
 };
 
-class VogtObjective : public Objective {
- public:
-  VogtObjective(const Model& model, const std::vector<EncodedClip>& clips)
-      : model_(model),
-        mlp_{static_cast<int>(model.vogt.input_basis.cols()), model.hyper.vogt_hidden,
-             static_cast<int>(model.vogt.output_basis.cols())} {
-    for (const EncodedClip& c : clips) {
-      coefficients_.push_back(
-          model.vogt.input_basis.transpose() *
-          (vogt_windows(c, model.hyper.vogt_window).colwise() - model.vogt.input_centre));
-      target_.push_back(c.output);
-      mask_.push_back(c.output_mask);
-    }
-  }
-
-  double evaluate(const Eigen::VectorXf& params, const std::vector<int>& which,
-                  Eigen::VectorXf* grad) override {
-    int n = 0;
-    for (int c : which) n += static_cast<int>(coefficients_[c].cols());
-    Eigen::MatrixXf p(mlp_.input, n), y(target_[0].rows(), n), m(y.rows(), n);
-    int at = 0;
-    for (int c : which) {
-      const int F = static_cast<int>(coefficients_[c].cols());
-      p.middleCols(at, F) = coefficients_[c];
-      y.middleCols(at, F) = target_[c];
-      m.middleCols(at, F) = mask_[c];
-      at += F;
-    }
-    Eigen::MatrixXf z, o;
-    mlp_.forward(params.data(), p, z, o);
-    Eigen::MatrixXf pose = model_.vogt.output_basis * o;
-    pose.colwise() += model_.vogt.output_centre;
-    const Eigen::MatrixXf diff = (pose - y).cwiseProduct(m);
-    const double count = std::max(1.0, static_cast<double>(m.sum()));
-    const double loss = model_.hyper.w_rel * diff.squaredNorm() / count;
-    if (grad) {
-      grad->setZero(params.size());
-      const Eigen::MatrixXf d_o = model_.vogt.output_basis.transpose() * diff *
-                                  static_cast<float>(2.0 * model_.hyper.w_rel / count);
-      mlp_.backward(params.data(), p, z, d_o, grad->data());
-    }
-    return loss;
-  }
-
- private:
-  const Model& model_;
-  Mlp<float> mlp_;
-  std::vector<Eigen::MatrixXf> coefficients_, target_, mask_;
-};
-
 }  // namespace
 
 Eigen::MatrixXf vogt_windows(const EncodedClip& clip, int window) {
@@ -174,10 +153,15 @@ Eigen::MatrixXf vogt_windows(const EncodedClip& clip, int window) {
   return w;
 }
 
+std::unique_ptr<Objective> make_lstm_objective(const Model& model,
+                                               const std::vector<EncodedClip>& clips,
+                                               ThreadPool& pool) {
+  return std::make_unique<LstmObjective>(model, clips, pool);
+}
+
 std::unique_ptr<Objective> make_objective(const Model& model, const std::vector<EncodedClip>& clips,
                                           ThreadPool& pool) {
-  if (model.method == Method::Vogt) return std::make_unique<VogtObjective>(model, clips);
-  return std::make_unique<LstmObjective>(model, clips, pool);
+  return method_type(model.method).objective(model, clips, pool);
 }
 
 }  // namespace pairlab::trainer

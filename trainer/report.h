@@ -9,17 +9,13 @@
 #include <vector>
 
 #include "dataset/study.h"
-#include "trainer/method.h"
+#include "trainer/method_type.h"
 
 namespace pairlab::trainer {
 
 struct Stat {
   double mean = 0.0, sd = 0.0;  // sd over runs (0 with one run)
   int n = 0;
-};
-
-struct PaperRow {
-  double rmse_cm, bone_std_cm, contact_frame_error, hand_error_cm;
 };
 
 struct ReportRow {

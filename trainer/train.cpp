@@ -1,6 +1,5 @@
 #include "trainer/train.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -8,74 +7,30 @@
 #include <random>
 #include <stdexcept>
 
+#include "trainer/augment.h"
+#include "trainer/method_type.h"
 #include "trainer/objective.h"
 #include "trainer/optimizer.h"
+#include "trainer/validation.h"
 
 namespace pairlab::trainer {
+
+EncodedClip encode_for_training(const Layout& layout, const Model& model, const Clip& clip) {
+  EncodedClip e = encode_clip(layout, model.norm, clip);
+  if (model.hyper.multi_answer && clip.target_hand == Hand::Both) {
+    Clip other = clip;
+    other.target = mirrored_partner(layout, clip);
+    EncodedClip m = encode_clip(layout, model.norm, other);
+    e.has_alternative = true;
+    e.alt_output = std::move(m.output);
+    e.alt_output_mask = std::move(m.output_mask);
+    e.alt_absolute = std::move(m.absolute);
+    e.alt_absolute_mask = std::move(m.absolute_mask);
+  }
+  return e;
+}
+
 namespace {
-
-// Principal directions of the columns of `data` (top k, as columns) and their centre.
-void pca(const Eigen::MatrixXf& data, int k, Eigen::MatrixXf& basis, Eigen::VectorXf& centre) {
-  centre = data.rowwise().mean();
-  const Eigen::MatrixXf centred = data.colwise() - centre;
-  const Eigen::MatrixXd cov =
-      (centred * centred.transpose()).cast<double>() / std::max<double>(1.0, data.cols() - 1.0);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(cov);
-  k = std::min<int>(k, static_cast<int>(data.rows()));
-  // Eigenvalues come in increasing order: the last k columns, largest first.
-  basis = solver.eigenvectors().rightCols(k).rowwise().reverse().cast<float>();
-}
-
-void initialise(Model& model, std::mt19937& rng) {
-  if (model.method == Method::Vogt) {
-    Mlp<float> mlp{static_cast<int>(model.vogt.input_basis.cols()), model.hyper.vogt_hidden,
-                   static_cast<int>(model.vogt.output_basis.cols())};
-    model.parameters.resize(mlp.parameter_count());
-    std::uniform_real_distribution<float> u1(-1.0f, 1.0f);
-    const float a1 = 1.0f / std::sqrt(static_cast<float>(mlp.input));
-    const float a2 = 1.0f / std::sqrt(static_cast<float>(mlp.hidden));
-    const std::ptrdiff_t first = std::ptrdiff_t{mlp.hidden} * mlp.input + mlp.hidden;
-    for (Eigen::Index k = 0; k < model.parameters.size(); ++k) {
-      model.parameters[k] = u1(rng) * (k < first ? a1 : a2);
-    }
-    return;
-  }
-  SequenceNet<float> net(model.net_shape());
-  model.parameters.resize(net.parameter_count());
-  auto view = net.view(model.parameters.data());
-  const float a = 1.0f / std::sqrt(static_cast<float>(model.hyper.hidden));
-  std::uniform_real_distribution<float> u(-a, a);
-  for (Eigen::Index k = 0; k < model.parameters.size(); ++k) model.parameters[k] = u(rng);
-  // A forget bias of 1 lets the cell keep its state early in training.
-  for (auto& layer : view.layers) layer.bias.segment(layer.hidden, layer.hidden).array() += 1.0f;
-  // A quiet head: the first residual steps barely move the start pose.
-  view.head_weight *= 0.1f;
-  view.head_bias.setZero();
-}
-
-void prepare_vogt(Model& model, const std::vector<EncodedClip>& train) {
-  Eigen::Index cols = 0;
-  for (const auto& c : train) cols += c.frames();
-  // Every third frame is plenty for the covariance and keeps it cheap.
-  const int stride = 3;
-  std::vector<Eigen::MatrixXf> windows;
-  const int D = static_cast<int>(train[0].input.rows());
-  Eigen::MatrixXf in(static_cast<Eigen::Index>(model.hyper.vogt_window) * D,
-                     (cols + stride - 1) / stride + static_cast<Eigen::Index>(train.size()));
-  Eigen::MatrixXf out(D, in.cols());
-  Eigen::Index at = 0;
-  for (const auto& c : train) {
-    const Eigen::MatrixXf w = vogt_windows(c, model.hyper.vogt_window);
-    for (int f = 0; f < c.frames(); f += stride) {
-      in.col(at) = w.col(f);
-      out.col(at) = c.output.col(f);
-      ++at;
-    }
-  }
-  pca(in.leftCols(at), model.hyper.vogt_pca_input, model.vogt.input_basis, model.vogt.input_centre);
-  pca(out.leftCols(at), model.hyper.vogt_pca_output, model.vogt.output_basis,
-      model.vogt.output_centre);
-}
 
 double mean_loss(Objective& objective, const Eigen::VectorXf& params, int count, int batch) {
   if (count == 0) return 0.0;
@@ -99,21 +54,16 @@ TrainResult train_model(Method method, const std::string& layout_name,
   const Layout& layout = layout_by_name(layout_name);
   if (clips.empty()) throw std::invalid_argument("no training clips");
   std::mt19937 rng(hyper.seed);
-  std::vector<int> order(clips.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::shuffle(order.begin(), order.end(), rng);
-  int n_val =
-      static_cast<int>(std::lround(hyper.validation_fraction * static_cast<double>(clips.size())));
-  if (hyper.validation_fraction > 0.0 && clips.size() >= 2) n_val = std::max(1, n_val);
-  n_val = std::min<int>(n_val, static_cast<int>(clips.size()) - 1);
+  const ValidationSplit parts =
+      validation_split(clips, hyper.validation_fraction, hyper.validate_by_participant, rng);
   std::vector<Clip> train_clips, val_clips;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    (static_cast<int>(k) < n_val ? val_clips : train_clips).push_back(clips[order[k]]);
-  }
+  for (int k : parts.train) train_clips.push_back(clips[k]);
+  for (int k : parts.validation) val_clips.push_back(clips[k]);
 
   TrainResult result;
   result.training_clips = static_cast<int>(train_clips.size());
   result.validation_clips = static_cast<int>(val_clips.size());
+  result.validation_participants = parts.held_back;
   Model& model = result.model;
   model.method = method;
   model.layout = layout.name;
@@ -121,21 +71,45 @@ TrainResult train_model(Method method, const std::string& layout_name,
   model.code_version = trainer_code_version();
   model.norm = compute_normalisation(layout, representation_of(method), train_clips);
   std::vector<EncodedClip> train_enc, val_enc;
-  for (const Clip& c : train_clips) train_enc.push_back(encode_clip(layout, model.norm, c));
-  for (const Clip& c : val_clips) val_enc.push_back(encode_clip(layout, model.norm, c));
-  if (method == Method::Vogt) prepare_vogt(model, train_enc);
-  initialise(model, rng);
+  for (const Clip& c : train_clips) train_enc.push_back(encode_for_training(layout, model, c));
+  for (const Clip& c : val_clips) val_enc.push_back(encode_for_training(layout, model, c));
+  const MethodType& type = method_type(method);
+  type.prepare(model, train_enc);
+  type.initialise(model, rng);
 
   ThreadPool pool(hyper.threads);
+  // The PCA and the normalisation above saw the recorded clips; each epoch's objective sees
+  // that epoch's augmented copies.
+  // An epoch of a small study repeats its clips up to `epoch_clips` (each copy augmented on
+  // its own), so ten takes get as many optimiser steps per epoch as a large study's pass.
+  const int repeats = std::max(1, static_cast<int>((hyper.epoch_clips + train_clips.size() - 1) /
+                                                   std::max<std::size_t>(1, train_clips.size())));
+  std::vector<Clip> repeated;
+  for (int r = 0; r < repeats; ++r)
+    repeated.insert(repeated.end(), train_clips.begin(), train_clips.end());
+  const bool per_epoch = hyper.augment || hyper.input_dropout > 0.0;
+  if (repeats > 1 && !per_epoch) {
+    train_enc.clear();
+    for (const Clip& c : repeated) train_enc.push_back(encode_for_training(layout, model, c));
+  }
+  std::vector<EncodedClip> epoch_enc;
   auto train_objective = make_objective(model, train_enc, pool);
   auto val_objective = make_objective(model, val_enc, pool);
-  Adam adam(model.parameters.size(), AdamSettings{hyper.learning_rate});
+  AdamSettings settings{hyper.learning_rate};
+  settings.weight_decay = static_cast<float>(hyper.weight_decay);
+  Adam adam(model.parameters.size(), settings);
   Eigen::VectorXf params = model.parameters, grad, best = params;
   double best_val = std::numeric_limits<double>::infinity();
-  std::vector<int> shuffled(train_enc.size());
+  std::vector<int> shuffled(repeated.size());
   std::iota(shuffled.begin(), shuffled.end(), 0);
   for (int epoch = 1; epoch <= hyper.epochs; ++epoch) {
     std::shuffle(shuffled.begin(), shuffled.end(), rng);
+    if (per_epoch) {
+      epoch_enc.clear();
+      for (const Clip& c : augmented_epoch(layout, repeated, hyper, epoch))
+        epoch_enc.push_back(encode_for_training(layout, model, c));
+      train_objective = make_objective(model, epoch_enc, pool);
+    }
     double train_sum = 0.0;
     int train_n = 0;
     for (std::size_t start = 0; start < shuffled.size(); start += hyper.batch) {
@@ -182,6 +156,7 @@ TrainResult train_model(Method method, const std::string& layout_name,
     }
   }
   model.parameters = best;
+  result.steps = adam.steps();
   result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
 }
