@@ -190,6 +190,7 @@ std::vector<CrossvalRow> run_crossval(Study& study, const CrossvalRequest& reque
           r.method = m;
           r.hyper = request.hyper(m);
           r.hyper.augment = augment;
+          r.hyper.small_data_takes = 0;  // compared on and off at every size
           r.labels = request.labels;
           const RunOutcome outcome = train_run(study, r, {}, cancel);
           CrossvalRow row;

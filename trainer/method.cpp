@@ -83,7 +83,8 @@ std::string HyperParameters::to_json() const {
                    {"weight_decay", weight_decay},
                    {"multi_answer", multi_answer},
                    {"validate_by_participant", validate_by_participant},
-                   {"epoch_clips", epoch_clips}};
+                   {"epoch_clips", epoch_clips},
+                   {"small_data_takes", small_data_takes}};
   return j.dump();
 }
 
@@ -177,6 +178,8 @@ HyperParameters HyperParameters::from_json(const std::string& text) {
       flag(h.validate_by_participant);
     else if (key == "epoch_clips")
       whole(h.epoch_clips);
+    else if (key == "small_data_takes")
+      whole(h.small_data_takes);
     else
       throw std::invalid_argument("unknown hyper-parameter '" + key + "'");
   }
@@ -213,18 +216,30 @@ void check_hyperparameters(const HyperParameters& h) {
   require(h.input_dropout >= 0.0 && h.input_dropout < 1.0, "input_dropout must be in [0, 1)");
   require(h.weight_decay >= 0.0 && h.weight_decay <= 1.0, "weight_decay must be 0..1");
   require(h.epoch_clips >= 0 && h.epoch_clips <= 1000000, "epoch_clips must be 0..1000000");
+  require(h.small_data_takes >= 0 && h.small_data_takes <= 1000000,
+          "small_data_takes must be 0..1000000");
 }
 
 HyperParameters default_hyperparameters(Method method) {
   // One set for all five: docs/decisions/2026-12-13-trainer-defaults.md, and for small studies
   // docs/decisions/2026-12-20-small-data-defaults.md.
-  (void)method;
   HyperParameters h;
   h.validate_by_participant = true;
-  h.augment = true;
+  // Augmentation never helped the conventional method's hand error at any size measured (it
+  // fits its PCA bases to the recorded clips); for the LSTMs it helps only on small studies.
+  h.augment = method != Method::Vogt;
   h.epoch_clips = 96;
+  h.small_data_takes = 120;
   h.multi_answer = true;
   return h;
+}
+
+HyperParameters for_training_set(HyperParameters hyper, int training_takes) {
+  if (hyper.small_data_takes > 0 && training_takes >= hyper.small_data_takes) {
+    hyper.augment = false;
+    hyper.epoch_clips = 0;
+  }
+  return hyper;
 }
 
 }  // namespace pairlab::trainer

@@ -56,6 +56,11 @@ struct HyperParameters {
   bool validate_by_participant = false;
   // At least this many clips per epoch: a small study's clips repeated (0: one pass).
   int epoch_clips = 0;
+  // Augmentation and the repetition of clips are for small studies: with this many training
+  // takes or more they are switched off for the run (and stored off). 0: no such limit.
+  // Measured: they help the proposed method at 9-48 takes and hurt it at 477
+  // (docs/decisions/2026-12-20-small-data-defaults.md).
+  int small_data_takes = 0;
 
   std::string to_json() const;
   // Unknown keys are refused so a typo does not silently train with a default.
@@ -70,5 +75,9 @@ void check_hyperparameters(const HyperParameters& h);
 // The defaults for a method (the measured choices of
 // docs/decisions/2026-12-13-trainer-defaults.md).
 HyperParameters default_hyperparameters(Method method);
+
+// The hyper-parameters a run on `training_takes` takes actually uses: `hyper` with
+// augmentation and clip repetition off when the study is not small (small_data_takes).
+HyperParameters for_training_set(HyperParameters hyper, int training_takes);
 
 }  // namespace pairlab::trainer

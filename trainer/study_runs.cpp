@@ -4,6 +4,7 @@
 #include <cmath>
 #include <ctime>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include "trainer/generator.h"
@@ -161,7 +162,11 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
   (void)compute_normalisation(layout_by_name(layout), representation_of(request.method), train);
   if (!test.empty())
     (void)compute_normalisation(layout_by_name(layout), representation_of(request.method), test);
-  HyperParameters hyper = request.hyper;
+  std::set<Id> training_takes;
+  for (const Clip& clip : train) training_takes.insert(clip.take_id);
+  // Stored as used: a large study's run says augmentation off, whatever the defaults were.
+  const HyperParameters hyper =
+      for_training_set(request.hyper, static_cast<int>(training_takes.size()));
   TrainingRun run;
   run.split_id = split->id;
   run.method = method_code(request.method);

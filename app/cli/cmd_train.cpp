@@ -115,7 +115,10 @@ void register_train(CLI::App& root) {
     if (given(w_rel)) h.w_rel = args->w_rel;
     if (given(w_abs)) h.w_abs = args->w_abs;
     if (given(seed)) h.seed = args->seed;
-    if (given(augment)) h.augment = args->augment == "on";
+    if (given(augment)) {
+      h.augment = args->augment == "on";
+      h.small_data_takes = 0;  // asked for: at any size
+    }
     // Before the study is opened: a refused combination (both weights 0) writes no run.
     trainer::check_hyperparameters(h);
     const auto labels = annotate::LabelPolicy::from_code(args->labels);

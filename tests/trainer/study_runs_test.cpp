@@ -83,6 +83,36 @@ TEST(StudyRuns, TrainingRunStoresModelMetricsAndCompleteStatus) {
   EXPECT_DOUBLE_EQ(again[0].mean.rmse_cm, out.evaluations[0].mean.rmse_cm);
 }
 
+// Augmentation is a small-study remedy: at the 477 training takes of the demo it cost the
+// proposed method 27% RMSE. A study with as many training takes as small_data_takes trains, and
+// stores, without it; a smaller one keeps it; asked for explicitly (0) it holds at any size.
+TEST(StudyRuns, AugmentationIsSwitchedOffAndStoredOffOnAStudyThatIsNotSmall) {
+  DemoStudy demo("pairlab_trainer_small_data");
+  HyperParameters h = tiny();
+  h.augment = true;
+  h.epoch_clips = 96;
+  h.small_data_takes = 4;  // the 12 training takes of this study count as many
+  const RunOutcome large =
+      train_run(demo.study, RunRequest{"main", Method::Proposed, h, {}, simulator()});
+  const auto used = RunConfiguration::from_json(demo.study.run(large.run_id).hyperparameters);
+  EXPECT_FALSE(used.hyper.augment);
+  EXPECT_EQ(used.hyper.epoch_clips, 0);
+
+  h.small_data_takes = 100;  // now they are few
+  const RunOutcome small =
+      train_run(demo.study, RunRequest{"main", Method::Proposed, h, {}, simulator()});
+  const auto kept = RunConfiguration::from_json(demo.study.run(small.run_id).hyperparameters);
+  EXPECT_TRUE(kept.hyper.augment);
+  EXPECT_EQ(kept.hyper.epoch_clips, 96);
+
+  EXPECT_TRUE(for_training_set(h, 99).augment);
+  EXPECT_FALSE(for_training_set(h, 100).augment);
+  h.small_data_takes = 0;
+  EXPECT_TRUE(for_training_set(h, 100000).augment);
+  EXPECT_FALSE(default_hyperparameters(Method::Vogt).augment);
+  EXPECT_TRUE(default_hyperparameters(Method::Proposed).augment);
+}
+
 TEST(StudyRuns, SplitWithoutTrainingClipsIsRefusedAndWritesNothing) {
   DemoStudy demo("pairlab_trainer_empty", 4);
   Split empty;
