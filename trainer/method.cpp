@@ -224,7 +224,9 @@ HyperParameters default_hyperparameters(Method method) {
   // One set for all five: docs/decisions/2026-12-13-trainer-defaults.md, and for small studies
   // docs/decisions/2026-12-20-small-data-defaults.md.
   HyperParameters h;
-  h.validate_by_participant = true;
+  // Held-back participants stop the conventional method's MLP after 1-5 epochs on the demo
+  // (RMSE 8.7-10.1 cm against 7.7 with random validation clips): it keeps its own.
+  h.validate_by_participant = method != Method::Vogt;
   // Augmentation never helped the conventional method's hand error at any size measured (it
   // fits its PCA bases to the recorded clips); for the LSTMs it helps only on small studies.
   h.augment = method != Method::Vogt;

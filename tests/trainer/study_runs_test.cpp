@@ -110,6 +110,8 @@ TEST(StudyRuns, AugmentationIsSwitchedOffAndStoredOffOnAStudyThatIsNotSmall) {
   h.small_data_takes = 0;
   EXPECT_TRUE(for_training_set(h, 100000).augment);
   EXPECT_FALSE(default_hyperparameters(Method::Vogt).augment);
+  EXPECT_FALSE(default_hyperparameters(Method::Vogt).validate_by_participant);
+  EXPECT_TRUE(default_hyperparameters(Method::Proposed).validate_by_participant);
   EXPECT_TRUE(default_hyperparameters(Method::Proposed).augment);
 }
 
