@@ -338,7 +338,11 @@ SessionPage::~SessionPage() {
 }
 
 void SessionPage::setDocument(StudyDocument* document) {
-  if (document_ != document) endSession();
+  if (document_ != document) {
+    endSession();
+    // A device address typed for one study (a fault-injection URI, say) is not the next's.
+    uri_->setCurrentText(QString::fromLatin1(kDefaultUri));
+  }
   if (document_) disconnect(document_, nullptr, this, nullptr);
   document_ = document;
   if (document_) {

@@ -118,6 +118,7 @@ TrainPage::TrainPage(QWidget* parent)
                      QString::fromStdString(trainer::method_code(m)));
   method_->setCurrentIndex(method_->findData(QStringLiteral("proposed")));
   split_->setObjectName(QStringLiteral("trainSplit"));
+  hidden_->setObjectName(QStringLiteral("trainHidden"));
   method_->setObjectName(QStringLiteral("trainMethod"));
   labels_->setObjectName(QStringLiteral("trainLabels"));
   census_->setWordWrap(true);
@@ -328,6 +329,8 @@ TrainPage::~TrainPage() = default;
 
 void TrainPage::setDocument(StudyDocument* document) {
   if (train_task_->running()) train_task_->cancel();
+  // Another study starts from the defaults: a form filled for one study must not train the next.
+  if (document != document_) applyDefaults();
   document_ = document;
   playback_.reset();
   view_->clear();

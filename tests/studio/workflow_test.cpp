@@ -440,6 +440,23 @@ void WorkflowTest::theLastPageIsRememberedPerStudy() {
   QCOMPARE(window_->currentPageId(), QStringLiteral("clips"));
 }
 
+void WorkflowTest::theTrainFormAndTheDeviceAddressDoNotCarryOverToAnotherStudy() {
+  openFixture();
+  auto* hidden = window_->findChild<QSpinBox*>(QStringLiteral("trainHidden"));
+  auto* uri = window_->findChild<QComboBox*>(QStringLiteral("deviceUriBox"));
+  QVERIFY(hidden && uri);
+  const int default_hidden = hidden->value();
+  const QString default_uri = uri->currentText();
+  hidden->setValue(default_hidden + 7);
+  uri->setCurrentText(QStringLiteral("pairlab-virtual://kinect/0?disconnect_after=5"));
+  const std::filesystem::path other = fixture_->path.parent_path() / "fresh.pairlab";
+  QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
+  window_->newStudy(QString::fromStdString(other.string()));
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
+  QCOMPARE(hidden->value(), default_hidden);
+  QCOMPARE(uri->currentText(), default_uri);
+}
+
 void WorkflowTest::helpNeedsNoDisplayAndListsEveryPage() {
   QProcess studio;
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();

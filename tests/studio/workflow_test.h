@@ -28,6 +28,7 @@ class WorkflowTest : public QObject {
   void clipsPageShowsItsColumnsAndGivesTheViewerRoomAt1280x800();
   void questionMarkOpensTheShortcutSheet();
   void theLastPageIsRememberedPerStudy();
+  void theTrainFormAndTheDeviceAddressDoNotCarryOverToAnotherStudy();
   void helpNeedsNoDisplayAndListsEveryPage();
 
  private:
