@@ -75,6 +75,7 @@ enable_testing()
 
 add_subdirectory(schema)
 add_subdirectory(dataset)
+add_subdirectory(sim)
 add_subdirectory(capture)
 add_subdirectory(annotate)
 add_subdirectory(formats)

@@ -11,8 +11,8 @@
 #include <cstdlib>
 
 #include "annotate/suggest.h"
-#include "capture/sim/body.h"
-#include "capture/sim/performer.h"
+#include "sim/body.h"
+#include "sim/performer.h"
 #include "dataset/plan.h"
 
 namespace {

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "capture/sensor.h"
-#include "capture/sim/depth_render.h"
-#include "capture/sim/performer.h"
+#include "sim/depth_render.h"
+#include "sim/performer.h"
 
 namespace {
 

@@ -19,7 +19,7 @@
 #include <zmq.hpp>
 
 #include "capture/session_capture.h"
-#include "capture/sim/performer.h"
+#include "sim/performer.h"
 #include "capture/virtual_tracker.h"
 #include "dataset/study.h"
 #include "live/live_partner.h"

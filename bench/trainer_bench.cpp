@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <random>
 
-#include "capture/sim/performer.h"
+#include "sim/performer.h"
 #include "trainer/generator.h"
 #include "trainer/kernels.h"
 #include "trainer/objective.h"

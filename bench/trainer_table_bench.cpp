@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "capture/sim/performer.h"
+#include "sim/performer.h"
 #include "trainer/study_runs.h"
 
 namespace pairlab::trainer {

@@ -1,5 +1,5 @@
-pairlab_library(capture DIRS sim)
-target_link_libraries(capture PUBLIC pairlab::dataset Threads::Threads
+pairlab_library(capture)
+target_link_libraries(capture PUBLIC pairlab::dataset pairlab::sim Threads::Threads
                       PRIVATE PkgConfig::OPENNI2 PkgConfig::LIBUSB ${CMAKE_DL_LIBS})
 # The virtual Kinect driver plugin and the private OpenNI2 folder programs load it from.
 include(GNUInstallDirs)

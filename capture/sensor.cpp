@@ -243,7 +243,7 @@ void Sensor::Impl::acknowledge(int index) {
   if (!is_virtual) return;
   std::int32_t frame = index;
   // A failed acknowledgement only slows a lockstep stream down to the driver's patience.
-  device.invoke(kVirtualCommandAcknowledge, &frame, sizeof frame);
+  device.invoke(sim::kVirtualCommandAcknowledge, &frame, sizeof frame);
 }
 
 void Sensor::Impl::reader_loop() {
@@ -644,16 +644,16 @@ bool Sensor::at_end() const {
          impl_->depth_delivered >= impl_->playback_total && impl_->queue.empty();
 }
 
-std::optional<VirtualBodies> Sensor::virtual_bodies(const SensorFrame& frame) const {
+std::optional<sim::VirtualBodies> Sensor::virtual_bodies(const SensorFrame& frame) const {
   Impl& s = *impl_;
   if (!s.is_virtual || s.playback || frame.kind != StreamKind::Depth) return std::nullopt;
-  VirtualBodiesWire wire;
+  sim::VirtualBodiesWire wire;
   std::memset(&wire, 0, sizeof wire);
   wire.frame_index = frame.index;
-  check_openni(s.device.invoke(kVirtualCommandBodiesForFrame, &wire, sizeof wire),
+  check_openni(s.device.invoke(sim::kVirtualCommandBodiesForFrame, &wire, sizeof wire),
                "Device::invoke(bodies of frame " + std::to_string(frame.index) + ")", s.info.uri);
   try {
-    return from_wire(wire);
+    return sim::from_wire(wire);
   } catch (const std::exception& e) {
     throw SensorError("Sensor::virtual_bodies", s.info.uri, e.what());
   }
@@ -664,7 +664,7 @@ std::string Sensor::virtual_scenario() const {
   if (!s.is_virtual || s.playback) return "";
   char text[1024] = {0};
   int size = sizeof text;
-  check_openni(s.device.getProperty(kVirtualPropertyScenario, text, &size),
+  check_openni(s.device.getProperty(sim::kVirtualPropertyScenario, text, &size),
                "Device::getProperty(scenario)", s.info.uri);
   return text;
 }
@@ -677,7 +677,7 @@ void Sensor::virtual_perform(const std::string& cell_query) {
   }
   if (!s.is_virtual || s.playback)
     throw SensorError("Sensor::virtual_perform", s.info.uri, "not a virtual Kinect");
-  check_openni(s.device.setProperty(kVirtualPropertyPerform, cell_query.c_str(),
+  check_openni(s.device.setProperty(sim::kVirtualPropertyPerform, cell_query.c_str(),
                                     static_cast<int>(cell_query.size() + 1)),
                "Device::setProperty(perform " + cell_query + ")", s.info.uri);
 }

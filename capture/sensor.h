@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "capture/openni_error.h"
-#include "capture/virtual_bodies.h"
+#include "sim/virtual_bodies.h"
 
 namespace pairlab::capture {
 
@@ -125,7 +125,7 @@ class Sensor {
 
   // The virtual Kinect's ground truth for a depth frame it sent (the last 512 are kept);
   // nothing for other devices and for played files. Throws SensorError on driver errors.
-  std::optional<VirtualBodies> virtual_bodies(const SensorFrame& frame) const;
+  std::optional<sim::VirtualBodies> virtual_bodies(const SensorFrame& frame) const;
   std::string virtual_scenario() const;  // canonical scenario query; empty if not virtual
   // The virtual pair starts a new take of this plan cell at the next frame
   // ("hands=RL&height=low&repetition=2", keys of docs/virtual-kinect.md). Virtual devices only.

@@ -28,7 +28,7 @@ class VirtualTracker : public BodyTracker {
   bool perform(const std::string& cell_query) override;
   // The ground truth of the frame next_frame() returned last: where it sits in the performed
   // take (take_cycle, frame_in_take, take_frames, contact_frame) and the bodies with their roles.
-  const std::optional<VirtualBodies>& last_truth() const { return last_truth_; }
+  const std::optional<sim::VirtualBodies>& last_truth() const { return last_truth_; }
 
   Sensor& sensor() { return sensor_; }
   const std::string& uri() const { return uri_; }
@@ -36,7 +36,7 @@ class VirtualTracker : public BodyTracker {
  private:
   std::string uri_;
   Sensor sensor_;
-  std::optional<VirtualBodies> last_truth_;
+  std::optional<sim::VirtualBodies> last_truth_;
 };
 
 // The plan-cell keys of the virtual Kinect's scenario for a cell: the participants' codes

@@ -13,14 +13,17 @@
 namespace pairlab {
 namespace {
 
+// Never destroyed: a Study held in a static (a std::optional filled after start-up, say) is
+// closed after every function-local static built before it is gone, and closing releases its
+// token here.
 std::mutex& registry_mutex() {
-  static std::mutex mutex;
-  return mutex;
+  static auto* mutex = new std::mutex;
+  return *mutex;
 }
 
 std::set<std::string>& registry() {
-  static std::set<std::string> tokens;
-  return tokens;
+  static auto* tokens = new std::set<std::string>;
+  return *tokens;
 }
 
 std::string host_name() {

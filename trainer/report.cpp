@@ -54,6 +54,14 @@ std::string configuration_text(Method method, const HyperParameters& h) {
       << " · patience " << h.patience;
   if (method != Method::Vogt && (h.w_rel != 1.0 || h.w_abs != 1.0))
     out << " · weights " << h.w_rel << "/" << h.w_abs;
+  // Rows that differ only in these were indistinguishable in the table before.
+  if (h.augment) out << " · augmented";
+  if (h.epoch_clips > 0) out << " · " << h.epoch_clips << " clips/epoch";
+  if (h.input_dropout > 0) out << " · dropout " << h.input_dropout;
+  if (h.weight_decay > 0) out << " · decay " << h.weight_decay;
+  if (h.multi_answer) out << " · multi-answer";
+  out << (h.validate_by_participant ? " · validated on held-back participants"
+                                    : " · validated on random clips");
   return out.str();
 }
 

@@ -26,8 +26,8 @@
 #include "capture/openni_threads.h"
 #include "capture/pair_assignment.h"
 #include "capture/recorder.h"
-#include "capture/sim/body.h"
-#include "capture/sim/performer.h"
+#include "sim/body.h"
+#include "sim/performer.h"
 #include "capture/virtual_tracker.h"
 #include "dataset/plan.h"
 #include "dataset/study.h"
@@ -145,7 +145,7 @@ RecordedCell record_cell(const std::string& study_path, const CellToSimulate& c,
 
     // The device streams the cell's take and then its next repetition; only the first is the
     // take. Recorded frame 0 is the first frame that arrived, whatever the driver skipped.
-    std::optional<VirtualBodies> first;
+    std::optional<sim::VirtualBodies> first;
     int before_contact = 0;  // recorded frames earlier in the take than the true contact
     std::string lost;
     while (true) {
@@ -160,7 +160,7 @@ RecordedCell record_cell(const std::string& study_path, const CellToSimulate& c,
         lost = "no frame from " + uri + " within " + std::to_string(kFrameWait.count()) + " s";
         break;
       }
-      const std::optional<VirtualBodies>& truth = tracker.last_truth();
+      const std::optional<sim::VirtualBodies>& truth = tracker.last_truth();
       if (!truth) {
         lost = "a frame without the virtual Kinect's ground truth from " + uri;
         break;

@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "app/studio/depth_colors.h"
-#include "capture/sim/depth_render.h"
+#include "sim/depth_render.h"
 
 namespace pairlab::studio {
 namespace {

@@ -1,5 +1,5 @@
 // The Session page's live picture: the colour-mapped depth image with both tracked skeletons
-// projected onto it through the Kinect v2 depth camera model (capture/sim/depth_render.h) and
+// projected onto it through the Kinect v2 depth camera model (sim/depth_render.h) and
 // labelled A and B. It only paints what it is given; the page feeds it from its 30 Hz timer.
 // The Live page uses it for A tracked and B generated (another colour and label) with the
 // predicted contact as a marker; both pages put a "no signal" overlay on it when the sensor stops,

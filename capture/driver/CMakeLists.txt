@@ -17,15 +17,13 @@ foreach(system_driver ${system_drivers})
   file(CREATE_LINK ${system_driver} ${driver_dir}/${name} SYMBOLIC)
 endforeach()
 
-# The simulator and the depth renderer are compiled in: the plugin must not pull the capture
-# library (OpenNI2 itself, libusb) into the runtime that loads it.
-file(GLOB driver_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${PROJECT_SOURCE_DIR}/capture/sim/*.cpp)
-add_library(pairlab_virtual_kinect MODULE ${driver_sources}
-            ${PROJECT_SOURCE_DIR}/capture/virtual_bodies.cpp)
+# The simulator comes in as the `sim` library (Eigen and dataset only): the plugin must not pull
+# the capture library (OpenNI2 itself, libusb) into the runtime that loads it.
+file(GLOB driver_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(pairlab_virtual_kinect MODULE ${driver_sources})
 target_include_directories(pairlab_virtual_kinect PRIVATE ${PAIRLAB_INCLUDE_ROOT}
                            ${OPENNI2_INCLUDE_DIRS})
-target_link_libraries(pairlab_virtual_kinect PRIVATE pairlab::dataset Threads::Threads)
+target_link_libraries(pairlab_virtual_kinect PRIVATE pairlab::sim Threads::Threads)
 target_link_options(pairlab_virtual_kinect PRIVATE
                     "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map"
                     "LINKER:--as-needed" "LINKER:-z,defs")

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "capture/driver/scenario.h"
-#include "capture/sim/performer.h"
+#include "sim/performer.h"
 #include "dataset/pose.h"
 
 namespace pairlab::capture::driver {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "capture/sim/depth_render.h"
+#include "sim/depth_render.h"
 #include "dataset/timeouts.h"
 
 namespace pairlab::capture::driver {
@@ -197,7 +197,7 @@ void VirtualDevice::destroyStream(oni::driver::StreamBase* stream) {
 }
 
 OniStatus VirtualDevice::setProperty(int id, const void* data, int size) {
-  if (id != kVirtualPropertyPerform) return ONI_STATUS_NOT_SUPPORTED;
+  if (id != sim::kVirtualPropertyPerform) return ONI_STATUS_NOT_SUPPORTED;
   if (size <= 0) return ONI_STATUS_BAD_PARAMETER;
   const auto* text = static_cast<const char*>(data);
   const std::string query(text, strnlen(text, static_cast<std::size_t>(size)));
@@ -219,12 +219,12 @@ OniStatus VirtualDevice::getProperty(int id, void* data, int* size) {
       OniVersion v{0, 1, 0, 0};
       return put(data, size, v);
     }
-    case kVirtualPropertyLatestBodies: {
+    case sim::kVirtualPropertyLatestBodies: {
       std::lock_guard lock(mutex_);
       if (latest_ < 0) return ONI_STATUS_ERROR;
       return put(data, size, history_[latest_ % kHistory]);
     }
-    case kVirtualPropertyScenario: {
+    case sim::kVirtualPropertyScenario: {
       std::lock_guard lock(scene_mutex_);
       return put_string(data, size, scene_->scenario().describe());
     }
@@ -235,14 +235,14 @@ OniStatus VirtualDevice::getProperty(int id, void* data, int* size) {
 
 OniBool VirtualDevice::isPropertySupported(int id) {
   return id == ONI_DEVICE_PROPERTY_SERIAL_NUMBER || id == ONI_DEVICE_PROPERTY_DRIVER_VERSION ||
-         id == kVirtualPropertyLatestBodies || id == kVirtualPropertyScenario ||
-         id == kVirtualPropertyPerform;
+         id == sim::kVirtualPropertyLatestBodies || id == sim::kVirtualPropertyScenario ||
+         id == sim::kVirtualPropertyPerform;
 }
 
 OniStatus VirtualDevice::invoke(int id, void* data, int size) {
-  if (id == kVirtualCommandBodiesForFrame) {
-    if (size != static_cast<int>(sizeof(VirtualBodiesWire))) return ONI_STATUS_BAD_PARAMETER;
-    auto* wire = static_cast<VirtualBodiesWire*>(data);
+  if (id == sim::kVirtualCommandBodiesForFrame) {
+    if (size != static_cast<int>(sizeof(sim::VirtualBodiesWire))) return ONI_STATUS_BAD_PARAMETER;
+    auto* wire = static_cast<sim::VirtualBodiesWire*>(data);
     const int wanted = wire->frame_index;
     std::lock_guard lock(mutex_);
     if (wanted < 0 || history_[wanted % kHistory].frame_index != wanted) {
@@ -253,7 +253,7 @@ OniStatus VirtualDevice::invoke(int id, void* data, int size) {
     *wire = history_[wanted % kHistory];
     return ONI_STATUS_OK;
   }
-  if (id == kVirtualCommandAcknowledge) {
+  if (id == sim::kVirtualCommandAcknowledge) {
     if (size != static_cast<int>(sizeof(std::int32_t))) return ONI_STATUS_BAD_PARAMETER;
     std::int32_t frame;
     std::memcpy(&frame, data, sizeof frame);
@@ -272,7 +272,7 @@ OniStatus VirtualDevice::invoke(int id, void* data, int size) {
 }
 
 OniBool VirtualDevice::isCommandSupported(int id) {
-  return id == kVirtualCommandBodiesForFrame || id == kVirtualCommandAcknowledge;
+  return id == sim::kVirtualCommandBodiesForFrame || id == sim::kVirtualCommandAcknowledge;
 }
 
 void VirtualDevice::start_generating(DepthStream* stream) {
@@ -330,10 +330,10 @@ bool VirtualDevice::should_drop(int sequence) {
 }
 
 void VirtualDevice::store_bodies(int sequence, std::uint64_t timestamp_us, const SceneFrame& f) {
-  VirtualBodiesWire wire;
+  sim::VirtualBodiesWire wire;
   std::memset(&wire, 0, sizeof wire);
-  wire.magic = kVirtualBodiesMagic;
-  wire.version = kVirtualBodiesVersion;
+  wire.magic = sim::kVirtualBodiesMagic;
+  wire.version = sim::kVirtualBodiesVersion;
   wire.size = sizeof wire;
   wire.frame_index = sequence;
   wire.timestamp_us = timestamp_us;
@@ -345,15 +345,15 @@ void VirtualDevice::store_bodies(int sequence, std::uint64_t timestamp_us, const
   wire.hand_a = static_cast<std::uint8_t>(f.hand_a);
   wire.hand_b = static_cast<std::uint8_t>(f.hand_b);
   wire.body_count =
-      static_cast<std::int32_t>(std::min<std::size_t>(f.people.size(), kVirtualMaxBodies));
+      static_cast<std::int32_t>(std::min<std::size_t>(f.people.size(), sim::kVirtualMaxBodies));
   for (int i = 0; i < wire.body_count; ++i) {
     const ScenePerson& p = f.people[i];
-    VirtualBodyWire& body = wire.bodies[i];
+    sim::VirtualBodyWire& body = wire.bodies[i];
     body.body_id = p.body_id;
     body.role = static_cast<std::uint8_t>(p.role);
     body.tracked = p.tracked ? 1 : 0;
-    auto copy = [](const Pose& pose, VirtualJointWire* out) {
-      for (int j = 0; j < kVirtualJointCount && j < pose.joint_count(); ++j) {
+    auto copy = [](const Pose& pose, sim::VirtualJointWire* out) {
+      for (int j = 0; j < sim::kVirtualJointCount && j < pose.joint_count(); ++j) {
         out[j].x = pose.position(0, j);
         out[j].y = pose.position(1, j);
         out[j].z = pose.position(2, j);

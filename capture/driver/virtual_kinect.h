@@ -20,7 +20,7 @@
 
 #include "capture/driver/scenario.h"
 #include "capture/driver/scene.h"
-#include "capture/virtual_bodies.h"
+#include "sim/virtual_bodies.h"
 
 namespace pairlab::capture::driver {
 
@@ -95,7 +95,7 @@ class VirtualDevice : public oni::driver::DeviceBase {
   std::mutex scene_mutex_;  // the generator reads the scene while perform() may change it
   std::unique_ptr<Scene> scene_;
   std::mt19937 drop_random_;
-  std::vector<VirtualBodiesWire> history_;  // ring of recent frames' ground truth
+  std::vector<sim::VirtualBodiesWire> history_;  // ring of recent frames' ground truth
   int latest_ = -1;
 };
 

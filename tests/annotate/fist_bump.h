@@ -1,6 +1,6 @@
 // A small hand-written fist bump for tests that need exact answers (the cleaning operations,
 // the signal filters): two kinect_v2 skeletons facing each other across x, the chosen hands
-// meeting at a known frame, optional jitter and untracked frames. The simulator (capture/sim)
+// meeting at a known frame, optional jitter and untracked frames. The simulator (sim/)
 // is the realistic source; this one is simple enough to reason about.
 #pragma once
 

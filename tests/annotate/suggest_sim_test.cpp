@@ -8,8 +8,8 @@
 #include "annotate/agreement.h"
 #include "annotate/records.h"
 #include "annotate/suggest.h"
-#include "capture/sim/body.h"
-#include "capture/sim/performer.h"
+#include "sim/body.h"
+#include "sim/performer.h"
 #include "dataset/plan.h"
 #include "tests/annotate/study_fixture.h"
 

@@ -149,7 +149,7 @@ TEST(VirtualKinectFaults, TheIntruderIsRenderedInTheDepthImage) {
   const SensorFrame b = next_depth(without);
   const auto bodies = with.virtual_bodies(a);
   ASSERT_EQ(bodies->bodies.size(), 3u);
-  EXPECT_EQ(bodies->bodies[2].role, VirtualRole::Intruder);
+  EXPECT_EQ(bodies->bodies[2].role, sim::VirtualRole::Intruder);
   EXPECT_NE(a.depth, b.depth);
 }
 

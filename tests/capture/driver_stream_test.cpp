@@ -6,8 +6,8 @@
 #include <mutex>
 #include <thread>
 
-#include "capture/sim/depth_render.h"
-#include "capture/sim/performer.h"
+#include "sim/depth_render.h"
+#include "sim/performer.h"
 #include "driver_support.h"
 
 namespace pairlab::capture {
@@ -89,8 +89,8 @@ TEST(VirtualKinectStream, GroundTruthBodiesBelongToTheFrameTheyAreAskedFor) {
   EXPECT_EQ(a->hand_a, Hand::Left);
   EXPECT_EQ(a->hand_b, Hand::Right);
   ASSERT_EQ(a->bodies.size(), 2u);
-  EXPECT_EQ(a->bodies[0].role, VirtualRole::A);
-  EXPECT_EQ(a->bodies[1].role, VirtualRole::B);
+  EXPECT_EQ(a->bodies[0].role, sim::VirtualRole::A);
+  EXPECT_EQ(a->bodies[1].role, sim::VirtualRole::B);
   EXPECT_NE(a->bodies[0].body_id, a->bodies[1].body_id);
   EXPECT_EQ(a->bodies[0].pose.joint_count(), 25);
   // A stands on the sensor's left (+x), B on its right.
@@ -223,7 +223,7 @@ TEST(VirtualKinectStream, NoiseOffReportsTheTruthEveryJointTracked) {
   sensor.start();
   const auto bodies = sensor.virtual_bodies(testing::next_depth(sensor));
   ASSERT_TRUE(bodies);
-  for (const VirtualBody& body : bodies->bodies) {
+  for (const sim::VirtualBody& body : bodies->bodies) {
     EXPECT_TRUE(body.pose == body.truth);
     for (JointState s : body.pose.state) EXPECT_EQ(s, JointState::Tracked);
   }

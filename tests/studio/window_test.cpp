@@ -26,7 +26,7 @@
 #include "app/studio/take_model.h"
 #include "app/studio/takes_page.h"
 #include "app/studio/timeline.h"
-#include "capture/sim/performer.h"
+#include "sim/performer.h"
 #include "dataset/plan.h"
 #include "tests/studio/pixels.h"
 #include "tests/studio/study_fixture.h"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "capture/sim/performer.h"
+#include "sim/performer.h"
 #include "dataset/split.h"
 #include "dataset/study.h"
 

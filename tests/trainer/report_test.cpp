@@ -132,6 +132,22 @@ TEST(ReportConfiguration, NamesWhatTheMethodUses) {
   EXPECT_EQ(lstm.find("window"), std::string::npos) << lstm;
 }
 
+TEST(ReportConfiguration, TellsAugmentedAndParticipantValidatedRunsApart) {
+  HyperParameters plain = default_hyperparameters(Method::Proposed);
+  plain.augment = false;
+  plain.validate_by_participant = false;
+  HyperParameters small = plain;
+  small.augment = true;
+  small.validate_by_participant = true;
+  const auto a = configuration_text(Method::Proposed, plain);
+  const auto b = configuration_text(Method::Proposed, small);
+  EXPECT_NE(a, b);
+  EXPECT_EQ(a.find("augmented"), std::string::npos) << a;
+  EXPECT_NE(a.find("random clips"), std::string::npos) << a;
+  EXPECT_NE(b.find("augmented"), std::string::npos) << b;
+  EXPECT_NE(b.find("held-back participants"), std::string::npos) << b;
+}
+
 TEST_F(ReportStudy, AStudyWithoutCompleteRunsHasAnEmptyTable) {
   add_run(Method::Proposed, main_split, 3.0, RunStatus::Running);
   EXPECT_TRUE(report_table(study).empty());

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "capture/sim/performer.h"
+#include "sim/performer.h"
 #include "trainer/clip.h"
 
 namespace pairlab::trainer::testing {

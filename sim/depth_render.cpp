@@ -1,4 +1,4 @@
-#include "capture/sim/depth_render.h"
+#include "sim/depth_render.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "capture/virtual_bodies.h"
+#include "sim/virtual_bodies.h"
 
 #include <stdexcept>
 #include <string>
 
-namespace pairlab::capture {
+namespace pairlab::sim {
 
 VirtualBodies from_wire(const VirtualBodiesWire& wire) {
   if (wire.magic != kVirtualBodiesMagic || wire.version != kVirtualBodiesVersion ||
@@ -47,4 +47,4 @@ VirtualBodies from_wire(const VirtualBodiesWire& wire) {
   return out;
 }
 
-}  // namespace pairlab::capture
+}  // namespace pairlab::sim

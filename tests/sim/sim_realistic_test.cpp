@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "capture/sim/performer.h"
-#include "capture/sim/sensor_model.h"
+#include "sim/performer.h"
+#include "sim/sensor_model.h"
 #include "dataset/layout.h"
 #include "sim_support.h"
 

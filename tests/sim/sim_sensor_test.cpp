@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "capture/sim/performer.h"
-#include "capture/sim/sensor_model.h"
+#include "sim/performer.h"
+#include "sim/sensor_model.h"
 #include "sim_support.h"
 
 namespace pairlab::sim {

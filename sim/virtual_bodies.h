@@ -10,7 +10,7 @@
 #include "dataset/pose.h"
 #include "dataset/types.h"
 
-namespace pairlab::capture {
+namespace pairlab::sim {
 
 // Device property / command ids owned by the virtual Kinect ('P','L' in the high bytes keeps
 // them clear of OpenNI's and PrimeSense's ranges).
@@ -92,4 +92,4 @@ struct VirtualBodies {
 // Throws std::runtime_error when the struct's magic, version or size do not match.
 VirtualBodies from_wire(const VirtualBodiesWire& wire);
 
-}  // namespace pairlab::capture
+}  // namespace pairlab::sim

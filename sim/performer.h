@@ -9,8 +9,8 @@
 #include <optional>
 #include <vector>
 
-#include "capture/sim/body.h"
-#include "capture/sim/sensor_model.h"
+#include "sim/body.h"
+#include "sim/sensor_model.h"
 #include "dataset/pose.h"
 #include "dataset/types.h"
 

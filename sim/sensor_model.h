@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "capture/sim/body.h"
+#include "sim/body.h"
 #include "dataset/pose.h"
 
 namespace pairlab::sim {

@@ -1,4 +1,4 @@
-#include "capture/sim/body.h"
+#include "sim/body.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "capture/sim/random.h"
+#include "sim/random.h"
 #include "dataset/layout.h"
 
 namespace pairlab::sim {
@@ -119,7 +119,7 @@ Body make_body(double height_m, Handedness handedness, std::uint64_t seed) {
   const double drop = kShoulderDrop * height_m;
   r[kShoulderLeft] = r[kSpineShoulder] + Eigen::Vector3d(0.0, -drop, shoulder_half);
   r[kShoulderRight] = r[kSpineShoulder] + Eigen::Vector3d(0.0, -drop, -shoulder_half);
-  // Arms hanging straight down; posing bends them (capture/sim/kinematics.h).
+  // Arms hanging straight down; posing bends them (sim/kinematics.h).
   for (int s = 0; s < 2; ++s) {
     const int shoulder = s == 0 ? kShoulderLeft : kShoulderRight;
     const int elbow = s == 0 ? kElbowLeft : kElbowRight;

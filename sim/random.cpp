@@ -1,4 +1,4 @@
-#include "capture/sim/random.h"
+#include "sim/random.h"
 
 #include <algorithm>
 #include <cmath>

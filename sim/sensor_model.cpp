@@ -1,4 +1,4 @@
-#include "capture/sim/sensor_model.h"
+#include "sim/sensor_model.h"
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "capture/sim/random.h"
+#include "sim/random.h"
 #include "dataset/layout.h"
 
 namespace pairlab::sim {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "capture/sim/performer.h"
-#include "capture/sim/random.h"
+#include "sim/performer.h"
+#include "sim/random.h"
 
 namespace pairlab::sim {
 namespace {

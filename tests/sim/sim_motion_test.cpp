@@ -6,7 +6,7 @@
 #include <map>
 #include <set>
 
-#include "capture/sim/performer.h"
+#include "sim/performer.h"
 #include "dataset/layout.h"
 #include "sim_support.h"
 

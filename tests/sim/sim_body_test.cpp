@@ -3,7 +3,7 @@
 #include <cmath>
 #include <set>
 
-#include "capture/sim/body.h"
+#include "sim/body.h"
 #include "dataset/layout.h"
 #include "sim_support.h"
 

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "capture/sim/stream.h"
+#include "sim/stream.h"
 #include "dataset/layout.h"
 #include "sim_support.h"
 

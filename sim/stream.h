@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "capture/sim/performer.h"
+#include "sim/performer.h"
 
 namespace pairlab::sim {
 

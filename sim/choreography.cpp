@@ -1,10 +1,10 @@
-#include "capture/sim/choreography.h"
+#include "sim/choreography.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "capture/sim/random.h"
+#include "sim/random.h"
 
 namespace pairlab::sim {
 namespace {

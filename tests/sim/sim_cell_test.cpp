@@ -1,7 +1,7 @@
 // Plan cells: the same cell always gives the same take; the ground truth travels with it.
 #include <gtest/gtest.h>
 
-#include "capture/sim/performer.h"
+#include "sim/performer.h"
 #include "sim_support.h"
 
 namespace pairlab::sim {

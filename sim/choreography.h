@@ -6,8 +6,8 @@
 #include <Eigen/Core>
 #include <array>
 
-#include "capture/sim/kinematics.h"
-#include "capture/sim/performer.h"
+#include "sim/kinematics.h"
+#include "sim/performer.h"
 
 namespace pairlab::sim {
 

@@ -4,8 +4,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "capture/sim/body.h"
-#include "capture/sim/performer.h"
+#include "sim/body.h"
+#include "sim/performer.h"
 
 namespace pairlab::sim::testing {
 

@@ -1,4 +1,4 @@
-#include "capture/sim/kinematics.h"
+#include "sim/kinematics.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 
-#include "capture/sim/body.h"
+#include "sim/body.h"
 
 namespace pairlab::sim {
 

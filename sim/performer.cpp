@@ -1,12 +1,12 @@
-#include "capture/sim/performer.h"
+#include "sim/performer.h"
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
-#include "capture/sim/choreography.h"
-#include "capture/sim/random.h"
+#include "sim/choreography.h"
+#include "sim/random.h"
 
 namespace pairlab::sim {
 namespace {

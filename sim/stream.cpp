@@ -1,8 +1,8 @@
-#include "capture/sim/stream.h"
+#include "sim/stream.h"
 
 #include <utility>
 
-#include "capture/sim/random.h"
+#include "sim/random.h"
 
 namespace pairlab::sim {
 
