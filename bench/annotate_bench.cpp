@@ -11,9 +11,9 @@
 #include <cstdlib>
 
 #include "annotate/suggest.h"
+#include "dataset/plan.h"
 #include "sim/body.h"
 #include "sim/performer.h"
-#include "dataset/plan.h"
 
 namespace {
 

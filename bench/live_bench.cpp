@@ -19,10 +19,10 @@
 #include <zmq.hpp>
 
 #include "capture/session_capture.h"
-#include "sim/performer.h"
 #include "capture/virtual_tracker.h"
 #include "dataset/study.h"
 #include "live/live_partner.h"
+#include "sim/performer.h"
 #include "trainer/kernels.h"
 #include "trainer/train.h"
 

@@ -26,11 +26,11 @@
 #include "capture/openni_threads.h"
 #include "capture/pair_assignment.h"
 #include "capture/recorder.h"
-#include "sim/body.h"
-#include "sim/performer.h"
 #include "capture/virtual_tracker.h"
 #include "dataset/plan.h"
 #include "dataset/study.h"
+#include "sim/body.h"
+#include "sim/performer.h"
 
 namespace pairlab::cli {
 namespace {

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "capture/driver/scenario.h"
-#include "sim/performer.h"
 #include "dataset/pose.h"
+#include "sim/performer.h"
 
 namespace pairlab::capture::driver {
 

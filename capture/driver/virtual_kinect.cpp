@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "sim/depth_render.h"
 #include "dataset/timeouts.h"
+#include "sim/depth_render.h"
 
 namespace pairlab::capture::driver {
 namespace {

@@ -8,9 +8,9 @@
 #include "annotate/agreement.h"
 #include "annotate/records.h"
 #include "annotate/suggest.h"
+#include "dataset/plan.h"
 #include "sim/body.h"
 #include "sim/performer.h"
-#include "dataset/plan.h"
 #include "tests/annotate/study_fixture.h"
 
 namespace pairlab::annotate {

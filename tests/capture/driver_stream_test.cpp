@@ -6,9 +6,9 @@
 #include <mutex>
 #include <thread>
 
+#include "driver_support.h"
 #include "sim/depth_render.h"
 #include "sim/performer.h"
-#include "driver_support.h"
 
 namespace pairlab::capture {
 namespace {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <set>
 
-#include "sim/body.h"
 #include "dataset/layout.h"
+#include "sim/body.h"
 #include "sim_support.h"
 
 namespace pairlab::sim {

@@ -6,8 +6,8 @@
 #include <map>
 #include <set>
 
-#include "sim/performer.h"
 #include "dataset/layout.h"
+#include "sim/performer.h"
 #include "sim_support.h"
 
 namespace pairlab::sim {

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
+#include "dataset/layout.h"
 #include "sim/performer.h"
 #include "sim/sensor_model.h"
-#include "dataset/layout.h"
 #include "sim_support.h"
 
 namespace pairlab::sim {

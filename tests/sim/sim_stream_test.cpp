@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "sim/stream.h"
 #include "dataset/layout.h"
+#include "sim/stream.h"
 #include "sim_support.h"
 
 namespace pairlab::sim {

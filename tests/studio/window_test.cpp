@@ -26,8 +26,8 @@
 #include "app/studio/take_model.h"
 #include "app/studio/takes_page.h"
 #include "app/studio/timeline.h"
-#include "sim/performer.h"
 #include "dataset/plan.h"
+#include "sim/performer.h"
 #include "tests/studio/pixels.h"
 #include "tests/studio/study_fixture.h"
 

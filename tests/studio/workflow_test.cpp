@@ -34,9 +34,9 @@
 #include "app/studio/take_model.h"
 #include "app/studio/takes_page.h"
 #include "app/studio/timeline.h"
-#include "sim/performer.h"
 #include "dataset/plan.h"
 #include "dataset/study.h"
+#include "sim/performer.h"
 
 namespace pairlab::studio::testing {
 namespace {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/performer.h"
 #include "dataset/split.h"
 #include "dataset/study.h"
+#include "sim/performer.h"
 
 namespace pairlab::test_support {
 
