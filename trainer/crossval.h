@@ -74,6 +74,16 @@ std::vector<CrossvalRow> run_crossval(Study& study, const CrossvalRequest& reque
                                       const std::function<void(const std::string&)>& progress = {},
                                       const std::atomic<bool>* cancel = nullptr);
 
+// A cross-validation found again in a study from its stored runs and their splits' names
+// (cv-s<seed>-k<K>-f<fold>-n<size>), so its learning curve can be shown after a restart or on
+// another machine. Where a cell was trained more than once, the latest complete run counts.
+struct StoredCrossval {
+  unsigned seed = 0;
+  int folds = 0;
+  std::vector<CrossvalRow> rows;  // in the order of run_crossval: fold, size, method, augment
+};
+std::vector<StoredCrossval> stored_crossvals(const Study& study);
+
 // Every fold's row, then the summary rows (fold "mean", with the interval columns).
 std::string crossval_csv(const std::vector<CrossvalRow>& rows,
                          const std::vector<CrossvalSummary>& summary);

@@ -23,6 +23,7 @@
 #include "annotate/label_policy.h"
 #include "annotate/training_set.h"
 #include "app/studio/background_task.h"
+#include "app/studio/learning_curve_view.h"
 #include "app/studio/loss_chart.h"
 #include "app/studio/results_table.h"
 #include "app/studio/skeleton_view.h"
@@ -30,6 +31,7 @@
 #include "app/studio/timeline.h"
 #include "dataset/layout.h"
 #include "trainer/contact_frame.h"
+#include "trainer/crossval.h"
 #include "trainer/generator.h"
 #include "trainer/metrics.h"
 #include "trainer/report.h"
@@ -103,6 +105,7 @@ TrainPage::TrainPage(QWidget* parent)
       progress_(new QProgressBar),
       status_(new QLabel),
       chart_(new LossChart),
+      learning_curve_(new LearningCurveView),
       results_(new QTableWidget),
       run_(new QComboBox),
       take_(new QComboBox),
@@ -201,6 +204,7 @@ TrainPage::TrainPage(QWidget* parent)
   tabs_->setObjectName(QStringLiteral("trainTabs"));
   tabs_->addTab(results_, tr("Table 1"));
   tabs_->addTab(playPage, tr("Test take: real and generated partner"));
+  tabs_->addTab(learning_curve_, tr("Learning curve"));
 
   auto* split = new QSplitter(Qt::Vertical);
   split->addWidget(top);
@@ -538,10 +542,12 @@ void TrainPage::fillTakes() {
 void TrainPage::refreshResults() {
   if (!document_) {
     fillResultsTable(results_, {});
+    learning_curve_->setCrossvals({});
     return;
   }
   try {
     fillResultsTable(results_, trainer::report_table(document_->study()));
+    learning_curve_->setCrossvals(trainer::stored_crossvals(document_->study()));
   } catch (const std::exception& e) {
     showError(this, tr("Cannot read the results"), QString::fromUtf8(e.what()));
   }

@@ -23,6 +23,7 @@ class QTableWidget;
 namespace pairlab::studio {
 
 class BackgroundTask;
+class LearningCurveView;
 class LossChart;
 class SkeletonView;
 class StudyDocument;
@@ -59,6 +60,7 @@ class TrainPage : public Page {
   QProgressBar* progressBar() const { return progress_; }
   QLabel* statusLabel() const { return status_; }
   LossChart* chart() const { return chart_; }
+  LearningCurveView* learningCurve() const { return learning_curve_; }
   QTableWidget* results() const { return results_; }
   QComboBox* runBox() const { return run_; }
   QComboBox* takeBox() const { return take_; }
@@ -127,6 +129,7 @@ class TrainPage : public Page {
   QProgressBar* progress_;
   QLabel* status_;
   LossChart* chart_;
+  LearningCurveView* learning_curve_;
   QTableWidget* results_;
   QComboBox* run_;
   QComboBox* take_;

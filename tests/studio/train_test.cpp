@@ -8,10 +8,14 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTableWidget>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 #include <QtTest>
 #include <cmath>
 
+#include "app/studio/learning_curve_view.h"
 #include "app/studio/loss_chart.h"
 #include "app/studio/results_table.h"
 #include "app/studio/skeleton_view.h"
@@ -20,6 +24,7 @@
 #include "dataset/study.h"
 #include "tests/studio/pixels.h"
 #include "tests/support/simulated_study.h"
+#include "trainer/crossval.h"
 #include "trainer/study_runs.h"
 
 namespace pairlab::studio::testing {
@@ -220,6 +225,71 @@ void TrainTest::runsOfTwoConfigurationsAreTwoRowsReadableAt1280WithTheirCurves()
   const Study study = Study::open(path_);
   const auto runs = study.runs();
   QCOMPARE(trainer::run_loss_curve(study, runs.back().id).size(), std::size_t{4});
+}
+
+void TrainTest::learningCurveShowsTheStudysStoredCrossValidation() {
+  QVERIFY(window_->showPage(QStringLiteral("train")));
+  auto* page = window_->page<TrainPage>(QStringLiteral("train"));
+  LearningCurveView* curve = page->learningCurve();
+  QVERIFY(page->tabs()->indexOf(curve) >= 0);
+  QVERIFY(curve->shown().empty());
+  QVERIFY2(curve->hint()->text().contains("pairlab crossval"), qPrintable(curve->hint()->text()));
+
+  // A cross-validation made elsewhere (the command line, another station) on the same file.
+  std::vector<trainer::CrossvalRow> rows;
+  {
+    Study study = Study::open(path_);
+    trainer::CrossvalRequest r;
+    r.folds = 2;
+    r.train_sizes = {2, 0};
+    r.methods = {trainer::Method::Proposed, trainer::Method::Vogt};
+    r.labels = annotate::LabelPolicy::from_code("simulator");
+    r.hyper = [](trainer::Method m) {
+      trainer::HyperParameters h = trainer::default_hyperparameters(m);
+      h.hidden = 8;
+      h.vogt_hidden = 8;
+      h.epochs = 1;
+      h.threads = 1;
+      return h;
+    };
+    rows = trainer::run_crossval(study, r);
+  }
+  QCOMPARE(rows.size(), std::size_t{8});
+  QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
+  window_->openStudy(QString::fromStdString(path_.string()));
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
+  page->tabs()->setCurrentWidget(curve);
+
+  // Two methods at two sizes: four points, each the mean of two folds with an interval.
+  QCOMPARE(curve->experimentBox()->count(), 1);
+  QVERIFY2(curve->experimentBox()->currentText().contains("2 folds"),
+           qPrintable(curve->experimentBox()->currentText()));
+  const auto expected = trainer::summarise(rows);
+  QCOMPARE(curve->shown().size(), expected.size());
+  QCOMPARE(curve->shown().size(), std::size_t{4});
+  for (const auto& point : curve->shown()) {
+    QCOMPARE(point.rmse_cm.n, 2);
+    const auto same = std::find_if(expected.begin(), expected.end(), [&](const auto& e) {
+      return e.method == point.method && e.size == point.size;
+    });
+    QVERIFY(same != expected.end());
+    QCOMPARE(point.rmse_cm.mean, same->rmse_cm.mean);
+  }
+  // Drawn: a mean line per method in the legend, its points on the chart.
+  int lines = 0;
+  for (auto* series : curve->chartView()->chart()->series()) {
+    auto* line = qobject_cast<QLineSeries*>(series);
+    if (!line) continue;
+    ++lines;
+    QCOMPARE(line->count(), 2);
+  }
+  QCOMPARE(lines, 2);
+  // The other metric redraws from the same runs.
+  curve->metricBox()->setCurrentIndex(1);
+  QVERIFY(curve->chartView()->chart()->axes(Qt::Vertical).front()->titleText().contains("hand"));
+  // The proposed method's line is drawn in its colour.
+  QVERIFY(pixels_of(curve->chartView()->grab().toImage(),
+                    learningCurveColor(trainer::Method::Proposed)) > 20);
 }
 
 void TrainTest::formFollowsTheMethod() {

@@ -20,6 +20,7 @@ class TrainTest : public QObject {
   void cleanup();
   void trainCancelAndPlayBackATestTake();
   void runsOfTwoConfigurationsAreTwoRowsReadableAt1280WithTheirCurves();
+  void learningCurveShowsTheStudysStoredCrossValidation();
   void formFollowsTheMethod();
   void ticksAndEtaReadAsAPersonWouldWrite();
 

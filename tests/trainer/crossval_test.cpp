@@ -105,13 +105,40 @@ TEST(CrossValidation, EveryFoldSizeMethodAndSettingIsAStoredRun) {
   }
   const std::string csv = crossval_csv(rows, summary);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 16 + 8);
+  // The learning curve can be drawn again from the study alone (the Train page does).
+  const auto stored = stored_crossvals(s.study);
+  ASSERT_EQ(stored.size(), 1u);
+  EXPECT_EQ(stored[0].seed, 1u);
+  EXPECT_EQ(stored[0].folds, 2);
+  ASSERT_EQ(stored[0].rows.size(), rows.size());
+  for (const auto& row : rows) {
+    const auto same = std::find_if(stored[0].rows.begin(), stored[0].rows.end(),
+                                   [&](const CrossvalRow& s) { return s.run_id == row.run_id; });
+    ASSERT_NE(same, stored[0].rows.end()) << row.run_id;
+    EXPECT_EQ(same->method, row.method);
+    EXPECT_EQ(same->augment, row.augment);
+    EXPECT_EQ(same->size, row.size);
+    EXPECT_EQ(same->fold, row.fold);
+    EXPECT_EQ(same->train_takes, row.train_takes);
+    EXPECT_DOUBLE_EQ(same->metrics.rmse_cm, row.metrics.rmse_cm);
+    EXPECT_DOUBLE_EQ(same->metrics.hand_error_cm, row.metrics.hand_error_cm);
+  }
   // Run again: the stored splits are reused, not duplicated.
   const auto splits_before = s.study.splits().size();
   r.train_sizes = {2};
   r.methods = {Method::Vogt};
   r.augment = {false};
-  run_crossval(s.study, r);
+  const auto again = run_crossval(s.study, r);
   EXPECT_EQ(s.study.splits().size(), splits_before);
+  // The cells trained again count with their latest runs, the others are kept.
+  const auto restored = stored_crossvals(s.study);
+  ASSERT_EQ(restored.size(), 1u);
+  ASSERT_EQ(restored[0].rows.size(), rows.size());
+  for (const auto& row : again) {
+    EXPECT_NE(std::find_if(restored[0].rows.begin(), restored[0].rows.end(),
+                           [&](const CrossvalRow& s) { return s.run_id == row.run_id; }),
+              restored[0].rows.end());
+  }
 }
 
 TEST(CrossValidation, IntervalIsStudentsTOverFolds) {
