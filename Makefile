@@ -33,7 +33,9 @@ test-asan: deps
 test-tsan: deps
 	cmake -S . -B $(TSAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPAIRLAB_TSAN=ON \
 	  -DPAIRLAB_BUILD_BENCH=OFF -DPAIRLAB_BUILD_STUDIO=OFF $(CMAKE_FLAGS)
-	cmake --build $(TSAN_BUILD) -j $(JOBS) --target dataset_test capture_test pairlab
+	# The build lists each suite's tests by running it, so the suppressions apply there too.
+	TSAN_OPTIONS="suppressions=$(CURDIR)/tests/tsan.supp" cmake --build $(TSAN_BUILD) -j $(JOBS) \
+	  --target dataset_test capture_test pairlab
 	cd $(TSAN_BUILD) && TSAN_OPTIONS="halt_on_error=1 suppressions=$(CURDIR)/tests/tsan.supp" ctest --output-on-failure -j $(JOBS) \
 	  --timeout 900 -L '^(dataset_test|capture_test)$$'
 

@@ -2,6 +2,7 @@
 # The demo study end to end: simulated performers -> study file -> summary -> annotation
 # suggestions -> 3:1 split -> the five methods trained -> the paper's table.
 # Usage: scripts/demo.sh BUILD_DIR STUDY_FILE
+# PAIRLAB_DEMO_SENSOR=ideal simulates the ideal sensor instead of the realistic one (docs/simulator.md).
 set -euo pipefail
 build=${1:-build}
 study=${2:-demo.pairlab}
@@ -17,7 +18,7 @@ fi
 step() { echo; echo "== $*"; }
 
 step "simulating the paper's study (22 participants, 636 takes)"
-"$pairlab" simulate "$study" --seed 1 --sensor "${PAIRLAB_DEMO_SENSOR:-ideal}"
+"$pairlab" simulate "$study" --seed 1 --sensor "${PAIRLAB_DEMO_SENSOR:-realistic}"
 step "summary"
 "$pairlab" info "$study"
 if "$pairlab" annotate --help >/dev/null 2>&1; then

@@ -487,16 +487,12 @@ void VirtualDriver::deviceClose(oni::driver::DeviceBase* device) {
 }
 
 void VirtualDriver::shutdown() {
-  std::vector<std::thread> returns;
   {
     std::lock_guard lock(mutex_);
     shutting_down_ = true;
-    returns.swap(returns_);
   }
   wake_.notify_all();
-  for (auto& t : returns) {
-    if (t.joinable()) t.join();
-  }
+  if (returner_.joinable()) returner_.join();
 }
 
 bool VirtualDriver::take_disconnect(const std::string& uri, int allowed) {
@@ -511,14 +507,32 @@ void VirtualDriver::disconnect(const OniDeviceInfo& info, int return_after_ms) {
   deviceDisconnected(&info);
   std::lock_guard lock(mutex_);
   if (shutting_down_) return;
-  returns_.emplace_back([this, info, return_after_ms] {
-    std::unique_lock lock(mutex_);
-    if (wake_.wait_for(lock, scaled(std::chrono::milliseconds(return_after_ms)),
-                       [&] { return shutting_down_; }))
-      return;
+  due_returns_.push_back(
+      {info, std::chrono::steady_clock::now() + scaled(std::chrono::milliseconds(return_after_ms))});
+  if (!returner_.joinable()) returner_ = std::thread([this] { bring_back_when_due(); });
+  wake_.notify_all();
+}
+
+void VirtualDriver::bring_back_when_due() {
+  std::unique_lock lock(mutex_);
+  while (!shutting_down_) {
+    if (due_returns_.empty()) {
+      wake_.wait(lock);
+      continue;
+    }
+    const auto first = std::min_element(
+        due_returns_.begin(), due_returns_.end(),
+        [](const DueReturn& a, const DueReturn& b) { return a.due < b.due; });
+    if (std::chrono::steady_clock::now() < first->due) {
+      wake_.wait_until(lock, first->due);
+      continue;
+    }
+    const OniDeviceInfo info = first->info;
+    due_returns_.erase(first);
     lock.unlock();
     deviceConnected(&info);
-  });
+    lock.lock();
+  }
 }
 
 void VirtualDriver::log_error(const std::string& message) {

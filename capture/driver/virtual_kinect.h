@@ -8,6 +8,7 @@
 #include <Driver/OniDriverAPI.h>
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <map>
@@ -121,11 +122,21 @@ class VirtualDriver : public oni::driver::DriverBase {
  private:
   OniDeviceInfo make_info(const std::string& uri) const;
 
+  void bring_back_when_due();
+
+  struct DueReturn {
+    OniDeviceInfo info;
+    std::chrono::steady_clock::time_point due;
+  };
   std::mutex mutex_;
   std::condition_variable wake_;
   bool shutting_down_ = false;
   std::map<std::string, int> disconnects_done_;
-  std::vector<std::thread> returns_;  // devices coming back after a disconnect
+  std::vector<DueReturn> due_returns_;  // devices coming back after a disconnect
+  // One thread brings every disconnected device back when due. It lives until shutdown():
+  // PairLab never shuts the runtime down, and a thread per return, finished but never joined,
+  // is a leak (ThreadSanitizer reports it at exit); a thread still waiting is not.
+  std::thread returner_;
 };
 
 }  // namespace pairlab::capture::driver

@@ -8,10 +8,14 @@
 
 #include "dataset/study.h"
 #include "session_fixture.h"
+#include "session_keys.h"
 
 namespace pairlab::capture {
 namespace {
 
+using test_support::PairlabProcess;
+using testing::read_until;
+using testing::start_take;
 using testing::StudyFixture;
 
 std::string run(const std::string& command) {
@@ -25,24 +29,26 @@ std::string run(const std::string& command) {
 }
 
 TEST(SessionCli, OperatorRecordsAndAcceptsATakeWithKeysOnStdin) {
-  const char* build = std::getenv("PAIRLAB_BUILD_DIR");
-  const std::string binary = std::string(build ? build : ".") + "/app/cli/pairlab";
   StudyFixture fx(2);
-  // Start (repeated in case pre-flight is not green yet; refused once a take is under way or
-  // in review), accept, then quit.
-  const std::string keys =
-      "(sleep 1; echo s; sleep 1; echo s; sleep 1; echo s; sleep 2; echo a; sleep 0.3; echo q)";
-  const std::string output =
-      run(keys + " | " + binary + " session " + fx.path.string() + " --pairing " +
-          std::to_string(fx.pairing) +
-          " --uri 'pairlab-virtual://kinect/0?seed=4&depth=off' --countdown 0.2 --duration 0.5 "
-          "2>&1");
-  EXPECT_NE(output.find("[preparing]"), std::string::npos) << output;
+  PairlabProcess child({"session", fx.path.string(), "--pairing", std::to_string(fx.pairing),
+                        "--uri", "pairlab-virtual://kinect/0?seed=4&depth=off", "--countdown",
+                        "0.2", "--duration", "0.5"},
+                       PairlabProcess::Stream::Both, {}, /*input=*/true);
+  ASSERT_TRUE(child.started());
+  std::string output;
+  ASSERT_TRUE(read_until(child, "[preparing]", output)) << output;
+  // Start (repeated while pre-flight is not green yet), then accept once the review is shown.
+  ASSERT_TRUE(start_take(child, output)) << output;
+  ASSERT_TRUE(read_until(child, "[review]", output)) << output;
+  child.write_line("a");
+  ASSERT_TRUE(read_until(child, "accepted take", output)) << output;
+  child.write_line("q");
+  child.close_input();
+  for (std::string line; child.read_line(line);) output += line + "\n";
+  const int status = child.wait();
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  EXPECT_EQ(WEXITSTATUS(status), 0) << output;
   EXPECT_NE(output.find("A P01 on the sensor's left"), std::string::npos) << output;
-  EXPECT_NE(output.find("[recording]"), std::string::npos) << output;
-  EXPECT_NE(output.find("[review]"), std::string::npos) << output;
-  EXPECT_NE(output.find("accepted take"), std::string::npos) << output;
-  EXPECT_NE(output.find("exit 0"), std::string::npos) << output;
   Study study = Study::open(fx.path);
   EXPECT_EQ(study.plan_cell(fx.cells[0]).status, CellStatus::Accepted);
   EXPECT_EQ(study.plan_cell(fx.cells[1]).status, CellStatus::Pending);

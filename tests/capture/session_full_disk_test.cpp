@@ -13,47 +13,16 @@
 #include "dataset/study.h"
 #include "dataset/study_integrity.h"
 #include "session_fixture.h"
+#include "session_keys.h"
 #include "tests/support/pairlab_process.h"
 
 namespace pairlab::capture {
 namespace {
 
 using test_support::PairlabProcess;
+using testing::read_until;
+using testing::start_take;
 using testing::StudyFixture;
-
-// Reads lines into `output` until one contains `wanted`; false at the end of the output.
-bool read_until(PairlabProcess& child, const std::string& wanted, std::string& output,
-                std::string* found = nullptr) {
-  std::string line;
-  while (child.read_line(line)) {
-    output += line + "\n";
-    if (line.find(wanted) != std::string::npos) {
-      if (found) *found = line;
-      return true;
-    }
-  }
-  return false;
-}
-
-// Presses Start until pre-flight lets the take begin (the performers need a moment to walk in),
-// then reads on until the recording is under way.
-bool start_take(PairlabProcess& child, std::string& output) {
-  std::string line;
-  for (int attempt = 0; attempt < 600; ++attempt) {
-    if (attempt > 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    child.write_line("s");
-    while (child.read_line(line)) {
-      output += line + "\n";
-      if (line.find("[countdown]") != std::string::npos ||
-          line.find("[recording]") != std::string::npos) {
-        return line.find("[recording]") != std::string::npos ||
-               read_until(child, "[recording]", output);
-      }
-      if (line.find("not ready") != std::string::npos) break;
-    }
-  }
-  return false;
-}
 
 TEST(SessionFullDisk, TheReviewSaysTheDiskIsFullAndTheRetakeRecordsOnceSpaceReturns) {
   StudyFixture fx(2);  // a second cell, so accepting moves on instead of ending the session
