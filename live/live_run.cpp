@@ -31,6 +31,7 @@ struct LiveRun::Impl {
   std::unique_ptr<LivePartner> partner;
   std::unique_ptr<capture::LiveCapture> capture;
   std::string take_key;
+  int subscribers = 0;
 
   mutable std::mutex mutex;  // latest and latencies: written on the partner's thread
   std::optional<LiveMessage> latest;
@@ -53,8 +54,14 @@ LiveRun::LiveRun(const std::filesystem::path& study_path, trainer::Model model,
                                 options.uri + " gives " + probe.layout);
   }
   const std::string& description = probe.description;
-  if (!options.publish.empty())
+  if (!options.publish.empty()) {
     d.publisher = std::make_shared<ZmqPublisher>(options.publish, options.hwm);
+    if (options.on_bound) options.on_bound(d.publisher->endpoint());
+    if (options.wait_subscribers > 0) {
+      d.subscribers =
+          d.publisher->wait_for_subscribers(options.wait_subscribers, options.wait_timeout);
+    }
+  }
   if (options.record) {
     Take take = *options.record;
     take.layout = d.model.layout;
@@ -85,6 +92,7 @@ LiveRun::LiveRun(const std::filesystem::path& study_path, trainer::Model model,
                                             d.publisher, d.recorder);
   capture::LiveCaptureOptions capture_options;
   capture_options.pairing = options.pairing;
+  capture_options.on_device_lost = options.on_device_lost;
   capture_options.sinks.push_back(d.partner->sink());
   const std::string uri = options.uri;
   d.capture = std::make_unique<capture::LiveCapture>([uri] { return capture::open_tracker(uri); },
@@ -113,6 +121,7 @@ LiveRunView LiveRun::view() const {
   if (d.publisher) v.endpoint = d.publisher->endpoint();
   if (d.recorder) v.take_id = d.recorder->take_id();
   v.take_key = d.take_key;
+  v.subscribers = d.subscribers;
   v.latency_median_ms = percentile_ms(latencies, 0.5);
   v.latency_p99_ms = percentile_ms(std::move(latencies), 0.99);
   return v;
@@ -131,7 +140,9 @@ LiveRunResult LiveRun::stop() {
       d.result.take_status = d.result.stats.error.empty()
                                  ? d.recorder->finish()
                                  : d.recorder->interrupt(d.result.stats.error);
-      d.result.take_frames = d.recorder->stats().committed;
+      const capture::RecorderStats r = d.recorder->stats();
+      d.result.take_frames = r.committed;
+      d.result.take_dropped = r.dropped;
     }
   });
   return d.result;

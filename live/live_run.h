@@ -2,10 +2,13 @@
 // model's layout, the ZeroMQ publisher, the partner, the capture thread and, when asked, the
 // recorder of the live take. The studio's Live page holds one (built and ended on a worker:
 // opening OpenNI2 and joining threads are slow) and reads view() on its timer; nothing here
-// waits on the caller. `pairlab live` does the same steps in its own loop.
+// waits on the caller. `pairlab live` holds one too, so the command and the page run the same
+// path.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +30,13 @@ struct LiveRunOptions {
   // filled in here).
   std::optional<Take> record;
   std::string model_name;  // "model 3": named in the recorded take's detail
+  // On the capture thread when the device is lost (it is reopened); keep it short.
+  std::function<void(const std::string& why)> on_device_lost;
+  // Before any frame: wait this long for this many subscribers, so the first messages reach a
+  // robot that connects right after the endpoint is shown (on_bound).
+  int wait_subscribers = 0;
+  std::chrono::milliseconds wait_timeout{30000};
+  std::function<void(const std::string& endpoint)> on_bound;
 };
 
 // What the caller shows: the latest message, the counters and the frame-arrival to generated
@@ -40,6 +50,7 @@ struct LiveRunView {
   std::string take_key;
   double latency_median_ms = 0.0;  // host arrival of the A frame -> B generated
   double latency_p99_ms = 0.0;
+  int subscribers = 0;  // seen when the wait for them ended (wait_subscribers)
 };
 
 struct LiveRunResult {
@@ -48,6 +59,7 @@ struct LiveRunResult {
   std::string take_key;
   TakeStatus take_status = TakeStatus::Complete;
   long long take_frames = 0;
+  long long take_dropped = 0;  // frames the recorder could not keep up with
 };
 
 class LiveRun {

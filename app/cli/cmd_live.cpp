@@ -1,20 +1,21 @@
 // pairlab live STUDY --model M: a stored model plays B live against the tracked person. Frames
 // go from the capture thread to the live partner (and nowhere else unless --record), each
 // generated pose is published over ZeroMQ (docs/live.md), and with --record the take (A as
-// tracked, B as generated) is stored as a live take naming its model.
+// tracked, B as generated) is stored as a live take naming its model. The run itself is
+// live::LiveRun, the studio Live page's: this file only turns flags into its options.
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
-#include "capture/session_capture.h"
 #include "capture/session_order.h"
 #include "capture/virtual_tracker.h"
-#include "live/live_partner.h"
+#include "live/live_run.h"
 #include "trainer/method.h"
 #include "trainer/model_file.h"
 
@@ -50,17 +51,22 @@ struct CellPeople {
 };
 
 void live(const LiveArgs& args) {
-  using namespace capture;
   Study study = open_study(args.study);
-  const trainer::Model model = trainer::deserialize_model(
-      study.model_blob(args.model), "model " + std::to_string(args.model) + " of " + args.study);
-  live::LivePartnerOptions options;
+  const std::string model_name = "model " + std::to_string(args.model);
+  trainer::Model model =
+      trainer::deserialize_model(study.model_blob(args.model), model_name + " of " + args.study);
+  live::LiveRunOptions options;
   try {
-    options.start = live::parse_partner_start(args.start);
+    options.partner.start = live::parse_partner_start(args.start);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--start: ") + e.what());
   }
-  options.human.body_id = args.body;
+  options.partner.human.body_id = args.body;
+  options.pairing.a_side = args.side == "left" ? +1 : -1;
+  options.publish = args.publish;
+  options.hwm = args.hwm;
+  options.model_name = model_name;
+  options.wait_subscribers = args.wait_subscribers;
 
   std::optional<CellPeople> people;
   if (args.cell != 0) {
@@ -78,93 +84,63 @@ void live(const LiveArgs& args) {
   } else if (args.record) {
     throw UsageError("--record needs --cell N: the live take names its participants and condition");
   }
-  std::string uri = args.uri;
-  if (uri.empty()) {
-    uri = people
-              ? virtual_kinect_uri(people->a, people->b, people->condition, people->cell.repetition,
-                                   args.seed != 0 ? args.seed : static_cast<unsigned>(args.cell),
-                                   args.virtual_options)
-              : "pairlab-virtual://kinect/0?" + args.virtual_options;
+  options.uri = args.uri;
+  if (options.uri.empty()) {
+    options.uri = people ? capture::virtual_kinect_uri(
+                               people->a, people->b, people->condition, people->cell.repetition,
+                               args.seed != 0 ? args.seed : static_cast<unsigned>(args.cell),
+                               args.virtual_options)
+                         : "pairlab-virtual://kinect/0?" + args.virtual_options;
   }
-
-  // The tracker's layout must be the model's before anything is started or written.
-  auto first = open_tracker(uri);
-  const std::string layout = first->layout().name;
-  const std::string description = first->description();
-  if (layout != model.layout) {
-    throw UsageError("model " + std::to_string(args.model) + " is for the " + model.layout +
-                     " layout; " + uri + " gives " + layout);
-  }
-
-  auto publisher = std::make_shared<live::ZmqPublisher>(args.publish, args.hwm);
-  std::cout << "publishing on " << publisher->endpoint() << std::endl;
-  if (args.wait_subscribers > 0) {
-    const int n = publisher->wait_for_subscribers(args.wait_subscribers, std::chrono::seconds(30));
-    std::cout << n << " subscriber(s)" << std::endl;
-  }
-
-  std::shared_ptr<Recorder> recorder;
   if (args.record) {
     Take take;
     take.participant_a = people->a.id;
     take.participant_b = people->b.id;
     take.hands = people->condition.hands;
     take.height = people->condition.height;
-    take.layout = layout;
-    take.source = TakeSource::Live;
-    take.source_detail = std::string(kLivePartnerDetail) + "B by " +
-                         trainer::method_code(model.method) + " model " +
-                         std::to_string(args.model) + ", start " + live::describe(options.start) +
-                         ", A from " + description;
-    const std::string base = take_key(people->a.code, people->b.code, people->condition.code(),
-                                      people->cell.repetition, 1) +
-                             "-live-m" + std::to_string(args.model);
-    take.key = base;
-    for (int n = 2; study.find_take(take.key); ++n) take.key = base + "-" + std::to_string(n);
-    recorder = std::make_shared<Recorder>(args.study, take);
-    std::cout << "recording take " << recorder->take_id() << " " << take.key << std::endl;
+    take.key = capture::take_key(people->a.code, people->b.code, people->condition.code(),
+                                 people->cell.repetition, 1) +
+               "-live-m" + std::to_string(args.model);
+    options.record = take;
   }
 
-  PairAssignmentOptions pairing;
-  pairing.a_side = args.side == "left" ? +1 : -1;
-  LiveCaptureOptions capture_options;
-  capture_options.pairing = pairing;
   std::atomic<int> lost{0};
-  capture_options.on_device_lost = [&](const std::string& why) {
+  options.on_device_lost = [&lost](const std::string& why) {
     ++lost;
     std::cerr << "device lost: " << why << "; reconnecting" << std::endl;
   };
-  auto partner = std::make_shared<live::LivePartner>(model, layout, options, publisher, recorder);
-  capture_options.sinks.push_back(partner->sink());
-  // The tracker of the layout check is closed: the capture thread opens its own (and reopens
-  // it after a device loss), since OpenNI2 objects belong to the thread that made them.
-  first.reset();
-  TrackerFactory factory = [uri] { return open_tracker(uri); };
+  options.on_bound = [](const std::string& endpoint) {
+    std::cout << "publishing on " << endpoint << std::endl;
+  };
 
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  const auto began = std::chrono::steady_clock::now();
-  {
-    LiveCapture capture(factory, capture_options);
-    while (!g_stop_requested) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-      if (args.duration_s > 0 && elapsed >= args.duration_s) break;
-    }
-    capture.remove_sink(partner->sink().get());
+  std::optional<live::LiveRun> run;
+  try {
+    run.emplace(args.study, std::move(model), std::move(options));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(model_name + ": " + e.what());
   }
-  partner->stop();
-  const live::LiveStats s = partner->stats();
+  if (args.wait_subscribers > 0)
+    std::cout << run->view().subscribers << " subscriber(s)" << std::endl;
+  if (const auto view = run->view(); view.take_id)
+    std::cout << "recording take " << *view.take_id << " " << view.take_key << std::endl;
+  const auto began = std::chrono::steady_clock::now();
+  while (!g_stop_requested) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    if (args.duration_s > 0 && elapsed >= args.duration_s) break;
+  }
+  const live::LiveRunResult r = run->stop();
+  const live::LiveStats& s = r.stats;
   std::cout << "live: " << s.frames << " frames generated, " << s.dropped << " dropped, "
             << s.published << " published, " << s.segments << " start(s), " << lost.load()
             << " device loss(es), step median " << format_fixed(s.step_median_us, 1) << " us p99 "
             << format_fixed(s.step_p99_us, 1) << " us" << std::endl;
-  if (recorder) {
-    const TakeStatus status = s.error.empty() ? recorder->finish() : recorder->interrupt(s.error);
-    const RecorderStats r = recorder->stats();
-    std::cout << "take " << recorder->take_id() << ": " << take_status_code(status) << ", "
-              << r.committed << " frames, " << r.dropped << " dropped" << std::endl;
+  if (r.take_id) {
+    std::cout << "take " << *r.take_id << ": " << take_status_code(r.take_status) << ", "
+              << r.take_frames << " frames, " << r.take_dropped << " dropped" << std::endl;
   }
   if (!s.error.empty()) throw std::runtime_error(s.error);
 }
