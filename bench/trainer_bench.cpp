@@ -1,4 +1,5 @@
-// Trainer speed: one Generator step (live generation, batch 1) and one training epoch of the
+// Trainer speed: one Generator step (live generation, batch 1; float and half weights) and one
+// training epoch of the
 // paper's sizes (477 clips of 120 frames, hidden 256, batch 32, 15 mini-batches, both cores).
 #include <benchmark/benchmark.h>
 
@@ -7,6 +8,7 @@
 
 #include "capture/sim/performer.h"
 #include "trainer/generator.h"
+#include "trainer/half_weights.h"
 #include "trainer/kernels.h"
 #include "trainer/objective.h"
 #include "trainer/optimizer.h"
@@ -54,9 +56,15 @@ Model bench_model(const std::vector<Clip>& clips, int hidden) {
 void BM_GeneratorStep(benchmark::State& state) {
   const auto clips = bench_clips(8, 120);
   const Model model = bench_model(clips, static_cast<int>(state.range(0)));
+  const auto wanted = state.range(1) ? WeightPrecision::Fp16 : WeightPrecision::Fp32;
+  if (wanted == WeightPrecision::Fp16 && !half_weights_supported()) {
+    state.SkipWithError("half-precision weights need F16C and the avx2 or avx512 kernels");
+    return;
+  }
+  set_generator_weights(wanted);
   Generator g(model);
   g.reset(clips[0].target[0], StartPose::TrueFirstFrame);
-  state.SetLabel(kernels<float>().name);
+  state.SetLabel(std::string(kernels<float>().name) + " " + weight_precision_code(wanted));
   std::size_t f = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(g.step(clips[0].input[f]).position.data());
@@ -66,8 +74,11 @@ void BM_GeneratorStep(benchmark::State& state) {
     }
   }
 }
+// Args: hidden size, half-precision weights (0 fp32, 1 fp16), both in the same run.
 BENCHMARK(BM_GeneratorStep)
-    ->Arg(256)
+    ->ArgNames({"hidden", "fp16"})
+    ->Args({256, 0})
+    ->Args({256, 1})
     ->Unit(benchmark::kMicrosecond)
     ->ComputeStatistics("p99",
                         [](const std::vector<double>& v) {

@@ -1,10 +1,13 @@
 #include "trainer/kernels.h"
 
 #include <Eigen/Core>
+#include <atomic>
+#include <bit>
 #include <cstdio>
 #include <cstdlib>
 #include <string_view>
 
+#include "trainer/half_weights.h"
 #include "trainer/kernels_x86.h"
 
 namespace pairlab::trainer {
@@ -155,6 +158,74 @@ const Kernels<float>& kernels<float>() {
 template <>
 const Kernels<double>& kernels<double>() {
   return generic<double>();
+}
+
+std::vector<std::uint16_t> pack_for_gemv_half(int m, int k, const float* a, int lda) {
+  const std::vector<float> packed = pack_for_gemv(m, k, a, lda);
+  std::vector<std::uint16_t> half(packed.size());
+  for (std::size_t i = 0; i < packed.size(); ++i) {
+    half[i] = std::bit_cast<std::uint16_t>(Eigen::half(packed[i]));
+  }
+  return half;
+}
+
+const char* weight_precision_code(WeightPrecision precision) {
+  return precision == WeightPrecision::Fp16 ? "fp16" : "fp32";
+}
+
+GemvHalf gemv_half_variant(const std::string& name) {
+#if PAIRLAB_KERNELS_X86
+  const Kernels<float>* k = kernel_variant(name);
+  if (!k || !x86::cpu_has_f16c()) return nullptr;
+  if (k == &x86::avx2_kernels()) return &x86::avx2_gemv_half;
+  if (k == &x86::avx512_kernels()) return &x86::avx512_gemv_half;
+#endif
+  return nullptr;
+}
+
+GemvHalf gemv_half() {
+  static const GemvHalf chosen = gemv_half_variant(kernels<float>().name);
+  return chosen;
+}
+
+bool half_weights_supported() {
+  return gemv_half() != nullptr;
+}
+
+namespace {
+
+std::atomic<int> g_set_weights{-1};  // -1: not set; else a WeightPrecision
+
+WeightPrecision weights_from_environment() {
+  static const WeightPrecision chosen = [] {
+    const char* env = std::getenv("PAIRLAB_GENERATOR_WEIGHTS");
+    if (!env || !*env || std::string_view(env) == "fp32") return WeightPrecision::Fp32;
+    if (std::string_view(env) != "fp16") {
+      std::fprintf(stderr, "PAIRLAB_GENERATOR_WEIGHTS=%s is not fp32 or fp16; using fp32\n", env);
+      return WeightPrecision::Fp32;
+    }
+    if (!half_weights_supported()) {
+      std::fprintf(stderr,
+                   "PAIRLAB_GENERATOR_WEIGHTS=fp16 needs F16C and the avx2 or avx512 "
+                   "kernels; using fp32\n");
+    }
+    return WeightPrecision::Fp16;
+  }();
+  return chosen;
+}
+
+}  // namespace
+
+WeightPrecision generator_weights() {
+  const int set = g_set_weights.load();
+  const WeightPrecision wanted =
+      set < 0 ? weights_from_environment() : static_cast<WeightPrecision>(set);
+  return wanted == WeightPrecision::Fp16 && half_weights_supported() ? WeightPrecision::Fp16
+                                                                     : WeightPrecision::Fp32;
+}
+
+void set_generator_weights(WeightPrecision precision) {
+  g_set_weights.store(static_cast<int>(precision));
 }
 
 const Kernels<float>* kernel_variant(const std::string& name) {

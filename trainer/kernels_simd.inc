@@ -1,7 +1,8 @@
 // The body of one x86 kernel variant (trainer/kernels_x86.cpp includes it once per instruction
-// set). Expects in scope: PAIRLAB_TARGET, the vector type V of W floats, the primitives load,
-// load_n, store, store_n, set1, zero, fmadd, add, sub, mul, div, vmin, vmax, tiny_select, and
-// the micro-kernel shape MV (vectors of rows) x NR (columns).
+// set). Expects in scope: PAIRLAB_TARGET, PAIRLAB_TARGET_HALF (PAIRLAB_TARGET and F16C), the
+// vector type V of W floats, the primitives load, load_half (W halves to floats), load_n,
+// store, store_n, set1, zero, fmadd, add, sub, mul, div, vmin, vmax, tiny_select, and the
+// micro-kernel shape MV (vectors of rows) x NR (columns).
 //
 // No packing: the GEMMs here are a weight matrix against 16-32 columns, or a long dz·xhᵀ whose
 // panels stay in L2 with the K blocking below; measured in
@@ -143,63 +144,29 @@ PAIRLAB_TARGET void gemv(int m, int k, const float* a, int lda, const float* x, 
   }
 }
 
-// The Generator's y = A·x over pack_for_gemv's strips, S strips side by side (S sequential
-// streams), even and odd columns summed apart: 2·S·SV independent FMA chains, enough that the
-// loads and not the FMA latency set the pace. A strip's sums are the same whichever strips are
-// read with it and in whichever order.
+// The Generator's GEMV over pack_for_gemv's strips, once over float weights and once over half
+// (trainer/half_weights.h). Both are one body (kernels_gemv.inc); the half one is compiled with
+// PAIRLAB_TARGET_HALF so that the float variant never needs F16C.
 static_assert(kGemvStrip % W == 0, "a strip is whole vectors");
 constexpr int SV = kGemvStrip / W;
-
-// acc[s][v] += column kk of strip s, vector v, times x[kk].
-template <int S>
-PAIRLAB_TARGET inline void gemv_column(V (&acc)[S][SV], const float* base, long stride, float xk,
-                                       int kk) {
-  const V xv = set1(xk);
-#pragma GCC unroll 4
-  for (int s = 0; s < S; ++s) {
-#pragma GCC unroll 2
-    for (int v = 0; v < SV; ++v) {
-      acc[s][v] = fmadd(load(base + s * stride + long{kk} * kGemvStrip + v * W), xv, acc[s][v]);
-    }
-  }
+namespace f32 {
+#define PAIRLAB_GEMV_TARGET PAIRLAB_TARGET
+using E = float;
+PAIRLAB_GEMV_TARGET inline V load_weights(const E* p) {
+  return load(p);
 }
-
-template <int S>
-PAIRLAB_TARGET void gemv_strips(int m, int k, const float* packed, const float* x, float* y,
-                                int first) {
-  V even[S][SV], odd[S][SV];
-#pragma GCC unroll 4
-  for (int s = 0; s < S; ++s) {
-#pragma GCC unroll 2
-    for (int v = 0; v < SV; ++v) even[s][v] = odd[s][v] = zero();
-  }
-  const long stride = long{k} * kGemvStrip;
-  const float* base = packed + first * stride;
-  int kk = 0;
-  for (; kk + 2 <= k; kk += 2) {
-    gemv_column<S>(even, base, stride, x[kk], kk);
-    gemv_column<S>(odd, base, stride, x[kk + 1], kk + 1);
-  }
-  if (kk < k) gemv_column<S>(even, base, stride, x[kk], kk);
-  for (int s = 0; s < S; ++s) {
-    for (int v = 0; v < SV; ++v) {
-      const int row = (first + s) * kGemvStrip + v * W;
-      if (row >= m) return;
-      store_rows(y + row, add(even[s][v], odd[s][v]), m - row < W ? m - row : W);
-    }
-  }
+#include "trainer/kernels_gemv.inc"
+#undef PAIRLAB_GEMV_TARGET
+}  // namespace f32
+namespace f16 {
+#define PAIRLAB_GEMV_TARGET PAIRLAB_TARGET_HALF
+using E = std::uint16_t;
+PAIRLAB_GEMV_TARGET inline V load_weights(const E* p) {
+  return load_half(p);
 }
-
-PAIRLAB_TARGET void gemv_packed(int m, int k, const float* packed, const float* x, float* y,
-                                bool from_the_end) {
-  const int strips = (m + kGemvStrip - 1) / kGemvStrip, pairs = strips / 2;
-  const bool odd = strips % 2 == 1;
-  if (odd && from_the_end) gemv_strips<1>(m, k, packed, x, y, strips - 1);
-  for (int p = 0; p < pairs; ++p) {
-    gemv_strips<2>(m, k, packed, x, y, 2 * (from_the_end ? pairs - 1 - p : p));
-  }
-  if (odd && !from_the_end) gemv_strips<1>(m, k, packed, x, y, strips - 1);
-}
+#include "trainer/kernels_gemv.inc"
+#undef PAIRLAB_GEMV_TARGET
+}  // namespace f16
 
 PAIRLAB_TARGET void gemm(int m, int n, int k, const float* a, int lda, const float* b, int ldb,
                          bool b_transposed, float* c, int ldc, bool accumulate) {
@@ -306,4 +273,4 @@ PAIRLAB_TARGET void lstm_backward(int H, int B, const float* gates, int ldg, con
   }
 }
 
-const Kernels<float> table{VARIANT_NAME, &gemm, &gemv_packed, &lstm_forward, &lstm_backward};
+const Kernels<float> table{VARIANT_NAME, &gemm, &f32::gemv_packed, &lstm_forward, &lstm_backward};

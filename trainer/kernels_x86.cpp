@@ -4,13 +4,17 @@
 #include "trainer/kernels_x86.h"
 
 #if PAIRLAB_KERNELS_X86
+#include <cpuid.h>
 #include <immintrin.h>
+
+#include <cstdint>
 
 namespace pairlab::trainer::x86 {
 
 namespace avx2 {
 namespace {
 #define PAIRLAB_TARGET __attribute__((target("avx2,fma")))
+#define PAIRLAB_TARGET_HALF __attribute__((target("avx2,fma,f16c")))
 #define VARIANT_NAME "avx2"
 constexpr int W = 8, MV = 2, NR = 6;
 using V = __m256;
@@ -19,6 +23,9 @@ PAIRLAB_TARGET inline __m256i mask(int n) {
 }
 PAIRLAB_TARGET inline V load(const float* p) {
   return _mm256_loadu_ps(p);
+}
+PAIRLAB_TARGET_HALF inline V load_half(const std::uint16_t* p) {
+  return _mm256_cvtph_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
 }
 PAIRLAB_TARGET inline V load_n(const float* p, int n) {
   return _mm256_maskload_ps(p, mask(n));
@@ -63,6 +70,7 @@ PAIRLAB_TARGET inline V tiny_select(V x0, V r) {
 }
 #include "trainer/kernels_simd.inc"
 #undef PAIRLAB_TARGET
+#undef PAIRLAB_TARGET_HALF
 #undef VARIANT_NAME
 }  // namespace
 }  // namespace avx2
@@ -70,6 +78,7 @@ PAIRLAB_TARGET inline V tiny_select(V x0, V r) {
 namespace avx512 {
 namespace {
 #define PAIRLAB_TARGET __attribute__((target("avx512f")))
+#define PAIRLAB_TARGET_HALF PAIRLAB_TARGET  // vcvtph2ps on 512 bits is AVX-512F
 #define VARIANT_NAME "avx512"
 constexpr int W = 16, MV = 3, NR = 8;
 using V = __m512;
@@ -78,6 +87,10 @@ PAIRLAB_TARGET inline __mmask16 mask(int n) {
 }
 PAIRLAB_TARGET inline V load(const float* p) {
   return _mm512_loadu_ps(p);
+}
+// The zero-masked form, as vmin below.
+PAIRLAB_TARGET_HALF inline V load_half(const std::uint16_t* p) {
+  return _mm512_maskz_cvtph_ps(0xFFFF, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
 }
 PAIRLAB_TARGET inline V load_n(const float* p, int n) {
   return _mm512_maskz_loadu_ps(mask(n), p);
@@ -122,9 +135,24 @@ PAIRLAB_TARGET inline V tiny_select(V x0, V r) {
 }
 #include "trainer/kernels_simd.inc"
 #undef PAIRLAB_TARGET
+#undef PAIRLAB_TARGET_HALF
 #undef VARIANT_NAME
 }  // namespace
 }  // namespace avx512
+
+bool cpu_has_f16c() {
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  return __get_cpuid(1, &a, &b, &c, &d) && (c & bit_F16C) != 0;
+}
+
+void avx2_gemv_half(int m, int k, const std::uint16_t* packed, const float* x, float* y,
+                    bool from_the_end) {
+  avx2::f16::gemv_packed(m, k, packed, x, y, from_the_end);
+}
+void avx512_gemv_half(int m, int k, const std::uint16_t* packed, const float* x, float* y,
+                      bool from_the_end) {
+  avx512::f16::gemv_packed(m, k, packed, x, y, from_the_end);
+}
 
 const Kernels<float>& avx2_kernels() {
   return avx2::table;

@@ -2,6 +2,7 @@
 // representation it generates, the loss terms and the residual path.
 #include <cmath>
 
+#include "trainer/half_weights.h"
 #include "trainer/kernels.h"
 #include "trainer/method_type.h"
 #include "trainer/model.h"
@@ -11,10 +12,14 @@ namespace pairlab::trainer {
 namespace {
 
 // One step of the recurrent network on the live path: packed weights (pack_for_gemv) so a
-// step is one stream through memory.
+// step is one stream through memory; with half weights (trainer/half_weights.h) the LSTM
+// matrices are half as many bytes (the head, 75 x 256, is small and stays float).
 class LstmStep : public GeneratorStep {
  public:
-  explicit LstmStep(const Model& model) : model_(model), dims_(3 * model.joints()) {
+  explicit LstmStep(const Model& model)
+      : model_(model),
+        dims_(3 * model.joints()),
+        gemv_half_(generator_weights() == WeightPrecision::Fp16 ? gemv_half() : nullptr) {
     const NetShape shape = model.net_shape();
     SequenceNet<float> net(shape);
     if (model.parameters.size() != net.parameter_count()) {
@@ -27,8 +32,13 @@ class LstmStep : public GeneratorStep {
     head_b_ = Eigen::VectorXf(view.head_bias);
     out_.setZero(shape.output);
     for (const auto& layer : layers_) {
-      packed_layers_.push_back(pack_for_gemv(4 * layer.hidden, layer.input + layer.hidden,
-                                             layer.weight.data(), 4 * layer.hidden));
+      if (gemv_half_) {
+        half_layers_.push_back(pack_for_gemv_half(4 * layer.hidden, layer.input + layer.hidden,
+                                                  layer.weight.data(), 4 * layer.hidden));
+      } else {
+        packed_layers_.push_back(pack_for_gemv(4 * layer.hidden, layer.input + layer.hidden,
+                                               layer.weight.data(), 4 * layer.hidden));
+      }
       xh_.push_back(Eigen::VectorXf::Zero(layer.input + layer.hidden));
       gates_.push_back(Eigen::VectorXf::Zero(4 * layer.hidden));
       c_.push_back(Eigen::VectorXf::Zero(layer.hidden));
@@ -56,7 +66,11 @@ class LstmStep : public GeneratorStep {
         xh.head(p.input) = xh_[l - 1].tail(layers_[l - 1].hidden);
       }
       const int K = p.input + H;
-      k.gemv(4 * H, K, packed_layers_[l].data(), xh.data(), gates_[l].data(), odd_step_);
+      if (gemv_half_) {
+        gemv_half_(4 * H, K, half_layers_[l].data(), xh.data(), gates_[l].data(), odd_step_);
+      } else {
+        k.gemv(4 * H, K, packed_layers_[l].data(), xh.data(), gates_[l].data(), odd_step_);
+      }
       // c is updated in place (c_{t-1} is zero after reset); h_t goes where the next step
       // reads h_{t-1}.
       k.lstm_forward(H, 1, gates_[l].data(), 4 * H, p.bias.data(), c_[l].data(), c_[l].data(),
@@ -78,9 +92,11 @@ class LstmStep : public GeneratorStep {
   const Model& model_;
   int dims_ = 0;
   bool residual_ = true;
-  bool odd_step_ = false;  // alternates the GEMVs' row order (trainer/kernels.h)
+  GemvHalf gemv_half_ = nullptr;  // set: the LSTM weights are half (half_layers_)
+  bool odd_step_ = false;         // alternates the GEMVs' row order (trainer/kernels.h)
   std::vector<LstmParams<float>> layers_;
   std::vector<std::vector<float>> packed_layers_;
+  std::vector<std::vector<std::uint16_t>> half_layers_;
   std::vector<float> packed_head_;
   Eigen::VectorXf head_b_, out_;
   std::vector<Eigen::VectorXf> xh_, gates_, c_, tc_;

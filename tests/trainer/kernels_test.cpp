@@ -6,10 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdlib>
 #include <random>
 
+#include "trainer/half_weights.h"
 #include "trainer/sequence_net.h"
 
 namespace pairlab::trainer {
@@ -107,6 +109,36 @@ TEST_P(KernelVariant, GemvAgreesWithGenericAndDoesNotDependOnItsRowOrder) {
       expect_close(got, want, 1e-6f * std::sqrt(float(k + 1)), "y");
       expect_padding_untouched(back, "y from the end");
       for (int i = 0; i < m; ++i) ASSERT_EQ(back.at(i, 0), got.at(i, 0)) << i;
+    }
+  }
+}
+
+// Half weights change the weights, not the arithmetic: the half GEMV equals the float one over
+// the same weights rounded to half, bit for bit, in either row order.
+TEST_P(KernelVariant, HalfWeightGemvEqualsTheFloatGemvOverTheRoundedWeights) {
+  const GemvHalf gemv_half = gemv_half_variant(GetParam());
+  if (!gemv_half) GTEST_SKIP() << GetParam() << " has no half-weight GEMV on this CPU (F16C)";
+  std::mt19937 rng(13);
+  for (int m : {1, 13, 16, 33, 75, 1024}) {
+    for (int k : {0, 1, 7, 406}) {
+      SCOPED_TRACE(testing::Message() << m << "x" << k);
+      Padded a(m, k, rng, 0.1f), x(k, 1, rng), want(m, 1, rng), got = want, back = want;
+      const std::vector<std::uint16_t> half = pack_for_gemv_half(m, k, a.ptr(), a.ld);
+      Padded rounded = a;
+      for (int j = 0; j < k; ++j) {
+        for (int i = 0; i < m; ++i) rounded.at(i, j) = float(Eigen::half(a.at(i, j)));
+      }
+      const std::vector<float> packed = pack_for_gemv(m, k, rounded.ptr(), rounded.ld);
+      ASSERT_EQ(half.size(), packed.size());
+      variant_->gemv(m, k, packed.data(), x.ptr(), want.ptr(), false);
+      gemv_half(m, k, half.data(), x.ptr(), got.ptr(), false);
+      gemv_half(m, k, half.data(), x.ptr(), back.ptr(), true);
+      expect_padding_untouched(got, "y");
+      expect_padding_untouched(back, "y from the end");
+      for (int i = 0; i < m; ++i) {
+        ASSERT_EQ(got.at(i, 0), want.at(i, 0)) << i;
+        ASSERT_EQ(back.at(i, 0), want.at(i, 0)) << i;
+      }
     }
   }
 }
