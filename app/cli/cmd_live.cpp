@@ -3,6 +3,7 @@
 // generated pose is published over ZeroMQ (docs/live.md), and with --record the take (A as
 // tracked, B as generated) is stored as a live take naming its model. The run itself is
 // live::LiveRun, the studio Live page's: this file only turns flags into its options.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -132,12 +133,18 @@ void live(const LiveArgs& args) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     if (args.duration_s > 0 && elapsed >= args.duration_s) break;
   }
+  const capture::LiveSnapshot captured = run->view().capture;
+  const double elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   const live::LiveRunResult r = run->stop();
   const live::LiveStats& s = r.stats;
   std::cout << "live: " << s.frames << " frames generated, " << s.dropped << " dropped, "
             << s.published << " published, " << s.segments << " start(s), " << lost.load()
             << " device loss(es), step median " << format_fixed(s.step_median_us, 1) << " us p99 "
             << format_fixed(s.step_p99_us, 1) << " us" << std::endl;
+  std::cout << "capture: " << captured.frames << " frames in " << format_fixed(elapsed_s, 1)
+            << " s (" << format_fixed(captured.frames / std::max(elapsed_s, 1e-9), 2) << " fps), "
+            << captured.disconnects << " disconnect(s)" << std::endl;
   if (r.take_id) {
     std::cout << "take " << *r.take_id << ": " << take_status_code(r.take_status) << ", "
               << r.take_frames << " frames, " << r.take_dropped << " dropped" << std::endl;
