@@ -1,6 +1,6 @@
 // Trainer speed: one Generator step (live generation, batch 1; float and half weights) and one
-// training epoch of the
-// paper's sizes (477 clips of 120 frames, hidden 256, batch 32, 15 mini-batches, both cores).
+// training epoch of the paper's sizes (477 clips of 120 frames, hidden 256, batch 32, 15
+// mini-batches, both cores).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
