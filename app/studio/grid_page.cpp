@@ -41,6 +41,7 @@ GridPage::GridPage(QWidget* parent) : Page(parent) {
   totals_view_->setFixedWidth(460);  // its labels and seven columns; the rest goes to the grid
   totals_view_->verticalHeader()->setDefaultSectionSize(22);
   caption_ = new QLabel(this);
+  caption_->setObjectName(QStringLiteral("gridCaption"));
   hint_ = new QLabel(this);
   hint_->setObjectName(QStringLiteral("gridHint"));
   hint_->setWordWrap(true);
@@ -135,7 +136,9 @@ void GridPage::refresh() {
     summary = summarize_grid(s.participants, s.pairings, s.conditions, s.cells, s.takes);
   }
   totals_->setSummary(summary);
-  caption_->setText(document_ ? tr("%1 pairings x %2 conditions, %3 plan cells, %4 takes")
+  caption_->setText(document_ ? (summary.rows.size() == 1
+                                     ? tr("%1 pairing x %2 conditions, %3 plan cells, %4 takes")
+                                     : tr("%1 pairings x %2 conditions, %3 plan cells, %4 takes"))
                                     .arg(summary.rows.size())
                                     .arg(summary.columns.size())
                                     .arg(summary.total.counts.cells())

@@ -157,10 +157,14 @@ void MainWindow::openInClips(Id take_id) {
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("&New study…"), QKeySequence::New, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("New study"), {}, kStudyFilter);
-    if (!path.isEmpty()) newStudy(path.endsWith(".pairlab") ? path : path + ".pairlab");
-  });
+  file->addAction(tr("&New study…"), QKeySequence::New, this,
+                  [this] {
+                    const QString path =
+                        QFileDialog::getSaveFileName(this, tr("New study"), {}, kStudyFilter);
+                    if (!path.isEmpty())
+                      newStudy(path.endsWith(".pairlab") ? path : path + ".pairlab");
+                  })
+      ->setObjectName(QStringLiteral("newStudyAction"));
   file->addAction(tr("&Open study…"), QKeySequence::Open, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open study"), {}, kStudyFilter);
     if (!path.isEmpty()) openStudy(path);

@@ -304,7 +304,10 @@ void StudyActions::askPlan() {
     bool ok = false;
     try {
       const Plan plan = make_plan(rule());
-      line = tr("%1 pairings, %2 takes to record").arg(plan.pairings.size()).arg(plan.cells.size());
+      line = (plan.pairings.size() == 1 ? tr("%1 pairing, %2 takes to record")
+                                        : tr("%1 pairings, %2 takes to record"))
+                 .arg(plan.pairings.size())
+                 .arg(plan.cells.size());
       ok = true;
     } catch (const std::exception& e) {
       line = QString::fromUtf8(e.what());
