@@ -7,9 +7,12 @@
 
 #include <chrono>
 #include <ctime>
+#include <nlohmann/json.hpp>
 
 #include "dataset/names.h"
 #include "dataset/recording_owner.h"
+#include "dataset/storage_postgresql.h"
+#include "dataset/storage_sqlite.h"
 #include "dataset/study_file.h"
 #include "dataset/study_impl.h"
 #include "schema/migrations.h"
@@ -18,26 +21,20 @@ namespace pairlab {
 
 // ---- internals ------------------------------------------------------------------------
 
-Study::Impl::Impl(const std::filesystem::path& file, bool can_write)
-    : path(file),
+Study::Impl::Impl(const StudyLocation& where, std::unique_ptr<storage::Connection> connection,
+                  bool can_write)
+    : location(where),
+      path(where.text()),
       writable(can_write),
-      db(study_file::connect(file, can_write)),
-      token(register_connection_token()) {
-  db.exec("PRAGMA foreign_keys = ON");
-  if (writable) {
-    db.exec("PRAGMA journal_mode = WAL");
-    db.exec("PRAGMA synchronous = NORMAL");
-  }
-}
+      db(std::move(connection)),
+      token(register_connection_token()) {}
 
 Study::Impl::~Impl() {
   release_connection_token(token);
 }
 
 Query Study::Impl::query(const std::string& sql) {
-  auto& statement = statements[sql];
-  if (!statement) statement = std::make_unique<SQLite::Statement>(db, sql);
-  return Query(*statement);
+  return Query(db->prepare(sql));
 }
 
 void Study::Impl::transaction(const std::function<void()>& work) {
@@ -47,14 +44,22 @@ void Study::Impl::transaction(const std::function<void()>& work) {
   const std::string savepoint = "pairlab_" + std::to_string(depth);
   const bool outer = depth == 0;
   try {
-    db.exec(outer ? std::string("BEGIN IMMEDIATE") : "SAVEPOINT " + savepoint);
-  } catch (const SQLite::Exception& e) {
+    if (outer) {
+      db->begin_write();
+    } else {
+      db->exec("SAVEPOINT " + savepoint);
+    }
+  } catch (const storage::Error& e) {
     throw StudyError("cannot start writing to '" + path.string() + "': " + e.what());
   }
   const auto undo = [&] {
     try {
-      db.exec(outer ? std::string("ROLLBACK")
-                    : "ROLLBACK TO " + savepoint + "; RELEASE " + savepoint);
+      if (outer) {
+        db->exec("ROLLBACK");
+      } else {
+        db->exec("ROLLBACK TO SAVEPOINT " + savepoint);
+        db->exec("RELEASE SAVEPOINT " + savepoint);
+      }
     } catch (...) {
       // The connection rolls back by itself when the failure was fatal to the transaction.
     }
@@ -62,7 +67,7 @@ void Study::Impl::transaction(const std::function<void()>& work) {
   ++depth;
   try {
     work();
-  } catch (const SQLite::Exception& e) {
+  } catch (const storage::Error& e) {
     --depth;
     undo();
     throw StudyError("writing to '" + path.string() + "' failed: " + e.what());
@@ -73,8 +78,8 @@ void Study::Impl::transaction(const std::function<void()>& work) {
   }
   --depth;
   try {
-    db.exec(outer ? std::string("COMMIT") : "RELEASE " + savepoint);
-  } catch (const SQLite::Exception& e) {
+    db->exec(outer ? std::string("COMMIT") : "RELEASE SAVEPOINT " + savepoint);
+  } catch (const storage::Error& e) {
     undo();
     throw StudyError("saving to '" + path.string() + "' failed: " + e.what());
   }
@@ -84,7 +89,7 @@ std::string now_iso() {
   return utc_now_iso();
 }
 
-void bind_optional(SQLite::Statement& s, int index, const std::optional<long long>& value) {
+void bind_optional(storage::Statement& s, int index, const std::optional<long long>& value) {
   if (value) {
     s.bind(index, static_cast<int64_t>(*value));
   } else {
@@ -92,7 +97,7 @@ void bind_optional(SQLite::Statement& s, int index, const std::optional<long lon
   }
 }
 
-void bind_optional(SQLite::Statement& s, int index, const std::optional<int>& value) {
+void bind_optional(storage::Statement& s, int index, const std::optional<int>& value) {
   if (value) {
     s.bind(index, *value);
   } else {
@@ -100,7 +105,7 @@ void bind_optional(SQLite::Statement& s, int index, const std::optional<int>& va
   }
 }
 
-void bind_optional_text(SQLite::Statement& s, int index, const std::optional<std::string>& value) {
+void bind_optional_text(storage::Statement& s, int index, const std::optional<std::string>& value) {
   if (value) {
     s.bind(index, *value);
   } else {
@@ -108,14 +113,18 @@ void bind_optional_text(SQLite::Statement& s, int index, const std::optional<std
   }
 }
 
-std::optional<long long> column_optional_id(SQLite::Statement& s, int index) {
+std::optional<long long> column_optional_id(storage::Statement& s, int index) {
   if (s.getColumn(index).isNull()) return std::nullopt;
   return s.getColumn(index).getInt64();
 }
 
-std::optional<int> column_optional_int(SQLite::Statement& s, int index) {
+std::optional<int> column_optional_int(storage::Statement& s, int index) {
   if (s.getColumn(index).isNull()) return std::nullopt;
   return s.getColumn(index).getInt();
+}
+
+bool json_valid(const std::string& text) {
+  return nlohmann::json::accept(text);
 }
 
 // ---- lifecycle ------------------------------------------------------------------------
@@ -129,20 +138,84 @@ int Study::schema_version() {
   return schema::migrations().back().version;
 }
 
-Study Study::create(const std::filesystem::path& path, const StudyInfo& info) {
+namespace {
+
+void insert_study_row(Study::Impl& impl, const StudyInfo& info) {
+  impl.transaction([&] {
+    auto q = impl.query(
+        "INSERT INTO study (id, name, sensor_height_m, sensor_distance_m, created_at) "
+        "VALUES (1, ?, ?, ?, ?)");
+    q->bind(1, info.name);
+    q->bind(2, info.sensor_height_m);
+    q->bind(3, info.sensor_distance_m);
+    q->bind(4, info.created_at.empty() ? now_iso() : info.created_at);
+    q->exec();
+  });
+}
+
+std::unique_ptr<Study::Impl> create_on_server(const StudyLocation& location) {
+  std::unique_ptr<storage::Connection> db;
+  try {
+    db = storage::open_postgresql(location.uri(), true);
+    storage::create_postgresql_study(*db, schema::postgresql_migrations());
+  } catch (const storage::Error& e) {
+    throw StudyError("cannot create a study at '" + location.text() + "': " + e.what());
+  }
+  return std::make_unique<Study::Impl>(location, std::move(db), true);
+}
+
+std::unique_ptr<Study::Impl> open_on_server(const StudyLocation& location, StudyAccess access) {
+  const bool write = access == StudyAccess::ReadWrite;
+  const std::string where = "'" + location.text() + "'";
+  std::unique_ptr<storage::Connection> db;
+  int version = -1;
+  try {
+    db = storage::open_postgresql(location.uri(), write);
+    version = db->schema_version();
+  } catch (const storage::Error& e) {
+    throw StudyError("cannot open the study at " + where + ": " + e.what());
+  }
+  if (version < 0) {
+    throw StudyError("no PairLab study at " + where +
+                     " (its schema has no pairlab_study table; create one with pairlab init)");
+  }
+  const int latest = Study::schema_version();
+  if (version > latest) {
+    throw StudyError(where + " was written by a newer PairLab (study schema version " +
+                     std::to_string(version) + "; this build reads up to version " +
+                     std::to_string(latest) + ")");
+  }
+  if (version < latest) {
+    if (!write) {
+      throw StudyError(where + " is at study schema version " + std::to_string(version) +
+                       "; this build reads version " + std::to_string(latest) +
+                       ": open it for writing once to upgrade it");
+    }
+    try {
+      storage::upgrade_postgresql_study(*db, schema::postgresql_migrations());
+    } catch (const storage::Error& e) {
+      throw StudyError("cannot upgrade the study at " + where + ": " + e.what());
+    }
+  }
+  return std::make_unique<Study::Impl>(location, std::move(db), write);
+}
+
+}  // namespace
+
+// A path is a study location: a file, or a server study when it spells a postgresql:// URI
+// (dataset/study_location.h).
+Study Study::create(const std::filesystem::path& where, const StudyInfo& info) {
+  const StudyLocation location = StudyLocation::parse(where.string());
+  if (location.is_server()) {
+    Study study(create_on_server(location));
+    insert_study_row(*study.impl_, info);
+    return study;
+  }
+  const std::filesystem::path path = location.file();
   study_file::create(path, schema::migrations());
   try {
-    Study study(std::make_unique<Impl>(path, true));
-    study.impl_->transaction([&] {
-      auto q = study.impl_->query(
-          "INSERT INTO study (id, name, sensor_height_m, sensor_distance_m, created_at) "
-          "VALUES (1, ?, ?, ?, ?)");
-      q->bind(1, info.name);
-      q->bind(2, info.sensor_height_m);
-      q->bind(3, info.sensor_distance_m);
-      q->bind(4, info.created_at.empty() ? now_iso() : info.created_at);
-      q->exec();
-    });
+    Study study(std::make_unique<Impl>(location, storage::open_sqlite(path, true), true));
+    insert_study_row(*study.impl_, info);
     return study;
   } catch (...) {
     study_file::remove_unfinished(path);
@@ -172,7 +245,26 @@ void Study::build(const std::filesystem::path& path, const StudyInfo& info,
   }
 }
 
-Study Study::open(const std::filesystem::path& path, StudyAccess access) {
+Study Study::open(const std::filesystem::path& where, StudyAccess access) {
+  const StudyLocation location = StudyLocation::parse(where.string());
+  if (location.is_server()) {
+    Study study(open_on_server(location, access));
+    if (access == StudyAccess::ReadWrite) {
+      try {
+        bool has_row = false;
+        {
+          auto q = study.impl_->query("SELECT count(*) FROM study");
+          q.step();
+          has_row = q->getColumn(0).getInt() > 0;
+        }
+        if (!has_row) insert_study_row(*study.impl_, StudyInfo{});
+      } catch (const storage::Error& e) {
+        throw StudyError("cannot open the study at '" + location.text() + "': " + e.what());
+      }
+    }
+    return study;
+  }
+  const std::filesystem::path path = location.file();
   const int version = study_file::check(path, schema_version());
   const bool write = access == StudyAccess::ReadWrite;
   if (write) study_file::require_writable(path);
@@ -185,10 +277,10 @@ Study Study::open(const std::filesystem::path& path, StudyAccess access) {
     study_file::upgrade(path, schema::migrations());
   }
   try {
-    Study study(std::make_unique<Impl>(path, write));
+    Study study(std::make_unique<Impl>(location, storage::open_sqlite(path, write), write));
     if (!write) return study;
     // Damage found before anything is written into it (decision note of 2026-12-16).
-    const auto problems = study_file::quick_check_once(study.impl_->db, path);
+    const auto problems = study.impl_->db->damage();
     if (!problems.empty()) {
       throw StudyError("'" + path.string() + "' is damaged (" + problems.front() +
                        (problems.size() > 1
@@ -208,14 +300,14 @@ Study Study::open(const std::filesystem::path& path, StudyAccess access) {
     if (!has_row)
       study.impl_->transaction([&] {
         auto q = study.impl_->query(
-            "INSERT OR IGNORE INTO study (id, name, sensor_height_m, sensor_distance_m, "
-            "created_at) VALUES (1, ?, 1.0, 3.0, ?)");
+            "INSERT INTO study (id, name, sensor_height_m, sensor_distance_m, "
+            "created_at) VALUES (1, ?, 1.0, 3.0, ?) ON CONFLICT DO NOTHING");
         q->bind(1, path.stem().string());
         q->bind(2, now_iso());
         q->exec();
       });
     return study;
-  } catch (const SQLite::Exception& e) {
+  } catch (const storage::Error& e) {
     throw StudyError("cannot open '" + path.string() + "': " + e.what());
   }
 }
@@ -234,9 +326,7 @@ StudyInfo Study::info() const {
     info.sensor_height_m = q->getColumn(1).getDouble();
     info.sensor_distance_m = q->getColumn(2).getDouble();
     info.created_at = q->getColumn(3).getString();
-    auto v = impl_->query("PRAGMA user_version");
-    v.step();
-    info.schema_version = v->getColumn(0).getInt();
+    info.schema_version = impl_->db->schema_version();
     return info;
   });
 }
@@ -268,7 +358,7 @@ namespace {
 constexpr const char* kParticipantColumns =
     "SELECT id, code, height_m, handedness, consent_date, note FROM participant ";
 
-Participant read_participant(SQLite::Statement& s) {
+Participant read_participant(storage::Statement& s) {
   Participant p;
   p.id = s.getColumn(0).getInt64();
   p.code = s.getColumn(1).getString();
@@ -293,14 +383,13 @@ Id Study::add_participant(const Participant& participant) {
     validate_participant(participant, participants());
     auto q = impl_->query(
         "INSERT INTO participant (code, height_m, handedness, consent_date, note) "
-        "VALUES (?, ?, ?, ?, ?)");
+        "VALUES (?, ?, ?, ?, ?) RETURNING id");
     q->bind(1, participant.code);
     q->bind(2, participant.height_m);
     q->bind(3, std::string(1, handedness_code(participant.handedness)));
     q->bind(4, participant.consent_date);
     q->bind(5, participant.note);
-    q->exec();
-    id = impl_->db.getLastInsertRowid();
+    id = q.returning_id();
   });
   return id;
 }
@@ -348,7 +437,7 @@ std::optional<Participant> Study::find_participant(const std::string& code) cons
 
 namespace {
 
-Condition read_condition(SQLite::Statement& s) {
+Condition read_condition(storage::Statement& s) {
   Condition c;
   c.id = s.getColumn(0).getInt64();
   c.hands = HandCombination::from_code(s.getColumn(1).getString());
@@ -403,11 +492,11 @@ Id Study::add_pairing(Id participant_a, Id participant_b) {
         return;
       }
     }
-    auto q = impl_->query("INSERT INTO pairing (participant_a, participant_b) VALUES (?, ?)");
+    auto q = impl_->query(
+        "INSERT INTO pairing (participant_a, participant_b) VALUES (?, ?) RETURNING id");
     q->bind(1, static_cast<int64_t>(participant_a));
     q->bind(2, static_cast<int64_t>(participant_b));
-    q->exec();
-    id = impl_->db.getLastInsertRowid();
+    id = q.returning_id();
   });
   return id;
 }
@@ -439,7 +528,7 @@ namespace {
 constexpr const char* kCellColumns =
     "SELECT id, pairing_id, condition_id, repetition, position, status FROM plan_cell ";
 
-PlanCell read_cell(SQLite::Statement& s) {
+PlanCell read_cell(storage::Statement& s) {
   PlanCell c;
   c.id = s.getColumn(0).getInt64();
   c.pairing_id = s.getColumn(1).getInt64();
@@ -478,14 +567,13 @@ Id Study::add_plan_cell(const PlanCell& cell) {
     }
     auto q = impl_->query(
         "INSERT INTO plan_cell (pairing_id, condition_id, repetition, position, status) "
-        "VALUES (?, ?, ?, ?, ?)");
+        "VALUES (?, ?, ?, ?, ?) RETURNING id");
     q->bind(1, static_cast<int64_t>(cell.pairing_id));
     q->bind(2, static_cast<int64_t>(cell.condition_id));
     q->bind(3, cell.repetition);
     q->bind(4, cell.position);
     q->bind(5, cell_status_code(cell.status));
-    q->exec();
-    id = impl_->db.getLastInsertRowid();
+    id = q.returning_id();
   });
   return id;
 }

@@ -1,18 +1,17 @@
-// Internals shared by the study_*.cpp files: the connection, its cache of prepared
-// statements and the transaction depth. Not part of the public API.
+// Internals shared by the study_*.cpp files: the connection (dataset/storage.h, whichever
+// engine holds the study) and the transaction depth. Not part of the public API.
 #pragma once
-
-#include <SQLiteCpp/SQLiteCpp.h>
 
 #include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
+#include "dataset/storage.h"
 #include "dataset/study.h"
+#include "dataset/study_location.h"
 
 namespace pairlab {
 
@@ -21,7 +20,7 @@ namespace pairlab {
 // the next write of this connection fail instead of waiting.
 class Query {
  public:
-  explicit Query(SQLite::Statement& statement) : statement_(statement) {}
+  explicit Query(storage::Statement& statement) : statement_(statement) {}
   Query(const Query&) = delete;
   Query& operator=(const Query&) = delete;
   ~Query() {
@@ -31,24 +30,29 @@ class Query {
     } catch (...) {
     }
   }
-  SQLite::Statement* operator->() { return &statement_; }
-  SQLite::Statement& operator*() { return statement_; }
-  bool step() { return statement_.executeStep(); }
+  storage::Statement* operator->() { return &statement_; }
+  storage::Statement& operator*() { return statement_; }
+  bool step() { return statement_.step(); }
+  // For an INSERT ... RETURNING id: runs it and gives the new row's id.
+  Id returning_id() {
+    if (!statement_.step()) throw storage::Error("the new row's id was not returned");
+    return statement_.getColumn(0).getInt64();
+  }
 
  private:
-  SQLite::Statement& statement_;
+  storage::Statement& statement_;
 };
 
 struct Study::Impl {
-  Impl(const std::filesystem::path& file, bool writable);
+  Impl(const StudyLocation& where, std::unique_ptr<storage::Connection> connection, bool writable);
   ~Impl();
 
-  std::filesystem::path path;
+  StudyLocation location;
+  std::filesystem::path path;  // the file, or the server's URI, for messages
   bool writable;
-  SQLite::Database db;
+  std::unique_ptr<storage::Connection> db;
   std::string token;  // this connection as a recording writer (recording_owner.h)
   int depth = 0;      // transaction nesting
-  std::unordered_map<std::string, std::unique_ptr<SQLite::Statement>> statements;
 
   Query query(const std::string& sql);
   // BEGIN IMMEDIATE at depth 0, a SAVEPOINT inside: a nested failure undoes only its part
@@ -60,19 +64,23 @@ struct Study::Impl {
 std::string now_iso();
 
 // Bind an optional value or NULL.
-void bind_optional(SQLite::Statement& statement, int index, const std::optional<long long>& value);
-void bind_optional(SQLite::Statement& statement, int index, const std::optional<int>& value);
-void bind_optional_text(SQLite::Statement& statement, int index,
+void bind_optional(storage::Statement& statement, int index, const std::optional<long long>& value);
+void bind_optional(storage::Statement& statement, int index, const std::optional<int>& value);
+void bind_optional_text(storage::Statement& statement, int index,
                         const std::optional<std::string>& value);
-std::optional<long long> column_optional_id(SQLite::Statement& statement, int index);
-std::optional<int> column_optional_int(SQLite::Statement& statement, int index);
+std::optional<long long> column_optional_id(storage::Statement& statement, int index);
+std::optional<int> column_optional_int(storage::Statement& statement, int index);
 
-// Runs a read and turns SQLite failures into StudyError naming `what`.
+// Whether `text` is valid JSON (what SQLite's json_valid accepts), checked before writing so
+// every engine refuses the same values with the same message.
+bool json_valid(const std::string& text);
+
+// Runs a read and turns engine failures into StudyError naming `what`.
 template <typename F>
 auto reading(const Study::Impl& impl, const std::string& what, F&& f) -> decltype(f()) {
   try {
     return f();
-  } catch (const SQLite::Exception& e) {
+  } catch (const storage::Error& e) {
     throw StudyError("reading " + what + " from '" + impl.path.string() + "' failed: " + e.what());
   }
 }

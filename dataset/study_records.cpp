@@ -23,7 +23,7 @@ constexpr const char* kAnnotationColumns =
     "SELECT id, take_id, annotator, version, contact_frame, hand_a, hand_b, trim_start, "
     "trim_end, flags, accepted, adjudicated, confidence, note, created_at FROM annotation ";
 
-Annotation read_annotation(SQLite::Statement& s) {
+Annotation read_annotation(storage::Statement& s) {
   Annotation a;
   a.id = s.getColumn(0).getInt64();
   a.take_id = s.getColumn(1).getInt64();
@@ -101,7 +101,7 @@ Id Study::add_annotation(const Annotation& annotation, bool allow_reserved) {
     auto q = impl_->query(
         "INSERT INTO annotation (take_id, annotator, version, contact_frame, hand_a, hand_b, "
         "trim_start, trim_end, flags, accepted, adjudicated, confidence, note, created_at) "
-        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id");
     q->bind(1, static_cast<int64_t>(annotation.take_id));
     q->bind(2, annotation.annotator);
     q->bind(3, version);
@@ -120,8 +120,7 @@ Id Study::add_annotation(const Annotation& annotation, bool allow_reserved) {
     q->bind(12, annotation.confidence);
     q->bind(13, annotation.note);
     q->bind(14, now_iso());
-    q->exec();
-    id = impl_->db.getLastInsertRowid();
+    id = q.returning_id();
   });
   return id;
 }
@@ -181,7 +180,7 @@ constexpr const char* kCleaningColumns =
     "SELECT id, take_id, position, operation, parameters, annotator, active, created_at "
     "FROM cleaning_step ";
 
-CleaningStep read_step(SQLite::Statement& s) {
+CleaningStep read_step(storage::Statement& s) {
   CleaningStep c;
   c.id = s.getColumn(0).getInt64();
   c.take_id = s.getColumn(1).getInt64();
@@ -214,17 +213,12 @@ Id Study::add_cleaning_step(const CleaningStep& step) {
       q.step();
       position = q->getColumn(0).getInt();
     }
-    {
-      auto q = impl_->query("SELECT json_valid(?)");
-      q->bind(1, step.parameters.empty() ? std::string("{}") : step.parameters);
-      q.step();
-      if (q->getColumn(0).getInt() == 0) {
-        throw StudyError(what + ": parameters are not valid JSON: " + step.parameters);
-      }
+    if (!json_valid(step.parameters.empty() ? std::string("{}") : step.parameters)) {
+      throw StudyError(what + ": parameters are not valid JSON: " + step.parameters);
     }
     auto q = impl_->query(
         "INSERT INTO cleaning_step (take_id, position, operation, parameters, annotator, active, "
-        "created_at) VALUES (?, ?, ?, ?, ?, ?, ?)");
+        "created_at) VALUES (?, ?, ?, ?, ?, ?, ?) RETURNING id");
     q->bind(1, static_cast<int64_t>(step.take_id));
     q->bind(2, position);
     q->bind(3, step.operation);
@@ -232,8 +226,7 @@ Id Study::add_cleaning_step(const CleaningStep& step) {
     q->bind(5, step.annotator);
     q->bind(6, step.active ? 1 : 0);
     q->bind(7, now_iso());
-    q->exec();
-    id = impl_->db.getLastInsertRowid();
+    id = q.returning_id();
   });
   return id;
 }
@@ -275,14 +268,14 @@ Id Study::add_split(const Split& split) {
   impl_->transaction([&] {
     if (find_split(split.name)) throw StudyError("split '" + split.name + "' already exists");
     auto q = impl_->query(
-        "INSERT INTO split (name, kind, seed, test_fraction, created_at) VALUES (?, ?, ?, ?, ?)");
+        "INSERT INTO split (name, kind, seed, test_fraction, created_at) VALUES (?, ?, ?, ?, ?) "
+        "RETURNING id");
     q->bind(1, split.name);
     q->bind(2, split_kind_code(split.kind));
     q->bind(3, static_cast<int64_t>(split.seed));
     q->bind(4, split.test_fraction);
     q->bind(5, split.created_at.empty() ? now_iso() : split.created_at);
-    q->exec();
-    id = impl_->db.getLastInsertRowid();
+    id = q.returning_id();
     auto member =
         impl_->query("INSERT INTO split_member (split_id, take_id, role) VALUES (?, ?, ?)");
     for (const auto& [part, role] :
@@ -305,7 +298,7 @@ namespace {
 constexpr const char* kSplitColumns =
     "SELECT id, name, kind, seed, test_fraction, created_at FROM split ";
 
-Split read_split_row(SQLite::Statement& s) {
+Split read_split_row(storage::Statement& s) {
   Split out;
   out.id = s.getColumn(0).getInt64();
   out.name = s.getColumn(1).getString();
@@ -376,7 +369,7 @@ constexpr const char* kRunColumns =
     "seconds, log, code_version, writer_host, writer_pid, writer_start, writer_token "
     "FROM training_run ";
 
-TrainingRun read_run(SQLite::Statement& s) {
+TrainingRun read_run(storage::Statement& s) {
   TrainingRun r;
   r.id = s.getColumn(0).getInt64();
   r.split_id = s.getColumn(1).getInt64();
@@ -407,16 +400,13 @@ void check_run(Study::Impl& impl, const TrainingRun& run, const std::string& wha
       throw StudyError(what + ": split " + std::to_string(run.split_id) + " does not exist");
     }
   }
-  auto q = impl.query("SELECT json_valid(?)");
-  q->bind(1, run.hyperparameters.empty() ? std::string("{}") : run.hyperparameters);
-  q.step();
-  if (q->getColumn(0).getInt() == 0) {
+  if (!json_valid(run.hyperparameters.empty() ? std::string("{}") : run.hyperparameters)) {
     throw StudyError(what + ": hyper-parameters are not valid JSON: " + run.hyperparameters);
   }
 }
 
 // A running run remembers this connection as its writer (dataset/recording_owner.h).
-void bind_run(SQLite::Statement& q, const TrainingRun& run, const std::string& token) {
+void bind_run(storage::Statement& q, const TrainingRun& run, const std::string& token) {
   q.bind(1, static_cast<int64_t>(run.split_id));
   q.bind(2, run.method);
   q.bind(3, run.hyperparameters.empty() ? std::string("{}") : run.hyperparameters);
@@ -444,10 +434,9 @@ Id Study::add_run(const TrainingRun& run) {
     auto q = impl_->query(
         "INSERT INTO training_run (split_id, method, hyperparameters, seed, status, started_at, "
         "finished_at, seconds, log, code_version, writer_host, writer_pid, writer_start, "
-        "writer_token) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        "writer_token) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id");
     bind_run(*q, run, impl_->token);
-    q->exec();
-    id = impl_->db.getLastInsertRowid();
+    id = q.returning_id();
   });
   return id;
 }
@@ -483,13 +472,13 @@ Id Study::add_model(Id run_id, const std::string& name, const std::vector<unsign
   Id id = 0;
   impl_->transaction([&] {
     run(run_id);
-    auto q = impl_->query("INSERT INTO model (run_id, name, blob, created_at) VALUES (?, ?, ?, ?)");
+    auto q = impl_->query(
+        "INSERT INTO model (run_id, name, blob, created_at) VALUES (?, ?, ?, ?) RETURNING id");
     q->bind(1, static_cast<int64_t>(run_id));
     q->bind(2, name);
-    q->bindNoCopy(3, blob.data(), static_cast<int>(blob.size()));
+    q->bind_blob(3, blob.data(), blob.size());
     q->bind(4, now_iso());
-    q->exec();
-    id = impl_->db.getLastInsertRowid();
+    id = q.returning_id();
   });
   return id;
 }
@@ -499,7 +488,7 @@ std::vector<unsigned char> Study::model_blob(Id model_id) const {
     auto q = impl_->query("SELECT blob FROM model WHERE id = ?");
     q->bind(1, static_cast<int64_t>(model_id));
     if (!q.step()) throw StudyError("model " + std::to_string(model_id) + " does not exist");
-    const SQLite::Column c = q->getColumn(0);
+    const storage::Column c = q->getColumn(0);
     const auto* data = static_cast<const unsigned char*>(c.getBlob());
     return std::vector<unsigned char>(data, data + c.getBytes());
   });
@@ -517,9 +506,14 @@ std::optional<Id> Study::model_of_run(Id run_id) const {
 void Study::add_metrics(const std::vector<Metric>& metrics) {
   impl_->transaction([&] {
     std::set<Id> runs_seen;
-    auto q = impl_->query(
-        "INSERT INTO metric (run_id, take_id, name, variant, value) VALUES (?, ?, ?, ?, ?) "
-        "ON CONFLICT DO UPDATE SET value = excluded.value");
+    // PostgreSQL names the unique index's columns; SQLite matches an expression index only
+    // without them.
+    auto q = impl_->query(std::string("INSERT INTO metric (run_id, take_id, name, variant, value) "
+                                      "VALUES (?, ?, ?, ?, ?) ON CONFLICT ") +
+                          (impl_->db->dialect() == storage::Dialect::PostgreSQL
+                               ? "(run_id, (COALESCE(take_id, 0)), name, variant) "
+                               : "") +
+                          "DO UPDATE SET value = excluded.value");
     for (const Metric& m : metrics) {
       if (m.name.empty())
         throw StudyError("a metric of run " + std::to_string(m.run_id) + " needs a name");

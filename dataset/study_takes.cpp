@@ -16,7 +16,7 @@ constexpr const char* kTakeColumns =
     "generated_by_model, frame_count, writer_host, writer_pid, writer_start, writer_token "
     "FROM take ";
 
-Take read_take(SQLite::Statement& s) {
+Take read_take(storage::Statement& s) {
   Take t;
   t.id = s.getColumn(0).getInt64();
   t.key = s.getColumn(1).getString();
@@ -112,7 +112,7 @@ Id Study::begin_take(const Take& given) {
         "INSERT INTO take (key, plan_cell_id, participant_a, participant_b, hands, height, fps, "
         "layout, source, source_detail, status, started_at, oni_path, generated_from_take, "
         "generated_by_model, writer_host, writer_pid, writer_start, writer_token) "
-        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id");
     q->bind(1, take.key);
     bind_optional(*q, 2, take.plan_cell_id);
     q->bind(3, static_cast<int64_t>(take.participant_a));
@@ -133,8 +133,7 @@ Id Study::begin_take(const Take& given) {
     q->bind(17, static_cast<int64_t>(recording ? writer.pid : 0));
     q->bind(18, static_cast<int64_t>(recording ? writer.start : 0));
     q->bind(19, recording ? writer.token : std::string());
-    q->exec();
-    id = impl_->db.getLastInsertRowid();
+    id = q.returning_id();
   });
   return id;
 }
@@ -175,7 +174,7 @@ void Study::append_frames(Id take_id, const std::vector<Frame>& frames) {
       insert->bind(2, frame.index);
       insert->bind(3, frame.time_s);
       insert->bind(4, static_cast<int64_t>(frame.host_time_us));
-      insert->bindNoCopy(5, blob.data(), static_cast<int>(blob.size()));
+      insert->bind_blob(5, blob.data(), blob.size());
       insert->exec();
       insert->reset();
       ++next;
@@ -256,21 +255,26 @@ std::vector<Take> Study::takes(const TakeFilter& filter) const {
   const auto add = [&](const std::string& condition) {
     where += (where.empty() ? "WHERE " : " AND ") + condition;
   };
-  if (filter.participant) add("(participant_a = :participant OR participant_b = :participant)");
-  if (filter.hands) add("hands = :hands");
-  if (filter.height) add("height = :height");
+  // Positional parameters, bound below in the same order.
+  if (filter.participant) add("(participant_a = ? OR participant_b = ?)");
+  if (filter.hands) add("hands = ?");
+  if (filter.height) add("height = ?");
   // Status is filtered after reading: a dead writer's `recording` take reads as interrupted.
-  if (filter.source) add("source = :source");
+  if (filter.source) add("source = ?");
   if (!filter.include_generated && filter.source != TakeSource::Generated) {
     add("source <> 'generated'");
   }
   sql += where + " ORDER BY id";
   return reading(*impl_, "takes", [&] {
     auto q = impl_->query(sql);
-    if (filter.participant) q->bind(":participant", static_cast<int64_t>(*filter.participant));
-    if (filter.hands) q->bind(":hands", filter.hands->code());
-    if (filter.height) q->bind(":height", height_code(*filter.height));
-    if (filter.source) q->bind(":source", take_source_code(*filter.source));
+    int index = 0;
+    if (filter.participant) {
+      q->bind(++index, static_cast<int64_t>(*filter.participant));
+      q->bind(++index, static_cast<int64_t>(*filter.participant));
+    }
+    if (filter.hands) q->bind(++index, filter.hands->code());
+    if (filter.height) q->bind(++index, height_code(*filter.height));
+    if (filter.source) q->bind(++index, take_source_code(*filter.source));
     std::vector<Take> out;
     while (q.step()) {
       Take t = read_take(*q);
@@ -319,7 +323,7 @@ std::vector<Frame> Study::frames(Id take_id) const {
       f.index = q->getColumn(0).getInt();
       f.time_s = q->getColumn(1).getDouble();
       f.host_time_us = q->getColumn(2).getInt64();
-      const SQLite::Column blob = q->getColumn(3);
+      const storage::Column blob = q->getColumn(3);
       try {
         decode_frame_blob(blob.getBlob(), static_cast<std::size_t>(blob.getBytes()), joints,
                           "frame " + std::to_string(f.index) + " of " + take_name(take_id), f.a,

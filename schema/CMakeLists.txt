@@ -1,18 +1,25 @@
-# The SQL migrations, embedded into the programs so a study file can be created or upgraded
-# without the source tree. Each NNNN_name.sql is one step of PRAGMA user_version.
-file(GLOB PAIRLAB_MIGRATIONS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/[0-9][0-9][0-9][0-9]_*.sql)
-list(SORT PAIRLAB_MIGRATIONS)
+# The SQL migrations, embedded into the programs so a study can be created or upgraded without
+# the source tree. Each NNNN_name.sql is one step of the schema version, in SQLite's dialect
+# here and in PostgreSQL's in postgresql/ (the same numbers and names: a test keeps them so).
+function(pairlab_embed_migrations folder function_name output)
+  file(GLOB files CONFIGURE_DEPENDS ${folder}/[0-9][0-9][0-9][0-9]_*.sql)
+  list(SORT files)
+  # "|" between the files: a ";" list would be split by the shell running the command.
+  string(REPLACE ";" "|" migration_files "${files}")
+  add_custom_command(
+    OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -DOUT=${output} "-DFILES=${migration_files}"
+            -DFUNCTION=${function_name} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+    DEPENDS ${files} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+    COMMENT "Embedding schema migrations (${function_name})"
+    VERBATIM)
+endfunction()
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/migrations_embedded.cpp)
-# "|" between the files: a ";" list would be split by the shell running the command.
-string(REPLACE ";" "|" migration_files "${PAIRLAB_MIGRATIONS}")
-add_custom_command(
-  OUTPUT ${generated}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${generated} "-DFILES=${migration_files}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
-  DEPENDS ${PAIRLAB_MIGRATIONS} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
-  COMMENT "Embedding schema migrations"
-  VERBATIM)
-add_library(schema STATIC ${generated} migrations.h)
+set(generated_postgresql ${CMAKE_CURRENT_BINARY_DIR}/migrations_postgresql_embedded.cpp)
+pairlab_embed_migrations(${CMAKE_CURRENT_SOURCE_DIR} migrations ${generated})
+pairlab_embed_migrations(${CMAKE_CURRENT_SOURCE_DIR}/postgresql postgresql_migrations
+                         ${generated_postgresql})
+add_library(schema STATIC ${generated} ${generated_postgresql} migrations.h)
 add_library(pairlab::schema ALIAS schema)
 target_include_directories(schema PUBLIC ${PAIRLAB_INCLUDE_ROOT})
 

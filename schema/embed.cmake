@@ -1,5 +1,8 @@
-# Writes OUT, a C++ file defining pairlab::schema::migrations() from the FILES given.
-set(body "#include \"schema/migrations.h\"\n\nnamespace pairlab::schema {\n\nconst std::vector<Migration>& migrations() {\n  static const std::vector<Migration> all = {\n")
+# Writes OUT, a C++ file defining pairlab::schema::FUNCTION() from the FILES given.
+if(NOT FUNCTION)
+  set(FUNCTION migrations)
+endif()
+set(body "#include \"schema/migrations.h\"\n\nnamespace pairlab::schema {\n\nconst std::vector<Migration>& ${FUNCTION}() {\n  static const std::vector<Migration> all = {\n")
 string(REPLACE "|" ";" files "${FILES}")
 foreach(file IN LISTS files)
   get_filename_component(name ${file} NAME_WE)

@@ -16,4 +16,8 @@ struct Migration {
 // In ascending version order, versions 1, 2, 3, ... without gaps.
 const std::vector<Migration>& migrations();
 
+// The same steps in PostgreSQL's dialect (schema/postgresql/NNNN_name.sql): the same versions
+// and names as migrations(), so a study has one schema version whatever engine holds it.
+const std::vector<Migration>& postgresql_migrations();
+
 }  // namespace pairlab::schema

@@ -12,7 +12,8 @@
 namespace pairlab::cli {
 
 Study open_study(const std::string& path, StudyAccess access) {
-  if (!std::filesystem::exists(path)) {
+  // A server study (postgresql://...) is checked by the server itself.
+  if (!StudyLocation::is_server_text(path) && !std::filesystem::exists(path)) {
     throw UsageError("no study file at '" + path + "' (create one with: pairlab init " + path +
                      ")");
   }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "backend.h"
 #include "dataset/study.h"
 #include "fixtures.h"
 
@@ -24,7 +25,7 @@ class Annotations : public ::testing::Test {
     return note;
   }
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   Id take_id = 0;
 };
 

@@ -6,6 +6,7 @@
 #include <future>
 #include <thread>
 
+#include "backend.h"
 #include "dataset/study.h"
 #include "fixtures.h"
 
@@ -19,7 +20,7 @@ TEST(StudyConcurrency, TwoConnectionsAnnotatingAtOnceNeverSeeDatabaseLocked) {
   const auto path = dir / "s.pairlab";
   Id take_id = 0;
   {
-    Study study = Study::create(path, {});
+    Study study = Study::create(testing::study_at(path), {});
     auto [a, b] = testing::add_two_participants(study);
     take_id = study.add_take(testing::sample_take("t1", a, b), testing::sample_frames(50));
   }
@@ -27,7 +28,7 @@ TEST(StudyConcurrency, TwoConnectionsAnnotatingAtOnceNeverSeeDatabaseLocked) {
   std::vector<std::string> errors(2);
   const auto annotate = [&](int worker) {
     try {
-      Study study = Study::open(path);
+      Study study = Study::open(testing::study_at(path));
       for (int i = 0; i < kEach; ++i) {
         Annotation note;
         note.take_id = take_id;
@@ -46,7 +47,7 @@ TEST(StudyConcurrency, TwoConnectionsAnnotatingAtOnceNeverSeeDatabaseLocked) {
   second.join();
   EXPECT_EQ(errors[0], "");
   EXPECT_EQ(errors[1], "");
-  Study study = Study::open(path);
+  Study study = Study::open(testing::study_at(path));
   EXPECT_EQ(study.annotation_history(take_id).size(), 2u * kEach);
   EXPECT_EQ(study.current_annotation(take_id, "ben")->version, kEach);
 }
@@ -57,13 +58,13 @@ TEST(StudyConcurrency, TwoProcessesWritingTakesAtOnceBothSucceed) {
   Id a = 0;
   Id b = 0;
   {
-    Study study = Study::create(path, {});
+    Study study = Study::create(testing::study_at(path), {});
     std::tie(a, b) = testing::add_two_participants(study);
   }
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   const auto write_takes = [&](const std::string& prefix) {
-    Study study = Study::open(path);
+    Study study = Study::open(testing::study_at(path));
     for (int i = 0; i < 20; ++i) {
       study.add_take(testing::sample_take(prefix + std::to_string(i), a, b),
                      testing::sample_frames(30));
@@ -82,20 +83,20 @@ TEST(StudyConcurrency, TwoProcessesWritingTakesAtOnceBothSucceed) {
   int status = 0;
   ::waitpid(child, &status, 0);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-  EXPECT_EQ(Study::open(path).takes().size(), 40u);
+  EXPECT_EQ(Study::open(testing::study_at(path)).takes().size(), 40u);
 }
 
 TEST(StudyConcurrency, OpeningAndReadingDoNotWaitForAnotherConnectionsWrite) {
   TempDir dir;
   const auto path = dir / "s.pairlab";
   {
-    Study study = Study::create(path, {});
+    Study study = Study::create(testing::study_at(path), {});
     testing::add_two_participants(study);
   }
   std::promise<void> holding;
   std::promise<void> release;
   std::thread writer([&] {
-    Study study = Study::open(path);
+    Study study = Study::open(testing::study_at(path));
     study.transaction([&] {
       Participant p;
       p.code = "P03";
@@ -108,7 +109,8 @@ TEST(StudyConcurrency, OpeningAndReadingDoNotWaitForAnotherConnectionsWrite) {
   std::string error;
   std::size_t seen = 0;
   try {
-    Study reader = Study::open(path);  // would need the lock if opening wrote anything
+    Study reader =
+        Study::open(testing::study_at(path));  // would need the lock if opening wrote anything
     seen = reader.participants().size();
   } catch (const std::exception& e) {
     error = e.what();
@@ -117,20 +119,20 @@ TEST(StudyConcurrency, OpeningAndReadingDoNotWaitForAnotherConnectionsWrite) {
   writer.join();
   EXPECT_EQ(error, "");
   EXPECT_EQ(seen, 2u);  // the uncommitted participant is not visible
-  EXPECT_EQ(Study::open(path).participants().size(), 3u);
+  EXPECT_EQ(Study::open(testing::study_at(path)).participants().size(), 3u);
 }
 
 TEST(StaleRecordings, TakeOfALiveConnectionIsKeptAndOfAClosedOneIsInterrupted) {
   TempDir dir;
   const auto path = dir / "s.pairlab";
-  Study studio = Study::create(path, {});
+  Study studio = Study::create(testing::study_at(path), {});
   auto [a, b] = testing::add_two_participants(studio);
   Id live = 0;
   Id closed = 0;
-  Study recorder = Study::open(path);
+  Study recorder = Study::open(testing::study_at(path));
   live = recorder.begin_take(testing::sample_take("live", a, b));
   {
-    Study crashed = Study::open(path);
+    Study crashed = Study::open(testing::study_at(path));
     closed = crashed.begin_take(testing::sample_take("closed", a, b));
   }
   EXPECT_EQ(studio.mark_stale_recordings_interrupted(), std::vector<Id>{closed});
@@ -145,7 +147,7 @@ TEST(StaleRecordings, TakeOfADeadProcessIsInterrupted) {
   Id a = 0;
   Id b = 0;
   {
-    Study study = Study::create(path, {});
+    Study study = Study::create(testing::study_at(path), {});
     std::tie(a, b) = testing::add_two_participants(study);
   }
   const pid_t child = ::fork();
@@ -153,7 +155,7 @@ TEST(StaleRecordings, TakeOfADeadProcessIsInterrupted) {
   if (child == 0) {
     int code = 0;
     try {
-      Study study = Study::open(path);
+      Study study = Study::open(testing::study_at(path));
       const Id take_id = study.begin_take(testing::sample_take("dies", a, b));
       study.append_frames(take_id, testing::sample_frames(10));
     } catch (...) {
@@ -164,7 +166,7 @@ TEST(StaleRecordings, TakeOfADeadProcessIsInterrupted) {
   int status = 0;
   ::waitpid(child, &status, 0);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-  Study study = Study::open(path);
+  Study study = Study::open(testing::study_at(path));
   const Take dead = *study.find_take("dies");
   // Every reader sees it interrupted at once; marking then stores what they see.
   EXPECT_EQ(dead.status, TakeStatus::Interrupted);

@@ -3,6 +3,7 @@
 // asked, and escapes text a spreadsheet would run. Import refuses a take without frames.
 #include <gtest/gtest.h>
 
+#include "backend.h"
 #include "dataset/csv.h"
 #include "fixtures.h"
 
@@ -19,7 +20,7 @@ void write_text(const fs::path& path, const std::string& text) {
 
 // Three participants, two takes (P01-P02 and P02-P03), notes everywhere.
 struct SmallStudy {
-  explicit SmallStudy(const fs::path& path) : study(Study::create(path, {})) {
+  explicit SmallStudy(const fs::path& path) : study(Study::create(testing::study_at(path), {})) {
     for (const char* code : {"P01", "P02", "P03"}) {
       Participant p;
       p.code = code;
@@ -64,7 +65,7 @@ TEST(CsvExportFolder, ASecondExportReplacesTheFirstAsAWholeAndLeavesNothingBesid
   EXPECT_EQ(report.takes, 2);
   EXPECT_EQ(names_in(dir / "out"),
             (std::vector<std::string>{"frames.csv", "participants.csv", "takes.csv"}));
-  Study copy = Study::create(dir / "copy.pairlab", {});
+  Study copy = Study::create(testing::study_at(dir / "copy.pairlab"), {});
   EXPECT_EQ(import_csv(copy, dir / "out").takes, 2);
   for (const auto& name : names_in(dir.path())) {
     EXPECT_NE(name.front(), '.') << "left beside the export: " << name;
@@ -176,7 +177,7 @@ TEST(CsvExportPrivacy, CellsASpreadsheetWouldEvaluateAreEscapedAndComeBackAsThey
   for (const char* evaluated : {",=", ",+", ",-", ",@", ",\t", ",\"=", ",\"\t", ",\"\r"}) {
     EXPECT_EQ(text.find(evaluated), std::string::npos) << "'" << evaluated << "' in " << text;
   }
-  Study copy = Study::create(dir / "copy.pairlab", {});
+  Study copy = Study::create(testing::study_at(dir / "copy.pairlab"), {});
   const Id take = import_csv(copy, dir / "out").take_ids.at(0);
   for (std::size_t i = 0; i < notes.size(); ++i) {
     EXPECT_EQ(copy.current_annotation(take, "n" + std::to_string(i))->note, notes[i]);
@@ -193,10 +194,10 @@ TEST(CsvImportTakes, ATakeWithoutFrameRowsIsRefusedNamingItsLineAndNothingIsWrit
   write_text(dir / "csv" / "frames.csv",
              "take,frame,time_s,person\n"
              "t1,0,0,A\n");
-  { Study::create(dir / "s.pairlab", {}); }
+  { Study::create(testing::study_at(dir / "s.pairlab"), {}); }
   const std::string before = file_bytes(dir / "s.pairlab");
   {
-    Study study = Study::open(dir / "s.pairlab");
+    Study study = Study::open(testing::study_at(dir / "s.pairlab"));
     try {
       import_csv(study, dir / "csv");
       FAIL() << "a take without frames was imported";

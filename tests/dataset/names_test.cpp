@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "backend.h"
 #include "dataset/study.h"
 #include "fixtures.h"
 
@@ -14,7 +15,7 @@ using testing::TempDir;
 
 TEST(SafeNames, UnsafeParticipantCodesAreRefusedOnOneLineAndNothingIsStored) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   const std::string nul(
       "P\0"
       "07",
@@ -51,7 +52,7 @@ TEST(SafeNames, ConsentDatesMustExistOnTheCalendar) {
     EXPECT_FALSE(is_calendar_date(date)) << date;
   }
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   Participant p;
   p.code = "P07";
   p.consent_date = "2026-02-30";
@@ -61,7 +62,7 @@ TEST(SafeNames, ConsentDatesMustExistOnTheCalendar) {
 
 TEST(SafeNames, UnsafeAnnotatorNamesAreRefused) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   Participant a, b;
   a.code = "PA";
   b.code = "PB";

@@ -1,0 +1,44 @@
+// pairlab copy SRC DST: a study between a file and a PostgreSQL server (either way), the same
+// rows, ids, times and bytes; checked row for row at the end. Run it again to finish a copy
+// that was interrupted (dataset/study_copy.h).
+#include <iostream>
+#include <memory>
+
+#include "app/cli/cli_util.h"
+#include "app/cli/command.h"
+#include "dataset/study.h"
+#include "dataset/study_copy.h"
+
+namespace pairlab::cli {
+namespace {
+
+void register_copy(CLI::App& root) {
+  auto places = std::make_shared<std::pair<std::string, std::string>>();
+  auto* cmd = root.add_subcommand(
+      "copy", "Copy a study between a file and a server (postgresql://...), resumable");
+  cmd->add_option("source", places->first, "Study file or server URI to copy")->required();
+  cmd->add_option("destination", places->second,
+                  "Study file or server URI (new, or an unfinished copy of SOURCE)")
+      ->required();
+  cmd->callback([places] {
+    { open_study(places->first, StudyAccess::ReadOnly); }  // the usual message for a typo
+    const StudyLocation source = StudyLocation::parse(places->first);
+    const StudyLocation destination = StudyLocation::parse(places->second);
+    const StudyCopyReport report = copy_study(source, destination);
+    const auto a = study_rows(source);
+    const auto b = study_rows(destination);
+    if (a != b) {
+      throw StudyError("the copy at '" + places->second + "' differs from '" + places->first +
+                       "' (" + std::to_string(a.size()) + " and " + std::to_string(b.size()) +
+                       " rows); run the copy again");
+    }
+    std::cout << "copied " << places->first << " to " << places->second << " (" << report.takes
+              << " takes; " << report.rows_copied << " rows written, " << report.rows_kept
+              << " already there; " << a.size() << " rows compared equal)\n";
+  });
+}
+
+PAIRLAB_COMMAND(register_copy);
+
+}  // namespace
+}  // namespace pairlab::cli

@@ -1,0 +1,146 @@
+#include "dataset/storage_sqlite.h"
+
+#include <SQLiteCpp/SQLiteCpp.h>
+#include <sqlite3.h>
+
+#include <unordered_map>
+
+#include "dataset/study_file.h"
+
+namespace pairlab::storage {
+namespace {
+
+// Every SQLiteCpp failure leaves as storage::Error with SQLite's own words.
+template <typename F>
+auto guarded(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const SQLite::Exception& e) {
+    throw Error(e.what());
+  }
+}
+
+class SqliteStatement final : public Statement {
+ public:
+  SqliteStatement(SQLite::Database& db, const std::string& sql)
+      : statement_(guarded([&] { return SQLite::Statement(db, sql); })) {}
+
+  void bind(int index, std::int64_t value) override {
+    guarded([&] { statement_.bind(index, static_cast<int64_t>(value)); });
+  }
+  void bind(int index, double value) override {
+    guarded([&] { statement_.bind(index, value); });
+  }
+  void bind(int index, const std::string& value) override {
+    guarded([&] { statement_.bind(index, value); });
+  }
+  void bind(int index) override {
+    guarded([&] { statement_.bind(index); });
+  }
+  void bind_blob(int index, const void* data, std::size_t size) override {
+    guarded([&] { statement_.bindNoCopy(index, data, static_cast<int>(size)); });
+  }
+  int exec() override {
+    return guarded([&] { return statement_.exec(); });
+  }
+  bool step() override {
+    return guarded([&] { return statement_.executeStep(); });
+  }
+  void reset() override {
+    guarded([&] { statement_.reset(); });
+  }
+  void clearBindings() override {
+    guarded([&] { statement_.clearBindings(); });
+  }
+  int column_count() override { return statement_.getColumnCount(); }
+  std::string column_name(int index) override {
+    return guarded([&] { return std::string(statement_.getColumnName(index)); });
+  }
+  Kind column_kind(int index) override {
+    return guarded([&] {
+      switch (statement_.getColumn(index).getType()) {
+        case SQLITE_INTEGER:
+          return Kind::Integer;
+        case SQLITE_FLOAT:
+          return Kind::Real;
+        case SQLITE_BLOB:
+          return Kind::Blob;
+        case SQLITE_NULL:
+          return Kind::Null;
+        default:
+          return Kind::Text;
+      }
+    });
+  }
+  bool column_is_null(int index) override {
+    return guarded([&] { return statement_.getColumn(index).isNull(); });
+  }
+  std::int64_t column_int64(int index) override {
+    return guarded([&] { return statement_.getColumn(index).getInt64(); });
+  }
+  double column_double(int index) override {
+    return guarded([&] { return statement_.getColumn(index).getDouble(); });
+  }
+  std::string column_text(int index) override {
+    return guarded([&] { return statement_.getColumn(index).getString(); });
+  }
+  std::pair<const void*, std::size_t> column_blob(int index) override {
+    return guarded([&] {
+      const SQLite::Column column = statement_.getColumn(index);
+      return std::pair<const void*, std::size_t>(column.getBlob(),
+                                                 static_cast<std::size_t>(column.getBytes()));
+    });
+  }
+
+ private:
+  SQLite::Statement statement_;
+};
+
+class SqliteConnection final : public Connection {
+ public:
+  SqliteConnection(const std::filesystem::path& path, bool writable)
+      : path_(path), db_(guarded([&] { return study_file::connect(path, writable); })) {
+    guarded([&] {
+      db_.exec("PRAGMA foreign_keys = ON");
+      if (writable) {
+        db_.exec("PRAGMA journal_mode = WAL");
+        db_.exec("PRAGMA synchronous = NORMAL");
+      }
+    });
+  }
+  ~SqliteConnection() override {
+    statements_.clear();  // finalised before the database closes
+  }
+
+  Dialect dialect() const override { return Dialect::SQLite; }
+  Statement& prepare(const std::string& sql) override {
+    auto& statement = statements_[sql];
+    if (!statement) statement = std::make_unique<SqliteStatement>(db_, sql);
+    return *statement;
+  }
+  void exec(const std::string& sql) override {
+    guarded([&] { db_.exec(sql); });
+  }
+  void begin_write() override {
+    // IMMEDIATE: the write lock now, waiting for the busy timeout, instead of a deadlock error
+    // when two readers both try to upgrade.
+    exec("BEGIN IMMEDIATE");
+  }
+  int schema_version() override {
+    return guarded([&] { return db_.execAndGet("PRAGMA user_version").getInt(); });
+  }
+  std::vector<std::string> damage() override { return study_file::quick_check_once(db_, path_); }
+
+ private:
+  std::filesystem::path path_;
+  SQLite::Database db_;
+  std::unordered_map<std::string, std::unique_ptr<SqliteStatement>> statements_;
+};
+
+}  // namespace
+
+std::unique_ptr<Connection> open_sqlite(const std::filesystem::path& path, bool writable) {
+  return std::make_unique<SqliteConnection>(path, writable);
+}
+
+}  // namespace pairlab::storage

@@ -1,0 +1,278 @@
+#include "dataset/study_copy.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "dataset/storage_postgresql.h"
+#include "dataset/storage_sqlite.h"
+#include "dataset/study.h"
+
+namespace pairlab {
+namespace {
+
+// The tables in an order that satisfies every reference, with their primary key, and whether
+// a row can change after it was written (then DST's row is brought up to date).
+struct Table {
+  const char* name;
+  const char* key;
+  bool mutable_rows;
+};
+
+// The condition grid is made by the schema itself and never copied.
+constexpr Table kTables[] = {
+    {"study", "id", true},
+    {"participant", "id", true},
+    {"pairing", "id", false},
+    {"plan_cell", "id", true},
+    {"split", "id", false},
+    {"training_run", "id", true},
+    {"model", "id", false},
+    {"take", "id", true},
+    {"frame", "take_id, idx", false},
+    {"annotation", "id", false},
+    {"cleaning_step", "id", false},
+    {"split_member", "split_id, take_id", false},
+    {"metric", "id", true},
+    {"setting", "key", true},
+};
+
+constexpr const char* kIncomplete = "pairlab-copy/incomplete";
+
+std::unique_ptr<storage::Connection> raw(const StudyLocation& where, bool writable) {
+  try {
+    if (where.is_server()) return storage::open_postgresql(where.uri(), writable);
+    return storage::open_sqlite(where.file(), writable);
+  } catch (const storage::Error& e) {
+    throw StudyError("cannot open '" + where.text() + "': " + e.what());
+  }
+}
+
+// Column names, in the table's order (the same names in both engines' schemas).
+std::vector<std::string> columns_of(storage::Connection& db, const std::string& table) {
+  auto& q = db.prepare("SELECT * FROM " + table + " LIMIT 0");
+  q.step();
+  std::vector<std::string> names;
+  for (int i = 0; i < q.column_count(); ++i) names.push_back(q.column_name(i));
+  q.reset();
+  return names;
+}
+
+std::string joined(const std::vector<std::string>& parts, const std::string& between) {
+  std::string out;
+  for (const auto& part : parts) out += (out.empty() ? "" : between) + part;
+  return out;
+}
+
+std::string hex(const void* data, std::size_t size) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  out.reserve(size * 2);
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < size; ++i) {
+    out += digits[bytes[i] >> 4];
+    out += digits[bytes[i] & 15];
+  }
+  return out;
+}
+
+std::string spelled(storage::Statement& q, int i) {
+  switch (q.column_kind(i)) {
+    case storage::Kind::Null:
+      return "NULL";
+    case storage::Kind::Integer:
+      return std::to_string(q.column_int64(i));
+    case storage::Kind::Real: {
+      char buffer[40];
+      std::snprintf(buffer, sizeof buffer, "%.17g", q.column_double(i));
+      return buffer;
+    }
+    case storage::Kind::Blob: {
+      const auto [data, size] = q.column_blob(i);
+      return "x'" + hex(data, size) + "'";
+    }
+    case storage::Kind::Text:
+      break;
+  }
+  return "'" + q.column_text(i) + "'";
+}
+
+void bind_same(storage::Statement& from, int i, storage::Statement& to, int index) {
+  switch (from.column_kind(i)) {
+    case storage::Kind::Null:
+      to.bind(index);
+      break;
+    case storage::Kind::Integer:
+      to.bind(index, static_cast<std::int64_t>(from.column_int64(i)));
+      break;
+    case storage::Kind::Real:
+      to.bind(index, from.column_double(i));
+      break;
+    case storage::Kind::Blob: {
+      const auto [data, size] = from.column_blob(i);
+      to.bind_blob(index, data, size);
+      break;
+    }
+    case storage::Kind::Text:
+      to.bind(index, from.column_text(i));
+      break;
+  }
+}
+
+// INSERT of one row of `table`: kept when its key is there already, or brought up to date.
+std::string insert_sql(const Table& table, const std::vector<std::string>& columns) {
+  std::vector<std::string> marks(columns.size(), "?");
+  std::string sql = "INSERT INTO " + std::string(table.name) + " (" + joined(columns, ", ") +
+                    ") VALUES (" + joined(marks, ", ") + ") ON CONFLICT (" + table.key + ") ";
+  if (!table.mutable_rows) return sql + "DO NOTHING";
+  std::vector<std::string> sets;
+  for (const auto& c : columns) sets.push_back(c + " = excluded." + c);
+  return sql + "DO UPDATE SET " + joined(sets, ", ");
+}
+
+// Copies the rows `select` yields (bound by `bind`) in one transaction of DST.
+void copy_rows(storage::Connection& from, storage::Connection& to, const Table& table,
+               const std::vector<std::string>& columns, const std::string& where,
+               const std::function<void(storage::Statement&)>& bind, StudyCopyReport& report) {
+  auto& select = from.prepare("SELECT " + joined(columns, ", ") + " FROM " + table.name + where +
+                              " ORDER BY " + table.key);
+  auto& insert = to.prepare(insert_sql(table, columns));
+  if (bind) bind(select);
+  to.begin_write();
+  try {
+    while (select.step()) {
+      for (int i = 0; i < static_cast<int>(columns.size()); ++i)
+        bind_same(select, i, insert, i + 1);
+      if (insert.exec() > 0) {
+        ++report.rows_copied;
+      } else {
+        ++report.rows_kept;
+      }
+    }
+    select.reset();
+    to.exec("COMMIT");
+  } catch (...) {
+    select.reset();
+    try {
+      to.exec("ROLLBACK");
+    } catch (...) {
+    }
+    throw;
+  }
+}
+
+// Opens DST as a study for this copy: a new one, the unfinished copy of SRC, or a finished
+// copy of SRC (then brought up to date). Anything else is refused.
+void prepare_destination(const StudyLocation& source, const StudyLocation& destination) {
+  Study src = Study::open(source, StudyAccess::ReadOnly);
+  const StudyInfo info = src.info();
+  bool exists = false;
+  if (destination.is_server()) {
+    exists = raw(destination, false)->schema_version() >= 0;
+  } else {
+    std::error_code ec;
+    exists = std::filesystem::exists(std::filesystem::symlink_status(destination.file(), ec));
+  }
+  if (!exists) {
+    Study dst = Study::create(destination, info);
+    dst.set_setting(kIncomplete, source.text());
+    return;
+  }
+  Study dst = Study::open(destination);
+  const auto marker = dst.setting(kIncomplete);
+  const bool same_study = dst.info().created_at == info.created_at && dst.info().name == info.name;
+  if (!(marker && *marker == source.text()) && !same_study) {
+    throw StudyError("'" + destination.text() + "' holds another study ('" + dst.info().name +
+                     "', created " + dst.info().created_at + "); nothing was copied");
+  }
+  dst.set_setting(kIncomplete, source.text());
+}
+
+}  // namespace
+
+StudyCopyReport copy_study(const StudyLocation& source, const StudyLocation& destination,
+                           const std::function<void(const std::string&)>& progress) {
+  if (source.text() == destination.text()) {
+    throw StudyError("'" + source.text() + "' is both the source and the destination");
+  }
+  prepare_destination(source, destination);
+  StudyCopyReport report;
+  auto from = raw(source, false);
+  auto to = raw(destination, true);
+  try {
+    // One snapshot of SRC for the whole copy: a station writing meanwhile cannot leave an
+    // annotation of a take that the copy had passed already.
+    from->exec(from->dialect() == storage::Dialect::PostgreSQL
+                   ? "BEGIN ISOLATION LEVEL REPEATABLE READ READ ONLY"
+                   : "BEGIN");
+    for (const Table& table : kTables) {
+      if (progress) progress(table.name);
+      const auto columns = columns_of(*from, table.name);
+      if (std::string(table.name) != "frame") {
+        copy_rows(*from, *to, table, columns, "", {}, report);
+        continue;
+      }
+      // One take per transaction: an interrupted copy keeps every take it finished.
+      std::vector<Id> takes;
+      {
+        auto& q = from->prepare("SELECT id FROM take ORDER BY id");
+        while (q.step()) takes.push_back(q.column_int64(0));
+        q.reset();
+      }
+      for (Id take : takes) {
+        copy_rows(
+            *from, *to, table, columns, " WHERE take_id = ?",
+            [take](storage::Statement& s) { s.bind(1, static_cast<std::int64_t>(take)); }, report);
+        ++report.takes;
+      }
+    }
+    if (to->dialect() == storage::Dialect::PostgreSQL) {
+      // Rows came with their ids: the next id each table hands out follows the largest.
+      for (const Table& table : kTables) {
+        if (std::string(table.key) != "id" || std::string(table.name) == "study") continue;
+        to->exec(std::string("SELECT setval(pg_get_serial_sequence('") + table.name +
+                 "', 'id'), COALESCE(MAX(id), 0) + 1, false) FROM " + table.name);
+      }
+    }
+    from->exec("COMMIT");
+    to->begin_write();
+    auto& done = to->prepare("DELETE FROM setting WHERE key = ?");
+    done.bind(1, std::string(kIncomplete));
+    done.exec();
+    to->exec("COMMIT");
+  } catch (const storage::Error& e) {
+    throw StudyError("copying '" + source.text() + "' to '" + destination.text() +
+                     "' stopped: " + e.what() + " (run the same copy again to finish it)");
+  }
+  return report;
+}
+
+std::vector<std::string> study_rows(const StudyLocation& location) {
+  { Study::open(location, StudyAccess::ReadOnly); }  // a study, of a version this build reads
+  auto db = raw(location, false);
+  std::vector<std::string> rows;
+  std::vector<Table> tables(std::begin(kTables), std::end(kTables));
+  tables.push_back({"condition", "id", false});
+  try {
+    for (const Table& table : tables) {
+      auto columns = columns_of(*db, table.name);
+      std::sort(columns.begin(), columns.end());  // engines may order added columns apart
+      auto& q = db->prepare("SELECT " + joined(columns, ", ") + " FROM " + table.name +
+                            " ORDER BY " + table.key);
+      while (q.step()) {
+        std::string line = std::string(table.name) + ":";
+        for (int i = 0; i < static_cast<int>(columns.size()); ++i) {
+          line += " " + columns[static_cast<std::size_t>(i)] + "=" + spelled(q, i);
+        }
+        rows.push_back(std::move(line));
+      }
+      q.reset();
+    }
+  } catch (const storage::Error& e) {
+    throw StudyError("reading '" + location.text() + "' failed: " + e.what());
+  }
+  return rows;
+}
+
+}  // namespace pairlab
