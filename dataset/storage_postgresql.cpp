@@ -250,11 +250,14 @@ class PgConnection final : public Connection {
     }
   }
   int schema_version() override {
-    auto r = checked(connection_,
-                     PQexec(connection_,
-                            "SELECT CASE WHEN to_regclass('pairlab_study') IS NULL THEN -1 "
-                            "ELSE (SELECT version FROM pairlab_study WHERE application_id = "
-                            "1347174722) END"));
+    // Two statements: the server resolves every table of a statement before running it.
+    auto exists =
+        checked(connection_, PQexec(connection_, "SELECT to_regclass('pairlab_study') IS NULL"));
+    if (PQntuples(exists.get()) != 1 || std::string(PQgetvalue(exists.get(), 0, 0)) == "t")
+      return -1;
+    auto r = checked(connection_, PQexec(connection_,
+                                         "SELECT version FROM pairlab_study WHERE application_id = "
+                                         "1347174722"));
     if (PQntuples(r.get()) != 1 || PQgetisnull(r.get(), 0, 0)) return -1;
     return std::atoi(PQgetvalue(r.get(), 0, 0));
   }
@@ -337,7 +340,7 @@ int create_postgresql_study(Connection& connection,
   PgConnection& pg = postgresql(connection);
   // The study's schema: the first of the search_path (current_schema() is NULL until it exists).
   auto path = checked(pg.raw(), PQexec(pg.raw(),
-                                       "SELECT current_schemas(false)[1], "
+                                       "SELECT (current_schemas(false))[1], "
                                        "(SELECT setting FROM pg_settings WHERE name = "
                                        "'search_path')"));
   if (PQgetisnull(path.get(), 0, 0)) {

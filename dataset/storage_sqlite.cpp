@@ -40,8 +40,13 @@ class SqliteStatement final : public Statement {
   void bind_blob(int index, const void* data, std::size_t size) override {
     guarded([&] { statement_.bindNoCopy(index, data, static_cast<int>(size)); });
   }
+  // Ready to run again at once, as the PostgreSQL statement is (bindings are kept).
   int exec() override {
-    return guarded([&] { return statement_.exec(); });
+    return guarded([&] {
+      const int changed = statement_.exec();
+      statement_.reset();
+      return changed;
+    });
   }
   bool step() override {
     return guarded([&] { return statement_.executeStep(); });

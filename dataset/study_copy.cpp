@@ -165,7 +165,7 @@ void copy_rows(storage::Connection& from, storage::Connection& to, const Table& 
 // Opens DST as a study for this copy: a new one, the unfinished copy of SRC, or a finished
 // copy of SRC (then brought up to date). Anything else is refused.
 void prepare_destination(const StudyLocation& source, const StudyLocation& destination) {
-  Study src = Study::open(source, StudyAccess::ReadOnly);
+  Study src = Study::open(source.text(), StudyAccess::ReadOnly);
   const StudyInfo info = src.info();
   bool exists = false;
   if (destination.is_server()) {
@@ -175,11 +175,11 @@ void prepare_destination(const StudyLocation& source, const StudyLocation& desti
     exists = std::filesystem::exists(std::filesystem::symlink_status(destination.file(), ec));
   }
   if (!exists) {
-    Study dst = Study::create(destination, info);
+    Study dst = Study::create(destination.text(), info);
     dst.set_setting(kIncomplete, source.text());
     return;
   }
-  Study dst = Study::open(destination);
+  Study dst = Study::open(destination.text());
   const auto marker = dst.setting(kIncomplete);
   const bool same_study = dst.info().created_at == info.created_at && dst.info().name == info.name;
   if (!(marker && *marker == source.text()) && !same_study) {
@@ -249,7 +249,9 @@ StudyCopyReport copy_study(const StudyLocation& source, const StudyLocation& des
 }
 
 std::vector<std::string> study_rows(const StudyLocation& location) {
-  { Study::open(location, StudyAccess::ReadOnly); }  // a study, of a version this build reads
+  {
+    Study::open(location.text(), StudyAccess::ReadOnly);
+  }  // a study, of a version this build reads
   auto db = raw(location, false);
   std::vector<std::string> rows;
   std::vector<Table> tables(std::begin(kTables), std::end(kTables));

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "app/cli/command.h"
+#include "dataset/study_location.h"
 
 namespace pairlab::cli {
 

@@ -4,8 +4,8 @@ pairlab_gtest(dataset_test DIRS ${CMAKE_CURRENT_SOURCE_DIR} LIBS pairlab::datase
 # scripts/pg-cluster.sh before the first of these tests and stops it after the last (a CTest
 # fixture, so `ctest -R` of any of them brings the cluster along). Without the server programs
 # the cluster is only noted as missing and every test says so as it skips.
-# Left out: what only a file has (its header and upgrade, SQLite's VFS and WAL, read-only
-# media, damage SQLite finds, the build-then-rename and the online backup).
+# The suites whose studies come from testing::study_at() (backend.h) run here; the others
+# still make files (docs/decisions/2026-12-21-storage-backends.md says how the rest move over).
 set(pg_cluster ${CMAKE_BINARY_DIR}/pg-cluster)
 add_test(NAME postgresql.cluster_start
          COMMAND env PAIRLAB_PG_ALLOW_MISSING=1 ${CMAKE_SOURCE_DIR}/scripts/pg-cluster.sh start
@@ -20,7 +20,7 @@ gtest_discover_tests(
   dataset_test
   TEST_PREFIX "postgresql."
   TEST_FILTER
-    "-StudyFile*:FaultVfs*:ReadOnlyStudy.*:DamagedStudy.*:StudyUpgrade.*:StudyBuild.*:StudyBackup.*"
+    "StudyLocationText.*:StudySchemaTwins.*:PostgresqlPlaceholders.*:EngineRules.*:StudyCopy.*:StudyConcurrency.*:StaleRecordings.*:Annotations.*:CsvExportFolder.*:CsvExportPrivacy.*:CsvImportTakes.*:SafeNames.*"
   DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS dataset_test FIXTURES_REQUIRED postgresql
              ENVIRONMENT "PAIRLAB_TEST_POSTGRESQL=${pg_cluster}")

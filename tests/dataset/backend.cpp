@@ -26,7 +26,6 @@ struct Server {
   std::string uri;
   std::string unavailable;  // why every test is skipped; empty when the server is there
   std::filesystem::path own_cluster;
-  pid_t owner = 0;
 };
 
 std::string read_env(const std::filesystem::path& dir, std::string& unavailable) {
@@ -78,14 +77,15 @@ Server& server() {
       throw std::runtime_error("scripts/pg-cluster.sh could not start a cluster (status " +
                                std::to_string(WEXITSTATUS(status)) + ")");
     }
-    out.owner = ::getpid();
     out.uri = read_env(out.own_cluster, out.unavailable);
+    // Kept apart from `out`: exit handlers run after static objects are destroyed.
+    static const pid_t owner = ::getpid();
+    static const std::string* stop =
+        new std::string("'" + script() + "' stop '" + out.own_cluster.string() + "'");
     std::atexit([] {
-      Server& started = server();
       // Forked children leave through _exit; a stray exit() of one must not stop the server.
-      if (started.owner != ::getpid()) return;
-      const std::string stop = "'" + script() + "' stop '" + started.own_cluster.string() + "'";
-      [[maybe_unused]] const int ignored = std::system(stop.c_str());
+      if (owner != ::getpid()) return;
+      [[maybe_unused]] const int ignored = std::system(stop->c_str());
     });
     return out;
   }();

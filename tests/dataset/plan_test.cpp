@@ -6,7 +6,6 @@
 #include <map>
 #include <set>
 
-#include "backend.h"
 #include "fixtures.h"
 
 namespace pairlab {
@@ -121,7 +120,7 @@ TEST(PlanRules, ImpossibleRulesAreRefused) {
 
 TEST(WritePlan, StoresPairingsAndCellsInPlanOrder) {
   testing::TempDir dir;
-  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
+  Study study = Study::create(dir / "s.pairlab", {});
   std::vector<Id> people;
   for (int i = 0; i < 22; ++i) {
     Participant p;
@@ -159,7 +158,7 @@ TEST(StudyPlan, ThePapersTotalOnlyForThePapersRuleElseEveryCell) {
 
 TEST(StudyPlan, WritesThePlanOfTheStudysParticipantsAndRefusesTooFew) {
   testing::TempDir dir;
-  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
+  Study study = Study::create(dir / "s.pairlab", {});
   Participant p;
   p.code = "P01";
   study.add_participant(p);

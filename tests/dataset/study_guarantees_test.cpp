@@ -12,7 +12,6 @@
 #include <fstream>
 #include <functional>
 
-#include "backend.h"
 #include "dataset/study.h"
 #include "dataset/study_file.h"
 #include "dataset/study_integrity.h"
@@ -80,14 +79,14 @@ TEST(ReadOnlyStudy, IsReadFromAReadOnlyFolderWithoutLeavingFiles) {
   TempDir dir;
   const auto path = dir / "s.pairlab";
   {
-    Study study = Study::create(testing::study_at(path), {});
+    Study study = Study::create(path, {});
     study.add_participant(participant("P01"));
   }
   ASSERT_FALSE(std::filesystem::exists(path.string() + "-wal"));
   ASSERT_FALSE(std::filesystem::exists(path.string() + "-shm"));
   std::string write_error;
   const int code = as_reader_without_write_access(dir.path(), [&] {
-    Study study = Study::open(testing::study_at(path), StudyAccess::ReadOnly);
+    Study study = Study::open(path, StudyAccess::ReadOnly);
     if (study.participants().size() != 1) return false;
     try {
       study.add_participant(participant("P02"));
@@ -96,7 +95,7 @@ TEST(ReadOnlyStudy, IsReadFromAReadOnlyFolderWithoutLeavingFiles) {
       if (!contains(e.what(), "opened for reading only")) return false;
     }
     try {
-      Study::open(testing::study_at(path));  // for writing
+      Study::open(path);  // for writing
       return false;
     } catch (const StudyError& e) {
       return contains(e.what(), "read-only");
@@ -105,7 +104,7 @@ TEST(ReadOnlyStudy, IsReadFromAReadOnlyFolderWithoutLeavingFiles) {
   EXPECT_EQ(code, 0);
   EXPECT_FALSE(std::filesystem::exists(path.string() + "-shm")) << "a reader left a -shm behind";
   EXPECT_FALSE(std::filesystem::exists(path.string() + "-wal"));
-  Study study = Study::open(testing::study_at(path));  // writable again for its owner
+  Study study = Study::open(path);  // writable again for its owner
   study.add_participant(participant("P02"));
   EXPECT_EQ(study.participants().size(), 2u);
 }
@@ -114,27 +113,27 @@ TEST(ReadOnlyStudy, WriteProtectedStudyIsReadWithoutLeavingAShmThatWouldBlockWri
   TempDir dir;
   const auto path = dir / "s.pairlab";
   {
-    Study study = Study::create(testing::study_at(path), {});
+    Study study = Study::create(path, {});
     study.add_participant(participant("P01"));
   }
   ASSERT_EQ(::chmod(path.c_str(), 0444), 0);
   {
-    Study reader = Study::open(testing::study_at(path), StudyAccess::ReadOnly);
+    Study reader = Study::open(path, StudyAccess::ReadOnly);
     EXPECT_EQ(reader.participants().size(), 1u);
     EXPECT_FALSE(std::filesystem::exists(path.string() + "-shm"));
   }
   EXPECT_FALSE(std::filesystem::exists(path.string() + "-shm"));
   ASSERT_EQ(::chmod(path.c_str(), 0644), 0);
-  Study writer = Study::open(testing::study_at(path));
+  Study writer = Study::open(path);
   writer.add_participant(participant("P02"));
-  EXPECT_EQ(Study::open(testing::study_at(path), StudyAccess::ReadOnly).participants().size(), 2u);
+  EXPECT_EQ(Study::open(path, StudyAccess::ReadOnly).participants().size(), 2u);
 }
 
 TEST(ReadOnlyStudy, ReaderSeesWhatAWriterCommittedMeanwhile) {
   TempDir dir;
   const auto path = dir / "s.pairlab";
-  Study writer = Study::create(testing::study_at(path), {});
-  Study reader = Study::open(testing::study_at(path), StudyAccess::ReadOnly);
+  Study writer = Study::create(path, {});
+  Study reader = Study::open(path, StudyAccess::ReadOnly);
   writer.add_participant(participant("P01"));
   EXPECT_EQ(reader.participants().size(), 1u);
 }
@@ -152,7 +151,7 @@ TEST(DamagedStudy, IsRefusedForWritingUnchangedAndCheckLocatesTheDamage) {
   TempDir dir;
   const auto path = dir / "s.pairlab";
   {
-    Study study = Study::create(testing::study_at(path), {});
+    Study study = Study::create(path, {});
     auto [a, b] = testing::add_two_participants(study);
     for (int i = 0; i < 6; ++i) {
       study.add_take(testing::sample_take("t" + std::to_string(i), a, b),
@@ -166,7 +165,7 @@ TEST(DamagedStudy, IsRefusedForWritingUnchangedAndCheckLocatesTheDamage) {
   const std::string before = file_bytes(path);
   ASSERT_EQ(in_child([&] {
               try {
-                Study::open(testing::study_at(path));
+                Study::open(path);
                 return false;
               } catch (const StudyError& e) {
                 return contains(e.what(), "is damaged") && contains(e.what(), "pairlab check");
@@ -183,7 +182,7 @@ TEST(DamagedStudy, CheckNamesTheTakeWhoseFramesBrokeAnInvariant) {
   TempDir dir;
   const auto path = dir / "s.pairlab";
   {
-    Study study = Study::create(testing::study_at(path), {});
+    Study study = Study::create(path, {});
     auto [a, b] = testing::add_two_participants(study);
     study.add_take(testing::sample_take("good", a, b), testing::sample_frames(10));
     study.add_take(testing::sample_take("holed", a, b), testing::sample_frames(10));
@@ -211,7 +210,7 @@ TEST(DeadWriters, RunOfAKilledTrainerReadsInterruptedInEveryReader) {
   const auto path = dir / "s.pairlab";
   Id split_id = 0;
   {
-    Study study = Study::create(testing::study_at(path), {});
+    Study study = Study::create(path, {});
     auto [a, b] = testing::add_two_participants(study);
     const Id t1 = study.add_take(testing::sample_take("t1", a, b), testing::sample_frames(5));
     const Id t2 = study.add_take(testing::sample_take("t2", a, b), testing::sample_frames(5));
@@ -226,16 +225,16 @@ TEST(DeadWriters, RunOfAKilledTrainerReadsInterruptedInEveryReader) {
   run.split_id = split_id;
   run.method = "proposed";
   run.status = RunStatus::Running;
-  Study trainer = Study::open(testing::study_at(path));
+  Study trainer = Study::open(path);
   const Id live = trainer.add_run(run);
   ASSERT_EQ(in_child([&] {
-              Study study = Study::open(testing::study_at(path));
+              Study study = Study::open(path);
               study.add_run(run);
               ::_exit(0);  // killed mid-run: no update, no close
               return true;
             }),
             0);
-  Study reader = Study::open(testing::study_at(path), StudyAccess::ReadOnly);
+  Study reader = Study::open(path, StudyAccess::ReadOnly);
   const auto runs = reader.runs();
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_EQ(runs[0].id, live);
@@ -249,18 +248,18 @@ TEST(DeadWriters, TakeOfAKilledRecorderReadsInterruptedAndIsFoundByThatStatus) {
   const auto path = dir / "s.pairlab";
   Id a = 0, b = 0;
   {
-    Study study = Study::create(testing::study_at(path), {});
+    Study study = Study::create(path, {});
     std::tie(a, b) = testing::add_two_participants(study);
   }
   ASSERT_EQ(in_child([&] {
-              Study study = Study::open(testing::study_at(path));
+              Study study = Study::open(path);
               const Id id = study.begin_take(testing::sample_take("killed", a, b));
               study.append_frames(id, testing::sample_frames(7));
               ::_exit(0);
               return true;
             }),
             0);
-  Study reader = Study::open(testing::study_at(path), StudyAccess::ReadOnly);
+  Study reader = Study::open(path, StudyAccess::ReadOnly);
   TakeFilter interrupted;
   interrupted.status = TakeStatus::Interrupted;
   const auto found = reader.takes(interrupted);
@@ -286,7 +285,7 @@ TEST(StudyUpgrade, VersionOneStudyKeepsItsRunsAndModelsAndAnOldRunningRunReadsIn
         "(1, 1, 'proposed', 1, 'complete', 'x'), (2, 1, 'vogt', 1, 'running', 'y');"
         "INSERT INTO model VALUES (1, 1, 'm', x'00', 'z');");
   }
-  Study study = Study::open(testing::study_at(path));
+  Study study = Study::open(path);
   EXPECT_EQ(study.info().schema_version, Study::schema_version());
   ASSERT_EQ(study.runs().size(), 2u);
   EXPECT_EQ(study.run(1).status, RunStatus::Complete);
@@ -312,15 +311,14 @@ TEST(StudyBuild, NewStudyAppearsWholeAndNeverReplacesOneMadeMeanwhile) {
   try {
     Study::build(path, {}, [&](Study& study) {
       study.add_participant(participant("P01"));
-      Study other =
-          Study::create(testing::study_at(path), {});  // another process, say, was quicker
+      Study other = Study::create(path, {});  // another process, say, was quicker
       other.add_participant(participant("OTHER"));
     });
   } catch (const StudyError& e) {
     error = e.what();
   }
   EXPECT_TRUE(contains(error, "appeared while the new study was being made")) << error;
-  Study kept = Study::open(testing::study_at(path));
+  Study kept = Study::open(path);
   ASSERT_EQ(kept.participants().size(), 1u);
   EXPECT_EQ(kept.participants()[0].code, "OTHER");
   for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
@@ -332,14 +330,14 @@ TEST(StudyBackup, CopyOfAStudyInUseHasEveryCommittedTakeAndNeverOverwrites) {
   TempDir dir;
   const auto path = dir / "s.pairlab";
   const auto copy = dir / "copy.pairlab";
-  Study study = Study::create(testing::study_at(path), {});
+  Study study = Study::create(path, {});
   auto [a, b] = testing::add_two_participants(study);
   study.add_take(testing::sample_take("t1", a, b), testing::sample_frames(30));
   const Id open_take = study.begin_take(testing::sample_take("t2", a, b));
   study.append_frames(open_take, testing::sample_frames(12));  // in the -wal, still recording
   study_file::backup(path, copy);
   study.append_frames(open_take, testing::sample_frames(5, 25, 12));
-  Study copied = Study::open(testing::study_at(copy), StudyAccess::ReadOnly);
+  Study copied = Study::open(copy, StudyAccess::ReadOnly);
   ASSERT_EQ(copied.takes().size(), 2u);
   EXPECT_EQ(copied.frame_count(open_take), 12);
   EXPECT_TRUE(check_study(copy).ok());
