@@ -507,8 +507,8 @@ void VirtualDriver::disconnect(const OniDeviceInfo& info, int return_after_ms) {
   deviceDisconnected(&info);
   std::lock_guard lock(mutex_);
   if (shutting_down_) return;
-  due_returns_.push_back(
-      {info, std::chrono::steady_clock::now() + scaled(std::chrono::milliseconds(return_after_ms))});
+  due_returns_.push_back({info, std::chrono::steady_clock::now() +
+                                    scaled(std::chrono::milliseconds(return_after_ms))});
   if (!returner_.joinable()) returner_ = std::thread([this] { bring_back_when_due(); });
   wake_.notify_all();
 }
@@ -520,9 +520,9 @@ void VirtualDriver::bring_back_when_due() {
       wake_.wait(lock);
       continue;
     }
-    const auto first = std::min_element(
-        due_returns_.begin(), due_returns_.end(),
-        [](const DueReturn& a, const DueReturn& b) { return a.due < b.due; });
+    const auto first =
+        std::min_element(due_returns_.begin(), due_returns_.end(),
+                         [](const DueReturn& a, const DueReturn& b) { return a.due < b.due; });
     if (std::chrono::steady_clock::now() < first->due) {
       wake_.wait_until(lock, first->due);
       continue;

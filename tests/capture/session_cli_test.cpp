@@ -30,10 +30,10 @@ std::string run(const std::string& command) {
 
 TEST(SessionCli, OperatorRecordsAndAcceptsATakeWithKeysOnStdin) {
   StudyFixture fx(2);
-  PairlabProcess child({"session", fx.path.string(), "--pairing", std::to_string(fx.pairing),
-                        "--uri", "pairlab-virtual://kinect/0?seed=4&depth=off", "--countdown",
-                        "0.2", "--duration", "0.5"},
-                       PairlabProcess::Stream::Both, {}, /*input=*/true);
+  PairlabProcess child(
+      {"session", fx.path.string(), "--pairing", std::to_string(fx.pairing), "--uri",
+       "pairlab-virtual://kinect/0?seed=4&depth=off", "--countdown", "0.2", "--duration", "0.5"},
+      PairlabProcess::Stream::Both, {}, /*input=*/true);
   ASSERT_TRUE(child.started());
   std::string output;
   ASSERT_TRUE(read_until(child, "[preparing]", output)) << output;
