@@ -49,7 +49,7 @@ fuzz-ci: deps
 bench: build
 	./scripts/bench.sh $(BUILD)
 
-SOURCES = find schema dataset capture annotate formats trainer live app tests bench fuzz tools \
+SOURCES = find schema dataset sim capture annotate formats trainer live app tests bench fuzz tools \
   \( -name '*.cpp' -o -name '*.h' \) -not -path '*/corpus/*'
 
 format:

@@ -9,10 +9,10 @@
 #include <optional>
 #include <vector>
 
-#include "sim/body.h"
-#include "sim/sensor_model.h"
 #include "dataset/pose.h"
 #include "dataset/types.h"
+#include "sim/body.h"
+#include "sim/sensor_model.h"
 
 namespace pairlab::sim {
 

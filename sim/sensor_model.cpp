@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/random.h"
 #include "dataset/layout.h"
+#include "sim/random.h"
 
 namespace pairlab::sim {
 namespace {

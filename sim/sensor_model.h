@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/body.h"
 #include "dataset/pose.h"
+#include "sim/body.h"
 
 namespace pairlab::sim {
 
