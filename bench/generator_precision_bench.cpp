@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "bench/cpu_name.h"
 #include "dataset/study.h"
 #include "trainer/generator.h"
 #include "trainer/half_weights.h"
@@ -19,14 +20,7 @@
 namespace pairlab::trainer {
 namespace {
 
-std::string cpu_name() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  }
-  return "unknown CPU";
-}
+using bench::cpu_name;
 
 struct Difference {
   double max_cm = 0.0, sum_cm = 0.0;

@@ -18,6 +18,7 @@
 #include <vector>
 #include <zmq.hpp>
 
+#include "bench/cpu_name.h"
 #include "capture/session_capture.h"
 #include "capture/virtual_tracker.h"
 #include "dataset/study.h"
@@ -29,14 +30,7 @@
 namespace pairlab {
 namespace {
 
-std::string cpu_name() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  }
-  return "unknown CPU";
-}
+using bench::cpu_name;
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
