@@ -27,8 +27,11 @@ endif()
 # ccache, when installed (scripts/install-deps.sh does), makes rebuilds and fresh clones cheap.
 find_program(PAIRLAB_CCACHE ccache)
 if(PAIRLAB_CCACHE)
-  set(CMAKE_C_COMPILER_LAUNCHER ${PAIRLAB_CCACHE})
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${PAIRLAB_CCACHE})
+  # Paths relative to the clone and no working directory in the hash: a fresh clone elsewhere
+  # (CI's, a worktree) reuses what any other clone compiled.
+  set(launcher env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=true ${PAIRLAB_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${launcher})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${launcher})
 endif()
 
 # The fuzz build instruments every library for coverage and the sanitizers; fuzz/ adds the

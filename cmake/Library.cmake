@@ -31,9 +31,15 @@ function(pairlab_gtest name)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   pairlab_warnings(${name})
-  # Where tests find the programs and the committed fixtures. Compiled in as well as set in
-  # the environment: gtest_discover_tests cannot carry more than one ENVIRONMENT entry.
-  target_compile_definitions(${name} PRIVATE PAIRLAB_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name} ENVIRONMENT
                        "PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR}")
+endfunction()
+
+# pairlab_test_paths(FILES... DEFINITIONS...): where tests find the programs and the committed
+# fixtures (PAIRLAB_TEST_SOURCE_DIR="..."), compiled into the files that read them and no
+# others. An absolute path on a whole target's compile lines would make every one of its files
+# a compiler-cache miss in any other clone (a worktree, CI's fresh clone).
+function(pairlab_test_paths)
+  cmake_parse_arguments(ARG "" "" "FILES;DEFINITIONS" ${ARGN})
+  set_property(SOURCE ${ARG_FILES} APPEND PROPERTY COMPILE_DEFINITIONS ${ARG_DEFINITIONS})
 endfunction()

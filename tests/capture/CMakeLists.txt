@@ -9,8 +9,8 @@ set_target_properties(nite2_standin PROPERTIES OUTPUT_NAME NiTE2 LIBRARY_OUTPUT_
 target_include_directories(nite2_standin PRIVATE ${PAIRLAB_INCLUDE_ROOT})
 pairlab_warnings(nite2_standin)
 add_dependencies(capture_test nite2_standin)
-target_compile_definitions(capture_test PRIVATE
-                           PAIRLAB_NITE2_STANDIN="$<TARGET_FILE:nite2_standin>")
+pairlab_test_paths(FILES tracker_nite2_test.cpp
+                   DEFINITIONS PAIRLAB_NITE2_STANDIN="$<TARGET_FILE:nite2_standin>")
 
 # The crash test runs `pairlab record` as a child process.
 if(TARGET pairlab)

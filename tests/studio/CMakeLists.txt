@@ -6,7 +6,7 @@ add_executable(studio_test ${studio_test_sources})
 target_link_libraries(studio_test PRIVATE pairlab::studio Qt6::Test)
 pairlab_warnings(studio_test)
 add_dependencies(studio_test pairlab pairlab-studio)  # the CLI beside it; --help of the program
-target_compile_definitions(studio_test PRIVATE PAIRLAB_STUDIO_BIN="$<TARGET_FILE:pairlab-studio>")
+pairlab_test_paths(FILES workflow_test.cpp DEFINITIONS PAIRLAB_STUDIO_BIN="$<TARGET_FILE:pairlab-studio>")
 add_test(NAME studio_test COMMAND studio_test)
 set_tests_properties(studio_test PROPERTIES ENVIRONMENT
                      "QT_QPA_PLATFORM=offscreen;PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300)
