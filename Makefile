@@ -4,11 +4,12 @@
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 TSAN_BUILD ?= build-tsan
+FUZZ_BUILD ?= build-fuzz
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 STUDY ?= demo.pairlab
 
-.PHONY: deps build demo test test-asan test-tsan fuzz fuzz-ci bench format format-check clean
+.PHONY: deps build demo test test-asan test-tsan test-sanitizers fuzz fuzz-ci bench format format-check clean
 
 deps:
 	./scripts/install-deps.sh
@@ -41,10 +42,18 @@ test-tsan: deps
 
 # libFuzzer targets (clang, ASan+UBSan, build-fuzz/): every importer, 60 s each; fuzz-ci 30 s.
 fuzz: deps
-	./scripts/fuzz.sh --seconds 60
+	PAIRLAB_FUZZ_BUILD=$(CURDIR)/$(FUZZ_BUILD) ./scripts/fuzz.sh --seconds 60
 
 fuzz-ci: deps
-	./scripts/fuzz.sh --seconds 30
+	PAIRLAB_FUZZ_BUILD=$(CURDIR)/$(FUZZ_BUILD) ./scripts/fuzz.sh --seconds 30
+
+# CI's ASan + UBSan run: the fuzzers' clang build (every library and program instrumented)
+# also builds and runs every suite but the studio's, so one build serves both
+# (docs/decisions/2026-12-21-sanitizers-in-ci.md). `make test-asan` is the gcc build of all.
+test-sanitizers: deps
+	PAIRLAB_FUZZ_BUILD=$(CURDIR)/$(FUZZ_BUILD) ./scripts/fuzz.sh --configure-only $(CMAKE_FLAGS)
+	cmake --build $(FUZZ_BUILD) -j $(JOBS)
+	cd $(FUZZ_BUILD) && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) --timeout 900
 
 bench: build
 	./scripts/bench.sh $(BUILD)

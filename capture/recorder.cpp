@@ -71,7 +71,6 @@ struct Recorder::Impl {
     }
     study.append_frames(take_id, batch);
     const long long now = host_now_us();
-    RecorderStats snapshot;
     {
       std::lock_guard lock(mutex);
       committed += static_cast<long long>(batch.size());

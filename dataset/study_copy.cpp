@@ -30,6 +30,7 @@ constexpr Table kTables[] = {
     {"training_run", "id", true},
     {"model", "id", false},
     {"take", "id", true},
+    {"live_partner", "take_id", false},
     {"frame", "take_id, idx", false},
     {"annotation", "id", false},
     {"cleaning_step", "id", false},

@@ -13,7 +13,8 @@ namespace {
 constexpr const char* kTakeColumns =
     "SELECT id, key, plan_cell_id, participant_a, participant_b, hands, height, fps, layout, "
     "source, source_detail, status, started_at, oni_path, generated_from_take, "
-    "generated_by_model, frame_count, writer_host, writer_pid, writer_start, writer_token "
+    "generated_by_model, frame_count, writer_host, writer_pid, writer_start, writer_token, "
+    "(SELECT model_id FROM live_partner WHERE take_id = take.id) "
     "FROM take ";
 
 Take read_take(storage::Statement& s) {
@@ -35,6 +36,7 @@ Take read_take(storage::Statement& s) {
   t.generated_from_take = column_optional_id(s, 14);
   t.generated_by_model = column_optional_id(s, 15);
   t.frame_count = s.getColumn(16).getInt();
+  t.live_partner_model = column_optional_id(s, 21);
   // A take whose recorder died reads as interrupted everywhere at once, not only after the
   // next recording marks it (which needs a writer; readers may be read-only).
   if (t.status == TakeStatus::Recording &&
@@ -98,13 +100,15 @@ Id Study::begin_take(const Take& given) {
     } else if (take.generated_from_take || take.generated_by_model) {
       throw StudyError(what + ": only generated takes name a source take or model");
     }
-    if (take.generated_by_model) {
+    if (take.live_partner_model && take.source != TakeSource::Live) {
+      throw StudyError(what + ": only live takes name a live partner's model");
+    }
+    for (const auto& model : {take.generated_by_model, take.live_partner_model}) {
+      if (!model) continue;
       auto q = impl_->query("SELECT 1 FROM model WHERE id = ?");
-      q->bind(1, static_cast<int64_t>(*take.generated_by_model));
-      if (!q.step()) {
-        throw StudyError(what + ": model " + std::to_string(*take.generated_by_model) +
-                         " does not exist");
-      }
+      q->bind(1, static_cast<int64_t>(*model));
+      if (!q.step())
+        throw StudyError(what + ": model " + std::to_string(*model) + " does not exist");
     }
     const RecordingWriter writer = this_writer(impl_->token);
     const bool recording = take.status == TakeStatus::Recording;
@@ -134,6 +138,12 @@ Id Study::begin_take(const Take& given) {
     q->bind(18, static_cast<int64_t>(recording ? writer.start : 0));
     q->bind(19, recording ? writer.token : std::string());
     id = q.returning_id();
+    if (take.live_partner_model) {
+      auto partner = impl_->query("INSERT INTO live_partner (take_id, model_id) VALUES (?, ?)");
+      partner->bind(1, static_cast<int64_t>(id));
+      partner->bind(2, static_cast<int64_t>(*take.live_partner_model));
+      partner->exec();
+    }
   });
   return id;
 }

@@ -67,6 +67,7 @@ LiveRun::LiveRun(const std::filesystem::path& study_path, trainer::Model model,
     take.layout = d.model.layout;
     take.source = TakeSource::Live;
     take.status = TakeStatus::Recording;
+    take.live_partner_model = options.model_id;
     take.source_detail = std::string(kLivePartnerDetail) + "B by " +
                          trainer::method_code(d.model.method) + " " + options.model_name +
                          ", start " + describe(options.partner.start) + ", A from " + description;

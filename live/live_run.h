@@ -29,7 +29,8 @@ struct LiveRunOptions {
   // Record the live take: its participants and condition (key, layout, source and detail are
   // filled in here).
   std::optional<Take> record;
-  std::string model_name;  // "model 3": named in the recorded take's detail
+  std::string model_name;      // "model 3": named in the recorded take's detail
+  std::optional<Id> model_id;  // the stored model, named by the recorded take
   // On the capture thread when the device is lost (it is reopened); keep it short.
   std::function<void(const std::string& why)> on_device_lost;
   // Before any frame: wait this long for this many subscribers, so the first messages reach a

@@ -6,14 +6,20 @@
 #   scripts/fuzz.sh [--seconds N | N] [TARGET...]
 #   targets: model frame-blob csv ntu eaf (default: all)
 #   CI: scripts/fuzz.sh --seconds 30     (make fuzz-ci; every target, 30 s each)
+#   scripts/fuzz.sh --configure-only [-DOPTION=VALUE...]: configure the build and stop (the
+#   same build runs the suites under ASan + UBSan: make test-sanitizers)
 set -euo pipefail
 seconds=60
 targets=()
+configure_only=0
+cmake_options=()
 while (($#)); do
   case "$1" in
+    --configure-only) configure_only=1; shift ;;
+    -D*) cmake_options+=("$1"); shift ;;
     --seconds) seconds=${2:?--seconds needs a number}; shift 2 ;;
     --seconds=*) seconds=${1#--seconds=}; shift ;;
-    -h | --help) sed -n '2,8p' "$0"; exit 0 ;;
+    -h | --help) sed -n '2,10p' "$0"; exit 0 ;;
     *[!0-9]*) targets+=("$1"); shift ;;
     *) seconds=$1; shift ;;
   esac
@@ -33,9 +39,10 @@ done
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${PAIRLAB_FUZZ_BUILD:-$root/build-fuzz}
 
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DPAIRLAB_FUZZ=ON \
-  -DPAIRLAB_BUILD_STUDIO=OFF -DPAIRLAB_BUILD_BENCH=OFF >/dev/null
+  -DPAIRLAB_BUILD_STUDIO=OFF -DPAIRLAB_BUILD_BENCH=OFF "${cmake_options[@]}" >/dev/null
+((configure_only)) && exit 0
 cmake --build "$build" -j2 --target pairlab_fuzz
 
 failed=()

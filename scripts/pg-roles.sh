@@ -46,6 +46,7 @@ FROM (VALUES
   ('recorder', 'plan_cell', 'INSERT, UPDATE'),
   ('recorder', 'take', 'INSERT, UPDATE'),
   ('recorder', 'frame', 'INSERT'),
+  ('recorder', 'live_partner', 'INSERT'),
   ('recorder', 'setting', 'INSERT, UPDATE, DELETE'),
   ('annotator', 'annotation', 'INSERT'),
   ('annotator', 'cleaning_step', 'INSERT'),

@@ -300,6 +300,7 @@ Id generate_take(Study& study, Id model_id, const Model& model, Id take_id, Star
   t.oni_path.clear();
   t.generated_from_take = take_id;
   t.generated_by_model = model_id;
+  t.live_partner_model.reset();  // a live take's model played its B, not this one's
   // The first free "-gN": two generations in the same second, or by two processes at once, get
   // two keys (the loser of a race sees its key taken and moves on).
   const std::string base = real.key + "-gen-m" + std::to_string(model_id) + "-g";

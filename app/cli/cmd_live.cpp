@@ -67,6 +67,7 @@ void live(const LiveArgs& args) {
   options.publish = args.publish;
   options.hwm = args.hwm;
   options.model_name = model_name;
+  options.model_id = args.model;
   options.wait_subscribers = args.wait_subscribers;
 
   std::optional<CellPeople> people;

@@ -276,6 +276,7 @@ bool LivePage::startLive(bool record) {
         options.uri = uri;
         options.publish = publish;
         options.model_name = "model " + std::to_string(model_id);
+        options.model_id = model_id;
         options.partner.start = live::parse_partner_start("partner");
         if (record) {
           const PlanCell cell = study.plan_cell(cell_id);

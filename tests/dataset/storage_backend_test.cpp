@@ -118,6 +118,53 @@ TEST(EngineRules, RecordedDataAnnotationsAndSplitsCannotBeChangedEvenBypassingPa
   EXPECT_EQ(study.find_split("s")->train.size(), 1u);
 }
 
+// `pairlab live --record` keeps which model played B; nothing may rewrite that afterwards.
+TEST(EngineRules, ALiveTakeNamesItsModelForGoodAndOnlyLiveTakesDo) {
+  TempDir dir;
+  const auto path = dir / "s.pairlab";
+  Id model = 0;
+  {
+    Study study = Study::create(testing::study_at(path), {});
+    const auto [a, b] = testing::add_two_participants(study);
+    const Id real = study.add_take(testing::sample_take("t1", a, b), testing::sample_frames(3));
+    const Id other = study.add_take(testing::sample_take("t2", a, b), testing::sample_frames(3));
+    Split split;
+    split.name = "s";
+    split.train = {real};
+    split.test = {other};
+    TrainingRun run;
+    run.split_id = study.add_split(split);
+    run.method = "proposed";
+    run.status = RunStatus::Complete;
+    model = study.add_model(study.add_run(run), "final", {1, 2, 3});
+
+    Take live = testing::sample_take("live-1", a, b);
+    live.source = TakeSource::Live;
+    live.live_partner_model = model;
+    const Id live_id = study.add_take(live, testing::sample_frames(3));
+    EXPECT_EQ(study.take(live_id).live_partner_model, std::optional<Id>(model));
+    EXPECT_TRUE(study.take(live_id).has_generated_partner());
+    EXPECT_FALSE(study.take(real).live_partner_model);
+
+    Take virtual_take = testing::sample_take("virtual-1", a, b);
+    virtual_take.live_partner_model = model;
+    EXPECT_THROW(study.add_take(virtual_take, testing::sample_frames(3)), StudyError);
+    Take unknown_model = testing::sample_take("live-2", a, b);
+    unknown_model.source = TakeSource::Live;
+    unknown_model.live_partner_model = model + 100;
+    EXPECT_THROW(study.add_take(unknown_model, testing::sample_frames(3)), StudyError);
+    EXPECT_FALSE(study.find_take("virtual-1"));
+    EXPECT_FALSE(study.find_take("live-2"));
+  }
+  auto db = raw_connection(path);
+  expect_refused(*db, "UPDATE live_partner SET model_id = model_id", "never changes");
+  expect_refused(*db, "DELETE FROM live_partner", "never changes");
+  expect_refused(*db,
+                 "INSERT INTO live_partner (take_id, model_id) SELECT id, " +
+                     std::to_string(model) + " FROM take WHERE key = 't1'",
+                 "only live takes have a live partner");
+}
+
 TEST(EngineRules, AStudyIsCreatedOnceAndAnythingElseIsRefused) {
   TempDir dir;
   const auto path = dir / "s.pairlab";

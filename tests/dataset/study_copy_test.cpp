@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "backend.h"
 #include "dataset/csv.h"
 #include "fixtures.h"
@@ -58,7 +60,11 @@ void fill(Study& study, const std::string& prefix) {
   run.status = RunStatus::Complete;
   run.seconds = 12.25;
   const Id run_id = study.add_run(run);
-  study.add_model(run_id, "m", {0, 1, 2, 255, 0});
+  const Id model = study.add_model(run_id, "m", {0, 1, 2, 255, 0});
+  Take live = testing::sample_take(prefix + "live", a, b);
+  live.source = TakeSource::Live;
+  live.live_partner_model = model;
+  study.add_take(live, testing::sample_frames(4));
   study.add_metrics({{run_id, std::nullopt, "rmse_cm", "", 3.14159265358979},
                      {run_id, take, "rmse_cm", "y0=true", 1e-300}});
   study.set_setting(prefix + "seed", "7");
@@ -82,6 +88,10 @@ TEST(StudyCopy, AStudyCopiedToTheOtherEngineAndBackHasTheSameRowsAndExportsTheSa
   copy_study(middle, back);
   const auto rows = study_rows(source);
   EXPECT_GT(rows.size(), 40u);
+  EXPECT_EQ(std::count_if(rows.begin(), rows.end(),
+                          [](const std::string& r) { return r.rfind("live_partner:", 0) == 0; }),
+            1)
+      << "the live take's model is copied";
   EXPECT_EQ(study_rows(middle), rows);
   EXPECT_EQ(study_rows(back), rows);
   export_csv(Study::open(source, StudyAccess::ReadOnly), dir / "csv-source");

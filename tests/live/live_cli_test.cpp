@@ -38,6 +38,7 @@ TEST(LiveCommand, RecordsALiveTakeWhoseBIsGenerateOfItsA) {
   const Take& take = takes.front();
   EXPECT_EQ(take.status, TakeStatus::Complete);
   EXPECT_TRUE(take.has_generated_partner());
+  EXPECT_EQ(take.live_partner_model, std::optional<Id>(s.model_id)) << "the take names its model";
   EXPECT_NE(take.source_detail.find("model " + std::to_string(s.model_id)), std::string::npos)
       << take.source_detail;
   const auto frames = s.study.frames(take.id);
