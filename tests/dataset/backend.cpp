@@ -7,9 +7,12 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <random>
 #include <sstream>
 #include <stdexcept>
+
+#include "dataset/study_copy.h"
 
 namespace pairlab::testing {
 namespace {
@@ -120,6 +123,17 @@ std::filesystem::path study_at(const std::filesystem::path& path) {
          << std::hash<std::string>{}(std::filesystem::absolute(path).lexically_normal().string());
   return uri + (uri.find('?') == std::string::npos ? "?" : "&") + "options=-csearch_path%3D" +
          schema.str();
+}
+
+std::string study_state(const std::filesystem::path& path) {
+  if (!on_server()) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error("no study file " + path.string());
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+  std::string rows;
+  for (const auto& row : study_rows(study_at(path).string())) rows += row + "\n";
+  return rows;
 }
 
 }  // namespace pairlab::testing

@@ -22,4 +22,9 @@ bool on_server();
 // its forks), which Study::open and create read as the server study.
 std::filesystem::path study_at(const std::filesystem::path& path);
 
+// Everything the study at study_at(path) holds, to compare before and after a refused change:
+// the file's bytes, or on the server every row of the study (study_rows), since a server
+// study has no bytes of its own to compare.
+std::string study_state(const std::filesystem::path& path);
+
 }  // namespace pairlab::testing

@@ -195,7 +195,7 @@ TEST(CsvImportTakes, ATakeWithoutFrameRowsIsRefusedNamingItsLineAndNothingIsWrit
              "take,frame,time_s,person\n"
              "t1,0,0,A\n");
   { Study::create(testing::study_at(dir / "s.pairlab"), {}); }
-  const std::string before = file_bytes(dir / "s.pairlab");
+  const std::string before = testing::study_state(dir / "s.pairlab");
   {
     Study study = Study::open(testing::study_at(dir / "s.pairlab"));
     try {
@@ -209,7 +209,7 @@ TEST(CsvImportTakes, ATakeWithoutFrameRowsIsRefusedNamingItsLineAndNothingIsWrit
     EXPECT_TRUE(study.takes().empty());
     EXPECT_TRUE(study.participants().empty());
   }
-  EXPECT_EQ(file_bytes(dir / "s.pairlab"), before);
+  EXPECT_EQ(testing::study_state(dir / "s.pairlab"), before);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <sstream>
 
+#include "backend.h"
 #include "dataset/csv_text.h"
 #include "fixtures.h"
 
@@ -135,7 +136,7 @@ void expect_same_annotation(const Annotation& x, const Annotation& y) {
 
 TEST(CsvRoundTrip, ExportThenImportGivesTheSameTakesFramesAndAnnotations) {
   TempDir dir;
-  Study original = Study::create(dir / "original.pairlab", {});
+  Study original = Study::create(testing::study_at(dir / "original.pairlab"), {});
   fill_realistic_study(original);
   CsvExportOptions with_notes;
   with_notes.notes = true;
@@ -143,7 +144,7 @@ TEST(CsvRoundTrip, ExportThenImportGivesTheSameTakesFramesAndAnnotations) {
   EXPECT_EQ(exported.takes, 5);
   EXPECT_EQ(exported.annotations, 12);
 
-  Study copy = Study::create(dir / "copy.pairlab", {});
+  Study copy = Study::create(testing::study_at(dir / "copy.pairlab"), {});
   const CsvImportReport imported = import_csv(copy, dir / "csv");
   EXPECT_EQ(imported.takes, 5);
   EXPECT_EQ(imported.annotations, 12);
@@ -200,7 +201,7 @@ TEST(CsvImport, AcceptsColumnsInAnyOrderUnknownColumnsAndMissingJoints) {
              "2,A,0.5,t1,2.5,0,1.25,0,x\n"
              "0,B,,t1,,0,,0,y\n"
              "1,A,0.51,t1,2.49,1,1.24,0.0333,z\n");
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   const auto report = import_csv(study, dir / "csv");
   EXPECT_EQ(report.participants_created, 2);
   const Take t = *study.find_take("t1");
@@ -223,27 +224,27 @@ class BadCsv : public ::testing::Test {
  protected:
   void SetUp() override {
     {
-      Study source = Study::create(dir / "source.pairlab", {});
+      Study source = Study::create(testing::study_at(dir / "source.pairlab"), {});
       fill_realistic_study(source);
       CsvExportOptions with_notes;  // the quoted, multi-comma notes are part of what is tested
       with_notes.notes = true;
       export_csv(source, dir / "csv", with_notes);
     }
     {
-      Study target = Study::create(target_path, {});
+      Study target = Study::create(testing::study_at(target_path), {});
       Participant p;
       p.code = "P01";
       p.height_m = 1.6234;
       p.consent_date = "2026-11-02";
       target.add_participant(p);
     }
-    before = file_bytes(target_path);
+    before = testing::study_state(target_path);
   }
 
   std::string import_error() {
     std::string message;
     {
-      Study target = Study::open(target_path);
+      Study target = Study::open(testing::study_at(target_path));
       try {
         import_csv(target, dir / "csv");
       } catch (const StudyError& e) {
@@ -252,7 +253,7 @@ class BadCsv : public ::testing::Test {
       EXPECT_EQ(target.takes().size(), 0u);
       EXPECT_EQ(target.participants().size(), 1u);
     }
-    EXPECT_EQ(file_bytes(target_path), before) << "the study file changed";
+    EXPECT_EQ(testing::study_state(target_path), before) << "the study changed";
     return message;
   }
 
@@ -280,7 +281,7 @@ class BadCsv : public ::testing::Test {
 };
 
 TEST_F(BadCsv, GoodFolderImportsIntoTheSameTarget) {
-  Study target = Study::open(target_path);
+  Study target = Study::open(testing::study_at(target_path));
   EXPECT_EQ(import_csv(target, dir / "csv").takes, 5);
 }
 
@@ -378,13 +379,13 @@ TEST_F(BadCsv, ContactBeyondTheTakeAndTakeAlreadyInTheStudyAreRefused) {
   EXPECT_EQ(import_error().rfind("annotations.csv line 2, column contact_frame: frame 500", 0), 0u);
   set_field("annotations.csv", 2, "contact_frame", "5");
   {
-    Study target = Study::open(target_path);
+    Study target = Study::open(testing::study_at(target_path));
     Participant p;
     p.code = "P77";
     const Id x = target.add_participant(p);
     target.add_take(testing::sample_take("take-2", x, target.find_participant("P01")->id), {});
   }
-  Study target = Study::open(target_path);
+  Study target = Study::open(testing::study_at(target_path));
   try {
     import_csv(target, dir / "csv");
     FAIL();

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "backend.h"
 #include "dataset/study.h"
 #include "fixtures.h"
 
@@ -30,14 +31,14 @@ class KeptDrafts : public ::testing::Test {
     return d;
   }
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   Id take_id = 0;
   Id other_take = 0;
 };
 
 TEST_F(KeptDrafts, ADraftComesBackFieldForFieldFromAnotherConnection) {
   study.keep_draft(draft(take_id, "ana/b", 41));
-  const auto kept = Study::open(dir / "s.pairlab").kept_drafts();
+  const auto kept = Study::open(testing::study_at(dir / "s.pairlab")).kept_drafts();
   ASSERT_EQ(kept.size(), 1u);
   const Annotation& a = kept[0].annotation;
   EXPECT_EQ(a.take_id, take_id);

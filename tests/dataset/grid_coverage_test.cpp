@@ -3,6 +3,7 @@
 // against the plan's cells; generated and unfinished takes do not count.
 #include <gtest/gtest.h>
 
+#include "backend.h"
 #include "dataset/grid_summary.h"
 #include "dataset/plan.h"
 #include "dataset/study.h"
@@ -15,7 +16,7 @@ using testing::TempDir;
 
 TEST(GridCoverage, CountsCompleteTakesAgainstPlannedCellsPerHandsAndHeight) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   const auto [a, b] = testing::add_two_participants(study);
   write_study_plan(study, PairingRule::Ring, 1);
   // RL-high (index 1, 0): one complete take in a plan cell, one without a cell (imported),

@@ -3,6 +3,7 @@
 // one line, exactly as the dialog lists it.
 #include <gtest/gtest.h>
 
+#include "backend.h"
 #include "dataset/names.h"
 #include "dataset/study.h"
 #include "fixtures.h"
@@ -21,7 +22,7 @@ Participant person(const std::string& code, double height = 1.7) {
 
 TEST(ParticipantRule, StoreRefusesACodeThatDiffersOnlyInCase) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   study.add_participant(person("P07"));
   try {
     study.add_participant(person("p07"));
@@ -38,7 +39,7 @@ TEST(ParticipantRule, StoreRefusesACodeThatDiffersOnlyInCase) {
 
 TEST(ParticipantRule, EditingKeepsTheOwnCodeButNotAnothersInOtherCase) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   Participant p = person("P01");
   p.id = study.add_participant(p);
   study.add_participant(person("P02"));
@@ -52,7 +53,7 @@ TEST(ParticipantRule, EditingKeepsTheOwnCodeButNotAnothersInOtherCase) {
 
 TEST(ParticipantRule, OneHeightRangeForTheStoreAndTheDialog) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   for (double bad : {0.99, 2.31, 0.6, 2.5}) {
     EXPECT_THROW(study.add_participant(person("P01", bad)), StudyError) << bad;
     EXPECT_EQ(participant_problems(person("P01", bad), {}).size(), 1u) << bad;

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "backend.h"
 #include "fixtures.h"
 
 namespace pairlab {
@@ -120,7 +121,7 @@ TEST(PlanRules, ImpossibleRulesAreRefused) {
 
 TEST(WritePlan, StoresPairingsAndCellsInPlanOrder) {
   testing::TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   std::vector<Id> people;
   for (int i = 0; i < 22; ++i) {
     Participant p;
@@ -158,7 +159,7 @@ TEST(StudyPlan, ThePapersTotalOnlyForThePapersRuleElseEveryCell) {
 
 TEST(StudyPlan, WritesThePlanOfTheStudysParticipantsAndRefusesTooFew) {
   testing::TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   Participant p;
   p.code = "P01";
   study.add_participant(p);

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "backend.h"
 #include "dataset/plan.h"
 #include "fixtures.h"
 
@@ -115,7 +116,7 @@ TEST(ParticipantDisjointSplit, DeterministicForASeedAndSeedsDiffer) {
 
 TEST(StoredSplit, WriteSplitStoresMembersAndRefusesADuplicateName) {
   testing::TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   auto [a, b] = testing::add_two_participants(study);
   for (int i = 0; i < 8; ++i) {
     Take t = testing::sample_take("t" + std::to_string(i), a, b);

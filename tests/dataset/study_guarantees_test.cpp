@@ -12,6 +12,7 @@
 #include <fstream>
 #include <functional>
 
+#include "backend.h"
 #include "dataset/study.h"
 #include "dataset/study_file.h"
 #include "dataset/study_integrity.h"
@@ -132,8 +133,8 @@ TEST(ReadOnlyStudy, WriteProtectedStudyIsReadWithoutLeavingAShmThatWouldBlockWri
 TEST(ReadOnlyStudy, ReaderSeesWhatAWriterCommittedMeanwhile) {
   TempDir dir;
   const auto path = dir / "s.pairlab";
-  Study writer = Study::create(path, {});
-  Study reader = Study::open(path, StudyAccess::ReadOnly);
+  Study writer = Study::create(testing::study_at(path), {});
+  Study reader = Study::open(testing::study_at(path), StudyAccess::ReadOnly);
   writer.add_participant(participant("P01"));
   EXPECT_EQ(reader.participants().size(), 1u);
 }
@@ -210,7 +211,7 @@ TEST(DeadWriters, RunOfAKilledTrainerReadsInterruptedInEveryReader) {
   const auto path = dir / "s.pairlab";
   Id split_id = 0;
   {
-    Study study = Study::create(path, {});
+    Study study = Study::create(testing::study_at(path), {});
     auto [a, b] = testing::add_two_participants(study);
     const Id t1 = study.add_take(testing::sample_take("t1", a, b), testing::sample_frames(5));
     const Id t2 = study.add_take(testing::sample_take("t2", a, b), testing::sample_frames(5));
@@ -225,16 +226,16 @@ TEST(DeadWriters, RunOfAKilledTrainerReadsInterruptedInEveryReader) {
   run.split_id = split_id;
   run.method = "proposed";
   run.status = RunStatus::Running;
-  Study trainer = Study::open(path);
+  Study trainer = Study::open(testing::study_at(path));
   const Id live = trainer.add_run(run);
   ASSERT_EQ(in_child([&] {
-              Study study = Study::open(path);
+              Study study = Study::open(testing::study_at(path));
               study.add_run(run);
               ::_exit(0);  // killed mid-run: no update, no close
               return true;
             }),
             0);
-  Study reader = Study::open(path, StudyAccess::ReadOnly);
+  Study reader = Study::open(testing::study_at(path), StudyAccess::ReadOnly);
   const auto runs = reader.runs();
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_EQ(runs[0].id, live);
@@ -248,18 +249,18 @@ TEST(DeadWriters, TakeOfAKilledRecorderReadsInterruptedAndIsFoundByThatStatus) {
   const auto path = dir / "s.pairlab";
   Id a = 0, b = 0;
   {
-    Study study = Study::create(path, {});
+    Study study = Study::create(testing::study_at(path), {});
     std::tie(a, b) = testing::add_two_participants(study);
   }
   ASSERT_EQ(in_child([&] {
-              Study study = Study::open(path);
+              Study study = Study::open(testing::study_at(path));
               const Id id = study.begin_take(testing::sample_take("killed", a, b));
               study.append_frames(id, testing::sample_frames(7));
               ::_exit(0);
               return true;
             }),
             0);
-  Study reader = Study::open(path, StudyAccess::ReadOnly);
+  Study reader = Study::open(testing::study_at(path), StudyAccess::ReadOnly);
   TakeFilter interrupted;
   interrupted.status = TakeStatus::Interrupted;
   const auto found = reader.takes(interrupted);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "backend.h"
 #include "dataset/study.h"
 #include "fixtures.h"
 
@@ -14,7 +15,7 @@ TEST(StudyStore, NewStudyHasItsInfoAndTheFifteenConditions) {
   info.name = "fist bumps";
   info.sensor_height_m = 1.0;
   info.sensor_distance_m = 3.0;
-  Study study = Study::create(dir / "s.pairlab", info);
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), info);
   EXPECT_EQ(study.info().name, "fist bumps");
   EXPECT_EQ(study.info().schema_version, Study::schema_version());
   EXPECT_FALSE(study.info().created_at.empty());
@@ -32,11 +33,11 @@ TEST(StudyStore, ReopenedStudyKeepsParticipantsTakesAndFrames) {
   const auto frames = testing::sample_frames(40);
   Id take_id = 0;
   {
-    Study study = Study::create(path, {});
+    Study study = Study::create(testing::study_at(path), {});
     auto [a, b] = testing::add_two_participants(study);
     take_id = study.add_take(testing::sample_take("t1", a, b), frames);
   }
-  Study study = Study::open(path);
+  Study study = Study::open(testing::study_at(path));
   const auto participants = study.participants();
   ASSERT_EQ(participants.size(), 2u);
   EXPECT_EQ(participants[1].code, "P02");
@@ -53,7 +54,7 @@ TEST(StudyStore, ReopenedStudyKeepsParticipantsTakesAndFrames) {
 
 TEST(StudyStore, FramesCanBeAppendedInPiecesWhileRecording) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   auto [a, b] = testing::add_two_participants(study);
   const Id take_id = study.begin_take(testing::sample_take("t1", a, b));
   const auto all = testing::sample_frames(30);
@@ -65,7 +66,7 @@ TEST(StudyStore, FramesCanBeAppendedInPiecesWhileRecording) {
 
 TEST(StudyStore, AbsentPersonComesBackAbsent) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   auto [a, b] = testing::add_two_participants(study);
   auto frames = testing::sample_frames(3);
   frames[1].b = Pose(25);  // B stepped out of view
@@ -80,7 +81,7 @@ TEST(StudyStore, AbsentPersonComesBackAbsent) {
 
 TEST(StudyConstraints, DuplicateParticipantCodeIsRefusedByName) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   Participant p;
   p.code = "P07";
   study.add_participant(p);
@@ -95,7 +96,7 @@ TEST(StudyConstraints, DuplicateParticipantCodeIsRefusedByName) {
 
 TEST(StudyConstraints, TakeOfUnknownParticipantIsRefused) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   auto [a, b] = testing::add_two_participants(study);
   (void)b;
   try {
@@ -110,7 +111,7 @@ TEST(StudyConstraints, TakeOfUnknownParticipantIsRefused) {
 
 TEST(StudyConstraints, FrameOfMissingTakeIsRefused) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   EXPECT_THROW(
       {
         try {
@@ -125,7 +126,7 @@ TEST(StudyConstraints, FrameOfMissingTakeIsRefused) {
 
 TEST(StudyConstraints, FrameThatSkipsAnIndexIsRefusedAndNothingOfTheBatchIsKept) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   auto [a, b] = testing::add_two_participants(study);
   const Id take_id = study.begin_take(testing::sample_take("t1", a, b));
   study.append_frames(take_id, testing::sample_frames(4));
@@ -144,7 +145,7 @@ TEST(StudyConstraints, FrameThatSkipsAnIndexIsRefusedAndNothingOfTheBatchIsKept)
 
 TEST(StudyConstraints, DuplicateTakeKeyAndWrongJointCountAreRefused) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   auto [a, b] = testing::add_two_participants(study);
   study.add_take(testing::sample_take("t1", a, b), testing::sample_frames(2));
   EXPECT_THROW(study.add_take(testing::sample_take("t1", a, b), {}), StudyError);
@@ -155,7 +156,7 @@ TEST(StudyConstraints, DuplicateTakeKeyAndWrongJointCountAreRefused) {
 
 TEST(StudyConstraints, OnlyGeneratedTakesCanBeDeleted) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   auto [a, b] = testing::add_two_participants(study);
   const Id real = study.add_take(testing::sample_take("t1", a, b), testing::sample_frames(5));
   Take generated = testing::sample_take("t1-gen", a, b);
@@ -178,7 +179,7 @@ TEST(StudyConstraints, OnlyGeneratedTakesCanBeDeleted) {
 
 TEST(StudyStore, NestedTransactionFailureUndoesEverything) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   EXPECT_THROW(study.transaction([&] {
     Participant p;
     p.code = "P01";
@@ -196,7 +197,7 @@ TEST(StudyStore, NestedTransactionFailureUndoesEverything) {
 
 TEST(StudyStore, CaughtInnerFailureKeepsTheOuterWork) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   study.transaction([&] {
     Participant p;
     p.code = "P01";
@@ -217,7 +218,7 @@ TEST(StudyStore, CaughtInnerFailureKeepsTheOuterWork) {
 
 TEST(StudyStore, SettingsRunsModelsAndMetricsRoundTrip) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   auto [a, b] = testing::add_two_participants(study);
   const Id take_id = study.add_take(testing::sample_take("t1", a, b), testing::sample_frames(2));
   study.set_setting("seed", "7");
@@ -255,7 +256,7 @@ TEST(StudyStore, SettingsRunsModelsAndMetricsRoundTrip) {
 
 TEST(StudyStore, CleaningRecipeKeepsHistoryAndUndo) {
   TempDir dir;
-  Study study = Study::create(dir / "s.pairlab", {});
+  Study study = Study::create(testing::study_at(dir / "s.pairlab"), {});
   auto [a, b] = testing::add_two_participants(study);
   const Id take_id = study.add_take(testing::sample_take("t1", a, b), testing::sample_frames(2));
   CleaningStep step;
