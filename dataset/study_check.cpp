@@ -1,25 +1,29 @@
 // `pairlab check`: SQLite's view of the file, then PairLab's invariants, all read in one
-// snapshot so a recorder writing meanwhile cannot make an intact study look damaged.
-#include <SQLiteCpp/SQLiteCpp.h>
-
+// snapshot so a recorder writing meanwhile cannot make an intact study look damaged. On a
+// server the invariants alone: the server checks its own pages.
+#include <memory>
 #include <stdexcept>
 
 #include "dataset/frame_blob.h"
 #include "dataset/layout.h"
+#include "dataset/storage_postgresql.h"
+#include "dataset/storage_sqlite.h"
 #include "dataset/study.h"
 #include "dataset/study_file.h"
 #include "dataset/study_integrity.h"
+#include "dataset/study_location.h"
 
 namespace pairlab {
 namespace {
 
-std::vector<std::string> pragma_lines(SQLite::Database& db, const std::string& pragma) {
+std::vector<std::string> pragma_lines(storage::Connection& db, const std::string& pragma) {
   std::vector<std::string> lines;
-  SQLite::Statement q(db, pragma);
-  while (q.executeStep()) {
+  auto& q = db.prepare(pragma);
+  while (q.step()) {
     const std::string line = q.getColumn(0).getString();
     if (line != "ok") lines.push_back(line);
   }
+  q.reset();
   return lines;
 }
 
@@ -27,13 +31,14 @@ std::string take_name(long long id, const std::string& key) {
   return "take " + std::to_string(id) + " (" + key + ")";
 }
 
-void check_frames(SQLite::Database& db, StudyCheck& out) {
-  SQLite::Statement takes(db,
-                          "SELECT t.id, t.key, t.frame_count, t.status, t.source, t.layout, "
-                          "count(f.idx), ifnull(min(f.idx), -1), ifnull(max(f.idx), -1) "
-                          "FROM take t LEFT JOIN frame f ON f.take_id = t.id GROUP BY t.id "
-                          "ORDER BY t.id");
-  while (takes.executeStep()) {
+void check_frames(storage::Connection& db, StudyCheck& out) {
+  auto& takes = db.prepare(
+      "SELECT t.id, t.key, t.frame_count, t.status, t.source, t.layout, "
+      "count(f.idx), COALESCE(min(f.idx), -1), COALESCE(max(f.idx), -1) "
+      "FROM take t LEFT JOIN frame f ON f.take_id = t.id GROUP BY t.id, t.key, t.frame_count, "
+      "t.status, t.source, t.layout "
+      "ORDER BY t.id");
+  while (takes.step()) {
     const long long id = takes.getColumn(0).getInt64();
     const std::string name = take_name(id, takes.getColumn(1).getString());
     const long long kept = takes.getColumn(2).getInt64();
@@ -58,11 +63,11 @@ void check_frames(SQLite::Database& db, StudyCheck& out) {
     }
   }
   // Every blob decodes for its take's layout: a flipped byte in a frame is damage too.
-  SQLite::Statement frames(db,
-                           "SELECT f.take_id, f.idx, f.blob, t.layout FROM frame f "
-                           "JOIN take t ON t.id = f.take_id ORDER BY f.take_id, f.idx");
+  auto& frames = db.prepare(
+      "SELECT f.take_id, f.idx, f.blob, t.layout FROM frame f "
+      "JOIN take t ON t.id = f.take_id ORDER BY f.take_id, f.idx");
   Pose a, b;
-  while (frames.executeStep()) {
+  while (frames.step()) {
     const auto blob = frames.getColumn(2);
     const std::string what = "frame " + std::to_string(frames.getColumn(1).getInt64()) +
                              " of take " + std::to_string(frames.getColumn(0).getInt64());
@@ -76,11 +81,11 @@ void check_frames(SQLite::Database& db, StudyCheck& out) {
   }
 }
 
-void check_annotations(SQLite::Database& db, StudyCheck& out) {
-  SQLite::Statement q(db,
-                      "SELECT take_id, annotator, count(*), min(version), max(version) "
-                      "FROM annotation GROUP BY take_id, annotator ORDER BY take_id, annotator");
-  while (q.executeStep()) {
+void check_annotations(storage::Connection& db, StudyCheck& out) {
+  auto& q = db.prepare(
+      "SELECT take_id, annotator, count(*), min(version), max(version) "
+      "FROM annotation GROUP BY take_id, annotator ORDER BY take_id, annotator");
+  while (q.step()) {
     const long long count = q.getColumn(2).getInt64();
     out.annotations += static_cast<int>(count);
     if (q.getColumn(3).getInt64() != 1 || q.getColumn(4).getInt64() != count) {
@@ -93,12 +98,13 @@ void check_annotations(SQLite::Database& db, StudyCheck& out) {
   }
 }
 
-void check_splits_and_plan(SQLite::Database& db, StudyCheck& out) {
-  SQLite::Statement splits(db,
-                           "SELECT s.name, sum(m.role = 'train'), sum(m.role = 'test') "
-                           "FROM split s LEFT JOIN split_member m ON m.split_id = s.id "
-                           "GROUP BY s.id ORDER BY s.id");
-  while (splits.executeStep()) {
+void check_splits_and_plan(storage::Connection& db, StudyCheck& out) {
+  auto& splits = db.prepare(
+      "SELECT s.name, COALESCE(sum(CASE WHEN m.role = 'train' THEN 1 ELSE 0 END), 0), "
+      "COALESCE(sum(CASE WHEN m.role = 'test' THEN 1 ELSE 0 END), 0) "
+      "FROM split s LEFT JOIN split_member m ON m.split_id = s.id "
+      "GROUP BY s.id, s.name ORDER BY s.id");
+  while (splits.step()) {
     const long long train = splits.getColumn(1).getInt64();
     const long long test = splits.getColumn(2).getInt64();
     if (train == 0 || test == 0) {
@@ -107,11 +113,11 @@ void check_splits_and_plan(SQLite::Database& db, StudyCheck& out) {
                                std::to_string(test) + " test takes (a split has both)");
     }
   }
-  SQLite::Statement cells(db,
-                          "SELECT c.id, c.status FROM plan_cell c WHERE c.status IN "
-                          "('recorded', 'accepted') AND NOT EXISTS (SELECT 1 FROM take t WHERE "
-                          "t.plan_cell_id = c.id AND t.status = 'complete') ORDER BY c.id");
-  while (cells.executeStep()) {
+  auto& cells = db.prepare(
+      "SELECT c.id, c.status FROM plan_cell c WHERE c.status IN "
+      "('recorded', 'accepted') AND NOT EXISTS (SELECT 1 FROM take t WHERE "
+      "t.plan_cell_id = c.id AND t.status = 'complete') ORDER BY c.id");
+  while (cells.step()) {
     out.invariants.push_back("plan cell " + std::to_string(cells.getColumn(0).getInt64()) + " is " +
                              cells.getColumn(1).getString() + " but has no complete take");
   }
@@ -120,27 +126,38 @@ void check_splits_and_plan(SQLite::Database& db, StudyCheck& out) {
 }  // namespace
 
 StudyCheck check_study(const std::filesystem::path& path) {
-  study_file::check(path, Study::schema_version());
+  const StudyLocation where(path);
+  if (where.is_server()) {
+    { Study::open(where.text(), StudyAccess::ReadOnly); }  // a study, of a version this build reads
+  } else {
+    study_file::check(path, Study::schema_version());
+  }
   StudyCheck out;
   try {
-    SQLite::Database db = study_file::connect(path, false);
-    db.exec("BEGIN");  // one snapshot for every query below
-    out.sqlite = pragma_lines(db, "PRAGMA integrity_check");
-    SQLite::Statement fk(db, "PRAGMA foreign_key_check");
-    while (fk.executeStep()) {
-      out.sqlite.push_back("table " + fk.getColumn(0).getString() + " row " +
-                           std::to_string(fk.getColumn(1).getInt64()) + " refers to a missing " +
-                           fk.getColumn(2).getString() + " row");
+    const auto db = where.is_server() ? storage::open_postgresql(where.uri(), false)
+                                      : storage::open_sqlite(path, false);
+    // One snapshot for every query below (Read Committed would take one per statement).
+    db->exec(where.is_server() ? "BEGIN ISOLATION LEVEL REPEATABLE READ READ ONLY" : "BEGIN");
+    if (!where.is_server()) {
+      out.sqlite = pragma_lines(*db, "PRAGMA integrity_check");
+      auto& fk = db->prepare("PRAGMA foreign_key_check");
+      while (fk.step()) {
+        out.sqlite.push_back("table " + fk.getColumn(0).getString() + " row " +
+                             std::to_string(fk.getColumn(1).getInt64()) + " refers to a missing " +
+                             fk.getColumn(2).getString() + " row");
+      }
+      fk.reset();
     }
     // Invariants are read only from a file SQLite finds sound: on a damaged one they would
     // report the damage again, or stop at it.
     if (out.sqlite.empty()) {
-      check_frames(db, out);
-      check_annotations(db, out);
-      check_splits_and_plan(db, out);
+      check_frames(*db, out);
+      check_annotations(*db, out);
+      check_splits_and_plan(*db, out);
     }
-    db.exec("COMMIT");
-  } catch (const SQLite::Exception& e) {
+    db->exec("COMMIT");
+  } catch (const storage::Error& e) {
+    if (where.is_server()) throw StudyError("checking '" + where.text() + "' failed: " + e.what());
     out.sqlite.push_back(e.what());
   }
   return out;
@@ -148,9 +165,9 @@ StudyCheck check_study(const std::filesystem::path& path) {
 
 std::vector<std::string> study_integrity_problems(const std::filesystem::path& path) {
   try {
-    SQLite::Database db = study_file::connect(path, false);
-    return pragma_lines(db, "PRAGMA integrity_check");
-  } catch (const SQLite::Exception& e) {
+    const auto db = storage::open_sqlite(path, false);
+    return pragma_lines(*db, "PRAGMA integrity_check");
+  } catch (const storage::Error& e) {
     throw StudyError("integrity check of " + path.string() + ": " + e.what());
   }
 }

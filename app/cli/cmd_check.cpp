@@ -1,6 +1,6 @@
-// pairlab check STUDY: is the study intact? SQLite's integrity check and PairLab's invariants,
-// each problem on its own located line; exit 1 on damage, so a script or a backup job can
-// stop before copying a damaged file over a good one.
+// pairlab check STUDY: is the study intact? SQLite's integrity check (files) and PairLab's
+// invariants (files and servers), each problem on its own located line; exit 1 on damage, so a
+// script or a backup job can stop before copying a damaged file over a good one.
 #include <iostream>
 #include <memory>
 
@@ -20,7 +20,7 @@ void register_check(CLI::App& root) {
   auto path = std::make_shared<std::string>();
   auto* cmd = root.add_subcommand(
       "check", "Check a study for damage: SQLite's integrity check and PairLab's invariants");
-  cmd->add_option("study", *path, "Study file")->required();
+  cmd->add_option("study", *path, "Study file or server URI")->required();
   cmd->callback([path] {
     const StudyCheck check = check_study(*path);
     for (const auto& line : check.sqlite) std::cout << "sqlite: " << line << "\n";
