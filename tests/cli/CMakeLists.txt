@@ -12,3 +12,14 @@ add_test(NAME postgresql.cli.CommandsWorkOnAServerStudyAndRefuseAPasswordInTheLo
 set_tests_properties(
   postgresql.cli.CommandsWorkOnAServerStudyAndRefuseAPasswordInTheLocation
   PROPERTIES FIXTURES_REQUIRED postgresql SKIP_RETURN_CODE 77 LABELS cli_test)
+
+# The torture test's recording day on a server study, each station its own login and role.
+pairlab_test_paths(FILES server_torture_test.cpp DEFINITIONS
+                   PAIRLAB_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set(server_torture postgresql.IntegrityTortureOnAServer.EveryAcknowledgedWriteSurvivesStationsWithTheirOwnRoles)
+add_test(NAME ${server_torture} COMMAND cli_test --gtest_filter=IntegrityTortureOnAServer.*)
+set_tests_properties(
+  ${server_torture}
+  PROPERTIES LABELS cli_test FIXTURES_REQUIRED postgresql
+             ENVIRONMENT "PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR};PAIRLAB_TEST_POSTGRESQL=${CMAKE_BINARY_DIR}/pg-cluster"
+             SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
