@@ -12,3 +12,8 @@ endforeach()
 add_executable(live_subscriber live_subscriber.cpp)
 target_link_libraries(live_subscriber PRIVATE pairlab::live cppzmq)
 pairlab_warnings(live_subscriber)
+
+# One shared study under a recording day's load, file and server (bench/shared_study_soak.sh).
+add_executable(shared_study_soak shared_study_soak.cpp)
+target_link_libraries(shared_study_soak PRIVATE pairlab::dataset pairlab::capture)
+pairlab_warnings(shared_study_soak)

@@ -10,6 +10,7 @@
 # 600), the libpq conventions PairLab follows: source it, or read it as the tests do.
 # PAIRLAB_PG_BIN overrides where initdb, pg_ctl and postgres are looked for. Without them
 # start exits 3, or with PAIRLAB_PG_ALLOW_MISSING=1 writes the reason to DIR/env and exits 0.
+# PAIRLAB_PG_FSYNC=on keeps fsync on, as on a lab server (the tests run without it).
 set -euo pipefail
 
 bindir() {
@@ -105,7 +106,7 @@ start() {
     port=$(free_port)
     if as_server "$user" "$bin/pg_ctl" -D "$root/data" -l "$root/run/server.log" -w -t 60 \
       -o "-c listen_addresses=127.0.0.1 -p $port -c unix_socket_directories=$root/run \
-          -c fsync=off -c max_connections=200 -c shared_buffers=32MB" start >/dev/null; then
+          -c fsync=${PAIRLAB_PG_FSYNC:-off} -c max_connections=200 -c shared_buffers=32MB" start >/dev/null; then
       break
     fi
     tries=$((tries + 1))
