@@ -24,7 +24,10 @@ void register_copy(CLI::App& root) {
     { open_study(places->first, StudyAccess::ReadOnly); }  // the usual message for a typo
     const StudyLocation source = StudyLocation::parse(places->first);
     const StudyLocation destination = StudyLocation::parse(places->second);
-    const StudyCopyReport report = copy_study(source, destination);
+    // Each table as it starts, so a long copy shows where it is (and where it stopped).
+    const StudyCopyReport report = copy_study(source, destination, [](const std::string& table) {
+      std::cout << "copying " << table << std::endl;
+    });
     const auto a = study_rows(source);
     const auto b = study_rows(destination);
     if (a != b) {

@@ -16,10 +16,15 @@ set_tests_properties(
 # The torture test's recording day on a server study, each station its own login and role.
 pairlab_test_paths(FILES server_torture_test.cpp DEFINITIONS
                    PAIRLAB_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-set(server_torture postgresql.IntegrityTortureOnAServer.EveryAcknowledgedWriteSurvivesStationsWithTheirOwnRoles)
-add_test(NAME ${server_torture} COMMAND cli_test --gtest_filter=IntegrityTortureOnAServer.*)
-set_tests_properties(
-  ${server_torture}
-  PROPERTIES LABELS cli_test FIXTURES_REQUIRED postgresql
-             ENVIRONMENT "PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR};PAIRLAB_TEST_POSTGRESQL=${CMAKE_BINARY_DIR}/pg-cluster"
-             SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+# The command-line tests against the server; they skip in the plain run of cli_test.
+foreach(server_test
+        IntegrityTortureOnAServer.EveryAcknowledgedWriteSurvivesStationsWithTheirOwnRoles
+        CopyCommandOnAServer.AFileCopiedToAServerAndBackExportsTheSame
+        CopyCommandOnAServer.ACopyKilledHalfwayIsFinishedByRunningItAgain)
+  add_test(NAME postgresql.${server_test} COMMAND cli_test --gtest_filter=${server_test})
+  set_tests_properties(
+    postgresql.${server_test}
+    PROPERTIES LABELS cli_test FIXTURES_REQUIRED postgresql
+               ENVIRONMENT "PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR};PAIRLAB_TEST_POSTGRESQL=${CMAKE_BINARY_DIR}/pg-cluster"
+               SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endforeach()

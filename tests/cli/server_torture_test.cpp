@@ -32,6 +32,7 @@
 #include "dataset/study.h"
 #include "dataset/study_integrity.h"
 #include "tests/cli/run_pairlab.h"
+#include "tests/cli/server_cluster.h"
 
 namespace pairlab {
 namespace {
@@ -43,24 +44,6 @@ using testing::ScratchDir;
 int setting(const char* name, int fallback) {
   const char* value = std::getenv(name);
   return value ? std::max(1, std::atoi(value)) : fallback;
-}
-
-std::string env_value(const std::string& file, const std::string& key) {
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind(key + "=", 0) == 0) return line.substr(key.size() + 1);
-  }
-  return "";
-}
-
-// Runs SQL as the cluster's administrator through psql's standard input (so no password
-// or secret is on a command line); true when every statement succeeded.
-bool as_admin(const std::string& admin_uri, const std::string& sql) {
-  FILE* psql = ::popen(("psql '" + admin_uri + "' -Xq -v ON_ERROR_STOP=1 >/dev/null").c_str(), "w");
-  if (!psql) return false;
-  std::fputs(sql.c_str(), psql);
-  const int status = ::pclose(psql);
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
 std::string random_password() {
@@ -103,23 +86,23 @@ std::string trouble_in(const std::string& output) {
 // The study's schema and the stations' logins on the shared cluster, dropped at the end.
 class ServerStudy {
  public:
-  ServerStudy(const std::string& admin_uri, const std::string& schema)
-      : admin_uri_(admin_uri), schema_(schema), prefix_("pairlab_" + schema) {}
+  ServerStudy(const testing::TestCluster& cluster, const std::string& schema)
+      : cluster_(cluster), schema_(schema), prefix_("pairlab_" + schema) {}
   ~ServerStudy() {
-    std::string sql =
-        "SET client_min_messages TO warning;\nDROP SCHEMA IF EXISTS " + schema_ + " CASCADE;\n";
+    std::string sql = "DROP SCHEMA IF EXISTS " + schema_ + " CASCADE;\n";
     for (const auto& user : users_) sql += "DROP ROLE IF EXISTS " + user + ";\n";
     for (const char* role : {"reader", "recorder", "annotator", "trainer"}) {
       sql += "DROP OWNED BY " + prefix_ + "_" + role + ";\nDROP ROLE IF EXISTS " + prefix_ + "_" +
              role + ";\n";
     }
-    as_admin(admin_uri_, sql);
+    testing::as_cluster_admin(cluster_, sql);
   }
   const std::string& prefix() const { return prefix_; }
   void add_user(const std::string& user) { users_.push_back(user); }
 
  private:
-  std::string admin_uri_, schema_, prefix_;
+  testing::TestCluster cluster_;
+  std::string schema_, prefix_;
   std::vector<std::string> users_;
 };
 
@@ -131,29 +114,14 @@ struct SavedAnnotation {
 };
 
 TEST(IntegrityTortureOnAServer, EveryAcknowledgedWriteSurvivesStationsWithTheirOwnRoles) {
-  const char* cluster = std::getenv("PAIRLAB_TEST_POSTGRESQL");
-  if (!cluster || !*cluster) {
-    GTEST_SKIP() << "runs against a server as postgresql.IntegrityTortureOnAServer.* (ctest "
-                    "starts the cluster)";
-  }
-  const std::string env_file = std::string(cluster) + "/env";
-  if (const auto why = env_value(env_file, "PAIRLAB_TEST_PG_UNAVAILABLE"); !why.empty()) {
-    GTEST_SKIP() << why;
-  }
-  const std::string admin = env_value(env_file, "PAIRLAB_TEST_PG_URI");
-  ASSERT_FALSE(admin.empty()) << env_file << " names no server";
-  const std::smatch where = [&] {
-    std::smatch m;
-    std::regex_match(admin, m, std::regex(R"(postgresql://[^@]+@([^:/]+):(\d+)/(\w+))"));
-    return m;
-  }();
-  ASSERT_EQ(where.size(), 4u) << admin;
-  const std::string host = where[1], port = where[2], database = where[3];
+  std::string skip;
+  const auto cluster = testing::test_cluster(skip);
+  if (!cluster) GTEST_SKIP() << skip;
+  const std::string host = cluster->host, port = cluster->port;
   const std::string schema = "torture_" + std::to_string(::getpid());
-  const std::string options = "?options=-csearch_path%3D" + schema;
-  const std::string admin_study = admin + options;
+  const std::string admin_study = cluster->admin_study(schema);
   // The stations' location names no user: each station's PGUSER says who it is.
-  const std::string study_uri = "postgresql://" + host + ":" + port + "/" + database + options;
+  const std::string study_uri = cluster->study(schema);
   const std::string study = "'" + study_uri + "'";  // as the shell gets it
 
   ScratchDir dir("pairlab-server-torture");
@@ -163,7 +131,7 @@ TEST(IntegrityTortureOnAServer, EveryAcknowledgedWriteSurvivesStationsWithTheirO
   // The administrator's password file, plus one line per station written below.
   const std::string pgpass = dir / "pgpass";
   {
-    std::ifstream in(env_value(env_file, "PGPASSFILE"));
+    std::ifstream in(cluster->pgpass);
     std::ofstream out(pgpass);
     out << in.rdbuf();
   }
@@ -172,7 +140,7 @@ TEST(IntegrityTortureOnAServer, EveryAcknowledgedWriteSurvivesStationsWithTheirO
   ::unsetenv("PGUSER");
 
   // The study made as a file (simulate builds files) and copied to the server by its owner.
-  ServerStudy server(admin, schema);
+  ServerStudy server(*cluster, schema);
   ASSERT_EQ(run_pairlab("simulate " + dir / "day.pairlab" + " --takes 3 --direct").exit_code, 0);
   const auto copied = run_pairlab("copy " + dir / "day.pairlab" + " '" + admin_study + "'");
   ASSERT_EQ(copied.exit_code, 0) << copied.output;
@@ -193,7 +161,8 @@ TEST(IntegrityTortureOnAServer, EveryAcknowledgedWriteSurvivesStationsWithTheirO
       server.add_user(user);
       stations[role] = Station{user};
     }
-    ASSERT_TRUE(as_admin(admin, sql)) << "the stations' logins could not be made";
+    ASSERT_TRUE(testing::as_cluster_admin(*cluster, sql))
+        << "the stations' logins could not be made";
   }
   const Station& recorder = stations["recorder"];
   const Station& annotator = stations["annotator"];
