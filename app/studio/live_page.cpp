@@ -332,7 +332,7 @@ void LivePage::stopLive() {
           text += QStringLiteral(" ") + QString::fromStdString(result.stats.error);
         status_->setText(text);
         live_->setNoSignal(tr("STOPPED"));
-        if (document_) document_->reloadTakes();
+        if (document_) document_->refreshTakes();
         updateControls();
         emit stopped();
       });

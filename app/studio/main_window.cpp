@@ -24,6 +24,8 @@
 #include "app/studio/pages.h"
 #include "app/studio/participants_page.h"
 #include "app/studio/recent_files.h"
+#include "app/studio/server_connection.h"
+#include "app/studio/server_study_dialog.h"
 #include "app/studio/shortcuts.h"
 #include "app/studio/study_actions.h"
 #include "app/studio/study_document.h"
@@ -75,6 +77,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->addWidget(status_, 1);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
+  connection_label_ = new QLabel(this);
+  connection_label_->setObjectName(QStringLiteral("connectionState"));
+  connection_label_->hide();
+  statusBar()->addPermanentWidget(connection_label_);
+  connection_ = new ServerConnection(this);
+  connect(connection_, &ServerConnection::stateChanged, this, &MainWindow::showConnection);
 
   opener_ = new BackgroundTask(this);
   actions_ = new StudyActions(this, this);
@@ -169,6 +177,12 @@ void MainWindow::buildMenus() {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open study"), {}, kStudyFilter);
     if (!path.isEmpty()) openStudy(path);
   });
+  file->addAction(tr("Open &server study…"), this,
+                  [this] {
+                    ServerStudyDialog dialog(this);
+                    if (dialog.exec() == QDialog::Accepted) openStudy(dialog.location());
+                  })
+      ->setObjectName(QStringLiteral("openServerStudyAction"));
   recent_menu_ = file->addMenu(tr("Open &recent"));
   connect(recent_menu_, &QMenu::aboutToShow, this, &MainWindow::updateRecentMenu);
   updateRecentMenu();
@@ -276,6 +290,28 @@ void MainWindow::adopt(std::unique_ptr<StudyDocument> document) {
   setWindowTitle(document_ ? tr("%1 — PairLab Studio").arg(name) : tr("PairLab Studio"));
   status_->setText(document_ ? QString::fromStdString(document_->path().string())
                              : tr("No study open."));
+  connection_->follow(document_ ? QString::fromStdString(document_->path().string()) : QString());
+}
+
+void MainWindow::showConnection(ServerConnection::State state, const QString& reason) {
+  using State = ServerConnection::State;
+  connection_label_->setVisible(state == State::Connected || state == State::Lost);
+  if (state == State::Connected) {
+    const bool was_lost = connection_label_->text() == tr("Server unreachable");
+    connection_label_->setText(tr("Server connected"));
+    connection_label_->setToolTip(tr("The study is on a PostgreSQL server."));
+    connection_label_->setStyleSheet({});
+    if (was_lost) status_->setText(tr("The server is back; saving works again."));
+  } else if (state == State::Lost) {
+    connection_label_->setText(tr("Server unreachable"));
+    connection_label_->setToolTip(reason);
+    connection_label_->setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold"));
+    // Written on the status line too: what is shown as saved is on the server, what is
+    // done now would not be.
+    status_->setText(tr("The server went away (%1). What was saved is on the server; saving "
+                        "fails until it is back.")
+                         .arg(reason.section(QLatin1Char('\n'), 0, 0)));
+  }
 }
 
 bool MainWindow::closeStudy() {

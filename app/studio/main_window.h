@@ -1,6 +1,6 @@
-// The studio's window: File menu (new, open, recent, close), the page list on the left and the
-// pages in a stack. It owns the open study (StudyDocument) and hands it to every page; the pages
-// do the work. Opening and creating run on a BackgroundTask; errors become dialogs.
+// The studio's window: File menu (new, open, open a server study, recent, close), the page list on
+// the left and the pages in a stack. It owns the open study (StudyDocument) and hands it to every
+// page; the pages do the work. Opening and creating run on a BackgroundTask; errors become dialogs.
 #pragma once
 
 #include <QMainWindow>
@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "app/studio/server_connection.h"
 #include "dataset/types.h"
 
 class QLabel;
@@ -74,6 +75,8 @@ class MainWindow : public QMainWindow {
   void buildMenus();
   void updateRecentMenu();
   void adopt(std::unique_ptr<StudyDocument> document);
+  // The status bar's word on the server of the open study (hidden for a file).
+  void showConnection(ServerConnection::State state, const QString& reason);
   void startOpening(const QString& path, bool create);
   // Shows a task's progress and Cancel in the status bar while it runs.
   void watch(BackgroundTask* task);
@@ -89,6 +92,8 @@ class MainWindow : public QMainWindow {
   QLabel* status_;
   QProgressBar* progress_;
   QToolButton* cancel_;
+  QLabel* connection_label_;
+  ServerConnection* connection_;
 };
 
 }  // namespace pairlab::studio

@@ -482,7 +482,7 @@ void SessionPage::endSession() {
   review_->clear();
   counters_->clear();
   preflight_->setRowCount(0);
-  if (document_) document_->reloadTakes();
+  if (document_) document_->refreshTakes();
   updateControls();
 }
 
@@ -562,7 +562,7 @@ void SessionPage::refresh() {
     // The session wrote cell and take statuses through its own connection: re-read them.
     if (shown_state_ == SessionState::Review) stopReplay();
     shown_state_ = view.state;
-    if (document_) document_->reloadTakes();
+    if (document_) document_->refreshTakes();
   }
   if (view.last_take) noteTake(*view.last_take);
 

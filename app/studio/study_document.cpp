@@ -1,6 +1,7 @@
 #include "app/studio/study_document.h"
 
 #include "app/studio/background_task.h"
+#include "dataset/study_location.h"
 
 namespace pairlab::studio {
 
@@ -70,6 +71,7 @@ void StudyDocument::setUnsavedTakes(std::set<Id> takes) {
 
 QString StudyDocument::displayName() const {
   const QString name = QString::fromStdString(snapshot_.info.name);
+  if (StudyLocation::is_server_text(path().string())) return name + QObject::tr(" — on the server");
   return name + QStringLiteral(" — ") + QString::fromStdString(path().filename().string());
 }
 
@@ -89,6 +91,15 @@ void StudyDocument::reloadPlan() {
   snapshot_.pairings = study_.pairings();
   snapshot_.cells = study_.plan_cells();
   emit planChanged();
+}
+
+bool StudyDocument::refreshTakes() noexcept {
+  try {
+    reloadTakes();
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 void StudyDocument::reloadTakes() {

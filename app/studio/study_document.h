@@ -49,6 +49,10 @@ class StudyDocument : public QObject {
   void reloadParticipants();
   void reloadPlan();   // pairings, plan cells
   void reloadTakes();  // takes and the plan cells their status touches
+  // reloadTakes() after another connection (a recorder) wrote, where no one could answer an
+  // error: when the study cannot be read (its server went away) what is shown stays as it
+  // was, and false; the status bar says why (ServerConnection).
+  bool refreshTakes() noexcept;
 
   // Where each take stands in annotation (annotate/review.h), as the Grid, Takes and Clips
   // pages show it. Read on a worker after open, after reloadTakes and reloadReviews; empty

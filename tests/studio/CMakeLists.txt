@@ -7,6 +7,7 @@ target_link_libraries(studio_test PRIVATE pairlab::studio Qt6::Test)
 pairlab_warnings(studio_test)
 add_dependencies(studio_test pairlab pairlab-studio)  # the CLI beside it; --help of the program
 pairlab_test_paths(FILES workflow_test.cpp DEFINITIONS PAIRLAB_STUDIO_BIN="$<TARGET_FILE:pairlab-studio>")
+pairlab_test_paths(FILES server_study_test.cpp DEFINITIONS PAIRLAB_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME studio_test COMMAND studio_test)
 set_tests_properties(studio_test PROPERTIES ENVIRONMENT
                      "QT_QPA_PLATFORM=offscreen;PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300)

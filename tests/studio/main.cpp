@@ -8,6 +8,7 @@
 #include "tests/studio/clips_test.h"
 #include "tests/studio/drafts_test.h"
 #include "tests/studio/live_test.h"
+#include "tests/studio/server_study_test.h"
 #include "tests/studio/session_test.h"
 #include "tests/studio/train_test.h"
 #include "tests/studio/widgets_test.h"
@@ -51,5 +52,6 @@ int main(int argc, char** argv) {
   run(SessionTest{}, "SessionTest");
   run(TrainTest{}, "TrainTest");
   run(LiveTest{}, "LiveTest");
+  run(ServerStudyTest{}, "ServerStudyTest");
   return failures == 0 ? 0 : 1;
 }
