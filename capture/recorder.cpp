@@ -17,6 +17,8 @@ namespace pairlab::capture {
 namespace {
 
 constexpr std::chrono::milliseconds kWriterPoll{20};
+// How often a take the study refused to end is offered `interrupted` again.
+constexpr std::chrono::milliseconds kRetryEnding{1000};
 
 double percentile(std::vector<float> values, double p) {
   if (values.empty()) return 0.0;
@@ -41,6 +43,7 @@ struct Recorder::Impl {
   mutable std::mutex mutex;  // guards everything below
   std::condition_variable done_cv;
   bool done = false;
+  bool closing = false;  // the Recorder is being destroyed: the writer stops retrying
   TakeStatus final_status = TakeStatus::Recording;
   TakeStatus wanted_status = TakeStatus::Complete;
   std::optional<std::string> error;
@@ -137,6 +140,30 @@ struct Recorder::Impl {
       done = true;
     }
     done_cv.notify_all();
+    if (status == TakeStatus::Recording) end_when_the_study_is_back();
+  }
+
+  // The study refused even `interrupted` (its server went away): offer it again on a new
+  // connection until it takes it, so other stations see the take end as soon as the server is
+  // back rather than when this recorder's process is gone. Each try is bounded by libpq's
+  // connect_timeout and keepalives (dataset/storage_postgresql.cpp).
+  void end_when_the_study_is_back() {
+    std::unique_lock lock(mutex);
+    while (!done_cv.wait_for(lock, kRetryEnding, [&] { return closing; })) {
+      lock.unlock();
+      bool ended = false;
+      try {
+        Study::open(study.path()).set_take_status(take_id, TakeStatus::Interrupted);
+        ended = true;
+      } catch (const std::exception&) {
+        // Still away; the next try, or mark_stale_recordings_interrupted() once we are gone.
+      }
+      lock.lock();
+      if (ended) {
+        final_status = TakeStatus::Interrupted;
+        return;
+      }
+    }
   }
 
   TakeStatus end(TakeStatus wanted) {
@@ -179,6 +206,11 @@ Recorder::~Recorder() {
     // The writer is still busy with the disk; join below waits for it.
   }
   impl_->queue.close();
+  {
+    std::lock_guard lock(impl_->mutex);
+    impl_->closing = true;
+  }
+  impl_->done_cv.notify_all();
   if (impl_->writer.joinable()) impl_->writer.join();
 }
 

@@ -12,13 +12,29 @@
 namespace pairlab::storage {
 namespace {
 
+// libpq's own messages run over several lines ("... unexpectedly\n\tThis probably means ...");
+// an error is one line.
+std::string one_line(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '\n' || c == '\t' || c == '\r') c = ' ';
+    if (c == ' ' && (out.empty() || out.back() == ' ')) continue;
+    out += c;
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
 // The server's own words, one line: "duplicate key value violates unique constraint ...".
 std::string server_message(const PGresult* result, PGconn* connection) {
   const char* primary = result ? PQresultErrorField(result, PG_DIAG_MESSAGE_PRIMARY) : nullptr;
   std::string text = primary ? primary : PQerrorMessage(connection);
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
   if (text.rfind("ERROR:  ", 0) == 0) text.erase(0, 8);
-  return text.empty() ? "the server gave no reason" : text;
+  text = one_line(text);
+  if (text.empty()) text = "the server gave no reason";
+  if (PQstatus(connection) == CONNECTION_BAD)
+    return "lost the connection to the server (" + text + ")";
+  return text;
 }
 
 using Result = std::unique_ptr<PGresult, decltype(&PQclear)>;
@@ -200,14 +216,25 @@ class PgStatement final : public Statement {
 
 void ignore_notice(void*, const char*) {}
 
+// Unless the location sets them: a server that went away (switched off, cable pulled) is
+// noticed within seconds rather than after TCP's quarter of an hour of retries, so a recorder
+// on it ends its take instead of hanging (docs/server.md, "When the server goes away").
+// Keywords before dbname are defaults the URI overrides (libpq processes them in order).
+PGconn* connect(const std::string& uri) {
+  const char* const keywords[] = {
+      "connect_timeout",  "keepalives",       "keepalives_idle", "keepalives_interval",
+      "keepalives_count", "tcp_user_timeout", "dbname",          nullptr};
+  const char* const values[] = {"10", "1", "10", "5", "3", "20000", uri.c_str(), nullptr};
+  return PQconnectdbParams(keywords, values, 1);
+}
+
 class PgConnection final : public Connection {
  public:
-  PgConnection(const std::string& uri, bool writable) : connection_(PQconnectdb(uri.c_str())) {
+  PgConnection(const std::string& uri, bool writable) : connection_(connect(uri)) {
     if (!connection_) throw Error("out of memory connecting to the server");
     if (PQstatus(connection_) != CONNECTION_OK) {
-      std::string reason = PQerrorMessage(connection_);
+      const std::string reason = one_line(PQerrorMessage(connection_));
       PQfinish(connection_);
-      while (!reason.empty() && (reason.back() == '\n' || reason.back() == ' ')) reason.pop_back();
       throw Error(reason);
     }
     // NOTICEs ("schema already exists, skipping") are not the user's business.

@@ -5,6 +5,8 @@
 #   scripts/pg-cluster.sh start DIR   # prints the study URI; writes DIR/env
 #   scripts/pg-cluster.sh stop DIR    # stops the server and removes DIR
 #   scripts/pg-cluster.sh bindir      # where the server programs are (exit 1: not installed)
+#   scripts/pg-cluster.sh halt DIR    # the server goes away at once (as a crash or power cut)
+#   scripts/pg-cluster.sh resume DIR  # the halted server comes back, same port and data
 #
 # DIR/env holds PAIRLAB_TEST_PG_URI (no password in it) and PGPASSFILE (the password, mode
 # 600), the libpq conventions PairLab follows: source it, or read it as the tests do.
@@ -101,12 +103,15 @@ start() {
     exit 1
   }
   rm -f "$root/password"
-  local tries=0
+  local tries=0 options
   while :; do
     port=$(free_port)
+    options="-c listen_addresses=127.0.0.1 -p $port -c unix_socket_directories=$root/run \
+          -c fsync=${PAIRLAB_PG_FSYNC:-off} -c max_connections=200 -c shared_buffers=32MB"
     if as_server "$user" "$bin/pg_ctl" -D "$root/data" -l "$root/run/server.log" -w -t 60 \
-      -o "-c listen_addresses=127.0.0.1 -p $port -c unix_socket_directories=$root/run \
-          -c fsync=${PAIRLAB_PG_FSYNC:-off} -c max_connections=200 -c shared_buffers=32MB" start >/dev/null; then
+      -o "$options" start >/dev/null; then
+      # resume starts the server again with the same port, so clients' URIs stay valid.
+      echo "$options" >"$dir/options"
       break
     fi
     tries=$((tries + 1))
@@ -138,12 +143,30 @@ stop() {
   rm -rf "$dir"
 }
 
+# Immediate shutdown: no checkpoint, every client's connection cut, as when the server dies.
+halt() {
+  local dir=$1 bin root
+  bin=$(bindir)
+  root=$(cat "$dir/root")
+  as_server "$(cat "$dir/user")" "$bin/pg_ctl" -D "$root/data" -m immediate -w stop >/dev/null
+}
+
+resume() {
+  local dir=$1 bin root
+  bin=$(bindir)
+  root=$(cat "$dir/root")
+  as_server "$(cat "$dir/user")" "$bin/pg_ctl" -D "$root/data" -l "$root/run/server.log" -w \
+    -t 60 -o "$(cat "$dir/options")" start >/dev/null
+}
+
 case "${1:-}" in
   start) start "${2:?usage: pg-cluster.sh start DIR}" ;;
   stop) stop "${2:?usage: pg-cluster.sh stop DIR}" ;;
+  halt) halt "${2:?usage: pg-cluster.sh halt DIR}" ;;
+  resume) resume "${2:?usage: pg-cluster.sh resume DIR}" ;;
   bindir) bindir ;;
   *)
-    echo "usage: pg-cluster.sh start|stop DIR, or pg-cluster.sh bindir" >&2
+    echo "usage: pg-cluster.sh start|stop|halt|resume DIR, or pg-cluster.sh bindir" >&2
     exit 2
     ;;
 esac

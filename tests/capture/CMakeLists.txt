@@ -16,3 +16,17 @@ pairlab_test_paths(FILES tracker_nite2_test.cpp
 if(TARGET pairlab)
   add_dependencies(capture_test pairlab)
 endif()
+
+# The server run of the capture suite: only the recorder against a PostgreSQL server. Its test
+# halts and resumes a cluster of its own (scripts/pg-cluster.sh), since stopping the fixture's
+# server would cut every other server test running beside it; the fixture still tells whether
+# the server programs are there.
+pairlab_test_paths(FILES recorder_server_test.cpp
+                   DEFINITIONS PAIRLAB_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(
+  capture_test
+  TEST_PREFIX "postgresql."
+  TEST_FILTER "RecorderOnAServer.*"
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS capture_test FIXTURES_REQUIRED postgresql
+             ENVIRONMENT "PAIRLAB_TEST_POSTGRESQL=${CMAKE_BINARY_DIR}/pg-cluster")

@@ -19,12 +19,14 @@ struct StudyFixture {
   Id pairing = 0;
   std::vector<Id> cells;
 
-  explicit StudyFixture(int cell_count = 3) {
+  explicit StudyFixture(int cell_count = 3) : StudyFixture(cell_count, {}) {}
+  // `location`: a study somewhere else (a postgresql:// URI); empty: a file in the folder.
+  StudyFixture(int cell_count, const std::filesystem::path& location) {
     std::random_device random;
     dir = std::filesystem::temp_directory_path() /
           ("pairlab-rec-" + std::to_string(random()) + std::to_string(random()));
     std::filesystem::create_directories(dir);
-    path = dir / "study.pairlab";
+    path = location.empty() ? dir / "study.pairlab" : location;
     Study study = Study::create(path, StudyInfo{});
     a = study.add_participant({0, "P01", 1.75, Handedness::Right, "", ""});
     b = study.add_participant({0, "P02", 1.68, Handedness::Left, "", ""});
