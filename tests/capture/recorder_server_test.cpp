@@ -162,6 +162,25 @@ TEST(RecorderOnAServer, ATakeWhoseServerWentAwayKeepsEveryFrameItShowedAsRecorde
   for (int n = 0; n < 30; ++n) next.push(frame_now(n));
   EXPECT_EQ(next.finish(), TakeStatus::Complete);
   EXPECT_EQ(study.frames(next.take_id()).size(), 30u);
+
+  // A recorder gone while the server is still away (its station closed, its process ended)
+  // leaves the take `recording`; the next station to look once the server is back ends it.
+  Id gone_id = 0;
+  long long gone_shown = 0;
+  {
+    Recorder gone(fx.path, fx.take("t3"));
+    gone_id = gone.take_id();
+    Sensor sensor(gone);
+    ASSERT_TRUE(wait_for([&] { return gone.stats().committed >= 30; }));
+    cluster.halt();
+    ASSERT_TRUE(wait_for([&] { return gone.error().has_value(); }));
+    gone_shown = gone.stats().committed;
+  }
+  cluster.resume();
+  Study later = Study::open(fx.path);
+  EXPECT_EQ(later.mark_stale_recordings_interrupted(), std::vector<Id>{gone_id});
+  EXPECT_EQ(later.take(gone_id).status, TakeStatus::Interrupted);
+  EXPECT_GE(static_cast<long long>(later.frames(gone_id).size()), gone_shown);
 }
 
 }  // namespace
