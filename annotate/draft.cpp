@@ -105,6 +105,13 @@ void AnnotationDraft::redo() {
   if (can_redo()) ++at_;
 }
 
+void AnnotationDraft::refresh_take(const Take& take) {
+  if (take.id != take_.id) {
+    throw AnnotationError("take " + take.key + " is not the draft's take " + take_.key);
+  }
+  take_ = take;
+}
+
 std::optional<Id> AnnotationDraft::save(Study& study) {
   const Annotation& mine = annotation();
   validate_annotation(take_, mine);

@@ -38,6 +38,9 @@ class AnnotationDraft {
 
   const Annotation& annotation() const { return states_[at_]; }
   const Take& take() const { return take_; }
+  // The take as the study has it now (a take listed while it was recorded has its frames
+  // since); the edits stay. Throws AnnotationError for another take.
+  void refresh_take(const Take& take);
   bool dirty() const { return at_ != saved_at_; }
   bool can_undo() const { return at_ > 0; }
   bool can_redo() const { return at_ + 1 < states_.size(); }

@@ -321,6 +321,9 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   connect(loader_, &BackgroundTask::finished, this, [this] {
     if (wanted_take_ != attempted_take_) startLoad();
   });
+  connect(row_loader_, &BackgroundTask::finished, this, [this] {
+    if (rows_again_) loadRows();
+  });
   setDocument(nullptr);
 }
 
@@ -369,6 +372,12 @@ void ClipsPage::setDocument(StudyDocument* document) {
 
 void ClipsPage::loadRows() {
   if (!document_) return;
+  // A take recorded meanwhile (its frame count, its status) must not stay as it was listed.
+  if (row_loader_->running()) {
+    rows_again_ = true;
+    return;
+  }
+  rows_again_ = false;
   const auto path = document_->path();
   std::vector<Take> takes = document_->snapshot().takes;
   std::map<Id, QString> codes;
@@ -397,7 +406,11 @@ void ClipsPage::loadRows() {
         return loaded;
       },
       [this](LoadedRows loaded) {
+        if (rows_again_) return;  // stale: the next read follows
         rows_ = std::move(loaded.rows);
+        // A draft begun while its take was recorded validates against the take as it is now.
+        for (auto& [take_id, draft] : drafts_)
+          if (const Row* row = rowOf(take_id)) draft.refresh_take(row->take);
         kept_ = std::move(loaded.kept);
         fillTable();
         emit rowsLoaded();
@@ -562,7 +575,7 @@ bool ClipsPage::selectTake(Id take_id) {
 }
 
 bool ClipsPage::loading() const {
-  return loader_->running() || row_loader_->running();
+  return loader_->running() || row_loader_->running() || rows_again_;
 }
 
 const ClipsPage::Row* ClipsPage::rowOf(Id take_id) const {

@@ -209,6 +209,8 @@ class ClipsPage : public Page {
   QPushButton* redo_;
   QPushButton* save_;
   BackgroundTask* row_loader_;
+  // The takes changed while their rows were being read: read them again once that read ends.
+  bool rows_again_ = false;
   BackgroundTask* loader_;
   Id wanted_take_ = 0;
   Id attempted_take_ = 0;

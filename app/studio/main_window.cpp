@@ -29,6 +29,7 @@
 #include "app/studio/study_document.h"
 #include "app/studio/study_settings.h"
 #include "app/studio/takes_page.h"
+#include "app/studio/train_page.h"
 
 namespace pairlab::studio {
 namespace {
@@ -97,6 +98,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(people, &ParticipantsPage::planRequested, actions_, &StudyActions::askPlan);
   if (auto* takes = page<TakesPage>(QStringLiteral("takes")))
     connect(takes, &TakesPage::openInClipsRequested, this, &MainWindow::openInClips);
+  if (auto* train = page<TrainPage>(QStringLiteral("train")))
+    connect(actions_, &StudyActions::splitsChanged, train, &TrainPage::reloadSplits);
   connect(page_list_, &QListWidget::currentRowChanged, this, [this] {
     if (document_) setStudySetting(document_->path(), QStringLiteral("page"), currentPageId());
   });

@@ -408,7 +408,14 @@ void TrainPage::setIdle(bool idle) {
   show_->setEnabled(open && take_->count() > 0);
 }
 
+void TrainPage::reloadSplits() {
+  fillSplits();
+  setIdle(!training());
+  if (document_ && split_->count() > 0 && !training()) status_->setText(tr("Idle."));
+}
+
 void TrainPage::fillSplits() {
+  const QVariant keep = split_->currentData();
   split_->clear();
   if (!document_) return;
   try {
@@ -421,7 +428,9 @@ void TrainPage::fillSplits() {
   } catch (const std::exception& e) {
     showError(this, tr("Cannot read the splits"), QString::fromUtf8(e.what()));
   }
-  if (split_->count() == 0) status_->setText(tr("The study has no split; make one first."));
+  if (const int again = split_->findData(keep); again >= 0) split_->setCurrentIndex(again);
+  if (split_->count() == 0)
+    status_->setText(tr("The study has no split; make one first (Study > Make split…)."));
 }
 
 void TrainPage::fillLabels() {

@@ -44,6 +44,9 @@ class TrainPage : public Page {
   bool training() const;
   int playbackFrames() const;  // frames of the shown take, 0 when none
 
+  // Reads the study's splits again (one was made from the Study menu), keeping the chosen one.
+  void reloadSplits();
+
   // For tests and the screenshot tool.
   QComboBox* splitBox() const { return split_; }
   QComboBox* methodBox() const { return method_; }

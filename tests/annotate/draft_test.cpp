@@ -47,6 +47,27 @@ TEST_F(DraftTest, AnInvalidDraftIsNotSavedAndStaysDirty) {
   EXPECT_TRUE(study().annotation_history(id).empty());
 }
 
+TEST_F(DraftTest, ADraftOfATakeListedWhileRecordingSavesOnceTheTakeIsRefreshed) {
+  Take recording;
+  recording.key = "T1";
+  recording.participant_a = a_;
+  recording.participant_b = b_;
+  recording.source = TakeSource::Virtual;
+  recording.status = TakeStatus::Recording;
+  const Id id = study().begin_take(recording);
+  AnnotationDraft draft(study().take(id), Annotation{}, "alice");  // no frames yet
+  study().append_frames(id, testing::make_fist_bump({}));
+  study().set_take_status(id, TakeStatus::Complete);
+  draft.set_contact(10);
+  EXPECT_THROW(draft.save(study()), AnnotationError);  // as listed: frames 0..-1
+  draft.refresh_take(study().take(id));
+  EXPECT_TRUE(draft.dirty());  // the edit stays
+  draft.save(study());
+  ASSERT_EQ(study().annotation_history(id).size(), 1u);
+  EXPECT_EQ(study().annotation_history(id)[0].contact_frame, 10);
+  EXPECT_THROW(draft.refresh_take(study().take(add_take("T2"))), AnnotationError);
+}
+
 TEST_F(DraftTest, ADraftFromTheSavedVersionSavedUnchangedStoresNothing) {
   const Id id = add_take("T1");
   Annotation mine;

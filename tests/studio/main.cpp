@@ -8,6 +8,7 @@
 #include "tests/studio/clips_test.h"
 #include "tests/studio/drafts_test.h"
 #include "tests/studio/live_test.h"
+#include "tests/studio/new_study_test.h"
 #include "tests/studio/session_test.h"
 #include "tests/studio/train_test.h"
 #include "tests/studio/widgets_test.h"
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
   run(WindowTest{}, "WindowTest");
   run(ClipsTest{}, "ClipsTest");
   run(WorkflowTest{}, "WorkflowTest");
+  run(NewStudyTest{}, "NewStudyTest");
   run(DraftsTest{}, "DraftsTest");
   run(SessionTest{}, "SessionTest");
   run(TrainTest{}, "TrainTest");

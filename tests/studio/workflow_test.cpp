@@ -24,8 +24,6 @@
 #include "app/studio/grid_model.h"
 #include "app/studio/grid_page.h"
 #include "app/studio/pages.h"
-#include "app/studio/participant_dialog.h"
-#include "app/studio/participants_page.h"
 #include "app/studio/shortcuts.h"
 #include "app/studio/skeleton_view.h"
 #include "app/studio/study_actions.h"
@@ -34,9 +32,7 @@
 #include "app/studio/take_model.h"
 #include "app/studio/takes_page.h"
 #include "app/studio/timeline.h"
-#include "dataset/plan.h"
 #include "dataset/study.h"
-#include "sim/performer.h"
 
 namespace pairlab::studio::testing {
 namespace {
@@ -68,13 +64,6 @@ int suggestions(const std::filesystem::path& path) {
   for (const Take& t : study.takes())
     n += study.current_annotation(t.id, kSuggestionAnnotator) ? 1 : 0;
   return n;
-}
-
-void addParticipant(ParticipantsPage* page, const QString& code, double height) {
-  ParticipantDialog* dialog = page->openAddDialog();
-  dialog->codeEdit()->setText(code);
-  dialog->heightEdit()->setValue(height);
-  dialog->accept();
 }
 
 ClipsPage* clipsShowing(MainWindow& window) {
@@ -114,91 +103,6 @@ void WorkflowTest::openFixture() {
   window_->openStudy(QString::fromStdString(fixture_->path.string()));
   QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
   QTRY_VERIFY_WITH_TIMEOUT(!window_->document()->reviewsLoading(), kWaitMs);
-}
-
-void WorkflowTest::newStudyReachesAPlanSuggestionsAndASplitWithoutTheCli() {
-  const std::filesystem::path path = fixture_->path.parent_path() / "fresh.pairlab";
-  QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
-  window_->newStudy(QString::fromStdString(path.string()));
-  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
-
-  // A new study tells what to do next on the Grid, and cannot plan for one person.
-  auto* grid = window_->page<GridPage>(QStringLiteral("grid"));
-  window_->showPage(QStringLiteral("grid"));
-  QVERIFY(grid->planButton()->isVisible());
-  QVERIFY(!grid->planButton()->isEnabled());
-  auto* people = window_->page<ParticipantsPage>(QStringLiteral("participants"));
-  addParticipant(people, QStringLiteral("P01"), 1.72);
-  QVERIFY(people->planButton()->isHidden());
-  addParticipant(people, QStringLiteral("P02"), 1.65);
-  QVERIFY(!people->planButton()->isHidden());  // the next step, where the people were added
-  QVERIFY(grid->planButton()->isEnabled());
-  QVERIFY(grid->findChild<QLabel*>(QStringLiteral("gridHint"))->text().contains("Make plan"));
-
-  // Make plan…: the dialog previews what the library will write, OK writes it.
-  const Plan expected = make_plan(plan_rule_for(2, PairingRule::Ring, 2));
-  QString preview;
-  whenDialog(QStringLiteral("planDialog"), [&](QDialog* d) {
-    preview = d->findChild<QLabel*>(QStringLiteral("preview"))->text();
-  });
-  QTest::mouseClick(grid->planButton(), Qt::LeftButton);
-  QTRY_VERIFY_WITH_TIMEOUT(!window_->busy(), kWaitMs);
-  QCOMPARE(preview, QStringLiteral("%1 pairings, %2 takes to record")
-                        .arg(expected.pairings.size())
-                        .arg(expected.cells.size()));
-  QCOMPARE(Study::open(path).plan_cells().size(), expected.cells.size());
-  QCOMPARE(grid->gridModel()->rowCount(), static_cast<int>(expected.pairings.size()));
-  QCOMPARE(grid->gridModel()->columnCount(), 15);
-  QVERIFY(!grid->planButton()->isVisible());
-  QVERIFY(people->planButton()->isHidden());
-
-  // The performers: recorded on the Session page (SessionTest); here the simulator's takes go
-  // into the first eight cells through the library, as a recording would leave them.
-  constexpr int kTakes = 8;
-  {
-    Study study = Study::open(path);
-    const auto cells = study.plan_cells();
-    for (int i = 0; i < kTakes; ++i) {
-      const Pairing pairing = study.pairing(cells[i].pairing_id);
-      const Condition condition = study.condition(cells[i].condition_id);
-      const auto simulated = sim::simulate_cell(
-          study.participant(pairing.participant_a), study.participant(pairing.participant_b),
-          condition.hands, condition.height, cells[i].repetition, 7);
-      Take take;
-      take.key = "take-" + std::to_string(i);
-      take.plan_cell_id = cells[i].id;
-      study.add_take(take, simulated.frames);
-    }
-  }
-  window_->document()->reloadTakes();
-
-  // Study > Suggest contacts: progress, then a suggestion for every take in the file.
-  QSignalSpy progress(window_->actions()->task(), &BackgroundTask::progress);
-  action(*window_, "suggestAction")->trigger();
-  QTRY_VERIFY_WITH_TIMEOUT(!window_->busy(), kWaitMs);
-  QVERIFY(progress.count() >= 1);
-  QCOMPARE(suggestions(path), kTakes);
-  QVERIFY(window_->findChild<QLabel*>(QStringLiteral("statusText"))
-              ->text()
-              .contains(QStringLiteral("%1 takes, %1 new suggestions").arg(kTakes)));
-  // The Clips page shows them as the suggested contact of each take.
-  ClipsPage* clips = clipsShowing(*window_);
-  QVERIFY(clips);
-  QVERIFY(clips->suggestedContact());
-
-  // Study > Make split: 3:1 of the complete takes, stored under the name given.
-  whenDialog(QStringLiteral("splitDialog"), [](QDialog* d) {
-    d->findChild<QLineEdit*>(QStringLiteral("name"))->setText(QStringLiteral("first"));
-    d->findChild<QSpinBox*>(QStringLiteral("seed"))->setValue(3);
-  });
-  QSignalSpy splits(window_->actions(), &StudyActions::splitsChanged);
-  action(*window_, "splitAction")->trigger();
-  QTRY_VERIFY_WITH_TIMEOUT(!window_->busy(), kWaitMs);
-  QCOMPARE(splits.count(), 1);
-  const auto split = Study::open(path).find_split("first");
-  QVERIFY(split);
-  QCOMPARE(split->train.size() + split->test.size(), std::size_t{kTakes});
-  QCOMPARE(split->test.size(), std::size_t{2});
 }
 
 void WorkflowTest::cancelledSuggestionsKeepWhatIsDoneAndSayCancelled() {

@@ -1,5 +1,5 @@
-// The studio as the whole workstation (issue 11): a new study to a plan, suggestions and a
-// split without the command line; import and export from the File menu; a grid cell leading to
+// The studio as the whole workstation (issue 11; the whole new study: NewStudyTest): suggestions
+// and their cancel; import and export from the File menu; a grid cell leading to
 // its takes and on to Clips at the contact frame; keyboard-only annotation from the clip list;
 // the shortcut sheet; per-study settings; --help without a display. Real study files, real
 // widgets on the offscreen platform.
@@ -18,7 +18,6 @@ class WorkflowTest : public QObject {
  private slots:
   void init();
   void cleanup();
-  void newStudyReachesAPlanSuggestionsAndASplitWithoutTheCli();
   void cancelledSuggestionsKeepWhatIsDoneAndSayCancelled();
   void exportAndImportRunFromTheFileMenu();
   void gridCellLeadsToItsTakesAndOnToClipsAtTheContactFrame();
