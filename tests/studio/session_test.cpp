@@ -296,6 +296,30 @@ void SessionTest::promptIsNeverCutAndTheStateFollowsTheChecks() {
   QVERIFY2(page->promptView()->plainText().contains("the last take was interrupted"),
            qPrintable(page->promptView()->plainText()));
   checkPromptFits(window_.get(), page, "after an interrupted take");
+
+  // A complete take under review, then the end of the pairing (every other cell skipped).
+  page->endSession();
+  QTRY_VERIFY_WITH_TIMEOUT(!page->busy(), kWaitMs);
+  options.min_take_s = 0.0;
+  options.duration_s = 1.0;
+  page->setSessionOptions(options);
+  QTest::mouseClick(page->findChild<QPushButton*>(QStringLiteral("beginButton")), Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(page->sessionOpen(), kWaitMs);
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Preparing) &&
+                               page->lastView()->preflight.ok(),
+                           kWaitMs);
+  QTest::keyClick(page, Qt::Key_Space);
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Review), kWaitMs);
+  QCOMPARE(page->lastView()->last_take->status, TakeStatus::Complete);
+  checkPromptFits(window_.get(), page, "review of a complete take");
+  QTest::keyClick(page, Qt::Key_A);
+  while (!inState(page, SessionState::Finished)) {
+    QTRY_VERIFY_WITH_TIMEOUT(page->button(SessionEvent::Skip)->isEnabled(), kWaitMs);
+    QTest::keyClick(page, Qt::Key_S);
+  }
+  QVERIFY2(page->promptView()->plainText().contains("Every cell of this pairing is done"),
+           qPrintable(page->promptView()->plainText()));
+  checkPromptFits(window_.get(), page, "finished");
 }
 
 void SessionTest::badDeviceAddressIsRefusedWithAClearMessage() {
