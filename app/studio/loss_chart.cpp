@@ -1,5 +1,6 @@
 #include "app/studio/loss_chart.h"
 
+#include <QFontMetricsF>
 #include <QtCharts/QChart>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
@@ -52,7 +53,9 @@ LossChart::LossChart(QWidget* parent)
   chart->setMargins(QMargins(4, 4, 4, 4));
   setChart(chart);
   setRenderHint(QPainter::Antialiasing);
-  setMinimumHeight(160);
+  setMinimumHeight(200);  // below it Qt Charts elides the axis titles as well
+  // The loss ticks follow the room the plot has (a splitter drag, the smaller screen).
+  connect(chart, &QChart::plotAreaChanged, this, [this] { updateAxes(last_epoch_); });
   clear();
 }
 
@@ -87,10 +90,18 @@ void LossChart::updateAxes(int last_epoch) {
   x_->setRange(1, last);
   x_->setTickAnchor(0);
   x_->setTickInterval(x_step);
-  // Loss from 0 to a round value above the largest point, with ticks on round values.
+  last_epoch_ = last_epoch;
+  // Loss from 0 to a round value at or above the largest point, with ticks on round values;
+  // only as many as have room for their labels, which Qt Charts otherwise elides to "…".
   const double top = max_loss_ > 0.0 ? max_loss_ : 1.0;
-  const double y_step = niceTickStep(top, 5, false);
-  y_->setRange(0, std::ceil(top / y_step * (1.0 + 1e-9)) * y_step);
+  const double plot_height = chart()->plotArea().height();
+  const double label_room = 1.6 * QFontMetricsF(y_->labelsFont()).height();
+  double y_step = niceTickStep(top, 5, false);
+  for (int ticks = 5; ticks >= 1 && plot_height > 0.0; --ticks) {
+    y_step = niceTickStep(top, ticks, false);
+    if (plot_height / std::ceil(top / y_step - 1e-9) >= label_room) break;
+  }
+  y_->setRange(0, std::ceil(top / y_step - 1e-9) * y_step);
   y_->setTickAnchor(0);
   y_->setTickInterval(y_step);
   const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(y_step) - 1e-9)));

@@ -41,6 +41,7 @@ class LossChart : public QChartView {
   QValueAxis* x_;
   QValueAxis* y_;
   double max_loss_ = 0.0;
+  int last_epoch_ = 1;
 };
 
 }  // namespace pairlab::studio

@@ -305,9 +305,8 @@ void SessionTest::promptIsNeverCutAndTheStateFollowsTheChecks() {
   page->setSessionOptions(options);
   QTest::mouseClick(page->findChild<QPushButton*>(QStringLiteral("beginButton")), Qt::LeftButton);
   QTRY_VERIFY_WITH_TIMEOUT(page->sessionOpen(), kWaitMs);
-  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Preparing) &&
-                               page->lastView()->preflight.ok(),
-                           kWaitMs);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      inState(page, SessionState::Preparing) && page->lastView()->preflight.ok(), kWaitMs);
   QTest::keyClick(page, Qt::Key_Space);
   QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Review), kWaitMs);
   QCOMPARE(page->lastView()->last_take->status, TakeStatus::Complete);

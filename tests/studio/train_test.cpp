@@ -1,6 +1,8 @@
 #include "tests/studio/train_test.h"
 
 #include <QComboBox>
+#include <QGraphicsSimpleTextItem>
+#include <QGraphicsTextItem>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
@@ -13,6 +15,7 @@
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
 
 #include "app/studio/learning_curve_view.h"
@@ -45,6 +48,26 @@ void setTiny(TrainPage* page, int epochs) {
   page->batchBox()->setValue(4);
   // No early stop: the long run must still be running when it is cancelled.
   page->patienceBox()->setValue(epochs);
+}
+
+}  // namespace
+
+namespace {
+
+// The words Qt Charts draws in a chart: titles, tick labels, the legend.
+QStringList chartTexts(QChartView* view) {
+  QStringList texts;
+  for (QGraphicsItem* item : view->scene()->items()) {
+    if (auto* text = dynamic_cast<QGraphicsTextItem*>(item); text && text->isVisible())
+      texts << text->toPlainText();
+    if (auto* text = dynamic_cast<QGraphicsSimpleTextItem*>(item); text && text->isVisible())
+      texts << text->text();
+  }
+  return texts;
+}
+
+bool elided(const QString& text) {
+  return text.contains(QChar(0x2026)) || text.contains(QStringLiteral("..."));
 }
 
 }  // namespace
@@ -338,6 +361,34 @@ void TrainTest::ticksAndEtaReadAsAPersonWouldWrite() {
   QCOMPARE(chart.epochAxis()->tickInterval(), 1.0);
   QCOMPARE(chart.lossAxis()->tickInterval(), 0.5);
   QCOMPARE(chart.lossAxis()->max(), 2.0);
+  // The page's chart before any run and as a run starts (no epoch yet), at both window sizes,
+  // and a chart at its smallest: numbers on the loss axis, never elided to "…".
+  QVERIFY(window_->showPage(QStringLiteral("train")));
+  auto* page = window_->page<TrainPage>(QStringLiteral("train"));
+  LossChart smallest;
+  smallest.resize(400, smallest.minimumHeight());
+  smallest.show();
+  for (const QSize size : {QSize(1280, 800), QSize(1024, 700)}) {
+    window_->resize(size);
+    QTRY_COMPARE_WITH_TIMEOUT(window_->size(), size, kWaitMs);
+    page->chart()->clear();
+    for (LossChart* shown : {page->chart(), &smallest}) {
+      QStringList labels;
+      QTRY_VERIFY2_WITH_TIMEOUT(
+          [&] {
+            shown->grab();
+            labels = chartTexts(shown);
+            return std::none_of(labels.begin(), labels.end(), elided) &&
+                   labels.contains(QStringLiteral("0.0")) && labels.contains(QStringLiteral("1.0"));
+          }(),
+          qPrintable(QStringLiteral("%1x%2, a chart %3 px high: %4")
+                         .arg(size.width())
+                         .arg(size.height())
+                         .arg(shown->height())
+                         .arg(labels.join(QStringLiteral(" | ")))),
+          kWaitMs);
+    }
+  }
   // ETA: never "0 s" while epochs remain.
   QCOMPARE(TrainPage::etaText(0.3, 25, 40), QStringLiteral("under 1 s"));
   QCOMPARE(TrainPage::etaText(0.0, 40, 40), QStringLiteral("done"));
