@@ -23,6 +23,7 @@
 #include "annotate/label_policy.h"
 #include "annotate/training_set.h"
 #include "app/studio/background_task.h"
+#include "app/studio/label_remedy.h"
 #include "app/studio/learning_curve_view.h"
 #include "app/studio/loss_chart.h"
 #include "app/studio/results_table.h"
@@ -496,9 +497,8 @@ void TrainPage::countLabels() {
               QObject::tr("\n%1 left out: %2.")
                   .arg(census.skipped.size())
                   .arg(QString::fromStdString(annotate::left_out_summary(census.skipped, labels)));
-          const std::string fix =
-              annotate::left_out_remedy(census.skipped, labels, path.filename().string());
-          if (!fix.empty()) text += QObject::tr("\nTo fix: %1").arg(QString::fromStdString(fix));
+          const QString fix = labelRemedy(census.skipped, labels);
+          if (!fix.isEmpty()) text += QObject::tr("\nTo fix: %1.").arg(fix);
         }
         return text;
       },

@@ -110,7 +110,11 @@ void TrainTest::trainCancelAndPlayBackATestTake() {
                train_takes + QStringLiteral(" left out: ") + train_takes +
                QStringLiteral(" without an annotation by a person")),
            qPrintable(page->censusLabel()->text()));
-  QVERIFY(page->censusLabel()->text().contains(QStringLiteral("pairlab annotate suggest")));
+  // The fix is in the window (the Clips page, the Study menu), not a command to type.
+  QVERIFY2(page->censusLabel()->text().contains(QStringLiteral("Clips page")) &&
+               page->censusLabel()->text().contains(QStringLiteral("Study > Suggest contacts")) &&
+               !page->censusLabel()->text().contains(QStringLiteral("pairlab ")),
+           qPrintable(page->censusLabel()->text()));
   QSignalSpy counted(page, &TrainPage::censusReady);
   page->labelsBox()->setCurrentIndex(page->labelsBox()->findData(QStringLiteral("simulator")));
   QTRY_VERIFY_WITH_TIMEOUT(counted.count() >= 1, kWaitMs);
