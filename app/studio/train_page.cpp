@@ -164,12 +164,6 @@ TrainPage::TrainPage(QWidget* parent)
   form->addRow(tr("Hidden (MLP)"), vogt_hidden_);
   form->addRow(tr("Patience"), patience_);
   form->addRow(tr("Seed"), seed_);
-  auto* buttons = new QHBoxLayout;
-  buttons->addWidget(start_);
-  buttons->addWidget(cancel_);
-  form->addRow(buttons);
-  form->addRow(progress_);
-  form->addRow(status_);
   auto* settings = new QGroupBox(tr("Training"));
   settings->setLayout(form);
 
@@ -180,10 +174,20 @@ TrainPage::TrainPage(QWidget* parent)
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setMinimumWidth(settings->sizeHint().width() + 20);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  // Start, the progress and what happened stay in view below the form, however it scrolls.
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(start_);
+  buttons->addWidget(cancel_);
+  auto* left = new QVBoxLayout;
+  left->setContentsMargins(0, 0, 0, 0);
+  left->addWidget(scroll, 1);
+  left->addLayout(buttons);
+  left->addWidget(progress_);
+  left->addWidget(status_);
   auto* top = new QWidget;
   auto* top_layout = new QHBoxLayout(top);
   top_layout->setContentsMargins(0, 0, 0, 0);
-  top_layout->addWidget(scroll, 0);
+  top_layout->addLayout(left, 0);
   top_layout->addWidget(chart_, 1);
 
   auto* pick = new QHBoxLayout;

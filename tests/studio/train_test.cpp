@@ -399,4 +399,23 @@ void TrainTest::ticksAndEtaReadAsAPersonWouldWrite() {
   QCOMPARE(TrainPage::etaText(75.0, 2, 40), QStringLiteral("1 min 15 s"));
 }
 
+void TrainTest::startAndTheStatusAreInViewWithoutScrolling() {
+  QVERIFY(window_->showPage(QStringLiteral("train")));
+  auto* page = window_->page<TrainPage>(QStringLiteral("train"));
+  for (const QSize size : {QSize(1280, 800), QSize(1024, 700)}) {
+    window_->resize(size);
+    QTRY_COMPARE_WITH_TIMEOUT(window_->size(), size, kWaitMs);
+    for (QWidget* w : std::initializer_list<QWidget*>{page->startButton(), page->cancelButton(),
+                                                      page->progressBar(), page->statusLabel()}) {
+      QVERIFY2(w->isVisible() && w->visibleRegion().boundingRect() == w->rect(),
+               qPrintable(QStringLiteral("%1 at %2x%3: %4 of %5 px shown")
+                              .arg(w->metaObject()->className())
+                              .arg(size.width())
+                              .arg(size.height())
+                              .arg(w->visibleRegion().boundingRect().height())
+                              .arg(w->height())));
+    }
+  }
+}
+
 }  // namespace pairlab::studio::testing

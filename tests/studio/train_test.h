@@ -23,6 +23,7 @@ class TrainTest : public QObject {
   void learningCurveShowsTheStudysStoredCrossValidation();
   void formFollowsTheMethod();
   void ticksAndEtaReadAsAPersonWouldWrite();
+  void startAndTheStatusAreInViewWithoutScrolling();
 
  private:
   QTemporaryDir dir_;
