@@ -346,11 +346,16 @@ void SessionPage::setDocument(StudyDocument* document) {
   if (document_) disconnect(document_, nullptr, this, nullptr);
   document_ = document;
   if (document_) {
+    // A plan made after the page was first seen enables Begin session.
     connect(document_, &StudyDocument::planChanged, this, [this] {
       fillPairings();
       fillProgress();
+      updateControls();
     });
-    connect(document_, &StudyDocument::participantsChanged, this, &SessionPage::fillPairings);
+    connect(document_, &StudyDocument::participantsChanged, this, [this] {
+      fillPairings();
+      updateControls();
+    });
   }
   fillPairings();
   fillProgress();
@@ -875,6 +880,12 @@ void SessionPage::fillPairings() {
                       QVariant::fromValue<qlonglong>(p.id));
   const int row = pairing_->findData(current);
   if (row >= 0) pairing_->setCurrentIndex(row);
+  if (session_ || busy()) return;
+  // An empty pairing box says why and where the pairings come from.
+  status_->setText(pairing_->count() == 0
+                       ? tr("This study has no pairings yet: make the plan first (Study > Make "
+                            "plan…, or Make plan… on the Grid).")
+                       : tr("No session: choose a pairing and a device, then Begin session."));
 }
 
 void SessionPage::fillProgress() {

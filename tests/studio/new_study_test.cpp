@@ -170,6 +170,13 @@ void NewStudyTest::newStudyToATrainedModelWithoutTheCommandLine() {
   QCOMPARE(window_->document()->snapshot().participants.size(), std::size_t{2});
   QVERIFY(!people->planButton()->isHidden());
 
+  // The Session page has nothing to record yet and says where the pairings come from.
+  QVERIFY(window_->showPage(QStringLiteral("session")));
+  auto* session = window_->page<SessionPage>(QStringLiteral("session"));
+  auto* session_status = session->findChild<QLabel*>(QStringLiteral("sessionStatus"));
+  QVERIFY2(session_status->text().contains(QStringLiteral("Make plan")),
+           qPrintable(session_status->text()));
+
   // Make plan… on the Grid.
   QVERIFY(window_->showPage(QStringLiteral("grid")));
   QVERIFY(grid->planButton()->isEnabled());
@@ -200,7 +207,8 @@ void NewStudyTest::newStudyToATrainedModelWithoutTheCommandLine() {
   // recorded with Space (the take ends at its length) and accepted with A. The countdown is the
   // lab's setting (not on the page); a short one keeps the test quick.
   QVERIFY(window_->showPage(QStringLiteral("session")));
-  auto* session = window_->page<SessionPage>(QStringLiteral("session"));
+  QVERIFY2(!session_status->text().contains(QStringLiteral("Make plan")),
+           qPrintable(session_status->text()));
   capture::SessionOptions options;
   options.countdown_s = 0.3;
   options.min_take_s = SessionPage::kDefaultMinTakeS;
