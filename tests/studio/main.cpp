@@ -9,6 +9,7 @@
 #include "tests/studio/drafts_test.h"
 #include "tests/studio/live_test.h"
 #include "tests/studio/new_study_test.h"
+#include "tests/studio/server_study_test.h"
 #include "tests/studio/session_test.h"
 #include "tests/studio/train_test.h"
 #include "tests/studio/widgets_test.h"
@@ -53,5 +54,6 @@ int main(int argc, char** argv) {
   run(SessionTest{}, "SessionTest");
   run(TrainTest{}, "TrainTest");
   run(LiveTest{}, "LiveTest");
+  run(ServerStudyTest{}, "ServerStudyTest");
   return failures == 0 ? 0 : 1;
 }
