@@ -3,9 +3,11 @@
 #include <QSignalSpy>
 #include <QtTest>
 #include <atomic>
+#include <cmath>
 #include <thread>
 
 #include "app/studio/background_task.h"
+#include "app/studio/distance_plot.h"
 #include "app/studio/orbit_camera.h"
 #include "app/studio/skeleton_view.h"
 #include "app/studio/timeline.h"
@@ -197,6 +199,27 @@ void WidgetsTest::timelinePlaysToTheLastFrameAndStops() {
   QTRY_VERIFY_WITH_TIMEOUT(!timeline.playing(), 10000);
   QCOMPARE(timeline.frame(), 11);
   QCOMPARE(playing.count(), 2);
+}
+
+void WidgetsTest::distancePlotAxesTickAtRoundFramesAndMetres() {
+  // Frames: whole numbers at 1, 2 or 5 x 10^n, never a fractional frame.
+  QCOMPARE(DistancePlot::ticks(129.0, 8, 1.0), (std::vector<double>{0, 20, 40, 60, 80, 100, 120}));
+  QCOMPARE(DistancePlot::ticks(3.0, 8, 1.0), (std::vector<double>{0, 1, 2, 3}));
+  // Metres: round values from 0.
+  QCOMPARE(DistancePlot::ticks(0.9, 4), (std::vector<double>{0.0, 0.5}));
+  // Painted: the plot has more than its curve, the numbers of its axes in the margin.
+  DistancePlot plot;
+  plot.resize(640, 140);
+  std::vector<double> distances;
+  for (int f = 0; f < 130; ++f)
+    distances.push_back(0.9 - 0.8 * std::exp(-(f - 63) * (f - 63) / 90.0));
+  plot.setDistances(distances);
+  const QImage image = plot.grab().toImage();
+  int dark_in_margin = 0;  // the metre labels, left of the plot area
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < 36; ++x)
+      if (qGray(image.pixel(x, y)) < 100) ++dark_in_margin;
+  QVERIFY2(dark_in_margin > 20, qPrintable(QString::number(dark_in_margin)));
 }
 
 void WidgetsTest::timelineShowsMarkersAtTheirFrames() {

@@ -19,6 +19,7 @@ class WidgetsTest : public QObject {
   void timelineKeysStepAndPlay();
   void timelinePlaysToTheLastFrameAndStops();
   void timelineShowsMarkersAtTheirFrames();
+  void distancePlotAxesTickAtRoundFramesAndMetres();
   void workerDeliversItsResultOnTheGuiThread();
   void workerReportsProgressAndCanBeCancelled();
   void workerTurnsExceptionsIntoFailures();
