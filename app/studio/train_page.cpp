@@ -23,6 +23,7 @@
 #include "annotate/label_policy.h"
 #include "annotate/training_set.h"
 #include "app/studio/background_task.h"
+#include "app/studio/label_remedy.h"
 #include "app/studio/learning_curve_view.h"
 #include "app/studio/loss_chart.h"
 #include "app/studio/results_table.h"
@@ -163,12 +164,6 @@ TrainPage::TrainPage(QWidget* parent)
   form->addRow(tr("Hidden (MLP)"), vogt_hidden_);
   form->addRow(tr("Patience"), patience_);
   form->addRow(tr("Seed"), seed_);
-  auto* buttons = new QHBoxLayout;
-  buttons->addWidget(start_);
-  buttons->addWidget(cancel_);
-  form->addRow(buttons);
-  form->addRow(progress_);
-  form->addRow(status_);
   auto* settings = new QGroupBox(tr("Training"));
   settings->setLayout(form);
 
@@ -179,10 +174,20 @@ TrainPage::TrainPage(QWidget* parent)
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setMinimumWidth(settings->sizeHint().width() + 20);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  // Start, the progress and what happened stay in view below the form, however it scrolls.
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(start_);
+  buttons->addWidget(cancel_);
+  auto* left = new QVBoxLayout;
+  left->setContentsMargins(0, 0, 0, 0);
+  left->addWidget(scroll, 1);
+  left->addLayout(buttons);
+  left->addWidget(progress_);
+  left->addWidget(status_);
   auto* top = new QWidget;
   auto* top_layout = new QHBoxLayout(top);
   top_layout->setContentsMargins(0, 0, 0, 0);
-  top_layout->addWidget(scroll, 0);
+  top_layout->addLayout(left, 0);
   top_layout->addWidget(chart_, 1);
 
   auto* pick = new QHBoxLayout;
@@ -408,7 +413,14 @@ void TrainPage::setIdle(bool idle) {
   show_->setEnabled(open && take_->count() > 0);
 }
 
+void TrainPage::reloadSplits() {
+  fillSplits();
+  setIdle(!training());
+  if (document_ && split_->count() > 0 && !training()) status_->setText(tr("Idle."));
+}
+
 void TrainPage::fillSplits() {
+  const QVariant keep = split_->currentData();
   split_->clear();
   if (!document_) return;
   try {
@@ -421,7 +433,9 @@ void TrainPage::fillSplits() {
   } catch (const std::exception& e) {
     showError(this, tr("Cannot read the splits"), QString::fromUtf8(e.what()));
   }
-  if (split_->count() == 0) status_->setText(tr("The study has no split; make one first."));
+  if (const int again = split_->findData(keep); again >= 0) split_->setCurrentIndex(again);
+  if (split_->count() == 0)
+    status_->setText(tr("The study has no split; make one first (Study > Make split…)."));
 }
 
 void TrainPage::fillLabels() {
@@ -487,9 +501,8 @@ void TrainPage::countLabels() {
               QObject::tr("\n%1 left out: %2.")
                   .arg(census.skipped.size())
                   .arg(QString::fromStdString(annotate::left_out_summary(census.skipped, labels)));
-          const std::string fix =
-              annotate::left_out_remedy(census.skipped, labels, path.filename().string());
-          if (!fix.empty()) text += QObject::tr("\nTo fix: %1").arg(QString::fromStdString(fix));
+          const QString fix = labelRemedy(census.skipped, labels);
+          if (!fix.isEmpty()) text += QObject::tr("\nTo fix: %1.").arg(fix);
         }
         return text;
       },
