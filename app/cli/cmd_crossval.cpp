@@ -54,6 +54,47 @@ std::string with_interval(const trainer::Interval& i) {
   return cell(i.mean) + " [" + cell(i.low) + ", " + cell(i.high) + "]";
 }
 
+// The table on stdout, and the CSV and the PNG where asked, of a run or of a stored one.
+void report(const std::vector<trainer::CrossvalRow>& rows, int folds, const std::string& study,
+            const std::string& csv, const std::string& plot) {
+  const auto summary = trainer::summarise(rows);
+  TextTable table({"method", "augment", "size", "train takes", "folds", "RMSE cm [95%]",
+                   "hand error cm [95%]", "contact-frame error"});
+  for (const auto& s : summary) {
+    table.add({trainer::method_code(s.method), s.augment ? "on" : "off",
+               trainer::size_label(s.size), cell(s.train_takes, 1), std::to_string(s.rmse_cm.n),
+               with_interval(s.rmse_cm), with_interval(s.hand_error_cm),
+               cell(s.contact_frame_error.mean)});
+  }
+  table.print(std::cout);
+  if (!csv.empty()) {
+    std::ofstream out(csv, std::ios::trunc);
+    out << trainer::crossval_csv(rows, summary);
+    if (!out) throw std::runtime_error(csv + ": cannot write");
+  }
+  if (!plot.empty()) {
+    write_learning_curve_png(summary, plot,
+                             "PairLab learning curve: " + std::to_string(folds) +
+                                 " participant-disjoint folds of " + study);
+  }
+}
+
+// --stored: the cross-validation with these folds and seed, as the study keeps it.
+void report_stored(const std::string& path, int folds, unsigned seed, const std::string& csv,
+                   const std::string& plot) {
+  const Study study = open_study(path, StudyAccess::ReadOnly);
+  std::string kept;
+  for (const auto& stored : trainer::stored_crossvals(study)) {
+    if (stored.folds == folds && stored.seed == seed)
+      return report(stored.rows, folds, path, csv, plot);
+    kept += (kept.empty() ? "" : ", ") + std::to_string(stored.folds) + " folds seed " +
+            std::to_string(stored.seed);
+  }
+  throw std::invalid_argument(path + " keeps no cross-validation with " + std::to_string(folds) +
+                              " folds and seed " + std::to_string(seed) + " (it keeps " +
+                              (kept.empty() ? std::string("none") : kept) + ")");
+}
+
 void register_crossval(CLI::App& root) {
   auto* cmd = root.add_subcommand(
       "crossval", "Participant-disjoint cross-validation: a learning curve per method");
@@ -62,6 +103,7 @@ void register_crossval(CLI::App& root) {
                        labels = "adjudicated-or-sole", csv, plot, hyper_json;
     int folds = 5, epochs = 0, hidden = 0, patience = 0, threads = 0;
     unsigned seed = 1;
+    bool stored = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("study", args->study, "study file")->required();
@@ -86,7 +128,11 @@ void register_crossval(CLI::App& root) {
                   "hyper-parameters as JSON over each method's defaults (flags override)");
   cmd->add_option("--csv", args->csv, "write every fold's row and the summary as CSV");
   cmd->add_option("--plot", args->plot, "write the learning curve as a PNG");
+  cmd->add_flag("--stored", args->stored,
+                "train nothing: report the study's stored cross-validation of --folds and --seed");
   cmd->callback([=] {
+    if (args->stored)
+      return report_stored(args->study, args->folds, args->seed, args->csv, args->plot);
     trainer::CrossvalRequest request;
     request.folds = args->folds;
     request.train_sizes = parse_sizes(args->sizes);
@@ -128,26 +174,7 @@ void register_crossval(CLI::App& root) {
     Study study = open_study(args->study);
     const auto rows = trainer::run_crossval(
         study, request, [](const std::string& what) { std::cerr << what << "\n"; });
-    const auto summary = trainer::summarise(rows);
-    TextTable table({"method", "augment", "size", "train takes", "folds", "RMSE cm [95%]",
-                     "hand error cm [95%]", "contact-frame error"});
-    for (const auto& s : summary) {
-      table.add({trainer::method_code(s.method), s.augment ? "on" : "off",
-                 trainer::size_label(s.size), cell(s.train_takes, 1), std::to_string(s.rmse_cm.n),
-                 with_interval(s.rmse_cm), with_interval(s.hand_error_cm),
-                 cell(s.contact_frame_error.mean)});
-    }
-    table.print(std::cout);
-    if (!args->csv.empty()) {
-      std::ofstream out(args->csv, std::ios::trunc);
-      out << trainer::crossval_csv(rows, summary);
-      if (!out) throw std::runtime_error(args->csv + ": cannot write");
-    }
-    if (!args->plot.empty()) {
-      write_learning_curve_png(summary, args->plot,
-                               "PairLab learning curve: " + std::to_string(args->folds) +
-                                   " participant-disjoint folds of " + args->study);
-    }
+    report(rows, args->folds, args->study, args->csv, args->plot);
   });
 }
 

@@ -26,6 +26,28 @@ void text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.45)
   cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, kInk, 1, cv::LINE_AA);
 }
 
+// One colour per method; the augmented run of a method is its colour, dashed.
+struct Series {
+  std::string key;
+  int colour = 0;
+  bool dashed = false;
+};
+
+void series_line(cv::Mat& img, cv::Point a, cv::Point b, const Series& s, int thickness = 2) {
+  const cv::Scalar c = colour_of(s.colour);
+  const double length = std::hypot(b.x - a.x, b.y - a.y);
+  if (!s.dashed || length < 1) {
+    cv::line(img, a, b, c, thickness, cv::LINE_AA);
+    return;
+  }
+  constexpr double kOn = 7, kPeriod = 11;
+  for (double t = 0; t < length; t += kPeriod) {
+    const double u = std::min(t + kOn, length);
+    cv::line(img, a + (b - a) * (t / length), a + (b - a) * (u / length), c, thickness,
+             cv::LINE_AA);
+  }
+}
+
 std::string number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, v >= 10 ? "%.0f" : "%.1f", v);
@@ -34,7 +56,7 @@ std::string number(double v) {
 
 void panel(cv::Mat& img, cv::Rect area, const std::vector<CrossvalSummary>& summary,
            const std::string& label, const Interval CrossvalSummary::*metric,
-           const std::vector<std::string>& series, const std::vector<std::string>& keys) {
+           const std::vector<Series>& series, const std::vector<std::string>& keys) {
   double x_lo = 1e9, x_hi = 0, y_hi = 0;
   for (const auto& s : summary) {
     const Interval& v = s.*metric;
@@ -70,12 +92,12 @@ void panel(cv::Mat& img, cv::Rect area, const std::vector<CrossvalSummary>& summ
   for (std::size_t k = 0; k < series.size(); ++k) {
     std::vector<const CrossvalSummary*> points;
     for (const auto& s : summary) {
-      if (keys[&s - summary.data()] == series[k] && std::isfinite((s.*metric).mean))
+      if (keys[&s - summary.data()] == series[k].key && std::isfinite((s.*metric).mean))
         points.push_back(&s);
     }
     std::sort(points.begin(), points.end(),
               [](const auto* a, const auto* b) { return a->train_takes < b->train_takes; });
-    const cv::Scalar c = colour_of(static_cast<int>(k));
+    const cv::Scalar c = colour_of(series[k].colour);
     // Series side by side by a few pixels so their bars do not hide each other.
     const int dx = static_cast<int>(k) * 4 - static_cast<int>(series.size()) * 2;
     for (std::size_t p = 0; p < points.size(); ++p) {
@@ -85,8 +107,8 @@ void panel(cv::Mat& img, cv::Rect area, const std::vector<CrossvalSummary>& summ
       cv::circle(img, {x, py(v.mean)}, 3, c, cv::FILLED, cv::LINE_AA);
       if (p > 0) {
         const Interval& u = points[p - 1]->*metric;
-        cv::line(img, {px(points[p - 1]->train_takes) + dx, py(u.mean)}, {x, py(v.mean)}, c, 2,
-                 cv::LINE_AA);
+        series_line(img, {px(points[p - 1]->train_takes) + dx, py(u.mean)}, {x, py(v.mean)},
+                    series[k]);
       }
     }
   }
@@ -96,11 +118,17 @@ void panel(cv::Mat& img, cv::Rect area, const std::vector<CrossvalSummary>& summ
 
 void write_learning_curve_png(const std::vector<CrossvalSummary>& summary, const std::string& path,
                               const std::string& title) {
-  std::vector<std::string> keys, series;
+  std::vector<std::string> keys, methods;
+  std::vector<Series> series;
   for (const auto& s : summary) {
-    keys.push_back(trainer::method_code(s.method) + (s.augment ? ", augmented" : ""));
-    if (std::find(series.begin(), series.end(), keys.back()) == series.end())
-      series.push_back(keys.back());
+    const std::string method = trainer::method_code(s.method);
+    keys.push_back(method + (s.augment ? ", augmented" : ""));
+    auto known = std::find(methods.begin(), methods.end(), method);
+    if (known == methods.end()) known = methods.insert(methods.end(), method);
+    if (std::none_of(series.begin(), series.end(),
+                     [&](const Series& x) { return x.key == keys.back(); })) {
+      series.push_back({keys.back(), static_cast<int>(known - methods.begin()), s.augment});
+    }
   }
   const int width = 1100, height = 480;
   cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -111,8 +139,8 @@ void write_learning_curve_png(const std::vector<CrossvalSummary>& summary, const
         &CrossvalSummary::hand_error_cm, series, keys);
   for (std::size_t k = 0; k < series.size(); ++k) {
     const int y = 80 + static_cast<int>(k) * 24;
-    cv::line(img, {895, y - 4}, {925, y - 4}, colour_of(static_cast<int>(k)), 2, cv::LINE_AA);
-    text(img, series[k], {932, y}, 0.45);
+    series_line(img, {895, y - 4}, {925, y - 4}, series[k]);
+    text(img, series[k].key, {932, y}, 0.45);
   }
   bool written = false;
   try {

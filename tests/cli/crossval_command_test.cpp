@@ -32,6 +32,18 @@ TEST(CrossvalCommand, WritesTheTableTheCsvAndTheLearningCurvePng) {
   ASSERT_GT(image.size(), 1000u);
   EXPECT_EQ(image.substr(1, 3), "PNG");
 
+  // The same table again from the stored runs, after the fact and without training.
+  const std::string stored_csv = dir / "stored.csv";
+  const auto again = run_pairlab("crossval " + path + " --folds 2 --stored --csv " + stored_csv);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(testing::file_bytes(stored_csv), table);
+  const auto none = run_pairlab("crossval " + path + " --folds 3 --stored");
+  EXPECT_EQ(none.exit_code, 1) << none.output;
+  EXPECT_NE(none.output.find("keeps no cross-validation with 3 folds and seed 1 (it keeps 2 folds "
+                             "seed 1)"),
+            std::string::npos)
+      << none.output;
+
   EXPECT_EQ(run_pairlab("crossval " + path + " --train-sizes 0").exit_code, 2);
   EXPECT_EQ(run_pairlab("crossval " + path + " --methods nope").exit_code, 2);
   const auto too_many = run_pairlab("crossval " + path + " --folds 9 --labels simulator");
