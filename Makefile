@@ -53,7 +53,10 @@ fuzz-ci: deps
 test-sanitizers: deps
 	PAIRLAB_FUZZ_BUILD=$(CURDIR)/$(FUZZ_BUILD) ./scripts/fuzz.sh --configure-only $(CMAKE_FLAGS)
 	cmake --build $(FUZZ_BUILD) -j $(JOBS)
-	cd $(FUZZ_BUILD) && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) --timeout 900
+	# The trainer suite's reruns per kernel variant repeat it three times; its KernelVariant
+	# tests already run each variant against the generic kernels under the sanitizers.
+	cd $(FUZZ_BUILD) && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) --timeout 900 \
+	  -E '^trainer_test[.]kernels_'
 
 bench: build
 	./scripts/bench.sh $(BUILD)
