@@ -7,6 +7,7 @@ TSAN_BUILD ?= build-tsan
 FUZZ_BUILD ?= build-fuzz
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
+CTEST_FLAGS ?=
 STUDY ?= demo.pairlab
 
 .PHONY: deps build demo test test-asan test-tsan test-sanitizers fuzz fuzz-ci bench format format-check clean
@@ -22,7 +23,7 @@ demo: build
 	./scripts/demo.sh $(BUILD) $(STUDY)
 
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600 $(CTEST_FLAGS)
 
 test-asan: deps
 	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DPAIRLAB_SANITIZE=ON \
