@@ -20,6 +20,7 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <memory>
 
 #include "app/studio/clips_page.h"
 #include "app/studio/grid_model.h"
@@ -61,14 +62,24 @@ void windowManagerReactivates(QWidget* window) {
 }
 
 // Answers the next modal dialog that `match` recognises once the event loop shows it.
+// Answers the next modal that `match`es, and answers it again for as long as it stays open: a
+// file dialog still reading its folder on its own thread can drop the name it was given and
+// stay open (a hang of this test, 2026-12-21, stack in QFileDialog::getSaveFileName).
 void whenModal(std::function<bool(QWidget*)> match, std::function<void(QWidget*)> answer) {
   auto* timer = new QTimer;
   timer->setInterval(10);
-  QObject::connect(timer, &QTimer::timeout, [timer, match, answer] {
+  auto answered = std::make_shared<bool>(false);
+  QObject::connect(timer, &QTimer::timeout, [timer, match, answer, answered] {
     QWidget* modal = QApplication::activeModalWidget();
-    if (!modal || !match(modal)) return;
-    timer->stop();
-    timer->deleteLater();
+    if (!modal || !match(modal)) {
+      if (*answered) {
+        timer->stop();
+        timer->deleteLater();
+      }
+      return;
+    }
+    if (*answered) timer->setInterval(200);  // a second answer only after the dialog had time
+    *answered = true;
     QPointer<QWidget> owner = modal->parentWidget() ? modal->parentWidget()->window() : nullptr;
     answer(modal);
     QTimer::singleShot(0, [owner] {
