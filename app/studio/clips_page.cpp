@@ -23,6 +23,7 @@
 #include "annotate/records.h"
 #include "annotate/review.h"
 #include "annotate/suggest.h"
+#include "app/studio/adjudication_dialog.h"
 #include "app/studio/background_task.h"
 #include "app/studio/distance_plot.h"
 #include "app/studio/draft_keeper.h"
@@ -111,7 +112,8 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
                                      tr("hands"), tr("contact"), tr("sugg."), tr("persons"),
                                      tr("height")});
   table_->horizontalHeaderItem(Unsaved)->setToolTip(tr("● edits not saved yet"));
-  table_->horizontalHeaderItem(Disagree)->setToolTip(tr("people who annotated it disagree"));
+  table_->horizontalHeaderItem(Disagree)->setToolTip(
+      tr("! people who annotated it disagree; = adjudicated (D)"));
   table_->horizontalHeaderItem(Annotated)->setToolTip(tr("annotated contact frame"));
   table_->horizontalHeaderItem(Suggested)->setToolTip(tr("suggested contact frame"));
   table_->horizontalHeaderItem(Hands)->setToolTip(
@@ -135,6 +137,7 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   flag_ = box();
   annotator_ = box();
   disagreement_ = new QCheckBox(tr("disagreement only"), this);
+  disagreement_->setToolTip(tr("clips whose annotators disagree and that are not adjudicated"));
   count_ = new QLabel(this);
   info_ = new QLabel(this);
   info_->setWordWrap(true);
@@ -242,6 +245,9 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   save_ = button(tr("Save"), tr("Save a new version (Ctrl+S)"), this);
   auto* save_next = button(tr("Save, next ⏎"), tr("Save and go to the next clip (Enter)"), this);
   save_next->setObjectName(QStringLiteral("saveAndNext"));
+  adjudicate_ =
+      button(tr("Adjudicate D"), tr("Choose the annotators' version training uses (D)"), this);
+  adjudicate_->setObjectName(QStringLiteral("adjudicate"));
   accept_->setCheckable(true);
   reject_->setCheckable(true);
   auto* actions = new QGridLayout;
@@ -257,8 +263,8 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   actions->addWidget(save_next, 1, 4);
   actions->setColumnStretch(5, 1);
   edits->setColumnStretch(8, 1);
-  for (QPushButton* b :
-       {contact, jump, trim_start, trim_end, accept_, reject_, undo_, redo_, save_, save_next})
+  for (QPushButton* b : {contact, jump, trim_start, trim_end, accept_, reject_, undo_, redo_, save_,
+                         save_next, adjudicate_})
     b->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Fixed);
   for (QPushButton* b : flag_buttons_) b->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Fixed);
   connect(save_next, &QPushButton::clicked, this, &ClipsPage::saveAndNext);
@@ -277,6 +283,7 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   connect(undo_, &QPushButton::clicked, this, &ClipsPage::undo);
   connect(redo_, &QPushButton::clicked, this, &ClipsPage::redo);
   connect(save_, &QPushButton::clicked, this, &ClipsPage::save);
+  connect(adjudicate_, &QPushButton::clicked, this, &ClipsPage::adjudicateShown);
 
   const ListDetailLayout columns = makeListDetailLayout(this);
   columns.list->addLayout(filters);
@@ -286,6 +293,7 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   who->addWidget(count_, 1);
   who->addWidget(me_label_);
   who->addWidget(switch_annotator);
+  who->addWidget(adjudicate_);  // beside the annotator: it saves under that name
   columns.list->addLayout(who);
   columns.list->addWidget(keep_state_);
   columns.detail->addWidget(info_);
@@ -474,7 +482,10 @@ void ClipsPage::fillTable() {
       cells[Key] = QString::fromStdString(row.take.key);
       cells[Status] = statusText(row);
       cells[Unsaved] = hasUnsavedDraft(row.take.id) ? kUnsavedMark : QString();
-      cells[Disagree] = row.disagreement ? QStringLiteral("!") : QString();
+      // Settled once adjudicated: "=" (the people still differ, the history keeps both).
+      cells[Disagree] = row.adjudicated    ? QStringLiteral("=")
+                        : row.disagreement ? QStringLiteral("!")
+                                           : QString();
       cells[Flags] = shown ? QString::fromStdString(annotate::flags_text(shown->flags)) : QString();
       cells[Annotated] = frameText(shown ? shown->contact_frame : std::nullopt);
       cells[Suggested] = frameText(suggested_contact);
@@ -514,7 +525,7 @@ void ClipsPage::fillTable() {
   applyFilter();
   table_->resizeColumnsToContents();
   if (keep != 0) {
-    selectTake(keep);
+    keepCurrent(keep);
   } else if (visibleRows() > 0) {
     for (int r = 0; r < table_->rowCount(); ++r) {
       if (!table_->isRowHidden(r)) {
@@ -547,7 +558,8 @@ void ClipsPage::applyFilter() {
     if (status.isValid()) visible &= statusText(row) == status.toString();
     if (flag.isValid()) visible &= shown && (shown->flags & flag.toUInt()) != 0;
     if (annotator.isValid()) visible &= row.current.count(annotator.toString().toStdString()) > 0;
-    if (disagreement_->isChecked()) visible &= row.disagreement;
+    // The adjudicator's worklist: the disagreements not settled yet.
+    if (disagreement_->isChecked()) visible &= row.disagreement && !row.adjudicated;
     table_->setRowHidden(r, !visible);
   }
   count_->setText(tr("%1 of %2 takes").arg(visibleRows()).arg(rows_.size()));
@@ -572,6 +584,23 @@ bool ClipsPage::selectTake(Id take_id) {
     return true;
   }
   return false;
+}
+
+void ClipsPage::keepCurrent(Id take_id) {
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    if (table_->item(r, 0)->data(kTakeIdRole).toLongLong() != take_id) continue;
+    if (!table_->isRowHidden(r)) {
+      table_->selectRow(r);
+      table_->setCurrentCell(r, 0);
+      return;
+    }
+    // The edit took the clip out of the filtered list (annotated, settled): the filters stay,
+    // the clip stays shown, and Down goes on to the next one in the list.
+    const QSignalBlocker block(table_);
+    table_->clearSelection();
+    table_->setCurrentCell(r, 0, QItemSelectionModel::NoUpdate);
+    return;
+  }
 }
 
 bool ClipsPage::loading() const {
@@ -780,6 +809,10 @@ void ClipsPage::showDraft() {
   for (QPushButton* b : hand_b_buttons_) b->setEnabled(has);
   for (QPushButton* b : flag_buttons_) b->setEnabled(has);
   for (QPushButton* b : {accept_, reject_}) b->setEnabled(has);
+  const Row* shown_row = rowOf(shown_take_);
+  adjudicate_->setEnabled(shown_row &&
+                          std::any_of(shown_row->current.begin(), shown_row->current.end(),
+                                      [](const auto& v) { return annotate::is_person(v.first); }));
   undo_->setEnabled(has && d->can_undo());
   redo_->setEnabled(has && d->can_redo());
   save_->setEnabled(has && d->dirty());
@@ -979,6 +1012,42 @@ void ClipsPage::reloadRow(Id take_id) {
     }
     row.disagreement = annotate::people_disagree(row.current);
   }
+}
+
+void ClipsPage::adjudicateShown() {
+  const Row* row = rowOf(shown_take_);
+  if (!row || !document_ || !adjudicate_->isEnabled()) return;
+  const Id take_id = row->take.id;
+  const QString key = QString::fromStdString(row->take.key);
+  if (hasUnsavedDraft(take_id)) {
+    // The adjudication becomes the adjudicator's current version; an unsaved draft of the same
+    // take would then be based on a version that is no longer the current one.
+    edit_state_->setText(tr("Save or undo your edits of %1 before adjudicating it.").arg(key));
+    return;
+  }
+  constexpr int kAnyLength = 10000000;  // the take's length is not known yet
+  AdjudicationDialog dialog(
+      key, row->current, row->take.frame_count > 0 ? row->take.frame_count : kAnyLength, me_, this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  const std::optional<Annotation> chosen = dialog.chosen();
+  if (!chosen) return;
+  try {
+    annotate::adjudicate(document_->study(), *chosen, dialog.adjudicator().toStdString());
+  } catch (const std::exception& e) {
+    showError(this, tr("Adjudication not saved"), QString::fromUtf8(e.what()));
+    return;
+  }
+  reloadRow(take_id);
+  // The draft starts again from the version that now speaks for the take.
+  drafts_.erase(take_id);
+  if (const Row* now = rowOf(take_id)) drafts_.emplace(take_id, freshDraft(*now));
+  fillTable();
+  showDraft();
+  publishUnsaved();
+  document_->reloadReviews();
+  emit saved(take_id);
+  // On the worklist ("disagreement only") the next disagreement comes up, as after Enter.
+  if (disagreement_->isChecked()) nextClip();
 }
 
 bool ClipsPage::saveAll() {
@@ -1207,6 +1276,8 @@ void ClipsPage::keyPressEvent(QKeyEvent* event) {
       return setAccepted(true);
     case Qt::Key_X:
       return setAccepted(false);
+    case Qt::Key_D:
+      return adjudicateShown();
     default:
       break;
   }

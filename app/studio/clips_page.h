@@ -92,6 +92,7 @@ class ClipsPage : public Page {
   SkeletonView* skeletonView() const { return view_; }
   Timeline* timeline() const { return timeline_; }
   DistancePlot* plot() const { return plot_; }
+  QLabel* editState() const { return edit_state_; }
   int visibleRows() const;
 
   bool selectTake(Id take_id);
@@ -127,6 +128,8 @@ class ClipsPage : public Page {
   void setAccepted(std::optional<bool> accepted);
   void undo();
   void redo();
+  // The shown clip's annotators' versions, one chosen (and amended) for training (D).
+  void adjudicateShown();
   // Writes the shown take's draft as a new version if it changed; false (with an error dialog,
   // or after Cancel on the conflict box "draftConflictBox") when nothing was saved.
   bool save();
@@ -168,6 +171,8 @@ class ClipsPage : public Page {
   QString takeKey(Id take_id) const;
   std::vector<Id> unsavedTakes() const;
   const Row* rowOf(Id take_id) const;
+  // After a refresh: the take stays current, also when the filters now hide it.
+  void keepCurrent(Id take_id);
   QString statusText(const Row& row) const;
   QString handsText(const Row& row) const;
   bool moveClip(int delta);
@@ -197,6 +202,7 @@ class ClipsPage : public Page {
   QLabel* hands_warning_;
   QLabel* keep_state_;
   QLabel* me_label_;
+  QPushButton* adjudicate_;
   SkeletonView* view_;
   Timeline* timeline_;
   DistancePlot* plot_;

@@ -27,9 +27,8 @@ QString labelRemedy(const std::vector<annotate::SkippedTake>& skipped,
         break;
       case LeftOut::NotAdjudicated:
       case LeftOut::SeveralAnnotators:
-        // Adjudication has no page yet: the command, or a label policy that needs none.
-        add(QObject::tr("choose the labels of one annotator (annotator:NAME)%1, or adjudicate "
-                        "them (pairlab annotate adjudicate)")
+        add(QObject::tr("adjudicate them on the Clips page (D), or "
+                        "choose the labels of one annotator (annotator:NAME)%1")
                 .arg(labels.source == annotate::LabelSource::Adjudicated
                          ? QObject::tr(" or adjudicated-or-sole")
                          : QString()));

@@ -24,6 +24,7 @@ const std::vector<ShortcutEntry>& shortcutList() {
       {"Clips", "[ ]", "trim start / end = this frame"},
       {"Clips", "G O S N T", "flags: glitch, occlusion, swapped, incomplete, other"},
       {"Clips", "A / X", "accept / reject"},
+      {"Clips", "D", "adjudicate: choose the annotators' version training uses"},
       {"Clips", "Ctrl+Z, Ctrl+Y (Ctrl+Shift+Z)", "undo, redo"},
       {"Clips", "Ctrl+S", "save a new version"},
       {"Takes", "Down / Up", "next / previous take"},

@@ -1,15 +1,23 @@
 #include "tests/studio/clips_test.h"
 
+#include <QCheckBox>
 #include <QComboBox>
+#include <QDialog>
+#include <QLabel>
 #include <QMessageBox>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QtTest>
 
+#include "annotate/records.h"
+#include "annotate/training_set.h"
+#include "app/studio/adjudication_dialog.h"
 #include "app/studio/clips_page.h"
 #include "app/studio/distance_plot.h"
 #include "app/studio/timeline.h"
 #include "dataset/study.h"
+#include "tests/studio/modal.h"
 
 namespace pairlab::studio::testing {
 namespace {
@@ -145,6 +153,129 @@ void ClipsTest::invalidTrimIsRefusedOnSaveAndNothingIsWritten() {
   QVERIFY(page->draft()->dirty());
   QCOMPARE(Study::open(fixture_->path).annotation_history(take).size(), versions_before);
   QVERIFY(!Study::open(fixture_->path).current_annotation(take, "tester"));
+}
+
+}  // namespace pairlab::studio::testing
+
+namespace pairlab::studio::testing {
+
+void ClipsTest::twoAnnotatorsDisagreeTheAdjudicationFromThePageIsWhatTrainingUses() {
+  const Id take = fixture_->import_take;
+  {
+    Study study = Study::open(fixture_->path);
+    Annotation alice;
+    alice.take_id = take;
+    alice.annotator = "alice";
+    alice.contact_frame = 18;
+    alice.hand_a = Hand::Both;
+    alice.hand_b = Hand::Both;
+    alice.accepted = true;
+    annotate::save_annotation(study, alice);
+    Annotation bob = alice;
+    bob.annotator = "bob";
+    bob.contact_frame = 26;
+    bob.hand_a = Hand::Left;
+    bob.hand_b = Hand::Left;
+    annotate::save_annotation(study, bob);
+    // Two people, none adjudicated: the default labels leave the take out.
+    const auto set = annotate::training_set(study, {take});
+    QCOMPARE(set.takes.size(), std::size_t{0});
+    QCOMPARE(set.skipped.at(0).why, annotate::LeftOut::SeveralAnnotators);
+  }
+  ClipsPage::setRememberedAnnotator(QStringLiteral("carol"));
+  openFixture();
+  ClipsPage* page = showClips(*window_, take);
+  QVERIFY(page);
+  page->setFocus();
+  auto disagreeCell = [&] {
+    for (int r = 0; r < page->table()->rowCount(); ++r) {
+      if (page->table()->item(r, ClipsPage::Key)->data(Qt::UserRole + 1).value<Id>() == take)
+        return page->table()->item(r, ClipsPage::Disagree)->text();
+    }
+    return QStringLiteral("(no row)");
+  };
+  QCOMPARE(disagreeCell(), QStringLiteral("!"));
+  page->disagreementFilter()->setChecked(true);
+  QCOMPARE(page->visibleRows(), 1);
+
+  // Cancelled, nothing is written.
+  bool cancelled = false;
+  whenModal([](QWidget* w) { return w->objectName() == QStringLiteral("adjudicationDialog"); },
+            [&](QWidget* w) {
+              cancelled = true;
+              qobject_cast<QDialog*>(w)->reject();
+            });
+  QTest::keyClick(page, Qt::Key_D);
+  QVERIFY(cancelled);
+  QTest::qWait(50);  // the answer above is done with once it sees no dialog
+  QVERIFY(!Study::open(fixture_->path).adjudicated_annotation(take));
+
+  // Bob's hands, the contact amended to where the adjudicator sees it.
+  QStringList listed;
+  whenDialog(QStringLiteral("adjudicationDialog"), [&](QDialog* d) {
+    auto* dialog = qobject_cast<AdjudicationDialog*>(d);
+    for (int r = 0; r < dialog->versions()->rowCount(); ++r)
+      listed << dialog->versions()->item(r, 0)->text();
+    dialog->versions()->selectRow(listed.indexOf(QStringLiteral("bob")));
+    QCOMPARE(dialog->contact()->value(), 26);
+    dialog->contact()->setValue(24);
+  });
+  QTest::keyClick(page, Qt::Key_D);
+  // Suggestions and the simulator's truth are nobody's decision: only the people are offered.
+  QCOMPARE(listed, (QStringList{QStringLiteral("alice"), QStringLiteral("bob")}));
+  {
+    const Study study = Study::open(fixture_->path);
+    const auto adjudicated = study.adjudicated_annotation(take);
+    QVERIFY(adjudicated);
+    QCOMPARE(adjudicated->annotator, std::string("carol"));
+    QCOMPARE(adjudicated->contact_frame, std::optional<int>(24));
+    QCOMPARE(adjudicated->hand_b, std::optional<Hand>(Hand::Left));
+    QCOMPARE(adjudicated->accepted, std::optional<bool>(true));
+    QVERIFY(adjudicated->note.find("adjudicated from bob") != std::string::npos);
+    // Both people's versions stay as they were.
+    QCOMPARE(study.current_annotation(take, "alice")->contact_frame, std::optional<int>(18));
+    QCOMPARE(study.current_annotation(take, "bob")->contact_frame, std::optional<int>(26));
+    // What training now uses.
+    const auto set = annotate::training_set(study, {take});
+    QCOMPARE(set.takes.size(), std::size_t{1});
+    QCOMPARE(set.takes[0].annotation.contact_frame, std::optional<int>(24));
+    QCOMPARE(set.takes[0].annotation.hand_a, std::optional<Hand>(Hand::Left));
+    QCOMPARE(set.takes[0].annotation.hand_b, std::optional<Hand>(Hand::Left));
+  }
+  // Settled: marked so, and off the adjudicator's worklist.
+  QCOMPARE(disagreeCell(), QStringLiteral("="));
+  QCOMPARE(page->visibleRows(), 0);
+}
+
+void ClipsTest::adjudicationWaitsForTheAdjudicatorsUnsavedEdits() {
+  const Id take = fixture_->import_take;
+  {
+    Study study = Study::open(fixture_->path);
+    Annotation alice;
+    alice.take_id = take;
+    alice.annotator = "alice";
+    alice.contact_frame = 18;
+    annotate::save_annotation(study, alice);
+  }
+  openFixture();
+  ClipsPage* page = showClips(*window_, take);
+  QVERIFY(page);
+  page->setFocus();
+  QTest::keyClick(page, Qt::Key_Right);
+  QTest::keyClick(page, Qt::Key_C);
+  QVERIFY(page->draft()->dirty());
+  bool opened = false;
+  whenModal([](QWidget* w) { return w->objectName() == QStringLiteral("adjudicationDialog"); },
+            [&](QWidget* w) {
+              opened = true;
+              qobject_cast<QDialog*>(w)->reject();
+            });
+  QTest::keyClick(page, Qt::Key_D);
+  QTest::qWait(100);
+  QVERIFY(!opened);
+  QVERIFY(page->editState()->text().contains(QStringLiteral("before adjudicating")));
+  QVERIFY(page->draft()->dirty());  // the edits are still there
+  QVERIFY(!Study::open(fixture_->path).adjudicated_annotation(take));
 }
 
 }  // namespace pairlab::studio::testing

@@ -17,6 +17,8 @@ class ClipsTest : public QObject {
   void cleanup();
   void annotateATakeEndToEndUndoSaveReopenAndFindIt();
   void invalidTrimIsRefusedOnSaveAndNothingIsWritten();
+  void twoAnnotatorsDisagreeTheAdjudicationFromThePageIsWhatTrainingUses();
+  void adjudicationWaitsForTheAdjudicatorsUnsavedEdits();
 
  private:
   void openFixture();

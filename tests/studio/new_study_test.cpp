@@ -39,6 +39,7 @@
 #include "dataset/plan.h"
 #include "dataset/study.h"
 #include "dataset/timeouts.h"
+#include "tests/studio/modal.h"
 
 namespace pairlab::studio::testing {
 namespace {
@@ -51,51 +52,6 @@ constexpr int kTakes = 8;  // 3:1 gives a test share and a training set
 // Every wait is on a condition; the deadline only ends a wait that would never succeed.
 int waitMs() {
   return static_cast<int>(scaled(std::chrono::seconds(120)).count());
-}
-
-// A desktop's window manager gives the window back its activation when a modal dialog closes;
-// the offscreen platform leaves no window active, and the page's keys (window shortcuts, as the
-// Session page's Space) would go nowhere. This does what the window manager does.
-void windowManagerReactivates(QWidget* window) {
-  window->activateWindow();
-  if (!QTest::qWaitForWindowActive(window)) qWarning("the window did not become active again");
-}
-
-// Answers the next modal dialog that `match` recognises once the event loop shows it.
-// Answers the next modal that `match`es, and answers it again for as long as it stays open: a
-// file dialog still reading its folder on its own thread can drop the name it was given and
-// stay open (a hang of this test, 2026-12-21, stack in QFileDialog::getSaveFileName).
-void whenModal(std::function<bool(QWidget*)> match, std::function<void(QWidget*)> answer) {
-  auto* timer = new QTimer;
-  timer->setInterval(10);
-  auto answered = std::make_shared<bool>(false);
-  QObject::connect(timer, &QTimer::timeout, [timer, match, answer, answered] {
-    QWidget* modal = QApplication::activeModalWidget();
-    if (!modal || !match(modal)) {
-      if (*answered) {
-        timer->stop();
-        timer->deleteLater();
-      }
-      return;
-    }
-    if (*answered) timer->setInterval(200);  // a second answer only after the dialog had time
-    *answered = true;
-    QPointer<QWidget> owner = modal->parentWidget() ? modal->parentWidget()->window() : nullptr;
-    answer(modal);
-    QTimer::singleShot(0, [owner] {
-      if (owner) windowManagerReactivates(owner);
-    });
-  });
-  timer->start();
-}
-
-void whenDialog(const QString& name, std::function<void(QDialog*)> fill) {
-  whenModal([name](QWidget* w) { return w->objectName() == name; },
-            [fill](QWidget* w) {
-              auto* dialog = qobject_cast<QDialog*>(w);
-              fill(dialog);
-              dialog->accept();
-            });
 }
 
 QAction* action(MainWindow& window, const char* name) {

@@ -33,26 +33,12 @@
 #include "app/studio/takes_page.h"
 #include "app/studio/timeline.h"
 #include "dataset/study.h"
+#include "tests/studio/modal.h"
 
 namespace pairlab::studio::testing {
 namespace {
 
 constexpr int kWaitMs = 20000;
-
-// Answers the next modal dialog named `name` (fill, then OK) once the event loop shows it.
-void whenDialog(const QString& name, std::function<void(QDialog*)> fill) {
-  auto* timer = new QTimer;
-  timer->setInterval(10);
-  QObject::connect(timer, &QTimer::timeout, [timer, name, fill] {
-    auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
-    if (!dialog || dialog->objectName() != name) return;
-    timer->stop();
-    timer->deleteLater();
-    fill(dialog);
-    dialog->accept();
-  });
-  timer->start();
-}
 
 QAction* action(MainWindow& window, const char* name) {
   return window.findChild<QAction*>(QString::fromLatin1(name));

@@ -1,0 +1,26 @@
+// Answering the studio's modal dialogs from a test, as a person at the desk would.
+#pragma once
+
+#include <QString>
+#include <functional>
+
+class QDialog;
+class QWidget;
+
+namespace pairlab::studio::testing {
+
+// A desktop's window manager gives the window back its activation when a modal dialog closes;
+// the offscreen platform leaves no window active, and the page's keys (window shortcuts, as the
+// Session page's Space) would go nowhere. This does what the window manager does.
+void windowManagerReactivates(QWidget* window);
+
+// Answers the next modal that `match`es once the event loop shows it, and answers it again for
+// as long as it stays open: a file dialog still reading its folder on its own thread can drop
+// the name it was given and stay open (a hang, 2026-12-21, stack in
+// QFileDialog::getSaveFileName).
+void whenModal(std::function<bool(QWidget*)> match, std::function<void(QWidget*)> answer);
+
+// The next modal QDialog named `name`: `fill`, then OK.
+void whenDialog(const QString& name, std::function<void(QDialog*)> fill);
+
+}  // namespace pairlab::studio::testing
