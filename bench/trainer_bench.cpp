@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <random>
 
+#include "bench/cpu_name.h"
 #include "sim/performer.h"
 #include "trainer/generator.h"
 #include "trainer/half_weights.h"
@@ -119,4 +120,16 @@ BENCHMARK(BM_ProposedEpoch)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iteration
 }  // namespace
 }  // namespace pairlab::trainer
 
-BENCHMARK_MAIN();
+// The CPU and the kernels beside the figures: a step time means little without them.
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("cpu", pairlab::bench::cpu_name());
+  benchmark::AddCustomContext("kernels", pairlab::trainer::kernels<float>().name);
+  benchmark::AddCustomContext(
+      "generator weights by default",
+      pairlab::trainer::weight_precision_code(pairlab::trainer::generator_weights()));
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

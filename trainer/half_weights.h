@@ -19,7 +19,7 @@ const char* weight_precision_code(WeightPrecision precision);  // fp32 fp16
 bool half_weights_supported();
 
 // The weights of every Generator made from now on: set_generator_weights(), else
-// PAIRLAB_GENERATOR_WEIGHTS=fp32|fp16 (read once), else fp32; Fp16 where it is not supported
+// PAIRLAB_GENERATOR_WEIGHTS=fp32|fp16 (read once), else fp16; Fp16 where it is not supported
 // is Fp32. A Generator keeps the weights it was made with.
 WeightPrecision generator_weights();
 void set_generator_weights(WeightPrecision precision);

@@ -198,11 +198,14 @@ std::atomic<int> g_set_weights{-1};  // -1: not set; else a WeightPrecision
 
 WeightPrecision weights_from_environment() {
   static const WeightPrecision chosen = [] {
+    // Half by default: it wins on both machines measured, at no visible accuracy cost
+    // (docs/decisions/2026-12-21-generator-half-weights.md); fp32 where the CPU cannot.
     const char* env = std::getenv("PAIRLAB_GENERATOR_WEIGHTS");
-    if (!env || !*env || std::string_view(env) == "fp32") return WeightPrecision::Fp32;
+    if (!env || !*env) return WeightPrecision::Fp16;
+    if (std::string_view(env) == "fp32") return WeightPrecision::Fp32;
     if (std::string_view(env) != "fp16") {
-      std::fprintf(stderr, "PAIRLAB_GENERATOR_WEIGHTS=%s is not fp32 or fp16; using fp32\n", env);
-      return WeightPrecision::Fp32;
+      std::fprintf(stderr, "PAIRLAB_GENERATOR_WEIGHTS=%s is not fp32 or fp16; using fp16\n", env);
+      return WeightPrecision::Fp16;
     }
     if (!half_weights_supported()) {
       std::fprintf(stderr,
