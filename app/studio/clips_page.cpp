@@ -285,7 +285,9 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   connect(save_, &QPushButton::clicked, this, &ClipsPage::save);
   connect(adjudicate_, &QPushButton::clicked, this, &ClipsPage::adjudicateShown);
 
-  const ListDetailLayout columns = makeListDetailLayout(this);
+  // A little more than the Takes page's share: the suggestion column stays in view at 1280 px
+  // beside the long take keys, and the viewer keeps its height.
+  const ListDetailLayout columns = makeListDetailLayout(this, 44);
   columns.list->addLayout(filters);
   columns.list->addWidget(table_, 1);
   // Beside the count, not above the filters: the page must fit the window's smallest height.

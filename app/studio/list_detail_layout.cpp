@@ -6,7 +6,7 @@
 
 namespace pairlab::studio {
 
-ListDetailLayout makeListDetailLayout(QWidget* page) {
+ListDetailLayout makeListDetailLayout(QWidget* page, int list_percent) {
   auto column = [page] {
     auto* widget = new QWidget(page);
     auto* layout = new QVBoxLayout(widget);
@@ -18,9 +18,9 @@ ListDetailLayout makeListDetailLayout(QWidget* page) {
   auto* splitter = new QSplitter(Qt::Horizontal, page);
   splitter->addWidget(left);
   splitter->addWidget(right);
-  splitter->setStretchFactor(0, 2);
-  splitter->setStretchFactor(1, 3);
-  splitter->setSizes({400, 600});
+  splitter->setStretchFactor(0, list_percent);
+  splitter->setStretchFactor(1, 100 - list_percent);
+  splitter->setSizes({10 * list_percent, 10 * (100 - list_percent)});
   auto* layout = new QVBoxLayout(page);
   layout->addWidget(splitter);
   return {list, detail};

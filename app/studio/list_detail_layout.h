@@ -12,7 +12,8 @@ struct ListDetailLayout {
   QVBoxLayout* detail;  // the viewer and what edits the selected take
 };
 
-// Lays `page` out as a splitter of two columns and returns the columns to fill.
-ListDetailLayout makeListDetailLayout(QWidget* page);
+// Lays `page` out as a splitter of two columns and returns the columns to fill; the list gets
+// `list_percent` of the width (the user can move the splitter).
+ListDetailLayout makeListDetailLayout(QWidget* page, int list_percent = 40);
 
 }  // namespace pairlab::studio

@@ -285,8 +285,9 @@ void WorkflowTest::clipsPageShowsItsColumnsAndGivesTheViewerRoomAt1280x800() {
   ClipsPage* page = clipsShowing(*window_);
   QVERIFY(page);
   QCOMPARE(window_->size(), QSize(1280, 800));
-  for (int column : {ClipsPage::Key, ClipsPage::Status, ClipsPage::Unsaved, ClipsPage::Disagree,
-                     ClipsPage::Flags, ClipsPage::Annotated})
+  for (int column :
+       {ClipsPage::Key, ClipsPage::Status, ClipsPage::Unsaved, ClipsPage::Disagree,
+        ClipsPage::Flags, ClipsPage::Annotated, ClipsPage::Suggested, ClipsPage::Hands})
     QVERIFY2(columnVisible(page->table(), column), qPrintable(QString::number(column)));
   // The viewer keeps most of the height (nine full-width buttons used to leave it 150-250 px).
   QVERIFY2(page->skeletonView()->height() >= 330,
