@@ -23,24 +23,25 @@
 
 #include "dataset/study.h"
 #include "dataset/study_integrity.h"
+#include "tests/cli/acknowledged_writes.h"
 #include "tests/cli/run_pairlab.h"
 
 namespace pairlab {
 namespace {
 
 using test_support::PairlabProcess;
+using testing::lost_annotations;
 using testing::run_pairlab;
+using testing::saved_annotation_in;
+using testing::SavedAnnotation;
 using testing::ScratchDir;
+using testing::torture_setting;
 
-int setting(const char* name, int fallback) {
-  const char* value = std::getenv(name);
-  return value ? std::max(1, std::atoi(value)) : fallback;
-}
 int rounds() {
-  return setting("PAIRLAB_TORTURE_ROUNDS", 2);
+  return torture_setting("PAIRLAB_TORTURE_ROUNDS", 2);
 }
 int take_seconds() {
-  return setting("PAIRLAB_TORTURE_TAKE_SECONDS", 2);
+  return torture_setting("PAIRLAB_TORTURE_TAKE_SECONDS", 2);
 }
 
 // What went wrong in any process's output: the words of lost or refused writes.
@@ -85,13 +86,6 @@ bool holds_open(pid_t pid, const std::string& path) {
   return found;
 }
 
-struct SavedAnnotation {
-  std::string take;
-  std::string annotator;
-  int version;
-  int contact;
-};
-
 TEST(IntegrityTorture, EveryAcknowledgedWriteSurvivesRecordersAnnotatorsReadersAndTheStudio) {
   ScratchDir dir("pairlab-torture");
   const std::string study = dir / "day.pairlab";
@@ -122,7 +116,6 @@ TEST(IntegrityTorture, EveryAcknowledgedWriteSurvivesRecordersAnnotatorsReadersA
   std::vector<std::string> troubles;
   std::vector<SavedAnnotation> saved;
   std::map<std::string, int> recorded;  // take key -> frames, as `record` reported them
-  const std::regex saved_line(R"(saved take (\S+) by (\S+), version (\d+): contact (\d+))");
   const std::regex take_line(R"(^take \d+ (\S+): complete, (\d+) frames)");
   const std::regex latency_line(R"(p99 arrival->commit ([0-9.]+) ms)");
   double worst_p99_ms = 0;
@@ -156,9 +149,9 @@ TEST(IntegrityTorture, EveryAcknowledgedWriteSurvivesRecordersAnnotatorsReadersA
           const auto run = run_pairlab("annotate set " + study + " " + take + " --annotator " +
                                        annotator + " --contact " + std::to_string(contact));
           std::lock_guard lock(mutex);
-          std::smatch m;
-          if (run.exit_code == 0 && std::regex_search(run.output, m, saved_line)) {
-            saved.push_back({m[1], m[2], std::stoi(m[3]), std::stoi(m[4])});
+          const auto acknowledged = saved_annotation_in(run.output);
+          if (run.exit_code == 0 && acknowledged) {
+            saved.push_back(*acknowledged);
           } else {
             troubles.push_back("annotate set: " + run.output);
           }
@@ -203,22 +196,7 @@ TEST(IntegrityTorture, EveryAcknowledgedWriteSurvivesRecordersAnnotatorsReadersA
     EXPECT_EQ(static_cast<int>(s.frames(take->id).size()), frames) << key;
   }
   ASSERT_FALSE(saved.empty());
-  // Each take's history read once: a soak acknowledges thousands of versions.
-  std::map<std::string, std::map<std::pair<std::string, int>, std::optional<int>>> stored;
-  for (const auto& key : keys) {
-    for (const auto& version : s.annotation_history(s.find_take(key)->id)) {
-      stored[key][{version.annotator, version.version}] = version.contact_frame;
-    }
-  }
-  int lost = 0;
-  for (const auto& a : saved) {
-    const auto& versions = stored[a.take];
-    const auto found = versions.find({a.annotator, a.version});
-    const bool kept = found != versions.end() && found->second == a.contact;
-    lost += !kept;
-    EXPECT_TRUE(kept) << a.annotator << " was told version " << a.version << " of " << a.take
-                      << " (contact " << a.contact << ") was saved; the study does not have it";
-  }
+  const int lost = lost_annotations(s, keys, saved);
   long long frames = 0;
   for (const auto& [key, n] : recorded) frames += n;
   std::printf(

@@ -31,6 +31,7 @@
 
 #include "dataset/study.h"
 #include "dataset/study_integrity.h"
+#include "tests/cli/acknowledged_writes.h"
 #include "tests/cli/run_pairlab.h"
 #include "tests/cli/server_cluster.h"
 
@@ -38,13 +39,12 @@ namespace pairlab {
 namespace {
 
 using test_support::PairlabProcess;
+using testing::lost_annotations;
 using testing::run_pairlab;
+using testing::saved_annotation_in;
+using testing::SavedAnnotation;
 using testing::ScratchDir;
-
-int setting(const char* name, int fallback) {
-  const char* value = std::getenv(name);
-  return value ? std::max(1, std::atoi(value)) : fallback;
-}
+using testing::torture_setting;
 
 std::string random_password() {
   std::random_device device;
@@ -106,13 +106,6 @@ class ServerStudy {
   std::vector<std::string> users_;
 };
 
-struct SavedAnnotation {
-  std::string take;
-  std::string annotator;
-  int version;
-  int contact;
-};
-
 TEST(IntegrityTortureOnAServer, EveryAcknowledgedWriteSurvivesStationsWithTheirOwnRoles) {
   std::string skip;
   const auto cluster = testing::test_cluster(skip);
@@ -125,8 +118,8 @@ TEST(IntegrityTortureOnAServer, EveryAcknowledgedWriteSurvivesStationsWithTheirO
   const std::string study = "'" + study_uri + "'";  // as the shell gets it
 
   ScratchDir dir("pairlab-server-torture");
-  const int rounds = setting("PAIRLAB_TORTURE_ROUNDS", 2);
-  const int take_seconds = setting("PAIRLAB_TORTURE_TAKE_SECONDS", 2);
+  const int rounds = torture_setting("PAIRLAB_TORTURE_ROUNDS", 2);
+  const int take_seconds = torture_setting("PAIRLAB_TORTURE_TAKE_SECONDS", 2);
 
   // The administrator's password file, plus one line per station written below.
   const std::string pgpass = dir / "pgpass";
@@ -189,7 +182,6 @@ TEST(IntegrityTortureOnAServer, EveryAcknowledgedWriteSurvivesStationsWithTheirO
   std::set<std::string> splits;
   std::map<std::string, int> recorded;      // take key -> frames, as `record` reported them
   std::map<std::string, long long> killed;  // take key -> frames it reported committed
-  const std::regex saved_line(R"(saved take (\S+) by (\S+), version (\d+): contact (\d+))");
   const std::regex take_line(R"(^take \d+ (\S+): complete, (\d+) frames)");
   const std::regex split_line(R"(^split (\S+): \d+ train)");
   const std::regex recording_line(R"(^recording take \d+ (\S+) from)");
@@ -244,9 +236,9 @@ TEST(IntegrityTortureOnAServer, EveryAcknowledgedWriteSurvivesStationsWithTheirO
               run_as(annotator, "annotate set " + study + " " + take + " --annotator " + name +
                                     " --contact " + std::to_string(contact));
           std::lock_guard lock(mutex);
-          std::smatch m;
-          if (run.exit_code == 0 && std::regex_search(run.output, m, saved_line)) {
-            saved.push_back({m[1], m[2], std::stoi(m[3]), std::stoi(m[4])});
+          const auto acknowledged = saved_annotation_in(run.output);
+          if (run.exit_code == 0 && acknowledged) {
+            saved.push_back(*acknowledged);
           } else {
             troubles.push_back("annotate set: " + run.output);
           }
@@ -307,21 +299,7 @@ TEST(IntegrityTortureOnAServer, EveryAcknowledgedWriteSurvivesStationsWithTheirO
   for (const auto& split : s.splits()) stored_splits.insert(split.name);
   for (const auto& name : splits) EXPECT_TRUE(stored_splits.count(name)) << "split " << name;
   ASSERT_FALSE(saved.empty());
-  std::map<std::string, std::map<std::pair<std::string, int>, std::optional<int>>> stored;
-  for (const auto& key : keys) {
-    for (const auto& version : s.annotation_history(s.find_take(key)->id)) {
-      stored[key][{version.annotator, version.version}] = version.contact_frame;
-    }
-  }
-  int lost = 0;
-  for (const auto& a : saved) {
-    const auto& versions = stored[a.take];
-    const auto found = versions.find({a.annotator, a.version});
-    const bool kept = found != versions.end() && found->second == a.contact;
-    lost += !kept;
-    EXPECT_TRUE(kept) << a.annotator << " was told version " << a.version << " of " << a.take
-                      << " (contact " << a.contact << ") was saved; the server does not have it";
-  }
+  const int lost = lost_annotations(s, keys, saved);
   std::printf(
       "server torture: %d rounds, %zu takes recorded and %zu killed, %zu annotation versions "
       "and %zu splits acknowledged, %d lost, invariants %s\n",
