@@ -130,7 +130,14 @@ void write_learning_curve_png(const std::vector<CrossvalSummary>& summary, const
       series.push_back({keys.back(), static_cast<int>(known - methods.begin()), s.augment});
     }
   }
-  const int width = 1100, height = 480;
+  // The legend's width follows its longest entry ("no-residual, augmented" did not fit 1100).
+  int legend = 0;
+  for (const auto& s : series) {
+    int baseline = 0;
+    legend = std::max(legend,
+                      cv::getTextSize(s.key, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &baseline).width);
+  }
+  const int width = 932 + legend + 15, height = 480;
   cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
   text(img, title, {20, 22}, 0.55);
   panel(img, {0, 30, 440, height - 30}, summary, "RMSE [cm], mean and 95% interval over folds",

@@ -2,6 +2,9 @@
 // learning-curve PNG, all from the command line; a wrong size or method is a usage error.
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
 #include "dataset/study.h"
 #include "tests/cli/run_pairlab.h"
 #include "tests/support/simulated_study.h"
@@ -20,17 +23,24 @@ TEST(CrossvalCommand, WritesTheTableTheCsvAndTheLearningCurvePng) {
   }
   const std::string csv = dir / "cv.csv", png = dir / "cv.png";
   const auto r = run_pairlab("crossval " + path +
-                             " --folds 2 --train-sizes 2,all --methods proposed,vogt --augment "
-                             "off --epochs 1 --hidden 8 --labels simulator --csv " +
+                             " --folds 2 --train-sizes 2,all --methods no-residual,vogt --augment "
+                             "both --epochs 1 --hidden 8 --labels simulator --csv " +
                              csv + " --plot " + png);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("RMSE cm [95%]"), std::string::npos) << r.output;
   const std::string table = testing::file_bytes(csv);
-  EXPECT_NE(table.find("proposed,off,all,mean"), std::string::npos) << table;
+  EXPECT_NE(table.find("no-residual,off,all,mean"), std::string::npos) << table;
   EXPECT_NE(table.find("vogt,off,2,1,2,"), std::string::npos) << table;
   const std::string image = testing::file_bytes(png);
   ASSERT_GT(image.size(), 1000u);
   EXPECT_EQ(image.substr(1, 3), "PNG");
+  // The legend (its longest entry, "no-residual, augmented") is whole: the image's last columns are
+  // blank.
+  const cv::Mat plot = cv::imread(png, cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(plot.empty());
+  double darkest = 255;
+  cv::minMaxLoc(plot.colRange(plot.cols - 8, plot.cols), &darkest);
+  EXPECT_EQ(darkest, 255) << "something is drawn at the right edge: the legend is cut";
 
   // The same table again from the stored runs, after the fact and without training.
   const std::string stored_csv = dir / "stored.csv";
