@@ -398,7 +398,13 @@ QPushButton* SessionPage::button(SessionEvent event) const {
 
 void SessionPage::beginSession() {
   // Listing reads the devices' modes, which disturbs a stream being opened: one at a time.
-  if (!document_ || session_ || busy() || lister_->running()) return;
+  if (!document_ || session_) return;
+  if (busy() || lister_->running()) {
+    // Never a click that does nothing without a word.
+    status_->setText(lister_->running() ? tr("Reading the device list; Begin once it is done.")
+                                        : tr("The last session is still closing; Begin again."));
+    return;
+  }
   if (pairing_->currentIndex() < 0) {
     showError(this, tr("Session"), tr("The study has no pairing to record."));
     return;
@@ -493,7 +499,6 @@ void SessionPage::endSession() {
 
 void SessionPage::refreshDevices() {
   if (lister_->running() || session_ || opener_->running()) return;
-  refresh_->setEnabled(false);
   lister_->run<capture::DeviceListing>(
       [](TaskContext&) { return capture::list_devices(true); },
       [this](capture::DeviceListing listing) {

@@ -9,6 +9,7 @@
 #include <QFileDialog>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPointer>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -188,8 +189,23 @@ void NewStudyTest::newStudyToATrainedModelWithoutTheCommandLine() {
   auto* begin = session->findChild<QPushButton*>(QStringLiteral("beginButton"));
   QTRY_VERIFY_WITH_TIMEOUT(begin->isEnabled(), wait);  // the devices are listed first
   QVERIFY(session->deviceUri().startsWith(QStringLiteral("pairlab-virtual://")));
+  // What the supervisor would see if the session does not open: the status line, an error box,
+  // and what is under the button's centre (a click there goes to whatever is on top).
+  auto seen = [&] {
+    QString text = QStringLiteral("status: ") + session_status->text();
+    for (auto* box : window_->findChildren<QMessageBox*>())
+      if (box->isVisible()) text += QStringLiteral("; box: ") + box->text();
+    const QWidget* under = QApplication::widgetAt(begin->mapToGlobal(begin->rect().center()));
+    text += QStringLiteral("; under Begin: ") +
+            (under ? under->metaObject()->className() + QStringLiteral(" ") + under->objectName()
+                   : QStringLiteral("nothing"));
+    text += QStringLiteral("; listing devices: ") +
+            (session->listingDevices() ? QStringLiteral("yes") : QStringLiteral("no"));
+    return text;
+  };
   QTest::mouseClick(begin, Qt::LeftButton);
-  QTRY_VERIFY_WITH_TIMEOUT(session->sessionOpen(), wait);
+  // A fifth of the function's 300 s: QTRY waits twice as long again before it reports.
+  QTRY_VERIFY2_WITH_TIMEOUT(session->sessionOpen(), qPrintable(seen()), std::min(wait, 60000));
   QTRY_VERIFY_WITH_TIMEOUT(QApplication::activeWindow() == window_.get(),
                            wait);  // Space goes to it
   QCOMPARE(session->progressTable()->rowCount(), pairing_cells);
