@@ -183,6 +183,9 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
     flag_->addItem(name, QVariant::fromValue(static_cast<unsigned>(bit)));
   }
 
+  adjudicate_ =
+      button(tr("Adjudicate D"), tr("Choose the annotators' version training uses (D)"), this);
+  adjudicate_->setObjectName(QStringLiteral("adjudicate"));
   auto* filters = new QGridLayout;
   int cell = 0;
   for (auto [label, b] : {std::pair{tr("Participant"), participant_},
@@ -195,7 +198,9 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
     filters->addWidget(b, cell / 2, 2 * (cell % 2) + 1);
     ++cell;
   }
-  filters->addWidget(disagreement_, cell / 2 + 1, 0, 1, 4);
+  // The adjudicator's worklist and its action side by side.
+  filters->addWidget(disagreement_, cell / 2 + 1, 0, 1, 3);
+  filters->addWidget(adjudicate_, cell / 2 + 1, 3, Qt::AlignRight);
 
   // Edit controls.
   auto* edits = new QGridLayout;
@@ -245,9 +250,6 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   save_ = button(tr("Save"), tr("Save a new version (Ctrl+S)"), this);
   auto* save_next = button(tr("Save, next ⏎"), tr("Save and go to the next clip (Enter)"), this);
   save_next->setObjectName(QStringLiteral("saveAndNext"));
-  adjudicate_ =
-      button(tr("Adjudicate D"), tr("Choose the annotators' version training uses (D)"), this);
-  adjudicate_->setObjectName(QStringLiteral("adjudicate"));
   accept_->setCheckable(true);
   reject_->setCheckable(true);
   auto* actions = new QGridLayout;
@@ -295,7 +297,6 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   who->addWidget(count_, 1);
   who->addWidget(me_label_);
   who->addWidget(switch_annotator);
-  who->addWidget(adjudicate_);  // beside the annotator: it saves under that name
   columns.list->addLayout(who);
   columns.list->addWidget(keep_state_);
   columns.detail->addWidget(info_);

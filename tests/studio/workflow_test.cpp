@@ -297,6 +297,19 @@ void WorkflowTest::clipsPageShowsItsColumnsAndGivesTheViewerRoomAt1280x800() {
            qPrintable(QString::number(window_->minimumSizeHint().width())));
 }
 
+void WorkflowTest::clipsPageFitsA1024WideScreenBeforeTheAnnotatorIsKnown() {
+  // "Annotator: (asked at the first edit)" is the longest the name line gets.
+  ClipsPage::setRememberedAnnotator(QString());
+  openFixture();
+  ClipsPage* page = clipsShowing(*window_);
+  QVERIFY(page);
+  QVERIFY(page->findChild<QPushButton*>(QStringLiteral("adjudicate"))->isVisible());
+  // The window as the screen leaves it, not its size hint: the layouts' minimum wins.
+  window_->resize(1024, 700);
+  QTest::qWait(50);
+  QCOMPARE(window_->width(), 1024);
+}
+
 void WorkflowTest::questionMarkOpensTheShortcutSheet() {
   openFixture();
   ClipsPage* page = clipsShowing(*window_);

@@ -25,6 +25,7 @@ class WorkflowTest : public QObject {
   void takesPageKeysWorkWhileTheListHasTheFocus();
   void handsThatDifferFromThePlanAreWarned();
   void clipsPageShowsItsColumnsAndGivesTheViewerRoomAt1280x800();
+  void clipsPageFitsA1024WideScreenBeforeTheAnnotatorIsKnown();
   void questionMarkOpensTheShortcutSheet();
   void theLastPageIsRememberedPerStudy();
   void theTrainFormAndTheDeviceAddressDoNotCarryOverToAnotherStudy();
