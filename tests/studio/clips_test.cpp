@@ -158,27 +158,41 @@ void ClipsTest::invalidTrimIsRefusedOnSaveAndNothingIsWritten() {
 }  // namespace pairlab::studio::testing
 
 namespace pairlab::studio::testing {
+namespace {
+
+// A person's accepted version of `take`, saved in the file as `pairlab annotate set` would.
+void saveVersion(const std::filesystem::path& path, Id take, const char* annotator, int contact,
+                 Hand a, Hand b) {
+  Study study = Study::open(path);
+  Annotation version;
+  version.take_id = take;
+  version.annotator = annotator;
+  version.contact_frame = contact;
+  version.hand_a = a;
+  version.hand_b = b;
+  version.accepted = true;
+  annotate::save_annotation(study, version);
+}
+
+// Cancels the next adjudication dialog; `*opened` says whether one came.
+void cancelAdjudication(bool* opened) {
+  *opened = false;
+  whenModal([](QWidget* w) { return w->objectName() == QStringLiteral("adjudicationDialog"); },
+            [opened](QWidget* w) {
+              *opened = true;
+              qobject_cast<QDialog*>(w)->reject();
+            });
+}
+
+}  // namespace
 
 void ClipsTest::twoAnnotatorsDisagreeTheAdjudicationFromThePageIsWhatTrainingUses() {
   const Id take = fixture_->import_take;
+  saveVersion(fixture_->path, take, "alice", 18, Hand::Both, Hand::Both);
+  saveVersion(fixture_->path, take, "bob", 26, Hand::Left, Hand::Left);
   {
-    Study study = Study::open(fixture_->path);
-    Annotation alice;
-    alice.take_id = take;
-    alice.annotator = "alice";
-    alice.contact_frame = 18;
-    alice.hand_a = Hand::Both;
-    alice.hand_b = Hand::Both;
-    alice.accepted = true;
-    annotate::save_annotation(study, alice);
-    Annotation bob = alice;
-    bob.annotator = "bob";
-    bob.contact_frame = 26;
-    bob.hand_a = Hand::Left;
-    bob.hand_b = Hand::Left;
-    annotate::save_annotation(study, bob);
     // Two people, none adjudicated: the default labels leave the take out.
-    const auto set = annotate::training_set(study, {take});
+    const auto set = annotate::training_set(Study::open(fixture_->path), {take});
     QCOMPARE(set.takes.size(), std::size_t{0});
     QCOMPARE(set.skipped.at(0).why, annotate::LeftOut::SeveralAnnotators);
   }
@@ -200,11 +214,7 @@ void ClipsTest::twoAnnotatorsDisagreeTheAdjudicationFromThePageIsWhatTrainingUse
 
   // Cancelled, nothing is written.
   bool cancelled = false;
-  whenModal([](QWidget* w) { return w->objectName() == QStringLiteral("adjudicationDialog"); },
-            [&](QWidget* w) {
-              cancelled = true;
-              qobject_cast<QDialog*>(w)->reject();
-            });
+  cancelAdjudication(&cancelled);
   QTest::keyClick(page, Qt::Key_D);
   QVERIFY(cancelled);
   QTest::qWait(50);  // the answer above is done with once it sees no dialog
@@ -249,14 +259,7 @@ void ClipsTest::twoAnnotatorsDisagreeTheAdjudicationFromThePageIsWhatTrainingUse
 
 void ClipsTest::adjudicationWaitsForTheAdjudicatorsUnsavedEdits() {
   const Id take = fixture_->import_take;
-  {
-    Study study = Study::open(fixture_->path);
-    Annotation alice;
-    alice.take_id = take;
-    alice.annotator = "alice";
-    alice.contact_frame = 18;
-    annotate::save_annotation(study, alice);
-  }
+  saveVersion(fixture_->path, take, "alice", 18, Hand::Both, Hand::Both);
   openFixture();
   ClipsPage* page = showClips(*window_, take);
   QVERIFY(page);
@@ -265,11 +268,7 @@ void ClipsTest::adjudicationWaitsForTheAdjudicatorsUnsavedEdits() {
   QTest::keyClick(page, Qt::Key_C);
   QVERIFY(page->draft()->dirty());
   bool opened = false;
-  whenModal([](QWidget* w) { return w->objectName() == QStringLiteral("adjudicationDialog"); },
-            [&](QWidget* w) {
-              opened = true;
-              qobject_cast<QDialog*>(w)->reject();
-            });
+  cancelAdjudication(&opened);
   QTest::keyClick(page, Qt::Key_D);
   QTest::qWait(100);
   QVERIFY(!opened);
