@@ -424,11 +424,27 @@ void ClipsPage::loadRows() {
           if (const Row* row = rowOf(take_id)) draft.refresh_take(row->take);
         kept_ = std::move(loaded.kept);
         fillTable();
+        reloadShownIfStale();
         emit rowsLoaded();
         // After this callback has returned: the offer is a modal box.
         const unsigned generation = document_generation_;
         QTimer::singleShot(0, this, [this, generation] { offerKeptDrafts(generation); });
       });
+}
+
+void ClipsPage::reloadShownIfStale() {
+  // The page reads the first clip as soon as takes are listed, also while that take is still
+  // being recorded (0 frames, no suggestion): once the list says the take has more frames, or a
+  // suggestion was stored since (Study > Suggest contacts), the shown clip is read again.
+  const Row* row = rowOf(shown_take_);
+  if (!row || wanted_take_ != shown_take_ || loader_->running()) return;
+  const auto stored = row->current.find(kSuggestionAnnotator);
+  const bool new_frames = row->take.frame_count != static_cast<int>(frames_.size());
+  const bool new_suggestion =
+      stored != row->current.end() && stored->second.contact_frame != suggested_contact_;
+  if (!new_frames && !new_suggestion) return;
+  attempted_take_ = 0;
+  startLoad();
 }
 
 std::optional<Annotation> ClipsPage::shownAnnotation(const Row& row) const {

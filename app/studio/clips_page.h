@@ -171,6 +171,8 @@ class ClipsPage : public Page {
   QString takeKey(Id take_id) const;
   std::vector<Id> unsavedTakes() const;
   const Row* rowOf(Id take_id) const;
+  // After the rows are read again: the shown clip is read again when the file has more of it.
+  void reloadShownIfStale();
   // After a refresh: the take stays current, also when the filters now hide it.
   void keepCurrent(Id take_id);
   QString statusText(const Row& row) const;

@@ -15,6 +15,7 @@
 #include "app/studio/adjudication_dialog.h"
 #include "app/studio/clips_page.h"
 #include "app/studio/distance_plot.h"
+#include "app/studio/study_document.h"
 #include "app/studio/timeline.h"
 #include "dataset/study.h"
 #include "tests/studio/modal.h"
@@ -255,6 +256,30 @@ void ClipsTest::twoAnnotatorsDisagreeTheAdjudicationFromThePageIsWhatTrainingUse
   // Settled: marked so, and off the adjudicator's worklist.
   QCOMPARE(disagreeCell(), QStringLiteral("="));
   QCOMPARE(page->visibleRows(), 0);
+}
+
+void ClipsTest::aSuggestionStoredWhileTheClipIsShownIsShownToo() {
+  // As Study > Suggest contacts (or `pairlab annotate suggest` elsewhere) does meanwhile.
+  openFixture();
+  const Id take = fixture_->import_take;
+  ClipsPage* page = showClips(*window_, take);
+  QVERIFY(page);
+  const std::optional<int> before = page->suggestedContact();
+  const int stored_contact = before == 33 ? 34 : 33;
+  {
+    Study study = Study::open(fixture_->path);
+    Annotation suggestion;
+    suggestion.take_id = take;
+    suggestion.annotator = kSuggestionAnnotator;
+    suggestion.contact_frame = stored_contact;
+    suggestion.confidence = 0.5;
+    annotate::save_annotation(study, suggestion, /*allow_reserved=*/true);
+  }
+  QSignalSpy rows(page, &ClipsPage::rowsLoaded);
+  window_->document()->refreshTakes();
+  QVERIFY(rows.wait(kWaitMs));
+  QTRY_COMPARE_WITH_TIMEOUT(page->suggestedContact(), std::optional<int>(stored_contact), kWaitMs);
+  QCOMPARE(page->shownTakeId(), take);
 }
 
 void ClipsTest::adjudicationWaitsForTheAdjudicatorsUnsavedEdits() {

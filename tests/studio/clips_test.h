@@ -19,6 +19,7 @@ class ClipsTest : public QObject {
   void invalidTrimIsRefusedOnSaveAndNothingIsWritten();
   void twoAnnotatorsDisagreeTheAdjudicationFromThePageIsWhatTrainingUses();
   void adjudicationWaitsForTheAdjudicatorsUnsavedEdits();
+  void aSuggestionStoredWhileTheClipIsShownIsShownToo();
 
  private:
   void openFixture();

@@ -37,6 +37,7 @@
 #include "app/studio/takes_page.h"
 #include "app/studio/timeline.h"
 #include "app/studio/train_page.h"
+#include "dataset/layout.h"
 #include "dataset/plan.h"
 #include "dataset/study.h"
 #include "dataset/timeouts.h"
@@ -277,7 +278,24 @@ void NewStudyTest::newStudyToATrainedModelWithoutTheCommandLine() {
             std::find(annotated.begin(), annotated.end(), clips->shownTakeId()) == annotated.end(),
         wait);
     const Id take = clips->shownTakeId();
-    QVERIFY2(clips->suggestedContact(), qPrintable(QString::number(take)));
+    // What the file says of a take without a suggested contact (seen once under a load of two
+    // test loops): its frames, how many have both persons' right hands, the stored suggestion.
+    auto takeInFile = [&] {
+      const Study study = Study::open(window_->document()->path(), StudyAccess::ReadOnly);
+      const auto frames = study.frames(take);
+      const int hand = layout_by_name("kinect_v2").index_of("HandRight");
+      long long both = 0;
+      for (const Frame& f : frames) both += f.a.known(hand) && f.b.known(hand);
+      const auto stored = study.current_annotation(take, kSuggestionAnnotator);
+      return QStringLiteral("take %1: %2 frames, %3 with both right hands; stored suggestion: %4")
+          .arg(take)
+          .arg(frames.size())
+          .arg(both)
+          .arg(!stored                 ? QStringLiteral("none")
+               : stored->contact_frame ? QString::number(*stored->contact_frame)
+                                       : QStringLiteral("no contact"));
+    };
+    QVERIFY2(clips->suggestedContact(), qPrintable(takeInFile()));
     QCOMPARE(clips->timeline()->frame(), *clips->suggestedContact());
     const QString planned = list->item(list->currentRow(), ClipsPage::Hands)->text().left(2);
     QCOMPARE(planned.size(), 2);
