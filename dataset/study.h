@@ -184,6 +184,19 @@ class Study {
   void add_metrics(const std::vector<Metric>& metrics);
   std::vector<Metric> metrics(Id run_id) const;
 
+  // ---- changes made elsewhere
+  // What a window shows, summed up per part (not frames): an equal part means nothing of it
+  // was changed in between. Compare two of them; the texts themselves mean nothing.
+  struct ChangeSummary {
+    std::string participants;  // participants and pairings
+    std::string plan;          // plan cells
+    std::string takes;         // takes by status
+    std::string annotations;   // annotation versions and cleaning steps
+    std::string training;      // splits, runs and models
+    bool operator==(const ChangeSummary&) const = default;
+  };
+  ChangeSummary change_summary() const;
+
   // ---- generic key/value settings kept in the study (e.g. session progress, seeds)
   void set_setting(const std::string& key, const std::string& value);
   std::optional<std::string> setting(const std::string& key) const;

@@ -15,7 +15,7 @@ packages=(
   libhdf5-dev python3-h5py
   libzmq3-dev cppzmq-dev python3-zmq
   qt6-base-dev qt6-charts-dev libqt6charts6 libqt6opengl6-dev libgl-dev libxkbcommon-dev
-  xvfb xauth
+  xvfb xauth openbox qt6-qpa-plugins
   clang libclang-rt-14-dev
 )
 # The PyTorch reference (bench/reference and tools/) is optional: tests never need Python.

@@ -54,8 +54,16 @@ LossChart::LossChart(QWidget* parent)
   setChart(chart);
   setRenderHint(QPainter::Antialiasing);
   setMinimumHeight(200);  // below it Qt Charts elides the axis titles as well
-  // The loss ticks follow the room the plot has (a splitter drag, the smaller screen).
-  connect(chart, &QChart::plotAreaChanged, this, [this] { updateAxes(last_epoch_); });
+  // The loss ticks follow the room the plot has (a splitter drag, the smaller screen). Only a
+  // change of height refits them, and only after the layout that changed it has finished: a
+  // range set from inside plotAreaChanged changes the plot area again (wider epoch labels at
+  // 10 epochs), and refitting both axes there recursed until the stack overflowed.
+  connect(
+      chart, &QChart::plotAreaChanged, this,
+      [this](const QRectF& area) {
+        if (std::abs(area.height() - fitted_height_) >= 0.5) fitLossAxis();
+      },
+      Qt::QueuedConnection);
   clear();
 }
 
@@ -85,16 +93,19 @@ void LossChart::setCurve(const std::vector<trainer::EpochLoss>& curve, const QSt
 
 void LossChart::updateAxes(int last_epoch) {
   // Epochs 1..N on whole-number ticks (anchored at 0, so 5, 10, 15 rather than 1, 6, 11).
-  const int last = std::max(2, last_epoch);
-  const double x_step = niceTickStep(last - 1, 6, true);
-  x_->setRange(1, last);
+  last_epoch_ = std::max(2, last_epoch);
+  x_->setRange(1, last_epoch_);
   x_->setTickAnchor(0);
-  x_->setTickInterval(x_step);
-  last_epoch_ = last_epoch;
+  x_->setTickInterval(niceTickStep(last_epoch_ - 1, 6, true));
+  fitLossAxis();
+}
+
+void LossChart::fitLossAxis() {
   // Loss from 0 to a round value at or above the largest point, with ticks on round values;
   // only as many as have room for their labels, which Qt Charts otherwise elides to "…".
   const double top = max_loss_ > 0.0 ? max_loss_ : 1.0;
   const double plot_height = chart()->plotArea().height();
+  fitted_height_ = plot_height;
   const double label_room = 1.6 * QFontMetricsF(y_->labelsFont()).height();
   double y_step = niceTickStep(top, 5, false);
   for (int ticks = 5; ticks >= 1 && plot_height > 0.0; --ticks) {

@@ -35,13 +35,15 @@ class LossChart : public QChartView {
 
  private:
   void updateAxes(int last_epoch);
+  void fitLossAxis();  // the loss ticks for the plot's height now
 
   QLineSeries* train_;
   QLineSeries* validation_;
   QValueAxis* x_;
   QValueAxis* y_;
   double max_loss_ = 0.0;
-  int last_epoch_ = 1;
+  int last_epoch_ = 2;
+  double fitted_height_ = -1.0;  // the plot height the loss ticks were fitted to
 };
 
 }  // namespace pairlab::studio

@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDialog>
+#include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -15,6 +16,7 @@
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTableView>
+#include <QTimer>
 #include <QToolButton>
 
 #include "app/studio/background_task.h"
@@ -30,8 +32,11 @@
 #include "app/studio/study_actions.h"
 #include "app/studio/study_document.h"
 #include "app/studio/study_settings.h"
+#include "app/studio/study_watcher.h"
 #include "app/studio/takes_page.h"
 #include "app/studio/train_page.h"
+#include "app/studio/window_placement.h"
+#include "dataset/study_location.h"
 
 namespace pairlab::studio {
 namespace {
@@ -84,6 +89,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->addPermanentWidget(connection_label_);
   connection_ = new ServerConnection(this);
   connect(connection_, &ServerConnection::stateChanged, this, &MainWindow::showConnection);
+  watcher_ = new StudyWatcher(this);
+  connect(watcher_, &StudyWatcher::changed, this,
+          [this](StudyWatcher::Parts parts) { reloadStudy(parts); });
 
   opener_ = new BackgroundTask(this);
   actions_ = new StudyActions(this, this);
@@ -113,7 +121,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
 
   buildMenus();
-  resize(1280, 800);
+  for (QAction* action : needs_study_) action->setEnabled(false);
+  placeWindow(this);
 }
 
 MainWindow::~MainWindow() {
@@ -190,22 +199,45 @@ void MainWindow::buildMenus() {
   connect(recent_menu_, &QMenu::aboutToShow, this, &MainWindow::updateRecentMenu);
   updateRecentMenu();
   file->addSeparator();
-  file->addAction(tr("&Import…"), this, [this] { actions_->askImport(); })
-      ->setObjectName(QStringLiteral("importAction"));
-  file->addAction(tr("&Export…"), this, [this] { actions_->askExport(); })
-      ->setObjectName(QStringLiteral("exportAction"));
+  needs_study_ << file->addAction(tr("&Import…"), this, [this] { actions_->askImport(); });
+  needs_study_.back()->setObjectName(QStringLiteral("importAction"));
+  needs_study_ << file->addAction(tr("&Export…"), this, [this] { actions_->askExport(); });
+  needs_study_.back()->setObjectName(QStringLiteral("exportAction"));
   file->addSeparator();
-  file->addAction(tr("&Close study"), QKeySequence::Close, this, [this] { closeStudy(); });
+  needs_study_ << file->addAction(tr("&Close study"), QKeySequence::Close, this,
+                                  [this] { closeStudy(); });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
   QMenu* study = menuBar()->addMenu(tr("&Study"));
-  study->addAction(tr("Make &plan…"), this, [this] { actions_->askPlan(); })
-      ->setObjectName(QStringLiteral("planAction"));
-  study->addAction(tr("Make &split…"), this, [this] { actions_->askSplit(); })
-      ->setObjectName(QStringLiteral("splitAction"));
-  study->addAction(tr("S&uggest contacts for all takes"), this, [this] { actions_->suggestAll(); })
-      ->setObjectName(QStringLiteral("suggestAction"));
+  needs_study_ << study->addAction(tr("Make &plan…"), this, [this] { actions_->askPlan(); });
+  needs_study_.back()->setObjectName(QStringLiteral("planAction"));
+  needs_study_ << study->addAction(tr("Make &split…"), this, [this] { actions_->askSplit(); });
+  needs_study_.back()->setObjectName(QStringLiteral("splitAction"));
+  needs_study_ << study->addAction(tr("S&uggest contacts for all takes"), this,
+                                   [this] { actions_->suggestAll(); });
+  needs_study_.back()->setObjectName(QStringLiteral("suggestAction"));
+  study->addSeparator();
+  // What other programs wrote appears by itself (StudyWatcher); F5 reads it all now.
+  needs_study_ << study->addAction(tr("&Reload"), QKeySequence(Qt::Key_F5), this, [this] {
+    reloadStudy(StudyWatcher::Participants | StudyWatcher::Plan | StudyWatcher::Takes |
+                StudyWatcher::Annotations | StudyWatcher::Training);
+    if (document_) status_->setText(tr("Reloaded %1.").arg(document_->displayName()));
+  });
+  needs_study_.back()->setObjectName(QStringLiteral("reloadAction"));
+  addAction(needs_study_.back());
+
+  // Ctrl+1 ... Ctrl+7: the pages in the list's order, from anywhere in the window.
+  QMenu* go = menuBar()->addMenu(tr("&Go"));
+  for (std::size_t i = 0; i < pages_.size() && i < 9; ++i) {
+    const QString id = pages_[i].first;
+    QAction* to_page = go->addAction(page_list_->item(static_cast<int>(i))->text(), this,
+                                     [this, id] { showPage(id); });
+    to_page->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_1 + i)));
+    to_page->setShortcutContext(Qt::WindowShortcut);
+    to_page->setObjectName(id + QStringLiteral("PageAction"));
+    addAction(to_page);
+  }
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   QAction* keys = help->addAction(tr("&Keyboard shortcuts"), this, &MainWindow::showShortcuts);
@@ -249,6 +281,15 @@ void MainWindow::startOpening(const QString& path, bool create) {
     return;
   }
   if (!pagesMaySave()) return;
+  // A file's path is made absolute now: the Session page's OpenNI2 changes the working
+  // directory, and Open recent then held a path that never existed.
+  const QString location = StudyLocation::is_server_text(path.toStdString())
+                               ? path
+                               : QDir::cleanPath(QDir::current().absoluteFilePath(path));
+  startOpeningLocation(location, create);
+}
+
+void MainWindow::startOpeningLocation(const QString& path, bool create) {
   status_->setText((create ? tr("Creating %1…") : tr("Opening %1…")).arg(path));
   const std::filesystem::path file = path.toStdString();
   opener_->run<std::shared_ptr<Opened>>(
@@ -294,6 +335,23 @@ void MainWindow::adopt(std::unique_ptr<StudyDocument> document) {
   status_->setText(document_ ? QString::fromStdString(document_->path().string())
                              : tr("No study open."));
   connection_->follow(document_ ? QString::fromStdString(document_->path().string()) : QString());
+  watcher_->follow(document_ ? QString::fromStdString(document_->path().string()) : QString());
+  for (QAction* action : needs_study_) action->setEnabled(document_ != nullptr);
+}
+
+void MainWindow::reloadStudy(StudyWatcher::Parts parts) {
+  if (!document_) return;
+  // The takes' reload reads the plan cells and the reviews too.
+  if (parts & StudyWatcher::Participants) document_->reloadParticipants();
+  if (parts & StudyWatcher::Takes) {
+    document_->refreshTakes();
+  } else {
+    if (parts & (StudyWatcher::Participants | StudyWatcher::Plan)) document_->reloadPlan();
+    if (parts & StudyWatcher::Annotations) document_->reloadReviews();
+  }
+  if (parts & StudyWatcher::Training) {
+    if (auto* train = page<TrainPage>(QStringLiteral("train"))) train->reloadStudy();
+  }
 }
 
 void MainWindow::showConnection(ServerConnection::State state, const QString& reason) {
@@ -338,7 +396,18 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->ignore();
     return;
   }
+  rememberWindow(this);
   QMainWindow::closeEvent(event);
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (shown_once_) return;
+  shown_once_ = true;
+  // The window manager frames the window after it is shown, in its own time: fit the framed
+  // window to the screen when the frame is known (a few tries; each is a no-op once it fits).
+  for (const int ms : {0, 150, 600, 1500})
+    QTimer::singleShot(ms, this, [this] { fitAfterShow(this); });
 }
 
 Page* MainWindow::page(const QString& id) const {

@@ -3,14 +3,17 @@
 // page; the pages do the work. Opening and creating run on a BackgroundTask; errors become dialogs.
 #pragma once
 
+#include <QList>
 #include <QMainWindow>
 #include <QString>
 #include <memory>
 #include <vector>
 
 #include "app/studio/server_connection.h"
+#include "app/studio/study_watcher.h"
 #include "dataset/types.h"
 
+class QAction;
 class QLabel;
 class QListWidget;
 class QMenu;
@@ -59,6 +62,9 @@ class MainWindow : public QMainWindow {
   }
   bool showPage(const QString& id);
   QString currentPageId() const;
+  // Reads the named parts of the open study again (F5 reads all; StudyWatcher what others
+  // changed).
+  void reloadStudy(StudyWatcher::Parts parts);
 
  signals:
   void studyOpened(const QString& path);
@@ -68,6 +74,7 @@ class MainWindow : public QMainWindow {
  protected:
   // Quit and the window's close button ask like Close study; Cancel keeps the window.
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   // Every page's maybeSave(); false as soon as one is cancelled.
@@ -78,6 +85,7 @@ class MainWindow : public QMainWindow {
   // The status bar's word on the server of the open study (hidden for a file).
   void showConnection(ServerConnection::State state, const QString& reason);
   void startOpening(const QString& path, bool create);
+  void startOpeningLocation(const QString& location, bool create);
   // Shows a task's progress and Cancel in the status bar while it runs.
   void watch(BackgroundTask* task);
 
@@ -94,6 +102,9 @@ class MainWindow : public QMainWindow {
   QToolButton* cancel_;
   QLabel* connection_label_;
   ServerConnection* connection_;
+  StudyWatcher* watcher_;
+  QList<QAction*> needs_study_;  // the menu entries that act on the open study
+  bool shown_once_ = false;
 };
 
 }  // namespace pairlab::studio

@@ -419,6 +419,14 @@ void TrainPage::reloadSplits() {
   if (document_ && split_->count() > 0 && !training()) status_->setText(tr("Idle."));
 }
 
+void TrainPage::reloadStudy() {
+  if (training()) return;
+  fillSplits();  // the status line keeps what the last run said
+  setIdle(true);
+  fillRuns();
+  refreshResults();
+}
+
 void TrainPage::fillSplits() {
   const QVariant keep = split_->currentData();
   split_->clear();

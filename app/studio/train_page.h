@@ -46,6 +46,9 @@ class TrainPage : public Page {
 
   // Reads the study's splits again (one was made from the Study menu), keeping the chosen one.
   void reloadSplits();
+  // Splits, runs and the results again (another program trained or split); a run training
+  // here keeps its form and results until it ends.
+  void reloadStudy();
 
   // For tests and the screenshot tool.
   QComboBox* splitBox() const { return split_; }

@@ -5,6 +5,7 @@
 
 #include <future>
 #include <thread>
+#include <tuple>
 
 #include "backend.h"
 #include "dataset/study.h"
@@ -173,6 +174,60 @@ TEST(StaleRecordings, TakeOfADeadProcessIsInterrupted) {
   EXPECT_EQ(study.mark_stale_recordings_interrupted(), std::vector<Id>{dead.id});
   EXPECT_EQ(study.take(dead.id).status, TakeStatus::Interrupted);
   EXPECT_EQ(study.frame_count(dead.id), 10);
+}
+
+}  // namespace
+}  // namespace pairlab
+
+namespace pairlab {
+namespace {
+
+// The studio's watch (app/studio/study_watcher.h) reads what a second station wrote from the
+// parts of the summary that changed; frames appended to a take being recorded change none.
+TEST(StudyConcurrency, ChangeSummaryNamesWhatAnotherConnectionChanged) {
+  testing::TempDir dir;
+  const auto path = dir / "s.pairlab";
+  Id a = 0;
+  Id b = 0;
+  {
+    Study study = Study::create(testing::study_at(path), {});
+    std::tie(a, b) = testing::add_two_participants(study);
+  }
+  const Study window = Study::open(testing::study_at(path), StudyAccess::ReadOnly);
+  Study station = Study::open(testing::study_at(path));
+  Study::ChangeSummary seen = window.change_summary();
+  EXPECT_EQ(window.change_summary(), seen);
+
+  const Id take = station.begin_take(testing::sample_take("t1", a, b));
+  Study::ChangeSummary now = window.change_summary();
+  EXPECT_NE(now.takes, seen.takes);
+  EXPECT_EQ(now.participants, seen.participants);
+  EXPECT_EQ(now.annotations, seen.annotations);
+  seen = now;
+
+  station.append_frames(take, testing::sample_frames(30));
+  EXPECT_EQ(window.change_summary(), seen) << "frames alone do not make the window read again";
+  station.set_take_status(take, TakeStatus::Complete);
+  now = window.change_summary();
+  EXPECT_NE(now.takes, seen.takes);
+  seen = now;
+
+  Participant p = station.participant(a);
+  p.height_m += 0.05;  // an edit, not a new row
+  station.update_participant(p);
+  now = window.change_summary();
+  EXPECT_NE(now.participants, seen.participants);
+  EXPECT_EQ(now.takes, seen.takes);
+  seen = now;
+
+  Annotation note;
+  note.take_id = take;
+  note.annotator = "ana";
+  note.contact_frame = 12;
+  station.add_annotation(note);
+  now = window.change_summary();
+  EXPECT_NE(now.annotations, seen.annotations);
+  EXPECT_EQ(now.training, seen.training);
 }
 
 }  // namespace

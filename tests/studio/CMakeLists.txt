@@ -11,3 +11,8 @@ pairlab_test_paths(FILES server_study_test.cpp DEFINITIONS PAIRLAB_TEST_SOURCE_D
 add_test(NAME studio_test COMMAND studio_test)
 set_tests_properties(studio_test PROPERTIES ENVIRONMENT
                      "QT_QPA_PLATFORM=offscreen;PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300)
+# The window on real screens (Xvfb + openbox, 1024x700 and 1280x800); skipped without them.
+add_test(NAME studio_on_screens COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/on_screen.sh
+                                        $<TARGET_FILE:studio_test>)
+set_tests_properties(studio_on_screens PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+                     ENVIRONMENT "PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR}")

@@ -8,7 +8,10 @@
 #include "tests/studio/clips_test.h"
 #include "tests/studio/drafts_test.h"
 #include "tests/studio/live_test.h"
+#include "tests/studio/long_runs_test.h"
 #include "tests/studio/new_study_test.h"
+#include "tests/studio/reload_test.h"
+#include "tests/studio/screen_test.h"
 #include "tests/studio/server_study_test.h"
 #include "tests/studio/session_test.h"
 #include "tests/studio/train_test.h"
@@ -54,6 +57,10 @@ int main(int argc, char** argv) {
   run(SessionTest{}, "SessionTest");
   run(TrainTest{}, "TrainTest");
   run(LiveTest{}, "LiveTest");
+  run(LongRunsTest{}, "LongRunsTest");
+  run(ReloadTest{}, "ReloadTest");
   run(ServerStudyTest{}, "ServerStudyTest");
+  // Only on the X screens tests/studio/on_screen.sh makes (the offscreen platform has no frames).
+  if (only.contains(QStringLiteral("ScreenTest"))) run(ScreenTest{}, "ScreenTest");
   return failures == 0 ? 0 : 1;
 }
