@@ -171,6 +171,9 @@ class Study {
   std::vector<Split> splits() const;
   Split split(Id id) const;
   std::optional<Split> find_split(const std::string& name) const;
+  // Removes a split nothing refers to (its takes stay). Refuses, naming them, when training
+  // runs were made on it: a run never loses the split it was trained and tested on.
+  void delete_split(const std::string& name);
 
   // ---- training runs, models, metrics
   Id add_run(const TrainingRun& run);

@@ -360,6 +360,35 @@ std::optional<Split> Study::find_split(const std::string& name) const {
   });
 }
 
+void Study::delete_split(const std::string& name) {
+  impl_->transaction([&] {
+    const auto split = find_split(name);
+    if (!split) throw StudyError("no split named '" + name + "'");
+    std::vector<Id> runs;
+    {
+      auto q = impl_->query("SELECT id FROM training_run WHERE split_id = ? ORDER BY id");
+      q->bind(1, static_cast<int64_t>(split->id));
+      while (q.step()) runs.push_back(q->getColumn(0).getInt64());
+    }
+    if (!runs.empty()) {
+      std::string list;
+      for (std::size_t i = 0; i < runs.size(); ++i) {
+        if (i == 8) {
+          list += " and " + std::to_string(runs.size() - i) + " more";
+          break;
+        }
+        list += (i ? ", #" : "#") + std::to_string(runs[i]);
+      }
+      throw StudyError("split '" + name + "' is kept: " + std::to_string(runs.size()) +
+                       (runs.size() == 1 ? " training run uses it (" : " training runs use it (") +
+                       list + ")");
+    }
+    auto q = impl_->query("DELETE FROM split WHERE id = ?");
+    q->bind(1, static_cast<int64_t>(split->id));
+    q->exec();
+  });
+}
+
 // ---- training runs, models, metrics ---------------------------------------------------
 
 namespace {

@@ -1,4 +1,5 @@
-// pairlab split STUDY: a train/test split of the complete takes, stored in the study.
+// pairlab split STUDY: a train/test split of the complete takes, stored in the study; --list
+// the study's splits; --delete NAME one that no training run uses.
 #include <iostream>
 #include <memory>
 
@@ -15,6 +16,7 @@ void register_split(CLI::App& root) {
   auto options = std::make_shared<SplitOptions>();
   auto kind = std::make_shared<std::string>("stratified");
   auto list = std::make_shared<bool>(false);
+  auto remove = std::make_shared<std::string>();
   cmd->add_option("study", *study_path, "Study file")->required();
   cmd->add_option("--name", options->name, "Split name (default: <kind>-<seed>)");
   cmd->add_option("--kind", *kind, "stratified (by condition) or participant-disjoint")
@@ -26,9 +28,24 @@ void register_split(CLI::App& root) {
   cmd->add_option("--test-fraction", options->test_fraction, "Share of takes in test")
       ->check(real_number(0.01, 0.99))
       ->capture_default_str();
-  cmd->add_flag("--list", *list, "List the study's splits instead");
+  auto* list_flag = cmd->add_flag("--list", *list, "List the study's splits instead");
+  cmd->add_option("--delete", *remove,
+                  "Delete the split of this name instead (refused while training runs use it)")
+      ->excludes(list_flag);
   cmd->callback([=] {
     Study study = open_study(*study_path);
+    if (!remove->empty()) {
+      const auto split = study.find_split(*remove);
+      if (!split) throw UsageError("no split named '" + *remove + "' in " + *study_path);
+      try {
+        study.delete_split(*remove);
+      } catch (const StudyError& e) {
+        throw UsageError(std::string(e.what()) + " in " + *study_path);
+      }
+      std::cout << "deleted split " << split->name << " (" << split->train.size() << " train, "
+                << split->test.size() << " test takes; the takes stay)\n";
+      return;
+    }
     if (*list) {
       TextTable table({"split", "kind", "seed", "train", "test", "created"});
       for (const auto& s : study.splits()) {

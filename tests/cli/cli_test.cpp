@@ -140,6 +140,42 @@ TEST(CommandLine, SplitIsThreeToOneAndItsNameIsUnique) {
   EXPECT_EQ(run_pairlab("split " + study + " --name paper --seed 6").exit_code, 1);
 }
 
+// A split made by mistake goes with `split --delete`; one a training run uses stays, and the
+// refusal names the runs.
+TEST(CommandLine, SplitDeleteRemovesAnUnusedSplitAndKeepsOneWithRuns) {
+  ScratchDir dir("pairlab-cli-split-delete");
+  const std::string study = dir / "s.pairlab";
+  ASSERT_EQ(run_pairlab("simulate " + study + " --takes 24").exit_code, 0);
+  ASSERT_EQ(run_pairlab("split " + study + " --name paper --seed 5").exit_code, 0);
+  ASSERT_EQ(run_pairlab("split " + study + " --name 1 --seed 6").exit_code, 0);
+  auto run = run_pairlab("split " + study + " --delete 1");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("deleted split 1 (18 train, 6 test takes; the takes stay)"),
+            std::string::npos)
+      << run.output;
+  EXPECT_FALSE(Study::open(study).find_split("1"));
+  EXPECT_EQ(Study::open(study).takes().size(), 24u);
+
+  run = run_pairlab("split " + study + " --delete nope");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("pairlab: no split named 'nope' in " + study), std::string::npos)
+      << run.output;
+
+  run =
+      run_pairlab("train " + study + " --method vogt --split paper --epochs 1 --labels simulator");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Id trained = Study::open(study).runs().front().id;
+  run = run_pairlab("split " + study + " --delete paper");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(lines(run.output), 1) << run.output;
+  EXPECT_NE(run.output.find("split 'paper' is kept: 1 training run uses it (#" +
+                            std::to_string(trained) + ")"),
+            std::string::npos)
+      << run.output;
+  EXPECT_TRUE(Study::open(study).find_split("paper"));
+  EXPECT_EQ(run_pairlab("split " + study + " --delete paper --list").exit_code, 2);
+}
+
 // Distance of the hands a take names (both hands: the mean of the two crossing pairs), as the
 // simulator defines its contact frame; NaN where a hand is not known.
 double named_hands_distance(const Frame& f, const HandCombination& hands) {

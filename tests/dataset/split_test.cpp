@@ -136,5 +136,45 @@ TEST(StoredSplit, WriteSplitStoresMembersAndRefusesADuplicateName) {
   EXPECT_EQ(study.splits().size(), 1u);
 }
 
+// A split made by mistake (a split called "1") can go; one a training run was made on never
+// does: the run would lose the takes it was trained and tested on.
+TEST(StoredSplit, AnUnusedSplitIsDeletedAndAUsedOneIsKeptNamingItsRuns) {
+  testing::TempDir dir;
+  const auto path = dir / "s.pairlab";
+  Study study = Study::create(testing::study_at(path), {});
+  auto [a, b] = testing::add_two_participants(study);
+  for (int i = 0; i < 8; ++i)
+    study.add_take(testing::sample_take("t" + std::to_string(i), a, b), testing::sample_frames(2));
+  const Split used = write_split(study, {"main", SplitKind::Stratified, 1, 0.25});
+  write_split(study, {"1", SplitKind::Stratified, 2, 0.25});
+  for (int k = 0; k < 2; ++k) {
+    TrainingRun run;
+    run.split_id = used.id;
+    run.method = "vogt";
+    run.status = RunStatus::Complete;
+    study.add_run(run);
+  }
+  const auto takes = study.takes().size();
+
+  study.delete_split("1");
+  EXPECT_FALSE(study.find_split("1"));
+  EXPECT_EQ(study.takes().size(), takes);  // its takes stay
+  ASSERT_EQ(study.splits().size(), 1u);
+
+  const std::string before = testing::study_state(path);
+  try {
+    study.delete_split("main");
+    FAIL() << "a split with runs was deleted";
+  } catch (const StudyError& e) {
+    EXPECT_NE(std::string(e.what()).find("split 'main' is kept: 2 training runs use it (#1, #2)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(study.delete_split("nope"), StudyError);
+  EXPECT_EQ(testing::study_state(path), before);
+  EXPECT_EQ(study.find_split("main")->train, used.train);
+  EXPECT_EQ(study.runs().size(), 2u);
+}
+
 }  // namespace
 }  // namespace pairlab
