@@ -59,6 +59,29 @@ Split ensure_split(Study& study, const std::string& name, std::vector<Id> train,
 
 }  // namespace
 
+std::vector<int> parse_train_sizes(const std::string& text) {
+  std::vector<int> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto first = item.find_first_not_of(' ');
+    item = first == std::string::npos ? ""
+                                      : item.substr(first, item.find_last_not_of(' ') + 1 - first);
+    if (item.empty()) continue;
+    if (item == "all") {
+      out.push_back(0);
+      continue;
+    }
+    if (item.size() > 6 || item.find_first_not_of("0123456789") != std::string::npos ||
+        std::stoi(item) < 1) {
+      throw std::invalid_argument("'" + item + "' is not a number of takes 1..999999 or 'all'");
+    }
+    out.push_back(std::stoi(item));
+  }
+  if (out.empty()) throw std::invalid_argument("no training sizes given");
+  return out;
+}
+
 std::string size_label(int size) {
   return size == 0 ? "all" : std::to_string(size);
 }

@@ -90,4 +90,13 @@ std::string crossval_csv(const std::vector<CrossvalRow>& rows,
 
 std::string size_label(int size);  // "all" for 0
 
+// Whether a split is one of a cross-validation's folds (by its name, cv-s<seed>-k<K>-...).
+bool is_crossval_split(const std::string& name);
+
+// "9,24,48,all" as train_sizes (all: 0); throws std::invalid_argument naming the item that is
+// not a number of takes 1..999999 or "all", or when no size is given.
+std::vector<int> parse_train_sizes(const std::string& text);
+// The sizes `pairlab crossval` and the Train page start from.
+inline constexpr const char* kDefaultTrainSizes = "9,24,48,all";
+
 }  // namespace pairlab::trainer

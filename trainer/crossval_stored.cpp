@@ -49,6 +49,10 @@ ClipMetrics stored_metrics(const Study& study, Id run_id) {
 
 }  // namespace
 
+bool is_crossval_split(const std::string& name) {
+  return parse_split_name(name).has_value();
+}
+
 std::vector<StoredCrossval> stored_crossvals(const Study& study) {
   std::map<Id, std::pair<CrossvalSplit, int>> splits;  // split id -> name fields, train takes
   for (const Split& split : study.splits()) {

@@ -4,17 +4,26 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
 
+#include "trainer/crossval.h"
 #include "trainer/method_type.h"
 #include "trainer/run_configuration.h"
 
 namespace pairlab::trainer {
 namespace {
 
-Stat stat(const std::vector<double>& v) {
+// One value per seed: the mean of the seed's runs (a repeated seed is one experiment).
+Stat stat(const std::map<unsigned, std::vector<double>>& by_seed) {
+  std::vector<double> v;
+  for (const auto& [seed, values] : by_seed) {
+    double sum = 0;
+    for (double x : values) sum += x;
+    if (!values.empty()) v.push_back(sum / static_cast<double>(values.size()));
+  }
   Stat s;
   s.n = static_cast<int>(v.size());
   if (v.empty()) return s;
@@ -65,17 +74,41 @@ std::string configuration_text(Method method, const HyperParameters& h) {
   return out.str();
 }
 
+std::string stat_text(const Stat& s, int decimals) {
+  if (s.n == 0) return "—";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(decimals) << s.mean << " ± ";
+  if (s.n == 1) {
+    out << "—";
+  } else {
+    out << s.sd;
+  }
+  return out.str();
+}
+
+std::string runs_text(const ReportRow& row) {
+  if (row.seeds == row.runs) return std::to_string(row.runs);
+  return std::to_string(row.runs) + (row.runs == 1 ? " run, " : " runs, ") +
+         std::to_string(row.seeds) + (row.seeds == 1 ? " seed" : " seeds");
+}
+
 std::vector<ReportRow> report_table(const Study& study, std::optional<Id> split, StartPose start) {
   const std::string variant = start_pose_code(start);
   struct Group {
     std::string labels, configuration;
     std::vector<Id> runs;
-    std::map<std::string, std::vector<double>> values;  // metric name -> one value per run
+    std::set<unsigned> seeds;  // of the runs with metrics
+    int measured = 0;          // runs with metrics
+    // metric name -> seed -> one value per run
+    std::map<std::string, std::map<unsigned, std::vector<double>>> values;
   };
-  // method -> (labels, configuration key) -> group, in the order runs were made
-  std::map<std::string, std::map<std::pair<std::string, std::string>, Group>> groups;
+  std::map<Id, std::string> split_names;
+  for (const Split& s : study.splits()) split_names[s.id] = s.name;
+  // (split, method) -> (labels, configuration key) -> group, in the order runs were made
+  std::map<std::pair<Id, std::string>, std::map<std::pair<std::string, std::string>, Group>> groups;
   for (const auto& run : study.runs()) {
     if (run.status != RunStatus::Complete || (split && run.split_id != *split)) continue;
+    if (!split && is_crossval_split(split_names[run.split_id])) continue;
     std::string key = run.hyperparameters, text = "not readable";
     try {
       const Method method = method_from_code(run.method);
@@ -89,42 +122,93 @@ std::vector<ReportRow> report_table(const Study& study, std::optional<Id> split,
     } catch (const std::invalid_argument&) {
       // A configuration this version cannot read is a row of its own.
     }
-    Group& g = groups[run.method][{labels_of(run), key}];
+    Group& g = groups[{run.split_id, run.method}][{labels_of(run), key}];
     g.labels = labels_of(run);
     g.configuration = text;
     g.runs.push_back(run.id);
+    bool measured = false;
     for (const auto& m : study.metrics(run.id)) {
       if (m.take_id || m.variant != variant) continue;
-      g.values[m.name].push_back(m.value);
+      g.values[m.name][run.seed].push_back(m.value);
+      measured = measured || m.name == "rmse_cm";
+    }
+    if (measured) {
+      ++g.measured;
+      g.seeds.insert(run.seed);
     }
   }
   std::vector<ReportRow> rows;
-  for (Method method : all_methods()) {
-    const auto found = groups.find(method_code(method));
-    if (found == groups.end()) continue;
-    std::vector<const Group*> ordered;
-    for (const auto& [key, g] : found->second) ordered.push_back(&g);
-    std::sort(ordered.begin(), ordered.end(), [](const Group* a, const Group* b) {
-      return std::tie(a->labels, a->runs.front()) < std::tie(b->labels, b->runs.front());
-    });
-    for (const Group* g : ordered) {
-      auto v = g->values;
-      ReportRow row;
-      row.method = method;
-      row.labels = g->labels;
-      row.configuration = g->configuration;
-      row.run_ids = g->runs;
-      row.rmse_cm = stat(v["rmse_cm"]);
-      row.bone_std_cm = stat(v["bone_std_cm"]);
-      row.contact_frame_error = stat(v["contact_frame_error"]);
-      row.hand_error_cm = stat(v["hand_error_cm"]);
-      row.jerk_cm = stat(v["jerk_cm"]);
-      row.runs = row.rmse_cm.n;
-      row.paper = paper_row(method);
-      rows.push_back(row);
+  std::set<Id> split_ids;
+  for (const auto& [key, g] : groups) split_ids.insert(key.first);
+  for (Id split_id : split_ids) {
+    for (Method method : all_methods()) {
+      const auto found = groups.find({split_id, method_code(method)});
+      if (found == groups.end()) continue;
+      std::vector<const Group*> ordered;
+      for (const auto& [key, g] : found->second) ordered.push_back(&g);
+      std::sort(ordered.begin(), ordered.end(), [](const Group* a, const Group* b) {
+        return std::tie(a->labels, a->runs.front()) < std::tie(b->labels, b->runs.front());
+      });
+      for (const Group* g : ordered) {
+        auto v = g->values;
+        ReportRow row;
+        row.split_id = split_id;
+        row.split = split_names[split_id];
+        row.method = method;
+        row.labels = g->labels;
+        row.configuration = g->configuration;
+        row.run_ids = g->runs;
+        row.rmse_cm = stat(v["rmse_cm"]);
+        row.bone_std_cm = stat(v["bone_std_cm"]);
+        row.contact_frame_error = stat(v["contact_frame_error"]);
+        row.hand_error_cm = stat(v["hand_error_cm"]);
+        row.jerk_cm = stat(v["jerk_cm"]);
+        row.runs = g->measured;
+        row.seeds = static_cast<int>(g->seeds.size());
+        row.paper = paper_row(method);
+        rows.push_back(row);
+      }
     }
   }
   return rows;
+}
+
+std::string run_description(const Study& study, const TrainingRun& run) {
+  std::ostringstream out;
+  out << "run #" << run.id << " " << run.method << " on ";
+  try {
+    out << study.split(run.split_id).name;
+  } catch (const StudyError&) {
+    out << "split " << run.split_id;
+  }
+  out << " · labels " << labels_of(run);
+  int configured = 0;
+  try {
+    configured = RunConfiguration::from_json(run.hyperparameters).hyper.epochs;
+  } catch (const std::invalid_argument&) {
+  }
+  int trained = 0;
+  std::optional<double> rmse;
+  const std::string variant = start_pose_code(StartPose::TrueFirstFrame);
+  for (const auto& m : study.metrics(run.id)) {
+    if (m.take_id) continue;
+    if (m.name == "train_loss" && m.variant.rfind("epoch=", 0) == 0) ++trained;
+    if (m.name == "rmse_cm" && m.variant == variant) rmse = m.value;
+  }
+  if (trained > 0 && configured > trained) {
+    out << " · " << trained << " of " << configured << " epochs";
+  } else if (trained > 0 || configured > 0) {
+    const int epochs = trained > 0 ? trained : configured;
+    out << " · " << epochs << (epochs == 1 ? " epoch" : " epochs");
+  }
+  if (rmse) {
+    out << " · RMSE " << std::fixed << std::setprecision(2) << *rmse << " cm";
+  } else {
+    out << " · no test RMSE";
+  }
+  out << " · seed " << run.seed;
+  if (run.status != RunStatus::Complete) out << " (" << run_status_code(run.status) << ")";
+  return out.str();
 }
 
 }  // namespace pairlab::trainer

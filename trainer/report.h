@@ -1,7 +1,10 @@
-// Table 1 of the paper from a study's complete runs: one row per method and configuration
-// (every hyper-parameter but the seed, and the labels), mean ± sd over runs (seeds), with the
-// paper's numbers beside: a 4-epoch and a 30-epoch run are two rows, never averaged. `pairlab
-// report` prints it; the studio's Train page shows it.
+// Table 1 of the paper from a study's complete runs: one row per split, method and
+// configuration (every hyper-parameter but the seed, and the labels), mean ± sd over seeds, with
+// the paper's numbers beside: a 4-epoch and a 30-epoch run are two rows, never averaged, and
+// neither are runs on two splits. Runs that repeat a seed of the same configuration are one
+// experiment done twice, not two seeds: they are averaged into that seed's value, and the row
+// says so ("2 runs, 1 seed"); a row of one seed has no spread ("4.21 ± —"). `pairlab report`
+// prints it; the studio's Train page shows it, both through the texts below.
 #pragma once
 
 #include <optional>
@@ -14,11 +17,13 @@
 namespace pairlab::trainer {
 
 struct Stat {
-  double mean = 0.0, sd = 0.0;  // sd over runs (0 with one run)
-  int n = 0;
+  double mean = 0.0, sd = 0.0;  // over seeds, each the mean of its runs (sd 0 with one seed)
+  int n = 0;                    // seeds with the metric
 };
 
 struct ReportRow {
+  Id split_id = 0;
+  std::string split;  // the split's name
   Method method = Method::Proposed;
   // The runs' label policy code (run_configuration.h), "not recorded" for older runs: runs on
   // other labels are other rows, never averaged together.
@@ -27,7 +32,8 @@ struct ReportRow {
   // lr 0.003 · patience 10" (the conventional method: its window, PCA sizes and hidden units).
   std::string configuration;
   std::vector<Id> run_ids;  // the runs averaged, oldest first
-  int runs = 0;
+  int runs = 0;             // runs with metrics
+  int seeds = 0;            // distinct seeds among them
   Stat rmse_cm, bone_std_cm, contact_frame_error, hand_error_cm, jerk_cm;
   std::optional<PaperRow> paper;  // the seed paper's table 1, where it has the method
 };
@@ -38,9 +44,21 @@ std::string configuration_text(Method method, const HyperParameters& hyper);
 // The paper's table 1 row for a method, if it has one.
 std::optional<PaperRow> paper_row(Method method);
 
-// Rows in table order (all_methods(), then labels) for the methods with complete runs; `split`
-// limits to runs on that split; `start` picks the evaluation variant.
+// Rows in table order (by split, then all_methods(), then labels) for the methods with complete
+// runs; `split` limits to runs on that split; without it, runs on a cross-validation's fold
+// splits (crossval.h, shown as its learning curve) are left out. `start` picks the evaluation
+// variant.
 std::vector<ReportRow> report_table(const Study& study, std::optional<Id> split = std::nullopt,
                                     StartPose start = StartPose::TrueFirstFrame);
+
+// "4.21 ± 0.13" over two seeds or more, "4.21 ± —" for one (no spread to show), "—" for none.
+std::string stat_text(const Stat& stat, int decimals);
+// The runs cell: "3" when every run has its own seed, "2 runs, 1 seed" when seeds repeat.
+std::string runs_text(const ReportRow& row);
+
+// A stored run (and its model) told apart from the others, as every list of models shows it:
+// "run #3 proposed on main · labels simulator · 30 epochs · RMSE 4.21 cm · seed 1", with
+// "5 of 60 epochs" for a run stopped early and " (cancelled)" for a run that was.
+std::string run_description(const Study& study, const TrainingRun& run);
 
 }  // namespace pairlab::trainer

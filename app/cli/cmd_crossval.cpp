@@ -27,21 +27,11 @@ std::vector<std::string> comma_list(const std::string& text) {
 }
 
 std::vector<int> parse_sizes(const std::string& text) {
-  std::vector<int> out;
-  for (const std::string& s : comma_list(text)) {
-    if (s == "all") {
-      out.push_back(0);
-      continue;
-    }
-    if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos ||
-        std::stoi(s) < 1) {
-      throw CLI::ValidationError("--train-sizes",
-                                 "'" + s + "' is not a number of takes 1..999999 or 'all'");
-    }
-    out.push_back(std::stoi(s));
+  try {
+    return trainer::parse_train_sizes(text);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--train-sizes", e.what());
   }
-  if (out.empty()) throw CLI::ValidationError("--train-sizes", "no sizes given");
-  return out;
 }
 
 std::string cell(double v, int digits = 2) {
@@ -99,8 +89,8 @@ void register_crossval(CLI::App& root) {
   auto* cmd = root.add_subcommand(
       "crossval", "Participant-disjoint cross-validation: a learning curve per method");
   struct Args {
-    std::string study, sizes = "9,24,48,all", methods = "proposed,vogt", augment = "both",
-                       labels = "adjudicated-or-sole", csv, plot, hyper_json;
+    std::string study, sizes = trainer::kDefaultTrainSizes, methods = "proposed,vogt",
+                       augment = "both", labels = "adjudicated-or-sole", csv, plot, hyper_json;
     int folds = 5, epochs = 0, hidden = 0, patience = 0, threads = 0;
     unsigned seed = 1;
     bool stored = false;

@@ -1,6 +1,6 @@
-// pairlab report: table 1 of the paper from the study's runs, mean ± sd over seeds, with the
-// paper's numbers beside, and the label policy of the runs (runs on other labels are other
-// rows); --csv for scripts.
+// pairlab report: table 1 of the paper from the study's runs, by split, mean ± sd over seeds,
+// with the paper's numbers beside, and the label policy of the runs (runs on other labels are
+// other rows); --csv for scripts. The texts of the cells are trainer/report.h's, as the studio's.
 #include <algorithm>
 #include <cstdio>
 
@@ -40,27 +40,35 @@ void register_report(CLI::App& root) {
     if (args->csv) {
       std::printf(
           "method,runs,rmse_cm,rmse_cm_sd,bone_std_cm,bone_std_cm_sd,contact_frame_error,"
-          "contact_frame_error_sd,hand_error_cm,hand_error_cm_sd,jerk,labels\n");
+          "contact_frame_error_sd,hand_error_cm,hand_error_cm_sd,jerk,labels,split,seeds\n");
     } else {
       std::printf(
-          "| method | runs | labels | RMSE cm | bone-length std cm | contact-frame error | hand "
-          "error at contact cm | jerk cm | paper (RMSE / bone / frame / hand) |\n");
-      std::printf("|---|---|---|---|---|---|---|---|---|\n");
+          "| split | method | runs | labels | RMSE cm | bone-length std cm | contact-frame error | "
+          "hand error at contact cm | jerk cm | paper (RMSE / bone / frame / hand) |\n");
+      std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     }
     for (const auto& row : rows) {
       const std::string code = trainer::method_code(row.method);
       const trainer::Stat s[] = {row.rmse_cm, row.bone_std_cm, row.contact_frame_error,
                                  row.hand_error_cm, row.jerk_cm};
       if (args->csv) {
-        std::printf("%s,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%s\n", code.c_str(),
-                    row.runs, s[0].mean, s[0].sd, s[1].mean, s[1].sd, s[2].mean, s[2].sd, s[3].mean,
-                    s[3].sd, s[4].mean, row.labels.c_str());
+        // One seed has no spread: the sd cells stay empty rather than read 0.
+        const auto sd = [](const trainer::Stat& stat) {
+          char cell[32] = "";
+          if (stat.n > 1) std::snprintf(cell, sizeof cell, "%.4f", stat.sd);
+          return std::string(cell);
+        };
+        std::printf("%s,%d,%.4f,%s,%.4f,%s,%.4f,%s,%.4f,%s,%.4f,%s,%s,%d\n", code.c_str(), row.runs,
+                    s[0].mean, sd(s[0]).c_str(), s[1].mean, sd(s[1]).c_str(), s[2].mean,
+                    sd(s[2]).c_str(), s[3].mean, sd(s[3]).c_str(), s[4].mean, row.labels.c_str(),
+                    row.split.c_str(), row.seeds);
         continue;
       }
       // A method with runs of several configurations has a row per configuration: say which.
       std::string labels = row.labels;
-      if (std::count_if(rows.begin(), rows.end(),
-                        [&](const trainer::ReportRow& r) { return r.method == row.method; }) > 1)
+      if (std::count_if(rows.begin(), rows.end(), [&](const trainer::ReportRow& r) {
+            return r.method == row.method && r.split_id == row.split_id;
+          }) > 1)
         labels += "; " + row.configuration;
       char paper[96] = "—";
       if (row.paper) {
@@ -68,10 +76,13 @@ void register_report(CLI::App& root) {
                       row.paper->bone_std_cm, row.paper->contact_frame_error,
                       row.paper->hand_error_cm);
       }
-      std::printf(
-          "| %s | %d | %s | %.2f ± %.2f | %.2f ± %.2f | %.2f ± %.2f | %.1f ± %.1f | %.3f | %s |\n",
-          trainer::method_title(row.method).c_str(), row.runs, labels.c_str(), s[0].mean, s[0].sd,
-          s[1].mean, s[1].sd, s[2].mean, s[2].sd, s[3].mean, s[3].sd, s[4].mean, paper);
+      char jerk[32] = "—";
+      if (s[4].n) std::snprintf(jerk, sizeof jerk, "%.3f", s[4].mean);
+      std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", row.split.c_str(),
+                  trainer::method_title(row.method).c_str(), trainer::runs_text(row).c_str(),
+                  labels.c_str(), trainer::stat_text(s[0], 2).c_str(),
+                  trainer::stat_text(s[1], 2).c_str(), trainer::stat_text(s[2], 2).c_str(),
+                  trainer::stat_text(s[3], 1).c_str(), jerk, paper);
     }
   });
 }

@@ -79,7 +79,8 @@ TEST(ReportCommand, PrintsTableOneAndTheCsvScriptsRead) {
 
   r = run_pairlab("report " + path + " --split main");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("| conventional (Vogt et al.) | 2 | simulator | "), std::string::npos)
+  EXPECT_NE(r.output.find("| main | conventional (Vogt et al.) | 2 | simulator | "),
+            std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("8.18 / 4.91 / 12.74 / 54.4"), std::string::npos) << r.output;
 
@@ -92,10 +93,12 @@ TEST(ReportCommand, PrintsTableOneAndTheCsvScriptsRead) {
   EXPECT_FALSE(std::getline(lines, extra)) << "one row per method: " << r.output;
   EXPECT_EQ(header,
             "method,runs,rmse_cm,rmse_cm_sd,bone_std_cm,bone_std_cm_sd,contact_frame_error,"
-            "contact_frame_error_sd,hand_error_cm,hand_error_cm_sd,jerk,labels");
+            "contact_frame_error_sd,hand_error_cm,hand_error_cm_sd,jerk,labels,split,seeds");
   const auto values = fields(row);
-  ASSERT_EQ(values.size(), 12u) << row;
+  ASSERT_EQ(values.size(), 14u) << row;
   EXPECT_EQ(values[11], "simulator");
+  EXPECT_EQ(values[12], "main");
+  EXPECT_EQ(values[13], "2");
   EXPECT_EQ(values[0], "vogt");
   EXPECT_EQ(values[1], "2");
   const double rmse = std::stod(values[2]);
@@ -156,12 +159,41 @@ TEST(TrainCommand, ImportedTakesWithoutAnnotationsTrainOnlyOnLabelsAskedFor) {
   EXPECT_NE(r.output.find("labels: suggested"), std::string::npos) << r.output;
   r = run_pairlab("report " + path);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("| conventional (Vogt et al.) | 1 | suggested | "), std::string::npos)
+  EXPECT_NE(r.output.find("| main | conventional (Vogt et al.) | 1 | suggested | "),
+            std::string::npos)
       << r.output;
+  // One run has no spread: "± —", never "± 0.00".
+  EXPECT_EQ(r.output.find("± 0.00 |"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" ± — |"), std::string::npos) << r.output;
 
   r = run_pairlab(train + " --labels truth");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("unknown labels 'truth'"), std::string::npos) << r.output;
+}
+
+// Table 1 on a first day: a run on a second split is its own row, named; the same command run
+// twice with the default seed is one seed done twice, not two independent runs.
+TEST(ReportCommand, SplitsAreRowsOfTheirOwnAndARepeatedSeedIsCountedOnce) {
+  testing::ScratchDir dir("pairlab-report-seeds");
+  const std::string path = small_study(dir);
+  auto r = run_pairlab("split " + path + " --name other --seed 9");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string train = "train " + path + " --method vogt --epochs 2 --labels simulator";
+  for (const char* split : {"main", "main", "other"}) {
+    r = run_pairlab(train + " --split " + split);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  r = run_pairlab("report " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("| main | conventional (Vogt et al.) | 2 runs, 1 seed | simulator | "),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("| other | conventional (Vogt et al.) | 1 | simulator | "),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("± 0.00 |"), std::string::npos) << r.output;
+  // main's rows come before other's: grouped by split.
+  EXPECT_LT(r.output.find("| main |"), r.output.find("| other |")) << r.output;
 }
 
 }  // namespace

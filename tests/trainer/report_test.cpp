@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "dataset/split.h"
 #include "tests/support/simulated_study.h"
@@ -21,6 +22,7 @@ struct ReportStudy : ::testing::Test {
                    ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".pairlab");
   Study study = create(path);
   Id main_split = 0, other_split = 0;
+  unsigned next_seed = 100;
 
   static Study create(const fs::path& p) {
     fs::remove(p);
@@ -40,9 +42,11 @@ struct ReportStudy : ::testing::Test {
 
   // A run with the four metrics and jerk, each `value`, for both start-pose variants (the
   // mean-pose one shifted by 100 so a mix-up shows), plus a per-take value that must not count.
+  // Each run its own seed unless one is given (runs of one seed repeat one experiment).
   Id add_run(Method method, Id split, double value, RunStatus status = RunStatus::Complete,
-             const std::string& hyperparameters = "{}") {
+             const std::string& hyperparameters = "{}", std::optional<unsigned> seed = {}) {
     TrainingRun run;
+    run.seed = seed ? *seed : next_seed++;
     run.split_id = split;
     run.method = method_code(method);
     run.hyperparameters = hyperparameters;
@@ -84,6 +88,11 @@ TEST_F(ReportStudy, RowsAreMeanAndSampleSdOverCompleteRunsInTableOrder) {
   EXPECT_DOUBLE_EQ(proposed.paper->rmse_cm, 3.64);
   EXPECT_EQ(rows[0].runs, 1);
   EXPECT_DOUBLE_EQ(rows[0].rmse_cm.sd, 0.0);
+  // What both the studio and `pairlab report` print: one run has no spread to show.
+  EXPECT_EQ(stat_text(proposed.rmse_cm, 2), "5.00 ± 2.00");
+  EXPECT_EQ(stat_text(rows[0].rmse_cm, 2), "8.00 ± —");
+  EXPECT_EQ(stat_text(Stat{}, 2), "—");
+  EXPECT_EQ(runs_text(proposed), "3");
 }
 
 TEST_F(ReportStudy, SplitAndStartPoseSelectTheirOwnRuns) {
@@ -95,11 +104,18 @@ TEST_F(ReportStudy, SplitAndStartPoseSelectTheirOwnRuns) {
   ASSERT_EQ(on_main.size(), 1u);
   EXPECT_DOUBLE_EQ(on_main[0].rmse_cm.mean, 4.0);
 
+  // Runs on two splits are never averaged: a row per split, grouped by split, each named.
   const auto everywhere = report_table(study);
-  ASSERT_EQ(everywhere.size(), 2u);
-  EXPECT_EQ(everywhere[0].runs, 2);
-  EXPECT_DOUBLE_EQ(everywhere[0].rmse_cm.mean, 5.0);
-  EXPECT_FALSE(everywhere[1].paper.has_value());  // the ablation is not in the paper's table
+  ASSERT_EQ(everywhere.size(), 3u);
+  EXPECT_EQ(everywhere[0].split, "main");
+  EXPECT_EQ(everywhere[0].method, Method::LstmRelative);
+  EXPECT_EQ(everywhere[0].runs, 1);
+  EXPECT_DOUBLE_EQ(everywhere[0].rmse_cm.mean, 4.0);
+  EXPECT_EQ(everywhere[1].split, "other");
+  EXPECT_EQ(everywhere[1].method, Method::LstmRelative);
+  EXPECT_DOUBLE_EQ(everywhere[1].rmse_cm.mean, 6.0);
+  EXPECT_EQ(everywhere[2].split, "other");
+  EXPECT_FALSE(everywhere[2].paper.has_value());  // the ablation is not in the paper's table
 
   const auto mean_start = report_table(study, main_split, StartPose::MeanPose);
   ASSERT_EQ(mean_start.size(), 1u);
@@ -121,6 +137,69 @@ TEST_F(ReportStudy, RunsOfOtherConfigurationsAreOtherRowsAndSeedsAreAveraged) {
   EXPECT_DOUBLE_EQ(rows[1].rmse_cm.mean, 6.0);
   EXPECT_NE(rows[1].configuration.find("30 epochs"), std::string::npos) << rows[1].configuration;
   EXPECT_EQ(rows[1].run_ids.size(), 2u);
+}
+
+// Two runs of the default seed are one experiment done twice: "2 runs, 1 seed", no spread; a
+// third seed makes two seeds, each the mean of its runs.
+TEST_F(ReportStudy, RepeatedSeedsAreOneSeedNotIndependentRuns) {
+  const auto complete = RunStatus::Complete;
+  add_run(Method::Proposed, main_split, 4.0, complete, "{}", 1u);
+  add_run(Method::Proposed, main_split, 6.0, complete, "{}", 1u);
+  auto rows = report_table(study, main_split);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].runs, 2);
+  EXPECT_EQ(rows[0].seeds, 1);
+  EXPECT_EQ(rows[0].rmse_cm.n, 1);
+  EXPECT_DOUBLE_EQ(rows[0].rmse_cm.mean, 5.0);
+  EXPECT_EQ(runs_text(rows[0]), "2 runs, 1 seed");
+  EXPECT_EQ(stat_text(rows[0].rmse_cm, 2), "5.00 ± —");
+
+  add_run(Method::Proposed, main_split, 9.0, complete, "{}", 2u);
+  rows = report_table(study, main_split);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(runs_text(rows[0]), "3 runs, 2 seeds");
+  EXPECT_EQ(rows[0].rmse_cm.n, 2);
+  EXPECT_DOUBLE_EQ(rows[0].rmse_cm.mean, 7.0);  // seeds 5 and 9, not runs 4, 6 and 9
+  EXPECT_DOUBLE_EQ(rows[0].rmse_cm.sd, std::sqrt(8.0));
+}
+
+// A cross-validation's fold splits are its learning curve's, not rows of table 1 (unless asked
+// for by name).
+TEST_F(ReportStudy, CrossValidationFoldsStayOutOfTableOneUnlessAskedFor) {
+  write_split(study, SplitOptions{"cv-s1-k2-f1-n9", SplitKind::Stratified, 3, 0.25});
+  const Id fold = study.find_split("cv-s1-k2-f1-n9")->id;
+  add_run(Method::Proposed, fold, 4.0);
+  add_run(Method::Proposed, main_split, 6.0);
+  const auto rows = report_table(study);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].split, "main");
+  ASSERT_EQ(report_table(study, fold).size(), 1u);
+}
+
+// Five models of "proposed seed 1" told apart: split, labels, epochs trained, test RMSE.
+TEST_F(ReportStudy, ARunsDescriptionNamesItsSplitLabelsEpochsAndRmse) {
+  const Id run = add_run(Method::Proposed, other_split, 4.2109, RunStatus::Complete,
+                         R"({"epochs": 30, "labels": "simulator"})", 1u);
+  std::vector<Metric> curve;
+  for (int e = 1; e <= 12; ++e) {
+    curve.push_back({run, std::nullopt, "train_loss", "epoch=" + std::to_string(e), 1.0});
+    curve.push_back({run, std::nullopt, "validation_loss", "epoch=" + std::to_string(e), 1.0});
+  }
+  study.add_metrics(curve);
+  EXPECT_EQ(run_description(study, study.run(run)),
+            "run #" + std::to_string(run) +
+                " proposed on other · labels simulator · 12 of 30 epochs · RMSE 4.21 cm · seed 1");
+  TrainingRun cancelled;
+  cancelled.split_id = main_split;
+  cancelled.method = "vogt";
+  cancelled.seed = 1;
+  cancelled.hyperparameters = R"({"epochs": 5})";
+  cancelled.status = RunStatus::Cancelled;
+  const Id other = study.add_run(cancelled);
+  EXPECT_EQ(run_description(study, study.run(other)),
+            "run #" + std::to_string(other) +
+                " vogt on main · labels not recorded · 5 epochs · no test RMSE · seed 1 "
+                "(cancelled)");
 }
 
 TEST(ReportConfiguration, NamesWhatTheMethodUses) {
