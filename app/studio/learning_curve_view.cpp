@@ -96,6 +96,16 @@ void LearningCurveView::setCrossvals(std::vector<trainer::StoredCrossval> crossv
   redraw();
 }
 
+bool LearningCurveView::showExperiment(int folds, unsigned seed) {
+  for (std::size_t i = 0; i < crossvals_.size(); ++i) {
+    if (crossvals_[i].folds == folds && crossvals_[i].seed == seed) {
+      experiment_->setCurrentIndex(static_cast<int>(i));
+      return true;
+    }
+  }
+  return false;
+}
+
 void LearningCurveView::redraw() {
   auto* chart = new QChart;
   chart->legend()->setAlignment(Qt::AlignBottom);
@@ -105,8 +115,9 @@ void LearningCurveView::redraw() {
   if (index < 0 || index >= static_cast<int>(crossvals_.size())) {
     chart->setTitle(tr("No learning curve yet"));
     hint_->setText(
-        tr("No cross-validation is stored in this study. `pairlab crossval STUDY --folds 5 "
-           "--train-sizes 9,24,48,120,all` trains one; its runs appear here."));
+        tr("No cross-validation is stored in this study. Run cross-validation above (or "
+           "`pairlab crossval STUDY --folds 5 --train-sizes 9,24,48,120,all`) trains one; its "
+           "runs appear here."));
     replaceChart(view_, chart);
     return;
   }

@@ -24,6 +24,8 @@ class LearningCurveView : public QWidget {
  public:
   explicit LearningCurveView(QWidget* parent = nullptr);
   void setCrossvals(std::vector<trainer::StoredCrossval> crossvals);
+  // Shows the stored cross-validation of these folds and seed; false if there is none.
+  bool showExperiment(int folds, unsigned seed);
 
   QComboBox* experimentBox() const { return experiment_; }
   QComboBox* metricBox() const { return metric_; }

@@ -18,6 +18,7 @@
 #include "dataset/study.h"
 #include "trainer/method.h"
 #include "trainer/model_file.h"
+#include "trainer/report.h"
 
 namespace pairlab::studio {
 namespace {
@@ -175,12 +176,10 @@ void LivePage::fillModels() {
       if (run.status != RunStatus::Complete && run.status != RunStatus::Cancelled) continue;
       const auto model = study.model_of_run(run.id);
       if (!model) continue;
-      model_->addItem(tr("model %1 · run #%2 %3 seed %4 (%5)")
+      // The run's split, labels, epochs and RMSE tell five "proposed seed 1" models apart.
+      model_->addItem(tr("model %1 · %2")
                           .arg(*model)
-                          .arg(run.id)
-                          .arg(QString::fromStdString(run.method))
-                          .arg(run.seed)
-                          .arg(QString::fromStdString(run_status_code(run.status))),
+                          .arg(QString::fromStdString(trainer::run_description(study, run))),
                       QVariant::fromValue<qlonglong>(*model));
     }
   } catch (const std::exception& e) {

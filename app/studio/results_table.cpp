@@ -8,8 +8,7 @@ namespace pairlab::studio {
 namespace {
 
 QString meanSd(const trainer::Stat& s, int decimals) {
-  if (s.n == 0) return QStringLiteral("—");
-  return QStringLiteral("%1 ± %2").arg(s.mean, 0, 'f', decimals).arg(s.sd, 0, 'f', decimals);
+  return QString::fromStdString(trainer::stat_text(s, decimals));
 }
 
 QString withPaper(const QString& ours, std::optional<double> paper, int decimals) {
@@ -23,7 +22,7 @@ void setupResultsTable(QTableWidget* table) {
   table->setObjectName(QStringLiteral("resultsTable"));
   table->setColumnCount(kResultColumns);
   table->setHorizontalHeaderLabels(
-      {QObject::tr("method"), QObject::tr("runs"), QObject::tr("labels"),
+      {QObject::tr("split"), QObject::tr("method"), QObject::tr("runs"), QObject::tr("labels"),
        QObject::tr("configuration"), QObject::tr("RMSE cm"), QObject::tr("bone std cm"),
        QObject::tr("contact frame"), QObject::tr("hand cm"), QObject::tr("jerk cm")});
   table->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -50,8 +49,9 @@ void fillResultsTable(QTableWidget* table, const std::vector<trainer::ReportRow>
       return (*row.paper).*field;
     };
     const QString cells[kResultColumns] = {
+        QString::fromStdString(row.split),
         QString::fromStdString(trainer::method_title(row.method)),
-        QString::number(row.runs),
+        QString::fromStdString(trainer::runs_text(row)),
         QString::fromStdString(row.labels),
         QString::fromStdString(row.configuration),
         withPaper(meanSd(row.rmse_cm, 2), paper(&trainer::PaperRow::rmse_cm), 2),
@@ -69,6 +69,10 @@ void fillResultsTable(QTableWidget* table, const std::vector<trainer::ReportRow>
         item->setData(kRunIdsRole, runs);
       }
       if (c >= kResultRmse) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      if (c == kResultRuns && row.seeds != row.runs)
+        item->setToolTip(
+            QObject::tr("Runs of one configuration with the same seed repeat one "
+                        "experiment: the mean and spread are over distinct seeds."));
       table->setItem(r, c, item);
     }
   }

@@ -1,6 +1,7 @@
-// The results table of the Train page: table 1's rows (trainer::report_table: one per method
-// and configuration), our mean ± sd over runs with the paper's number under it in each metric
-// cell, so the whole table reads at 1280 px wide without a horizontal scroll.
+// The results table of the Train page: table 1's rows (trainer::report_table: one per split,
+// method and configuration, grouped by split), our mean ± sd over seeds with the paper's number
+// under it in each metric cell, so the whole table reads at 1280 px wide without a horizontal
+// scroll. The cells' texts are the ones `pairlab report` prints (trainer::stat_text, runs_text).
 #pragma once
 
 #include <vector>
@@ -13,6 +14,7 @@ namespace pairlab::studio {
 
 // Column order of the table.
 enum ResultColumn {
+  kResultSplit,
   kResultMethod,
   kResultRuns,
   kResultLabels,

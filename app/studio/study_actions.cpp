@@ -73,8 +73,10 @@ QStringList importFormats() {
   return {QStringLiteral("csv"), QStringLiteral("ntu"), QStringLiteral("eaf")};
 }
 QStringList exportFormats() {
-  return {QStringLiteral("csv"), QStringLiteral("ntu"), QStringLiteral("bvh"),
-          QStringLiteral("c3d"), QStringLiteral("eaf")};
+  // The formats `pairlab export --format` knows, from the one dispatch both use.
+  QStringList out;
+  for (const std::string& code : formats::export_formats()) out << QString::fromStdString(code);
+  return out;
 }
 
 StudyActions::StudyActions(QWidget* dialogs, QObject* parent)
@@ -357,6 +359,8 @@ void StudyActions::askSplit() {
   form->addRow(tr("Kind"), kind);
   form->addRow(tr("Seed"), seed);
   form->addRow(tr("Test share"), fraction);
+  // Typing starts in Name (the first key went to the seed and made a split called "1").
+  name->setFocus();
   if (dialog.exec() != QDialog::Accepted) return;
   SplitOptions options;
   options.name = name->text().trimmed().toStdString();
@@ -406,6 +410,7 @@ void StudyActions::askExport() {
   format->addItem(tr("NTU RGB+D .skeleton"), QStringLiteral("ntu"));
   format->addItem(tr("BVH, one per person per take"), QStringLiteral("bvh"));
   format->addItem(tr("C3D, one per take"), QStringLiteral("c3d"));
+  format->addItem(tr("HDF5, one pairlab.h5 (Python, h5py)"), QStringLiteral("hdf5"));
   format->addItem(tr("ELAN annotations (.eaf)"), QStringLiteral("eaf"));
   form->addRow(tr("Format"), format);
   QLineEdit* folder = pathRow(dialog, form, tr("New folder"), [&dialog] {

@@ -21,7 +21,7 @@ class BackgroundTask;
 class StudyDocument;
 
 // Import and export formats, by the CLI's --format codes: csv ntu eaf (import), csv ntu bvh c3d
-// eaf (export).
+// hdf5 eaf (export, formats::export_formats()).
 QStringList importFormats();
 QStringList exportFormats();
 

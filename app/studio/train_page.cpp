@@ -1,11 +1,14 @@
 #include "app/studio/train_page.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
@@ -14,9 +17,11 @@
 #include <QSplitter>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <atomic>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <stop_token>
 
@@ -30,6 +35,7 @@
 #include "app/studio/skeleton_view.h"
 #include "app/studio/study_document.h"
 #include "app/studio/timeline.h"
+#include "app/studio/wheel_guard.h"
 #include "dataset/layout.h"
 #include "trainer/contact_frame.h"
 #include "trainer/crossval.h"
@@ -83,6 +89,7 @@ QDoubleSpinBox* dspin(double lo, double hi, int decimals, double step) {
 TrainPage::TrainPage(QWidget* parent)
     : Page(parent),
       split_(new QComboBox),
+      delete_split_(new QToolButton),
       method_(new QComboBox),
       labels_(new QComboBox),
       census_(new QLabel),
@@ -116,7 +123,17 @@ TrainPage::TrainPage(QWidget* parent)
       timeline_(new Timeline),
       train_task_(new BackgroundTask(this)),
       play_task_(new BackgroundTask(this)),
-      census_task_(new BackgroundTask(this)) {
+      census_task_(new BackgroundTask(this)),
+      split_task_(new BackgroundTask(this)),
+      crossval_task_(new BackgroundTask(this)),
+      crossval_tab_(new QWidget),
+      cv_folds_(spin(2, 100)),
+      cv_sizes_(new QLineEdit(QString::fromLatin1(trainer::kDefaultTrainSizes))),
+      cv_augment_(new QComboBox),
+      cv_start_(new QPushButton(tr("Run cross-validation"))),
+      cv_cancel_(new QPushButton(tr("Cancel"))),
+      cv_progress_(new QProgressBar),
+      cv_status_(new QLabel) {
   for (trainer::Method m : trainer::all_methods())
     method_->addItem(QString::fromStdString(trainer::method_title(m)),
                      QString::fromStdString(trainer::method_code(m)));
@@ -145,9 +162,17 @@ TrainPage::TrainPage(QWidget* parent)
       QStringLiteral("&nbsp;&nbsp;&nbsp;") +
       swatch(SkeletonView::Set::Secondary, SkeletonView::Person::B, tr("B generated")));
 
+  delete_split_->setObjectName(QStringLiteral("trainDeleteSplit"));
+  delete_split_->setText(tr("Delete…"));
+  delete_split_->setToolTip(
+      tr("Delete the chosen split (its takes stay); refused while training runs use it"));
+  auto* split_row = new QHBoxLayout;
+  split_row->setContentsMargins(0, 0, 0, 0);
+  split_row->addWidget(split_, 1);
+  split_row->addWidget(delete_split_);
   auto* form = new QFormLayout;
   form_ = form;
-  form->addRow(tr("Split"), split_);
+  form->addRow(tr("Split"), split_row);
   form->addRow(tr("Method"), method_);
   form->addRow(tr("Labels"), labels_);
   form->addRow(census_);
@@ -166,9 +191,13 @@ TrainPage::TrainPage(QWidget* parent)
   form->addRow(tr("Seed"), seed_);
   auto* settings = new QGroupBox(tr("Training"));
   settings->setLayout(form);
+  // Scrolling the form must not change its values on the way (Hidden 64 became 62).
+  takeWheelOnlyWhenFocusedIn(settings);
 
   // Scrolls rather than raising the window's minimum height (pages share one window).
   auto* scroll = new QScrollArea;
+  form_scroll_ = scroll;
+  scroll->setObjectName(QStringLiteral("trainFormScroll"));
   scroll->setWidget(settings);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
@@ -178,12 +207,23 @@ TrainPage::TrainPage(QWidget* parent)
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(start_);
   buttons->addWidget(cancel_);
+  // The status has room for its longest report (an epoch's two lines wrapped, then what
+  // happened) in a fixed height, so Start and Cancel never move as its text grows and shrinks
+  // (two Cancel clicks missed); longer texts scroll inside it.
+  status_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  auto* status_box = new QScrollArea;
+  status_box->setObjectName(QStringLiteral("trainStatusBox"));
+  status_box->setWidget(status_);
+  status_box->setWidgetResizable(true);
+  status_box->setFrameShape(QFrame::NoFrame);
+  status_box->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  status_box->setFixedHeight(status_->fontMetrics().lineSpacing() * 6 + 4);
   auto* left = new QVBoxLayout;
   left->setContentsMargins(0, 0, 0, 0);
   left->addWidget(scroll, 1);
   left->addLayout(buttons);
   left->addWidget(progress_);
-  left->addWidget(status_);
+  left->addWidget(status_box);
   auto* top = new QWidget;
   auto* top_layout = new QHBoxLayout(top);
   top_layout->setContentsMargins(0, 0, 0, 0);
@@ -209,7 +249,7 @@ TrainPage::TrainPage(QWidget* parent)
   tabs_->setObjectName(QStringLiteral("trainTabs"));
   tabs_->addTab(results_, tr("Table 1"));
   tabs_->addTab(playPage, tr("Test take: real and generated partner"));
-  tabs_->addTab(learning_curve_, tr("Learning curve"));
+  tabs_->addTab(crossval_tab_, tr("Learning curve"));
 
   auto* split = new QSplitter(Qt::Vertical);
   split->addWidget(top);
@@ -287,6 +327,86 @@ TrainPage::TrainPage(QWidget* parent)
     playback_info_->setText(message);
     showError(this, tr("Generation failed"), message);
   });
+
+  // Cross-validation above its learning curve: the same call as `pairlab crossval`.
+  cv_folds_->setObjectName(QStringLiteral("crossvalFolds"));
+  cv_folds_->setValue(trainer::CrossvalRequest{}.folds);
+  cv_sizes_->setObjectName(QStringLiteral("crossvalSizes"));
+  cv_sizes_->setToolTip(
+      tr("Training takes per run, e.g. 9,24,48,all (all: the fold's whole pool)"));
+  cv_augment_->setObjectName(QStringLiteral("crossvalAugment"));
+  cv_augment_->addItem(tr("both"), QStringLiteral("both"));
+  cv_augment_->addItem(tr("off"), QStringLiteral("off"));
+  cv_augment_->addItem(tr("on"), QStringLiteral("on"));
+  cv_start_->setObjectName(QStringLiteral("crossvalStart"));
+  cv_start_->setToolTip(
+      tr("Participant-disjoint folds; each method with its defaults and the form's epochs, "
+         "patience and seed (the form's method with all of the form); every run is stored"));
+  cv_cancel_->setObjectName(QStringLiteral("crossvalCancel"));
+  cv_progress_->setRange(0, 1000);
+  cv_status_->setObjectName(QStringLiteral("crossvalStatus"));
+  cv_status_->setWordWrap(true);
+  auto* cv_row = new QHBoxLayout;
+  cv_row->addWidget(new QLabel(tr("Folds")));
+  cv_row->addWidget(cv_folds_);
+  cv_row->addWidget(new QLabel(tr("Sizes")));
+  cv_row->addWidget(cv_sizes_, 1);
+  cv_row->addWidget(new QLabel(tr("Augment")));
+  cv_row->addWidget(cv_augment_);
+  cv_row->addWidget(cv_start_);
+  cv_row->addWidget(cv_cancel_);
+  // The methods on a row of their own: beside the rest they would widen the window past 1024.
+  auto* cv_methods = new QHBoxLayout;
+  cv_methods->addWidget(new QLabel(tr("Methods")));
+  for (trainer::Method m : trainer::all_methods()) {
+    const QString code = QString::fromStdString(trainer::method_code(m));
+    auto* box = new QCheckBox(code);
+    box->setObjectName(QStringLiteral("crossvalMethod-") + code);
+    box->setToolTip(QString::fromStdString(trainer::method_title(m)));
+    box->setChecked(m == trainer::Method::Proposed || m == trainer::Method::Vogt);
+    cv_methods_.emplace_back(m, box);
+    cv_methods->addWidget(box);
+  }
+  cv_methods->addStretch(1);
+  auto* cv_layout = new QVBoxLayout(crossval_tab_);
+  cv_layout->addLayout(cv_row);
+  cv_layout->addLayout(cv_methods);
+  auto* cv_state = new QHBoxLayout;
+  cv_state->addWidget(cv_progress_);
+  cv_state->addWidget(cv_status_, 1);
+  cv_layout->addLayout(cv_state);
+  cv_layout->addWidget(learning_curve_, 1);
+  cv_cancel_->setEnabled(false);
+  connect(cv_start_, &QPushButton::clicked, this, &TrainPage::startCrossval);
+  connect(cv_cancel_, &QPushButton::clicked, this, &TrainPage::cancelCrossval);
+  connect(crossval_task_, &BackgroundTask::progress, this,
+          [this](double fraction, const QString& message) {
+            cv_progress_->setValue(static_cast<int>(fraction * 1000));
+            if (!message.isEmpty()) cv_status_->setText(message);
+          });
+  connect(crossval_task_, &BackgroundTask::failed, this, [this](const QString& message) {
+    cv_status_->setText(tr("Cross-validation failed: %1").arg(message));
+    showError(this, tr("Cross-validation failed"), message);
+  });
+  connect(crossval_task_, &BackgroundTask::cancelled, this, [this] {
+    cv_status_->setText(cv_status_->text() +
+                        tr(" — cancelled: the runs that were done are kept and shown."));
+  });
+  connect(crossval_task_, &BackgroundTask::finished, this, [this] {
+    setIdle(true);
+    fillRuns();
+    refreshResults();
+    emit crossvalFinished();
+  });
+
+  connect(delete_split_, &QToolButton::clicked, this, &TrainPage::deleteSplit);
+  connect(split_task_, &BackgroundTask::failed, this, [this](const QString& message) {
+    showError(this, tr("Cannot delete the split"), message);
+  });
+  connect(split_task_, &BackgroundTask::finished, this, [this] {
+    reloadSplits();
+    emit splitDeleted();
+  });
   applyDefaults();
   followMethod();
   setDocument(nullptr);
@@ -338,6 +458,7 @@ TrainPage::~TrainPage() = default;
 
 void TrainPage::setDocument(StudyDocument* document) {
   if (train_task_->running()) train_task_->cancel();
+  if (crossval_task_->running()) crossval_task_->cancel();
   // Another study starts from the defaults: a form filled for one study must not train the next.
   if (document != document_) applyDefaults();
   document_ = document;
@@ -347,6 +468,8 @@ void TrainPage::setDocument(StudyDocument* document) {
   timeline_->setMarkers({});
   chart_->clear();
   progress_->setValue(0);
+  cv_progress_->setValue(0);
+  cv_status_->clear();
   status_->setText(document_ ? tr("Idle.") : tr("No study open."));
   playback_info_->clear();
   if (document_) view_->setFloorY(-document_->snapshot().info.sensor_height_m);
@@ -404,12 +527,21 @@ int TrainPage::playbackFrames() const {
 
 void TrainPage::setIdle(bool idle) {
   const bool open = document_ != nullptr;
+  // A training run and a cross-validation share the two cores and the form: one at a time.
+  const bool training_runs = train_task_->running();
+  const bool crossval_runs = crossval_task_->running();
+  idle = idle && !training_runs && !crossval_runs;
   start_->setEnabled(idle && open && split_->count() > 0);
-  cancel_->setEnabled(!idle);
+  cancel_->setEnabled(training_runs);
+  delete_split_->setEnabled(idle && open && split_->count() > 0 && !split_task_->running());
   for (QWidget* w : std::initializer_list<QWidget*>{
            split_, method_, labels_, hidden_, layers_, learning_rate_, epochs_, batch_, w_rel_,
-           w_abs_, patience_, seed_, vogt_window_, vogt_pca_input_, vogt_pca_output_, vogt_hidden_})
+           w_abs_, patience_, seed_, vogt_window_, vogt_pca_input_, vogt_pca_output_, vogt_hidden_,
+           cv_folds_, cv_sizes_, cv_augment_})
     w->setEnabled(idle && open);
+  for (const auto& [method, box] : cv_methods_) box->setEnabled(idle && open);
+  cv_start_->setEnabled(idle && open);
+  cv_cancel_->setEnabled(crossval_runs);
   show_->setEnabled(open && take_->count() > 0);
 }
 
@@ -520,11 +652,8 @@ void TrainPage::fillRuns() {
   try {
     for (const auto& r : document_->study().runs()) {
       if (r.status != RunStatus::Complete && r.status != RunStatus::Cancelled) continue;
-      run_->addItem(QStringLiteral("#%1 %2 seed %3 (%4)")
-                        .arg(r.id)
-                        .arg(QString::fromStdString(r.method))
-                        .arg(r.seed)
-                        .arg(QString::fromStdString(run_status_code(r.status))),
+      // Split, labels, epochs and RMSE tell five "proposed seed 1" runs apart.
+      run_->addItem(QString::fromStdString(trainer::run_description(document_->study(), r)),
                     QVariant::fromValue<qlonglong>(r.id));
     }
   } catch (const std::exception& e) {
@@ -567,7 +696,8 @@ void TrainPage::refreshResults() {
 }
 
 void TrainPage::start() {
-  if (!document_ || train_task_->running() || split_->count() == 0) return;
+  if (!document_ || train_task_->running() || crossval_task_->running() || split_->count() == 0)
+    return;
   trainer::RunRequest request;
   request.split = split_->currentData().toString().toStdString();
   request.method = trainer::method_from_code(method_->currentData().toString().toStdString());
@@ -696,6 +826,131 @@ void TrainPage::showFrame(int frame) {
   if (!playback_ || frame < 0 || frame >= static_cast<int>(playback_->generated.size())) return;
   view_->setPersons(playback_->input[frame], playback_->target[frame]);
   view_->setSecondaryPersons(Pose{}, playback_->generated[frame]);
+}
+
+QCheckBox* TrainPage::crossvalMethodBox(trainer::Method method) const {
+  for (const auto& [m, box] : cv_methods_)
+    if (m == method) return box;
+  return nullptr;
+}
+
+bool TrainPage::crossvalRunning() const {
+  return crossval_task_->running();
+}
+
+trainer::HyperParameters TrainPage::crossvalHyper(trainer::Method method) const {
+  const auto chosen = trainer::method_from_code(method_->currentData().toString().toStdString());
+  if (method == chosen) return hyperParameters();
+  // As `pairlab crossval --epochs --patience --seed` over each method's defaults.
+  auto h = trainer::default_hyperparameters(method);
+  h.epochs = epochs_->value();
+  h.patience = patience_->value();
+  h.seed = static_cast<unsigned>(seed_->value());
+  return h;
+}
+
+void TrainPage::startCrossval() {
+  if (!document_ || train_task_->running() || crossval_task_->running()) return;
+  trainer::CrossvalRequest request;
+  try {
+    request.train_sizes = trainer::parse_train_sizes(cv_sizes_->text().toStdString());
+  } catch (const std::invalid_argument& e) {
+    cv_status_->setText(tr("Sizes: %1").arg(QString::fromUtf8(e.what())));
+    showError(this, tr("Cross-validation"), cv_status_->text());
+    return;
+  }
+  for (const auto& [method, box] : cv_methods_)
+    if (box->isChecked()) request.methods.push_back(method);
+  if (request.methods.empty()) {
+    cv_status_->setText(tr("Choose at least one method."));
+    showError(this, tr("Cross-validation"), cv_status_->text());
+    return;
+  }
+  const QString augment = cv_augment_->currentData().toString();
+  request.augment = augment == QStringLiteral("both") ? std::vector<bool>{false, true}
+                    : augment == QStringLiteral("on") ? std::vector<bool>{true}
+                                                      : std::vector<bool>{false};
+  request.folds = cv_folds_->value();
+  request.labels = labelPolicy();
+  request.seed = static_cast<unsigned>(seed_->value());
+  std::map<trainer::Method, trainer::HyperParameters> hyper;
+  for (trainer::Method m : request.methods) {
+    hyper[m] = crossvalHyper(m);
+    try {
+      trainer::check_hyperparameters(hyper[m]);
+    } catch (const std::invalid_argument& e) {
+      cv_status_->setText(QString::fromUtf8(e.what()));
+      showError(this, tr("Cross-validation"), cv_status_->text());
+      return;
+    }
+  }
+  request.hyper = [hyper](trainer::Method m) { return hyper.at(m); };
+  const int total =
+      request.folds * static_cast<int>(request.train_sizes.size() * request.methods.size() *
+                                       request.augment.size());
+  const auto path = document_->path();
+  cv_progress_->setValue(0);
+  cv_status_->setText(tr("Making the folds…"));
+  const int folds = request.folds;
+  const unsigned seed = request.seed;
+  const bool started = crossval_task_->run<int>(
+      [path, request, total](TaskContext& ctx) {
+        // The worker's own connection, as for a training run.
+        Study study = Study::open(path);
+        std::atomic<bool> cancel{false};
+        std::stop_callback stop(ctx.stop_token(), [&cancel] { cancel = true; });
+        int begun = 0;
+        const auto rows = trainer::run_crossval(
+            study, request,
+            [&ctx, &begun, total](const std::string& what) {
+              ctx.report(static_cast<double>(begun) / total, "run " + std::to_string(begun + 1) +
+                                                                 " of " + std::to_string(total) +
+                                                                 ": " + what);
+              ++begun;
+            },
+            &cancel);
+        ctx.report(1.0);
+        return static_cast<int>(rows.size());
+      },
+      [this, folds, seed](int runs) {
+        cv_progress_->setValue(1000);
+        cv_status_->setText(tr("Cross-validation done: %1 runs over %2 folds, seed %3.")
+                                .arg(runs)
+                                .arg(folds)
+                                .arg(seed));
+        refreshResults();
+        learning_curve_->showExperiment(folds, seed);
+      });
+  if (started) setIdle(false);
+}
+
+void TrainPage::cancelCrossval() {
+  if (!crossval_task_->running()) return;
+  cv_status_->setText(cv_status_->text() + tr(" — cancelling…"));
+  crossval_task_->cancel();
+}
+
+void TrainPage::deleteSplit() {
+  if (!document_ || split_->currentIndex() < 0 || split_task_->running() || training() ||
+      crossvalRunning())
+    return;
+  const QString name = split_->currentData().toString();
+  QMessageBox ask(QMessageBox::Question, tr("Delete split"),
+                  tr("Delete the split '%1'? Its takes stay in the study; only the split is "
+                     "removed. A split that training runs use is kept.")
+                      .arg(name),
+                  QMessageBox::Yes | QMessageBox::Cancel, this);
+  ask.setObjectName(QStringLiteral("deleteSplitQuestion"));
+  ask.setDefaultButton(QMessageBox::Cancel);
+  if (ask.exec() != QMessageBox::Yes) return;
+  const auto path = document_->path();
+  const std::string split = name.toStdString();
+  // The write goes through the worker's own connection, as every study write of the studio.
+  split_task_->start([path, split](TaskContext&) {
+    Study study = Study::open(path);
+    study.delete_split(split);
+  });
+  setIdle(!training());
 }
 
 }  // namespace pairlab::studio

@@ -10,15 +10,19 @@
 #include "app/studio/page.h"
 #include "trainer/method.h"
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
 class QFormLayout;
+class QLineEdit;
+class QScrollArea;
 class QSpinBox;
 class QTabWidget;
 class QTableWidget;
+class QToolButton;
 
 namespace pairlab::studio {
 
@@ -49,6 +53,9 @@ class TrainPage : public Page {
 
   // For tests and the screenshot tool.
   QComboBox* splitBox() const { return split_; }
+  // Deletes the chosen split after a question; refused (with the runs named) while runs use it.
+  QToolButton* deleteSplitButton() const { return delete_split_; }
+  QScrollArea* formScroll() const { return form_scroll_; }
   QComboBox* methodBox() const { return method_; }
   // The label policy (annotate/label_policy.h codes as item data) and what it leaves out of
   // the chosen split's training takes, counted off the GUI thread before Start.
@@ -78,19 +85,39 @@ class TrainPage : public Page {
   QSpinBox* layersBox() const { return layers_; }
   QSpinBox* vogtWindowBox() const { return vogt_window_; }
   QDoubleSpinBox* weightAbsBox() const { return w_abs_; }
+  QSpinBox* seedBox() const { return seed_; }
+
+  // Cross-validation (trainer::run_crossval, as `pairlab crossval`), on the learning-curve tab:
+  // the folds, training sizes, methods and augmentation asked for; every method with its
+  // defaults and the form's epochs, patience and seed, the form's method with all of the form.
+  QWidget* crossvalTab() const { return crossval_tab_; }
+  QSpinBox* crossvalFoldsBox() const { return cv_folds_; }
+  QLineEdit* crossvalSizesEdit() const { return cv_sizes_; }
+  QComboBox* crossvalAugmentBox() const { return cv_augment_; }
+  QCheckBox* crossvalMethodBox(trainer::Method method) const;
+  QPushButton* crossvalStartButton() const { return cv_start_; }
+  QPushButton* crossvalCancelButton() const { return cv_cancel_; }
+  QProgressBar* crossvalProgressBar() const { return cv_progress_; }
+  QLabel* crossvalStatusLabel() const { return cv_status_; }
+  bool crossvalRunning() const;
   // The ETA text for an epoch report: "under 1 s" rather than "0 s" while epochs remain.
   static QString etaText(double eta_s, int epoch, int epochs);
 
  public slots:
   void start();
   void cancel();
+  void startCrossval();
+  void cancelCrossval();
+  void deleteSplit();
   void showPlayback();
 
  signals:
-  void runFinished();    // the table and the run list are refreshed
-  void censusReady();    // censusLabel() shows the counts for the current choice
-  void playbackReady();  // the generated partner is on the view
-  void curveShown();     // the chart shows the chosen stored run's curve
+  void runFinished();       // the table and the run list are refreshed
+  void censusReady();       // censusLabel() shows the counts for the current choice
+  void playbackReady();     // the generated partner is on the view
+  void curveShown();        // the chart shows the chosen stored run's curve
+  void crossvalFinished();  // ended (done, cancelled or failed); the learning curve is re-read
+  void splitDeleted();      // the split list is read again
 
  private:
   void fillSplits();
@@ -105,9 +132,12 @@ class TrainPage : public Page {
   void onProgress();
   void showFrame(int frame);
   void setIdle(bool idle);
+  trainer::HyperParameters crossvalHyper(trainer::Method method) const;
 
   StudyDocument* document_ = nullptr;
   QComboBox* split_;
+  QToolButton* delete_split_;
+  QScrollArea* form_scroll_ = nullptr;
   QComboBox* method_;
   QComboBox* labels_;
   QLabel* census_;
@@ -143,6 +173,17 @@ class TrainPage : public Page {
   BackgroundTask* train_task_;
   BackgroundTask* play_task_;
   BackgroundTask* census_task_;
+  BackgroundTask* split_task_;
+  BackgroundTask* crossval_task_;
+  QWidget* crossval_tab_;
+  QSpinBox* cv_folds_;
+  QLineEdit* cv_sizes_;
+  QComboBox* cv_augment_;
+  std::vector<std::pair<trainer::Method, QCheckBox*>> cv_methods_;
+  QPushButton* cv_start_;
+  QPushButton* cv_cancel_;
+  QProgressBar* cv_progress_;
+  QLabel* cv_status_;
   bool census_again_ = false;  // the choice changed while a count ran
   std::shared_ptr<LiveRun> live_;
   std::unique_ptr<Playback> playback_;

@@ -1,15 +1,26 @@
 #include "tests/studio/train_test.h"
 
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
+#include <QDialog>
 #include <QGraphicsSimpleTextItem>
 #include <QGraphicsTextItem>
 #include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QScrollBar>
+#include <QSet>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTableWidget>
+#include <QToolButton>
+#include <QWheelEvent>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLineSeries>
@@ -22,12 +33,17 @@
 #include "app/studio/loss_chart.h"
 #include "app/studio/results_table.h"
 #include "app/studio/skeleton_view.h"
+#include "app/studio/study_actions.h"
 #include "app/studio/timeline.h"
 #include "app/studio/train_page.h"
+#include "dataset/split.h"
 #include "dataset/study.h"
+#include "formats/hdf5.h"
+#include "tests/studio/modal.h"
 #include "tests/studio/pixels.h"
 #include "tests/support/simulated_study.h"
 #include "trainer/crossval.h"
+#include "trainer/report.h"
 #include "trainer/study_runs.h"
 
 namespace pairlab::studio::testing {
@@ -258,7 +274,8 @@ void TrainTest::learningCurveShowsTheStudysStoredCrossValidation() {
   QVERIFY(window_->showPage(QStringLiteral("train")));
   auto* page = window_->page<TrainPage>(QStringLiteral("train"));
   LearningCurveView* curve = page->learningCurve();
-  QVERIFY(page->tabs()->indexOf(curve) >= 0);
+  QVERIFY(page->tabs()->indexOf(page->crossvalTab()) >= 0);
+  QCOMPARE(curve->parentWidget(), page->crossvalTab());
   QVERIFY(curve->shown().empty());
   QVERIFY2(curve->hint()->text().contains("pairlab crossval"), qPrintable(curve->hint()->text()));
 
@@ -285,7 +302,7 @@ void TrainTest::learningCurveShowsTheStudysStoredCrossValidation() {
   QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
   window_->openStudy(QString::fromStdString(path_.string()));
   QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
-  page->tabs()->setCurrentWidget(curve);
+  page->tabs()->setCurrentWidget(page->crossvalTab());
 
   // Two methods at two sizes: four points, each the mean of two folds with an interval.
   QCOMPARE(curve->experimentBox()->count(), 1);
@@ -416,6 +433,360 @@ void TrainTest::startAndTheStatusAreInViewWithoutScrolling() {
                               .arg(w->height())));
     }
   }
+}
+
+}  // namespace pairlab::studio::testing
+
+namespace pairlab::studio::testing {
+namespace {
+
+// Runs made in the file, as the command line or another station makes them: tiny, one thread.
+Id trainInFile(const std::filesystem::path& path, const std::string& split, unsigned seed,
+               int epochs = 1) {
+  Study study = Study::open(path);
+  trainer::RunRequest r;
+  r.split = split;
+  r.method = trainer::Method::Proposed;
+  r.hyper = trainer::default_hyperparameters(r.method);
+  r.hyper.hidden = 8;
+  r.hyper.epochs = epochs;
+  r.hyper.patience = epochs;
+  r.hyper.batch = 4;
+  r.hyper.threads = 1;
+  r.hyper.seed = seed;
+  r.labels = annotate::LabelPolicy::from_code("simulator");
+  return trainer::train_run(study, r).run_id;
+}
+
+void addSplit(const std::filesystem::path& path, const std::string& name, unsigned seed) {
+  Study study = Study::open(path);
+  write_split(study, SplitOptions{name, SplitKind::Stratified, seed, 0.25});
+}
+
+void reopen(MainWindow& window, const std::filesystem::path& path) {
+  QSignalSpy opened(&window, &MainWindow::studyOpened);
+  window.openStudy(QString::fromStdString(path.string()));
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
+}
+
+void wheel(QWidget* over, int steps) {
+  const QPointF at(over->width() / 2.0, over->height() / 2.0);
+  QWheelEvent event(at, over->mapToGlobal(at), QPoint(), QPoint(0, 120 * steps), Qt::NoButton,
+                    Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(over, &event);
+}
+
+// Lets the layouts follow what changed (a status text, a button's state).
+void settle() {
+  for (int k = 0; k < 3; ++k) {
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+    QCoreApplication::processEvents();
+  }
+}
+
+QMessageBox* errorBox(QWidget* window) {
+  for (auto* box : window->findChildren<QMessageBox*>(QStringLiteral("errorBox")))
+    if (box->isVisible()) return box;
+  return nullptr;
+}
+
+}  // namespace
+
+void TrainTest::wheelOverTheFormScrollsItAndChangesNoValue() {
+  window_->resize(1024, 700);
+  QVERIFY(window_->showPage(QStringLiteral("train")));
+  auto* page = window_->page<TrainPage>(QStringLiteral("train"));
+  QTRY_COMPARE_WITH_TIMEOUT(window_->size(), QSize(1024, 700), kWaitMs);
+  QScrollBar* bar = page->formScroll()->verticalScrollBar();
+  QTRY_VERIFY2_WITH_TIMEOUT(bar->maximum() > 0, "the form fits: nothing to scroll", kWaitMs);
+  page->startButton()->setFocus();
+  const int hidden = page->hiddenBox()->value();
+  const int epochs = page->epochsBox()->value();
+  const int method = page->methodBox()->currentIndex();
+  const int labels = page->labelsBox()->currentIndex();
+  // Scrolling down over the fields as a user scrolls the form: the form moves, no value does.
+  for (QWidget* over : std::initializer_list<QWidget*>{page->methodBox(), page->labelsBox(),
+                                                       page->hiddenBox(), page->epochsBox()}) {
+    bar->setValue(0);
+    wheel(over, -1);
+    QVERIFY2(bar->value() > 0, qPrintable(over->objectName() + " kept the wheel"));
+  }
+  QCOMPARE(page->hiddenBox()->value(), hidden);
+  QCOMPARE(page->epochsBox()->value(), epochs);
+  QCOMPARE(page->methodBox()->currentIndex(), method);
+  QCOMPARE(page->labelsBox()->currentIndex(), labels);
+  // The wheel never gives a field the focus; a click or Tab does, and then the wheel steps it.
+  QVERIFY(!page->hiddenBox()->hasFocus());
+  QCOMPARE(page->hiddenBox()->focusPolicy(), Qt::StrongFocus);
+  QCOMPARE(page->methodBox()->focusPolicy(), Qt::StrongFocus);
+  windowManagerReactivates(window_.get());
+  page->hiddenBox()->setFocus(Qt::MouseFocusReason);
+  QTRY_VERIFY_WITH_TIMEOUT(page->hiddenBox()->hasFocus(), kWaitMs);
+  const int scrolled = bar->value();
+  wheel(page->hiddenBox(), -1);
+  QCOMPARE(page->hiddenBox()->value(), hidden - 1);
+  QCOMPARE(bar->value(), scrolled);
+}
+
+void TrainTest::tableOneGroupsBySplitAndCountsSeedsNotRuns() {
+  addSplit(path_, "other", 9);
+  trainInFile(path_, "other", 1);
+  trainInFile(path_, "main", 1);
+  trainInFile(path_, "main", 1);  // the same command again: the same seed, not a second one
+  reopen(*window_, path_);
+  window_->resize(1280, 800);
+  QVERIFY(window_->showPage(QStringLiteral("train")));
+  auto* page = window_->page<TrainPage>(QStringLiteral("train"));
+  page->tabs()->setCurrentIndex(0);
+  QTableWidget* table = page->results();
+  QCOMPARE(table->rowCount(), 2);
+  QCOMPARE(table->horizontalHeaderItem(kResultSplit)->text(), QStringLiteral("split"));
+  // Grouped by split (main was made first), each row naming its split.
+  QCOMPARE(table->item(0, kResultSplit)->text(), QStringLiteral("main"));
+  QCOMPARE(table->item(1, kResultSplit)->text(), QStringLiteral("other"));
+  QCOMPARE(table->item(0, kResultRuns)->text(), QStringLiteral("2 runs, 1 seed"));
+  QVERIFY(table->item(0, kResultRuns)->toolTip().contains(QStringLiteral("distinct seeds")));
+  QCOMPARE(table->item(1, kResultRuns)->text(), QStringLiteral("1"));
+  for (int row = 0; row < 2; ++row) {
+    for (int c = kResultRmse; c < kResultJerk; ++c) {
+      const QString cell = table->item(row, c)->text().section('\n', 0, 0);
+      QVERIFY2(cell.endsWith(QStringLiteral(" ± —")), qPrintable(cell));  // one seed: no spread
+    }
+  }
+  // The split column costs no horizontal scroll at 1280 px.
+  QTRY_COMPARE_WITH_TIMEOUT(window_->size(), QSize(1280, 800), kWaitMs);
+  settle();
+  QCOMPARE(table->horizontalScrollBar()->maximum(), 0);
+  QVERIFY(table->columnWidth(kResultRuns) >=
+          table->fontMetrics().horizontalAdvance(table->item(0, kResultRuns)->text()));
+}
+
+void TrainTest::splitDialogOpensWithTheFocusInName() {
+  bool shown = false, inName = false;
+  QString focused = QStringLiteral("nothing");
+  whenDialog(QStringLiteral("splitDialog"), [&](QDialog* d) {
+    shown = true;
+    QWidget* focus = d->focusWidget();
+    inName = focus && focus == d->findChild<QLineEdit*>(QStringLiteral("name"));
+    if (focus) focused = focus->objectName() + " (" + focus->metaObject()->className() + ")";
+    d->reject();
+  });
+  window_->findChild<QAction*>(QStringLiteral("splitAction"))->trigger();
+  QTRY_VERIFY_WITH_TIMEOUT(shown, kWaitMs);
+  QVERIFY2(inName, qPrintable(QStringLiteral("focus in ") + focused));
+  QTRY_VERIFY_WITH_TIMEOUT(!QApplication::activeModalWidget(), kWaitMs);
+  QCOMPARE(Study::open(path_).splits().size(), std::size_t{1});  // cancelled: nothing made
+}
+
+void TrainTest::anUnusedSplitIsDeletedAndOneWithRunsIsKept() {
+  addSplit(path_, "1", 4);  // made by accident
+  QVERIFY(window_->showPage(QStringLiteral("train")));
+  auto* page = window_->page<TrainPage>(QStringLiteral("train"));
+  page->reloadSplits();
+  QCOMPARE(page->splitBox()->count(), 2);
+  const auto answerYes = [] {
+    whenModal([](QWidget* w) { return w->objectName() == QStringLiteral("deleteSplitQuestion"); },
+              [](QWidget* w) { qobject_cast<QMessageBox*>(w)->button(QMessageBox::Yes)->click(); });
+  };
+  QSignalSpy deleted(page, &TrainPage::splitDeleted);
+  page->splitBox()->setCurrentIndex(page->splitBox()->findData(QStringLiteral("1")));
+  QVERIFY(page->deleteSplitButton()->isEnabled());
+  answerYes();
+  QTest::mouseClick(page->deleteSplitButton(), Qt::LeftButton);
+  QTRY_COMPARE_WITH_TIMEOUT(deleted.count(), 1, kWaitMs);
+  QCOMPARE(page->splitBox()->count(), 1);
+  QCOMPARE(page->splitBox()->findData(QStringLiteral("1")), -1);
+  QVERIFY(!errorBox(window_.get()));
+  {
+    const Study study = Study::open(path_);
+    QVERIFY(!study.find_split("1"));
+    QCOMPARE(study.takes().size(), std::size_t{12});  // the takes stay
+  }
+
+  // A split a run was trained on is kept, and the refusal names the run.
+  const Id run = trainInFile(path_, "main", 1);
+  page->reloadSplits();
+  page->splitBox()->setCurrentIndex(page->splitBox()->findData(QStringLiteral("main")));
+  answerYes();
+  QTest::mouseClick(page->deleteSplitButton(), Qt::LeftButton);
+  QTRY_COMPARE_WITH_TIMEOUT(deleted.count(), 2, kWaitMs);
+  QMessageBox* box = nullptr;
+  QTRY_VERIFY_WITH_TIMEOUT((box = errorBox(window_.get())) != nullptr, kWaitMs);
+  QVERIFY2(box->text().contains(
+               QStringLiteral("split 'main' is kept: 1 training run uses it (#%1)").arg(run)),
+           qPrintable(box->text()));
+  box->close();
+  QCOMPARE(page->splitBox()->findData(QStringLiteral("main")), 0);
+  const Study study = Study::open(path_);
+  QVERIFY(study.find_split("main"));
+  QCOMPARE(study.run(run).split_id, study.find_split("main")->id);
+}
+
+void TrainTest::startAndCancelStayPutThroughARun() {
+  for (const QSize size : {QSize(1280, 800), QSize(1024, 700)}) {
+    window_->resize(size);
+    QVERIFY(window_->showPage(QStringLiteral("train")));
+    auto* page = window_->page<TrainPage>(QStringLiteral("train"));
+    QTRY_COMPARE_WITH_TIMEOUT(window_->size(), size, kWaitMs);
+    page->labelsBox()->setCurrentIndex(page->labelsBox()->findData(QStringLiteral("simulator")));
+    settle();
+    const auto where = [&](QWidget* w) { return w->mapTo(window_.get(), QPoint(0, 0)); };
+    const QPoint start = where(page->startButton()), cancel = where(page->cancelButton());
+    const auto stayed = [&](const char* when) {
+      settle();
+      QVERIFY2(where(page->startButton()) == start && where(page->cancelButton()) == cancel,
+               qPrintable(QStringLiteral("%1 at %2x%3: Start moved from y %4 to %5 (status: %6)")
+                              .arg(QLatin1String(when))
+                              .arg(size.width())
+                              .arg(size.height())
+                              .arg(start.y())
+                              .arg(where(page->startButton()).y())
+                              .arg(page->statusLabel()->text())));
+    };
+    QSignalSpy finished(page, &TrainPage::runFinished);
+    setTiny(page, 2);
+    QTest::mouseClick(page->startButton(), Qt::LeftButton);
+    stayed("while the clips load");
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, kWaitMs);
+    QVERIFY(page->statusLabel()->text().contains(QStringLiteral("complete")));
+    stayed("after a run");
+    setTiny(page, 5000);
+    QTest::mouseClick(page->startButton(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(page->statusLabel()->text().contains(QStringLiteral("Epoch")),
+                             kWaitMs);
+    stayed("during the epochs");
+    QTest::mouseClick(page->cancelButton(), Qt::LeftButton);
+    stayed("while cancelling");
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, kWaitMs);
+    QVERIFY(page->statusLabel()->text().contains(QStringLiteral("Cancelled")));
+    stayed("after a cancel");
+  }
+}
+
+void TrainTest::crossValidationRunsFromThePageIntoTheLearningCurve() {
+  QVERIFY(window_->showPage(QStringLiteral("train")));
+  auto* page = window_->page<TrainPage>(QStringLiteral("train"));
+  page->tabs()->setCurrentWidget(page->crossvalTab());
+  QVERIFY(page->learningCurve()->isVisible());
+  page->labelsBox()->setCurrentIndex(page->labelsBox()->findData(QStringLiteral("simulator")));
+  setTiny(page, 1);
+  page->crossvalFoldsBox()->setValue(2);
+  page->crossvalAugmentBox()->setCurrentIndex(
+      page->crossvalAugmentBox()->findData(QStringLiteral("off")));
+  page->crossvalMethodBox(trainer::Method::Vogt)->setChecked(false);
+  QVERIFY(page->crossvalMethodBox(trainer::Method::Proposed)->isChecked());
+  QSignalSpy finished(page, &TrainPage::crossvalFinished);
+
+  // Sizes that are not numbers of takes: said, and nothing starts.
+  page->crossvalSizesEdit()->setText(QStringLiteral("2,x"));
+  QTest::mouseClick(page->crossvalStartButton(), Qt::LeftButton);
+  QVERIFY(!page->crossvalRunning());
+  QVERIFY2(page->crossvalStatusLabel()->text().contains(QStringLiteral("'x' is not a number")),
+           qPrintable(page->crossvalStatusLabel()->text()));
+  QMessageBox* box = nullptr;
+  QTRY_VERIFY_WITH_TIMEOUT((box = errorBox(window_.get())) != nullptr, kWaitMs);
+  box->close();
+  QVERIFY(Study::open(path_).runs().empty());
+
+  // Two folds, two sizes, one method: four stored runs, drawn as two points of two folds.
+  page->crossvalSizesEdit()->setText(QStringLiteral("2,all"));
+  QTest::mouseClick(page->crossvalStartButton(), Qt::LeftButton);
+  QVERIFY(page->crossvalRunning());
+  QVERIFY(!page->startButton()->isEnabled());  // one job on the two cores at a time
+  QVERIFY(page->crossvalCancelButton()->isEnabled());
+  QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, kWaitMs * 4);
+  QVERIFY(!errorBox(window_.get()));
+  QCOMPARE(page->crossvalStatusLabel()->text(),
+           QStringLiteral("Cross-validation done: 4 runs over 2 folds, seed %1.")
+               .arg(page->seedBox()->value()));
+  QCOMPARE(page->crossvalProgressBar()->value(), page->crossvalProgressBar()->maximum());
+  QVERIFY(page->startButton()->isEnabled());
+  LearningCurveView* curve = page->learningCurve();
+  QCOMPARE(curve->experimentBox()->count(), 1);
+  QVERIFY2(curve->experimentBox()->currentText().contains(QStringLiteral("2 folds")),
+           qPrintable(curve->experimentBox()->currentText()));
+  QCOMPARE(curve->shown().size(), std::size_t{2});
+  for (const auto& point : curve->shown()) {
+    QCOMPARE(point.method, trainer::Method::Proposed);
+    QCOMPARE(point.rmse_cm.n, 2);
+  }
+  {
+    const Study study = Study::open(path_);
+    const auto stored = trainer::stored_crossvals(study);
+    QCOMPARE(stored.size(), std::size_t{1});
+    QCOMPARE(stored.front().rows.size(), std::size_t{4});
+  }
+  // The folds' runs are the learning curve's, not rows of table 1.
+  QCOMPARE(page->results()->rowCount(), 0);
+
+  // A long one, cancelled during its first run: the page says so and is idle again.
+  setTiny(page, 5000);
+  page->seedBox()->setValue(page->seedBox()->value() + 1);
+  QTest::mouseClick(page->crossvalStartButton(), Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      page->crossvalStatusLabel()->text().startsWith(QStringLiteral("run 1 of 4")), kWaitMs);
+  QTest::mouseClick(page->crossvalCancelButton(), Qt::LeftButton);
+  QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, kWaitMs);
+  QVERIFY2(page->crossvalStatusLabel()->text().contains(QStringLiteral("cancelled")),
+           qPrintable(page->crossvalStatusLabel()->text()));
+  QVERIFY(!page->crossvalRunning());
+  QVERIFY(page->crossvalStartButton()->isEnabled());
+  QVERIFY(!page->crossvalCancelButton()->isEnabled());
+  const auto runs = Study::open(path_).runs();
+  QCOMPARE(runs.size(), std::size_t{5});
+  QCOMPARE(runs.back().status, RunStatus::Cancelled);
+}
+
+void TrainTest::modelsAreToldApartBySplitLabelsEpochsAndRmse() {
+  addSplit(path_, "other", 9);
+  trainInFile(path_, "main", 1, 2);
+  trainInFile(path_, "other", 1, 2);
+  trainInFile(path_, "main", 1, 3);
+  reopen(*window_, path_);
+  QVERIFY(window_->showPage(QStringLiteral("train")));
+  auto* page = window_->page<TrainPage>(QStringLiteral("train"));
+  const auto check = [](QComboBox* box, const char* where) {
+    QCOMPARE(box->count(), 3);
+    QStringList texts;
+    for (int i = 0; i < box->count(); ++i) texts << box->itemText(i);
+    QCOMPARE(static_cast<int>(QSet<QString>(texts.begin(), texts.end()).size()), 3);
+    const QStringList expected = {QStringLiteral("on main · labels simulator · 2 epochs · RMSE "),
+                                  QStringLiteral("on other · labels simulator · 2 epochs · RMSE "),
+                                  QStringLiteral("on main · labels simulator · 3 epochs · RMSE ")};
+    for (int i = 0; i < 3; ++i) {
+      QVERIFY2(texts[i].contains(expected[i]) && texts[i].contains(QStringLiteral(" cm · seed 1")),
+               qPrintable(QStringLiteral("%1: %2").arg(QLatin1String(where), texts[i])));
+    }
+  };
+  check(page->runBox(), "Train page");
+  QVERIFY(window_->showPage(QStringLiteral("live")));
+  auto* models = window_->findChild<QComboBox*>(QStringLiteral("liveModelBox"));
+  QVERIFY(models);
+  QTRY_COMPARE_WITH_TIMEOUT(models->count(), 3, kWaitMs);
+  check(models, "Live page");
+  QVERIFY(models->itemText(0).startsWith(QStringLiteral("model ")));
+}
+
+void TrainTest::exportDialogWritesHdf5() {
+  const std::filesystem::path out = path_.parent_path() / "export-hdf5";
+  std::filesystem::remove_all(out);
+  QStringList offered;
+  whenDialog(QStringLiteral("exportDialog"), [&](QDialog* d) {
+    auto* format = d->findChild<QComboBox*>(QStringLiteral("format"));
+    for (int i = 0; i < format->count(); ++i) offered << format->itemData(i).toString();
+    format->setCurrentIndex(format->findData(QStringLiteral("hdf5")));
+    d->findChild<QLineEdit*>(QStringLiteral("path"))->setText(QString::fromStdString(out.string()));
+  });
+  QSignalSpy done(window_->actions(), &StudyActions::done);
+  window_->findChild<QAction*>(QStringLiteral("exportAction"))->trigger();
+  QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, kWaitMs);
+  // Every format of `pairlab export --format`, HDF5 among them.
+  QCOMPARE(offered, exportFormats());
+  QVERIFY(offered.contains(QStringLiteral("hdf5")));
+  QVERIFY2(done.front().front().toString().contains(QStringLiteral("HDF5")),
+           qPrintable(done.front().front().toString()));
+  QVERIFY(std::filesystem::is_regular_file(out / formats::kHdf5File));
+  QVERIFY(std::filesystem::file_size(out / formats::kHdf5File) > 1000);
 }
 
 }  // namespace pairlab::studio::testing

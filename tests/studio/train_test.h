@@ -1,7 +1,9 @@
 // The Train page on a real study file of simulated takes with a 3:1 split: count the takes the
 // chosen labels leave out before Start, train a tiny model
 // with live progress and loss curves, find it in the results table, cancel a long run (marked
-// cancelled in the file, the page idle again), and play a test take with both partners.
+// cancelled in the file, the page idle again), and play a test take with both partners; the
+// first day's defects: the wheel over the form, table 1's splits and seeds, the split dialog's
+// focus and deleting a split, buttons that stay put, cross-validation, models told apart, HDF5.
 #pragma once
 
 #include <QObject>
@@ -24,6 +26,14 @@ class TrainTest : public QObject {
   void formFollowsTheMethod();
   void ticksAndEtaReadAsAPersonWouldWrite();
   void startAndTheStatusAreInViewWithoutScrolling();
+  void wheelOverTheFormScrollsItAndChangesNoValue();
+  void tableOneGroupsBySplitAndCountsSeedsNotRuns();
+  void splitDialogOpensWithTheFocusInName();
+  void anUnusedSplitIsDeletedAndOneWithRunsIsKept();
+  void startAndCancelStayPutThroughARun();
+  void crossValidationRunsFromThePageIntoTheLearningCurve();
+  void modelsAreToldApartBySplitLabelsEpochsAndRmse();
+  void exportDialogWritesHdf5();
 
  private:
   QTemporaryDir dir_;
