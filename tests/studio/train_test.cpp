@@ -632,34 +632,36 @@ void TrainTest::startAndCancelStayPutThroughARun() {
     settle();
     const auto where = [&](QWidget* w) { return w->mapTo(window_.get(), QPoint(0, 0)); };
     const QPoint start = where(page->startButton()), cancel = where(page->cancelButton());
-    const auto stayed = [&](const char* when) {
+    // What moved, or nothing.
+    const auto moved = [&](const char* when) -> QString {
       settle();
-      QVERIFY2(where(page->startButton()) == start && where(page->cancelButton()) == cancel,
-               qPrintable(QStringLiteral("%1 at %2x%3: Start moved from y %4 to %5 (status: %6)")
-                              .arg(QLatin1String(when))
-                              .arg(size.width())
-                              .arg(size.height())
-                              .arg(start.y())
-                              .arg(where(page->startButton()).y())
-                              .arg(page->statusLabel()->text())));
+      if (where(page->startButton()) == start && where(page->cancelButton()) == cancel) return {};
+      return QStringLiteral("%1 at %2x%3: Start moved from y %4 to %5 (status: %6)")
+          .arg(QLatin1String(when))
+          .arg(size.width())
+          .arg(size.height())
+          .arg(start.y())
+          .arg(where(page->startButton()).y())
+          .arg(page->statusLabel()->text());
     };
+    QString problem;
     QSignalSpy finished(page, &TrainPage::runFinished);
     setTiny(page, 2);
     QTest::mouseClick(page->startButton(), Qt::LeftButton);
-    stayed("while the clips load");
+    QVERIFY2((problem = moved("while the clips load")).isEmpty(), qPrintable(problem));
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, kWaitMs);
     QVERIFY(page->statusLabel()->text().contains(QStringLiteral("complete")));
-    stayed("after a run");
+    QVERIFY2((problem = moved("after a run")).isEmpty(), qPrintable(problem));
     setTiny(page, 5000);
     QTest::mouseClick(page->startButton(), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(page->statusLabel()->text().contains(QStringLiteral("Epoch")),
                              kWaitMs);
-    stayed("during the epochs");
+    QVERIFY2((problem = moved("during the epochs")).isEmpty(), qPrintable(problem));
     QTest::mouseClick(page->cancelButton(), Qt::LeftButton);
-    stayed("while cancelling");
+    QVERIFY2((problem = moved("while cancelling")).isEmpty(), qPrintable(problem));
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, kWaitMs);
     QVERIFY(page->statusLabel()->text().contains(QStringLiteral("Cancelled")));
-    stayed("after a cancel");
+    QVERIFY2((problem = moved("after a cancel")).isEmpty(), qPrintable(problem));
   }
 }
 
