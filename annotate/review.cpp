@@ -18,16 +18,40 @@ std::string review_state_text(ReviewState state) {
   return "-";
 }
 
+std::string settlement_mark(Settlement settlement) {
+  switch (settlement) {
+    case Settlement::Disagreement:
+      return "!";
+    case Settlement::Adjudicated:
+      return "=";
+    case Settlement::None:
+      break;
+  }
+  return "";
+}
+
 bool is_person(const std::string& annotator) {
   return annotator != kSimulatorAnnotator && annotator != kSuggestionAnnotator;
 }
 
+std::optional<Annotation> adjudicated_version(const std::map<std::string, Annotation>& current) {
+  std::optional<Annotation> latest;
+  for (const auto& [name, a] : current) {
+    if (is_person(name) && a.adjudicated && (!latest || a.id > latest->id)) latest = a;
+  }
+  return latest;
+}
+
 std::optional<Annotation> speaking_annotation(const std::map<std::string, Annotation>& current,
                                               const std::string& me) {
-  if (auto it = current.find(me); !me.empty() && it != current.end()) return it->second;
-  for (const auto& [name, a] : current) {
-    if (is_person(name) && a.adjudicated) return a;
+  const auto mine = me.empty() ? current.end() : current.find(me);
+  if (auto adjudicated = adjudicated_version(current)) {
+    // Once adjudicated, the losing annotator's version no longer speaks for the take; a version
+    // of mine saved after the adjudication is my newer word and does.
+    if (mine != current.end() && mine->second.id > adjudicated->id) return mine->second;
+    return adjudicated;
   }
+  if (mine != current.end()) return mine->second;
   for (const auto& [name, a] : current) {
     if (is_person(name)) return a;
   }
@@ -48,6 +72,11 @@ bool people_disagree(const std::map<std::string, Annotation>& current) {
   return !pairs.empty() && !agreement(pairs).disagreements.empty();
 }
 
+Settlement settlement(const std::map<std::string, Annotation>& current) {
+  if (adjudicated_version(current)) return Settlement::Adjudicated;
+  return people_disagree(current) ? Settlement::Disagreement : Settlement::None;
+}
+
 TakeReview review_take(const std::vector<Annotation>& history, const std::string& me) {
   std::map<std::string, Annotation> current;
   for (const Annotation& a : history) current[a.annotator] = a;
@@ -55,7 +84,8 @@ TakeReview review_take(const std::vector<Annotation>& history, const std::string
   if (auto s = current.find(kSuggestionAnnotator); s != current.end())
     review.suggested_contact = s->second.contact_frame;
   review.speaking = speaking_annotation(current, me);
-  review.disagreement = people_disagree(current);
+  review.settlement = settlement(current);
+  review.disagreement = review.settlement == Settlement::Disagreement;
   if (review.speaking) {
     review.state = !review.speaking->accepted   ? ReviewState::Undecided
                    : *review.speaking->accepted ? ReviewState::Accepted

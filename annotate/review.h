@@ -23,25 +23,40 @@ enum class ReviewState {
 };
 std::string review_state_text(ReviewState state);  // "-" "undecided" "accepted" "rejected"
 
+// Where the people who annotated a take stand with each other, as every page marks it: nothing
+// to settle (""), a disagreement nobody settled ("!"), or adjudicated ("="; the people's own
+// versions may still differ, the adjudicated one speaks for the take and is what training uses).
+enum class Settlement { None, Disagreement, Adjudicated };
+std::string settlement_mark(Settlement settlement);  // "" "!" "="
+
 struct TakeReview {
   ReviewState state = ReviewState::Unannotated;
   std::optional<Annotation> speaking;  // the version the state is read from
   std::optional<int> suggested_contact;
-  bool disagreement = false;
+  Settlement settlement = Settlement::None;
+  bool disagreement = false;  // settlement == Disagreement
 };
 
 // Neither the simulator's ground truth nor the suggestions are people's work.
 bool is_person(const std::string& annotator);
 
-// The version that speaks for a take, from each annotator's current version (`current`, by
-// annotator): `me`'s own when there is one, else the adjudicated one, else the first person's
-// (by name). Empty when no person annotated it.
+// The adjudicated version among each annotator's current version (`current`, by annotator),
+// as Study::adjudicated_annotation reads it: a later version without the mark withdraws it.
+std::optional<Annotation> adjudicated_version(const std::map<std::string, Annotation>& current);
+
+// The version that speaks for a take, from each annotator's current version: the adjudicated
+// one, unless `me` saved a version of my own after it (then mine); else `me`'s own, else the
+// first person's (by name). Empty when no person annotated it.
 std::optional<Annotation> speaking_annotation(const std::map<std::string, Annotation>& current,
                                               const std::string& me);
 
 // People disagree: two of them (not adjudicated) differ in contact beyond the agreement's
 // tolerance or in hands (annotate/agreement.h).
 bool people_disagree(const std::map<std::string, Annotation>& current);
+
+// Adjudicated when a person's current version is adjudicated (whatever the others say), else
+// Disagreement when people disagree, else None. The one rule the Grid, Takes and Clips use.
+Settlement settlement(const std::map<std::string, Annotation>& current);
 
 // From every version of one take, oldest first (Study::annotation_history).
 TakeReview review_take(const std::vector<Annotation>& history, const std::string& me);

@@ -1,5 +1,6 @@
 #include "app/studio/clips_page.h"
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateTime>
@@ -12,6 +13,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
+#include <QShowEvent>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -38,8 +40,8 @@ struct ClipsPage::Row {
   Take take;
   QString persons;
   std::map<std::string, Annotation> current;  // per annotator, latest version
-  std::optional<Annotation> adjudicated;
-  bool disagreement = false;
+  // The Grid's and Takes page's rule too (annotate/review.h): "!" or "=".
+  annotate::Settlement settlement = annotate::Settlement::None;
 };
 
 struct ClipsPage::LoadedRows {
@@ -138,6 +140,11 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   annotator_ = box();
   disagreement_ = new QCheckBox(tr("disagreement only"), this);
   disagreement_->setToolTip(tr("clips whose annotators disagree and that are not adjudicated"));
+  interrupted_ = new QCheckBox(this);
+  interrupted_->setObjectName(QStringLiteral("showInterrupted"));
+  interrupted_->setToolTip(
+      tr("Takes that ended before they were complete (a Stop too soon, a device lost) are kept "
+         "in the study but are not the annotator's work; shown here on demand"));
   count_ = new QLabel(this);
   info_ = new QLabel(this);
   info_->setWordWrap(true);
@@ -201,6 +208,7 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   // The adjudicator's worklist and its action side by side.
   filters->addWidget(disagreement_, cell / 2 + 1, 0, 1, 3);
   filters->addWidget(adjudicate_, cell / 2 + 1, 3, Qt::AlignRight);
+  filters->addWidget(interrupted_, cell / 2 + 2, 0, 1, 4);
 
   // Edit controls.
   auto* edits = new QGridLayout;
@@ -318,6 +326,7 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
   for (QComboBox* b : {participant_, hands_, height_, status_, flag_, annotator_})
     connect(b, &QComboBox::currentIndexChanged, this, &ClipsPage::applyFilter);
   connect(disagreement_, &QCheckBox::toggled, this, &ClipsPage::applyFilter);
+  connect(interrupted_, &QCheckBox::toggled, this, &ClipsPage::applyFilter);
   connect(table_, &QTableWidget::currentCellChanged, this, &ClipsPage::onCurrentRowChanged);
   connect(timeline_, &Timeline::frameChanged, this, &ClipsPage::showFrame);
   connect(plot_, &DistancePlot::contactDragged, this, &ClipsPage::setContact);
@@ -407,11 +416,9 @@ void ClipsPage::loadRows() {
                             ? codes.at(take.participant_a) + QString::fromUtf8("–") +
                                   codes.at(take.participant_b)
                             : QString("?");
-          for (Annotation& a : study.annotation_history(take.id)) {
-            if (a.adjudicated) row.adjudicated = a;
+          for (Annotation& a : study.annotation_history(take.id))
             row.current[a.annotator] = std::move(a);
-          }
-          row.disagreement = annotate::people_disagree(row.current);
+          row.settlement = annotate::settlement(row.current);
           rows.push_back(std::move(row));
         }
         return loaded;
@@ -502,9 +509,7 @@ void ClipsPage::fillTable() {
       cells[Status] = statusText(row);
       cells[Unsaved] = hasUnsavedDraft(row.take.id) ? kUnsavedMark : QString();
       // Settled once adjudicated: "=" (the people still differ, the history keeps both).
-      cells[Disagree] = row.adjudicated    ? QStringLiteral("=")
-                        : row.disagreement ? QStringLiteral("!")
-                                           : QString();
+      cells[Disagree] = QString::fromStdString(annotate::settlement_mark(row.settlement));
       cells[Flags] = shown ? QString::fromStdString(annotate::flags_text(shown->flags)) : QString();
       cells[Annotated] = frameText(shown ? shown->contact_frame : std::nullopt);
       cells[Suggested] = frameText(suggested_contact);
@@ -562,6 +567,7 @@ void ClipsPage::applyFilter() {
   const QVariant status = status_->currentData();
   const QVariant flag = flag_->currentData();
   const QVariant annotator = annotator_->currentData();
+  int interrupted = 0;
   for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
     const Row& row = rows_[r];
     const auto shown = shownAnnotation(row);
@@ -578,9 +584,17 @@ void ClipsPage::applyFilter() {
     if (flag.isValid()) visible &= shown && (shown->flags & flag.toUInt()) != 0;
     if (annotator.isValid()) visible &= row.current.count(annotator.toString().toStdString()) > 0;
     // The adjudicator's worklist: the disagreements not settled yet.
-    if (disagreement_->isChecked()) visible &= row.disagreement && !row.adjudicated;
+    if (disagreement_->isChecked()) visible &= row.settlement == annotate::Settlement::Disagreement;
+    // The worklist is of complete takes; interrupted ones only on demand.
+    if (row.take.status == TakeStatus::Interrupted) {
+      ++interrupted;
+      visible &= interrupted_->isChecked();
+    }
     table_->setRowHidden(r, !visible);
   }
+  interrupted_->setText(interrupted_->isChecked()
+                            ? tr("show interrupted takes (%1 shown)").arg(interrupted)
+                            : tr("show interrupted takes (%1 hidden)").arg(interrupted));
   count_->setText(tr("%1 of %2 takes").arg(visibleRows()).arg(rows_.size()));
 }
 
@@ -597,6 +611,8 @@ bool ClipsPage::selectTake(Id take_id) {
       for (QComboBox* b : {participant_, hands_, height_, status_, flag_, annotator_})
         b->setCurrentIndex(0);
       disagreement_->setChecked(false);
+      if (rowOf(take_id) && rowOf(take_id)->take.status == TakeStatus::Interrupted)
+        interrupted_->setChecked(true);
     }
     table_->selectRow(r);
     table_->setCurrentCell(r, 0);
@@ -730,10 +746,19 @@ QString ClipsPage::takeKey(Id take_id) const {
 
 annotate::AnnotationDraft ClipsPage::freshDraft(const Row& row) const {
   // The annotator's own saved version, else the suggestion's frame and hands (no version).
+  // Adjudicated since the annotator's own version: the adjudicated values, on top of that
+  // version (an edit saves the annotator's next version, never a conflict).
   Annotation base;
   const std::string me = me_.toStdString();
-  if (auto it = row.current.find(me); !me.empty() && it != row.current.end()) {
-    base = it->second;
+  const auto mine = me.empty() ? row.current.end() : row.current.find(me);
+  const auto adjudicated = annotate::adjudicated_version(row.current);
+  if (adjudicated && (mine == row.current.end() || adjudicated->id > mine->second.id)) {
+    annotate::AnnotationDraft draft(row.take, *adjudicated, me);
+    if (mine != row.current.end()) draft.rebase(mine->second);
+    return draft;
+  }
+  if (mine != row.current.end()) {
+    base = mine->second;
   } else if (auto s = row.current.find(kSuggestionAnnotator); s != row.current.end()) {
     base.contact_frame = s->second.contact_frame;
     base.hand_a = s->second.hand_a;
@@ -844,7 +869,11 @@ void ClipsPage::showDraft() {
   }
   const Annotation& a = d->annotation();
   if (const Row* row = rowOf(shown_take_)) {
-    if (auto differ = annotate::hands_differ_from_plan(row->take, a)) {
+    // The adjudicator has decided the hands: the warning is for hands nobody settled.
+    const auto adjudicated = annotate::adjudicated_version(row->current);
+    const bool settled =
+        adjudicated && adjudicated->hand_a == a.hand_a && adjudicated->hand_b == a.hand_b;
+    if (auto differ = annotate::hands_differ_from_plan(row->take, a); differ && !settled) {
       hands_warning_->setText(
           tr("⚠ Hands %1: check the hands, or the take was performed otherwise than planned.")
               .arg(QString::fromStdString(*differ)));
@@ -1024,12 +1053,8 @@ void ClipsPage::reloadRow(Id take_id) {
       return;
     }
     row.current.clear();
-    row.adjudicated.reset();
-    for (Annotation& a : history) {
-      if (a.adjudicated) row.adjudicated = a;
-      row.current[a.annotator] = std::move(a);
-    }
-    row.disagreement = annotate::people_disagree(row.current);
+    for (Annotation& a : history) row.current[a.annotator] = std::move(a);
+    row.settlement = annotate::settlement(row.current);
   }
 }
 
@@ -1210,6 +1235,13 @@ bool ClipsPage::saveAndNext() {
   if (!save()) return false;
   nextClip();
   return true;
+}
+
+void ClipsPage::showEvent(QShowEvent* event) {
+  Page::showEvent(event);
+  if (event->spontaneous()) return;  // the window came back: the focus is where it was
+  QWidget* focus = QApplication::focusWidget();
+  if (!focus || !isAncestorOf(focus)) table_->setFocus(Qt::OtherFocusReason);
 }
 
 void ClipsPage::openTake(Id take_id) {

@@ -1,9 +1,10 @@
 // Clips: annotating takes. A take table with filters (participant, hands, height, status,
-// flags, annotator, disagreement) and columns for the suggested and the annotated contact
-// frame; for the selected take the skeleton viewer, the timeline and the hand-to-hand distance
-// plot with the contact marker and trim handles to drag; buttons and keys for hands, flags,
-// trim and accept/reject; undo and redo of every edit before it is saved; the annotator's name
-// asked at the first edit ever, remembered (QSettings) and switchable.
+// flags, annotator, disagreement; interrupted takes hidden unless asked for) and columns for the
+// suggested and the annotated contact frame; for the selected take the skeleton viewer, the
+// timeline and the hand-to-hand distance plot with the contact marker and trim handles to drag;
+// buttons and keys for hands, flags, trim and accept/reject; undo and redo of every edit before it
+// is saved; the annotator's name asked at the first edit ever, remembered (QSettings) and
+// switchable.
 //
 // Keys: Left/Right one frame, Shift+Left/Right ten, Space play (the timeline's keys);
 // J jump to the suggested contact; C contact here; 1 2 3 hand of A L R B; 7 8 9 hand of B
@@ -89,6 +90,8 @@ class ClipsPage : public Page {
   QComboBox* flagFilter() const { return flag_; }
   QComboBox* annotatorFilter() const { return annotator_; }
   QCheckBox* disagreementFilter() const { return disagreement_; }
+  // Unchecked by default: interrupted takes are not in the annotator's list (the count is).
+  QCheckBox* interruptedFilter() const { return interrupted_; }
   SkeletonView* skeletonView() const { return view_; }
   Timeline* timeline() const { return timeline_; }
   DistancePlot* plot() const { return plot_; }
@@ -142,6 +145,9 @@ class ClipsPage : public Page {
  protected:
   void keyPressEvent(QKeyEvent* event) override;
   bool eventFilter(QObject* watched, QEvent* event) override;
+  // Arriving on the page (from the page list, a menu) gives the clip list the focus, so the
+  // first J or C is the page's.
+  void showEvent(QShowEvent* event) override;
 
  private:
   struct Row;
@@ -198,6 +204,7 @@ class ClipsPage : public Page {
   QComboBox* flag_;
   QComboBox* annotator_;
   QCheckBox* disagreement_;
+  QCheckBox* interrupted_;
   QLabel* count_;
   QLabel* info_;
   QLabel* edit_state_;

@@ -23,11 +23,19 @@ QString statusName(CellStatus status) {
   return QString::fromStdString(cell_status_code(status));
 }
 
+QColor skippedColor() {
+  return QColor(197, 202, 233);
+}
+
 QString CellReview::marks(int takes) const {
   QString m;
   if (takes > 0 && accepted == takes) m += QString::fromUtf8("\u2713");  // ✓
   if (rejected > 0) m += QString::fromUtf8("\u2717");                    // ✗
-  if (disagreements > 0) m += QStringLiteral("!");
+  if (disagreements > 0) {
+    m += QStringLiteral("!");
+  } else if (adjudicated > 0) {
+    m += QStringLiteral("=");
+  }
   if (unsaved > 0) m += QString::fromUtf8("\u25CF");  // ●
   return m;
 }
@@ -39,6 +47,7 @@ QString CellReview::text() const {
   if (undecided) parts << QObject::tr("%1 undecided").arg(undecided);
   QString line = parts.isEmpty() ? QObject::tr("not annotated") : parts.join(QStringLiteral(", "));
   if (disagreements) line += QObject::tr("; %1 with disagreement").arg(disagreements);
+  if (adjudicated) line += QObject::tr("; %1 adjudicated").arg(adjudicated);
   if (unsaved) line += QObject::tr("; %1 with unsaved edits").arg(unsaved);
   return line;
 }
@@ -51,6 +60,18 @@ void GridModel::setReviews(std::map<Id, CellReview> reviews) {
     emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
 }
 
+void GridModel::setSkipped(std::set<Id> skipped) {
+  skipped_ = std::move(skipped);
+  if (rowCount() > 0 && columnCount() > 0)
+    emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
+}
+
+int GridModel::skippedAt(const GridCell& cell) const {
+  int n = 0;
+  for (Id id : cell.plan_cell_ids) n += skipped_.count(id) ? 1 : 0;
+  return n;
+}
+
 CellReview GridModel::reviewAt(int row, int column) const {
   CellReview sum;
   if (row < 0 || row >= rowCount() || column < 0 || column >= columnCount()) return sum;
@@ -61,6 +82,7 @@ CellReview GridModel::reviewAt(int row, int column) const {
     sum.rejected += it->second.rejected;
     sum.undecided += it->second.undecided;
     sum.disagreements += it->second.disagreements;
+    sum.adjudicated += it->second.adjudicated;
     sum.unsaved += it->second.unsaved;
   }
   return sum;
@@ -83,13 +105,18 @@ int GridModel::columnCount(const QModelIndex& parent) const {
 QVariant GridModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= rowCount() || index.column() >= columnCount()) return {};
   const GridCell& cell = summary_.cells[index.row()][index.column()];
+  const int skipped = skippedAt(cell);
+  // Waiting for nothing: every repetition still to record was skipped.
+  const bool all_skipped = cell.planned() && cell.shown_status() == CellStatus::Pending &&
+                           skipped > 0 && skipped >= cell.counts.of(CellStatus::Pending);
   switch (role) {
     case Qt::DisplayRole:
       if (!cell.planned()) return QString();
-      return cell.counts.takes > 0
-                 ? QString::number(cell.counts.takes) +
-                       reviewAt(index.row(), index.column()).marks(cell.counts.takes)
-                 : QStringLiteral("·");
+      if (cell.counts.takes == 0) return all_skipped ? tr("skip") : QStringLiteral("·");
+      return QString::number(cell.counts.takes) +
+             reviewAt(index.row(), index.column()).marks(cell.counts.takes);
+    case SkippedRole:
+      return all_skipped;
     case PlanCellsRole: {
       QList<qint64> ids;
       for (Id id : cell.plan_cell_ids) ids << id;
@@ -97,8 +124,10 @@ QVariant GridModel::data(const QModelIndex& index, int role) const {
     }
     case LabelRole:
       return QString::fromStdString(summary_.rows[index.row()].label + " " +
-                                    summary_.columns[index.column()].code());
+                                    summary_.columns[index.column()].code()) +
+             (all_skipped ? tr(", skipped") : QString());
     case Qt::BackgroundRole:
+      if (all_skipped) return skippedColor();
       return cell.planned() ? statusColor(cell.shown_status()) : QColor(255, 255, 255);
     case Qt::TextAlignmentRole:
       return QVariant(Qt::AlignCenter);
@@ -111,8 +140,10 @@ QVariant GridModel::data(const QModelIndex& index, int role) const {
       QStringList parts;
       for (CellStatus s : {CellStatus::Pending, CellStatus::Recorded, CellStatus::Accepted,
                            CellStatus::Rejected}) {
-        if (cell.counts.of(s) > 0)
-          parts << QStringLiteral("%1 %2").arg(cell.counts.of(s)).arg(statusName(s));
+        // Skipped repetitions are pending in the plan, and said as skipped.
+        const int n = cell.counts.of(s) - (s == CellStatus::Pending ? skipped : 0);
+        if (n > 0) parts << QStringLiteral("%1 %2").arg(n).arg(statusName(s));
+        if (s == CellStatus::Pending && skipped > 0) parts << tr("%1 skipped").arg(skipped);
       }
       return tr("%1, %2\n%3 repetition(s): %4\n%5 take(s): %6\nDouble-click or Enter: its takes")
           .arg(QString::fromStdString(summary_.rows[index.row()].label))

@@ -5,6 +5,7 @@
 #include <QAbstractTableModel>
 #include <QColor>
 #include <map>
+#include <set>
 
 #include "dataset/grid_summary.h"
 
@@ -12,16 +13,19 @@ namespace pairlab::studio {
 
 QColor statusColor(CellStatus status);
 QString statusName(CellStatus status);
+// A cell whose pending repetitions a recording session skipped: not waiting, skipped.
+QColor skippedColor();
 
 // Where the takes of one grid cell stand in annotation (annotate/review.h, counted per take).
 struct CellReview {
   int accepted = 0;
   int rejected = 0;
   int undecided = 0;
-  int disagreements = 0;
+  int disagreements = 0;  // not adjudicated (annotate::Settlement::Disagreement)
+  int adjudicated = 0;
   int unsaved = 0;  // takes with edits in Clips not saved yet
   // Appended to the cell's number: ✓ every take accepted, ✗ one rejected, ! people disagree,
-  // ● unsaved edits.
+  // = adjudicated (and no disagreement left), ● unsaved edits: the Clips page's marks.
   QString marks(int takes) const;
   QString text() const;  // "1 accepted, 1 undecided; 1 disagreement" for the tooltip
 };
@@ -33,12 +37,15 @@ class GridModel : public QAbstractTableModel {
   static constexpr int TakeCountRole = Qt::UserRole + 2;
 
   static constexpr int PlanCellsRole = Qt::UserRole + 3;  // QList<qint64> of the repetitions
-  static constexpr int LabelRole = Qt::UserRole + 4;      // "P01–P02 RR-high"
+  static constexpr int LabelRole = Qt::UserRole + 4;      // "P01–P02 RR-high" (", skipped")
+  static constexpr int SkippedRole = Qt::UserRole + 5;    // bool: every pending one skipped
 
   explicit GridModel(QObject* parent = nullptr);
   void setSummary(GridSummary summary);
   // Per plan cell id.
   void setReviews(std::map<Id, CellReview> reviews);
+  // The pending plan cells a session skipped (StudySnapshot::isSkipped).
+  void setSkipped(std::set<Id> skipped);
   CellReview reviewAt(int row, int column) const;
   const GridSummary& summary() const { return summary_; }
 
@@ -51,6 +58,8 @@ class GridModel : public QAbstractTableModel {
  private:
   GridSummary summary_;
   std::map<Id, CellReview> reviews_;
+  std::set<Id> skipped_;
+  int skippedAt(const GridCell& cell) const;
 };
 
 class GridTotalsModel : public QAbstractTableModel {

@@ -13,10 +13,10 @@
 
 namespace pairlab::studio {
 namespace {
-QLabel* legendItem(CellStatus status, QWidget* parent) {
-  auto* label = new QLabel(statusName(status), parent);
-  label->setStyleSheet(QStringLiteral("background: %1; padding: 2px 8px; border-radius: 3px;")
-                           .arg(statusColor(status).name()));
+QLabel* legendItem(const QString& name, const QColor& colour, QWidget* parent) {
+  auto* label = new QLabel(name, parent);
+  label->setStyleSheet(
+      QStringLiteral("background: %1; padding: 2px 8px; border-radius: 3px;").arg(colour.name()));
   return label;
 }
 }  // namespace
@@ -37,8 +37,12 @@ GridPage::GridPage(QWidget* parent) : Page(parent) {
   totals_view_->setModel(totals_);
   totals_view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   totals_view_->setSelectionMode(QAbstractItemView::NoSelection);
-  totals_view_->horizontalHeader()->setDefaultSectionSize(56);
-  totals_view_->setFixedWidth(460);  // its labels and seven columns; the rest goes to the grid
+  // Each column as wide as its header and numbers, the view as wide as its columns (a fixed
+  // 460 px cut "recorded", "accepted", "complete"); the rest goes to the grid.
+  totals_view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  totals_view_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+  totals_view_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  totals_view_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Expanding);
   totals_view_->verticalHeader()->setDefaultSectionSize(22);
   caption_ = new QLabel(this);
   caption_->setObjectName(QStringLiteral("gridCaption"));
@@ -55,7 +59,8 @@ GridPage::GridPage(QWidget* parent) : Page(parent) {
   legend->addWidget(new QLabel(tr("Cell colour: most urgent repetition; number: takes."), this));
   for (CellStatus s :
        {CellStatus::Pending, CellStatus::Recorded, CellStatus::Accepted, CellStatus::Rejected})
-    legend->addWidget(legendItem(s, this));
+    legend->addWidget(legendItem(statusName(s), statusColor(s), this));
+  legend->addWidget(legendItem(tr("skipped"), skippedColor(), this));
   legend->addStretch(1);
 
   auto* right = new QVBoxLayout;
@@ -106,7 +111,8 @@ void GridPage::refreshReviews() {
           case annotate::ReviewState::Unannotated:
             break;
         }
-        r.disagreements += review->disagreement ? 1 : 0;
+        r.disagreements += review->settlement == annotate::Settlement::Disagreement ? 1 : 0;
+        r.adjudicated += review->settlement == annotate::Settlement::Adjudicated ? 1 : 0;
       }
       r.unsaved += document_->unsaved(t.id) ? 1 : 0;
     }
@@ -145,6 +151,12 @@ void GridPage::refresh() {
                                     .arg(summary.total.counts.takes)
                               : tr("No study open."));
   grid_->setSummary(std::move(summary));
+  std::set<Id> skipped;
+  if (document_) {
+    for (const PlanCell& cell : document_->snapshot().cells)
+      if (document_->snapshot().isSkipped(cell)) skipped.insert(cell.id);
+  }
+  grid_->setSkipped(std::move(skipped));
   refreshReviews();
   // What to do next when there is nothing to show yet.
   const bool no_plan = document_ && document_->snapshot().cells.empty();

@@ -24,6 +24,7 @@ class GridPage : public Page {
   GridModel* gridModel() const { return grid_; }
   GridTotalsModel* totalsModel() const { return totals_; }
   QTableView* gridView() const { return grid_view_; }
+  QTableView* totalsView() const { return totals_view_; }
   QPushButton* planButton() const { return plan_button_; }
   // Opens a cell as a double-click or Enter would (cellActivated); false for an unplanned one.
   bool activate(int row, int column);

@@ -34,7 +34,9 @@ QString TakeModel::reviewText(Id take_id) const {
   auto it = reviews_.find(take_id);
   if (it != reviews_.end()) {
     text = QString::fromStdString(annotate::review_state_text(it->second.state));
-    if (it->second.disagreement) text += QStringLiteral(" !");
+    // The Clips page's marks, by the same rule: "!" people disagree, "=" adjudicated.
+    const std::string mark = annotate::settlement_mark(it->second.settlement);
+    if (!mark.empty()) text += QStringLiteral(" ") + QString::fromStdString(mark);
   }
   if (unsaved_.count(take_id)) text += QString::fromUtf8(" \u25CF");
   return text;
@@ -58,7 +60,9 @@ QVariant TakeModel::data(const QModelIndex& index, int role) const {
     return data(index, Qt::DisplayRole);
   }
   if (role == Qt::ToolTipRole && index.column() == Review)
-    return tr("annotation: accepted / rejected / undecided; ! people disagree; ● unsaved edits");
+    return tr(
+        "annotation: accepted / rejected / undecided; ! people disagree; = adjudicated; "
+        "● unsaved edits");
   if (role == Qt::TextAlignmentRole && index.column() == Frames)
     return QVariant(Qt::AlignRight | Qt::AlignVCenter);
   if (role != Qt::DisplayRole) return {};

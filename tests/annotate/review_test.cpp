@@ -50,6 +50,38 @@ TEST_F(Review, PeopleWhoseContactsAreFarApartDisagree) {
   EXPECT_TRUE(review_takes(study(), study().takes(), "ana").at(take).disagreement);
 }
 
+TEST_F(Review, AnAdjudicationSettlesTheTakeForEveryoneAndItsVersionSpeaks) {
+  const Id take = add_take("t1");
+  save_annotation(study(), by(take, "ana", 40, true));
+  save_annotation(study(), by(take, "ben", 60, false));
+  auto r = review_take(study().annotation_history(take), "ana");
+  EXPECT_EQ(r.settlement, Settlement::Disagreement);
+  EXPECT_EQ(settlement_mark(r.settlement), "!");
+  // Carol decides for ben's version: every annotator's list now reads "=" and ben's values,
+  // ana's (the losing) version included.
+  adjudicate(study(), *study().current_annotation(take, "ben"), "carol");
+  for (const char* me : {"ana", "ben", "carol", ""}) {
+    r = review_take(study().annotation_history(take), me);
+    EXPECT_EQ(r.settlement, Settlement::Adjudicated) << me;
+    EXPECT_EQ(settlement_mark(r.settlement), "=") << me;
+    EXPECT_FALSE(r.disagreement) << me;
+    ASSERT_TRUE(r.speaking) << me;
+    EXPECT_EQ(r.speaking->contact_frame, 60) << me;
+    EXPECT_EQ(r.state, ReviewState::Rejected) << me;
+  }
+  // Ana's word after the adjudication is hers to see; the take stays adjudicated.
+  save_annotation(study(), by(take, "ana", 41, true));
+  r = review_take(study().annotation_history(take), "ana");
+  EXPECT_EQ(r.speaking->contact_frame, 41);
+  EXPECT_EQ(r.settlement, Settlement::Adjudicated);
+  EXPECT_EQ(review_take(study().annotation_history(take), "ben").speaking->contact_frame, 60);
+  // A later version of carol's without the mark withdraws the adjudication, as the store says.
+  save_annotation(study(), by(take, "carol", 60, false));
+  EXPECT_FALSE(study().adjudicated_annotation(take));
+  EXPECT_EQ(review_take(study().annotation_history(take), "ben").settlement,
+            Settlement::Disagreement);
+}
+
 TEST_F(Review, AnnotatedHandsThatDifferFromThePlanAreNamed) {
   FistBump spec;
   spec.hand_a = Hand::Left;

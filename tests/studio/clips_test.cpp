@@ -3,11 +3,15 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialog>
+#include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
 #include <QMessageBox>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTableWidget>
+#include <QTimer>
 #include <QtTest>
 
 #include "annotate/records.h"
@@ -15,7 +19,11 @@
 #include "app/studio/adjudication_dialog.h"
 #include "app/studio/clips_page.h"
 #include "app/studio/distance_plot.h"
+#include "app/studio/grid_model.h"
+#include "app/studio/grid_page.h"
 #include "app/studio/study_document.h"
+#include "app/studio/take_model.h"
+#include "app/studio/takes_page.h"
 #include "app/studio/timeline.h"
 #include "dataset/study.h"
 #include "tests/studio/modal.h"
@@ -175,14 +183,16 @@ void saveVersion(const std::filesystem::path& path, Id take, const char* annotat
   annotate::save_annotation(study, version);
 }
 
-// Cancels the next adjudication dialog; `*opened` says whether one came.
-void cancelAdjudication(bool* opened) {
+// Cancels the next adjudication dialog; `*opened` says whether one came. The answer's timer,
+// to delete when none is to come.
+QTimer* cancelAdjudication(bool* opened) {
   *opened = false;
-  whenModal([](QWidget* w) { return w->objectName() == QStringLiteral("adjudicationDialog"); },
-            [opened](QWidget* w) {
-              *opened = true;
-              qobject_cast<QDialog*>(w)->reject();
-            });
+  return whenModal(
+      [](QWidget* w) { return w->objectName() == QStringLiteral("adjudicationDialog"); },
+      [opened](QWidget* w) {
+        *opened = true;
+        qobject_cast<QDialog*>(w)->reject();
+      });
 }
 
 }  // namespace
@@ -293,13 +303,193 @@ void ClipsTest::adjudicationWaitsForTheAdjudicatorsUnsavedEdits() {
   QTest::keyClick(page, Qt::Key_C);
   QVERIFY(page->draft()->dirty());
   bool opened = false;
-  cancelAdjudication(&opened);
+  std::unique_ptr<QTimer> answer(cancelAdjudication(&opened));  // none comes: not left waiting
   QTest::keyClick(page, Qt::Key_D);
   QTest::qWait(100);
   QVERIFY(!opened);
   QVERIFY(page->editState()->text().contains(QStringLiteral("before adjudicating")));
   QVERIFY(page->draft()->dirty());  // the edits are still there
   QVERIFY(!Study::open(fixture_->path).adjudicated_annotation(take));
+}
+
+namespace {
+
+// The text of `column` in the Clips list's row of `take`.
+QString clipsCell(ClipsPage* page, Id take, int column) {
+  for (int r = 0; r < page->table()->rowCount(); ++r) {
+    if (page->table()->item(r, ClipsPage::Key)->data(Qt::UserRole + 1).value<Id>() == take)
+      return page->table()->item(r, column)->text();
+  }
+  return QStringLiteral("(no row)");
+}
+
+// The Grid's cell holding `take`'s plan cell, as shown.
+QString gridCell(MainWindow& window, const std::filesystem::path& path, Id take) {
+  const auto cell = Study::open(path).take(take).plan_cell_id;
+  auto* grid = window.page<GridPage>(QStringLiteral("grid"))->gridModel();
+  for (int r = 0; r < grid->rowCount(); ++r) {
+    for (int c = 0; c < grid->columnCount(); ++c) {
+      const auto ids = grid->index(r, c).data(GridModel::PlanCellsRole).value<QList<qint64>>();
+      if (cell && ids.contains(*cell)) return grid->index(r, c).data().toString();
+    }
+  }
+  return QStringLiteral("(no cell)");
+}
+
+// The Takes page's review column of `take`.
+QString takesReview(MainWindow& window, Id take) {
+  auto* model = window.page<TakesPage>(QStringLiteral("takes"))->takeModel();
+  for (int r = 0; r < model->rowCount(); ++r) {
+    if (model->index(r, 0).data(TakeModel::TakeIdRole).toLongLong() == take)
+      return model->index(r, TakeModel::Review).data().toString();
+  }
+  return QStringLiteral("(no row)");
+}
+
+}  // namespace
+
+void ClipsTest::anAdjudicationReadsTheSameOnEveryPageWithTheAdjudicatedValues() {
+  // Alice (at the desk) saw LL on a take planned BB, Bob BB; the lead, under her own name in
+  // the dialog, decides for Bob's version.
+  const Id take = fixture_->import_take;
+  saveVersion(fixture_->path, take, "alice", 18, Hand::Left, Hand::Left);
+  saveVersion(fixture_->path, take, "bob", 26, Hand::Both, Hand::Both);
+  ClipsPage::setRememberedAnnotator(QStringLiteral("alice"));
+  openFixture();
+  ClipsPage* page = showClips(*window_, take);
+  QVERIFY(page);
+  page->setFocus();
+  QCOMPARE(clipsCell(page, take, ClipsPage::Disagree), QStringLiteral("!"));
+  QCOMPARE(clipsCell(page, take, ClipsPage::Annotated), QStringLiteral("18"));
+  QVERIFY(page->handsWarning()->isVisibleTo(page));
+  QTRY_VERIFY_WITH_TIMEOUT(gridCell(*window_, fixture_->path, take).contains("!"), kWaitMs);
+  QTRY_VERIFY_WITH_TIMEOUT(takesReview(*window_, take).contains("!"), kWaitMs);
+
+  whenDialog(QStringLiteral("adjudicationDialog"), [&](QDialog* d) {
+    auto* dialog = qobject_cast<AdjudicationDialog*>(d);
+    for (int r = 0; r < dialog->versions()->rowCount(); ++r) {
+      if (dialog->versions()->item(r, 0)->text() == QStringLiteral("bob"))
+        dialog->versions()->selectRow(r);
+    }
+    dialog->findChild<QLineEdit*>(QStringLiteral("adjudicatorName"))
+        ->setText(QStringLiteral("lead"));
+  });
+  QTest::keyClick(page, Qt::Key_D);
+  QTRY_VERIFY2_WITH_TIMEOUT(Study::open(fixture_->path).adjudicated_annotation(take),
+                            qPrintable(page->editState()->text()), kWaitMs);
+
+  // Clips: settled, and the row says what now speaks for the take: Bob's values, as planned.
+  QCOMPARE(clipsCell(page, take, ClipsPage::Disagree), QStringLiteral("="));
+  QCOMPARE(clipsCell(page, take, ClipsPage::Annotated), QStringLiteral("26"));
+  QCOMPARE(clipsCell(page, take, ClipsPage::Hands), QStringLiteral("BB"));
+  QCOMPARE(clipsCell(page, take, ClipsPage::Status), QStringLiteral("accepted"));
+  QVERIFY2(!page->handsWarning()->isVisibleTo(page), qPrintable(page->handsWarning()->text()));
+  QCOMPARE(page->draft()->annotation().contact_frame, std::optional<int>(26));
+  QVERIFY(!page->draft()->dirty());
+  // The Grid and the Takes page read the same: "=", no "!".
+  QTRY_VERIFY2_WITH_TIMEOUT(gridCell(*window_, fixture_->path, take).contains("=") &&
+                                !gridCell(*window_, fixture_->path, take).contains("!"),
+                            qPrintable(gridCell(*window_, fixture_->path, take)), kWaitMs);
+  QTRY_COMPARE_WITH_TIMEOUT(takesReview(*window_, take), QStringLiteral("accepted ="), kWaitMs);
+
+  // Alice's own word after the adjudication saves as her next version, not a conflict.
+  QTest::keyClick(page, Qt::Key_X);
+  QVERIFY(page->save());
+  QCOMPARE(Study::open(fixture_->path).current_annotation(take, "alice")->version, 2);
+  QCOMPARE(clipsCell(page, take, ClipsPage::Status), QStringLiteral("rejected"));
+  QCOMPARE(clipsCell(page, take, ClipsPage::Disagree), QStringLiteral("="));
+}
+
+void ClipsTest::arrivingOnClipsTheFirstKeysAreThePages() {
+  window_->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+  openFixture();
+  // As a person does: a click on "Clips" in the page list, then J and C.
+  auto* pages = window_->findChild<QListWidget*>();
+  QVERIFY(pages);
+  QListWidgetItem* clips = pages->findItems(QStringLiteral("Clips"), Qt::MatchExactly).value(0);
+  QVERIFY(clips);
+  QTest::mouseClick(pages->viewport(), Qt::LeftButton, {}, pages->visualItemRect(clips).center());
+  auto* page = window_->page<ClipsPage>(QStringLiteral("clips"));
+  QTRY_VERIFY_WITH_TIMEOUT(page->isVisible() && page->shownTakeId() != 0 && !page->loading(),
+                           kWaitMs);
+  QVERIFY(page->suggestedContact());
+  page->timeline()->setFrame(0);
+  QWidget* focus = QApplication::focusWidget();
+  QVERIFY(focus);
+  QVERIFY2(page->isAncestorOf(focus), focus->metaObject()->className());
+  QTest::keyClick(focus, Qt::Key_J);
+  QCOMPARE(page->timeline()->frame(), *page->suggestedContact());
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_Right);
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_C);
+  QCOMPARE(page->draft()->annotation().contact_frame,
+           std::optional<int>(*page->suggestedContact() + 1));
+  QVERIFY(page->draft()->dirty());
+}
+
+void ClipsTest::theKeyThatAskedTheAnnotatorsNameIsCarriedOut() {
+  ClipsPage::setRememberedAnnotator(QString());
+  openFixture();
+  ClipsPage* page = showClips(*window_, fixture_->import_take);
+  QVERIFY(page);
+  page->setFocus();
+  QCOMPARE(page->annotator(), QString());
+  bool asked = false;
+  whenModal([](QWidget* w) { return qobject_cast<QInputDialog*>(w) != nullptr; },
+            [&asked](QWidget* w) {
+              asked = true;
+              auto* dialog = qobject_cast<QInputDialog*>(w);
+              dialog->setTextValue(QStringLiteral("dana"));
+              dialog->accept();
+            });
+  QTest::keyClick(page, Qt::Key_9);  // hand of B: both
+  QVERIFY(asked);
+  QCOMPARE(page->annotator(), QStringLiteral("dana"));
+  QVERIFY(page->draft());
+  QCOMPARE(page->draft()->annotation().annotator, std::string("dana"));
+  QCOMPARE(page->draft()->annotation().hand_b, std::optional<Hand>(Hand::Both));
+  QVERIFY(page->draft()->dirty());
+  // Also once the rows the new name reads have come back.
+  QTRY_VERIFY_WITH_TIMEOUT(!page->loading(), kWaitMs);
+  QCOMPARE(page->draft()->annotation().hand_b, std::optional<Hand>(Hand::Both));
+  QVERIFY(page->hasUnsavedDraft(fixture_->import_take));
+}
+
+void ClipsTest::interruptedTakesAreLeftOutOfTheWorklistAndCounted() {
+  Id interrupted = 0;
+  {
+    Study study = Study::open(fixture_->path);
+    for (const Take& t : study.takes()) {
+      if (t.id != fixture_->first_take && t.id != fixture_->import_take) interrupted = t.id;
+    }
+    study.set_take_status(interrupted, TakeStatus::Interrupted);
+  }
+  openFixture();
+  window_->showPage(QStringLiteral("clips"));
+  auto* page = window_->page<ClipsPage>(QStringLiteral("clips"));
+  QTRY_VERIFY_WITH_TIMEOUT(page->table()->rowCount() > 0 && !page->loading(), kWaitMs);
+  const int all = page->table()->rowCount();
+  QVERIFY(!page->interruptedFilter()->isChecked());
+  QCOMPARE(page->visibleRows(), all - 1);
+  QVERIFY2(page->interruptedFilter()->text().contains("1 hidden"),
+           qPrintable(page->interruptedFilter()->text()));
+  for (int r = 0; r < page->table()->rowCount(); ++r) {
+    if (page->table()->item(r, ClipsPage::Key)->data(Qt::UserRole + 1).value<Id>() == interrupted)
+      QVERIFY(page->table()->isRowHidden(r));
+  }
+  // Keys walk only the worklist: Down from the first never lands on the interrupted take.
+  page->setFocus();
+  QVERIFY(page->selectTake(fixture_->first_take));
+  while (page->nextClip()) {
+    QVERIFY(page->table()
+                ->item(page->table()->currentRow(), ClipsPage::Key)
+                ->data(Qt::UserRole + 1)
+                .value<Id>() != interrupted);
+  }
+  page->interruptedFilter()->setChecked(true);
+  QCOMPARE(page->visibleRows(), all);
+  QVERIFY2(page->interruptedFilter()->text().contains("1 shown"),
+           qPrintable(page->interruptedFilter()->text()));
 }
 
 }  // namespace pairlab::studio::testing

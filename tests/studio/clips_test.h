@@ -20,6 +20,10 @@ class ClipsTest : public QObject {
   void twoAnnotatorsDisagreeTheAdjudicationFromThePageIsWhatTrainingUses();
   void adjudicationWaitsForTheAdjudicatorsUnsavedEdits();
   void aSuggestionStoredWhileTheClipIsShownIsShownToo();
+  void anAdjudicationReadsTheSameOnEveryPageWithTheAdjudicatedValues();
+  void arrivingOnClipsTheFirstKeysAreThePages();
+  void theKeyThatAskedTheAnnotatorsNameIsCarriedOut();
+  void interruptedTakesAreLeftOutOfTheWorklistAndCounted();
 
  private:
   void openFixture();

@@ -14,7 +14,7 @@ void windowManagerReactivates(QWidget* window) {
   if (!QTest::qWaitForWindowActive(window)) qWarning("the window did not become active again");
 }
 
-void whenModal(std::function<bool(QWidget*)> match, std::function<void(QWidget*)> answer) {
+QTimer* whenModal(std::function<bool(QWidget*)> match, std::function<void(QWidget*)> answer) {
   auto* timer = new QTimer;
   timer->setInterval(10);
   auto answered = std::make_shared<bool>(false);
@@ -36,6 +36,7 @@ void whenModal(std::function<bool(QWidget*)> match, std::function<void(QWidget*)
     });
   });
   timer->start();
+  return timer;
 }
 
 void whenDialog(const QString& name, std::function<void(QDialog*)> fill) {

@@ -5,6 +5,7 @@
 #include <functional>
 
 class QDialog;
+class QTimer;
 class QWidget;
 
 namespace pairlab::studio::testing {
@@ -18,7 +19,9 @@ void windowManagerReactivates(QWidget* window);
 // as long as it stays open: a file dialog still reading its folder on its own thread can drop
 // the name it was given and stay open (a hang, 2026-12-21, stack in
 // QFileDialog::getSaveFileName).
-void whenModal(std::function<bool(QWidget*)> match, std::function<void(QWidget*)> answer);
+// Returns the answer's timer: a test that expects no such modal deletes it, so the answer does
+// not wait on and take a later test's dialog.
+QTimer* whenModal(std::function<bool(QWidget*)> match, std::function<void(QWidget*)> answer);
 
 // The next modal QDialog named `name`: `fill`, then OK.
 void whenDialog(const QString& name, std::function<void(QDialog*)> fill);
