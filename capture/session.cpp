@@ -74,14 +74,16 @@ std::string session_event_name(SessionEvent event) {
       return "skip";
     case SessionEvent::UndoSkip:
       return "undo-skip";
+    case SessionEvent::UndoAccept:
+      return "undo-accept";
   }
   return "?";
 }
 
 std::optional<SessionEvent> session_event_from_name(const std::string& name) {
-  for (auto event :
-       {SessionEvent::Start, SessionEvent::StartAnyway, SessionEvent::Stop, SessionEvent::Accept,
-        SessionEvent::Retake, SessionEvent::Skip, SessionEvent::UndoSkip}) {
+  for (auto event : {SessionEvent::Start, SessionEvent::StartAnyway, SessionEvent::Stop,
+                     SessionEvent::Accept, SessionEvent::Retake, SessionEvent::Skip,
+                     SessionEvent::UndoSkip, SessionEvent::UndoAccept}) {
     if (session_event_name(event) == name) return event;
   }
   return std::nullopt;
@@ -100,6 +102,14 @@ struct Session::Impl {
   std::vector<Id> order;
   std::set<Id> skipped;
   std::vector<Id> skipped_now;  // this session's skips, latest last: what UndoSkip undoes
+  // This session's accepts, latest last: what UndoAccept undoes (the cell, its status before
+  // and the take that was accepted).
+  struct Accepted {
+    Id cell = 0;
+    CellStatus before = CellStatus::Recorded;
+    SessionTakeSummary take;
+  };
+  std::vector<Accepted> accepted_now;
   std::optional<SessionPrompt> prompt;
   Clock::time_point countdown_end;
   Clock::time_point record_start;
@@ -330,16 +340,18 @@ struct Session::Impl {
   }
 
   std::vector<SessionEvent> allowed() const {
+    std::vector<SessionEvent> undo;
+    if (!skipped_now.empty()) undo.push_back(SessionEvent::UndoSkip);
+    if (!accepted_now.empty()) undo.push_back(SessionEvent::UndoAccept);
     switch (state) {
-      case SessionState::Preparing:
-        if (!skipped_now.empty()) {
-          return {SessionEvent::Start, SessionEvent::StartAnyway, SessionEvent::Skip,
-                  SessionEvent::UndoSkip};
-        }
-        return {SessionEvent::Start, SessionEvent::StartAnyway, SessionEvent::Skip};
+      case SessionState::Preparing: {
+        std::vector<SessionEvent> events{SessionEvent::Start, SessionEvent::StartAnyway,
+                                         SessionEvent::Skip};
+        events.insert(events.end(), undo.begin(), undo.end());
+        return events;
+      }
       case SessionState::Finished:
-        if (!skipped_now.empty()) return {SessionEvent::UndoSkip};
-        return {};
+        return undo;
       case SessionState::Countdown:
         return {SessionEvent::Stop};
       case SessionState::Recording:
@@ -405,6 +417,8 @@ struct Session::Impl {
         }
         return true;
       case SessionEvent::Accept:
+        accepted_now.push_back(
+            {prompt->cell_id, study.plan_cell(prompt->cell_id).status, *last_take});
         study.set_cell_status(prompt->cell_id, CellStatus::Accepted);
         store("review", "");
         ++accepted;
@@ -436,6 +450,20 @@ struct Session::Impl {
         show_prompt(cell);
         state = SessionState::Preparing;
         message = "skip undone: " + prompt->condition + " again";
+        return true;
+      }
+      case SessionEvent::UndoAccept: {
+        const Accepted undone = accepted_now.back();
+        study.transaction([&] {
+          study.set_cell_status(undone.cell, undone.before);
+          store("review", std::to_string(undone.take.take_id));
+        });
+        accepted_now.pop_back();
+        --accepted;
+        show_prompt(undone.cell);
+        last_take = undone.take;
+        state = SessionState::Review;
+        message = "accept undone: " + prompt->condition + " is back in review";
         return true;
       }
     }
@@ -487,6 +515,7 @@ struct Session::Impl {
     }
     skipped.clear();
     skipped_now.clear();
+    accepted_now.clear();
     if (auto stored_skipped = stored("skipped")) {
       for (Id cell : split_ids(*stored_skipped, session_setting_key(id, "skipped"))) {
         skipped.insert(cell);
@@ -563,6 +592,7 @@ struct Session::Impl {
     v.cells_accepted = accepted;
     v.cells_skipped = static_cast<int>(skipped.size());
     if (!skipped_now.empty()) v.undo_skip_cell = skipped_now.back();
+    if (!accepted_now.empty()) v.undo_accept_cell = accepted_now.back().cell;
     v.resumed = resumed;
     v.message = message;
     v.allowed = allowed();

@@ -12,6 +12,8 @@
 //   Review     --Retake--> Preparing (same cell; the old take is kept)
 //   Review     --Skip--> Preparing (next cell) | Finished
 //   Preparing / Finished --UndoSkip (a cell skipped in this session)--> Preparing (that cell)
+//   Preparing / Finished --UndoAccept (a cell accepted in this session)--> Review (that cell's
+//                           take again; the cell's status as it was before Accept)
 //
 // A take the operator stops before min_take_s is kept but ends interrupted ("stopped after
 // 0.5 s"): a stray key never offers a fragment for acceptance as a complete take.
@@ -49,8 +51,9 @@ class SessionError : public std::runtime_error {
 enum class SessionState { ChoosePairing, Preparing, Countdown, Recording, Review, Finished };
 std::string session_state_name(SessionState state);  // choose-pairing preparing ... finished
 
-enum class SessionEvent { Start, StartAnyway, Stop, Accept, Retake, Skip, UndoSkip };
-std::string session_event_name(SessionEvent event);  // start start-anyway stop accept ... undo-skip
+enum class SessionEvent { Start, StartAnyway, Stop, Accept, Retake, Skip, UndoSkip, UndoAccept };
+// start start-anyway stop accept ... undo-skip undo-accept
+std::string session_event_name(SessionEvent event);
 std::optional<SessionEvent> session_event_from_name(const std::string& name);
 
 enum class ConditionOrder { Plan, Shuffled };
@@ -113,10 +116,11 @@ struct SessionView {
   int cells_total = 0;
   int cells_accepted = 0;
   int cells_skipped = 0;
-  std::optional<Id> undo_skip_cell;   // the cell UndoSkip brings back, when there is one
-  bool resumed = false;               // progress for this pairing was found in the study
-  std::string message;                // the last refusal or notice, for the status line
-  std::vector<SessionEvent> allowed;  // events handle() accepts now
+  std::optional<Id> undo_skip_cell;    // the cell UndoSkip brings back, when there is one
+  std::optional<Id> undo_accept_cell;  // the cell UndoAccept takes back into review
+  bool resumed = false;                // progress for this pairing was found in the study
+  std::string message;                 // the last refusal or notice, for the status line
+  std::vector<SessionEvent> allowed;   // events handle() accepts now
 };
 
 class Session {

@@ -26,6 +26,21 @@ std::vector<Id> shuffled_cells(std::vector<Id> cells, unsigned seed) {
   return cells;
 }
 
+std::set<Id> skipped_cells(const Study& study) {
+  std::set<Id> skipped;
+  for (const Pairing& pairing : study.pairings()) {
+    const std::string key = session_setting_key(pairing.id, "skipped");
+    const auto stored = study.setting(key);
+    if (!stored) continue;
+    try {
+      for (Id cell : split_ids(*stored, key)) skipped.insert(cell);
+    } catch (const SessionError&) {
+      continue;
+    }
+  }
+  return skipped;
+}
+
 std::string join_ids(const std::vector<Id>& ids) {
   std::string out;
   for (std::size_t i = 0; i < ids.size(); ++i) {

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "dataset/study.h"
 #include "dataset/types.h"
 
 namespace pairlab::capture {
@@ -18,6 +20,11 @@ std::string join_ids(const std::vector<Id>& ids);
 std::vector<Id> split_ids(const std::string& text, const std::string& what);
 
 std::string session_setting_key(Id pairing_id, const std::string& name);
+
+// The plan cells sessions skipped (and did not undo), over every pairing of the study
+// (session/<pairing>/skipped): such a cell stays pending in the plan, but to the people reading
+// the plan it is skipped, not waiting. A malformed stored list counts as none.
+std::set<Id> skipped_cells(const Study& study);
 
 // "P01-P02-RR-high-r1-t2": who, which condition, which repetition, which attempt. The session
 // and `pairlab record` add "-2", "-3", ... when a key is taken already.

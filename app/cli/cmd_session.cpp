@@ -68,6 +68,7 @@ std::optional<SessionEvent> event_for_key(const std::string& key) {
   if (key == "r" || key == "retake") return SessionEvent::Retake;
   if (key == "k" || key == "skip") return SessionEvent::Skip;
   if (key == "u" || key == "undo") return SessionEvent::UndoSkip;
+  if (key == "z") return SessionEvent::UndoAccept;
   return session_event_from_name(key);
 }
 
@@ -84,7 +85,8 @@ void print_view(const SessionView& v) {
     case SessionState::Preparing:
       if (v.prompt) std::cout << "  " << v.prompt->text << "\n";
       std::cout << "  pre-flight: " << v.preflight.summary()
-                << "  (s start, f start anyway, k skip, u undo skip, p pre-flight, q quit)\n";
+                << "  (s start, f start anyway, k skip, u undo skip, z undo accept, p pre-flight, "
+                   "q quit)\n";
       break;
     case SessionState::Review:
       if (v.last_take) {

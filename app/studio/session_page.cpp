@@ -23,6 +23,7 @@
 #include "app/studio/live_view.h"
 #include "app/studio/prompt_view.h"
 #include "app/studio/study_document.h"
+#include "app/studio/study_settings.h"
 #include "capture/device_list.h"
 #include "capture/virtual_tracker.h"
 #include "dataset/study.h"
@@ -53,6 +54,7 @@ struct SessionLink {
 namespace {
 
 constexpr int kTimerMs = 33;  // the sensor's rate; repaints are coalesced to it
+constexpr const char* kPairingSetting = "session/pairing";  // per study (study_settings.h)
 
 struct ButtonSpec {
   SessionEvent event;
@@ -72,6 +74,8 @@ const std::vector<ButtonSpec>& buttonSpecs() {
       {SessionEvent::Skip, "skipButton", QT_TR_NOOP("Skip  [S]"), QKeySequence(Qt::Key_S)},
       {SessionEvent::UndoSkip, "undoSkipButton", QT_TR_NOOP("Undo skip  [U]"),
        QKeySequence(Qt::Key_U)},
+      {SessionEvent::UndoAccept, "undoAcceptButton", QT_TR_NOOP("Undo accept  [Z]"),
+       QKeySequence(Qt::Key_Z)},
   };
   return specs;
 }
@@ -211,6 +215,10 @@ SessionPage::SessionPage(QWidget* parent)
     b->setFocusPolicy(Qt::NoFocus);
     b->setMinimumHeight(32);
     b->setEnabled(false);
+    // A button shown or hidden (the undo buttons) keeps its room: its neighbours never move.
+    QSizePolicy policy = b->sizePolicy();
+    policy.setRetainSizeWhenHidden(true);
+    b->setSizePolicy(policy);
     connect(b, &QPushButton::clicked, this, [this, event = spec.event] { sendEvent(event); });
     buttons->addWidget(b, index / 3, index % 3);
     buttons_.emplace_back(spec.event, b);
@@ -234,6 +242,7 @@ SessionPage::SessionPage(QWidget* parent)
       replayTake();
   });
   buttons->addWidget(replay_, index / 3, index % 3);
+  for (int column = 0; column < 3; ++column) buttons->setColumnStretch(column, 1);
   auto* replay_key = new QShortcut(QKeySequence(Qt::Key_P), this);
   connect(replay_key, &QShortcut::activated, this, [this] {
     if (replaying())
@@ -251,7 +260,10 @@ SessionPage::SessionPage(QWidget* parent)
       sendEvent(SessionEvent::Stop);
   });
 
-  // The right-hand side reads from across the room: the prompt takes what the rest leaves.
+  // The right-hand side reads from across the room: the prompt takes what the rest leaves. The
+  // buttons sit at its foot, under every text that comes and goes (the countdown, the review,
+  // the status line, the summary), so they stay put under the operator's mouse: what grows
+  // takes its room from the prompt.
   auto* side = new QWidget;
   auto* side_layout = new QVBoxLayout(side);
   side_layout->setContentsMargins(0, 0, 0, 0);
@@ -259,9 +271,9 @@ SessionPage::SessionPage(QWidget* parent)
   side_layout->addWidget(prompt_, 1);
   side_layout->addWidget(countdown_);
   side_layout->addWidget(summary_);
-  side_layout->addLayout(buttons);
   side_layout->addWidget(review_);
   side_layout->addWidget(status_);
+  side_layout->addLayout(buttons);
 
   progress_ = new QTableWidget(0, 5);
   progress_->setObjectName(QStringLiteral("progressTable"));
@@ -309,6 +321,7 @@ SessionPage::SessionPage(QWidget* parent)
   });
   connect(refresh_, &QPushButton::clicked, this, &SessionPage::refreshDevices);
   connect(pairing_, &QComboBox::currentIndexChanged, this, [this] { fillProgress(); });
+  connect(pairing_, &QComboBox::activated, this, &SessionPage::rememberPairing);
   for (auto* task : {opener_, closer_, lister_})
     connect(task, &BackgroundTask::finished, this, &SessionPage::updateControls);
   connect(opener_, &BackgroundTask::failed, this, [this](const QString& message) {
@@ -338,13 +351,19 @@ SessionPage::~SessionPage() {
 }
 
 void SessionPage::setDocument(StudyDocument* document) {
-  if (document_ != document) {
+  const bool another = document_ != document;
+  if (another) {
     endSession();
     // A device address typed for one study (a fault-injection URI, say) is not the next's.
     uri_->setCurrentText(QString::fromLatin1(kDefaultUri));
   }
   if (document_) disconnect(document_, nullptr, this, nullptr);
   document_ = document;
+  if (another) {
+    // The pairing this study was last recorded with (or chosen for), not the last study's.
+    const QSignalBlocker block(pairing_);
+    pairing_->clear();
+  }
   if (document_) {
     // A plan made after the page was first seen enables Begin session.
     connect(document_, &StudyDocument::planChanged, this, [this] {
@@ -373,6 +392,12 @@ void SessionPage::setDeviceUri(const QString& uri) {
 
 QString SessionPage::deviceUri() const {
   return uri_->currentText().trimmed();
+}
+
+void SessionPage::rememberPairing() {
+  if (document_ && pairing_->currentIndex() >= 0)
+    setStudySetting(document_->path(), QString::fromLatin1(kPairingSetting),
+                    pairing_->currentData());
 }
 
 bool SessionPage::selectPairing(Id pairing_id) {
@@ -416,6 +441,7 @@ void SessionPage::beginSession() {
   }
   const Id pairing = pairing_->currentData().toLongLong();
   const std::filesystem::path path = document_->path();
+  rememberPairing();
   capture::SessionOptions options = options_;
   options.duration_s = duration_->value();
   auto link = std::make_shared<SessionLink>();
@@ -539,6 +565,11 @@ bool SessionPage::sendEvent(SessionEvent event) {
   } catch (const std::exception& e) {
     showError(this, tr("Session"), QString::fromStdString(e.what()));
   }
+  // A skip (or its undo) can leave the state as it was; the cells' words change all the same.
+  if (accepted && document_ &&
+      (event == SessionEvent::Skip || event == SessionEvent::UndoSkip ||
+       event == SessionEvent::UndoAccept))
+    document_->refreshTakes();
   dirty_ = true;
   refresh();
   return accepted;
@@ -643,8 +674,9 @@ void SessionPage::refresh() {
   if (!replaying()) showLive(view);
   for (const auto& [event, b] : buttons_) {
     b->setEnabled(allowed(view, event));
-    // Undo skip is only there when there is a skip to undo.
-    if (event == SessionEvent::UndoSkip) b->setVisible(allowed(view, event));
+    // Undo skip and undo accept are only there when there is one to undo.
+    if (event == SessionEvent::UndoSkip || event == SessionEvent::UndoAccept)
+      b->setVisible(allowed(view, event));
   }
   replay_->setEnabled(view.state == SessionState::Review && view.last_take &&
                       view.last_take->frames > 0);
@@ -876,14 +908,17 @@ void SessionPage::showLive(const capture::SessionView& view) {
 }
 
 void SessionPage::fillPairings() {
-  const QVariant current = pairing_->currentData();
+  QVariant current = pairing_->currentData();
+  if (!current.isValid() && document_)
+    current = studySetting(document_->path(), QString::fromLatin1(kPairingSetting));
+  const QSignalBlocker block(pairing_);
   pairing_->clear();
   if (!document_) return;
   for (const auto& p : document_->snapshot().pairings)
     pairing_->addItem(document_->participantCode(p.participant_a) + QStringLiteral("–") +
                           document_->participantCode(p.participant_b),
                       QVariant::fromValue<qlonglong>(p.id));
-  const int row = pairing_->findData(current);
+  const int row = pairing_->findData(QVariant::fromValue<qlonglong>(current.toLongLong()));
   if (row >= 0) pairing_->setCurrentIndex(row);
   if (session_ || busy()) return;
   // An empty pairing box says why and where the pairings come from.
@@ -913,9 +948,12 @@ void SessionPage::fillProgress() {
       if (c.id == cell.condition_id) condition = QString::fromStdString(c.code());
     const auto takes = std::count_if(snapshot.takes.begin(), snapshot.takes.end(),
                                      [&](const Take& t) { return t.plan_cell_id == cell.id; });
-    const QString values[] = {QString::number(row + 1), condition, QString::number(cell.repetition),
-                              QString::fromStdString(cell_status_code(cell.status)),
-                              QString::number(takes)};
+    // A skipped cell is pending in the plan, and skipped to the operator.
+    const bool skipped = snapshot.isSkipped(cell);
+    const QString values[] = {
+        QString::number(row + 1), condition, QString::number(cell.repetition),
+        skipped ? tr("skipped") : QString::fromStdString(cell_status_code(cell.status)),
+        QString::number(takes)};
     for (int column = 0; column < 5; ++column) {
       auto* item = progress_->item(row, column);
       if (!item) {
@@ -924,7 +962,9 @@ void SessionPage::fillProgress() {
       }
       item->setText(values[column]);
       item->setData(Qt::UserRole, QVariant::fromValue<qlonglong>(cell.id));
-      const QColor colour = cell.id == current ? QColor(170, 200, 250) : statusColour(cell.status);
+      const QColor colour = cell.id == current ? QColor(170, 200, 250)
+                            : skipped          ? QColor(215, 218, 240)
+                                               : statusColour(cell.status);
       item->setData(Qt::BackgroundRole, colour.isValid() ? QVariant(QBrush(colour)) : QVariant());
       QFont font = item->font();
       font.setBold(cell.id == current);

@@ -107,6 +107,8 @@ class SessionPage : public Page {
   void onTimer();
   void refresh();
   void fillPairings();
+  // The chosen pairing is the one the study opens with next time (study_settings.h).
+  void rememberPairing();
   void fillProgress();
   void showPreflight(const capture::PreflightReport& report);
   void showCounters(const capture::SessionView& view);

@@ -1,6 +1,7 @@
 #include "app/studio/study_document.h"
 
 #include "app/studio/background_task.h"
+#include "capture/session_order.h"
 #include "dataset/study_location.h"
 
 namespace pairlab::studio {
@@ -13,6 +14,7 @@ StudySnapshot read_snapshot(const Study& study) {
   s.conditions = study.conditions();
   s.cells = study.plan_cells();
   s.takes = study.takes();
+  s.skipped = capture::skipped_cells(study);
   return s;
 }
 
@@ -90,6 +92,7 @@ void StudyDocument::reloadParticipants() {
 void StudyDocument::reloadPlan() {
   snapshot_.pairings = study_.pairings();
   snapshot_.cells = study_.plan_cells();
+  snapshot_.skipped = capture::skipped_cells(study_);
   emit planChanged();
 }
 
@@ -105,6 +108,8 @@ bool StudyDocument::refreshTakes() noexcept {
 void StudyDocument::reloadTakes() {
   snapshot_.takes = study_.takes();
   snapshot_.cells = study_.plan_cells();
+  // A session skips (and undoes skips) through its own connection, as it records.
+  snapshot_.skipped = capture::skipped_cells(study_);
   emit takesChanged();
   emit planChanged();
   reloadReviews();

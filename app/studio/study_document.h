@@ -26,6 +26,12 @@ struct StudySnapshot {
   std::vector<Condition> conditions;
   std::vector<PlanCell> cells;  // in plan order
   std::vector<Take> takes;      // recorded and imported (generated takes left out), by id
+  // Pending cells a recording session skipped (capture::skipped_cells): "skipped" on the Grid,
+  // Takes and Session pages, not "pending".
+  std::set<Id> skipped;
+  bool isSkipped(const PlanCell& cell) const {
+    return cell.status == CellStatus::Pending && skipped.count(cell.id) > 0;
+  }
 };
 
 // Reads every table of the snapshot through one connection.

@@ -296,6 +296,43 @@ TEST(SessionProtocol, UndoSkipBringsTheSkippedCellBackAndForgetsTheSkip) {
   EXPECT_EQ(study.setting(session_setting_key(fx.pairing, "skipped")), std::to_string(fx.cells[0]));
 }
 
+TEST(SessionProtocol, UndoAcceptPutsTheTakeBackInReviewAndTheCellAsItWas) {
+  StudyFixture fx(2);
+  Session session(fx.path, virtual_kinect(), quick_options());
+  session.choose_pairing(fx.pairing);
+  EXPECT_FALSE(session.handle(SessionEvent::UndoAccept));  // nothing accepted yet
+  record_one_take(session);
+  const auto take = *session.view().last_take;
+  ASSERT_EQ(take.status, TakeStatus::Complete);
+  ASSERT_TRUE(session.handle(SessionEvent::Accept));
+  auto v = session.view();
+  ASSERT_EQ(v.state, SessionState::Preparing);
+  EXPECT_EQ(v.prompt->cell_id, fx.cells[1]);
+  EXPECT_EQ(v.cells_accepted, 1);
+  ASSERT_TRUE(v.undo_accept_cell);
+  EXPECT_EQ(*v.undo_accept_cell, fx.cells[0]);
+  EXPECT_EQ(Study::open(fx.path).plan_cell(fx.cells[0]).status, CellStatus::Accepted);
+
+  ASSERT_TRUE(session.handle(SessionEvent::UndoAccept)) << session.view().message;
+  v = session.view();
+  EXPECT_EQ(v.state, SessionState::Review);
+  EXPECT_EQ(v.prompt->cell_id, fx.cells[0]);
+  ASSERT_TRUE(v.last_take);
+  EXPECT_EQ(v.last_take->take_id, take.take_id);
+  EXPECT_EQ(v.cells_accepted, 0);
+  EXPECT_FALSE(v.undo_accept_cell);
+  {
+    const Study study = Study::open(fx.path);
+    EXPECT_EQ(study.plan_cell(fx.cells[0]).status, CellStatus::Recorded);
+    EXPECT_EQ(study.setting(session_setting_key(fx.pairing, "review")),
+              std::to_string(take.take_id));
+  }
+  // The take is decided again: a retake this time, and the first take stays in the study.
+  ASSERT_TRUE(session.handle(SessionEvent::Retake));
+  EXPECT_EQ(session.view().prompt->cell_id, fx.cells[0]);
+  EXPECT_EQ(Study::open(fx.path).takes_of_cell(fx.cells[0]).size(), 1u);
+}
+
 TEST(SessionProtocol, UnknownPairingIsRefusedNamingIt) {
   StudyFixture fx(1);
   Session session(fx.path, virtual_kinect(), quick_options());
@@ -318,9 +355,9 @@ TEST(SessionProtocol, ShuffleIsDeterministicForASeed) {
 }
 
 TEST(SessionProtocol, EventNamesRoundTripForTheTerminal) {
-  for (auto e :
-       {SessionEvent::Start, SessionEvent::StartAnyway, SessionEvent::Stop, SessionEvent::Accept,
-        SessionEvent::Retake, SessionEvent::Skip, SessionEvent::UndoSkip}) {
+  for (auto e : {SessionEvent::Start, SessionEvent::StartAnyway, SessionEvent::Stop,
+                 SessionEvent::Accept, SessionEvent::Retake, SessionEvent::Skip,
+                 SessionEvent::UndoSkip, SessionEvent::UndoAccept}) {
     EXPECT_EQ(session_event_from_name(session_event_name(e)), e);
   }
   EXPECT_FALSE(session_event_from_name("jump"));

@@ -9,9 +9,12 @@
 #include <QtTest>
 #include <algorithm>
 
+#include "app/studio/grid_model.h"
+#include "app/studio/grid_page.h"
 #include "app/studio/live_view.h"
 #include "app/studio/prompt_view.h"
 #include "app/studio/session_page.h"
+#include "app/studio/takes_page.h"
 #include "dataset/study.h"
 
 namespace pairlab::studio::testing {
@@ -426,6 +429,181 @@ void SessionTest::shortTakeReplaySkipUndoAndSummary() {
   page->endSession();
   QTRY_VERIFY_WITH_TIMEOUT(!page->busy(), kWaitMs);
   QVERIFY(page->summaryLabel()->isVisible());  // still there after End session
+}
+
+namespace {
+
+// Where each of the page's buttons is in the window: what the operator's mouse aims at.
+QMap<QString, QRect> buttonPlaces(MainWindow* window, SessionPage* page) {
+  QMap<QString, QRect> places;
+  for (auto* button : page->findChildren<QPushButton*>()) {
+    if (button->objectName().isEmpty()) continue;
+    places[button->objectName()] = QRect(button->mapTo(window, QPoint(0, 0)), button->size());
+  }
+  return places;
+}
+
+QString moved(const QMap<QString, QRect>& before, const QMap<QString, QRect>& now) {
+  QStringList out;
+  for (auto it = before.begin(); it != before.end(); ++it) {
+    if (now.value(it.key()) != it.value())
+      out << QStringLiteral("%1 (%2,%3 -> %4,%5)")
+                 .arg(it.key())
+                 .arg(it.value().x())
+                 .arg(it.value().y())
+                 .arg(now.value(it.key()).x())
+                 .arg(now.value(it.key()).y());
+  }
+  return out.join(QStringLiteral(", "));
+}
+
+}  // namespace
+
+void SessionTest::buttonsStayPutWhileTheTextsAroundThemChange() {
+  SessionPage* page =
+      beginOn(QStringLiteral("pairlab-virtual://kinect/0?seed=11&depth=off"), 1.0, {});
+  QVERIFY(page);
+  QTRY_VERIFY_WITH_TIMEOUT(page->lastView() && page->lastView()->preflight.ok(), kWaitMs);
+  QCoreApplication::processEvents();
+  const auto preparing = buttonPlaces(window_.get(), page);
+  QVERIFY(preparing.contains(QStringLiteral("acceptButton")));
+  // A key refused now: its reason comes in the status line.
+  QTest::keyClick(page, Qt::Key_A);
+  QCoreApplication::processEvents();
+  QVERIFY2(moved(preparing, buttonPlaces(window_.get(), page)).isEmpty(),
+           qPrintable(QStringLiteral("after a refused key: ") +
+                      moved(preparing, buttonPlaces(window_.get(), page))));
+  QTest::keyClick(page, Qt::Key_Space);
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Recording), kWaitMs);
+  QCoreApplication::processEvents();
+  QVERIFY2(moved(preparing, buttonPlaces(window_.get(), page)).isEmpty(),
+           qPrintable(QStringLiteral("recording: ") +
+                      moved(preparing, buttonPlaces(window_.get(), page))));
+  // The review brings its lines (take, frames, warnings) and the status its own.
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Review), kWaitMs);
+  QTRY_VERIFY_WITH_TIMEOUT(page->findChild<QLabel*>(QStringLiteral("reviewLabel"))->isVisible(),
+                           kWaitMs);
+  QCoreApplication::processEvents();
+  QVERIFY2(
+      moved(preparing, buttonPlaces(window_.get(), page)).isEmpty(),
+      qPrintable(QStringLiteral("review: ") + moved(preparing, buttonPlaces(window_.get(), page))));
+  QTest::keyClick(page, Qt::Key_A);
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Preparing), kWaitMs);
+  QCoreApplication::processEvents();
+  // Undo accept is there now, where it was kept free for it; nothing else moved.
+  QVERIFY(page->button(SessionEvent::UndoAccept)->isVisible());
+  QVERIFY2(moved(preparing, buttonPlaces(window_.get(), page)).isEmpty(),
+           qPrintable(QStringLiteral("after accept: ") +
+                      moved(preparing, buttonPlaces(window_.get(), page))));
+}
+
+void SessionTest::anAcceptCanBeUndoneAndTheTakeIsReviewedAgain() {
+  SessionPage* page =
+      beginOn(QStringLiteral("pairlab-virtual://kinect/0?seed=11&depth=off"), 1.0, {});
+  QVERIFY(page);
+  QTRY_VERIFY_WITH_TIMEOUT(page->lastView() && page->lastView()->preflight.ok(), kWaitMs);
+  QVERIFY(!page->button(SessionEvent::UndoAccept)->isVisible());  // nothing to undo yet
+  QTest::keyClick(page, Qt::Key_Space);
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Review), kWaitMs);
+  const auto take = *page->lastView()->last_take;
+  QCOMPARE(take.status, TakeStatus::Complete);
+  QTest::keyClick(page, Qt::Key_A);  // accepted by mistake
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Preparing), kWaitMs);
+  QCOMPARE(page->progressTable()->item(0, 3)->text(), QString("accepted"));
+  QCOMPARE(Study::open(path_).plan_cell(cells_[0]).status, CellStatus::Accepted);
+  QVERIFY(page->button(SessionEvent::UndoAccept)->isVisible());
+  QVERIFY(page->button(SessionEvent::UndoAccept)->isEnabled());
+
+  QTest::keyClick(page, Qt::Key_Z);
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Review), kWaitMs);
+  QCOMPARE(page->lastView()->prompt->cell_id, cells_[0]);
+  QCOMPARE(page->lastView()->last_take->take_id, take.take_id);
+  auto* review = page->findChild<QLabel*>(QStringLiteral("reviewLabel"));
+  QVERIFY2(review->text().contains(QString::fromStdString(take.key)), qPrintable(review->text()));
+  QCOMPARE(page->progressTable()->item(0, 3)->text(), QString("recorded"));
+  QCOMPARE(Study::open(path_).plan_cell(cells_[0]).status, CellStatus::Recorded);
+  QVERIFY(!page->button(SessionEvent::UndoAccept)->isVisible());
+  // Decided again: a retake, and the first take stays in the study.
+  QTest::keyClick(page, Qt::Key_R);
+  QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Preparing), kWaitMs);
+  QCOMPARE(page->lastView()->prompt->cell_id, cells_[0]);
+  QCOMPARE(Study::open(path_).takes_of_cell(cells_[0]).size(), std::size_t{1});
+}
+
+void SessionTest::aSkippedCellReadsSkippedOnTheSessionGridAndTakesPages() {
+  SessionPage* page =
+      beginOn(QStringLiteral("pairlab-virtual://kinect/0?seed=11&depth=off"), 1.0, {});
+  QVERIFY(page);
+  QTRY_VERIFY_WITH_TIMEOUT(page->button(SessionEvent::Skip)->isEnabled(), kWaitMs);
+  QCOMPARE(page->progressTable()->item(0, 3)->text(), QString("pending"));
+  QTest::keyClick(page, Qt::Key_S);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      page->lastView()->prompt && page->lastView()->prompt->cell_id == cells_[1], kWaitMs);
+  QTRY_COMPARE_WITH_TIMEOUT(page->progressTable()->item(0, 3)->text(), QString("skipped"), kWaitMs);
+  QCOMPARE(page->progressTable()->item(1, 3)->text(), QString("pending"));
+
+  // The Grid: the skipped cell says so, in its text, its tooltip and the label its takes get.
+  auto* grid = window_->page<GridPage>(QStringLiteral("grid"));
+  QModelIndex skipped, waiting;
+  for (int r = 0; r < grid->gridModel()->rowCount(); ++r) {
+    for (int c = 0; c < grid->gridModel()->columnCount(); ++c) {
+      const QModelIndex index = grid->gridModel()->index(r, c);
+      const auto ids = index.data(GridModel::PlanCellsRole).value<QList<qint64>>();
+      if (ids.contains(cells_[0])) skipped = index;
+      if (ids.contains(cells_[1])) waiting = index;
+    }
+  }
+  QVERIFY(skipped.isValid() && waiting.isValid());
+  QCOMPARE(skipped.data().toString(), QStringLiteral("skip"));
+  const QString tip = skipped.data(Qt::ToolTipRole).toString();
+  QVERIFY2(tip.contains("1 skipped") && !tip.contains("pending"), qPrintable(tip));
+  QCOMPARE(waiting.data().toString(), QStringLiteral("·"));
+  QVERIFY(waiting.data(Qt::ToolTipRole).toString().contains("1 pending"));
+  QVERIFY(grid->activate(skipped.row(), skipped.column()));
+  auto* takes = window_->page<TakesPage>(QStringLiteral("takes"));
+  QVERIFY2(takes->cellLabel().contains("skipped"), qPrintable(takes->cellLabel()));
+
+  // Undone, it waits again.
+  window_->showPage(QStringLiteral("session"));
+  QTest::keyClick(page, Qt::Key_U);
+  QTRY_COMPARE_WITH_TIMEOUT(page->progressTable()->item(0, 3)->text(), QString("pending"), kWaitMs);
+  QTRY_COMPARE_WITH_TIMEOUT(skipped.data().toString(), QStringLiteral("·"), kWaitMs);
+}
+
+void SessionTest::thePairingIsRememberedPerStudy() {
+  Id second = 0;
+  {
+    Study study = Study::open(path_);
+    const Id c = study.add_participant({0, "P03", 1.80, Handedness::Right, "", ""});
+    const Id d = study.add_participant({0, "P04", 1.60, Handedness::Right, "", ""});
+    second = study.add_pairing(c, d);
+    PlanCell cell;
+    cell.pairing_id = second;
+    cell.condition_id = study.conditions().at(0).id;
+    cell.position = 2;
+    study.add_plan_cell(cell);
+  }
+  SessionPage* page = openSessionPage(QStringLiteral("pairlab-virtual://kinect/0?seed=11"), 1.0);
+  QVERIFY(page);
+  auto* pairing = page->findChild<QComboBox*>(QStringLiteral("pairingBox"));
+  QCOMPARE(pairing->currentData().toLongLong(), pairing_);  // selectPairing() chose the first
+  // The operator chooses the second pairing in the box, as with the mouse or the keyboard.
+  pairing->setFocus();
+  QTest::keyClick(pairing, Qt::Key_Down);
+  QCOMPARE(pairing->currentData().toLongLong(), second);
+
+  // Closed and opened again in a new window: the second pairing is the one chosen.
+  window_ = std::make_unique<MainWindow>();
+  window_->resize(1300, 820);
+  window_->show();
+  QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
+  window_->openStudy(QString::fromStdString(path_.string()));
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
+  window_->showPage(QStringLiteral("session"));
+  page = window_->page<SessionPage>(QStringLiteral("session"));
+  pairing = page->findChild<QComboBox*>(QStringLiteral("pairingBox"));
+  QCOMPARE(pairing->currentData().toLongLong(), second);
+  QCOMPARE(page->progressTable()->rowCount(), 1);  // the second pairing's one cell
 }
 
 }  // namespace pairlab::studio::testing

@@ -29,6 +29,10 @@ class SessionTest : public QObject {
   void badDeviceAddressIsRefusedWithAClearMessage();
   void sensorThatStopsShowsNoSignalNotAFrozenSkeleton();
   void shortTakeReplaySkipUndoAndSummary();
+  void buttonsStayPutWhileTheTextsAroundThemChange();
+  void anAcceptCanBeUndoneAndTheTakeIsReviewedAgain();
+  void aSkippedCellReadsSkippedOnTheSessionGridAndTakesPages();
+  void thePairingIsRememberedPerStudy();
 
  private:
   SessionPage* openSessionPage(const QString& uri, double duration_s,
