@@ -144,7 +144,15 @@ LivePage::~LivePage() {
 }
 
 void LivePage::setDocument(StudyDocument* document) {
-  if (document_ != document) stopLive();
+  if (document_ != document) {
+    stopLive();
+    // Nothing of the last study's run stays on the page: its picture, its contact, its
+    // counters (with their "● recording"), its result.
+    ++document_generation_;
+    clearShown();
+    result_.reset();
+    status_->setText(tr("Choose a model, then Start (or Record to store the live take)."));
+  }
   if (document_) disconnect(document_, nullptr, this, nullptr);
   document_ = document;
   if (document_) {
@@ -315,10 +323,19 @@ void LivePage::stopLive() {
   auto run = std::move(run_);
   run_.reset();
   status_->setText(tr("Stopping…"));
+  // Stopped: the picture, the contact and the live counters are of a run that is over.
+  clearShown();
+  live_->setNoSignal(tr("STOPPED"));
+  const unsigned generation = document_generation_;
   // Stopping joins the capture and partner threads and finishes the take: off the GUI thread.
   const bool begun = stopper_->run<live::LiveRunResult>(
       [run](TaskContext&) { return run->stop(); },
-      [this](live::LiveRunResult result) {
+      [this, generation](live::LiveRunResult result) {
+        if (generation != document_generation_) {
+          updateControls();  // the study it ran on is closed: its result is not this one's
+          emit stopped();
+          return;
+        }
         result_ = result;
         QString text = tr("Stopped: %1 frames generated, %2 dropped, %3 published.")
                            .arg(result.stats.frames)
@@ -332,13 +349,22 @@ void LivePage::stopLive() {
         if (!result.stats.error.empty())
           text += QStringLiteral(" ") + QString::fromStdString(result.stats.error);
         status_->setText(text);
-        live_->setNoSignal(tr("STOPPED"));
         if (document_) document_->refreshTakes();
         updateControls();
         emit stopped();
       });
   if (!begun) run->stop();
   updateControls();
+}
+
+void LivePage::clearShown() {
+  view_.reset();
+  shown_seq_ = -1;
+  shown_depth_ = nullptr;
+  live_->clear();
+  contact_->clear();
+  contact_->setToolTip({});
+  counters_->clear();
 }
 
 void LivePage::onTimer() {

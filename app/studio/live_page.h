@@ -74,8 +74,11 @@ class LivePage : public Page {
   void onTimer();
   void showView(const live::LiveRunView& view);
   void updateControls();
+  // Empties the picture, the contact and the counters (after Stop, for another study).
+  void clearShown();
 
   StudyDocument* document_ = nullptr;
+  unsigned document_generation_ = 0;  // bumped when the study changes: late results check it
   std::shared_ptr<live::LiveRun> run_;
   std::optional<live::LiveRunView> view_;
   std::optional<live::LiveRunResult> result_;

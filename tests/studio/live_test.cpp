@@ -171,4 +171,57 @@ void LiveTest::recordNeedsACellAndStartWatchesWithout() {
   QCOMPARE(static_cast<int>(Study::open(path_).takes().size()), takes_before);
 }
 
+namespace {
+
+// What a user sees of a run that is over: no skeletons, no picture of it, no "recording".
+QString leftOver(LivePage* page) {
+  QStringList left;
+  if (!page->liveView()->skeletonA().empty()) left << QStringLiteral("skeleton A");
+  if (!page->liveView()->skeletonB().empty()) left << QStringLiteral("skeleton B");
+  if (!page->liveView()->depthImage().isNull()) left << QStringLiteral("depth picture");
+  if (page->countersLabel()->text().contains(QStringLiteral("recording")))
+    left << QStringLiteral("counters: ") + page->countersLabel()->text();
+  if (!page->contactLabel()->text().isEmpty())
+    left << QStringLiteral("contact: ") + page->contactLabel()->text();
+  return left.join(QStringLiteral("; "));
+}
+
+}  // namespace
+
+void LiveTest::stopAndCloseLeaveNeitherTheLastPictureNorRecording() {
+  LivePage* page = livePage(window_.get());
+  QVERIFY(page);
+  QVERIFY(page->selectModel(model_id_));
+  page->publishEdit()->clear();
+  auto recordUntilShown = [&] {
+    QSignalSpy started(page, &LivePage::started);
+    QTest::mouseClick(page->recordButton(), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(started.count(), 1, kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!page->liveView()->skeletonA().empty() &&
+                                 page->countersLabel()->text().contains("● recording"),
+                             kWaitMs);
+  };
+  recordUntilShown();
+  QSignalSpy stopped(page, &LivePage::stopped);
+  QTest::mouseClick(page->stopButton(), Qt::LeftButton);
+  QTRY_COMPARE_WITH_TIMEOUT(stopped.count(), 1, kWaitMs);
+  QVERIFY2(leftOver(page).isEmpty(), qPrintable(leftOver(page)));
+  QVERIFY(page->liveView()->noSignal().contains("STOPPED"));
+  // What the stopped run did is said once, in the status line, with the stored take.
+  QVERIFY(page->lastResult() && page->lastResult()->take_id);
+  QVERIFY(
+      page->statusLabel()->text().contains(QString::fromStdString(page->lastResult()->take_key)));
+
+  // Closing the study while it runs: nothing of it stays, not even once the stop is done.
+  recordUntilShown();
+  QVERIFY(window_->closeStudy());
+  QVERIFY2(leftOver(page).isEmpty(), qPrintable(leftOver(page)));
+  QTRY_VERIFY_WITH_TIMEOUT(!page->busy(), kWaitMs);
+  QVERIFY2(leftOver(page).isEmpty(), qPrintable(leftOver(page)));
+  QVERIFY(page->liveView()->noSignal().isEmpty());
+  QVERIFY(!page->lastResult());
+  QVERIFY2(!page->statusLabel()->text().contains("Stopped"),
+           qPrintable(page->statusLabel()->text()));
+}
+
 }  // namespace pairlab::studio::testing

@@ -21,6 +21,7 @@ class LiveTest : public QObject {
   void cleanup();
   void generatedFramesArriveCountersMoveAndRecordStoresALiveTake();
   void recordNeedsACellAndStartWatchesWithout();
+  void stopAndCloseLeaveNeitherTheLastPictureNorRecording();
 
  private:
   QTemporaryDir dir_;
