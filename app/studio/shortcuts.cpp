@@ -2,7 +2,10 @@
 
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QGuiApplication>
 #include <QHeaderView>
+#include <QScreen>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -34,6 +37,8 @@ const std::vector<ShortcutEntry>& shortcutList() {
       {"Session", "Space", "record / stop"},
       {"Session", "F", "start anyway (pre-flight failed)"},
       {"Session", "A / R / S", "accept / retake / skip"},
+      {"Session", "U / Z", "undo the last skip / the last accept"},
+      {"Session", "P", "replay the take under review"},
   };
   return list;
 }
@@ -53,14 +58,29 @@ QDialog* makeShortcutSheet(QWidget* parent) {
     table->setItem(r, 1, new QTableWidgetItem(list[r].keys));
     table->setItem(r, 2, new QTableWidgetItem(list[r].what));
   }
+  table->setWordWrap(false);
+  table->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   table->resizeColumnsToContents();
+  table->resizeRowsToContents();
   table->horizontalHeader()->setStretchLastSection(true);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dialog);
   QObject::connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::hide);
   auto* layout = new QVBoxLayout(dialog);
   layout->addWidget(table);
   layout->addWidget(buttons);
-  dialog->resize(640, 560);
+  // As wide as its longest lines (a fixed 640 px cut the keys and what they do), as tall as
+  // its rows, within the screen.
+  int width = table->frameWidth() * 2 + table->verticalScrollBar()->sizeHint().width();
+  for (int c = 0; c < table->columnCount(); ++c) width += table->columnWidth(c);
+  int height = table->frameWidth() * 2 + table->horizontalHeader()->sizeHint().height();
+  for (int r = 0; r < table->rowCount(); ++r) height += table->rowHeight(r);
+  const QMargins margins = layout->contentsMargins();
+  QSize size(
+      width + margins.left() + margins.right(),
+      height + margins.top() + margins.bottom() + layout->spacing() + buttons->sizeHint().height());
+  if (const QScreen* screen = parent ? parent->screen() : QGuiApplication::primaryScreen())
+    size = size.boundedTo(screen->availableGeometry().size() * 0.9);
+  dialog->resize(size);
   return dialog;
 }
 

@@ -7,6 +7,10 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QPushButton>
+#include <QResizeEvent>
+#include <QScrollBar>
+#include <QShowEvent>
+#include <QSplitter>
 #include <QTableView>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -198,6 +202,34 @@ void TakesPage::refresh() {
   }
   applyFilter();
   table_->resizeColumnsToContents();
+  fitListToColumns();
+}
+
+void TakesPage::fitListToColumns() {
+  // Every column in view at 1280 px (Status, Source and Frames were past the list's edge): the
+  // list takes the width its columns need, up to 60 % of the page; a wider list the user
+  // dragged stays.
+  auto* splitter = findChild<QSplitter*>();
+  if (!splitter || !isVisible() || splitter->count() != 2) return;
+  const QHeaderView* header = table_->horizontalHeader();
+  const QAbstractItemView* view = table_;  // sizeHintForColumn is public here
+  int need = 2 * table_->frameWidth() + table_->verticalScrollBar()->sizeHint().width();
+  for (int c = 0; c < header->count(); ++c)
+    need += std::max(view->sizeHintForColumn(c), header->sectionSizeHint(c));
+  const int total = splitter->width() - splitter->handleWidth();
+  const int list = std::min(need, total * 60 / 100);
+  if (total <= 0 || splitter->sizes().value(0) >= list) return;
+  splitter->setSizes({list, total - list});
+}
+
+void TakesPage::showEvent(QShowEvent* event) {
+  Page::showEvent(event);
+  fitListToColumns();
+}
+
+void TakesPage::resizeEvent(QResizeEvent* event) {
+  Page::resizeEvent(event);
+  fitListToColumns();
 }
 
 void TakesPage::applyFilter() {

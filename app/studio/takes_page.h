@@ -67,9 +67,13 @@ class TakesPage : public Page {
   // The table keeps Up/Down (previous/next take); the page's keys (frames, play, Enter) reach
   // the page even while the table has the focus.
   bool eventFilter(QObject* watched, QEvent* event) override;
+  void showEvent(QShowEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   void refresh();
+  // Gives the list the width its columns need (within the page), so none is cut off.
+  void fitListToColumns();
   void fillFilterControls();
   void applyFilter();
   void onCurrentRowChanged();

@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QDialog>
 #include <QDoubleSpinBox>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
@@ -376,6 +377,67 @@ void WorkflowTest::helpNeedsNoDisplayAndListsEveryPage() {
   for (const auto& entry : registeredPages())
     QVERIFY2(help.contains(entry.id), qPrintable(entry.id));
   QVERIFY(help.contains(QStringLiteral("--screenshot")));
+}
+
+namespace {
+
+// The header sections and cells of `view` that are cut: narrower than their text asks for, or
+// past the viewport's right edge.
+QStringList cutColumns(QTableView* view) {
+  QStringList cut;
+  QHeaderView* header = view->horizontalHeader();
+  for (int c = 0; c < header->count(); ++c) {
+    if (header->isSectionHidden(c)) continue;
+    const QString name = view->model()->headerData(c, Qt::Horizontal).toString();
+    const int x = header->sectionViewportPosition(c);
+    const int width = header->sectionSize(c);
+    const int need = std::max(header->sectionSizeHint(c),
+                              static_cast<QAbstractItemView*>(view)->sizeHintForColumn(c));
+    if (x < 0 || x + width > view->viewport()->width() || width < need)
+      cut << QStringLiteral("%1 (%2 px of %3 at %4, viewport %5)")
+                 .arg(name)
+                 .arg(width)
+                 .arg(need)
+                 .arg(x)
+                 .arg(view->viewport()->width());
+  }
+  return cut;
+}
+
+}  // namespace
+
+void WorkflowTest::takesColumnsGridTotalsAndTheShortcutSheetAreWholeAt1280x800() {
+  openFixture();
+  window_->resize(1280, 800);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->size(), QSize(1280, 800), kWaitMs);
+  window_->showPage(QStringLiteral("takes"));
+  auto* takes = window_->page<TakesPage>(QStringLiteral("takes"));
+  QTRY_VERIFY_WITH_TIMEOUT(takes->tableView()->model()->rowCount() > 0, kWaitMs);
+  QCoreApplication::processEvents();
+  QVERIFY2(cutColumns(takes->tableView()).isEmpty(),
+           qPrintable(cutColumns(takes->tableView()).join(QStringLiteral("; "))));
+  QVERIFY2(takes->skeletonView()->width() >= 400,
+           qPrintable(QString::number(takes->skeletonView()->width())));
+
+  window_->showPage(QStringLiteral("grid"));
+  auto* grid = window_->page<GridPage>(QStringLiteral("grid"));
+  QCoreApplication::processEvents();
+  QVERIFY2(cutColumns(grid->totalsView()).isEmpty(),
+           qPrintable(cutColumns(grid->totalsView()).join(QStringLiteral("; "))));
+
+  window_->showShortcuts();
+  auto* sheet = window_->findChild<QDialog*>(QStringLiteral("shortcutSheet"));
+  QVERIFY(sheet);
+  QTRY_VERIFY_WITH_TIMEOUT(sheet->isVisible(), kWaitMs);
+  auto* table = sheet->findChild<QTableWidget*>(QStringLiteral("shortcutTable"));
+  QCoreApplication::processEvents();
+  QVERIFY2(cutColumns(table).isEmpty(), qPrintable(cutColumns(table).join(QStringLiteral("; "))));
+  // Its lines in view too, the last one included.
+  const int last = table->rowCount() - 1;
+  QVERIFY2(table->viewport()->rect().contains(table->visualItemRect(table->item(last, 2))),
+           qPrintable(table->item(last, 2)->text()));
+  // And the sheet fits the smaller screen.
+  QVERIFY2(sheet->width() <= 1024, qPrintable(QString::number(sheet->width())));
 }
 
 }  // namespace pairlab::studio::testing

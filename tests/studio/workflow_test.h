@@ -27,6 +27,7 @@ class WorkflowTest : public QObject {
   void clipsPageShowsItsColumnsAndGivesTheViewerRoomAt1280x800();
   void clipsPageFitsA1024WideScreenBeforeTheAnnotatorIsKnown();
   void questionMarkOpensTheShortcutSheet();
+  void takesColumnsGridTotalsAndTheShortcutSheetAreWholeAt1280x800();
   void theLastPageIsRememberedPerStudy();
   void theTrainFormAndTheDeviceAddressDoNotCarryOverToAnotherStudy();
   void helpNeedsNoDisplayAndListsEveryPage();
