@@ -58,11 +58,14 @@ QDialog* makeShortcutSheet(QWidget* parent) {
     table->setItem(r, 1, new QTableWidgetItem(list[r].keys));
     table->setItem(r, 2, new QTableWidgetItem(list[r].what));
   }
-  table->setWordWrap(false);
+  // On a screen narrower than the lines, what a key does wraps instead of being cut.
+  table->setWordWrap(true);
+  table->setTextElideMode(Qt::ElideNone);
   table->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  QObject::connect(table->horizontalHeader(), &QHeaderView::sectionResized, table,
+                   [table] { table->resizeRowsToContents(); });
   table->resizeColumnsToContents();
   table->resizeRowsToContents();
-  table->horizontalHeader()->setStretchLastSection(true);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dialog);
   QObject::connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::hide);
   auto* layout = new QVBoxLayout(dialog);
@@ -80,6 +83,8 @@ QDialog* makeShortcutSheet(QWidget* parent) {
       height + margins.top() + margins.bottom() + layout->spacing() + buttons->sizeHint().height());
   if (const QScreen* screen = parent ? parent->screen() : QGuiApplication::primaryScreen())
     size = size.boundedTo(screen->availableGeometry().size() * 0.9);
+  // What a key does takes the width left (wrapping when the screen is narrow).
+  table->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
   dialog->resize(size);
   return dialog;
 }

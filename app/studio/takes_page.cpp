@@ -214,8 +214,13 @@ void TakesPage::fitListToColumns() {
   const QHeaderView* header = table_->horizontalHeader();
   const QAbstractItemView* view = table_;  // sizeHintForColumn is public here
   int need = 2 * table_->frameWidth() + table_->verticalScrollBar()->sizeHint().width();
-  for (int c = 0; c < header->count(); ++c)
-    need += std::max(view->sizeHintForColumn(c), header->sectionSizeHint(c));
+  for (int c = 0; c < header->count(); ++c) {
+    int width = std::max(view->sizeHintForColumn(c), header->sectionSizeHint(c));
+    // The stretched last section (Frames, right-aligned) is never narrower than the default.
+    if (c == header->count() - 1 && header->stretchLastSection())
+      width = std::max(width, header->defaultSectionSize());
+    need += width;
+  }
   const int total = splitter->width() - splitter->handleWidth();
   const int list = std::min(need, total * 60 / 100);
   if (total <= 0 || splitter->sizes().value(0) >= list) return;

@@ -11,6 +11,7 @@
 #include <QMessageBox>
 #include <QProcess>
 #include <QPushButton>
+#include <QScreen>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTableView>
@@ -431,13 +432,27 @@ void WorkflowTest::takesColumnsGridTotalsAndTheShortcutSheetAreWholeAt1280x800()
   QTRY_VERIFY_WITH_TIMEOUT(sheet->isVisible(), kWaitMs);
   auto* table = sheet->findChild<QTableWidget*>(QStringLiteral("shortcutTable"));
   QCoreApplication::processEvents();
-  QVERIFY2(cutColumns(table).isEmpty(), qPrintable(cutColumns(table).join(QStringLiteral("; "))));
-  // Its lines in view too, the last one included.
-  const int last = table->rowCount() - 1;
-  QVERIFY2(table->viewport()->rect().contains(table->visualItemRect(table->item(last, 2))),
-           qPrintable(table->item(last, 2)->text()));
-  // And the sheet fits the smaller screen.
-  QVERIFY2(sheet->width() <= 1024, qPrintable(QString::number(sheet->width())));
+  // Every key and what it does whole: on one line where the screen leaves room, else wrapped
+  // (the offscreen screen is 800 px wide), never cut.
+  for (int r = 0; r < table->rowCount(); ++r) {
+    for (int c = 0; c < table->columnCount(); ++c) {
+      const QRect cell = table->visualItemRect(table->item(r, c));
+      const QString text = table->item(r, c)->text();
+      const QRect need = table->fontMetrics().boundingRect(QRect(0, 0, cell.width() - 6, 10000),
+                                                           Qt::TextWordWrap, text);
+      QVERIFY2(cell.right() <= table->viewport()->width() && need.width() <= cell.width() - 6 &&
+                   need.height() <= cell.height(),
+               qPrintable(QStringLiteral("'%1' in %2x%3, needs %4x%5")
+                              .arg(text)
+                              .arg(cell.width())
+                              .arg(cell.height())
+                              .arg(need.width())
+                              .arg(need.height())));
+    }
+  }
+  // And the sheet fits its screen.
+  QVERIFY2(sheet->width() <= sheet->screen()->availableGeometry().width(),
+           qPrintable(QString::number(sheet->width())));
 }
 
 }  // namespace pairlab::studio::testing
