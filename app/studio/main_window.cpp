@@ -71,6 +71,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 1000);
   progress_->setMaximumWidth(200);
+  progress_->setTextVisible(false);  // "50%" was cut by the bar's edge; the message says how far
   progress_->hide();
   cancel_ = new QToolButton(this);
   cancel_->setText(tr("Cancel"));

@@ -10,10 +10,12 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QProcess>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QScreen>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QTableView>
 #include <QTableWidget>
 #include <QTimer>
@@ -450,6 +452,9 @@ void WorkflowTest::takesColumnsGridTotalsAndTheShortcutSheetAreWholeAt1280x800()
                               .arg(need.height())));
     }
   }
+  // The status bar's progress draws no "50%" for its fill's edge to cut through.
+  for (auto* bar : window_->statusBar()->findChildren<QProgressBar*>())
+    QVERIFY(!bar->isTextVisible());
   // And the sheet fits its screen.
   QVERIFY2(sheet->width() <= sheet->screen()->availableGeometry().width(),
            qPrintable(QString::number(sheet->width())));
