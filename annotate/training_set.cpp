@@ -181,10 +181,13 @@ LabelCensus label_census(const Study& study, const std::vector<Id>& take_ids,
 }
 
 TrainingSet training_set(const Study& study, const std::vector<Id>& take_ids,
-                         const LabelPolicy& labels) {
+                         const LabelPolicy& labels, const TakeProgress& each) {
   TrainingSet out;
   out.labels = labels;
+  const int total = static_cast<int>(take_ids.size());
+  int done = -1;
   for (Id id : take_ids) {
+    if (++done > 0 && each && !each(done, total)) return out;
     const Take take = study.take(id);
     auto skip = [&](LeftOut why, const std::string& reason) {
       out.skipped.push_back({id, take.key, why, reason});
@@ -226,6 +229,7 @@ TrainingSet training_set(const Study& study, const std::vector<Id>& take_ids,
     labelled.take.frame_count = static_cast<int>(labelled.frames.size());
     out.takes.push_back(std::move(labelled));
   }
+  if (each) each(total, total);
   return out;
 }
 

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <optional>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -59,8 +60,13 @@ struct TrainingSet {
   std::vector<SkippedTake> skipped;  // in the order asked
 };
 
+// Called after each take is read, with how many of how many are done; returning false stops
+// the reading there (the set holds the takes read so far). A study of thousands of takes
+// takes seconds to read: the Train page shows it and can be cancelled meanwhile.
+using TakeProgress = std::function<bool(int done, int total)>;
+
 TrainingSet training_set(const Study& study, const std::vector<Id>& take_ids,
-                         const LabelPolicy& labels = {});
+                         const LabelPolicy& labels = {}, const TakeProgress& each = {});
 
 // The labels part alone (no frames read, no cleaning replayed): what the Train page counts
 // before Start. `skipped` holds the takes the label policy leaves out; the frames can leave

@@ -76,10 +76,18 @@ std::vector<Clip> clips_of(const annotate::TrainingSet& set, const ClipOptions& 
 }
 
 RunClips run_clips(const Study& study, const Split& split, const annotate::LabelPolicy& labels,
-                   const ClipOptions& options) {
+                   const ClipOptions& options, const annotate::TakeProgress& each) {
   RunClips out;
-  out.train_set = annotate::training_set(study, split.train, labels);
-  out.test_set = annotate::training_set(study, split.test, labels);
+  const int total = static_cast<int>(split.train.size() + split.test.size());
+  const int trained = static_cast<int>(split.train.size());
+  bool go_on = true;
+  annotate::TakeProgress train_each, test_each;
+  if (each) {
+    train_each = [&](int done, int) { return go_on = each(done, total); };
+    test_each = [&](int done, int) { return go_on = each(trained + done, total); };
+  }
+  out.train_set = annotate::training_set(study, split.train, labels, train_each);
+  if (go_on) out.test_set = annotate::training_set(study, split.test, labels, test_each);
   out.train = clips_of(out.train_set, options);
   out.test = clips_of(out.test_set);  // tested A->B only, as the paper reports
   return out;
@@ -125,13 +133,22 @@ std::vector<Metric> metric_rows(Id run_id, const std::vector<Clip>& clips, const
 }
 
 RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCallback& progress,
-                     const std::atomic<bool>* cancel) {
+                     const std::atomic<bool>* cancel, const LoadingCallback& loading) {
   const auto split = study.find_split(request.split);
   if (!split)
     throw std::invalid_argument("no split named '" + request.split + "' in " +
                                 study.path().string());
   RunOutcome outcome;
-  RunClips clips = run_clips(study, *split, request.labels, request.clips);
+  bool stopped = false;
+  RunClips clips = run_clips(study, *split, request.labels, request.clips, [&](int done, int total) {
+    if (loading) loading(done, total);
+    stopped = cancel && cancel->load();
+    return !stopped;
+  });
+  if (stopped) {
+    outcome.result.cancelled = true;  // before anything was written
+    return outcome;
+  }
   outcome.train_left_out = clips.train_set.skipped;
   outcome.test_left_out = clips.test_set.skipped;
   const std::vector<Clip>& train = clips.train;

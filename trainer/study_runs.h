@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,8 +28,9 @@ struct RunClips {
   annotate::TrainingSet train_set, test_set;
   std::vector<Clip> train, test;
 };
+// `each` counts the split's training and test takes together as they are read.
 RunClips run_clips(const Study& study, const Split& split, const annotate::LabelPolicy& labels,
-                   const ClipOptions& options = {});
+                   const ClipOptions& options = {}, const annotate::TakeProgress& each = {});
 
 // The label policy a run stored; for runs from before label policies, the simulator's
 // ground truth (the labels they used when the study had no adjudicated annotations).
@@ -65,8 +67,12 @@ struct RunOutcome {
 // by reason, and the commands that give them labels); then records a running TrainingRun, trains,
 // stores the best model and the test metrics, and marks the run complete (or cancelled, with
 // the best model so far). A failure during training marks the run failed and rethrows.
+// `loading` is told how many of the split's takes have been read before training starts; a
+// cancel while they are read returns a cancelled outcome with nothing written (run_id 0).
+using LoadingCallback = std::function<void(int done, int total)>;
 RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCallback& progress = {},
-                     const std::atomic<bool>* cancel = nullptr);
+                     const std::atomic<bool>* cancel = nullptr,
+                     const LoadingCallback& loading = {});
 
 // The loss curve of a stored run: one point per epoch trained, kept with the run's metrics as
 // "train_loss" / "validation_loss" with variant "epoch=N" (so table 1, which reads the y0=

@@ -141,6 +141,10 @@ void register_train(CLI::App& root) {
     }
     std::signal(SIGINT, previous);
     if (terminal) std::cerr << "\n";
+    if (outcome.run_id == 0) {  // Ctrl-C while the takes were read: nothing was stored
+      std::printf("cancelled before training: no run was stored\n");
+      return;
+    }
     for (const auto* left_out : {&outcome.train_left_out, &outcome.test_left_out}) {
       if (left_out->empty()) continue;
       std::cerr << left_out->size() << (left_out == &outcome.train_left_out ? " training" : " test")

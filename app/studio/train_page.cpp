@@ -145,6 +145,7 @@ TrainPage::TrainPage(QWidget* parent)
   census_->setWordWrap(true);
   census_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   progress_->setRange(0, 1000);
+  progress_->setTextVisible(false);  // the status line says how far; "50%" was cut by the fill
   status_->setWordWrap(true);
   setupResultsTable(results_);
   // The legend names the colours; labels in the view would overlap where the partners meet.
@@ -290,10 +291,13 @@ TrainPage::TrainPage(QWidget* parent)
   });
   connect(show_, &QPushButton::clicked, this, &TrainPage::showPlayback);
   connect(timeline_, &Timeline::frameChanged, this, &TrainPage::showFrame);
-  connect(train_task_, &BackgroundTask::progress, this, [this](double fraction, const QString&) {
-    progress_->setValue(static_cast<int>(fraction * 1000));
-    onProgress();
-  });
+  connect(train_task_, &BackgroundTask::progress, this,
+          [this](double fraction, const QString& message) {
+            progress_->setValue(static_cast<int>(fraction * 1000));
+            // The takes being read, until the first epoch's report replaces the line.
+            if (shown_epochs_ == 0 && !message.isEmpty()) status_->setText(message);
+            onProgress();
+          });
   connect(train_task_, &BackgroundTask::failed, this, [this](const QString& message) {
     status_->setText(tr("Training failed: %1").arg(message));
     showError(this, tr("Training failed"), message);
@@ -734,7 +738,14 @@ void TrainPage::start() {
               }
               ctx.report(e.epochs ? static_cast<double>(e.epoch) / e.epochs : 0.0);
             },
-            &cancel);
+            &cancel,
+            // Reading a large split takes seconds: the bar fills once for the takes, then
+            // again for the epochs.
+            [&ctx](int done, int total) {
+              ctx.report(total > 0 ? static_cast<double>(done) / total : 1.0,
+                         "Loading the clips: " + std::to_string(done) + " of " +
+                             std::to_string(total) + " takes read…");
+            });
         if (!outcome.result.cancelled) ctx.report(1.0);
         return outcome.run_id;
       },

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <filesystem>
+#include <vector>
 
 #include "tests/support/simulated_study.h"
 #include "trainer/model_file.h"
@@ -43,6 +46,39 @@ HyperParameters tiny() {
   h.batch = 4;
   h.vogt_hidden = 8;
   return h;
+}
+
+// The Train page's bar while a large split is read: every take counted, in order, before the
+// first epoch; a cancel meanwhile stores nothing.
+TEST(StudyRuns, ReadingTheSplitsTakesIsReportedAndCanBeCancelled) {
+  DemoStudy demo("pairlab_trainer_loading");
+  const Split split = *demo.study.find_split("main");
+  const int total = static_cast<int>(split.train.size() + split.test.size());
+  std::vector<int> seen;
+  bool epoch_before_all_read = false;
+  const RunOutcome out = train_run(
+      demo.study, RunRequest{"main", Method::Proposed, tiny(), {}, simulator()},
+      [&](const EpochReport&) { epoch_before_all_read |= seen.empty() || seen.back() != total; },
+      nullptr, [&](int done, int of) {
+        EXPECT_EQ(of, total);
+        seen.push_back(done);
+      });
+  EXPECT_NE(out.run_id, 0);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_EQ(seen.back(), total);
+  EXPECT_FALSE(epoch_before_all_read);
+
+  const auto runs_before = demo.study.runs().size();
+  std::atomic<bool> cancel{false};
+  const RunOutcome stopped =
+      train_run(demo.study, RunRequest{"main", Method::Proposed, tiny(), {}, simulator()}, {},
+                &cancel, [&](int done, int) {
+                  if (done >= 3) cancel = true;
+                });
+  EXPECT_EQ(stopped.run_id, 0);
+  EXPECT_TRUE(stopped.result.cancelled);
+  EXPECT_EQ(demo.study.runs().size(), runs_before) << "a cancel while reading stores no run";
 }
 
 TEST(StudyRuns, TrainingRunStoresModelMetricsAndCompleteStatus) {
