@@ -37,6 +37,36 @@ std::vector<Condition> condition_grid() {
   return grid;
 }
 
+std::vector<PlannedCell> lay_out_cells(int pairings, int repetitions, int total_cells) {
+  if (pairings < 1) throw std::invalid_argument("a plan needs at least 1 pairing");
+  if (repetitions < 1) {
+    throw std::invalid_argument("a plan needs at least 1 repetition (got " +
+                                std::to_string(repetitions) + ")");
+  }
+  constexpr int kHands = 5;
+  constexpr int kHeights = 3;
+  constexpr int kConditions = kHands * kHeights;
+  const long long per_repetition = static_cast<long long>(pairings) * kConditions;
+  const long long most = per_repetition * repetitions;
+  const long long total = total_cells == 0 ? most : total_cells;
+  if (total < 0 || total > most) {
+    throw std::invalid_argument("a plan of " + std::to_string(total_cells) +
+                                " takes does not fit " + std::to_string(pairings) +
+                                " pairings x 15 conditions x " + std::to_string(repetitions) +
+                                " repetitions (at most " + std::to_string(most) + ")");
+  }
+  std::vector<PlannedCell> cells;
+  for (long long position = 0; position < total; ++position) {
+    const int repetition = static_cast<int>(position / per_repetition) + 1;
+    const int k = static_cast<int>(position % per_repetition);
+    const auto [pairing, slot] = spread(k, pairings, kConditions);
+    // The condition slots themselves alternate hands and heights the same way.
+    const auto [hand, height] = spread(slot, kHands, kHeights);
+    cells.push_back({pairing, hand * kHeights + height, repetition, static_cast<int>(position)});
+  }
+  return cells;
+}
+
 Plan make_plan(const PlanRule& rule) {
   if (rule.participants < 2) {
     throw std::invalid_argument("a plan needs at least 2 participants (got " +
@@ -56,28 +86,7 @@ Plan make_plan(const PlanRule& rule) {
     }
   }
   // Ring of two people: (0, 1) and (1, 0) are both wanted, they are different pairings.
-  const int pairings = static_cast<int>(plan.pairings.size());
-  constexpr int kHands = 5;
-  constexpr int kHeights = 3;
-  constexpr int kConditions = kHands * kHeights;
-  const long long per_repetition = static_cast<long long>(pairings) * kConditions;
-  const long long most = per_repetition * rule.repetitions;
-  const long long total = rule.total == 0 ? most : rule.total;
-  if (total < 0 || total > most) {
-    throw std::invalid_argument("a plan of " + std::to_string(rule.total) + " takes does not fit " +
-                                std::to_string(pairings) + " pairings x 15 conditions x " +
-                                std::to_string(rule.repetitions) + " repetitions (at most " +
-                                std::to_string(most) + ")");
-  }
-  for (long long position = 0; position < total; ++position) {
-    const int repetition = static_cast<int>(position / per_repetition) + 1;
-    const int k = static_cast<int>(position % per_repetition);
-    const auto [pairing, slot] = spread(k, pairings, kConditions);
-    // The condition slots themselves alternate hands and heights the same way.
-    const auto [hand, height] = spread(slot, kHands, kHeights);
-    plan.cells.push_back(
-        {pairing, hand * kHeights + height, repetition, static_cast<int>(position)});
-  }
+  plan.cells = lay_out_cells(static_cast<int>(plan.pairings.size()), rule.repetitions, rule.total);
   return plan;
 }
 

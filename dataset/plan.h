@@ -53,6 +53,11 @@ struct Plan {
   std::vector<PlannedCell> cells;  // in position order
 };
 
+// The cells of `pairings` pairings x 15 conditions x `repetitions`, the first `total` of them
+// (0: all) in the balanced order above; positions 0, 1, ... Throws std::invalid_argument for
+// no pairing, no repetition or a total beyond the grid.
+std::vector<PlannedCell> lay_out_cells(int pairings, int repetitions, int total);
+
 // Throws std::invalid_argument when the rule is impossible (fewer than 2 participants, no
 // repetition, or a total beyond pairings x 15 x repetitions).
 Plan make_plan(const PlanRule& rule);

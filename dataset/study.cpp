@@ -433,6 +433,60 @@ std::optional<Participant> Study::find_participant(const std::string& code) cons
   });
 }
 
+namespace {
+
+std::string read_key(storage::Statement& s) {
+  return s.getColumn(0).getString();
+}
+
+// "K1, K2, K3 and 4 more": enough to find them, short enough for one line.
+std::string some_keys(const std::vector<std::string>& keys) {
+  constexpr std::size_t kNamed = 3;
+  std::string out;
+  for (std::size_t i = 0; i < keys.size() && i < kNamed; ++i) out += (i ? ", " : "") + keys[i];
+  if (keys.size() > kNamed) out += " and " + std::to_string(keys.size() - kNamed) + " more";
+  return out;
+}
+
+std::string takes_word(std::size_t n) {
+  return std::to_string(n) + (n == 1 ? " take" : " takes");
+}
+
+}  // namespace
+
+Study::RemovedPlan Study::delete_participant(Id id) {
+  RemovedPlan removed;
+  impl_->transaction([&] {
+    const Participant p = participant(id);
+    // A take names its people; an imported take may name others than its cell's pairing, so
+    // both are asked.
+    std::vector<std::string> keys = read_rows(
+        *impl_,
+        "SELECT key FROM take WHERE participant_a = ? OR participant_b = ? OR plan_cell_id IN "
+        "(SELECT c.id FROM plan_cell c JOIN pairing g ON c.pairing_id = g.id "
+        "WHERE g.participant_a = ? OR g.participant_b = ?) ORDER BY id",
+        read_key, id, id, id, id);
+    if (!keys.empty()) {
+      throw StudyError("participant " + p.code + " cannot be deleted: " + takes_word(keys.size()) +
+                       (keys.size() == 1 ? " names them (" : " name them (") + some_keys(keys) +
+                       "); recorded takes keep their people");
+    }
+    const auto remove = [&](const char* sql, int keys_bound) {
+      auto q = impl_->query(sql);
+      for (int i = 1; i <= keys_bound; ++i) q->bind(i, static_cast<int64_t>(id));
+      return q->exec();
+    };
+    removed.plan_cells = remove(
+        "DELETE FROM plan_cell WHERE pairing_id IN "
+        "(SELECT id FROM pairing WHERE participant_a = ? OR participant_b = ?)",
+        2);
+    removed.pairings =
+        remove("DELETE FROM pairing WHERE participant_a = ? OR participant_b = ?", 2);
+    remove("DELETE FROM participant WHERE id = ?", 1);
+  });
+  return removed;
+}
+
 // ---- conditions -----------------------------------------------------------------------
 
 namespace {
@@ -587,6 +641,23 @@ std::vector<PlanCell> Study::plan_cells() const {
 PlanCell Study::plan_cell(Id id) const {
   return reading(*impl_, "a plan cell", [&] {
     return read_row(*impl_, std::string(kCellColumns) + "WHERE id = ?", id, "plan cell", read_cell);
+  });
+}
+
+void Study::delete_plan_cells(const std::vector<Id>& cell_ids) {
+  impl_->transaction([&] {
+    for (Id id : cell_ids) {
+      plan_cell(id);  // throws naming a missing cell
+      const auto keys = read_rows(*impl_, "SELECT key FROM take WHERE plan_cell_id = ? ORDER BY id",
+                                  read_key, id);
+      if (!keys.empty()) {
+        throw StudyError("plan cell " + std::to_string(id) + " has " + takes_word(keys.size()) +
+                         " (" + some_keys(keys) + "); a cell with takes stays in the plan");
+      }
+      auto q = impl_->query("DELETE FROM plan_cell WHERE id = ?");
+      q->bind(1, static_cast<int64_t>(id));
+      q->exec();
+    }
   });
 }
 

@@ -99,6 +99,14 @@ class Study {
   std::vector<Participant> participants() const;  // ordered by code
   Participant participant(Id id) const;
   std::optional<Participant> find_participant(const std::string& code) const;
+  // Removes a participant no take names, together with their pairings and those pairings' plan
+  // cells, none of which may have a take; one transaction. Anything recorded keeps them: a
+  // StudyError then names the takes (the first few) and nothing is removed.
+  struct RemovedPlan {
+    int pairings = 0;
+    int plan_cells = 0;
+  };
+  RemovedPlan delete_participant(Id id);
 
   // ---- conditions (the 15 of the grid exist in every study)
   std::vector<Condition> conditions() const;
@@ -112,6 +120,9 @@ class Study {
   Id add_plan_cell(const PlanCell& cell);
   std::vector<PlanCell> plan_cells() const;  // in plan order
   PlanCell plan_cell(Id id) const;
+  // Removes plan cells no take refers to (re-planning, dataset/plan.h), in one transaction; a
+  // missing cell or one with a take is refused with a StudyError naming it, nothing removed.
+  void delete_plan_cells(const std::vector<Id>& cell_ids);
   void set_cell_status(Id cell_id, CellStatus status);  // throws for a missing cell
 
   // ---- takes and frames
