@@ -9,6 +9,7 @@
 #include "formats/bvh.h"
 #include "formats/c3d.h"
 #include "formats/eaf.h"
+#include "formats/export_takes.h"
 #include "formats/hdf5.h"
 #include "formats/ntu.h"
 
@@ -76,6 +77,9 @@ InterchangeResult import_into(Study& study, const ImportRequest& request) {
     more << ntu_details(r);
     result.skipped = r.damaged;
     result.take_ids = r.take_ids;
+    if (const std::string warning = ntu_assumed_warning(r); !warning.empty()) {
+      result.warnings.push_back(warning);
+    }
   }
   result.summary = out.str();
   result.details = more.str();
@@ -85,7 +89,9 @@ InterchangeResult import_into(Study& study, const ImportRequest& request) {
 InterchangeResult export_from(const Study& study, const ExportRequest& request) {
   require(export_formats(), request.format, "export");
   const auto& folder = request.folder;
-  const auto& ids = request.takes;
+  const ExportChoice choice =
+      choose_export_takes(study, request.takes, request.include_interrupted);
+  const auto& ids = choice.takes;
   const auto& progress = request.progress;
   std::ostringstream out;
   std::ostringstream more;
@@ -119,7 +125,12 @@ InterchangeResult export_from(const Study& study, const ExportRequest& request) 
     out << "exported " << r.takes << " takes, " << r.frames << " frames as NTU RGB+D files";
   }
   out << " to " << folder.string();
-  return {out.str(), more.str(), {}, {}};
+  more << left_out_text(choice);
+  InterchangeResult result;
+  result.summary = out.str();
+  result.details = more.str();
+  result.interrupted_left_out = choice.interrupted_left_out;
+  return result;
 }
 
 }  // namespace pairlab::formats

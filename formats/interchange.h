@@ -31,6 +31,7 @@ struct ExportRequest {
   std::string format = "csv";
   std::filesystem::path folder;
   std::optional<std::vector<Id>> takes;  // empty: every complete, non-generated take
+  bool include_interrupted = false;      // with no takes named: interrupted ones too
   bool csv_annotations = true;           // csv: write annotations.csv
   bool csv_notes = false;                // csv: free-text notes (left out by default)
   Progress progress;                     // per take
@@ -41,8 +42,10 @@ struct InterchangeResult {
   // " into STUDY"); exports end with " to FOLDER".
   std::string summary;
   std::string details;  // what was left out, "; 1 files of other actions left out"; or empty
-  std::vector<std::string> skipped;  // one located message per skipped damaged file
-  std::vector<Id> take_ids;          // imports: the new takes
+  std::vector<std::string> skipped;   // one located message per skipped damaged file
+  std::vector<std::string> warnings;  // imports: what was assumed (ntu_assumed_warning)
+  std::vector<Id> take_ids;           // imports: the new takes
+  int interrupted_left_out = 0;  // exports: interrupted takes not written (include_interrupted)
 };
 
 // Throws StudyError (FormatError, CsvError) naming file and line for bad input, with nothing

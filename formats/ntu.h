@@ -5,8 +5,10 @@
 // of a live recording (capture/pair_assignment.h: continuity, then A on the sensor's +x side),
 // so who is A stays consistent over a take; bodies beyond two are dropped and counted. The
 // sample name SsssCcccPpppRrrrAaaa gives the take key and its source detail; performer ppp
-// becomes participant NTU-Pppp and the unnamed partner NTU-Pppp-partner. Everything is written
-// in one transaction: a refused file leaves the study as it was.
+// becomes participant NTU-Pppp and the unnamed partner NTU-Pppp-partner. A participant the study
+// has already (by code) is used as it is; one it lacks is created with the default height and
+// handedness, which the format cannot carry, and the report names them (`assumed`). Everything
+// is written in one transaction: a refused file leaves the study as it was.
 //
 // Export writes one .skeleton file per take (A then B per frame) and pairlab_takes.csv, a
 // manifest NTU readers ignore, with what the format cannot carry (take key, participant codes,
@@ -67,7 +69,14 @@ struct NtuImportReport {
   int takes_with_extra_bodies = 0;
   std::vector<std::string> damaged;  // one located message per skipped damaged file
   std::vector<Id> take_ids;
+  // Codes of the participants created with the default height and handedness (NTU RGB+D
+  // carries neither); participants the study had keep theirs.
+  std::vector<std::string> assumed;
 };
+
+// The warning an import that created participants gives, or empty: "NTU RGB+D files carry no
+// body height or handedness: 2 participants created as 1.70 m, right-handed (NTU-P001, ...)".
+std::string ntu_assumed_warning(const NtuImportReport& report);
 
 // Throws FormatError naming file and line for a malformed file (unless skip_damaged), and
 // StudyError for a conflict with the study (a take key it already has). Nothing is written then.

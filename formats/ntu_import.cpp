@@ -1,6 +1,7 @@
 // NTU RGB+D import (ntu.h): every file read and checked inside one transaction.
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <map>
 
 #include "capture/pair_assignment.h"
@@ -179,6 +180,7 @@ class Importer {
     p.code = code;
     p.note = note;
     ++report.participants_created;
+    report.assumed.push_back(code);
     return study_.add_participant(p);
   }
 
@@ -240,6 +242,29 @@ class Importer {
 };
 
 }  // namespace
+
+std::string ntu_assumed_warning(const NtuImportReport& report) {
+  if (report.assumed.empty()) return {};
+  const Participant defaults;
+  std::string codes;
+  constexpr std::size_t kNamed = 6;
+  for (std::size_t i = 0; i < report.assumed.size() && i < kNamed; ++i) {
+    codes += (i ? ", " : "") + report.assumed[i];
+  }
+  if (report.assumed.size() > kNamed) {
+    codes += " and " + std::to_string(report.assumed.size() - kNamed) + " more";
+  }
+  const std::size_t n = report.assumed.size();
+  char height[16];
+  std::snprintf(height, sizeof height, "%.2f", defaults.height_m);
+  const char* hand = defaults.handedness == Handedness::Right  ? "right-handed"
+                     : defaults.handedness == Handedness::Left ? "left-handed"
+                                                               : "mixed-handed";
+  return "NTU RGB+D files carry no body height or handedness: " + std::to_string(n) +
+         (n == 1 ? " participant" : " participants") + " created as " + height + " m, " + hand +
+         " (" + codes +
+         "); correct them with `pairlab participants edit` or on the Participants page";
+}
 
 NtuImportReport import_ntu(Study& study, const fs::path& path, const NtuImportOptions& options) {
   if (!(options.fps > 0)) throw StudyError("the NTU frame rate must be positive");

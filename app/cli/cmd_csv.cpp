@@ -7,6 +7,7 @@
 #include "app/cli/command.h"
 #include "app/cli/formats_dispatch.h"
 #include "dataset/csv.h"
+#include "formats/export_takes.h"
 
 namespace pairlab::cli {
 namespace {
@@ -71,6 +72,7 @@ exporter->callback([args, export_format] {
   options.annotations = !args->no_annotations;
   options.notes = args->with_notes;
   options.progress = progress_bar("takes");
+  std::optional<std::vector<Id>> named;
   if (!args->takes.empty()) {
     std::vector<Id> ids;
     for (const auto& key : args->takes) {
@@ -78,12 +80,17 @@ exporter->callback([args, export_format] {
       if (!take) throw UsageError("no take '" + key + "' in " + args->study);
       ids.push_back(take->id);
     }
-    options.takes = ids;
+    named = ids;
   }
+  const auto choice =
+      formats::choose_export_takes(study, named, export_format->include_interrupted);
+  options.takes = choice.takes;
   const CsvExportReport report = export_csv(study, args->folder, options);
   std::cout << "exported " << report.takes << " takes, " << report.frames << " frames, "
             << report.annotations << " annotations, " << report.participants << " participants"
-            << (args->with_notes ? " with notes" : "") << " to " << args->folder << "\n";
+            << (args->with_notes ? " with notes" : "") << " to " << args->folder
+            << formats::left_out_text(choice)
+            << include_interrupted_hint(choice.interrupted_left_out) << "\n";
 });
 }  // namespace
 

@@ -85,7 +85,14 @@ std::shared_ptr<FormatChoice> add_export_format(CLI::App& exporter) {
                   "csv, ntu (.skeleton files), bvh (per person), c3d, hdf5 (one pairlab.h5), "
                   "eaf (ELAN)")
       ->check(CLI::IsMember(formats::export_formats()));
+  exporter.add_flag("--include-interrupted", choice->include_interrupted,
+                    "Export interrupted takes too, with the frames they have (no format "
+                    "carries a take's status; see docs/formats.md)");
   return choice;
+}
+
+std::string include_interrupted_hint(int left_out) {
+  return left_out > 0 ? std::string(" (--include-interrupted exports them)") : std::string();
 }
 
 bool import_other_format(const FormatChoice& choice, const std::string& study,
@@ -109,6 +116,7 @@ bool import_other_format(const FormatChoice& choice, const std::string& study,
     with_study(study, name, [&](Study& s) { result = formats::import_into(s, request); });
   }
   for (const auto& message : result.skipped) std::cerr << "pairlab: skipped " << message << "\n";
+  for (const auto& message : result.warnings) std::cerr << "pairlab: warning: " << message << "\n";
   std::cout << result.summary << " into " << study << result.details << "\n";
   return true;
 }
@@ -121,9 +129,11 @@ bool export_other_format(const FormatChoice& choice, const std::string& study_pa
   request.format = choice.format;
   request.folder = folder;
   request.takes = take_ids(study, study_path, takes);
+  request.include_interrupted = choice.include_interrupted;
   request.progress = progress_bar("takes");
   const auto result = formats::export_from(study, request);
-  std::cout << result.summary << result.details << "\n";
+  std::cout << result.summary << result.details
+            << include_interrupted_hint(result.interrupted_left_out) << "\n";
   return true;
 }
 

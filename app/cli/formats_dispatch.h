@@ -21,7 +21,11 @@ struct FormatChoice {
   std::string format = "csv";
   std::vector<std::string> actions;  // NTU import: A058 A059 ...
   bool skip_damaged = false;         // NTU import
+  bool include_interrupted = false;  // export, every format: interrupted takes too
 };
+
+// After an export's summary: how to get the interrupted takes it left out, or empty.
+std::string include_interrupted_hint(int left_out);
 
 // Adds --format and the options of the other formats to the command.
 std::shared_ptr<FormatChoice> add_import_format(CLI::App& import);
