@@ -1,4 +1,4 @@
-// pairlab participants STUDY list|add|edit: the study's pseudonymous participants.
+// pairlab participants list|add|edit|delete STUDY: the study's pseudonymous participants.
 #include <iostream>
 #include <memory>
 
@@ -46,7 +46,7 @@ void apply_fields(const ParticipantArgs& args, Participant& p) {
 }
 
 void register_participants(CLI::App& root) {
-  auto* cmd = root.add_subcommand("participants", "List, add or edit participants");
+  auto* cmd = root.add_subcommand("participants", "List, add, edit or delete participants");
   cmd->require_subcommand(1);
   auto args = std::make_shared<ParticipantArgs>();
 
@@ -86,6 +86,25 @@ void register_participants(CLI::App& root) {
     apply_fields(*args, *p);
     study.update_participant(*p);
     std::cout << "updated participant " << p->code << "\n";
+  });
+
+  auto* remove = cmd->add_subcommand(
+      "delete", "Delete a participant no take names, with their plan cells (none with takes)");
+  remove->add_option("study", args->study, "Study file")->required();
+  remove->add_option("code", args->code, "Participant code")->required();
+  remove->callback([args] {
+    Study study = open_study(args->study);
+    auto p = study.find_participant(args->code);
+    if (!p) throw UsageError("no participant '" + args->code + "' in " + args->study);
+    const auto removed = study.delete_participant(p->id);
+    const int pairings = removed.pairings;
+    const int cells = removed.plan_cells;
+    std::cout << "deleted participant " << p->code;
+    if (pairings > 0) {
+      std::cout << " with " << pairings << (pairings == 1 ? " pairing and " : " pairings and ")
+                << cells << (cells == 1 ? " plan cell" : " plan cells") << " without takes";
+    }
+    std::cout << "\n";
   });
 }
 
