@@ -10,6 +10,7 @@
 #include "annotate/review.h"
 #include "app/studio/grid_model.h"
 #include "app/studio/study_document.h"
+#include "dataset/plan_change.h"
 
 namespace pairlab::studio {
 namespace {
@@ -146,17 +147,33 @@ void GridPage::refresh() {
                               : tr("No study open."));
   grid_->setSummary(std::move(summary));
   refreshReviews();
-  // What to do next when there is nothing to show yet.
+  // What to do next when there is nothing to show yet, or when someone joined after the plan.
   const bool no_plan = document_ && document_->snapshot().cells.empty();
   const int people = document_ ? static_cast<int>(document_->snapshot().participants.size()) : 0;
-  plan_button_->setVisible(no_plan);
+  QStringList outside;
+  if (document_ && !no_plan) {
+    PlanState state;
+    state.participants = document_->snapshot().participants;
+    state.pairings = document_->snapshot().pairings;
+    state.cells = document_->snapshot().cells;
+    for (const Participant& p : participants_outside_plan(state))
+      outside << QString::fromStdString(p.code);
+  }
+  plan_button_->setText(no_plan ? tr("Make plan…") : tr("Extend plan…"));
+  plan_button_->setVisible(document_ != nullptr);
   plan_button_->setEnabled(people >= 2);
-  hint_->setVisible(no_plan);
-  hint_->setText(people >= 2 ? tr("No plan yet: Make plan… pairs the %1 participants and lays "
-                                  "out the 15 conditions.")
-                                   .arg(people)
-                             : tr("No plan yet: add at least 2 participants on the Participants "
-                                  "page, then Make plan…"));
+  hint_->setVisible(no_plan || !outside.isEmpty());
+  if (!no_plan) {
+    hint_->setText(tr("Not in the plan yet: %1. Extend plan… adds their pairings; the cells "
+                      "there are stay as they are.")
+                       .arg(outside.join(QStringLiteral(", "))));
+  } else {
+    hint_->setText(people >= 2 ? tr("No plan yet: Make plan… pairs the %1 participants and lays "
+                                    "out the 15 conditions.")
+                                     .arg(people)
+                               : tr("No plan yet: add at least 2 participants on the Participants "
+                                    "page, then Make plan…"));
+  }
 }
 
 }  // namespace pairlab::studio

@@ -29,7 +29,8 @@ class GridPage : public Page {
   bool activate(int row, int column);
 
  signals:
-  // "Make plan…": the window asks for the rule and writes the plan.
+  // "Make plan…" ("Extend plan…" once there is one): the window asks for the rule and writes or
+  // changes the plan.
   void planRequested();
   // A cell's repetitions (plan cell ids) and its label, for the Takes page.
   void cellActivated(const QList<qint64>& plan_cells, const QString& label);

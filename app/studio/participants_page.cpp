@@ -3,10 +3,12 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QTableView>
 #include <QVBoxLayout>
 #include <exception>
+#include <set>
 
 #include "app/studio/participant_dialog.h"
 #include "app/studio/participant_model.h"
@@ -31,10 +33,13 @@ ParticipantsPage::ParticipantsPage(QWidget* parent) : Page(parent) {
   // The next step of a new study, where the user just added the people.
   plan_ = new QPushButton(tr("Make plan…"), this);
   plan_->setObjectName(QStringLiteral("participantsMakePlan"));
-  plan_->setToolTip(tr("Pair the participants and lay out the 15 conditions (Study > Make plan)"));
   connect(plan_, &QPushButton::clicked, this, &ParticipantsPage::planRequested);
+  remove_ = new QPushButton(tr("Delete…"), this);
+  remove_->setObjectName(QStringLiteral("deleteParticipant"));
+  remove_->setToolTip(tr("Delete a participant no take names, with their plan cells"));
   buttons->addWidget(add_);
   buttons->addWidget(edit_);
+  buttons->addWidget(remove_);
   buttons->addWidget(plan_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(buttons);
@@ -44,6 +49,10 @@ ParticipantsPage::ParticipantsPage(QWidget* parent) : Page(parent) {
   connect(edit_, &QPushButton::clicked, this, [this] {
     const auto rows = view_->selectionModel()->selectedRows();
     if (!rows.isEmpty()) openEditDialog(rows.first().row());
+  });
+  connect(remove_, &QPushButton::clicked, this, [this] {
+    const auto rows = view_->selectionModel()->selectedRows();
+    if (!rows.isEmpty()) askRemove(rows.first().row());
   });
   connect(view_, &QTableView::doubleClicked, this,
           [this](const QModelIndex& index) { openEditDialog(index.row()); });
@@ -59,6 +68,7 @@ void ParticipantsPage::setDocument(StudyDocument* document) {
   }
   add_->setEnabled(document_ != nullptr);
   edit_->setEnabled(document_ != nullptr);
+  remove_->setEnabled(document_ != nullptr);
   refresh();
 }
 
@@ -66,8 +76,16 @@ void ParticipantsPage::refresh() {
   model_->setParticipants(document_ ? document_->snapshot().participants
                                     : std::vector<Participant>{});
   view_->resizeColumnsToContents();
-  plan_->setVisible(document_ && document_->snapshot().cells.empty() &&
-                    document_->snapshot().participants.size() >= 2);
+  // Make plan… once two people are there; Extend plan… once the plan is made, for those who
+  // join later (or to change the repetitions).
+  const bool planned = document_ && !document_->snapshot().cells.empty();
+  plan_->setText(planned ? tr("Extend plan…") : tr("Make plan…"));
+  plan_->setToolTip(planned ? tr("Add pairings for participants not in the plan, or change the "
+                                 "repetitions of cells without takes (Study > Make plan)")
+                            : tr("Pair the participants and lay out the 15 conditions (Study > "
+                                 "Make plan)"));
+  plan_->setVisible(document_ && document_->snapshot().participants.size() >= 2);
+  remove_->setEnabled(document_ != nullptr && model_->rowCount() > 0);
 }
 
 ParticipantDialog* ParticipantsPage::openAddDialog() {
@@ -94,6 +112,42 @@ ParticipantDialog* ParticipantsPage::openDialog(const Participant& initial) {
   connect(dialog, &QDialog::accepted, this, [this, dialog] { store(dialog->participant()); });
   dialog->open();
   return dialog;
+}
+
+void ParticipantsPage::askRemove(int row) {
+  if (!document_ || row < 0 || row >= model_->rowCount()) return;
+  const Participant p = model_->participantAt(row);
+  std::set<Id> theirs;
+  for (const Pairing& g : document_->snapshot().pairings) {
+    if (g.participant_a == p.id || g.participant_b == p.id) theirs.insert(g.id);
+  }
+  int cells = 0;
+  for (const PlanCell& c : document_->snapshot().cells) cells += theirs.count(c.pairing_id) ? 1 : 0;
+  const QString code = QString::fromStdString(p.code);
+  const QString text =
+      cells > 0 ? tr("Delete participant %1 and their %2 plan cells?").arg(code).arg(cells)
+                : tr("Delete participant %1?").arg(code);
+  if (QMessageBox::question(this, tr("Delete participant"), text) != QMessageBox::Yes) return;
+  remove(p.id);
+}
+
+bool ParticipantsPage::remove(Id participant) {
+  if (!document_) return false;
+  bool removed = false;
+  try {
+    // The store refuses a participant any take names, whatever this snapshot shows.
+    document_->study().delete_participant(participant);
+    removed = true;
+  } catch (const std::exception& e) {
+    showError(this, tr("Participant not deleted"), QString::fromUtf8(e.what()));
+  }
+  try {
+    document_->reloadParticipants();
+    document_->reloadPlan();
+  } catch (const std::exception& e) {
+    showError(this, tr("Participants not read"), QString::fromUtf8(e.what()));
+  }
+  return removed;
 }
 
 bool ParticipantsPage::store(const Participant& participant) {

@@ -1,4 +1,5 @@
-// Participants: the study's table of pseudonymous participants, with add and edit. Every change
+// Participants: the study's table of pseudonymous participants, with add, edit and delete (of a
+// participant no take names). Every change
 // goes through the participant rules (dialog), then Study; a refusal by the store (e.g. a code
 // another program added meanwhile) becomes an error dialog and nothing changes.
 #pragma once
@@ -31,8 +32,14 @@ class ParticipantsPage : public Page {
   // Stores a participant (id 0: new) through the Study; false (with an error dialog) when
   // the store refuses it.
   bool store(const Participant& participant);
-  // "Make plan…", shown once two participants exist and the study has no plan yet.
+  // Delete…: asks (a modal question), then remove().
+  void askRemove(int row);
+  // Deletes a participant with their plan cells through the Study; false (with an error
+  // dialog naming the takes) when a take names them.
+  bool remove(Id participant);
+  // "Make plan…", shown once two participants exist; "Extend plan…" once there is a plan.
   QPushButton* planButton() const { return plan_; }
+  QPushButton* deleteButton() const { return remove_; }
 
  signals:
   void planRequested();
@@ -46,6 +53,7 @@ class ParticipantsPage : public Page {
   QTableView* view_;
   QPushButton* add_;
   QPushButton* edit_;
+  QPushButton* remove_;
   QPushButton* plan_;
 };
 

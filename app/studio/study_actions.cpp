@@ -138,6 +138,19 @@ bool StudyActions::makePlan(PairingRule pairing, int repetitions, std::optional<
       [this](QString summary) { emit done(summary); });
 }
 
+bool StudyActions::changePlan(const PlanUpdate& update) {
+  if (!ready(update.kind == PlanChangeKind::Extend ? tr("Extend plan") : tr("Re-plan")))
+    return false;
+  const auto path = document_->path();
+  return task_->run<QString>(
+      [path, update](TaskContext& ctx) {
+        ctx.report(0.2, "Changing the plan…");
+        Study study = Study::open(path);
+        return QString::fromStdString(update_plan(study, update).summary());
+      },
+      [this](QString summary) { emit done(summary); });
+}
+
 bool StudyActions::makeSplit(const SplitOptions& options) {
   if (!ready(tr("Make split"))) return false;
   const auto path = document_->path();
@@ -216,8 +229,10 @@ bool StudyActions::importInto(const ImportRequest& request) {
           // The same call as `pairlab import`: one transaction, so a cancel (or a refusal)
           // leaves the study as it was.
           const auto result = formats::import_into(study, job);
+          std::string warnings;  // what the import assumed (NTU: heights, handedness)
+          for (const auto& w : result.warnings) warnings += "; " + w;
           return QString::fromStdString(result.summary + result.details) +
-                 QStringLiteral(" from ") + QString::fromStdString(job.path.string());
+                 QStringLiteral(" from ") + QString::fromStdString(job.path.string() + warnings);
         } catch (const Cancelled&) {
           return std::nullopt;
         }
@@ -259,7 +274,7 @@ bool StudyActions::exportTo(const ExportRequest& request) {
           // The same call as `pairlab export`: written into a new folder renamed into place,
           // so a cancel leaves nothing behind.
           const auto result = formats::export_from(study, job);
-          return QString::fromStdString(result.summary);
+          return QString::fromStdString(result.summary + result.details);  // what was left out
         } catch (const Cancelled&) {
           return std::nullopt;
         }
@@ -271,6 +286,10 @@ bool StudyActions::exportTo(const ExportRequest& request) {
 
 void StudyActions::askPlan() {
   if (!document_) return;
+  if (!document_->snapshot().cells.empty()) {
+    askPlanChange();
+    return;
+  }
   QDialog dialog(dialogs_);
   QFormLayout* form = dialogForm(dialog, QStringLiteral("planDialog"), tr("Make plan"));
   const int people = static_cast<int>(document_->snapshot().participants.size());
@@ -328,6 +347,91 @@ void StudyActions::askPlan() {
   makePlan(pairing_rule_from_code(pairing->currentData().toString().toStdString()),
            repetitions->value(),
            total->value() > 0 ? std::optional<int>(total->value()) : std::nullopt);
+}
+
+void StudyActions::askPlanChange() {
+  const StudySnapshot& snapshot = document_->snapshot();
+  PlanState state;
+  state.participants = snapshot.participants;
+  state.pairings = snapshot.pairings;
+  state.cells = snapshot.cells;
+  state.takes = snapshot.takes;  // the write checks again, generated takes included
+  const auto outside = participants_outside_plan(state);
+  QDialog dialog(dialogs_);
+  QFormLayout* form = dialogForm(dialog, QStringLiteral("planDialog"), tr("Extend plan"));
+  auto* change = new QComboBox(&dialog);
+  change->setObjectName(QStringLiteral("change"));
+  change->addItem(tr("Add pairings for the participants not in the plan"),
+                  QStringLiteral("extend"));
+  change->addItem(tr("Change the repetitions of the cells without takes"),
+                  QStringLiteral("replan"));
+  change->setCurrentIndex(outside.empty() ? 1 : 0);
+  QStringList codes;
+  for (const Participant& p : outside) codes << QString::fromStdString(p.code);
+  auto* joining =
+      new QLabel(codes.isEmpty() ? tr("none") : codes.join(QStringLiteral(", ")), &dialog);
+  joining->setObjectName(QStringLiteral("joining"));
+  auto* pairing = new QComboBox(&dialog);
+  pairing->setObjectName(QStringLiteral("pairing"));
+  pairing->addItem(tr("ring: each person once A, once B"), QStringLiteral("ring"));
+  pairing->addItem(tr("all pairs"), QStringLiteral("all-pairs"));
+  pairing->setCurrentIndex(plan_pairing_rule(state) == PairingRule::Ring ? 0 : 1);
+  auto* repetitions = new QSpinBox(&dialog);
+  repetitions->setObjectName(QStringLiteral("repetitions"));
+  repetitions->setRange(1, 1000);
+  repetitions->setValue(plan_repetitions(state));
+  auto* total = new QSpinBox(&dialog);
+  total->setObjectName(QStringLiteral("total"));
+  total->setRange(0, 10000000);
+  total->setSpecialValueText(tr("default"));
+  auto* preview = new QLabel(&dialog);
+  preview->setObjectName(QStringLiteral("preview"));
+  preview->setWordWrap(true);
+  preview->setMinimumWidth(420);
+  form->addRow(
+      tr("Plan"),
+      new QLabel(
+          tr("%1 cells, up to %2 repetitions").arg(state.cells.size()).arg(plan_repetitions(state)),
+          &dialog));
+  form->addRow(tr("Change"), change);
+  form->addRow(tr("Not in the plan"), joining);
+  form->addRow(tr("Pairings"), pairing);
+  form->addRow(tr("Repetitions"), repetitions);
+  form->addRow(tr("Takes (0: default)"), total);
+  form->addRow(preview);
+  auto update = [=] {
+    PlanUpdate u;
+    u.kind = change->currentData().toString() == QStringLiteral("extend") ? PlanChangeKind::Extend
+                                                                          : PlanChangeKind::Replan;
+    u.repetitions = repetitions->value();
+    if (u.kind == PlanChangeKind::Extend) {
+      u.pairing = pairing_rule_from_code(pairing->currentData().toString().toStdString());
+    } else if (total->value() > 0) {
+      u.total = total->value();
+    }
+    return u;
+  };
+  auto refresh = [=, &dialog] {
+    const bool extending = update().kind == PlanChangeKind::Extend;
+    pairing->setEnabled(extending);
+    total->setEnabled(!extending);
+    bool ok = false;
+    try {
+      preview->setText(QString::fromStdString(plan_change(state, update()).summary()));
+      ok = true;
+    } catch (const std::exception& e) {
+      preview->setText(QString::fromUtf8(e.what()));
+    }
+    if (auto* box = dialog.findChild<QDialogButtonBox*>())
+      box->button(QDialogButtonBox::Ok)->setEnabled(ok);
+  };
+  connect(change, &QComboBox::currentIndexChanged, &dialog, refresh);
+  connect(pairing, &QComboBox::currentIndexChanged, &dialog, refresh);
+  connect(repetitions, &QSpinBox::valueChanged, &dialog, refresh);
+  connect(total, &QSpinBox::valueChanged, &dialog, refresh);
+  refresh();
+  if (dialog.exec() != QDialog::Accepted) return;
+  changePlan(update());
 }
 
 void StudyActions::askSplit() {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dataset/plan.h"
+#include "dataset/plan_change.h"
 #include "dataset/split.h"
 
 class QWidget;
@@ -49,6 +50,9 @@ class StudyActions : public QObject {
 
   // Each returns false (with an error box) when it cannot start: no study, a job running.
   bool makePlan(PairingRule pairing, int repetitions, std::optional<int> total = {});
+  // Extends or re-plans the study's plan (dataset/plan_change.h), as `pairlab plan --extend`
+  // and `--replan` do.
+  bool changePlan(const PlanUpdate& update);
   bool makeSplit(const SplitOptions& options);
   bool suggestAll();
   bool importInto(const ImportRequest& request);
@@ -56,7 +60,8 @@ class StudyActions : public QObject {
   void cancel();
 
   // Dialogs in front of the jobs (modal; object names planDialog, splitDialog, importDialog,
-  // exportDialog); they start the job on OK.
+  // exportDialog); they start the job on OK. askPlan makes a plan, or extends or re-plans the
+  // one there is (the same dialog, titled "Extend plan").
   void askPlan();
   void askSplit();
   void askImport();
@@ -71,6 +76,7 @@ class StudyActions : public QObject {
 
  private:
   bool ready(const QString& what);
+  void askPlanChange();
   QWidget* dialogs_;
   StudyDocument* document_ = nullptr;
   BackgroundTask* task_;

@@ -9,6 +9,7 @@
 #include "tests/studio/drafts_test.h"
 #include "tests/studio/live_test.h"
 #include "tests/studio/new_study_test.h"
+#include "tests/studio/plan_test.h"
 #include "tests/studio/server_study_test.h"
 #include "tests/studio/session_test.h"
 #include "tests/studio/train_test.h"
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
   run(ClipsTest{}, "ClipsTest");
   run(WorkflowTest{}, "WorkflowTest");
   run(NewStudyTest{}, "NewStudyTest");
+  run(PlanTest{}, "PlanTest");
   run(DraftsTest{}, "DraftsTest");
   run(SessionTest{}, "SessionTest");
   run(TrainTest{}, "TrainTest");

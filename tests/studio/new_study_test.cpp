@@ -166,8 +166,10 @@ void NewStudyTest::newStudyToATrainedModelWithoutTheCommandLine() {
            QStringLiteral("%1 pairings, %2 takes to record").arg(pairings).arg(plan_cells));
   QTRY_COMPARE_WITH_TIMEOUT(grid->gridModel()->rowCount(), pairings, wait);
   QCOMPARE(grid->gridModel()->columnCount(), 15);
-  QVERIFY(!grid->planButton()->isVisible());
-  QVERIFY(people->planButton()->isHidden());
+  // Made once; from now on the same buttons extend it (participants who join later).
+  QCOMPARE(grid->planButton()->text(), QStringLiteral("Extend plan…"));
+  QCOMPARE(people->planButton()->text(), QStringLiteral("Extend plan…"));
+  QVERIFY(grid->findChild<QLabel*>(QStringLiteral("gridHint"))->isHidden());
   auto* caption = grid->findChild<QLabel*>(QStringLiteral("gridCaption"));
   QVERIFY2(caption->text().contains(QStringLiteral("%1 plan cells, 0 takes").arg(plan_cells)),
            qPrintable(caption->text()));
