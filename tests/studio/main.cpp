@@ -10,6 +10,7 @@
 #include "tests/studio/live_test.h"
 #include "tests/studio/long_runs_test.h"
 #include "tests/studio/new_study_test.h"
+#include "tests/studio/plan_test.h"
 #include "tests/studio/reload_test.h"
 #include "tests/studio/screen_test.h"
 #include "tests/studio/server_study_test.h"
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
   run(ClipsTest{}, "ClipsTest");
   run(WorkflowTest{}, "WorkflowTest");
   run(NewStudyTest{}, "NewStudyTest");
+  run(PlanTest{}, "PlanTest");
   run(DraftsTest{}, "DraftsTest");
   run(SessionTest{}, "SessionTest");
   run(TrainTest{}, "TrainTest");
