@@ -14,8 +14,8 @@
 //     recorded condition (LabelledTake::take.hands, participants).
 #pragma once
 
-#include <optional>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 

@@ -140,11 +140,12 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
                                 study.path().string());
   RunOutcome outcome;
   bool stopped = false;
-  RunClips clips = run_clips(study, *split, request.labels, request.clips, [&](int done, int total) {
-    if (loading) loading(done, total);
-    stopped = cancel && cancel->load();
-    return !stopped;
-  });
+  RunClips clips =
+      run_clips(study, *split, request.labels, request.clips, [&](int done, int total) {
+        if (loading) loading(done, total);
+        stopped = cancel && cancel->load();
+        return !stopped;
+      });
   if (stopped) {
     outcome.result.cancelled = true;  // before anything was written
     return outcome;

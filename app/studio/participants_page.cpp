@@ -7,6 +7,7 @@
 #include <QPushButton>
 #include <QTableView>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <exception>
 #include <set>
 
@@ -34,6 +35,21 @@ ParticipantsPage::ParticipantsPage(QWidget* parent) : Page(parent) {
   plan_ = new QPushButton(tr("Make plan…"), this);
   plan_->setObjectName(QStringLiteral("participantsMakePlan"));
   connect(plan_, &QPushButton::clicked, this, &ParticipantsPage::planRequested);
+  // Add…, Edit… and Delete… stay where they are when the plan button appears or its text
+  // becomes "Extend plan…" (a click meant for Add… landed elsewhere): it keeps its room while
+  // hidden and is as wide as its longer text.
+  QSizePolicy keep_room = plan_->sizePolicy();
+  keep_room.setRetainSizeWhenHidden(true);
+  plan_->setSizePolicy(keep_room);
+  {
+    int widest = 0;
+    for (const QString& text : {tr("Make plan…"), tr("Extend plan…")}) {
+      plan_->setText(text);
+      widest = std::max(widest, plan_->sizeHint().width());
+    }
+    plan_->setText(tr("Make plan…"));
+    plan_->setFixedWidth(widest);
+  }
   remove_ = new QPushButton(tr("Delete…"), this);
   remove_->setObjectName(QStringLiteral("deleteParticipant"));
   remove_->setToolTip(tr("Delete a participant no take names, with their plan cells"));

@@ -39,6 +39,7 @@ class ParticipantsPage : public Page {
   bool remove(Id participant);
   // "Make plan…", shown once two participants exist; "Extend plan…" once there is a plan.
   QPushButton* planButton() const { return plan_; }
+  QPushButton* addButton() const { return add_; }
   QPushButton* deleteButton() const { return remove_; }
 
  signals:

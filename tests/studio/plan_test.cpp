@@ -4,10 +4,12 @@
 #include <QDialogButtonBox>
 #include <QLabel>
 #include <QMessageBox>
+#include <QPointer>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTableView>
+#include <QTimer>
 #include <QtTest>
 #include <fstream>
 
@@ -207,7 +209,9 @@ void PlanTest::participantsPageDeletesAnUnusedParticipantAndRefusesOneWithTakes(
   // P02 has a take: asked, then refused naming it; nothing changes.
   people->view()->selectRow(rowOf(people, QStringLiteral("P02")));
   QString question;
-  whenModal(isQuestion, [&](QWidget* w) {
+  // Withdrawn once the refusal is shown: left armed it took the next question (P03's) and then
+  // nobody answered a later test's question (a hang in DraftsTest).
+  QPointer<QTimer> asked = whenModal(isQuestion, [&](QWidget* w) {
     question = qobject_cast<QMessageBox*>(w)->text();
     answerYes(w);
   });
@@ -219,6 +223,7 @@ void PlanTest::participantsPageDeletesAnUnusedParticipantAndRefusesOneWithTakes(
   QVERIFY2(error->text().contains(QStringLiteral("participant P02 cannot be deleted: 1 take names "
                                                  "them (recorded-")),
            qPrintable(error->text()));
+  delete asked.data();
   error->close();
   QTRY_VERIFY_WITH_TIMEOUT(window_->findChild<QMessageBox*>(QStringLiteral("errorBox")) == nullptr,
                            kWaitMs);
@@ -237,6 +242,47 @@ void PlanTest::participantsPageDeletesAnUnusedParticipantAndRefusesOneWithTakes(
   QVERIFY(!study.find_participant("P03"));
   QCOMPARE(study.plan_cells().size(), std::size_t{15});
   QCOMPARE(study.takes().size(), std::size_t{1});
+}
+
+void PlanTest::participantButtonsStayPutWhenThePlanButtonComesAndChanges() {
+  const std::filesystem::path path = dir_->filePath(QStringLiteral("one.pairlab")).toStdString();
+  {
+    Study study = Study::create(path, {});
+    Participant p;
+    p.code = "P01";
+    study.add_participant(p);
+  }
+  open(path);
+  auto* people = window_->page<ParticipantsPage>(QStringLiteral("participants"));
+  QVERIFY(window_->showPage(QStringLiteral("participants")));
+  auto places = [&] {
+    QList<QPoint> at;
+    for (QWidget* b : std::initializer_list<QWidget*>{people->addButton(), people->deleteButton()})
+      at << b->mapTo(window_.get(), QPoint(0, 0));
+    return at;
+  };
+  QTRY_VERIFY_WITH_TIMEOUT(people->addButton()->isVisible(), kWaitMs);
+  QVERIFY(!people->planButton()->isVisible());
+  const QList<QPoint> before = places();
+  const auto everything = StudyWatcher::Participants | StudyWatcher::Plan | StudyWatcher::Takes;
+  {
+    Study study = Study::open(path);  // a second participant: Make plan… appears
+    Participant p;
+    p.code = "P02";
+    study.add_participant(p);
+  }
+  window_->reloadStudy(everything);
+  QTRY_VERIFY_WITH_TIMEOUT(people->planButton()->isVisible(), kWaitMs);
+  QCoreApplication::processEvents();
+  QCOMPARE(places(), before);
+  {
+    Study study = Study::open(path);  // the plan made elsewhere: the button says Extend plan…
+    write_study_plan(study, PairingRule::Ring, 1);
+  }
+  window_->reloadStudy(everything);
+  QTRY_COMPARE_WITH_TIMEOUT(people->planButton()->text(), QStringLiteral("Extend plan…"), kWaitMs);
+  QCoreApplication::processEvents();
+  QCOMPARE(places(), before);
 }
 
 }  // namespace pairlab::studio::testing

@@ -21,6 +21,7 @@ class PlanTest : public QObject {
   void extendPlanAddsTheNewcomersPairingsAndKeepsTheRecordedCells();
   void replanThatWouldRemoveACellWithATakeIsRefusedInTheDialog();
   void participantsPageDeletesAnUnusedParticipantAndRefusesOneWithTakes();
+  void participantButtonsStayPutWhenThePlanButtonComesAndChanges();
 
  private:
   void open(const std::filesystem::path& path);

@@ -149,7 +149,8 @@ void ScreenTest::savedGeometryComesBackInsideTheScreen() {
     window.show();
     QTRY_VERIFY_WITH_TIMEOUT(framed(window), kWaitMs);
     QTRY_COMPARE_WITH_TIMEOUT(window.geometry().size(), chosen.size(), kWaitMs);
-    QVERIFY(area.contains(window.frameGeometry()));
+    QTRY_VERIFY2_WITH_TIMEOUT(area.contains(window.frameGeometry()),
+                              qPrintable(rectText(window.frameGeometry())), kWaitMs);
     // Saved on a larger screen: a window larger than this one and past its edge.
     window.setGeometry(QRect(area.x() + 600, area.y() + 400, 1900, 1150));
     QTRY_VERIFY_WITH_TIMEOUT(

@@ -59,7 +59,8 @@ TEST(StudyRuns, ReadingTheSplitsTakesIsReportedAndCanBeCancelled) {
   const RunOutcome out = train_run(
       demo.study, RunRequest{"main", Method::Proposed, tiny(), {}, simulator()},
       [&](const EpochReport&) { epoch_before_all_read |= seen.empty() || seen.back() != total; },
-      nullptr, [&](int done, int of) {
+      nullptr,
+      [&](int done, int of) {
         EXPECT_EQ(of, total);
         seen.push_back(done);
       });
