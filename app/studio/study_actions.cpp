@@ -67,6 +67,34 @@ QLineEdit* pathRow(QDialog& dialog, QFormLayout* form, const QString& label,
   return edit;
 }
 
+// The fields the Make plan and Extend plan dialogs share: the pairing rule, the repetitions,
+// the total and the preview line.
+struct PlanFields {
+  QComboBox* pairing;
+  QSpinBox* repetitions;
+  QSpinBox* total;
+  QLabel* preview;
+};
+
+PlanFields planFields(QDialog& dialog, PairingRule rule, int repetitions_now) {
+  auto* pairing = new QComboBox(&dialog);
+  pairing->setObjectName(QStringLiteral("pairing"));
+  pairing->addItem(QObject::tr("ring: each person once A, once B"), QStringLiteral("ring"));
+  pairing->addItem(QObject::tr("all pairs"), QStringLiteral("all-pairs"));
+  pairing->setCurrentIndex(rule == PairingRule::Ring ? 0 : 1);
+  auto* repetitions = new QSpinBox(&dialog);
+  repetitions->setObjectName(QStringLiteral("repetitions"));
+  repetitions->setRange(1, 1000);
+  repetitions->setValue(repetitions_now);
+  auto* total = new QSpinBox(&dialog);
+  total->setObjectName(QStringLiteral("total"));
+  total->setRange(0, 10000000);
+  total->setSpecialValueText(QObject::tr("default"));
+  auto* preview = new QLabel(&dialog);
+  preview->setObjectName(QStringLiteral("preview"));
+  return {pairing, repetitions, total, preview};
+}
+
 }  // namespace
 
 QStringList importFormats() {
@@ -295,20 +323,11 @@ void StudyActions::askPlan() {
   QDialog dialog(dialogs_);
   QFormLayout* form = dialogForm(dialog, QStringLiteral("planDialog"), tr("Make plan"));
   const int people = static_cast<int>(document_->snapshot().participants.size());
-  auto* pairing = new QComboBox(&dialog);
-  pairing->setObjectName(QStringLiteral("pairing"));
-  pairing->addItem(tr("ring: each person once A, once B"), QStringLiteral("ring"));
-  pairing->addItem(tr("all pairs"), QStringLiteral("all-pairs"));
-  auto* repetitions = new QSpinBox(&dialog);
-  repetitions->setObjectName(QStringLiteral("repetitions"));
-  repetitions->setRange(1, 1000);
-  repetitions->setValue(PlanRule{}.repetitions);
-  auto* total = new QSpinBox(&dialog);
-  total->setObjectName(QStringLiteral("total"));
-  total->setRange(0, 10000000);
-  total->setSpecialValueText(tr("default"));
-  auto* preview = new QLabel(&dialog);
-  preview->setObjectName(QStringLiteral("preview"));
+  const PlanFields fields = planFields(dialog, PairingRule::Ring, PlanRule{}.repetitions);
+  QComboBox* pairing = fields.pairing;
+  QSpinBox* repetitions = fields.repetitions;
+  QSpinBox* total = fields.total;
+  QLabel* preview = fields.preview;
   form->addRow(tr("Participants"), new QLabel(QString::number(people), &dialog));
   form->addRow(tr("Pairings"), pairing);
   form->addRow(tr("Repetitions"), repetitions);
@@ -373,21 +392,11 @@ void StudyActions::askPlanChange() {
   auto* joining =
       new QLabel(codes.isEmpty() ? tr("none") : codes.join(QStringLiteral(", ")), &dialog);
   joining->setObjectName(QStringLiteral("joining"));
-  auto* pairing = new QComboBox(&dialog);
-  pairing->setObjectName(QStringLiteral("pairing"));
-  pairing->addItem(tr("ring: each person once A, once B"), QStringLiteral("ring"));
-  pairing->addItem(tr("all pairs"), QStringLiteral("all-pairs"));
-  pairing->setCurrentIndex(plan_pairing_rule(state) == PairingRule::Ring ? 0 : 1);
-  auto* repetitions = new QSpinBox(&dialog);
-  repetitions->setObjectName(QStringLiteral("repetitions"));
-  repetitions->setRange(1, 1000);
-  repetitions->setValue(plan_repetitions(state));
-  auto* total = new QSpinBox(&dialog);
-  total->setObjectName(QStringLiteral("total"));
-  total->setRange(0, 10000000);
-  total->setSpecialValueText(tr("default"));
-  auto* preview = new QLabel(&dialog);
-  preview->setObjectName(QStringLiteral("preview"));
+  const PlanFields fields = planFields(dialog, plan_pairing_rule(state), plan_repetitions(state));
+  QComboBox* pairing = fields.pairing;
+  QSpinBox* repetitions = fields.repetitions;
+  QSpinBox* total = fields.total;
+  QLabel* preview = fields.preview;
   preview->setWordWrap(true);
   preview->setMinimumWidth(420);
   form->addRow(

@@ -15,14 +15,9 @@ namespace pairlab {
 namespace {
 
 using testing::file_bytes;
+using testing::lines;
 using testing::run_pairlab;
 using testing::ScratchDir;
-
-int lines(const std::string& text) {
-  int n = 0;
-  for (char c : text) n += c == '\n';
-  return n;
-}
 
 TEST(CommandLine, SimulatedStudyExportsAndImportsToTheSameTakesAndFrames) {
   ScratchDir dir("pairlab-cli-roundtrip");

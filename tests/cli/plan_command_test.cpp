@@ -14,14 +14,9 @@ namespace pairlab {
 namespace {
 
 using testing::file_bytes;
+using testing::lines;
 using testing::run_pairlab;
 using testing::ScratchDir;
-
-int lines(const std::string& text) {
-  int n = 0;
-  for (char c : text) n += c == '\n';
-  return n;
-}
 
 void add_people(const std::string& study, int first, int last) {
   for (int i = first; i <= last; ++i) {

@@ -16,6 +16,13 @@ using Run = test_support::ProgramRun;
 using test_support::pairlab_program;
 using test_support::run_pairlab;
 
+// How many lines a program wrote (the one-line error rule of docs/cli.md).
+inline int lines(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
 inline std::string file_bytes(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream s;
