@@ -11,6 +11,7 @@
 #include "capture/body_tracker.h"
 #include "capture/frame_queue.h"
 #include "dataset/study.h"
+#include "dataset/study_location.h"
 #include "dataset/timeouts.h"
 
 namespace pairlab::capture {
@@ -44,6 +45,12 @@ struct Recorder::Impl {
   std::condition_variable done_cv;
   bool done = false;
   bool closing = false;  // the Recorder is being destroyed: the writer stops retrying
+  bool abandon = false;  // finish()/interrupt() waited long enough: write no further batch
+  // When a write failed: the frames of the failed batch, whose commit a server may yet have
+  // made, and whether the take had nothing else to write (finish() called, queue empty), so
+  // it is complete if that batch turns out stored.
+  long long in_doubt = 0;
+  bool nothing_left_out = false;
   TakeStatus final_status = TakeStatus::Recording;
   TakeStatus wanted_status = TakeStatus::Complete;
   std::optional<std::string> error;
@@ -106,19 +113,37 @@ struct Recorder::Impl {
   }
 
   void run() {
+    std::vector<Frame> batch;
     try {
       while (true) {
-        auto batch = queue.pop_batch(static_cast<std::size_t>(max_batch), kWriterPoll);
+        {
+          std::lock_guard lock(mutex);
+          if (abandon) break;
+        }
+        batch = queue.pop_batch(static_cast<std::size_t>(max_batch), kWriterPoll);
         if (!batch.empty()) {
           write(batch);
+          batch.clear();
         } else if (queue.closed_and_empty()) {
           break;
         }
       }
     } catch (const std::exception& e) {
+      const bool ended = ending.load();
+      const auto left = static_cast<long long>(queue.size());
       std::lock_guard lock(mutex);
-      // StudyError names the study and carries SQLite's reason ("database or disk is full").
+      in_doubt = static_cast<long long>(batch.size());
+      nothing_left_out = ended && left == 0;
+      // StudyError names the study and carries the engine's reason ("database or disk is
+      // full", "the server ... did not answer the COMMIT ...").
       error = std::string("take ") + std::to_string(take_id) + ": " + e.what();
+      if (in_doubt > 0) {
+        *error += in_doubt == 1 ? " (while writing frame " + std::to_string(committed)
+                                : " (while writing frames " + std::to_string(committed) + "-" +
+                                      std::to_string(committed + in_doubt - 1);
+        *error +=
+            left > 0 ? "; " + std::to_string(left) + " frames still queued are not kept)" : ")";
+      }
     }
     queue.close();
     TakeStatus status;
@@ -131,7 +156,13 @@ struct Recorder::Impl {
     } catch (const std::exception& e) {
       // The take stays `recording` in the file; reopening the study marks it interrupted.
       std::lock_guard lock(mutex);
-      if (!error) error = std::string("marking the take finished failed: ") + e.what();
+      if (!error) {
+        // Every frame is stored; only the ending is not known to be.
+        nothing_left_out = status == TakeStatus::Complete;
+        error = std::string("take ") + std::to_string(take_id) + ": all " +
+                std::to_string(committed) + " frames are stored, but marking the take " +
+                take_status_code(status) + " failed: " + e.what();
+      }
       status = TakeStatus::Recording;
     }
     {
@@ -143,27 +174,50 @@ struct Recorder::Impl {
     if (status == TakeStatus::Recording) end_when_the_study_is_back();
   }
 
-  // The study refused even `interrupted` (its server went away): offer it again on a new
-  // connection until it takes it, so other stations see the take end as soon as the server is
-  // back rather than when this recorder's process is gone. Each try is bounded by libpq's
-  // connect_timeout and keepalives (dataset/storage_postgresql.cpp).
+  // The study refused even `interrupted` (its server went away or froze): offer the ending
+  // again on a new connection until it takes it, so other stations see the take end as soon as
+  // the server is back rather than when this recorder's process is gone. Each try is bounded by
+  // libpq's connect_timeout and the statement deadline (dataset/storage_postgresql.cpp).
   void end_when_the_study_is_back() {
     std::unique_lock lock(mutex);
     while (!done_cv.wait_for(lock, kRetryEnding, [&] { return closing; })) {
+      const long long acknowledged = committed;
+      const bool may_be_complete = nothing_left_out && wanted_status == TakeStatus::Complete;
       lock.unlock();
-      bool ended = false;
+      std::optional<Take> settled;
       try {
-        Study::open(study.path()).set_take_status(take_id, TakeStatus::Interrupted);
-        ended = true;
+        settled = settle(acknowledged, may_be_complete);
       } catch (const std::exception&) {
-        // Still away; the next try, or mark_stale_recordings_interrupted() once we are gone.
+        // Still away; the next try, or every reader once we are gone (recording_owner.h).
       }
       lock.lock();
-      if (ended) {
-        final_status = TakeStatus::Interrupted;
+      if (settled) {
+        committed = settled->frame_count;  // what the study really holds
+        final_status = settled->status;
         return;
       }
     }
+  }
+
+  // Ends the take by what the study holds: a batch whose commit the server never answered may
+  // have been stored after all, and if it was the take's last, the take is complete.
+  Take settle(long long acknowledged, bool may_be_complete) {
+    Study again = Study::open(study.path());
+    // A write first: it queues on the study's write lock, which the lost session holds until
+    // the server has finished its transaction either way, so the read below sees the outcome.
+    again.set_take_status(take_id, TakeStatus::Recording);
+    const long long stored = again.take(take_id).frame_count;
+    const bool complete = may_be_complete && stored == acknowledged + in_doubt;
+    again.set_take_status(take_id, complete ? TakeStatus::Complete : TakeStatus::Interrupted);
+    return again.take(take_id);
+  }
+
+  // How long finish()/interrupt() wait for the writer: a server's statement may take up to
+  // its deadline before the writer hears it failed.
+  std::chrono::milliseconds stop_wait() const {
+    auto wait = scaled(options.stop_timeout);
+    if (StudyLocation(study.path()).is_server()) wait += scaled(kServerReplyTimeout);
+    return wait;
   }
 
   TakeStatus end(TakeStatus wanted) {
@@ -175,11 +229,17 @@ struct Recorder::Impl {
       queue.close();
     }
     std::unique_lock lock(mutex);
-    if (!done_cv.wait_for(lock, scaled(options.stop_timeout), [&] { return done; })) {
-      throw RecorderError("the study " + study.path().string() + " did not take the last " +
-                          std::to_string(queue.size()) + " frames of take " +
-                          std::to_string(take_id) + " within " +
-                          std::to_string(scaled(options.stop_timeout).count()) + " ms");
+    const auto wait = stop_wait();
+    if (!done_cv.wait_for(lock, wait, [&] { return done; })) {
+      // Too slow to write the rest: the writer stops after its current batch and the report
+      // says what is stored, not a count of frames it might still store after the report.
+      abandon = true;
+      if (!error) {
+        error = "the study " + study.path().string() + " did not take the last " +
+                std::to_string(queue.size()) + " frames of take " + std::to_string(take_id) +
+                " within " + std::to_string(wait.count()) + " ms; they are not kept";
+      }
+      done_cv.wait(lock, [&] { return done; });
     }
     return final_status;
   }

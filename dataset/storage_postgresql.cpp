@@ -1,13 +1,18 @@
 #include "dataset/storage_postgresql.h"
 
 #include <libpq-fe.h>
+#include <poll.h>
+#include <sys/socket.h>
 
+#include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <optional>
 #include <unordered_map>
 
 #include "dataset/study_file.h"
+#include "dataset/timeouts.h"
 
 namespace pairlab::storage {
 namespace {
@@ -39,13 +44,136 @@ std::string server_message(const PGresult* result, PGconn* connection) {
 
 using Result = std::unique_ptr<PGresult, decltype(&PQclear)>;
 
-Result checked(PGconn* connection, PGresult* raw) {
-  Result result(raw, &PQclear);
+// One session with the server. Every statement is sent without waiting and its answer awaited
+// with a deadline (kServerReplyTimeout): a frozen server keeps its TCP connection alive, so
+// neither keepalives nor tcp_user_timeout ever end a wait for it; only a deadline does.
+struct Link {
+  PGconn* pg = nullptr;
+  std::string server;    // "host:port", for messages
+  std::string xid;       // the write transaction's id, once begin_write has it
+  std::string given_up;  // why the session was given up; every later statement says so
+};
+
+std::string seconds_text(std::chrono::milliseconds ms) {
+  const long long s = (ms.count() + 999) / 1000;
+  return std::to_string(s) + " s";
+}
+
+// The server did not answer in time: the session is cut (shutdown, not close: libpq still owns
+// the socket, and every later call on it fails at once), so the server, when it runs again,
+// ends the session and rolls back whatever transaction it had not been told to commit.
+[[noreturn]] void give_up(Link& link, bool commit, bool in_transaction) {
+  ::shutdown(PQsocket(link.pg), SHUT_RDWR);
+  const std::string waited = seconds_text(scaled(kServerReplyTimeout));
+  std::string why = "the server " + link.server + " did not answer ";
+  if (commit) {
+    why += "the COMMIT within " + waited +
+           ", so whether the transaction was saved is unknown until the server answers again; "
+           "look at the study then before doing it again";
+    if (!link.xid.empty())
+      why += " (on the server, SELECT pg_xact_status('" + link.xid + "') tells)";
+  } else {
+    why += "within " + waited + " (frozen or overloaded?); the statement was not acknowledged";
+    if (in_transaction) why += " and nothing of its transaction is saved";
+  }
+  link.given_up = "gave up the connection to the server " + link.server +
+                  " after it did not answer within " + waited;
+  throw Error(why);
+}
+
+bool wait_for_socket(PGconn* pg, bool writing, std::chrono::steady_clock::time_point deadline) {
+  pollfd fd{PQsocket(pg), static_cast<short>(POLLIN | (writing ? POLLOUT : 0)), 0};
+  while (true) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return false;
+    const int ready = ::poll(&fd, 1, static_cast<int>(left.count()));
+    if (ready > 0) return true;
+    if (ready < 0 && errno != EINTR) return true;  // libpq's next call reports the failure
+  }
+}
+
+bool succeeded(const PGresult* result) {
+  const auto status = PQresultStatus(result);
+  return status == PGRES_COMMAND_OK || status == PGRES_TUPLES_OK;
+}
+
+// Awaits the results of what `send` handed to libpq; the first failing result, else the last.
+// `sent` is false when libpq refused to send at all (it says why in PQerrorMessage).
+Result await(Link& link, bool sent, bool commit, bool in_transaction) {
+  PGconn* pg = link.pg;
+  Result kept(nullptr, &PQclear);
+  if (!sent) return kept;
+  const auto deadline = std::chrono::steady_clock::now() + scaled(kServerReplyTimeout);
+  bool flushing = true;
+  while (true) {
+    if (flushing) {
+      const int flushed = PQflush(pg);
+      if (flushed < 0) break;
+      flushing = flushed == 1;
+    }
+    if (!PQconsumeInput(pg)) break;
+    bool finished = false;
+    while (!PQisBusy(pg)) {
+      PGresult* raw = PQgetResult(pg);
+      if (!raw) {
+        finished = true;
+        break;
+      }
+      // A migration sends several statements: its first failure is the one to report.
+      if (!kept || succeeded(kept.get())) {
+        kept.reset(raw);
+      } else {
+        PQclear(raw);
+      }
+    }
+    if (finished) return kept;
+    if (!wait_for_socket(pg, flushing, deadline)) give_up(link, commit, in_transaction);
+  }
+  // The connection failed: libpq has its error result ready without waiting.
+  while (PGresult* raw = PQgetResult(pg)) {
+    if (!kept) {
+      kept.reset(raw);
+    } else {
+      PQclear(raw);
+    }
+    if (PQstatus(pg) == CONNECTION_BAD && kept) break;
+  }
+  return kept;
+}
+
+Result checked(Link& link, Result result) {
   const auto status = result ? PQresultStatus(result.get()) : PGRES_FATAL_ERROR;
   if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) {
-    throw Error(server_message(result.get(), connection));
+    throw Error(server_message(result.get(), link.pg));
   }
   return result;
+}
+
+void usable(const Link& link) {
+  if (!link.given_up.empty()) throw Error(link.given_up + "; open the study again");
+}
+
+bool in_transaction(const Link& link) {
+  const auto state = PQtransactionStatus(link.pg);
+  return state == PQTRANS_INTRANS || state == PQTRANS_INERROR;
+}
+
+// A statement without parameters (several, for a migration), its results checked.
+Result run_text(Link& link, const std::string& sql) {
+  usable(link);
+  const bool inside = in_transaction(link);
+  return checked(link,
+                 await(link, PQsendQuery(link.pg, sql.c_str()) == 1, sql == "COMMIT", inside));
+}
+
+// ROLLBACK after a failure, which may itself fail: the session is then gone, and the server
+// rolls back on its own.
+void roll_back(Link& link) {
+  try {
+    run_text(link, "ROLLBACK");
+  } catch (const Error&) {
+  }
 }
 
 std::string quote_identifier(PGconn* connection, const std::string& name) {
@@ -58,11 +186,16 @@ std::string quote_identifier(PGconn* connection, const std::string& name) {
 
 class PgStatement final : public Statement {
  public:
-  PgStatement(PGconn* connection, std::string name, const std::string& sql)
-      : connection_(connection), name_(std::move(name)) {
+  PgStatement(Link& link, std::string name, const std::string& sql)
+      : link_(link), name_(std::move(name)) {
     int count = 0;
     const std::string translated = postgresql_placeholders(sql, &count);
-    checked(connection_, PQprepare(connection_, name_.c_str(), translated.c_str(), 0, nullptr));
+    usable(link_);
+    const bool inside = in_transaction(link_);
+    checked(
+        link_,
+        await(link_, PQsendPrepare(link_.pg, name_.c_str(), translated.c_str(), 0, nullptr) == 1,
+              false, inside));
     values_.resize(static_cast<std::size_t>(count));
     blobs_.resize(values_.size());
   }
@@ -199,12 +332,14 @@ class PgStatement final : public Statement {
         values[i] = nullptr;
       }
     }
-    result_ = checked(connection_,
-                      PQexecPrepared(connection_, name_.c_str(), static_cast<int>(values.size()),
-                                     values.data(), lengths.data(), formats.data(), 0));
+    usable(link_);
+    const bool inside = in_transaction(link_);
+    const bool sent = PQsendQueryPrepared(link_.pg, name_.c_str(), static_cast<int>(values.size()),
+                                          values.data(), lengths.data(), formats.data(), 0) == 1;
+    result_ = checked(link_, await(link_, sent, false, inside));
   }
 
-  PGconn* connection_;
+  Link& link_;
   std::string name_;
   std::vector<std::optional<std::string>> values_;
   std::vector<std::pair<const void*, std::size_t>> blobs_;
@@ -228,29 +363,41 @@ PGconn* connect(const std::string& uri) {
   return PQconnectdbParams(keywords, values, 1);
 }
 
+std::string server_name(PGconn* pg) {
+  const char* host = PQhost(pg);
+  const char* port = PQport(pg);
+  std::string name = host && *host ? host : "localhost";
+  if (port && *port) name += ":" + std::string(port);
+  return name;
+}
+
 class PgConnection final : public Connection {
  public:
-  PgConnection(const std::string& uri, bool writable) : connection_(connect(uri)) {
-    if (!connection_) throw Error("out of memory connecting to the server");
-    if (PQstatus(connection_) != CONNECTION_OK) {
-      const std::string reason = one_line(PQerrorMessage(connection_));
-      PQfinish(connection_);
+  PgConnection(const std::string& uri, bool writable) {
+    link_.pg = connect(uri);
+    if (!link_.pg) throw Error("out of memory connecting to the server");
+    if (PQstatus(link_.pg) != CONNECTION_OK) {
+      const std::string reason = one_line(PQerrorMessage(link_.pg));
+      PQfinish(link_.pg);
       throw Error(reason);
     }
+    link_.server = server_name(link_.pg);
     // NOTICEs ("schema already exists, skipping") are not the user's business.
-    PQsetNoticeProcessor(connection_, ignore_notice, nullptr);
+    PQsetNoticeProcessor(link_.pg, ignore_notice, nullptr);
     try {
+      // Sending never waits for the server either (a frozen one stops reading).
+      if (PQsetnonblocking(link_.pg, 1) != 0) throw Error(one_line(PQerrorMessage(link_.pg)));
       exec("SET client_encoding = 'UTF8'");
       exec("SET lock_timeout = '" + std::to_string(study_file::kBusyTimeoutMs) + "ms'");
       if (!writable) exec("SET default_transaction_read_only = on");
     } catch (...) {
-      PQfinish(connection_);
+      PQfinish(link_.pg);
       throw;
     }
   }
   ~PgConnection() override {
     statements_.clear();
-    PQfinish(connection_);
+    PQfinish(link_.pg);
   }
 
   Dialect dialect() const override { return Dialect::PostgreSQL; }
@@ -258,42 +405,43 @@ class PgConnection final : public Connection {
     auto& statement = statements_[sql];
     if (!statement) {
       statement =
-          std::make_unique<PgStatement>(connection_, "pairlab_" + std::to_string(++prepared_), sql);
+          std::make_unique<PgStatement>(link_, "pairlab_" + std::to_string(++prepared_), sql);
     }
     return *statement;
   }
-  void exec(const std::string& sql) override {
-    checked(connection_, PQexec(connection_, sql.c_str()));
-  }
+  void exec(const std::string& sql) override { run_text(link_, sql); }
   void begin_write() override {
+    link_.xid.clear();
     exec("BEGIN");
     try {
       // One writer per study at a time, as SQLite's BEGIN IMMEDIATE: the checks a write makes
       // before it inserts (the next annotation version, a unique key) stay true until commit.
-      exec("SELECT pg_advisory_xact_lock(1347174722, hashtext(current_schema()))");
+      // The transaction's id comes in the same round trip: a COMMIT the server never answers
+      // can be looked up by it (give_up).
+      auto r = run_text(link_,
+                        "SELECT pg_advisory_xact_lock(1347174722, hashtext(current_schema())), "
+                        "pg_current_xact_id()");
+      if (PQntuples(r.get()) == 1) link_.xid = PQgetvalue(r.get(), 0, 1);
     } catch (...) {
-      PQclear(PQexec(connection_, "ROLLBACK"));
+      roll_back(link_);
       throw;
     }
   }
   int schema_version() override {
     // Two statements: the server resolves every table of a statement before running it.
-    auto exists =
-        checked(connection_, PQexec(connection_, "SELECT to_regclass('pairlab_study') IS NULL"));
+    auto exists = run_text(link_, "SELECT to_regclass('pairlab_study') IS NULL");
     if (PQntuples(exists.get()) != 1 || std::string(PQgetvalue(exists.get(), 0, 0)) == "t")
       return -1;
-    auto r = checked(connection_, PQexec(connection_,
-                                         "SELECT version FROM pairlab_study WHERE application_id = "
-                                         "1347174722"));
+    auto r = run_text(link_, "SELECT version FROM pairlab_study WHERE application_id = 1347174722");
     if (PQntuples(r.get()) != 1 || PQgetisnull(r.get(), 0, 0)) return -1;
     return std::atoi(PQgetvalue(r.get(), 0, 0));
   }
   std::vector<std::string> damage() override { return {}; }
 
-  PGconn* raw() { return connection_; }
+  Link& link() { return link_; }
 
  private:
-  PGconn* connection_;
+  Link link_;
   int prepared_ = 0;
   std::unordered_map<std::string, std::unique_ptr<PgStatement>> statements_;
 };
@@ -366,10 +514,9 @@ int create_postgresql_study(Connection& connection,
                             const std::vector<schema::Migration>& migrations) {
   PgConnection& pg = postgresql(connection);
   // The study's schema: the first of the search_path (current_schema() is NULL until it exists).
-  auto path = checked(pg.raw(), PQexec(pg.raw(),
-                                       "SELECT (current_schemas(false))[1], "
-                                       "(SELECT setting FROM pg_settings WHERE name = "
-                                       "'search_path')"));
+  auto path = run_text(pg.link(),
+                       "SELECT (current_schemas(false))[1], "
+                       "(SELECT setting FROM pg_settings WHERE name = 'search_path')");
   if (PQgetisnull(path.get(), 0, 0)) {
     std::string first = PQgetvalue(path.get(), 0, 1);
     first = first.substr(0, first.find(','));
@@ -381,15 +528,14 @@ int create_postgresql_study(Connection& connection,
       throw Error("the connection has no schema to hold the study (search_path is '" +
                   std::string(PQgetvalue(path.get(), 0, 1)) + "')");
     }
-    pg.exec("CREATE SCHEMA IF NOT EXISTS " + quote_identifier(pg.raw(), first));
+    pg.exec("CREATE SCHEMA IF NOT EXISTS " + quote_identifier(pg.link().pg, first));
   }
   pg.begin_write();
   try {
     if (pg.schema_version() >= 0)
       throw Error("it already holds a PairLab study; not overwriting it");
-    auto tables = checked(pg.raw(), PQexec(pg.raw(),
-                                           "SELECT count(*) FROM pg_tables WHERE schemaname = "
-                                           "current_schema()"));
+    auto tables =
+        run_text(pg.link(), "SELECT count(*) FROM pg_tables WHERE schemaname = current_schema()");
     if (std::atoi(PQgetvalue(tables.get(), 0, 0)) > 0) {
       throw Error("its schema holds other tables, so it is not a PairLab study; not touching it");
     }
@@ -397,7 +543,7 @@ int create_postgresql_study(Connection& connection,
     pg.exec("COMMIT");
     return version;
   } catch (...) {
-    PQclear(PQexec(pg.raw(), "ROLLBACK"));
+    roll_back(pg.link());
     throw;
   }
 }
@@ -412,7 +558,7 @@ int upgrade_postgresql_study(Connection& connection,
     pg.exec("COMMIT");
     return version;
   } catch (...) {
-    PQclear(PQexec(pg.raw(), "ROLLBACK"));
+    roll_back(pg.link());
     throw;
   }
 }

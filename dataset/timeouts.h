@@ -40,6 +40,15 @@ inline double timeout_scale() {
   return scale;
 }
 
+// How long a PostgreSQL server has to answer one statement before PairLab gives the
+// connection up (docs/server.md, "When the server freezes"). A frozen server (SIGSTOP, a hung
+// VM, a stalled disk) still has its kernel ACK every packet, so TCP keepalives never fire; this
+// deadline is what bounds every statement. It is longer than the study's write lock wait
+// (study_file::kBusyTimeoutMs, 10 s), so a writer queued behind others hears the server's own
+// lock timeout first, and far longer than any one statement PairLab sends takes on a working
+// server. Scaled like the others.
+inline constexpr std::chrono::seconds kServerReplyTimeout{15};
+
 template <class Rep, class Period>
 std::chrono::milliseconds scaled(std::chrono::duration<Rep, Period> deadline) {
   const auto ms = std::chrono::duration_cast<std::chrono::duration<double, std::milli>>(deadline);
