@@ -162,7 +162,8 @@ bool in_transaction(const Link& link) {
 // A statement without parameters (several, for a migration), its results checked.
 Result run_text(Link& link, const std::string& sql) {
   usable(link);
-  const bool inside = in_transaction(link);
+  // A BEGIN not answered opened nothing the server could commit: as inside a transaction.
+  const bool inside = in_transaction(link) || sql == "BEGIN";
   return checked(link,
                  await(link, PQsendQuery(link.pg, sql.c_str()) == 1, sql == "COMMIT", inside));
 }
