@@ -1,7 +1,11 @@
 #include "dataset/study_location.h"
 
+#include <libpq-fe.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cstring>
+#include <memory>
 
 #include "dataset/study.h"
 
@@ -14,31 +18,60 @@ std::string lower(std::string text) {
   return text;
 }
 
-// user:secret@host in the authority, or password=... among the options.
-bool carries_password(const std::string& uri) {
-  const auto scheme_end = uri.find("://");
-  const auto authority_start = scheme_end == std::string::npos ? 0 : scheme_end + 3;
-  const auto authority_end = uri.find_first_of("/?", authority_start);
-  const std::string authority = uri.substr(authority_start, authority_end == std::string::npos
-                                                                ? std::string::npos
-                                                                : authority_end - authority_start);
-  const auto at = authority.rfind('@');
-  if (at != std::string::npos && authority.substr(0, at).find(':') != std::string::npos) {
-    return true;
-  }
-  const auto query = uri.find('?');
-  if (query == std::string::npos) return false;
-  const std::string options = lower(uri.substr(query + 1));
-  std::size_t start = 0;
-  while (start <= options.size()) {
-    const auto end = options.find('&', start);
-    const std::string option = options.substr(start, end - start);
-    if (option.rfind("password=", 0) == 0) return true;
-    if (end == std::string::npos) break;
-    start = end + 1;
+// Connection options that are secrets: a password, or the one of an SSL key.
+bool is_secret(const char* keyword) {
+  return std::strcmp(keyword, "password") == 0 || std::strcmp(keyword, "sslpassword") == 0;
+}
+
+using Options = std::unique_ptr<PQconninfoOption, decltype(&PQconninfoFree)>;
+
+// libpq's own reading of `text` (a URI, or `host=... dbname=...`), which is what it would
+// connect with: userinfo, percent-encoded keywords and the keyword form are all the same to
+// it. Nothing when libpq cannot read it. Its error message is dropped: it quotes the text.
+Options libpq_options(const std::string& text) {
+  char* error = nullptr;
+  Options options(PQconninfoParse(text.c_str(), &error), &PQconninfoFree);
+  if (error) PQfreemem(error);
+  return options;
+}
+
+bool has_secret(const PQconninfoOption* options) {
+  for (const auto* o = options; o && o->keyword; ++o) {
+    if (is_secret(o->keyword) && o->val) return true;
   }
   return false;
 }
+
+// A keyword connection string (`host=lab dbname=pairlab`) rather than a file name.
+bool looks_like_keywords(const std::string& text) {
+  return text.find('=') != std::string::npos && libpq_options(text) != nullptr;
+}
+
+// The location as libpq read it, less its secrets: postgresql://user@host:port/dbname?...
+std::string without_secrets(const PQconninfoOption* options) {
+  std::string user, host, port, dbname, query;
+  for (const auto* o = options; o && o->keyword; ++o) {
+    if (!o->val || is_secret(o->keyword)) continue;
+    const std::string key = o->keyword;
+    if (key == "user") {
+      user = o->val;
+    } else if (key == "host" || key == "hostaddr") {
+      if (host.empty()) host = o->val;
+    } else if (key == "port") {
+      port = o->val;
+    } else if (key == "dbname") {
+      dbname = o->val;
+    } else {
+      query += (query.empty() ? "?" : "&") + key + "=" + o->val;
+    }
+  }
+  return "postgresql://" + (user.empty() ? "" : user + "@") + host +
+         (port.empty() ? "" : ":" + port) + "/" + dbname + query;
+}
+
+constexpr const char* kPasswordRefused =
+    "the study location carries a password; put it in ~/.pgpass (or the file PGPASSFILE "
+    "names) and give the location without it";
 
 }  // namespace
 
@@ -55,17 +88,32 @@ bool StudyLocation::is_server_text(const std::string& text) {
 StudyLocation StudyLocation::parse(const std::string& text) {
   StudyLocation location;
   if (!is_server_text(text)) {
+    // libpq would read a keyword form too: one with a password is refused, not kept as a name.
+    if (looks_like_keywords(text) && has_secret(libpq_options(text).get())) {
+      throw StudyError(kPasswordRefused);
+    }
     location.file_ = text;
     return location;
   }
-  if (carries_password(text)) {
+  const Options options = libpq_options(text);
+  if (!options) {
     throw StudyError(
-        "the study location carries a password; put it in ~/.pgpass (or the file PGPASSFILE "
-        "names) and give the location without it");
+        "the study location starts with postgresql:// but libpq cannot read it as a URI (see "
+        "docs/server.md for its form)");
   }
+  if (has_secret(options.get())) throw StudyError(kPasswordRefused);
   location.kind_ = Kind::Server;
   location.uri_ = text;
   return location;
+}
+
+std::string printable_location(const std::string& text) {
+  const bool server = StudyLocation::is_server_text(text);
+  if (!server && !looks_like_keywords(text)) return text;
+  const Options options = libpq_options(text);
+  if (!options) return "a postgresql:// location libpq cannot read (not shown)";
+  if (!has_secret(options.get())) return text;
+  return without_secrets(options.get()) + " (its password not shown)";
 }
 
 }  // namespace pairlab

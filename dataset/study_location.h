@@ -2,7 +2,9 @@
 // `postgresql://` URI in libpq's conventions (host, port, dbname, user, and options such as
 // `service=lab` for ~/.pg_service.conf). A password never appears in a location: libpq reads
 // it from ~/.pgpass or PGPASSFILE, so it is never on a command line, in the studio's recent
-// list or in a study, and a location carrying one is refused.
+// list or in a study, and a location carrying one is refused, however it is spelt: libpq's own
+// parser (PQconninfoParse) reads the location, so `user:pw@`, `?password=`, `?pass%77ord=`,
+// `sslpassword` and the keyword form `host=... password=...` are all seen.
 #pragma once
 
 #include <filesystem>
@@ -29,7 +31,7 @@ class StudyLocation {
   bool is_server() const { return kind_ == Kind::Server; }
   const std::filesystem::path& file() const { return file_; }  // File only
   const std::string& uri() const { return uri_; }              // Server only
-  // What messages name: the path or the URI (which never holds a password).
+  // What messages name: the path or the URI (which never holds a password: parse refuses it).
   std::string text() const { return is_server() ? uri_ : file_.string(); }
 
  private:
@@ -38,5 +40,12 @@ class StudyLocation {
   std::filesystem::path file_;
   std::string uri_;
 };
+
+// A location as it may be shown or stored anywhere (an error line, `info`, the studio's status
+// bar and settings), also one that parse() refuses: a file path or a server URI without a
+// secret as given; one with a password rebuilt from libpq's reading without it; one libpq
+// cannot read not shown at all (it may hold anything). The one function for every place a
+// location is shown.
+std::string printable_location(const std::string& text);
 
 }  // namespace pairlab

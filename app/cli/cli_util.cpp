@@ -13,9 +13,11 @@
 namespace pairlab::cli {
 
 Study open_study(const std::string& path, StudyAccess access) {
-  // A server study (postgresql://...) is checked by the server itself.
-  if (!StudyLocation::is_server_text(path) && !std::filesystem::exists(path)) {
-    throw UsageError("no study file at '" + path + "' (create one with: pairlab init " + path +
+  // A location with a password is refused before anything repeats it; a server study
+  // (postgresql://...) is checked by the server itself.
+  if (!StudyLocation::parse(path).is_server() && !std::filesystem::exists(path)) {
+    const std::string shown = printable_location(path);
+    throw UsageError("no study file at '" + shown + "' (create one with: pairlab init " + shown +
                      ")");
   }
   return Study::open(path, access);

@@ -7,13 +7,14 @@
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
 #include "dataset/grid_summary.h"
+#include "dataset/study_location.h"
 
 namespace pairlab::cli {
 namespace {
 
 void print_info(const Study& study, std::ostream& out) {
   const StudyInfo info = study.info();
-  out << "study " << info.name << " (" << study.path().string() << ", schema "
+  out << "study " << info.name << " (" << printable_location(study.path().string()) << ", schema "
       << info.schema_version << ")\n"
       << "sensor " << format_fixed(info.sensor_height_m, 2) << " m high, "
       << format_fixed(info.sensor_distance_m, 2) << " m from the performers\n";
