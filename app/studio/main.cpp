@@ -9,6 +9,7 @@
 #include "app/studio/main_window.h"
 #include "app/studio/pages.h"
 #include "app/studio/screenshot.h"
+#include "app/studio/study_settings.h"
 #include "schema/version.h"
 
 namespace {
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   QCoreApplication::setOrganizationName(QStringLiteral("PairLab"));
   QCoreApplication::setApplicationName(QStringLiteral("studio"));
   QCoreApplication::setApplicationVersion(QString::fromStdString(pairlab::code_version()));
+  pairlab::studio::keepSettingsPrivate();
 
   QCommandLineParser parser;
   parser.setApplicationDescription(

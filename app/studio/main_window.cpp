@@ -291,7 +291,9 @@ void MainWindow::startOpening(const QString& path, bool create) {
 }
 
 void MainWindow::startOpeningLocation(const QString& path, bool create) {
-  status_->setText((create ? tr("Creating %1…") : tr("Opening %1…")).arg(path));
+  // Shown before the location is read: it may yet be refused for the password it carries.
+  status_->setText((create ? tr("Creating %1…") : tr("Opening %1…"))
+                       .arg(QString::fromStdString(printable_location(path.toStdString()))));
   const std::filesystem::path file = path.toStdString();
   opener_->run<std::shared_ptr<Opened>>(
       [file, create](TaskContext& ctx) {
@@ -314,7 +316,9 @@ void MainWindow::startOpeningLocation(const QString& path, bool create) {
   auto* context = new QObject(this);
   connect(opener_, &BackgroundTask::failed, context, [this, path](const QString& message) {
     status_->setText(document_ ? document_->displayName() : tr("No study open."));
-    showError(this, tr("Study not opened"), tr("%1\n\n%2").arg(path, message));
+    showError(this, tr("Study not opened"),
+              tr("%1\n\n%2")
+                  .arg(QString::fromStdString(printable_location(path.toStdString())), message));
     emit studyFailed(path, message);
   });
   connect(opener_, &BackgroundTask::finished, context, &QObject::deleteLater);
@@ -333,8 +337,9 @@ void MainWindow::adopt(std::unique_ptr<StudyDocument> document) {
   }
   const QString name = document_ ? document_->displayName() : QString();
   setWindowTitle(document_ ? tr("%1 — PairLab Studio").arg(name) : tr("PairLab Studio"));
-  status_->setText(document_ ? QString::fromStdString(document_->path().string())
-                             : tr("No study open."));
+  status_->setText(document_
+                       ? QString::fromStdString(printable_location(document_->path().string()))
+                       : tr("No study open."));
   connection_->follow(document_ ? QString::fromStdString(document_->path().string()) : QString());
   watcher_->follow(document_ ? QString::fromStdString(document_->path().string()) : QString());
   for (QAction* action : needs_study_) action->setEnabled(document_ != nullptr);

@@ -17,4 +17,8 @@ QVariant studySetting(const std::filesystem::path& study, const QString& key,
                       const QVariant& fallback = {});
 void setStudySetting(const std::filesystem::path& study, const QString& key, const QVariant& value);
 
+// studio.conf (QSettings' file) readable by its owner only: it names studies, servers and
+// annotators. Made 600 at start; Qt's writes replace the file keeping its mode.
+void keepSettingsPrivate();
+
 }  // namespace pairlab::studio

@@ -1,12 +1,16 @@
 #include "tests/studio/server_study_test.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <QApplication>
 #include <QDialogButtonBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
+#include <QPointer>
 #include <QPushButton>
+#include <QSettings>
 #include <QTimer>
 #include <QtTest>
 #include <cstdlib>
@@ -14,7 +18,9 @@
 
 #include "app/studio/main_window.h"
 #include "app/studio/server_study_dialog.h"
+#include "app/studio/study_settings.h"
 #include "dataset/study.h"
+#include "tests/studio/modal.h"
 
 namespace pairlab::studio::testing {
 namespace {
@@ -73,6 +79,48 @@ void ServerStudyTest::theDialogRefusesAPasswordAndAFilePath() {
   dialog.locationEdit()->setText(uri_);
   QVERIFY(open->isEnabled());
   QVERIFY(problem->text().isEmpty());
+}
+
+// The hostile tester's spellings (a percent-encoded keyword, the keyword form): the study is
+// not opened, and neither the status bar nor studio.conf (600) ever holds the secret.
+void ServerStudyTest::aPasswordInTheLocationReachesNeitherTheStatusBarNorTheSettings() {
+  keepSettingsPrivate();
+  const QString secret = QStringLiteral("SeCrEt1x");
+  MainWindow window;
+  window.show();
+  auto* status = window.findChild<QLabel*>(QStringLiteral("statusText"));
+  QVERIFY(status);
+  QStringList shown;
+  for (const QString& location :
+       {uri_ + QStringLiteral("&pass%77ord=") + secret,
+        uri_ + QStringLiteral("&%70assword=") + secret,
+        QStringLiteral("host=127.0.0.1 dbname=postgres password=") + secret}) {
+    // The refusal is a message box: answered, and its text kept to look at.
+    // Deletes itself once it has answered; a guard for when nothing asked.
+    QPointer<QTimer> answer = whenModal([](QWidget*) { return true; },
+                                        [&shown](QWidget* modal) {
+                                          if (auto* box = qobject_cast<QMessageBox*>(modal)) {
+                                            shown << box->text() + box->informativeText();
+                                          }
+                                          modal->close();
+                                        });
+    window.openStudy(location);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        !shown.isEmpty() || !status->text().startsWith(QStringLiteral("Opening")), kWaitMs);
+    shown << status->text();
+    QVERIFY2(!status->text().contains(secret), qPrintable(status->text()));
+    delete answer.data();
+  }
+  for (const QString& text : shown) QVERIFY2(!text.contains(secret), qPrintable(text));
+  QSettings().sync();
+  const QString file = QSettings().fileName();
+  std::ifstream in(file.toStdString());
+  const std::string conf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  QVERIFY2(conf.find(secret.toStdString()) == std::string::npos, conf.c_str());
+  QVERIFY2(conf.find("SeCrEt") == std::string::npos, conf.c_str());
+  struct stat st {};
+  QCOMPARE(::stat(file.toLocal8Bit().constData(), &st), 0);
+  QCOMPARE(st.st_mode & 0777, 0600u);
 }
 
 void ServerStudyTest::aServerStudyOpensShowsConnectedAndSaysWhenTheServerGoesAway() {

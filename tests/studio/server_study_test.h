@@ -14,6 +14,7 @@ class ServerStudyTest : public QObject {
   void initTestCase();
   void cleanupTestCase();
   void theDialogRefusesAPasswordAndAFilePath();
+  void aPasswordInTheLocationReachesNeitherTheStatusBarNorTheSettings();
   void aServerStudyOpensShowsConnectedAndSaysWhenTheServerGoesAway();  // stops the server
 
  private:
