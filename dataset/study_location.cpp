@@ -28,9 +28,17 @@ using Options = std::unique_ptr<PQconninfoOption, decltype(&PQconninfoFree)>;
 // libpq's own reading of `text` (a URI, or `host=... dbname=...`), which is what it would
 // connect with: userinfo, percent-encoded keywords and the keyword form are all the same to
 // it. Nothing when libpq cannot read it. Its error message is dropped: it quotes the text.
+// The scheme in lower case: PairLab takes POSTGRESQL:// as a server, as the URI standard says
+// schemes are case-insensitive, but libpq reads only the lower-case spelling.
+std::string with_lower_scheme(const std::string& text) {
+  const auto end = text.find("://");
+  if (end == std::string::npos || !StudyLocation::is_server_text(text)) return text;
+  return lower(text.substr(0, end)) + text.substr(end);
+}
+
 Options libpq_options(const std::string& text) {
   char* error = nullptr;
-  Options options(PQconninfoParse(text.c_str(), &error), &PQconninfoFree);
+  Options options(PQconninfoParse(with_lower_scheme(text).c_str(), &error), &PQconninfoFree);
   if (error) PQfreemem(error);
   return options;
 }
@@ -103,7 +111,7 @@ StudyLocation StudyLocation::parse(const std::string& text) {
   }
   if (has_secret(options.get())) throw StudyError(kPasswordRefused);
   location.kind_ = Kind::Server;
-  location.uri_ = text;
+  location.uri_ = with_lower_scheme(text);
   return location;
 }
 

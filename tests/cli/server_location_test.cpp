@@ -28,6 +28,7 @@ const std::vector<std::string>& spellings() {
       std::string("postgresql://ann1@127.0.0.1/lab?%70%61%73%73%77%6f%72%64=") + kSecret,
       std::string("postgres://ann1@127.0.0.1/lab?connect_timeout=3&password=") + kSecret,
       std::string("postgresql://127.0.0.1/lab?sslpassword=") + kSecret,
+      std::string("POSTGRESQL://ann1@127.0.0.1/lab?pass%77ord=") + kSecret,
       std::string("host=127.0.0.1 dbname=lab password=") + kSecret,
       std::string("host=127.0.0.1 dbname=lab password = ") + kSecret,
   };
