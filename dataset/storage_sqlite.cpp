@@ -5,25 +5,33 @@
 
 #include <unordered_map>
 
+#include "dataset/side_files.h"
 #include "dataset/study_file.h"
 
 namespace pairlab::storage {
 namespace {
 
-// Every SQLiteCpp failure leaves as storage::Error with SQLite's own words.
+// Why the connection refused its last commit (side files changed), empty when it did not.
+using Refusal = std::string;
+
+// Every SQLiteCpp failure leaves as storage::Error with SQLite's own words, or with ours when
+// the commit hook refused the commit (SQLite would only say "constraint failed").
 template <typename F>
-auto guarded(F&& f) -> decltype(f()) {
+auto guarded(F&& f, const Refusal* refusal = nullptr) -> decltype(f()) {
   try {
     return f();
   } catch (const SQLite::Exception& e) {
+    if (refusal && !refusal->empty() && e.getExtendedErrorCode() == SQLITE_CONSTRAINT_COMMITHOOK) {
+      throw Error(*refusal);
+    }
     throw Error(e.what());
   }
 }
 
 class SqliteStatement final : public Statement {
  public:
-  SqliteStatement(SQLite::Database& db, const std::string& sql)
-      : statement_(guarded([&] { return SQLite::Statement(db, sql); })) {}
+  SqliteStatement(SQLite::Database& db, const std::string& sql, const Refusal& refusal)
+      : statement_(guarded([&] { return SQLite::Statement(db, sql); })), refusal_(refusal) {}
 
   void bind(int index, std::int64_t value) override {
     guarded([&] { statement_.bind(index, static_cast<int64_t>(value)); });
@@ -42,14 +50,16 @@ class SqliteStatement final : public Statement {
   }
   // Ready to run again at once, as the PostgreSQL statement is (bindings are kept).
   int exec() override {
-    return guarded([&] {
-      const int changed = statement_.exec();
-      statement_.reset();
-      return changed;
-    });
+    return guarded(
+        [&] {
+          const int changed = statement_.exec();
+          statement_.reset();
+          return changed;
+        },
+        &refusal_);
   }
   bool step() override {
-    return guarded([&] { return statement_.executeStep(); });
+    return guarded([&] { return statement_.executeStep(); }, &refusal_);
   }
   void reset() override {
     guarded([&] { statement_.reset(); });
@@ -99,6 +109,7 @@ class SqliteStatement final : public Statement {
 
  private:
   SQLite::Statement statement_;
+  const Refusal& refusal_;
 };
 
 class SqliteConnection final : public Connection {
@@ -112,19 +123,31 @@ class SqliteConnection final : public Connection {
         db_.exec("PRAGMA synchronous = NORMAL");
       }
     });
+    // Both files are open now (the statements above read the study).
+    study_file::report_bus_errors_on_shm();
+    side_files_ = study_file::SideFiles(path);
+    if (writable) ::sqlite3_commit_hook(db_.getHandle(), &SqliteConnection::before_commit, this);
   }
   ~SqliteConnection() override {
     statements_.clear();  // finalised before the database closes
+    if (!side_files_.changed().empty()) {
+      // The last connection's close would checkpoint the -wal through this process's stale
+      // index and delete it: what other processes saved meanwhile, through the new -shm, would
+      // go with it. Leave both files to the next opener, which rebuilds the index from the -wal.
+      ::sqlite3_db_config(db_.getHandle(), SQLITE_DBCONFIG_NO_CKPT_ON_CLOSE, 1, nullptr);
+      int persist = 1;
+      ::sqlite3_file_control(db_.getHandle(), "main", SQLITE_FCNTL_PERSIST_WAL, &persist);
+    }
   }
 
   Dialect dialect() const override { return Dialect::SQLite; }
   Statement& prepare(const std::string& sql) override {
     auto& statement = statements_[sql];
-    if (!statement) statement = std::make_unique<SqliteStatement>(db_, sql);
+    if (!statement) statement = std::make_unique<SqliteStatement>(db_, sql, refusal_);
     return *statement;
   }
   void exec(const std::string& sql) override {
-    guarded([&] { db_.exec(sql); });
+    guarded([&] { db_.exec(sql); }, &refusal_);
   }
   void begin_write() override {
     // IMMEDIATE: the write lock now, waiting for the busy timeout, instead of a deadlock error
@@ -137,8 +160,26 @@ class SqliteConnection final : public Connection {
   std::vector<std::string> damage() override { return study_file::quick_check_once(db_, path_); }
 
  private:
+  // Every commit of this connection, whichever statement makes it, passes here first: a commit
+  // through a -wal or -shm that is no longer the study's would be acknowledged and then lost.
+  // Non-zero turns the COMMIT into a ROLLBACK.
+  static int before_commit(void* self) {
+    auto& connection = *static_cast<SqliteConnection*>(self);
+    const std::string changed = connection.side_files_.changed();
+    if (changed.empty()) return 0;
+    const std::string study = connection.path_.string();
+    connection.refusal_ = changed +
+                          "; this change was not saved and this program saves nothing more to it "
+                          "(what it reported saved before stays in the study). Close every "
+                          "program using the study, then run 'pairlab check " +
+                          study + "'";
+    return 1;
+  }
+
   std::filesystem::path path_;
   SQLite::Database db_;
+  study_file::SideFiles side_files_;
+  Refusal refusal_;
   std::unordered_map<std::string, std::unique_ptr<SqliteStatement>> statements_;
 };
 
