@@ -3,10 +3,12 @@
 #include <SQLiteCpp/SQLiteCpp.h>
 #include <sqlite3.h>
 
+#include <sstream>
 #include <unordered_map>
 
 #include "dataset/side_files.h"
 #include "dataset/study_file.h"
+#include "dataset/study_integrity.h"
 
 namespace pairlab::storage {
 namespace {
@@ -157,7 +159,20 @@ class SqliteConnection final : public Connection {
   int schema_version() override {
     return guarded([&] { return db_.execAndGet("PRAGMA user_version").getInt(); });
   }
-  std::vector<std::string> damage() override { return study_file::quick_check_once(db_, path_); }
+  // SQLite's quick_check (once per process), then what the last `pairlab check` found that
+  // SQLite does not see (study_integrity.h): one row, whatever the study's size.
+  std::vector<std::string> damage() override {
+    auto problems = study_file::quick_check_once(db_, path_);
+    if (!problems.empty()) return problems;
+    return guarded([&] {
+      SQLite::Statement q(db_, "SELECT value FROM setting WHERE key = ?");
+      q.bind(1, kDamageFoundByCheck);
+      if (!q.executeStep()) return problems;
+      std::stringstream lines(q.getColumn(0).getString());
+      for (std::string line; std::getline(lines, line);) problems.push_back(line);
+      return problems;
+    });
+  }
 
  private:
   // Every commit of this connection, whichever statement makes it, passes here first: a commit

@@ -123,6 +123,36 @@ void check_splits_and_plan(storage::Connection& db, StudyCheck& out) {
   }
 }
 
+// What writers will refuse the study with (study_integrity.h), written only where the b-trees
+// are sound and the file can be written; a check that cannot write it still reports.
+void remember_damage(const std::filesystem::path& path, const StudyCheck& out,
+                     bool damage_remembered) {
+  if (!out.sqlite.empty() || out.ok() != damage_remembered) return;
+  try {
+    study_file::require_writable(path);
+    const auto db = storage::open_sqlite(path, true);
+    db->begin_write();
+    if (out.ok()) {
+      auto& q = db->prepare("DELETE FROM setting WHERE key = ?");
+      q.bind(1, std::string(kDamageFoundByCheck));
+      q.exec();
+    } else {
+      std::string lines;
+      for (const auto& line : out.invariants) lines += (lines.empty() ? "" : "\n") + line;
+      auto& q = db->prepare(
+          "INSERT INTO setting (key, value) VALUES (?, ?) "
+          "ON CONFLICT (key) DO UPDATE SET value = excluded.value");
+      q.bind(1, std::string(kDamageFoundByCheck));
+      q.bind(2, lines);
+      q.exec();
+    }
+    db->exec("COMMIT");
+  } catch (const std::exception&) {
+    // Read-only media, a writer holding the study for longer than the busy timeout: the report
+    // stands; writers then see only what SQLite's quick_check sees.
+  }
+}
+
 }  // namespace
 
 StudyCheck check_study(const std::filesystem::path& path) {
@@ -150,12 +180,18 @@ StudyCheck check_study(const std::filesystem::path& path) {
     }
     // Invariants are read only from a file SQLite finds sound: on a damaged one they would
     // report the damage again, or stop at it.
+    bool damage_remembered = false;
     if (out.sqlite.empty()) {
       check_frames(*db, out);
       check_annotations(*db, out);
       check_splits_and_plan(*db, out);
+      auto& q = db->prepare("SELECT 1 FROM setting WHERE key = ?");
+      q.bind(1, std::string(kDamageFoundByCheck));
+      damage_remembered = q.step();
+      q.reset();
     }
     db->exec("COMMIT");
+    if (!where.is_server()) remember_damage(path, out, damage_remembered);
   } catch (const storage::Error& e) {
     if (where.is_server()) throw StudyError("checking '" + where.text() + "' failed: " + e.what());
     out.sqlite.push_back(e.what());

@@ -4,10 +4,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "dataset/storage_postgresql.h"
 #include "dataset/storage_sqlite.h"
 #include "dataset/study.h"
+#include "dataset/study_file.h"
+#include "dataset/study_integrity.h"
+#include "schema/migrations.h"
 
 namespace pairlab {
 namespace {
@@ -39,7 +43,7 @@ constexpr Table kTables[] = {
     {"setting", "key", true},
 };
 
-constexpr const char* kIncomplete = "pairlab-copy/incomplete";
+constexpr const char* kIncomplete = kUnfinishedCopy;
 
 std::unique_ptr<storage::Connection> raw(const StudyLocation& where, bool writable) {
   try {
@@ -163,9 +167,38 @@ void copy_rows(storage::Connection& from, storage::Connection& to, const Table& 
   }
 }
 
-// Opens DST as a study for this copy: a new one, the unfinished copy of SRC, or a finished
-// copy of SRC (then brought up to date). Anything else is refused.
-void prepare_destination(const StudyLocation& source, const StudyLocation& destination) {
+// Every row of every table, as study_rows spells them, read through `db` (in its snapshot when
+// it is inside a transaction).
+std::vector<std::string> rows_of(storage::Connection& db) {
+  std::vector<std::string> rows;
+  std::vector<Table> tables(std::begin(kTables), std::end(kTables));
+  tables.push_back({"condition", "id", false});
+  for (const Table& table : tables) {
+    auto columns = columns_of(db, table.name);
+    std::sort(columns.begin(), columns.end());  // engines may order added columns apart
+    auto& q = db.prepare("SELECT " + joined(columns, ", ") + " FROM " + table.name + " ORDER BY " +
+                         table.key);
+    while (q.step()) {
+      std::string line = std::string(table.name) + ":";
+      for (int i = 0; i < static_cast<int>(columns.size()); ++i) {
+        line += " " + columns[static_cast<std::size_t>(i)] + "=" + spelled(q, i);
+      }
+      rows.push_back(std::move(line));
+    }
+    q.reset();
+  }
+  return rows;
+}
+
+// Where the rows go: DST itself (a server, or a file that is an unfinished or an earlier copy
+// of SRC: brought up to date in place, marked incomplete meanwhile), or for a new file a
+// study built beside it under a temporary name, moved to DST's name only once it is whole.
+struct Target {
+  StudyLocation where;
+  std::optional<std::filesystem::path> built;  // the file to publish as DST at the end
+};
+
+Target prepare_destination(const StudyLocation& source, const StudyLocation& destination) {
   Study src = Study::open(source.text(), StudyAccess::ReadOnly);
   const StudyInfo info = src.info();
   bool exists = false;
@@ -175,10 +208,19 @@ void prepare_destination(const StudyLocation& source, const StudyLocation& desti
     std::error_code ec;
     exists = std::filesystem::exists(std::filesystem::symlink_status(destination.file(), ec));
   }
+  if (!exists && !destination.is_server()) {
+    // A private study's copy stays private; a server's study becomes an ordinary file.
+    const auto built = study_file::temporary_beside(destination.file());
+    study_file::create(built, schema::migrations(),
+                       source.is_server()
+                           ? std::nullopt
+                           : std::optional(study_file::permissions_of(source.file())));
+    return {StudyLocation(built), built};
+  }
   if (!exists) {
     Study dst = Study::create(destination.text(), info);
     dst.set_setting(kIncomplete, source.text());
-    return;
+    return {destination, std::nullopt};
   }
   Study dst = Study::open(destination.text());
   const auto marker = dst.setting(kIncomplete);
@@ -188,6 +230,25 @@ void prepare_destination(const StudyLocation& source, const StudyLocation& desti
                      "', created " + dst.info().created_at + "); nothing was copied");
   }
   dst.set_setting(kIncomplete, source.text());
+  return {destination, std::nullopt};
+}
+
+// Why a copy stopped, in the words that help: a damaged source is not cured by copying again.
+std::string why_stopped(const StudyLocation& source, const std::string& what) {
+  if (!source.is_server()) {
+    std::vector<std::string> problems;
+    try {
+      problems = study_integrity_problems(source.file());
+    } catch (const StudyError& e) {
+      problems.push_back(e.what());
+    }
+    if (!problems.empty()) {
+      return "'" + source.text() + "' is damaged (" + problems.front() +
+             "), so it cannot be copied; run 'pairlab check " + source.text() +
+             "' for the full report, and copy its backup instead";
+    }
+  }
+  return what + " (run the same copy again to finish it)";
 }
 
 }  // namespace
@@ -197,13 +258,17 @@ StudyCopyReport copy_study(const StudyLocation& source, const StudyLocation& des
   if (source.text() == destination.text()) {
     throw StudyError("'" + source.text() + "' is both the source and the destination");
   }
-  prepare_destination(source, destination);
+  const Target target = prepare_destination(source, destination);
+  const auto discard = [&] {
+    if (target.built) study_file::remove_unfinished(*target.built);
+  };
   StudyCopyReport report;
-  auto from = raw(source, false);
-  auto to = raw(destination, true);
   try {
-    // One snapshot of SRC for the whole copy: a station writing meanwhile cannot leave an
-    // annotation of a take that the copy had passed already.
+    auto from = raw(source, false);
+    auto to = raw(target.where, true);
+    // One snapshot of SRC for the whole copy and its comparison: a station writing meanwhile
+    // cannot leave an annotation of a take that the copy had passed already, nor make the copy
+    // differ from what it was copied from.
     from->exec(from->dialect() == storage::Dialect::PostgreSQL
                    ? "BEGIN ISOLATION LEVEL REPEATABLE READ READ ONLY"
                    : "BEGIN");
@@ -236,15 +301,38 @@ StudyCopyReport copy_study(const StudyLocation& source, const StudyLocation& des
                  "', 'id'), COALESCE(MAX(id), 0) + 1, false) FROM " + table.name);
       }
     }
-    from->exec("COMMIT");
-    to->begin_write();
+    // DST is whole when it holds exactly SRC's snapshot (its marker aside, removed next).
     auto& done = to->prepare("DELETE FROM setting WHERE key = ?");
+    to->begin_write();
     done.bind(1, std::string(kIncomplete));
     done.exec();
+    const auto copied = rows_of(*to);
+    const auto original = rows_of(*from);
+    if (copied != original) {
+      to->exec("ROLLBACK");
+      throw StudyError("the copy at '" + destination.text() + "' differs from '" + source.text() +
+                       "' (" + std::to_string(copied.size()) + " and " +
+                       std::to_string(original.size()) +
+                       " rows in one snapshot); it was not finished");
+    }
     to->exec("COMMIT");
+    from->exec("COMMIT");
+    report.rows_compared = static_cast<long long>(copied.size());
   } catch (const storage::Error& e) {
+    discard();
     throw StudyError("copying '" + source.text() + "' to '" + destination.text() +
-                     "' stopped: " + e.what() + " (run the same copy again to finish it)");
+                     "' stopped: " + why_stopped(source, e.what()));
+  } catch (...) {
+    discard();
+    throw;
+  }
+  if (target.built) {
+    try {
+      study_file::publish(*target.built, destination.file());
+    } catch (...) {
+      discard();
+      throw;
+    }
   }
   return report;
 }
@@ -254,28 +342,11 @@ std::vector<std::string> study_rows(const StudyLocation& location) {
     Study::open(location.text(), StudyAccess::ReadOnly);
   }  // a study, of a version this build reads
   auto db = raw(location, false);
-  std::vector<std::string> rows;
-  std::vector<Table> tables(std::begin(kTables), std::end(kTables));
-  tables.push_back({"condition", "id", false});
   try {
-    for (const Table& table : tables) {
-      auto columns = columns_of(*db, table.name);
-      std::sort(columns.begin(), columns.end());  // engines may order added columns apart
-      auto& q = db->prepare("SELECT " + joined(columns, ", ") + " FROM " + table.name +
-                            " ORDER BY " + table.key);
-      while (q.step()) {
-        std::string line = std::string(table.name) + ":";
-        for (int i = 0; i < static_cast<int>(columns.size()); ++i) {
-          line += " " + columns[static_cast<std::size_t>(i)] + "=" + spelled(q, i);
-        }
-        rows.push_back(std::move(line));
-      }
-      q.reset();
-    }
+    return rows_of(*db);
   } catch (const storage::Error& e) {
     throw StudyError("reading '" + location.text() + "' failed: " + e.what());
   }
-  return rows;
 }
 
 }  // namespace pairlab

@@ -1,10 +1,17 @@
 // `pairlab copy SRC DST`: a study from a file to a server or back (or file to file, server to
 // server), row for row with the same ids, times and bytes, so the copy is the same study.
 //
-// Resumable: rows already in DST are kept (append-only tables) or brought up to date (takes,
-// runs, the plan, settings), and frames go over one take per transaction, so a copy that was
-// interrupted is finished by running it again. A DST that holds another study is refused.
-// DST is marked incomplete (setting "pairlab-copy/incomplete") until the last row is over.
+// One snapshot: SRC is read in one read transaction, and DST is compared row for row with that
+// snapshot before it counts as done, so a study in use copies as it was at one moment.
+//
+// A new file DST is built beside it under a temporary name (with SRC's permissions) and moved
+// to its name only when whole: an interrupted copy leaves nothing at DST's name, and running
+// it again starts afresh (the next copy removes what a killed one left beside DST).
+// A server DST, or a file DST that already holds this study, is filled in place and resumable:
+// rows already in DST are kept (append-only tables) or brought up to date (takes, runs, the
+// plan, settings), frames go over one take per transaction, and DST is marked incomplete
+// (setting kUnfinishedCopy, which `pairlab check` reports) until the last row is over.
+// A DST that holds another study is refused.
 #pragma once
 
 #include <functional>
@@ -15,10 +22,14 @@
 
 namespace pairlab {
 
+// The setting that marks a study as an unfinished copy; its value is the source.
+inline constexpr const char* kUnfinishedCopy = "pairlab-copy/incomplete";
+
 struct StudyCopyReport {
   long long rows_copied = 0;  // new or brought up to date in DST
   long long rows_kept = 0;    // already in DST from an earlier run
   int takes = 0;
+  long long rows_compared = 0;  // DST's rows, equal to SRC's in the snapshot copied
 };
 
 // Copies SRC into DST (created when it does not exist). `progress` gets each table's name.

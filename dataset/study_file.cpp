@@ -3,6 +3,7 @@
 #include <SQLiteCpp/Backup.h>
 #include <SQLiteCpp/SQLiteCpp.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sqlite3.h>
 #include <stdio.h>  // renameat2
 #include <sys/stat.h>
@@ -12,6 +13,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <random>
@@ -111,15 +113,38 @@ int check(const std::filesystem::path& path, int latest_version) {
   return version;
 }
 
-int create(const std::filesystem::path& path, const std::vector<schema::Migration>& migrations) {
-  // O_EXCL: never take over a file that appeared meanwhile. SQLite treats the empty file as a
-  // new database.
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+unsigned permissions_of(const std::filesystem::path& path) {
+  struct stat file {};
+  return ::stat(path.c_str(), &file) == 0 ? (file.st_mode & 0777) : 0644;
+}
+
+namespace {
+
+// The empty file SQLite then treats as a new database. O_EXCL: never take over a file that
+// appeared meanwhile. SQLite gives the -wal and -shm the file's mode.
+void create_empty(const std::filesystem::path& path, std::optional<unsigned> exact_mode) {
+  const auto mode = static_cast<mode_t>(exact_mode.value_or(0644));
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL, mode);
   if (fd < 0) {
     if (errno == EEXIST) throw StudyError(quoted(path) + " already exists; not overwriting it");
     throw StudyError("cannot create " + quoted(path) + ": " + std::strerror(errno));
   }
+  // What the umask took away: a private study's copy stays private, a shared one shared.
+  const int chmod_error = exact_mode && ::fchmod(fd, mode) != 0 ? errno : 0;
   ::close(fd);  // no connection to the new file exists yet, so no lock can be dropped
+  if (chmod_error != 0) {
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+    throw StudyError("cannot give " + quoted(path) +
+                     " its permissions: " + std::strerror(chmod_error));
+  }
+}
+
+}  // namespace
+
+int create(const std::filesystem::path& path, const std::vector<schema::Migration>& migrations,
+           std::optional<unsigned> exact_mode) {
+  create_empty(path, exact_mode);
   try {
     auto db = connect(path, true);
     db.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
@@ -216,7 +241,34 @@ void remove_unfinished(const std::filesystem::path& path) {
   std::filesystem::remove(path.string() + "-shm", ec);
 }
 
+namespace {
+
+// "<name>.partial-<pid>-..." beside `path`, with its -wal and -shm, left by a process that is
+// gone (killed while it built the study): nobody else knows of it, so nobody has it open.
+void remove_stale_partials(const std::filesystem::path& path) {
+  const auto folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  const std::string prefix = path.filename().string() + ".partial-";
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    const auto dash = rest.find('-');
+    if (dash == 0 || dash == std::string::npos || rest.find_first_not_of("0123456789") != dash) {
+      continue;
+    }
+    const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
+    if (pid <= 0 || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    std::error_code ignored;
+    std::filesystem::remove(it->path(), ignored);
+  }
+}
+
+}  // namespace
+
 std::filesystem::path temporary_beside(const std::filesystem::path& path) {
+  remove_stale_partials(path);
   static std::atomic<unsigned> counter{0};
   std::random_device random;
   return path.string() + ".partial-" + std::to_string(::getpid()) + "-" +
@@ -249,11 +301,12 @@ void backup(const std::filesystem::path& path, const std::filesystem::path& dest
     throw StudyError(quoted(dest) + " already exists; not overwriting it");
   }
   const auto built = temporary_beside(dest);
+  // The copy is as private as the study (a 600 study stays 600).
+  create_empty(built, permissions_of(path));
   try {
     {
       SQLite::Database source = connect(path, false);
-      SQLite::Database copy(built.string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE,
-                            kBusyTimeoutMs);
+      SQLite::Database copy(built.string(), SQLite::OPEN_READWRITE, kBusyTimeoutMs);
       SQLite::Backup step(copy, source);
       // All pages in one step: one read snapshot of the source, so the copy is consistent.
       while (step.executeStep(-1) != SQLITE_DONE) {

@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,8 +37,14 @@ inline constexpr int kBusyTimeoutMs = 10000;
 int check(const std::filesystem::path& path, int latest_version);
 
 // Creates a new study file with the application id, WAL mode and `migrations` applied;
-// refuses an existing path. Returns the version reached.
-int create(const std::filesystem::path& path, const std::vector<schema::Migration>& migrations);
+// refuses an existing path. With `exact_mode` (a copy of a study) the file gets exactly those
+// permissions, whatever the umask; else 0644 narrowed by the umask. Its -wal and -shm get the
+// file's. Returns the version reached.
+int create(const std::filesystem::path& path, const std::vector<schema::Migration>& migrations,
+           std::optional<unsigned> exact_mode = std::nullopt);
+
+// The permission bits of the study file at `path` (0644 when it cannot be read).
+unsigned permissions_of(const std::filesystem::path& path);
 
 // Applies the migrations newer than the file's version, all in one IMMEDIATE transaction
 // (an error leaves the file at its old version). Call after check(). Returns the new version.

@@ -20,7 +20,15 @@ struct StudyCheck {
   bool ok() const { return sqlite.empty() && invariants.empty(); }
 };
 
-// Reads the whole file. Throws StudyError when it is not a study or cannot be opened.
+// The setting in which `pairlab check` leaves the damage it found in a study file whose pages
+// SQLite finds sound (a frame that does not decode, a broken invariant), one line each: every
+// writer reads it on opening (one row, where a check of every frame would read the whole file)
+// and refuses the study in these same words. The next check that finds the study intact
+// removes it.
+inline constexpr const char* kDamageFoundByCheck = "pairlab-check/damage";
+
+// Reads the whole file. Throws StudyError when it is not a study or cannot be opened. On a
+// writable file, leaves (or clears) kDamageFoundByCheck.
 StudyCheck check_study(const std::filesystem::path& path);
 
 // SQLite's integrity_check alone: the problems, empty when intact.

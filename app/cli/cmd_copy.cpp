@@ -1,6 +1,7 @@
 // pairlab copy SRC DST: a study between a file and a PostgreSQL server (either way), the same
-// rows, ids, times and bytes; checked row for row at the end. Run it again to finish a copy
-// that was interrupted (dataset/study_copy.h).
+// rows, ids, times and bytes, from one snapshot of the source and checked row for row against
+// it. A new file is built aside and named only when whole; a copy to a server that was
+// interrupted is finished by running it again (dataset/study_copy.h).
 #include <iostream>
 #include <memory>
 
@@ -28,16 +29,10 @@ void register_copy(CLI::App& root) {
     const StudyCopyReport report = copy_study(source, destination, [](const std::string& table) {
       std::cout << "copying " << table << std::endl;
     });
-    const auto a = study_rows(source);
-    const auto b = study_rows(destination);
-    if (a != b) {
-      throw StudyError("the copy at '" + places->second + "' differs from '" + places->first +
-                       "' (" + std::to_string(a.size()) + " and " + std::to_string(b.size()) +
-                       " rows); run the copy again");
-    }
     std::cout << "copied " << places->first << " to " << places->second << " (" << report.takes
               << " takes; " << report.rows_copied << " rows written, " << report.rows_kept
-              << " already there; " << a.size() << " rows compared equal)\n";
+              << " already there; " << report.rows_compared
+              << " rows compared equal to one snapshot of the source)\n";
   });
 }
 
