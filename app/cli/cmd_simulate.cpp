@@ -52,18 +52,14 @@ constexpr const char* kBatchPlayback = "speed=0&depth=off";
 // A lockstep device that sends nothing for this long is stuck, not slow.
 constexpr std::chrono::seconds kFrameWait{5};
 
-void create_paper_study(const std::string& path, std::uint64_t seed) {
-  StudyInfo info;
-  info.name = "fist bump (simulated performers)";
-  // Whole or not at all: a failure leaves no half-made study behind.
-  Study::build(path, info, [&](Study& study) {
-    study.transaction([&] {
-      std::vector<Participant> people = sim::simulated_participants(kPaperParticipants, seed);
-      std::vector<Id> ids;
-      for (const auto& p : people) ids.push_back(study.add_participant(p));
-      write_plan(study, ids, PlanRule{});
-      study.set_setting("simulator.seed", std::to_string(seed));
-    });
+// The paper's participants and plan, in the study being built.
+void add_paper_plan(Study& study, std::uint64_t seed) {
+  study.transaction([&] {
+    std::vector<Participant> people = sim::simulated_participants(kPaperParticipants, seed);
+    std::vector<Id> ids;
+    for (const auto& p : people) ids.push_back(study.add_participant(p));
+    write_plan(study, ids, PlanRule{});
+    study.set_setting("simulator.seed", std::to_string(seed));
   });
 }
 
@@ -113,6 +109,16 @@ Take simulated_take(const CellToSimulate& c) {
   take.fps = 30.0;
   take.layout = "kinect_v2";
   take.source = TakeSource::Virtual;
+  return take;
+}
+
+// The cell's take under a key no take has yet: an earlier run's take of a cell that stayed
+// pending (interrupted, killed) keeps its key, and its cell can be filled again.
+Take fresh_take(const Study& study, const CellToSimulate& c) {
+  Take take = simulated_take(c);
+  for (int n = 2; study.find_take(take.key); ++n) {
+    take.key = simulated_take(c).key + "-" + std::to_string(n);
+  }
   return take;
 }
 
@@ -281,7 +287,7 @@ long long simulate_direct(Study& study, const Pending& pending, int threads,
     inflight.pop_front();
     const CellToSimulate& c = pending.cells[written];
     if (next < pending.cells.size()) launch();
-    Take take = simulated_take(c);
+    Take take = fresh_take(study, c);
     take.source_detail = "performer simulator, take seed " + std::to_string(simulated.seed);
     study.transaction([&] {
       take.id = study.add_take(take, simulated.frames);
@@ -314,10 +320,7 @@ long long simulate_virtual(Study& study, const SimulateArgs& args, const Pending
     slot.index = next;
     slot.result = std::make_shared<RecordedCell>();
     const CellToSimulate c = pending.cells[next++];
-    Take take = simulated_take(c);
-    for (int n = 2; study.find_take(take.key); ++n) {
-      take.key = simulated_take(c).key + "-" + std::to_string(n);  // an earlier run's take
-    }
+    const Take take = fresh_take(study, c);
     slot.ticket = capture::OpenniThreads::run([result = slot.result, c, take, path = args.study,
                                                seed = pending.seed, extra = args.virtual_options,
                                                noise, sensor = args.sensor] {
@@ -360,25 +363,21 @@ long long simulate_virtual(Study& study, const SimulateArgs& args, const Pending
   return frames;
 }
 
-void simulate(const SimulateArgs& args) {
-  if (args.direct && !args.virtual_options.empty()) {
-    throw UsageError("--virtual is for the virtual Kinect; --direct does not use it");
+// The virtual Kinect's scenario key holds 32 bits; --direct takes any seed.
+void check_seed(const SimulateArgs& args, std::uint64_t seed) {
+  if (!args.direct && seed > 0xFFFFFFFFull) {
+    throw UsageError("simulator seed " + std::to_string(seed) +
+                     " is larger than the virtual Kinect takes (4294967295); use --direct");
   }
-  const bool noise = check_virtual_options(args.virtual_options);
-  constexpr std::uint64_t kVirtualSeedMax = 0xFFFFFFFFull;  // the driver's scenario key
-  auto check_seed = [&](std::uint64_t seed) {
-    if (!args.direct && seed > kVirtualSeedMax) {
-      throw UsageError("simulator seed " + std::to_string(seed) +
-                       " is larger than the virtual Kinect takes (4294967295); use --direct");
-    }
-  };
-  check_seed(args.seed);
-  const bool fresh = !std::filesystem::exists(args.study);
-  if (fresh) create_paper_study(args.study, args.seed);
-  Study study = open_study(args.study);
+}
+
+// Fills the pending cells of `study` (at `path`, where the recorders open it too).
+void fill(Study& study, const std::string& path, const SimulateArgs& args) {
   if (!args.direct) study.mark_stale_recordings_interrupted();
   const Pending pending = pending_cells(study, args);
-  check_seed(pending.seed);
+  check_seed(args, pending.seed);
+  SimulateArgs at = args;
+  at.study = path;
 
   // A lockstep take spends most of its time handing each frame between the driver, the reader,
   // its worker and the writer, so twice as many takes as cores keep the cores busy (measured:
@@ -386,14 +385,38 @@ void simulate(const SimulateArgs& args) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int threads = args.threads > 0 ? args.threads : args.direct ? cores : 2 * cores;
   const auto started = std::chrono::steady_clock::now();
-  const long long frames = args.direct ? simulate_direct(study, pending, threads, args.sensor)
-                                       : simulate_virtual(study, args, pending, threads, noise);
+  const long long frames = args.direct
+                               ? simulate_direct(study, pending, threads, args.sensor)
+                               : simulate_virtual(study, at, pending, threads,
+                                                  check_virtual_options(args.virtual_options));
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::cerr << "\n";
   std::cout << "simulated " << pending.cells.size() << " takes (" << frames << " frames) into "
             << args.study << (args.direct ? " in process" : " through the virtual Kinect") << " in "
             << format_fixed(seconds, 1) << " s (seed " << pending.seed << ")\n";
+}
+
+void simulate(const SimulateArgs& args) {
+  if (args.direct && !args.virtual_options.empty()) {
+    throw UsageError("--virtual is for the virtual Kinect; --direct does not use it");
+  }
+  check_virtual_options(args.virtual_options);
+  check_seed(args, args.seed);
+  if (std::filesystem::exists(args.study)) {
+    Study study = open_study(args.study);
+    fill(study, args.study, args);
+    return;
+  }
+  // A new study is made whole or not at all: built under a temporary name beside it (its
+  // takes recorded there) and given its name when every take is in. A killed simulate leaves
+  // nothing at the name, and the next command making it removes what the killed one left.
+  StudyInfo info;
+  info.name = "fist bump (simulated performers)";
+  Study::build(args.study, info, [&](Study& study) {
+    add_paper_plan(study, args.seed);
+    fill(study, study.path().string(), args);
+  });
 }
 
 void register_simulate(CLI::App& root) {
