@@ -122,9 +122,17 @@ TEST(StudyCopy, AnInterruptedCopyIsFinishedByRunningItAgain) {
                             if (table == "annotation") throw StudyError("interrupted");
                           }),
                StudyError);
-  EXPECT_TRUE(Study::open(copy).setting("pairlab-copy/incomplete")) << "marked unfinished";
+  if (testing::on_server()) {
+    EXPECT_TRUE(Study::open(copy).setting(kUnfinishedCopy)) << "marked unfinished";
+  } else {
+    // A new file is built aside: nothing at its name until the copy is whole.
+    EXPECT_FALSE(std::filesystem::exists(copy));
+  }
   const StudyCopyReport report = copy_study(source, copy);
-  EXPECT_GT(report.rows_kept, 0) << "what the first run copied was kept";
+  if (testing::on_server()) {
+    EXPECT_GT(report.rows_kept, 0) << "what the first run copied was kept";
+  }
+  EXPECT_EQ(report.rows_compared, static_cast<long long>(study_rows(source).size()));
   EXPECT_EQ(study_rows(copy), study_rows(source));
   // Later work on the source is brought over by copying again.
   {
