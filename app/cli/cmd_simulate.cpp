@@ -17,8 +17,10 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "app/cli/cli_util.h"
@@ -302,6 +304,12 @@ long long simulate_direct(Study& study, const Pending& pending, int threads,
   return frames;
 }
 
+// Takes that failed while the rest of the study stayed consistent: their cells stay pending, a
+// second run fills them.
+struct TakesFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // Through the virtual Kinect: `threads` cells record at once; this thread stores each truth and
 // marks its cell, in plan order. After a failed take no further cell is started.
 long long simulate_virtual(Study& study, const SimulateArgs& args, const Pending& pending,
@@ -358,7 +366,7 @@ long long simulate_virtual(Study& study, const SimulateArgs& args, const Pending
     message << failures.size() << " of " << (done + failures.size())
             << " simulated takes failed (the cells stay pending; " << done << " recorded)";
     for (const auto& f : failures) message << "\n  " << f;
-    throw std::runtime_error(message.str());
+    throw TakesFailed(message.str());
   }
   return frames;
 }
@@ -411,12 +419,20 @@ void simulate(const SimulateArgs& args) {
   // A new study is made whole or not at all: built under a temporary name beside it (its
   // takes recorded there) and given its name when every take is in. A killed simulate leaves
   // nothing at the name, and the next command making it removes what the killed one left.
+  // Takes that failed (a device lost) leave a consistent study, named as the others are: their
+  // takes interrupted, their cells pending for the next run.
   StudyInfo info;
   info.name = "fist bump (simulated performers)";
+  std::optional<TakesFailed> failed;
   Study::build(args.study, info, [&](Study& study) {
     add_paper_plan(study, args.seed);
-    fill(study, study.path().string(), args);
+    try {
+      fill(study, study.path().string(), args);
+    } catch (const TakesFailed& e) {
+      failed = e;
+    }
   });
+  if (failed) throw *failed;
 }
 
 void register_simulate(CLI::App& root) {
