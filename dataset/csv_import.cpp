@@ -5,6 +5,8 @@
 
 #include "dataset/csv.h"
 #include "dataset/names.h"
+#include "dataset/number_text.h"
+#include "dataset/plausibility.h"
 
 namespace pairlab {
 namespace {
@@ -36,17 +38,34 @@ struct Row {
   }
   std::optional<double> number(std::optional<int> index) const {
     if (!index || trim(at(*index)).empty()) return std::nullopt;
-    auto v = parse_double(at(*index));
-    if (!v) fail(name(*index), number_problem(at(*index), false, "a number"));
+    std::string problem;
+    auto v = read_number_cell(at(*index), &problem);
+    if (!v) fail(name(*index), problem);
+    return v;
+  }
+  // A number that must also pass a plausibility rule (dataset/plausibility.h).
+  std::optional<double> plausible(std::optional<int> index,
+                                  std::string (*rule)(double value)) const {
+    const auto v = number(index);
+    if (v) {
+      if (std::string why = rule(*v); !why.empty()) fail(name(*index), why);
+    }
+    return v;
+  }
+  std::optional<long long> whole(std::optional<int> index) const {
+    if (!index || trim(at(*index)).empty()) return std::nullopt;
+    std::string problem;
+    auto v = read_whole_cell(at(*index), &problem);
+    if (!v) fail(name(*index), problem);
     return v;
   }
   std::optional<int> frame_number(std::optional<int> index) const {
-    if (!index || trim(at(*index)).empty()) return std::nullopt;
-    auto v = parse_integer(at(*index));
-    if (!v || *v < 0 || *v > 100000000) {
-      fail(name(*index), "'" + at(*index) + "' is not a frame number (0, 1, 2, ...)");
+    const auto v = whole(index);
+    if (v && (*v < 0 || *v > 100000000)) {
+      fail(name(*index),
+           shown_number_text(trim(at(*index))) + " is not a frame number (0, 1, 2, ...)");
     }
-    return static_cast<int>(*v);
+    return v ? std::optional<int>(static_cast<int>(*v)) : std::nullopt;
   }
   std::optional<Hand> hand(std::optional<int> index) const {
     const std::string t = text(index);
@@ -151,8 +170,8 @@ void read_takes(const std::filesystem::path& folder, const Study& study, Folder&
           row.fail("height", e.what());
         }
       }
-      const auto rate = row.number(fps);
-      if (!rate || !(*rate > 0)) row.fail("fps", "the frame rate must be a positive number");
+      const auto rate = row.plausible(fps, frame_rate_problem);
+      if (!rate) row.fail("fps", "the frame rate is empty");
       r.take.fps = *rate;
       r.take.layout = row.text(layout);
       try {
@@ -279,14 +298,11 @@ void read_frames(const std::filesystem::path& folder, Folder& out) {
       const auto frame_index = row.frame_number(frame);
       if (!frame_index) row.fail("frame", "the frame number is empty");
       const int index = *frame_index;
-      const auto time_s = row.number(time);
+      const auto time_s = row.plausible(time, frame_time_problem);
       if (!time_s) row.fail("time_s", "the time is empty");
       const std::string who = row.text(person);
       if (who != "A" && who != "B") row.fail("person", "'" + who + "' is not a person (A or B)");
-      const auto host = host_time && !trim(row.at(*host_time)).empty()
-                            ? parse_integer(row.at(*host_time))
-                            : std::optional<long long>(0);
-      if (!host) row.fail("host_time_us", "'" + row.at(*host_time) + "' is not a whole number");
+      const auto host = row.whole(host_time).value_or(0);
 
       auto& seen = t.persons_seen[index];
       bool& already = who == "A" ? seen.first : seen.second;
@@ -301,7 +317,7 @@ void read_frames(const std::filesystem::path& folder, Folder& out) {
       if (inserted) {
         f.index = index;
         f.time_s = *time_s;
-        f.host_time_us = *host;
+        f.host_time_us = host;
         f.a = Pose(t.layout->joint_count());
         f.b = Pose(t.layout->joint_count());
         t.frame_line[index] = row.reader.line();
@@ -335,11 +351,14 @@ void read_frames(const std::filesystem::path& folder, Folder& out) {
             }
             continue;
           }
-          const auto v = parse_float(field);
-          if (!v) {
-            row.fail(row.name(coords[k]), number_problem(field, true, "a coordinate in metres"));
+          std::string problem;
+          const auto v = read_float_cell(field, &problem);
+          if (!v) row.fail(row.name(coords[k]), problem);
+          if (state == 0) continue;  // dropped, as not tracked
+          if (std::string why = coordinate_problem(*v); !why.empty()) {
+            row.fail(row.name(coords[k]), why);
           }
-          if (state > 0) pose.position(k, j) = *v;
+          pose.position(k, j) = *v;
         }
         if (state_text.empty() && !trim(row.at(c->x)).empty()) {
           row.fail(joint + "_state", "the state is empty but " + joint + " has coordinates");
@@ -376,6 +395,18 @@ void read_frames(const std::filesystem::path& folder, Folder& out) {
                            std::to_string(t.frame_line.at(index)) + ")");
       }
       ++expected;
+    }
+  }
+  for (const auto& t : out.takes) {
+    const Frame* previous = nullptr;
+    for (const auto& [index, frame] : t.frames) {
+      if (previous) {
+        if (std::string why = time_order_problem(frame.time_s, previous->time_s); !why.empty()) {
+          throw CsvError(kFrames, t.frame_line.at(index), "time_s",
+                         "take '" + t.take.key + "' frame " + std::to_string(index) + ": " + why);
+        }
+      }
+      previous = &frame;
     }
   }
 }

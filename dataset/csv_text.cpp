@@ -1,13 +1,10 @@
 #include "dataset/csv_text.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <map>
+
+#include "dataset/number_text.h"
 
 namespace pairlab {
 namespace {
@@ -20,36 +17,7 @@ std::string error_text(const std::string& file, int line, const std::string& col
   return where + ": " + message;
 }
 
-template <typename T>
-std::optional<T> parse_number(std::string_view text) {
-  text = trim(text);
-  if (text.empty()) return std::nullopt;
-  T value{};
-  const char* first = text.data();
-  const char* last = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(first, last, value);
-  if (ec != std::errc() || ptr != last) return std::nullopt;
-  if constexpr (std::is_floating_point_v<T>) {
-    if (!std::isfinite(value)) return std::nullopt;
-  }
-  return value;
-}
-
-template <typename T>
-bool out_of_range(std::string_view text) {
-  text = trim(text);
-  T value{};
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return ec == std::errc::result_out_of_range && ptr == text.data() + text.size();
-}
-
 }  // namespace
-
-std::string number_problem(std::string_view text, bool as_float, const std::string& what) {
-  const bool range = as_float ? out_of_range<float>(text) : out_of_range<double>(text);
-  return "'" + std::string(text) + "' " +
-         (range ? "is out of range for " + what : std::string("is not a number"));
-}
 
 CsvError::CsvError(std::string file, int line, std::string column, const std::string& message)
     : StudyError(error_text(file, line, column, message)),
@@ -63,21 +31,48 @@ std::string_view trim(std::string_view text) {
   return text;
 }
 
-std::optional<float> parse_float(std::string_view text) {
-  return parse_number<float>(text);
+namespace {
+
+template <typename T>
+std::optional<T> refused(std::string_view text, const std::string& why, std::string* problem) {
+  if (problem != nullptr) *problem = shown_number_text(text) + " " + why;
+  return std::nullopt;
 }
-std::optional<double> parse_double(std::string_view text) {
-  return parse_number<double>(text);
+
+}  // namespace
+
+std::optional<double> read_number_cell(std::string_view text, std::string* problem) {
+  text = trim(text);
+  std::string why;
+  if (auto value = read_real_number(text, &why)) return value;
+  return refused<double>(text, why, problem);
 }
-std::optional<long long> parse_integer(std::string_view text) {
-  return parse_number<long long>(text);
+
+std::optional<float> read_float_cell(std::string_view text, std::string* problem) {
+  text = trim(text);
+  if (std::string why = real_number_problem(text); !why.empty()) {
+    return refused<float>(text, why, problem);
+  }
+  float value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc{} || end != text.data() + text.size() || !std::isfinite(value)) {
+    return refused<float>(text, "is too large or too small for a 32-bit float", problem);
+  }
+  return value;
+}
+
+std::optional<long long> read_whole_cell(std::string_view text, std::string* problem) {
+  text = trim(text);
+  std::string why;
+  if (auto value = read_whole_number(text, &why)) return static_cast<long long>(*value);
+  return refused<long long>(text, why, problem);
 }
 
 // ---- reader ---------------------------------------------------------------------------
 
 CsvReader::CsvReader(const std::filesystem::path& path, std::string name)
-    : in_(path, std::ios::binary), name_(std::move(name)), buffer_(1 << 20) {
-  if (!in_) throw CsvError(name_, 0, "", "cannot open " + path.string());
+    : file_(path), name_(std::move(name)), buffer_(1 << 20) {
+  if (!file_.is_open()) throw CsvError(name_, 0, "", file_.problem());
   // A UTF-8 byte order mark (spreadsheet programs write one) is not part of the first column.
   if (peek() == 0xEF) {
     const std::size_t start = pos_;
@@ -88,8 +83,11 @@ CsvReader::CsvReader(const std::filesystem::path& path, std::string name)
 
 int CsvReader::peek() {
   if (pos_ == end_) {
-    in_.read(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
-    end_ = static_cast<std::size_t>(in_.gcount());
+    try {
+      end_ = file_.read(buffer_.data(), buffer_.size());
+    } catch (const std::runtime_error& e) {
+      throw CsvError(name_, line_, "", e.what());
+    }
     pos_ = 0;
     if (end_ == 0) return -1;
   }
@@ -208,37 +206,16 @@ std::string_view unescape_cell(std::string_view text) {
 
 namespace {
 
-constexpr std::size_t kWriteChunk = 1 << 20;
-
-std::string system_error_text() {
-  return std::strerror(errno);
-}
+constexpr std::size_t kRowsChunk = 1 << 20;
 
 }  // namespace
 
-CsvWriter::CsvWriter(const std::filesystem::path& path) : path_(path) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-  if (fd_ < 0) throw StudyError("cannot write " + path.string() + ": " + system_error_text());
-  buffer_.reserve(kWriteChunk + 4096);
-}
-
-CsvWriter::~CsvWriter() {
-  if (fd_ >= 0) ::close(fd_);
-}
-
-void CsvWriter::flush() {
-  std::size_t done = 0;
-  while (done < buffer_.size()) {
-    const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw StudyError("writing " + path_.string() + " failed: " + system_error_text());
-    done += static_cast<std::size_t>(n);
-  }
-  buffer_.clear();
+CsvWriter::CsvWriter(const std::filesystem::path& path) : file_(path) {
+  row_.reserve(kRowsChunk + 4096);
 }
 
 void CsvWriter::separator() {
-  if (!first_) buffer_.push_back(',');
+  if (!first_) row_.push_back(',');
   first_ = false;
 }
 
@@ -248,15 +225,15 @@ void CsvWriter::field(std::string_view raw) {
   const bool quote = text.find_first_of(",\"\r\n") != std::string::npos ||
                      (!text.empty() && (text.front() == ' ' || text.back() == ' '));
   if (!quote) {
-    buffer_ += text;
+    row_ += text;
     return;
   }
-  buffer_.push_back('"');
+  row_.push_back('"');
   for (char c : text) {
-    if (c == '"') buffer_.push_back('"');
-    buffer_.push_back(c);
+    if (c == '"') row_.push_back('"');
+    row_.push_back(c);
   }
-  buffer_.push_back('"');
+  row_.push_back('"');
 }
 
 // std::to_chars without a precision gives the shortest text that reads back bit-identical.
@@ -264,21 +241,21 @@ void CsvWriter::field(float value) {
   separator();
   char text[32];
   const auto result = std::to_chars(text, text + sizeof text, value);
-  buffer_.append(text, result.ptr);
+  row_.append(text, result.ptr);
 }
 
 void CsvWriter::field(double value) {
   separator();
   char text[40];
   const auto result = std::to_chars(text, text + sizeof text, value);
-  buffer_.append(text, result.ptr);
+  row_.append(text, result.ptr);
 }
 
 void CsvWriter::field(long long value) {
   separator();
   char text[24];
   const auto result = std::to_chars(text, text + sizeof text, value);
-  buffer_.append(text, result.ptr);
+  row_.append(text, result.ptr);
 }
 
 void CsvWriter::empty() {
@@ -286,21 +263,18 @@ void CsvWriter::empty() {
 }
 
 void CsvWriter::end_row() {
-  buffer_.push_back('\n');
+  row_.push_back('\n');
   first_ = true;
-  if (buffer_.size() >= kWriteChunk) flush();
+  if (row_.size() >= kRowsChunk) {
+    file_.write(row_);
+    row_.clear();
+  }
 }
 
 void CsvWriter::close() {
-  flush();
-  if (::fsync(fd_) != 0) {
-    throw StudyError("writing " + path_.string() + " failed: " + system_error_text());
-  }
-  const int fd = fd_;
-  fd_ = -1;
-  if (::close(fd) != 0) {
-    throw StudyError("writing " + path_.string() + " failed: " + system_error_text());
-  }
+  file_.write(row_);
+  row_.clear();
+  file_.close();
 }
 
 }  // namespace pairlab

@@ -6,12 +6,13 @@
 #pragma once
 
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "dataset/input_file.h"
+#include "dataset/output_file.h"
 #include "dataset/study.h"
 
 namespace pairlab {
@@ -45,7 +46,7 @@ class CsvReader {
   int get();
   int peek();
 
-  std::ifstream in_;
+  InputFile file_;
   std::string name_;
   std::vector<char> buffer_;
   std::size_t pos_ = 0;
@@ -74,12 +75,11 @@ class CsvHeader {
 std::string escape_cell(std::string_view text);
 std::string_view unescape_cell(std::string_view text);
 
-// Writes a new file: refuses one that exists and never follows a symbolic link at `path`
-// (O_EXCL | O_NOFOLLOW); close() makes the bytes durable (fsync) before it returns.
+// Writes a new file (dataset/output_file.h: never an existing file nor through a link, every
+// write checked); close() makes the bytes durable (fsync) before it returns.
 class CsvWriter {
  public:
   explicit CsvWriter(const std::filesystem::path& path);
-  ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
   void field(std::string_view text);  // text cells: escaped (escape_cell) and quoted as needed
@@ -92,21 +92,18 @@ class CsvWriter {
 
  private:
   void separator();
-  void flush();
-  std::filesystem::path path_;
-  int fd_ = -1;
-  std::string buffer_;
+  OutputFile file_;
+  std::string row_;
   bool first_ = true;
 };
 
-// Number parsing for import. Surrounding spaces are allowed; anything else that is not the
-// whole number is refused with nullopt. Non-finite values are refused.
-std::optional<float> parse_float(std::string_view text);
-std::optional<double> parse_double(std::string_view text);
-std::optional<long long> parse_integer(std::string_view text);
+// Number cells for import, read by PairLab's one rule (dataset/number_text.h: decimal, no
+// leading zero, no hex, no '+', finite) once the cell's surrounding spaces are trimmed.
+// nullopt with `problem` saying why, the text shown escaped: "'0x10' is hexadecimal; write it
+// in decimal". A float cell is read as a float directly, so export then import is bit-identical.
+std::optional<double> read_number_cell(std::string_view text, std::string* problem);
+std::optional<float> read_float_cell(std::string_view text, std::string* problem);
+std::optional<long long> read_whole_cell(std::string_view text, std::string* problem);
 std::string_view trim(std::string_view text);
-// Why parse_float (as_float) or parse_double refused `text`: "'1e39' is out of range for
-// WHAT" when it is a number too large (or too small) for the type, else "'abc' is not a number".
-std::string number_problem(std::string_view text, bool as_float, const std::string& what);
 
 }  // namespace pairlab

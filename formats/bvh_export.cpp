@@ -4,11 +4,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "dataset/export_folder.h"
+#include "dataset/output_file.h"
+#include "dataset/plausibility.h"
 #include "formats/bvh.h"
 #include "formats/export_takes.h"
 
@@ -82,11 +83,18 @@ Rotation best_rotation(const std::vector<Eigen::Vector3f>& from,
   return svd.matrixV() * d * svd.matrixU().transpose();
 }
 
+// BVH numbers are fixed-point; a value beyond what fits (a damaged coordinate of 1e25 m)
+// or not a number at all is refused, never written as whatever was in the buffer.
 void write_number(std::ostream& out, double v) {
   if (std::abs(v) < 5e-7) v = 0;  // no "-0" or 1e-12 noise in the file
-  char buffer[32];
+  char buffer[64];
   const auto [end, ec] =
       std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, 6);
+  if (ec != std::errc{} || !std::isfinite(v)) {
+    throw StudyError("the value " + number_shown(v) +
+                     " cannot be written as a BVH number (`pairlab check` finds stored values "
+                     "no sensor gives)");
+  }
   out.write(buffer, end - buffer);
 }
 
@@ -209,16 +217,19 @@ BvhExportReport export_bvh(const Study& study, const std::filesystem::path& fold
       std::string stem = file_stem(t);
       if (!names.insert(stem).second) stem += "-" + std::to_string(t.id);
       for (bool a : {true, false}) {
-        const std::string text = bvh_text(layout, frames, a, t.fps);
+        std::string text;
+        try {
+          text = bvh_text(layout, frames, a, t.fps);
+        } catch (const StudyError& e) {
+          throw StudyError("take '" + t.key + "', person " + (a ? "A" : "B") + ": " + e.what());
+        }
         if (text.empty()) {
           ++report.persons_absent;
           continue;
         }
-        const auto path = out_folder / (stem + (a ? "_A.bvh" : "_B.bvh"));
-        std::ofstream out(path, std::ios::binary);
-        out << text;
+        OutputFile out(out_folder / (stem + (a ? "_A.bvh" : "_B.bvh")));
+        out.write(text);
         out.close();
-        if (!out) throw StudyError("could not write " + path.string());
         ++report.files;
       }
       ++report.takes;

@@ -2,10 +2,10 @@
 // runs on little-endian machines; the header and parameter layout follow the C3D User Guide.
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <set>
 
 #include "dataset/export_folder.h"
+#include "dataset/output_file.h"
 #include "formats/c3d.h"
 #include "formats/export_takes.h"
 
@@ -162,15 +162,13 @@ void write_take(const std::filesystem::path& path, const Take& take,
   }
   data.pad_to_block();
 
-  std::ofstream out(path, std::ios::binary);
+  OutputFile out(path);
   for (const std::vector<unsigned char>* part :
        std::initializer_list<const std::vector<unsigned char>*>{&header.data, &section,
                                                                 &data.data}) {
-    out.write(reinterpret_cast<const char*>(part->data()),
-              static_cast<std::streamsize>(part->size()));
+    out.write(part->data(), part->size());
   }
   out.close();
-  if (!out) throw StudyError("could not write " + path.string());
 }
 
 }  // namespace

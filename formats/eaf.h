@@ -21,6 +21,10 @@
 
 namespace pairlab::formats {
 
+// Free-text notes are written by people about people: like CSV, ELAN export leaves the note
+// tiers empty unless asked to carry them (`pairlab export --format eaf --with-notes`).
+enum class EafNotes { LeftOut, Carried };
+
 struct EafExportReport {
   int takes = 0;
   int annotations = 0;
@@ -28,7 +32,7 @@ struct EafExportReport {
 
 EafExportReport export_eaf(const Study& study, const std::filesystem::path& folder,
                            const std::optional<std::vector<Id>>& takes = std::nullopt,
-                           const Progress& progress = {});
+                           const Progress& progress = {}, EafNotes notes = EafNotes::LeftOut);
 
 struct EafImportReport {
   int files = 0;

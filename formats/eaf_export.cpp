@@ -6,6 +6,7 @@
 
 #include "annotate/records.h"
 #include "dataset/export_folder.h"
+#include "dataset/output_file.h"
 #include "formats/eaf.h"
 #include "formats/eaf_tiers.h"
 #include "formats/export_takes.h"
@@ -27,7 +28,8 @@ std::string hand_letter(const std::optional<Hand>& hand) {
   return hand ? std::string(1, hand_code(*hand)) : std::string("-");
 }
 
-void add_spans(const Annotation& a, const FrameTimes& times, std::vector<Span>& spans) {
+void add_spans(const Annotation& a, const FrameTimes& times, EafNotes notes,
+               std::vector<Span>& spans) {
   const std::string at = "@" + a.annotator;
   if (a.contact_frame) {
     spans.push_back({"contact" + at, times.begin_of(*a.contact_frame),
@@ -49,11 +51,13 @@ void add_spans(const Annotation& a, const FrameTimes& times, std::vector<Span>& 
     if (a.adjudicated) value += " adjudicated";
     spans.push_back({"review" + at, 0, times.end_ms, value});
   }
-  if (!a.note.empty()) spans.push_back({"note" + at, 0, times.end_ms, a.note});
+  if (notes == EafNotes::Carried && !a.note.empty())
+    spans.push_back({"note" + at, 0, times.end_ms, a.note});
 }
 
 void write_document(const std::filesystem::path& path, const Take& take,
-                    const std::vector<Annotation>& annotations, const FrameTimes& times) {
+                    const std::vector<Annotation>& annotations, const FrameTimes& times,
+                    EafNotes notes) {
   XMLDocument doc;
   doc.InsertEndChild(doc.NewDeclaration());
   XMLElement* root = doc.NewElement("ANNOTATION_DOCUMENT");
@@ -76,9 +80,14 @@ void write_document(const std::filesystem::path& path, const Take& take,
   XMLElement* property = header->InsertNewChildElement("PROPERTY");
   property->SetAttribute("NAME", kEafTakeProperty);
   property->SetText(take.key.c_str());
+  if (notes == EafNotes::LeftOut) {
+    XMLElement* left_out = header->InsertNewChildElement("PROPERTY");
+    left_out->SetAttribute("NAME", kEafNotesProperty);
+    left_out->SetText(kEafNotesLeftOut);
+  }
 
   std::vector<Span> spans;
-  for (const Annotation& a : annotations) add_spans(a, times, spans);
+  for (const Annotation& a : annotations) add_spans(a, times, notes, spans);
   // One time slot per annotation end, in time order, as ELAN writes them.
   std::vector<std::pair<long long, std::size_t>> slots;  // (ms, 2 x span + end)
   for (std::size_t s = 0; s < spans.size(); ++s) {
@@ -126,15 +135,20 @@ void write_document(const std::filesystem::path& path, const Take& take,
   type->SetAttribute("GRAPHIC_REFERENCES", "false");
   type->SetAttribute("LINGUISTIC_TYPE_ID", "pairlab");
   type->SetAttribute("TIME_ALIGNABLE", "true");
-  if (doc.SaveFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
-    throw StudyError("could not write " + path.string() + ": " + doc.ErrorStr());
-  }
+  // Not doc.SaveFile: it ignores what fwrite and fclose say, so a full disk gave empty files
+  // and "exported". The text is printed into memory and written with every write checked.
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  OutputFile out(path);
+  out.write(printer.CStr(), static_cast<std::size_t>(printer.CStrSize() - 1));
+  out.close();
 }
 
 }  // namespace
 
 EafExportReport export_eaf(const Study& study, const std::filesystem::path& folder,
-                           const std::optional<std::vector<Id>>& ids, const Progress& progress) {
+                           const std::optional<std::vector<Id>>& ids, const Progress& progress,
+                           EafNotes notes) {
   const std::vector<Take> takes = takes_to_export(study, ids);
   EafExportReport report;
   write_export_folder(folder, {}, [&](const std::filesystem::path& out) {
@@ -146,7 +160,8 @@ EafExportReport export_eaf(const Study& study, const std::filesystem::path& fold
       for (const auto& who : annotators) current.push_back(*study.current_annotation(t.id, who));
       std::string stem = file_stem(t);
       if (!names.insert(stem).second) stem += "-" + std::to_string(t.id);
-      write_document(out / (stem + ".eaf"), t, current, FrameTimes(study.frames(t.id), t.fps));
+      write_document(out / (stem + ".eaf"), t, current, FrameTimes(study.frames(t.id), t.fps),
+                     notes);
       ++report.takes;
       report.annotations += static_cast<int>(current.size());
       report_progress(progress, report.takes, static_cast<int>(takes.size()));

@@ -7,6 +7,9 @@
 #include <map>
 
 #include "annotate/records.h"
+#include "dataset/input_file.h"
+#include "dataset/number_text.h"
+#include "dataset/plausibility.h"
 #include "formats/eaf.h"
 #include "formats/eaf_tiers.h"
 #include "formats/export_takes.h"
@@ -51,6 +54,18 @@ Take match_take(const Study& study, const Document& doc) {
     if (file_stem(t) == stem) return t;
   }
   doc.fail(media, "no take in the study matches the linked media '" + url + "'");
+}
+
+bool notes_were_left_out(const Document& doc) {
+  const XMLElement* header = doc.root->FirstChildElement("HEADER");
+  for (const XMLElement* p = header ? header->FirstChildElement("PROPERTY") : nullptr; p;
+       p = p->NextSiblingElement("PROPERTY")) {
+    if (doc.attribute(p, "NAME") == kEafNotesProperty && p->GetText() &&
+        std::string(p->GetText()) == kEafNotesLeftOut) {
+      return true;
+    }
+  }
+  return false;
 }
 
 struct Pending {
@@ -109,7 +124,15 @@ void read_value(const Document& doc, const XMLElement* at, const std::string& ki
 void import_document(Study& study, const fs::path& path, EafImportReport& report) {
   tinyxml2::XMLDocument xml;
   Document doc{path.filename().string(), nullptr};
-  if (xml.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
+  InputFile file(path);
+  if (!file.is_open()) throw FormatError(doc.name, 0, file.problem());
+  std::string text;
+  try {
+    text = file.read_all();
+  } catch (const std::runtime_error& e) {
+    throw FormatError(doc.name, 0, e.what());
+  }
+  if (xml.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
     throw FormatError(doc.name, xml.ErrorLineNum(), std::string("not XML: ") + xml.ErrorStr());
   }
   doc.root = xml.FirstChildElement("ANNOTATION_DOCUMENT");
@@ -122,10 +145,17 @@ void import_document(Study& study, const fs::path& path, EafImportReport& report
   if (const XMLElement* order = doc.root->FirstChildElement("TIME_ORDER")) {
     for (const XMLElement* s = order->FirstChildElement("TIME_SLOT"); s;
          s = s->NextSiblingElement("TIME_SLOT")) {
-      int64_t ms = 0;
-      if (s->QueryInt64Attribute("TIME_VALUE", &ms) == tinyxml2::XML_SUCCESS) {
-        slots[doc.attribute(s, "TIME_SLOT_ID")] = ms;
+      // A slot without a time is ELAN's unaligned one; a time is read by PairLab's number rule
+      // (tinyxml2 would take 0x708 as hex) and must lie within the take.
+      const char* value = s->Attribute("TIME_VALUE");
+      if (value == nullptr) continue;
+      std::string problem;
+      const auto ms = read_whole_number(value, &problem);
+      if (!ms) doc.fail(s, "TIME_VALUE " + shown_number_text(value) + " " + problem);
+      if (std::string why = annotation_time_problem(*ms, times.end_ms); !why.empty()) {
+        doc.fail(s, "TIME_VALUE: " + why + " (take '" + take.key + "')");
       }
+      slots[doc.attribute(s, "TIME_SLOT_ID")] = *ms;
     }
   }
   const std::string author = doc.attribute(doc.root, "AUTHOR");
@@ -170,8 +200,14 @@ void import_document(Study& study, const fs::path& path, EafImportReport& report
                  entry->second.annotation);
     }
   }
+  const bool notes_left_out = notes_were_left_out(doc);
   for (const auto& who : order) {
     Pending& p = by_annotator[who];
+    if (notes_left_out && p.annotation.note.empty()) {
+      if (const auto current = study.current_annotation(take.id, who)) {
+        p.annotation.note = current->note;
+      }
+    }
     if (who == kSimulatorAnnotator) {
       ++report.ground_truth_left_out;
       continue;
@@ -193,13 +229,14 @@ EafImportReport import_eaf(Study& study, const fs::path& path, const Progress& p
   std::vector<fs::path> files;
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
+    // Every .eaf entry but folders: one that is not a regular file is refused by name below.
     for (const auto& entry : fs::directory_iterator(path)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".eaf")
+      if (!entry.is_directory() && entry.path().extension() == ".eaf")
         files.push_back(entry.path());
     }
     std::sort(files.begin(), files.end());
     if (files.empty()) throw StudyError("no .eaf files in " + path.string());
-  } else if (fs::is_regular_file(path, ec)) {
+  } else if (fs::exists(fs::symlink_status(path, ec))) {
     files.push_back(path);
   } else {
     throw StudyError("no file or folder " + path.string());

@@ -11,6 +11,10 @@ namespace pairlab::formats {
 
 inline constexpr const char* kEafTiers[] = {"contact", "hands", "flags", "trim", "review", "note"};
 inline constexpr const char* kEafTakeProperty = "pairlab:take";
+// Present with the value "left out" when the export left the notes out: importing the
+// document back then keeps each annotator's note instead of storing it as erased.
+inline constexpr const char* kEafNotesProperty = "pairlab:notes";
+inline constexpr const char* kEafNotesLeftOut = "left out";
 
 // Milliseconds of each frame's start (its timestamp) and of the take's end (the last frame's
 // timestamp plus one frame period).

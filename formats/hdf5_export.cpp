@@ -9,6 +9,7 @@
 #include "annotate/records.h"
 #include "dataset/csv.h"
 #include "dataset/export_folder.h"
+#include "dataset/output_file.h"
 #include "formats/export_takes.h"
 #include "formats/hdf5.h"
 
@@ -40,6 +41,9 @@ class Handle {
   hid_t id_;
   herr_t (*close_)(hid_t);
 };
+
+// How much the in-memory file grows at a time.
+constexpr std::size_t kCoreIncrement = 16 << 20;
 
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw StudyError("HDF5 could not " + what);
@@ -227,36 +231,50 @@ Hdf5ExportReport export_hdf5(const Study& study, const std::filesystem::path& fo
     } restore{old_handler, old_data};
 
     const std::string path = (out / kHdf5File).string();
-    // No file locks: the file is in a work folder only this export knows, and locks fail on
-    // file systems without them (some network mounts).
+    // Built in memory (HDF5's core driver, no file behind it) and written by us: HDF5's own
+    // writes cannot be trusted with a full disk. A failed close there leaves the file open
+    // inside the library, which then crashed the program at exit (H5F__close_cb). In memory
+    // nothing HDF5 does can meet the disk; our writes are checked (dataset/output_file.h).
     Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "make file access properties");
-    check(H5Pset_file_locking(access, false, true), "turn off file locking");
-    Handle file(H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, access), H5Fclose,
-                "create " + path);
-    attribute(file, "format", "pairlab-hdf5");
-    int_attribute(file, "format_version", kHdf5LayoutVersion);
-    std::map<Id, std::string> group_of;
+    check(H5Pset_fapl_core(access, kCoreIncrement, false), "build the file in memory");
+    std::vector<unsigned char> image;
     {
-      Handle takes_group = group(file, "takes");
-      std::set<std::string> names;
-      int done = 0;
-      for (const Take& t : takes) {
-        std::string name = file_stem(t);
-        if (!names.insert(name).second) {
-          name += "-" + std::to_string(t.id);
-          names.insert(name);
+      Handle file(H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, access), H5Fclose,
+                  "create " + path);
+      attribute(file, "format", "pairlab-hdf5");
+      int_attribute(file, "format_version", kHdf5LayoutVersion);
+      std::map<Id, std::string> group_of;
+      {
+        Handle takes_group = group(file, "takes");
+        std::set<std::string> names;
+        int done = 0;
+        for (const Take& t : takes) {
+          std::string name = file_stem(t);
+          if (!names.insert(name).second) {
+            name += "-" + std::to_string(t.id);
+            names.insert(name);
+          }
+          const auto frames = study.frames(t.id);
+          write_take(takes_group, name, study, t, frames, codes, report);
+          group_of[t.id] = name;
+          ++report.takes;
+          report.frames += static_cast<int>(frames.size());
+          report_progress(progress, ++done, static_cast<int>(takes.size()));
         }
-        const auto frames = study.frames(t.id);
-        write_take(takes_group, name, study, t, frames, codes, report);
-        group_of[t.id] = name;
-        ++report.takes;
-        report.frames += static_cast<int>(frames.size());
-        report_progress(progress, ++done, static_cast<int>(takes.size()));
       }
+      write_splits(file, study, group_of, report);
+      check(H5Fflush(file, H5F_SCOPE_GLOBAL), "finish " + path);
+      const ssize_t size = H5Fget_file_image(file, nullptr, 0);
+      if (size < 0) throw StudyError("HDF5 could not finish " + path);
+      image.resize(static_cast<std::size_t>(size));
+      if (H5Fget_file_image(file, image.data(), image.size()) != size) {
+        throw StudyError("HDF5 could not finish " + path);
+      }
+      file.close("finish " + path);
     }
-    write_splits(file, study, group_of, report);
-    check(H5Fflush(file, H5F_SCOPE_GLOBAL), "write " + path);
-    file.close("write " + path);
+    OutputFile file(out / kHdf5File);
+    file.write(image.data(), image.size());
+    file.close();
   });
   return report;
 }

@@ -99,15 +99,17 @@ InterchangeResult export_from(const Study& study, const ExportRequest& request) 
     CsvExportOptions options;
     options.takes = ids;
     options.annotations = request.csv_annotations;
-    options.notes = request.csv_notes;
+    options.notes = request.notes;
     options.progress = progress;
     const CsvExportReport r = export_csv(study, folder, options);
     out << "exported " << r.takes << " takes, " << r.frames << " frames, " << r.annotations
         << " annotations, " << r.participants << " participants"
-        << (request.csv_notes ? " with notes" : "");
+        << (request.notes ? " with notes" : "");
   } else if (request.format == "eaf") {
-    const auto r = export_eaf(study, folder, ids, progress);
-    out << "exported " << r.annotations << " annotations of " << r.takes << " takes as ELAN files";
+    const auto r = export_eaf(study, folder, ids, progress,
+                              request.notes ? EafNotes::Carried : EafNotes::LeftOut);
+    out << "exported " << r.annotations << " annotations of " << r.takes << " takes as ELAN files"
+        << (request.notes ? " with notes" : "");
   } else if (request.format == "c3d") {
     const auto r = export_c3d(study, folder, ids, progress);
     out << "exported " << r.takes << " takes, " << r.frames << " frames as C3D files";

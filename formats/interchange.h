@@ -33,8 +33,8 @@ struct ExportRequest {
   std::optional<std::vector<Id>> takes;  // empty: every complete, non-generated take
   bool include_interrupted = false;      // with no takes named: interrupted ones too
   bool csv_annotations = true;           // csv: write annotations.csv
-  bool csv_notes = false;                // csv: free-text notes (left out by default)
-  Progress progress;                     // per take
+  bool notes = false;  // csv, eaf: free-text notes (left out by default: written about people)
+  Progress progress;   // per take
 };
 
 struct InterchangeResult {

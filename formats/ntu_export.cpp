@@ -1,9 +1,10 @@
 // NTU RGB+D export (ntu.h).
-#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "dataset/csv.h"
 #include "dataset/export_folder.h"
+#include "dataset/output_file.h"
 #include "formats/export_takes.h"
 #include "formats/ntu.h"
 #include "formats/ntu_file.h"
@@ -36,17 +37,22 @@ NtuExportReport export_ntu(const Study& study, const std::filesystem::path& fold
         names.insert(stem);
       }
       const std::string name = stem + ".skeleton";
-      std::ofstream out(out_folder / name, std::ios::binary);
+      OutputFile out(out_folder / name);
       const std::vector<Frame> frames = study.frames(t.id);
-      out << frames.size() << '\n';
+      std::ostringstream text;
+      text << frames.size() << '\n';
       for (const Frame& f : frames) {
         NtuFrame frame;
         if (!f.a.absent()) frame.bodies.push_back({kNtuBodyA, f.a});
         if (!f.b.absent()) frame.bodies.push_back({kNtuBodyB, f.b});
-        write_ntu_frame(out, frame);
+        write_ntu_frame(text, frame);
+        if (text.tellp() > (1 << 20)) {  // the file in pieces: a long take is not held twice
+          out.write(text.str());
+          text.str({});
+        }
       }
+      out.write(text.str());
       out.close();
-      if (!out) throw StudyError("could not write " + (out_folder / name).string());
       manifest.field(std::string_view(name));
       manifest.field(std::string_view(t.key));
       manifest.field(std::string_view(codes.at(t.participant_a)));

@@ -1,11 +1,14 @@
 #include "formats/ntu_file.h"
 
 #include <charconv>
-#include <fstream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
 #include "dataset/csv_text.h"
+#include "dataset/input_file.h"
+#include "dataset/number_text.h"
+#include "dataset/plausibility.h"
 #include "formats/format_error.h"
 
 namespace pairlab::formats {
@@ -19,12 +22,12 @@ constexpr long long kMostBodies = 6;  // a Kinect v2 tracks at most six
 class Lines {
  public:
   explicit Lines(const std::filesystem::path& path) : in_(path), name_(path.filename().string()) {
-    if (!in_) throw FormatError(name_, 0, "cannot open the file");
+    if (!in_.is_open()) throw FormatError(name_, 0, in_.problem());
   }
   // The next line split at white space; throws when the file ends first.
   const std::vector<std::string_view>& next(const char* expected) {
     while (true) {
-      if (!std::getline(in_, text_)) {
+      if (!get_line()) {
         throw FormatError(
             name_, line_,
             "the file ends early: " + std::string(expected) + " expected after this line");
@@ -35,7 +38,7 @@ class Lines {
     }
   }
   bool only_blank_left() {
-    while (std::getline(in_, text_)) {
+    while (get_line()) {
       ++line_;
       split();
       if (!fields_.empty()) return false;
@@ -48,11 +51,21 @@ class Lines {
   long long count(const char* what, long long most) {
     const auto& f = next(what);
     if (f.size() != 1) fail(std::string("expected ") + what + ", found " + quoted());
-    const auto v = parse_integer(f[0]);
-    if (!v || *v < 0 || *v > most) fail(std::string("'") + std::string(f[0]) + "' is not " + what);
+    std::string problem;
+    const auto v = read_whole_cell(f[0], &problem);
+    if (!v) fail(problem + " (" + what + " expected)");
+    if (*v < 0 || *v > most) fail(shown_number_text(f[0]) + " is not " + what);
     return *v;
   }
-  std::string quoted() const { return "'" + text_.substr(0, 60) + "'"; }
+  // The line as a message shows it: control characters (a NUL byte) escaped, never cutting
+  // the message short.
+  std::string quoted() const { return shown_number_text(text_); }
+  double number(std::string_view field) const {
+    std::string problem;
+    const auto v = read_number_cell(field, &problem);
+    if (!v) fail(problem);
+    return *v;
+  }
 
  private:
   void split() {
@@ -69,7 +82,15 @@ class Lines {
     }
   }
 
-  std::ifstream in_;
+  bool get_line() {
+    try {
+      return in_.read_line(text_);
+    } catch (const std::runtime_error& e) {
+      fail(e.what());
+    }
+  }
+
+  InputFile in_;
   std::string name_;
   std::string text_;
   std::vector<std::string_view> fields_;
@@ -84,13 +105,10 @@ NtuBody read_body(Lines& lines) {
       lines.fail("a body line has " + std::to_string(kBodyFields) + " fields, this one " +
                  std::to_string(f.size()));
     }
-    const auto [end, ec] = std::from_chars(f[0].data(), f[0].data() + f[0].size(), body.id);
-    if (ec != std::errc() || end != f[0].data() + f[0].size()) {
-      lines.fail("'" + std::string(f[0]) + "' is not a body id");
-    }
-    for (int i = 1; i < kBodyFields; ++i) {
-      if (!parse_double(f[i])) lines.fail("'" + std::string(f[i]) + "' is not a number");
-    }
+    const auto id = read_unsigned_number(f[0]);
+    if (!id) lines.fail(shown_number_text(f[0]) + " is not a body id");
+    body.id = *id;
+    for (int i = 1; i < kBodyFields; ++i) lines.number(f[i]);
   }
   const long long joints = lines.count("a joint count", 1000);
   if (joints != kNtuJoints) {
@@ -104,34 +122,47 @@ NtuBody read_body(Lines& lines) {
       lines.fail("a joint line has " + std::to_string(kJointFields) + " fields, this one " +
                  std::to_string(f.size()));
     }
-    for (int c = 0; c < 3; ++c) {
-      const auto v = parse_float(f[c]);
-      if (!v) lines.fail("'" + std::string(f[c]) + "' is not a coordinate");
-      body.pose.position(c, j) = *v;
-    }
-    for (int i = 3; i < kJointFields - 1; ++i) {
-      if (!parse_double(f[i])) lines.fail("'" + std::string(f[i]) + "' is not a number");
-    }
-    const auto state = parse_integer(f[kJointFields - 1]);
+    const auto state = read_whole_number(f[kJointFields - 1]);
     if (!state || *state < 0 || *state > 2) {
-      lines.fail("'" + std::string(f[kJointFields - 1]) +
-                 "' is not a tracking state (0 not tracked, 1 inferred, 2 tracked)");
+      lines.fail(shown_number_text(f[kJointFields - 1]) +
+                 " is not a tracking state (0 not tracked, 1 inferred, 2 tracked)");
     }
     body.pose.state[j] = static_cast<JointState>(*state);
+    for (int c = 0; c < 3; ++c) {
+      std::string problem;
+      const auto v = read_float_cell(f[c], &problem);
+      if (!v) lines.fail(problem);
+      // A joint not tracked is stored without its coordinates: only the others must be
+      // plausible (dataset/plausibility.h).
+      if (body.pose.known(j)) {
+        if (std::string why = coordinate_problem(*v); !why.empty()) {
+          static const char* const kAxis[] = {"x", "y", "z"};
+          lines.fail("joint " + std::to_string(j + 1) + " " + kAxis[c] + ": " + why);
+        }
+      }
+      body.pose.position(c, j) = *v;
+    }
+    for (int i = 3; i < kJointFields - 1; ++i) lines.number(f[i]);
   }
   return body;
 }
 
-void write_number(std::ostream& out, double v) {
+// The shortest text always fits 32 characters; checked all the same, so a buffer is never
+// written unfilled.
+template <typename T>
+void write_shortest(std::ostream& out, T v) {
   char buffer[32];
   const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  if (ec != std::errc{}) throw StudyError("a number cannot be written as text");
   out.write(buffer, end - buffer);
 }
 
+void write_number(std::ostream& out, double v) {
+  write_shortest(out, v);
+}
+
 void write_float(std::ostream& out, float v) {
-  char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  out.write(buffer, end - buffer);
+  write_shortest(out, v);
 }
 
 }  // namespace

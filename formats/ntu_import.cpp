@@ -8,6 +8,7 @@
 #include "dataset/csv.h"
 #include "dataset/layout.h"
 #include "dataset/names.h"
+#include "dataset/plausibility.h"
 #include "formats/format_error.h"
 #include "formats/ntu.h"
 #include "formats/ntu_file.h"
@@ -50,8 +51,10 @@ std::map<std::string, ManifestRow> read_manifest(const fs::path& folder) {
     if (row.take.key.empty() || row.code_a.empty() || row.code_b.empty()) {
       fail("take and participant codes must not be empty");
     }
-    const auto rate = parse_double(fields[fps]);
-    if (!rate || !(*rate > 0)) fail("'" + fields[fps] + "' is not a frame rate");
+    std::string problem;
+    const auto rate = read_number_cell(fields[fps], &problem);
+    if (!rate) fail("fps " + problem);
+    if (std::string why = frame_rate_problem(*rate); !why.empty()) fail("fps " + why);
     row.take.fps = *rate;
     try {
       if (hands && !trim(fields[*hands]).empty()) {
@@ -70,13 +73,19 @@ std::map<std::string, ManifestRow> read_manifest(const fs::path& folder) {
   return rows;
 }
 
+// Every .skeleton entry, whatever its type: reading refuses (and names) one that is not a
+// regular file (dataset/input_file.h) rather than leaving it out unsaid.
 std::vector<fs::path> skeleton_files(const fs::path& path) {
   std::error_code ec;
-  if (fs::is_regular_file(path, ec)) return {path};
-  if (!fs::is_directory(path, ec)) throw StudyError("no file or folder " + path.string());
+  if (!fs::is_directory(path, ec)) {
+    if (!fs::exists(fs::symlink_status(path, ec))) {
+      throw StudyError("no file or folder " + path.string());
+    }
+    return {path};
+  }
   std::vector<fs::path> files;
   for (const auto& entry : fs::recursive_directory_iterator(path)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".skeleton") {
+    if (!entry.is_directory() && entry.path().extension() == ".skeleton") {
       files.push_back(entry.path());
     }
   }
@@ -117,6 +126,14 @@ class Importer {
       ++report.files_damaged;
       report.damaged.push_back(e.what());
       return;
+    }
+    const double fps = manifest ? manifest->take.fps : options_.fps;
+    if (!frames.empty()) {
+      const double last_s = static_cast<double>(frames.size() - 1) / fps;
+      if (std::string why = frame_time_problem(last_s); !why.empty()) {
+        throw FormatError(name, 0,
+                          std::to_string(frames.size()) + " frames: the last one's " + why);
+      }
     }
     const bool any_body = std::any_of(frames.begin(), frames.end(),
                                       [](const NtuFrame& f) { return !f.bodies.empty(); });
@@ -267,7 +284,9 @@ std::string ntu_assumed_warning(const NtuImportReport& report) {
 }
 
 NtuImportReport import_ntu(Study& study, const fs::path& path, const NtuImportOptions& options) {
-  if (!(options.fps > 0)) throw StudyError("the NTU frame rate must be positive");
+  if (std::string why = frame_rate_problem(options.fps); !why.empty()) {
+    throw StudyError("the NTU frame rate: " + why);
+  }
   const std::vector<fs::path> files = skeleton_files(path);
   if (files.empty()) throw StudyError("no .skeleton files in " + path.string());
   const auto manifest = read_manifest(fs::is_directory(path) ? path : path.parent_path());

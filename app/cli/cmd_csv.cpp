@@ -62,11 +62,12 @@ exporter
 exporter->add_option("--take", args->takes, "Export only these take keys (repeatable)");
 exporter->add_flag("--no-annotations", args->no_annotations, "Leave out annotations.csv");
 exporter->add_flag("--with-notes", args->with_notes,
-                   "Include the free-text notes of participants and annotations (left out by "
-                   "default: they may identify people)");
+                   "Include the free-text notes of participants and annotations (CSV) and of "
+                   "annotations (ELAN); left out by default: they may identify people");
 auto export_format = add_export_format(*exporter);
 exporter->callback([args, export_format] {
-  if (export_other_format(*export_format, args->study, args->folder, args->takes)) return;
+  if (export_other_format(*export_format, args->study, args->folder, args->takes, args->with_notes))
+    return;
   Study study = open_study(args->study, StudyAccess::ReadOnly);
   CsvExportOptions options;
   options.annotations = !args->no_annotations;

@@ -122,7 +122,8 @@ bool import_other_format(const FormatChoice& choice, const std::string& study,
 }
 
 bool export_other_format(const FormatChoice& choice, const std::string& study_path,
-                         const std::string& folder, const std::vector<std::string>& takes) {
+                         const std::string& folder, const std::vector<std::string>& takes,
+                         bool with_notes) {
   if (choice.format == "csv") return false;
   Study study = open_study(study_path, StudyAccess::ReadOnly);
   formats::ExportRequest request;
@@ -130,6 +131,7 @@ bool export_other_format(const FormatChoice& choice, const std::string& study_pa
   request.folder = folder;
   request.takes = take_ids(study, study_path, takes);
   request.include_interrupted = choice.include_interrupted;
+  request.notes = with_notes;
   request.progress = progress_bar("takes");
   const auto result = formats::export_from(study, request);
   std::cout << result.summary << result.details

@@ -36,10 +36,12 @@ std::shared_ptr<FormatChoice> add_export_format(CLI::App& exporter);
 Progress progress_bar(const std::string& what);
 
 // False for csv (the caller goes on); otherwise does the whole import or export and returns
-// true. `takes` are take keys; empty: every complete take.
+// true. `takes` are take keys; empty: every complete take. `with_notes`: the free-text notes
+// too (ELAN; CSV's are cmd_csv.cpp's).
 bool import_other_format(const FormatChoice& choice, const std::string& study,
                          const std::string& path);
 bool export_other_format(const FormatChoice& choice, const std::string& study,
-                         const std::string& folder, const std::vector<std::string>& takes);
+                         const std::string& folder, const std::vector<std::string>& takes,
+                         bool with_notes);
 
 }  // namespace pairlab::cli

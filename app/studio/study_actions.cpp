@@ -289,7 +289,7 @@ bool StudyActions::exportTo(const ExportRequest& request) {
   formats::ExportRequest job;
   job.format = request.format.toStdString();
   job.folder = folder;
-  job.csv_notes = request.with_notes;
+  job.notes = request.with_notes;
   return task_->run<std::optional<QString>>(
       [path, job](TaskContext& ctx) mutable -> std::optional<QString> {
         const Study study = Study::open(path, StudyAccess::ReadOnly);
@@ -529,7 +529,8 @@ void StudyActions::askExport() {
   QLineEdit* folder = pathRow(dialog, form, tr("New folder"), [&dialog] {
     return QFileDialog::getSaveFileName(&dialog, tr("Export to a new folder"));
   });
-  auto* notes = new QCheckBox(tr("CSV: include free-text notes (may identify people)"), &dialog);
+  auto* notes =
+      new QCheckBox(tr("CSV, ELAN: include free-text notes (may identify people)"), &dialog);
   notes->setObjectName(QStringLiteral("withNotes"));
   form->addRow(notes);
   if (dialog.exec() != QDialog::Accepted) return;

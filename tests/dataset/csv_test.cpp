@@ -312,23 +312,88 @@ TEST_F(BadCsv, NonNumericCoordinateIsNamedWithItsLine) {
   EXPECT_EQ(import_error(), "frames.csv line 17, column HandLeft_x: 'abc' is not a number");
 }
 
-TEST_F(BadCsv, ACoordinateBeyondFloatRangeIsSaidToBeOutOfRangeNotNotANumber) {
+TEST_F(BadCsv, ACoordinateBeyondFloatRangeIsSaidToBeTooLargeNotNotANumber) {
   set_field("frames.csv", 17, "HandLeft_x", "1e39");
   EXPECT_EQ(import_error(),
-            "frames.csv line 17, column HandLeft_x: '1e39' is out of range for a coordinate in "
-            "metres");
-  set_field("frames.csv", 17, "HandLeft_x", "-1e39");
-  EXPECT_EQ(import_error(),
-            "frames.csv line 17, column HandLeft_x: '-1e39' is out of range for a coordinate in "
-            "metres");
+            "frames.csv line 17, column HandLeft_x: '1e39' is too large or too small for a "
+            "32-bit float");
   set_field("frames.csv", 17, "HandLeft_x", "nan");  // not finite: not a number to PairLab
   EXPECT_EQ(import_error(), "frames.csv line 17, column HandLeft_x: 'nan' is not a number");
 }
 
-TEST_F(BadCsv, ATimeBeyondDoubleRangeIsSaidToBeOutOfRange) {
+TEST_F(BadCsv, ATimeBeyondDoubleRangeIsSaidToBeTooLarge) {
   set_field("frames.csv", 17, "time_s", "1e400");
   EXPECT_EQ(import_error(),
-            "frames.csv line 17, column time_s: '1e400' is out of range for a number");
+            "frames.csv line 17, column time_s: '1e400' is too large or too small a number");
+}
+
+// The class of issue 27: numbers that are well formed or not, and values no sensor gives. Each
+// is refused naming file, line and column, and the study stays as it was (import_error).
+TEST_F(BadCsv, EveryImpossibleOrMisspeltNumberIsRefusedNamingFileLineAndColumn) {
+  struct Edit {
+    std::string file;
+    int line;
+    std::string column;
+    std::string value;
+  };
+  struct Case {
+    std::vector<Edit> edits;
+    std::string place;  // the message's start
+    std::string why;    // a part of the message after it
+  };
+  const std::vector<Case> cases = {
+      {{{"takes.csv", 2, "fps", "1e-300"}}, "takes.csv line 2, column fps: ", "not a sensor's"},
+      {{{"takes.csv", 2, "fps", "1e30"}}, "takes.csv line 2, column fps: ", "1 to 500"},
+      {{{"takes.csv", 2, "fps", "0"}}, "takes.csv line 2, column fps: ", "frames per second"},
+      {{{"takes.csv", 2, "fps", "-30"}}, "takes.csv line 2, column fps: ", "frames per second"},
+      {{{"takes.csv", 2, "fps", "0x1E"}}, "takes.csv line 2, column fps: ", "hexadecimal"},
+      {{{"takes.csv", 2, "fps", "030"}}, "takes.csv line 2, column fps: ", "leading zero"},
+      {{{"takes.csv", 2, "fps", "inf"}}, "takes.csv line 2, column fps: ", "not a number"},
+      {{{"frames.csv", 2, "time_s", "1e308"}, {"frames.csv", 3, "time_s", "1e308"}},
+       "frames.csv line 2, column time_s: ",
+       "time 1e+308 s is longer after the take's start than any take lasts"},
+      {{{"frames.csv", 2, "time_s", "-1"}}, "frames.csv line 2, column time_s: ", "before the"},
+      {{{"frames.csv", 2, "time_s", "0x10"}}, "frames.csv line 2, column time_s: ", "hexadecimal"},
+      {{{"frames.csv", 4, "time_s", "5"}, {"frames.csv", 5, "time_s", "5"}},
+       "frames.csv line 6, column time_s: ",
+       "take 'take-0' frame 2: time 0.06666666666666667 s goes back from the frame before's 5 s"},
+      {{{"frames.csv", 2, "HandLeft_x", "3.4e38"}},
+       "frames.csv line 2, column HandLeft_x: ",
+       "3.4e+38 m is not within 20 m of the sensor"},
+      {{{"frames.csv", 2, "HandLeft_y", "540"}},
+       "frames.csv line 2, column HandLeft_y: ",
+       "540 m is not within 20 m"},
+      {{{"frames.csv", 2, "HandLeft_z", "-20.5"}},
+       "frames.csv line 2, column HandLeft_z: ",
+       "-20.5 m"},
+      {{{"frames.csv", 2, "HandLeft_x", "+0.5"}},
+       "frames.csv line 2, column HandLeft_x: ",
+       "has a '+'"},
+      {{{"frames.csv", 2, "frame", "00"}}, "frames.csv line 2, column frame: ", "leading zero"},
+      {{{"frames.csv", 2, "frame", "1e3"}},
+       "frames.csv line 2, column frame: ",
+       "is not a whole number"},
+      {{{"frames.csv", 2, "host_time_us", "5abc"}},
+       "frames.csv line 2, column host_time_us: ",
+       "is not a whole number"},
+      {{{"participants.csv", 2, "height_m", "1e300"}},
+       "participants.csv line 2, column height_m: ",
+       "is not a body height"},
+      {{{"annotations.csv", 2, "contact_frame", "010"}},
+       "annotations.csv line 2, column contact_frame: ",
+       "leading zero"},
+  };
+  std::map<std::string, std::string> original;
+  for (const char* file : {"takes.csv", "frames.csv", "participants.csv", "annotations.csv"}) {
+    original[file] = file_bytes(dir / "csv" / file);
+  }
+  for (const Case& c : cases) {
+    for (const auto& [file, text] : original) write_text(dir / "csv" / file, text);
+    for (const Edit& e : c.edits) set_field(e.file, e.line, e.column, e.value);
+    const std::string error = import_error();
+    EXPECT_EQ(error.rfind(c.place, 0), 0u) << c.edits[0].value << ": " << error;
+    EXPECT_NE(error.find(c.why), std::string::npos) << c.edits[0].value << ": " << error;
+  }
 }
 
 TEST_F(BadCsv, DuplicateParticipantCodeIsNamed) {
@@ -411,12 +476,17 @@ TEST(CsvText, FloatsAndDoublesRoundTripExactly) {
     CsvReader in(dir / "f.csv", "f.csv");
     std::vector<std::string> fields;
     ASSERT_TRUE(in.next(fields));
-    EXPECT_EQ(*parse_float(fields[0]), v);
-    EXPECT_EQ(*parse_double(fields[1]), static_cast<double>(v) / 7.0);
+    EXPECT_EQ(*read_float_cell(fields[0], nullptr), v);
+    EXPECT_EQ(*read_number_cell(fields[1], nullptr), static_cast<double>(v) / 7.0);
   }
-  EXPECT_FALSE(parse_float("nan"));
-  EXPECT_FALSE(parse_float("1.5x"));
-  EXPECT_FALSE(parse_float(""));
+  std::string why;
+  EXPECT_FALSE(read_float_cell("nan", &why));
+  EXPECT_EQ(why, "'nan' is not a number");
+  EXPECT_FALSE(read_float_cell("1.5x", nullptr));
+  EXPECT_FALSE(read_float_cell("", nullptr));
+  EXPECT_FALSE(read_float_cell("1e39", &why));
+  EXPECT_EQ(why, "'1e39' is too large or too small for a 32-bit float");
+  EXPECT_EQ(read_float_cell(" 0.5 ", nullptr), 0.5f);  // a cell's spaces are not the number's
 }
 
 TEST(CsvText, QuotedFieldsMayHoldCommasQuotesAndLineBreaks) {

@@ -76,7 +76,7 @@ void expect_same_fields(const Annotation& a, const Annotation& b) {
 }
 
 TEST_F(Eaf, ExportThenImportGivesEachAnnotatorANewVersionWithTheSameAnnotation) {
-  const EafExportReport out = export_eaf(study, dir / "eaf");
+  const EafExportReport out = export_eaf(study, dir / "eaf", std::nullopt, {}, EafNotes::Carried);
   EXPECT_EQ(out.takes, 2);
   EXPECT_EQ(out.annotations, 2);
   const EafImportReport in = import_eaf(study, dir / "eaf");
@@ -133,14 +133,14 @@ TEST_F(Eaf, UnreadableValueIsRefusedNamingItsLine) {
   }
   // A contact moved outside the trim is refused by the annotation rules, naming the tier.
   const std::string late =
-      replaced(replaced(document(), ">RX<", ">RL<"), "TIME_VALUE=\"402\"", "TIME_VALUE=\"-5\"");
+      replaced(replaced(document(), ">RX<", ">RL<"), "TIME_VALUE=\"402\"", "TIME_VALUE=\"50\"");
   rewrite(late);
   try {
     import_eaf(study, dir / "eaf" / "T1.eaf");
     FAIL();
   } catch (const FormatError& e) {
     EXPECT_EQ(e.line(), line_of(late, "TIER_ID=\"contact@anna\""));
-    EXPECT_NE(std::string(e.what()).find("contact frame 0 is outside the trim"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("contact frame 1 is outside the trim"), std::string::npos)
         << e.what();
   }
   EXPECT_EQ(study.current_annotation(take, "anna")->contact_frame, 12);
@@ -189,6 +189,57 @@ TEST_F(Eaf, TheSimulatorsGroundTruthIsExportedButNotImportedBack) {
   const EafImportReport in = import_eaf(study, dir / "eaf");
   EXPECT_EQ(in.ground_truth_left_out, 1);
   EXPECT_EQ(study.current_annotation(take, kSimulatorAnnotator)->version, 1);
+}
+
+TEST_F(Eaf, NotesAreLeftOutUnlessAskedForAsInCsv) {
+  export_eaf(study, dir / "eaf");
+  EXPECT_EQ(document().find("late hand"), std::string::npos) << "a note was exported by default";
+  EXPECT_NE(document().find("TIER_ID=\"note@anna\""), std::string::npos);  // the tier, empty
+  // Read back, the document left out is not an erased note: the annotator keeps it.
+  import_eaf(study, dir / "eaf");
+  EXPECT_EQ(study.current_annotation(take, "anna")->version, 2);
+  EXPECT_EQ(study.current_annotation(take, "anna")->note, anna.note);
+  std::filesystem::remove_all(dir / "eaf");
+  export_eaf(study, dir / "eaf", std::nullopt, {}, EafNotes::Carried);
+  EXPECT_NE(document().find("late hand &lt;B&gt;"), std::string::npos) << document();
+  // Carried and then emptied in ELAN, the note is erased as the annotator asked.
+  rewrite(replaced(document(), "late hand &lt;B&gt; &amp; \"quoted\"", ""));
+  import_eaf(study, dir / "eaf");
+  EXPECT_EQ(study.current_annotation(take, "anna")->note, "");
+}
+
+// The class of issue 27 for ELAN: a time that is no time of the take, or not written by the
+// number rule, is refused naming its line; nothing is stored.
+TEST_F(Eaf, EveryImpossibleOrMisspeltTimeIsRefusedNamingItsLineAndNothingIsStored) {
+  export_eaf(study, dir / "eaf");
+  const std::string good = document();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"-1800", "before the take's start"},
+      {"1e300", "is not a whole number"},
+      {"-9223372036854775808", "before the take's start"},
+      {"9223372036854775808", "is too large"},
+      {"900000", "after the take's end (1003 ms)"},  // 15 minutes into a 1 s take
+      {"0x708", "is hexadecimal"},
+      {"0708", "leading zero"},
+      {"+402", "has a '+'"},
+      {"", "is empty"},
+      {"nan", "is not a whole number"},
+      {"402.5", "is not a whole number"},
+  };
+  const auto versions = study.annotation_history(take).size();
+  for (const auto& [value, why] : cases) {
+    const std::string text = replaced(good, "TIME_VALUE=\"402\"", "TIME_VALUE=\"" + value + "\"");
+    rewrite(text);
+    try {
+      import_eaf(study, dir / "eaf");
+      ADD_FAILURE() << "time '" << value << "' was accepted";
+    } catch (const FormatError& e) {
+      EXPECT_EQ(e.file(), "T1.eaf");
+      EXPECT_EQ(e.line(), line_of(text, "TIME_VALUE=\"" + value + "\"")) << value;
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << value << ": " << e.what();
+    }
+  }
+  EXPECT_EQ(study.annotation_history(take).size(), versions);
 }
 
 }  // namespace

@@ -154,8 +154,7 @@ TEST_F(NtuImport, BadNumberIsRefusedNamingItsLine) {
     FAIL() << "a bad number was accepted";
   } catch (const FormatError& e) {
     EXPECT_EQ(e.line(), 7);
-    EXPECT_NE(std::string(e.what()).find("'0.1x' is not a coordinate"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("'0.1x' is not a number"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(study.takes().empty());
 }
