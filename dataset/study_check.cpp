@@ -6,6 +6,7 @@
 
 #include "dataset/frame_blob.h"
 #include "dataset/layout.h"
+#include "dataset/plausibility.h"
 #include "dataset/storage_postgresql.h"
 #include "dataset/storage_sqlite.h"
 #include "dataset/study.h"
@@ -34,9 +35,9 @@ std::string take_name(long long id, const std::string& key) {
 void check_frames(storage::Connection& db, StudyCheck& out) {
   auto& takes = db.prepare(
       "SELECT t.id, t.key, t.frame_count, t.status, t.source, t.layout, "
-      "count(f.idx), COALESCE(min(f.idx), -1), COALESCE(max(f.idx), -1) "
+      "count(f.idx), COALESCE(min(f.idx), -1), COALESCE(max(f.idx), -1), t.fps "
       "FROM take t LEFT JOIN frame f ON f.take_id = t.id GROUP BY t.id, t.key, t.frame_count, "
-      "t.status, t.source, t.layout "
+      "t.status, t.source, t.layout, t.fps "
       "ORDER BY t.id");
   while (takes.step()) {
     const long long id = takes.getColumn(0).getInt64();
@@ -58,15 +59,20 @@ void check_frames(storage::Connection& db, StudyCheck& out) {
                                " frames numbered " + std::to_string(first) + " to " +
                                std::to_string(last) + ")");
     }
+    if (std::string why = frame_rate_problem(takes.getColumn(9).getDouble()); !why.empty()) {
+      out.invariants.push_back(name + ": " + why);
+    }
     if (status == "complete" && source != "generated" && stored == 0) {
       out.invariants.push_back(name + ": complete but has no frames");
     }
   }
   // Every blob decodes for its take's layout: a flipped byte in a frame is damage too.
   auto& frames = db.prepare(
-      "SELECT f.take_id, f.idx, f.blob, t.layout FROM frame f "
+      "SELECT f.take_id, f.idx, f.blob, t.layout, f.time_s FROM frame f "
       "JOIN take t ON t.id = f.take_id ORDER BY f.take_id, f.idx");
   Pose a, b;
+  long long previous_take = -1;
+  double previous_time = 0;
   while (frames.step()) {
     const auto blob = frames.getColumn(2);
     const std::string what = "frame " + std::to_string(frames.getColumn(1).getInt64()) +
@@ -75,6 +81,15 @@ void check_frames(storage::Connection& db, StudyCheck& out) {
       const int joints = layout_by_name(frames.getColumn(3).getString()).joint_count();
       decode_frame_blob(blob.getBlob(), static_cast<std::size_t>(blob.getBytes()), joints, what, a,
                         b);
+      // A value no sensor gives is damage too: a flipped bit makes 0.54 m into 1.85e38 m.
+      const long long take = frames.getColumn(0).getInt64();
+      const double time = frames.getColumn(4).getDouble();
+      const std::string why =
+          frame_problem(time, take == previous_take ? std::optional(previous_time) : std::nullopt,
+                        a, b, layout_by_name(frames.getColumn(3).getString()));
+      if (!why.empty()) out.invariants.push_back(what + ": " + why);
+      previous_take = take;
+      previous_time = time;
     } catch (const std::invalid_argument& e) {
       out.invariants.push_back(e.what());
     }
