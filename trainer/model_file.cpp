@@ -1,9 +1,5 @@
 #include "trainer/model_file.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -13,6 +9,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
+#include "dataset/input_file.h"
 #include "trainer/method_type.h"
 
 namespace pairlab::trainer {
@@ -240,18 +237,10 @@ void save_model_file(const Model& model, const std::filesystem::path& path) {
 
 Model load_model_file(const std::filesystem::path& path) {
   const std::string name = path.string();
-  // Non-blocking so a FIFO is refused here instead of waiting for a writer.
-  const int fd = ::open(name.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw ModelFileError(name + ": cannot open (" + std::strerror(errno) + ")");
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    throw ModelFileError(name + ": not a regular file");
-  }
-  const auto size = static_cast<std::uint64_t>(st.st_size);
+  // Regular files only, a FIFO refused without waiting for a writer (dataset/input_file.h).
+  InputFile file(path);
+  if (!file.is_open()) throw ModelFileError(name + ": " + file.problem());
+  const auto size = static_cast<std::uint64_t>(file.size());
   if (size > kMaxModelFileBytes) {
     throw ModelFileError(name + ": " + std::to_string(size) +
                          " bytes, larger than the largest model file PairLab reads (" +
@@ -259,12 +248,15 @@ Model load_model_file(const std::filesystem::path& path) {
   }
   std::vector<unsigned char> bytes(size);
   std::size_t got = 0;
-  while (got < bytes.size()) {
-    const ssize_t n = ::read(fd, bytes.data() + got, bytes.size() - got);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw ModelFileError(name + ": cannot read (" + std::strerror(errno) + ")");
-    if (n == 0) break;
-    got += static_cast<std::size_t>(n);
+  try {
+    while (got < bytes.size()) {
+      const std::size_t n =
+          file.read(reinterpret_cast<char*>(bytes.data()) + got, bytes.size() - got);
+      if (n == 0) break;
+      got += n;
+    }
+  } catch (const std::runtime_error& e) {
+    throw ModelFileError(name + ": " + e.what());
   }
   bytes.resize(got);
   return deserialize_model(bytes, name);
