@@ -159,6 +159,65 @@ TEST_F(NtuImport, BadNumberIsRefusedNamingItsLine) {
   EXPECT_TRUE(study.takes().empty());
 }
 
+// The class of issue 27 for NTU: every misspelt number and every value no sensor gives is
+// refused naming its line, and nothing is stored.
+TEST_F(NtuImport, EveryImpossibleOrMisspeltValueIsRefusedNamingItsLine) {
+  struct Case {
+    int line;  // 1-based
+    std::size_t field;
+    std::string value;
+    std::string why;
+  };
+  const std::vector<Case> cases = {
+      {7, 0, "3.4e38", "x: 3.4e+38 m is not within 20 m of the sensor"},
+      {7, 1, "540", "y: 540 m is not within 20 m"},
+      {7, 2, "0x1", "is hexadecimal"},
+      {7, 0, "nan", "'nan' is not a number"},
+      {7, 0, "1e39", "too large or too small for a 32-bit float"},
+      {7, 0, "+0.1", "has a '+'"},
+      {7, 5, "1e400", "too large or too small a number"},
+      {7, 11, "3", "is not a tracking state"},
+      {7, 11, "02", "is not a tracking state"},
+      {1, 0, "0x28", "is hexadecimal"},
+      {2, 0, "01", "leading zero"},
+      {3, 0, "-1", "is not a body id"},
+      {4, 0, "2.5e1", "is not a whole number"},
+  };
+  const auto file = sample("S001C001P001R001A058");
+  const auto good = lines_of(file);
+  for (const Case& c : cases) {
+    auto lines = good;
+    std::istringstream in(lines[static_cast<std::size_t>(c.line - 1)]);
+    std::vector<std::string> fields;
+    for (std::string f; in >> f;) fields.push_back(f);
+    fields[c.field] = c.value;
+    std::string line;
+    for (const auto& f : fields) line += (line.empty() ? "" : " ") + f;
+    lines[static_cast<std::size_t>(c.line - 1)] = line;
+    write_lines(file, lines);
+    try {
+      import_ntu(study, input);
+      ADD_FAILURE() << c.value << " was accepted";
+    } catch (const FormatError& e) {
+      EXPECT_EQ(e.line(), c.line) << c.value << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.why), std::string::npos)
+          << c.value << ": " << e.what();
+    }
+  }
+  EXPECT_TRUE(study.takes().empty());
+  write_lines(file, good);
+  NtuImportOptions options;
+  options.fps = 1e30;
+  try {
+    import_ntu(study, input, options);
+    ADD_FAILURE() << "a frame rate of 1e30 was accepted";
+  } catch (const StudyError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a sensor's frame rate"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(study.takes().empty());
+}
+
 TEST_F(NtuImport, WrongJointCountAndTrailingTextAreRefused) {
   const auto bad = sample("S001C001P001R001A058");
   auto lines = lines_of(bad);
