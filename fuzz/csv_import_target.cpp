@@ -1,8 +1,10 @@
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "dataset/csv.h"
+#include "dataset/plausibility.h"
 #include "fuzz/scratch_study.h"
 #include "fuzz/targets.h"
 
@@ -33,6 +35,17 @@ void csv_import(const std::uint8_t* data, std::size_t size) {
   try {
     (void)import_csv(study, folder);
   } catch (const StudyError&) {  // CsvError is one
+    return;
+  }
+  // Accepted: then nothing it stored may be a value no sensor gives (dataset/plausibility.h).
+  for (const Take& take : study.takes()) {
+    if (!frame_rate_problem(take.fps).empty()) std::abort();
+    const Layout& layout = layout_by_name(take.layout);
+    std::optional<double> previous;
+    for (const Frame& f : study.frames(take.id)) {
+      if (!frame_problem(f.time_s, previous, f.a, f.b, layout).empty()) std::abort();
+      previous = f.time_s;
+    }
   }
 }
 
