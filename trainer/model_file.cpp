@@ -1,5 +1,7 @@
 #include "trainer/model_file.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -10,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dataset/input_file.h"
+#include "dataset/output_file.h"
 #include "trainer/method_type.h"
 
 namespace pairlab::trainer {
@@ -228,11 +231,20 @@ Model deserialize_model(const std::vector<unsigned char>& in, const std::string&
 
 void save_model_file(const Model& model, const std::filesystem::path& path) {
   const auto bytes = serialize_model(model);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw ModelFileError(path.string() + ": cannot write");
-  out.write(reinterpret_cast<const char*>(bytes.data()),
-            static_cast<std::streamsize>(bytes.size()));
-  if (!out) throw ModelFileError(path.string() + ": write failed");
+  // Written aside and renamed over the old file only once every byte is on the disk: a full
+  // disk leaves the previous model file as it was, not a model cut short.
+  std::filesystem::path aside = path;
+  aside += ".partial-" + std::to_string(::getpid());
+  try {
+    OutputFile out(aside);
+    out.write(bytes.data(), bytes.size());
+    out.close();
+    std::filesystem::rename(aside, path);
+  } catch (const std::exception& e) {
+    std::error_code ignored;
+    std::filesystem::remove(aside, ignored);
+    throw ModelFileError(path.string() + ": not saved: " + e.what());
+  }
 }
 
 Model load_model_file(const std::filesystem::path& path) {

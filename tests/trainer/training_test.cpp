@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -116,6 +120,43 @@ TEST(ModelFile, SaveAndLoadGiveIdenticalGeneratedMotion) {
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t f = 0; f < a.size(); ++f) EXPECT_EQ(a[f], b[f]) << "frame " << f;
   }
+}
+
+// A full disk while a model file is saved over an older one (the child's files may not grow
+// past 1 KiB, SIGXFSZ ignored, so its write fails as on a full disk): the save says so and the
+// older file is still there, whole.
+TEST(ModelFile, SavingOntoAFullDiskLeavesThePreviousFileWhole) {
+  const auto first = train_model(Method::Proposed, "kinect_v2", clips(), small(1));
+  const auto second = train_model(Method::Vogt, "kinect_v2", clips(), small(1));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("pairlab_model_full_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "lab.plm";
+  save_model_file(first.model, path);
+  ASSERT_GT(serialize_model(second.model).size(), 1024u);
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const rlimit limit{1024, 1024};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    ::signal(SIGXFSZ, SIG_IGN);
+    try {
+      save_model_file(second.model, path);
+    } catch (const ModelFileError& e) {
+      const bool named = std::string(e.what()).find("lab.plm: not saved") != std::string::npos;
+      ::_exit(named ? 3 : 4);
+    }
+    ::_exit(0);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3) << "0: saved although the disk was full; 4: unnamed error";
+  EXPECT_EQ(load_model_file(path).method, Method::Proposed);
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    names.push_back(e.path().filename());
+  EXPECT_EQ(names, std::vector<std::string>{"lab.plm"});
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ModelFile, RefusesTruncatedForeignAndDamagedFiles) {
