@@ -107,7 +107,7 @@ StudyLocation StudyLocation::parse(const std::string& text) {
   if (!options) {
     throw StudyError(
         "the study location starts with postgresql:// but libpq cannot read it as a URI (see "
-        "docs/server.md for its form)");
+        "docs/server.md for its form; a password belongs in ~/.pgpass, never in the location)");
   }
   if (has_secret(options.get())) throw StudyError(kPasswordRefused);
   location.kind_ = Kind::Server;

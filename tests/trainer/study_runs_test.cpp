@@ -1,6 +1,7 @@
 #include "trainer/study_runs.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -20,7 +21,9 @@ struct DemoStudy {
   fs::path path;
   Study study;
   explicit DemoStudy(const std::string& name, int takes = 16)
-      : path(fs::temp_directory_path() / (name + ".pairlab")), study(create(path)) {
+      // The process id keeps two checkouts' suites running at once out of each other's files.
+      : path(fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()) + ".pairlab")),
+        study(create(path)) {
     test_support::add_simulated_takes(study, takes, 3);
   }
   static Study create(const fs::path& p) {
