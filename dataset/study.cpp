@@ -223,10 +223,27 @@ Study Study::create(const std::filesystem::path& where, const StudyInfo& info) {
   }
 }
 
+bool Study::holds_study(const std::filesystem::path& where) {
+  const StudyLocation location = StudyLocation::parse(where.string());
+  if (!location.is_server()) {
+    std::error_code ec;
+    return std::filesystem::exists(std::filesystem::symlink_status(location.file(), ec));
+  }
+  try {
+    return storage::open_postgresql(location.uri(), false)->schema_version() >= 0;
+  } catch (const storage::Error& e) {
+    throw StudyError("cannot open the study at '" + location.text() + "': " + e.what());
+  }
+}
+
 void Study::build(const std::filesystem::path& path, const StudyInfo& info,
                   const std::function<void(Study&)>& fill) {
-  std::error_code ec;
-  if (std::filesystem::exists(std::filesystem::symlink_status(path, ec))) {
+  if (StudyLocation::is_server_text(path.string())) {
+    Study study = create(path, info);
+    fill(study);
+    return;
+  }
+  if (holds_study(path)) {
     throw StudyError("'" + path.string() + "' already exists; not overwriting it");
   }
   const auto built = study_file::temporary_beside(path);

@@ -69,7 +69,9 @@ class Study {
   static Study create(const std::filesystem::path& path, const StudyInfo& info);
   // Makes a new study at `path` whole or not at all: created under a temporary name beside it,
   // filled by `fill`, closed, then moved into place in one rename that never replaces a file.
-  // When `fill` throws, nothing is left behind and the error propagates.
+  // When `fill` throws, nothing is left behind and the error propagates. A server has no
+  // names to rename: there the study is created in place and filled there, so a killed build
+  // leaves a study that holds what was stored (takes interrupted, their cells pending).
   static void build(const std::filesystem::path& path, const StudyInfo& info,
                     const std::function<void(Study&)>& fill);
   // Opens and upgrades an existing study; refuses a missing file, a non-study, a newer version.
@@ -78,6 +80,9 @@ class Study {
   // ReadOnly never writes: it works on read-only media and leaves no -shm behind there; every
   // write through it throws StudyError. A read-only study of an older version is refused.
   static Study open(const std::filesystem::path& path, StudyAccess access = StudyAccess::ReadWrite);
+  // Whether `where` already holds something a new study must not replace: a file (even a
+  // dangling link) or, on a server, a PairLab study. A server that cannot be reached throws.
+  static bool holds_study(const std::filesystem::path& where);
   // Latest schema version this build knows.
   static int schema_version();
 

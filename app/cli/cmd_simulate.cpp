@@ -411,7 +411,7 @@ void simulate(const SimulateArgs& args) {
   }
   check_virtual_options(args.virtual_options);
   check_seed(args, args.seed);
-  if (std::filesystem::exists(args.study)) {
+  if (Study::holds_study(args.study)) {
     Study study = open_study(args.study);
     fill(study, args.study, args);
     return;

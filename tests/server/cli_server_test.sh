@@ -13,7 +13,9 @@ admin_uri=$(sed -n 's/^PAIRLAB_TEST_PG_URI=//p' "$cluster/env")
 export PGPASSFILE="$cluster/pgpass"
 schema="cli_$$"
 uri="$admin_uri?options=-csearch_path%3D$schema"
-trap 'psql "$admin_uri" -Xq -c "DROP SCHEMA IF EXISTS $schema CASCADE" >/dev/null 2>&1 || true' EXIT
+simulated="sim_$$"
+simulated_uri="$admin_uri?options=-csearch_path%3D$simulated"
+trap 'psql "$admin_uri" -Xq -c "DROP SCHEMA IF EXISTS $schema CASCADE; DROP SCHEMA IF EXISTS $simulated CASCADE" >/dev/null 2>&1 || true' EXIT
 
 passed=0
 failed=0
@@ -34,5 +36,10 @@ check "info names the study" "lab-study" "$pairlab" info "$uri"
 check "init again is refused" "already holds a PairLab study" "$pairlab" init "$uri"
 check "a password is refused" "~/.pgpass" "$pairlab" info "postgresql://ana:secret@127.0.0.1/x"
 check "a missing study is named" "no PairLab study" "$pairlab" info "$admin_uri?options=-csearch_path%3Dnothing_here_$$"
+# A new study made by simulate on a server is created there (no file to build aside and
+# rename), and a second simulate fills it further.
+check "simulate makes a new server study" "simulated 2/2 takes" "$pairlab" simulate "$simulated_uri" --takes 2 --direct
+check "simulate fills it further" "simulated 2/2 takes" "$pairlab" simulate "$simulated_uri" --takes 2 --direct
+check "its takes are there" "636 plan cells, 4 takes" "$pairlab" info "$simulated_uri"
 echo "cli on a server: $passed passed, $failed failed"
 ((failed == 0))
