@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "app/cli/command.h"
+#include "dataset/number_text.h"
 #include "dataset/study_location.h"
 
 namespace pairlab::cli {
@@ -23,9 +24,10 @@ Study open_study(const std::string& path, StudyAccess access) {
 
 namespace {
 
-std::string shown_value(const std::string& text) {
-  // Bounded so a pasted paragraph does not become the error message.
-  return "'" + (text.size() > 40 ? text.substr(0, 40) + "..." : text) + "'";
+// The rule's reason, when it says more than "not a number" (a leading zero, hex, a '+').
+std::string reason(const std::string& why) {
+  if (why == "is not a number" || why == "is not a whole number") return "";
+  return " (it " + why + ")";
 }
 
 std::string number_text(double x) {
@@ -40,30 +42,20 @@ CLI::Validator whole_number(std::int64_t lo, std::uint64_t hi) {
   const std::string bounds = std::to_string(lo) + ".." + std::to_string(hi);
   return CLI::Validator(
       [lo, hi, bounds](std::string& text) -> std::string {
-        const char* first = text.data();
-        const char* last = text.data() + text.size();
-        const std::string refused = shown_value(text) + " is not a whole number in " + bounds;
-        if (text.empty()) return refused;
-        if (text[0] == '-') {
-          std::int64_t v = 0;
-          const auto [end, error] = std::from_chars(first, last, v);
-          if (error != std::errc{} || end != last || v < lo) return refused;
-          text = std::to_string(v);
+        const std::string refused = shown_number_text(text) + " is not a whole number in " + bounds;
+        std::string why;
+        if (!text.empty() && text[0] == '-') {
+          const auto v = read_whole_number(text, &why);
+          if (!v) return refused + reason(why);
+          if (*v < lo) return refused;
         } else {
-          std::uint64_t v = 0;
-          const auto [end, error] = std::from_chars(first, last, v);
-          if (error != std::errc{} || end != last || v > hi) return refused;
-          if (lo > 0 && v < static_cast<std::uint64_t>(lo)) return refused;
-          text = std::to_string(v);
+          const auto v = read_unsigned_number(text, &why);
+          if (!v) return refused + reason(why);
+          if (*v > hi || (lo > 0 && *v < static_cast<std::uint64_t>(lo))) return refused;
         }
         return {};
       },
-      "INT in " + bounds, "whole_number");
-}
-
-CLI::Validator seed_number(int bits) {
-  return whole_number(
-      0, bits >= 64 ? std::numeric_limits<std::uint64_t>::max() : (std::uint64_t{1} << bits) - 1);
+      "INT in " + bounds, kWholeNumberRule);
 }
 
 CLI::Validator real_number(double lo, double hi, bool above_lo) {
@@ -71,16 +63,39 @@ CLI::Validator real_number(double lo, double hi, bool above_lo) {
       (above_lo ? "(" : "[") + number_text(lo) + ", " + number_text(hi) + "]";
   return CLI::Validator(
       [lo, hi, above_lo, bounds](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double v = text.empty() ? NAN : std::strtod(text.c_str(), &end);
-        const bool read = !text.empty() && end == text.c_str() + text.size();
-        if (!read || !std::isfinite(v)) return shown_value(text) + " is not a finite number";
-        if (v < lo || v > hi || (above_lo && v == lo)) {
-          return shown_value(text) + " is not in " + bounds;
+        std::string why;
+        const auto v = read_real_number(text, &why);
+        if (!v) return shown_number_text(text) + " is not a finite number" + reason(why);
+        if (*v < lo || *v > hi || (above_lo && *v == lo)) {
+          return shown_number_text(text) + " is not in " + bounds;
         }
         return {};
       },
-      "NUMBER in " + bounds, "real_number");
+      "NUMBER in " + bounds, kRealNumberRule);
+}
+
+std::string terminal_safe(const std::string& text) {
+  std::string out;
+  auto escape = [&out](unsigned char c) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "\\x%02x", c);
+    out += hex;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const auto next = i + 1 < text.size() ? static_cast<unsigned char>(text[i + 1]) : 0;
+    if (c < 0x20 || c == 0x7f) {
+      escape(c);
+    } else if (c == 0xc2 && next >= 0x80 && next <= 0x9f) {
+      // A C1 control in UTF-8 (U+0080..U+009F: 0x9b is a one-byte ESC [ to many terminals).
+      escape(c);
+      escape(next);
+      ++i;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
 }
 
 TextTable::TextTable(std::vector<std::string> header) {

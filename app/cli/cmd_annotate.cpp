@@ -83,8 +83,8 @@ void register_set(CLI::App& parent) {
   cmd->add_option("study", args->study, "Study file")->required();
   cmd->add_option("take", args->take, "Take key or id")->required();
   cmd->add_option("--annotator", args->annotator, "Your name")->required();
-  cmd->add_option("--contact", args->contact, "Contact frame (0-based, the take's numbering)")
-      ->check(whole_number(0, 10000000));
+  number_option(cmd, "--contact", args->contact, "Contact frame (0-based, the take's numbering)", 0,
+                10000000);
   cmd->add_option("--hands", args->hands, "Hands of A and B: two of L R B, e.g. RL or BB");
   cmd->add_option("--trim", args->trim, "First and last frame kept, START:END");
   cmd->add_option("--flag", args->flags,
@@ -138,8 +138,7 @@ void register_agreement(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("agreement", "Compare two annotators over the study's takes");
   cmd->add_option("study", args->study, "Study file")->required();
   cmd->add_option("--annotators", args->annotators, "Two names, comma-separated: a,b")->required();
-  cmd->add_option("--tolerance", args->tolerance, "Contact frames this close agree")
-      ->check(whole_number(0, 100000));
+  number_option(cmd, "--tolerance", args->tolerance, "Contact frames this close agree", 0, 100000);
   cmd->callback([args] {
     const auto comma = args->annotators.find(',');
     if (comma == std::string::npos || comma == 0 || comma + 1 == args->annotators.size() ||
@@ -221,8 +220,7 @@ void register_adjudicate(CLI::App& parent) {
   cmd->add_option("take", args->take, "Take key or id")->required();
   cmd->add_option("--from", args->from, "Annotator whose current version is chosen")->required();
   cmd->add_option("--by", args->by, "Your name (the adjudicator)")->required();
-  cmd->add_option("--contact", args->contact, "Amend the contact frame")
-      ->check(whole_number(0, 10000000));
+  number_option(cmd, "--contact", args->contact, "Amend the contact frame", 0, 10000000);
   cmd->add_option("--hands", args->hands, "Amend the hands, e.g. RL");
   auto* accept = cmd->add_flag("--accept", args->accept, "Accept the take");
   cmd->add_flag("--reject", args->reject, "Reject the take")->excludes(accept);

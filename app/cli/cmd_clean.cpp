@@ -70,22 +70,20 @@ void register_clean(CLI::App& root) {
   });
 
   auto* fill = operation(cmd, "fill-gaps", "Interpolate short runs of untracked joints", *args);
-  fill->add_option("--max-gap", args->max_gap, "Longest run filled, in frames (default 5)")
-      ->check(whole_number(1, 100000));
+  number_option(fill, "--max-gap", args->max_gap, "Longest run filled, in frames (default 5)", 1,
+                100000);
   fill->callback([args] { store(*args, [&] { return fill_gaps_step(args->max_gap); }); });
 
   auto* smooth = operation(cmd, "smooth", "Smooth the joints (Savitzky-Golay or one-euro)", *args);
   smooth->add_option("--filter", args->filter, "savitzky-golay (default) or one-euro");
-  smooth->add_option("--window", args->window, "Savitzky-Golay window, odd, frames (7)")
-      ->check(whole_number(1, 1001));
-  smooth->add_option("--order", args->order, "Savitzky-Golay polynomial order (2)")
-      ->check(whole_number(0, 10));
-  smooth->add_option("--min-cutoff", args->min_cutoff, "one-euro minimum cut-off, Hz (1.0)")
-      ->check(real_number(0.0, 1000.0, true));
-  smooth->add_option("--beta", args->beta, "one-euro speed coefficient (0.5)")
-      ->check(real_number(0.0, 1000.0));
-  smooth->add_option("--d-cutoff", args->d_cutoff, "one-euro derivative cut-off, Hz (1.0)")
-      ->check(real_number(0.0, 1000.0, true));
+  number_option(smooth, "--window", args->window, "Savitzky-Golay window, odd, frames (7)", 1,
+                1001);
+  number_option(smooth, "--order", args->order, "Savitzky-Golay polynomial order (2)", 0, 10);
+  number_option(smooth, "--min-cutoff", args->min_cutoff, "one-euro minimum cut-off, Hz (1.0)", 0.0,
+                1000.0, true);
+  number_option(smooth, "--beta", args->beta, "one-euro speed coefficient (0.5)", 0.0, 1000.0);
+  number_option(smooth, "--d-cutoff", args->d_cutoff, "one-euro derivative cut-off, Hz (1.0)", 0.0,
+                1000.0, true);
   smooth->callback([args] {
     store(*args, [&] {
       SmoothingParameters p;
@@ -100,14 +98,13 @@ void register_clean(CLI::App& root) {
   });
 
   auto* mirror = operation(cmd, "mirror", "Mirror left and right (hand labels follow)", *args);
-  mirror->add_option("--plane-x", args->plane_x, "Mirror plane x = this, metres (0)")
-      ->check(real_number(-100.0, 100.0));
+  number_option(mirror, "--plane-x", args->plane_x, "Mirror plane x = this, metres (0)", -100.0,
+                100.0);
   mirror->callback([args] { store(*args, [&] { return mirror_step(args->plane_x); }); });
 
   auto* undo = operation(cmd, "undo", "Deactivate the step at a position of the recipe", *args);
-  undo->add_option("position", args->position, "Step position (see: clean list)")
-      ->required()
-      ->check(whole_number(1, 1000000));
+  number_option(undo, "position", args->position, "Step position (see: clean list)", 1, 1000000)
+      ->required();
   undo->callback([args] {
     Study study = open_study(args->study);
     const Take take = find_take_arg(study, args->take);

@@ -97,23 +97,18 @@ void register_crossval(CLI::App& root) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("study", args->study, "study file")->required();
-  cmd->add_option("--folds", args->folds, "folds (participant-disjoint)")
-      ->check(whole_number(2, 100));
+  number_option(cmd, "--folds", args->folds, "folds (participant-disjoint)", 2, 100);
   cmd->add_option("--train-sizes", args->sizes, "training takes per run, e.g. 9,24,48,all");
   cmd->add_option("--methods", args->methods, "comma-separated method codes");
   cmd->add_option("--augment", args->augment, "on | off | both")
       ->check(CLI::IsMember({"on", "off", "both"}));
   cmd->add_option("--labels", args->labels, "label policy, as for train");
-  auto* epochs =
-      cmd->add_option("--epochs", args->epochs, "maximum epochs")->check(whole_number(1, 1000000));
-  auto* hidden =
-      cmd->add_option("--hidden", args->hidden, "LSTM hidden size")->check(whole_number(1, 4096));
-  auto* patience = cmd->add_option("--patience", args->patience, "early-stopping patience")
-                       ->check(whole_number(1, 1000000));
-  auto* threads =
-      cmd->add_option("--threads", args->threads, "threads")->check(whole_number(1, 64));
-  cmd->add_option("--seed", args->seed, "seed of the folds' training order and of every run")
-      ->check(seed_number(32));
+  auto* epochs = number_option(cmd, "--epochs", args->epochs, "maximum epochs", 1, 1000000);
+  auto* hidden = number_option(cmd, "--hidden", args->hidden, "LSTM hidden size", 1, 4096);
+  auto* patience =
+      number_option(cmd, "--patience", args->patience, "early-stopping patience", 1, 1000000);
+  auto* threads = number_option(cmd, "--threads", args->threads, "threads", 1, 64);
+  number_option(cmd, "--seed", args->seed, "seed of the folds' training order and of every run");
   cmd->add_option("--hyper", args->hyper_json,
                   "hyper-parameters as JSON over each method's defaults (flags override)");
   cmd->add_option("--csv", args->csv, "write every fold's row and the summary as CSV");

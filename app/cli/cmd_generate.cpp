@@ -30,9 +30,7 @@ void register_generate(CLI::App& root) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("study", args->study, "study file")->required();
-  cmd->add_option("--model", args->model, "model id (see the run's model)")
-      ->required()
-      ->check(whole_number(1));
+  number_option(cmd, "--model", args->model, "model id (see the run's model)", 1)->required();
   cmd->add_option("--take", args->take, "take key or id")->required();
   cmd->add_option("--y0", args->start, "start pose: true | mean")
       ->check(CLI::IsMember({"true", "mean"}));
@@ -52,7 +50,7 @@ void register_generate(CLI::App& root) {
   auto* exp = root.add_subcommand("model-export", "Write a stored model to a file");
   auto eargs = std::make_shared<std::tuple<std::string, long long, std::string>>();
   exp->add_option("study", std::get<0>(*eargs), "study file")->required();
-  exp->add_option("--model", std::get<1>(*eargs), "model id")->required()->check(whole_number(1));
+  number_option(exp, "--model", std::get<1>(*eargs), "model id", 1)->required();
   exp->add_option("--out", std::get<2>(*eargs), "file to write")->required();
   exp->callback([eargs] {
     Study study = open_study(std::get<0>(*eargs));
@@ -66,9 +64,7 @@ void register_generate(CLI::App& root) {
   auto* imp = root.add_subcommand("model-import", "Store a model file with a run of the study");
   auto iargs = std::make_shared<std::tuple<std::string, long long, std::string>>();
   imp->add_option("study", std::get<0>(*iargs), "study file")->required();
-  imp->add_option("--run", std::get<1>(*iargs), "run the model belongs to")
-      ->required()
-      ->check(whole_number(1));
+  number_option(imp, "--run", std::get<1>(*iargs), "run the model belongs to", 1)->required();
   imp->add_option("file", std::get<2>(*iargs), "model file")->required();
   imp->callback([iargs] {
     const trainer::Model model = trainer::load_model_file(std::get<2>(*iargs));

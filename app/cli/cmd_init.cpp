@@ -15,12 +15,11 @@ void register_init(CLI::App& root) {
   auto info = std::make_shared<StudyInfo>();
   cmd->add_option("study", *path, "Study file to create (refuses an existing file)")->required();
   cmd->add_option("--name", info->name, "Study name")->capture_default_str();
-  cmd->add_option("--sensor-height", info->sensor_height_m, "Sensor height above the floor [m]")
-      ->check(real_number(0.1, 3.0))
+  number_option(cmd, "--sensor-height", info->sensor_height_m, "Sensor height above the floor [m]",
+                0.1, 3.0)
       ->capture_default_str();
-  cmd->add_option("--sensor-distance", info->sensor_distance_m,
-                  "Distance from the sensor to the performers [m]")
-      ->check(real_number(0.5, 4.5))
+  number_option(cmd, "--sensor-distance", info->sensor_distance_m,
+                "Distance from the sensor to the performers [m]", 0.5, 4.5)
       ->capture_default_str();
   cmd->callback([path, info] {
     Study::create(*path, *info);

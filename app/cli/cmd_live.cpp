@@ -158,30 +158,32 @@ void register_live(CLI::App& root) {
       "live", "Play B live with a stored model against the tracked person, published over ZeroMQ");
   auto args = std::make_shared<LiveArgs>();
   cmd->add_option("study", args->study, "Study file")->required();
-  cmd->add_option("--model", args->model, "Model id (see the run's model)")->required();
-  cmd->add_option("--cell", args->cell,
-                  "Plan cell: the participants and condition of the live take and the default "
-                  "URI's scene");
+  number_option(cmd, "--model", args->model, "Model id (see the run's model)", 1)->required();
+  number_option(cmd, "--cell", args->cell,
+                "Plan cell: the participants and condition of the live take and the default "
+                "URI's scene",
+                1);
   cmd->add_option("--uri", args->uri,
                   "Device URI; default: the virtual Kinect (of --cell, if given) with --virtual");
   cmd->add_option("--virtual", args->virtual_options,
                   "Virtual Kinect scenario keys for the default URI")
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Simulator seed for the default URI (default: cell id)");
+  number_option(cmd, "--seed", args->seed, "Simulator seed for the default URI (default: cell id)");
   cmd->add_option("--publish", args->publish, "ZeroMQ endpoint to bind")->capture_default_str();
-  cmd->add_option("--hwm", args->hwm, "Messages queued per subscriber before it loses some")
-      ->check(CLI::Range(1, 1000000))
+  number_option(cmd, "--hwm", args->hwm, "Messages queued per subscriber before it loses some", 1,
+                1000000)
       ->capture_default_str();
-  cmd->add_option("--wait-subscribers", args->wait_subscribers,
-                  "Wait (up to 30 s) for this many subscribers before starting");
+  number_option(cmd, "--wait-subscribers", args->wait_subscribers,
+                "Wait (up to 30 s) for this many subscribers before starting", 0, 1000);
   cmd->add_flag("--record", args->record, "Store the live take (A tracked, B generated)");
-  cmd->add_option("--duration", args->duration_s, "Seconds to run; 0: until Ctrl-C")
-      ->check(CLI::Range(0.0, 86400.0))
+  number_option(cmd, "--duration", args->duration_s, "Seconds to run; 0: until Ctrl-C", 0.0,
+                86400.0)
       ->capture_default_str();
   cmd->add_option("--side", args->side, "With two bodies in view, the human is on this side")
       ->check(CLI::IsMember({"left", "right"}))
       ->capture_default_str();
-  cmd->add_option("--body", args->body, "The human is the body with this tracker id");
+  // Unset (-1): the human is told apart by --side.
+  number_option(cmd, "--body", args->body, "The human is the body with this tracker id", 0);
   cmd->add_option("--start", args->start,
                   "Where B starts: partner | partner-mean | mean | x,y,z (metres)")
       ->capture_default_str();

@@ -19,7 +19,7 @@ struct ParticipantArgs {
 };
 
 void add_fields(CLI::App* cmd, ParticipantArgs& args) {
-  cmd->add_option("--height", args.height_m, "Body height [m]")->check(real_number(1.0, 2.3));
+  number_option(cmd, "--height", args.height_m, "Body height [m]", 1.0, 2.3);
   cmd->add_option("--handedness", args.handedness, "R, L or M (mixed)");
   cmd->add_option("--consent", args.consent_date, "Consent date, YYYY-MM-DD (empty: none)")
       ->check(CLI::Validator(

@@ -101,15 +101,14 @@ void register_plan(CLI::App& root) {
                       ->check(CLI::IsMember({"ring", "all-pairs"}))
                       ->capture_default_str();
   auto* repetitions =
-      cmd->add_option("--repetitions", args->repetitions,
-                      "Most takes per pairing and condition (--extend, --replan: default the "
-                      "plan's)")
-          ->check(whole_number(1, 1000))
+      number_option(cmd, "--repetitions", args->repetitions,
+                    "Most takes per pairing and condition (--extend, --replan: default the "
+                    "plan's)",
+                    1, 1000)
           ->capture_default_str();
-  auto* total =
-      cmd->add_option("--total", args->total,
-                      "Takes in the plan (default: 636 for the paper's 22 participants, else all)")
-          ->check(whole_number(1, 10000000));
+  auto* total = number_option(
+      cmd, "--total", args->total,
+      "Takes in the plan (default: 636 for the paper's 22 participants, else all)", 1, 10000000);
   total->excludes(extend);
   pairing->excludes(replan);
   cmd->callback([args, pairing, repetitions] {

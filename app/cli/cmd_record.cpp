@@ -132,12 +132,9 @@ void register_record(CLI::App& root) {
   auto* cmd = root.add_subcommand("record", "Record one take of a plan cell, without a display");
   auto args = std::make_shared<RecordArgs>();
   cmd->add_option("study", args->study, "Study file")->required();
-  cmd->add_option("--cell", args->cell, "Plan cell id (see `pairlab info`)")
-      ->required()
-      ->check(whole_number(1));
-  cmd->add_option("--duration", args->duration_s,
-                  "Seconds of device time to record; 0: until Ctrl-C")
-      ->check(real_number(0.0, 3600.0))
+  number_option(cmd, "--cell", args->cell, "Plan cell id (see `pairlab info`)", 1)->required();
+  number_option(cmd, "--duration", args->duration_s,
+                "Seconds of device time to record; 0: until Ctrl-C", 0.0, 3600.0)
       ->capture_default_str();
   cmd->add_option("--uri", args->uri,
                   "Device URI; default: the virtual Kinect playing the cell's condition "
@@ -146,8 +143,7 @@ void register_record(CLI::App& root) {
                   "Extra virtual Kinect scenario keys for the default URI, e.g. "
                   "speed=0&depth=off&disconnect_after=90")
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Simulator seed for the default URI (default: cell id)")
-      ->check(seed_number(32));
+  number_option(cmd, "--seed", args->seed, "Simulator seed for the default URI (default: cell id)");
   cmd->callback([args] { record(*args); });
 }
 

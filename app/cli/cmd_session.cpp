@@ -177,22 +177,17 @@ void register_session(CLI::App& root) {
       root.add_subcommand("session", "Run the recording protocol for a pairing in a terminal");
   auto args = std::make_shared<SessionArgs>();
   cmd->add_option("study", args->study, "Study file")->required();
-  cmd->add_option("--pairing", args->pairing, "Pairing id (see `pairlab info`)")
-      ->required()
-      ->check(whole_number(1));
+  number_option(cmd, "--pairing", args->pairing, "Pairing id (see `pairlab info`)", 1)->required();
   cmd->add_option("--uri", args->uri,
                   "Device URI (pairlab-virtual://...: its ground truth; anything else: NiTE2)")
       ->capture_default_str();
   cmd->add_option("--order", args->order, "Condition order: plan or shuffled")
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Seed of the shuffled order (stored in the study)")
-      ->check(seed_number(32))
+  number_option(cmd, "--seed", args->seed, "Seed of the shuffled order (stored in the study)")
       ->capture_default_str();
-  cmd->add_option("--countdown", args->countdown_s, "Countdown before each take [s]")
-      ->check(real_number(0.0, 60.0))
+  number_option(cmd, "--countdown", args->countdown_s, "Countdown before each take [s]", 0.0, 60.0)
       ->capture_default_str();
-  cmd->add_option("--duration", args->duration_s, "Take length [s]; 0: until x")
-      ->check(real_number(0.0, 3600.0))
+  number_option(cmd, "--duration", args->duration_s, "Take length [s]; 0: until x", 0.0, 3600.0)
       ->capture_default_str();
   cmd->callback([args] { run_session(*args); });
 }

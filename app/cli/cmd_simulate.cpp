@@ -403,14 +403,11 @@ void register_simulate(CLI::App& root) {
       "else fills the plan's pending cells");
   auto args = std::make_shared<SimulateArgs>();
   cmd->add_option("study", args->study, "Study file")->required();
-  cmd->add_option("--takes", args->takes, "Record at most N takes (default: every pending cell)")
-      ->check(whole_number(1, 1000000));
-  cmd->add_option("--seed", args->seed, "Simulator seed for a new study")
-      ->check(seed_number(64))
-      ->capture_default_str();
-  cmd->add_option("--threads", args->threads,
-                  "Takes recorded at once (default: twice the cores; --direct: the cores)")
-      ->check(whole_number(1, 64));
+  number_option(cmd, "--takes", args->takes, "Record at most N takes (default: every pending cell)",
+                1, 1000000);
+  number_option(cmd, "--seed", args->seed, "Simulator seed for a new study")->capture_default_str();
+  number_option(cmd, "--threads", args->threads,
+                "Takes recorded at once (default: twice the cores; --direct: the cores)", 1, 64);
   cmd->add_flag("--direct", args->direct,
                 "Write the simulator's frames straight into the study, without the virtual "
                 "Kinect, the tracker and the recorder");

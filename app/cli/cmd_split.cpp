@@ -22,11 +22,9 @@ void register_split(CLI::App& root) {
   cmd->add_option("--kind", *kind, "stratified (by condition) or participant-disjoint")
       ->check(CLI::IsMember({"stratified", "participant-disjoint"}))
       ->capture_default_str();
-  cmd->add_option("--seed", options->seed, "Seed of the shuffle")
-      ->check(seed_number(64))
-      ->capture_default_str();
-  cmd->add_option("--test-fraction", options->test_fraction, "Share of takes in test")
-      ->check(real_number(0.01, 0.99))
+  number_option(cmd, "--seed", options->seed, "Seed of the shuffle")->capture_default_str();
+  number_option(cmd, "--test-fraction", options->test_fraction, "Share of takes in test", 0.01,
+                0.99)
       ->capture_default_str();
   auto* list_flag = cmd->add_flag("--list", *list, "List the study's splits instead");
   cmd->add_option("--delete", *remove,

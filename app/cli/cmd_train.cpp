@@ -69,27 +69,19 @@ void register_train(CLI::App& root) {
   cmd->add_option("--method", args->method, "proposed | lstm-abs | lstm-rel | no-residual | vogt");
   cmd->add_option("--split", args->split, "split name");
   // Each flag given replaces its hyper-parameter; one not given keeps the default (or --hyper's).
-  auto* epochs =
-      cmd->add_option("--epochs", args->epochs, "maximum epochs")->check(whole_number(1, 1000000));
-  auto* hidden =
-      cmd->add_option("--hidden", args->hidden, "LSTM hidden size")->check(whole_number(1, 4096));
-  auto* layers =
-      cmd->add_option("--layers", args->layers, "LSTM layers")->check(whole_number(1, 8));
-  auto* batch = cmd->add_option("--batch", args->batch, "clips per mini-batch")
-                    ->check(whole_number(1, 100000));
-  auto* lr =
-      cmd->add_option("--lr", args->lr, "Adam learning rate")->check(real_number(0.0, 1.0, true));
-  auto* w_rel =
-      cmd->add_option("--w-rel", args->w_rel, "weight of the representation's own loss term")
-          ->check(real_number(0.0, 1e6));
-  auto* w_abs = cmd->add_option("--w-abs", args->w_abs, "weight of the absolute-position loss term")
-                    ->check(real_number(0.0, 1e6));
-  auto* patience =
-      cmd->add_option("--patience", args->patience, "early-stopping patience in epochs")
-          ->check(whole_number(1, 1000000));
-  auto* seed = cmd->add_option("--seed", args->seed, "random seed")->check(seed_number(32));
-  auto* threads =
-      cmd->add_option("--threads", args->threads, "threads")->check(whole_number(1, 64));
+  auto* epochs = number_option(cmd, "--epochs", args->epochs, "maximum epochs", 1, 1000000);
+  auto* hidden = number_option(cmd, "--hidden", args->hidden, "LSTM hidden size", 1, 4096);
+  auto* layers = number_option(cmd, "--layers", args->layers, "LSTM layers", 1, 8);
+  auto* batch = number_option(cmd, "--batch", args->batch, "clips per mini-batch", 1, 100000);
+  auto* lr = number_option(cmd, "--lr", args->lr, "Adam learning rate", 0.0, 1.0, true);
+  auto* w_rel = number_option(cmd, "--w-rel", args->w_rel,
+                              "weight of the representation's own loss term", 0.0, 1e6);
+  auto* w_abs = number_option(cmd, "--w-abs", args->w_abs,
+                              "weight of the absolute-position loss term", 0.0, 1e6);
+  auto* patience = number_option(cmd, "--patience", args->patience,
+                                 "early-stopping patience in epochs", 1, 1000000);
+  auto* seed = number_option(cmd, "--seed", args->seed, "random seed");
+  auto* threads = number_option(cmd, "--threads", args->threads, "threads", 1, 64);
   cmd->add_option("--hyper", args->hyper_json, "hyper-parameters as JSON (flags override)");
   auto* augment =
       cmd->add_option("--augment", args->augment,
@@ -164,7 +156,7 @@ void register_train(CLI::App& root) {
   auto* eval = root.add_subcommand("eval", "Evaluate a run's model on its split's test takes");
   auto eargs = std::make_shared<std::pair<std::string, long long>>();
   eval->add_option("study", eargs->first, "study file")->required();
-  eval->add_option("--run", eargs->second, "run id")->required()->check(whole_number(1));
+  number_option(eval, "--run", eargs->second, "run id", 1)->required();
   eval->callback([eargs] {
     Study study = open_study(eargs->first);
     const auto evaluations = trainer::evaluate_run(study, eargs->second);

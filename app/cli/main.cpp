@@ -11,11 +11,6 @@
 namespace pairlab::cli {
 namespace {
 
-std::vector<CommandSetup>& registry() {
-  static std::vector<CommandSetup> commands;
-  return commands;
-}
-
 constexpr int kBadInput = 1;
 constexpr int kUsage = 2;
 
@@ -81,15 +76,6 @@ std::string usage_message(CLI::App& root, const CLI::ParseError& e) {
 }
 
 }  // namespace
-
-int register_command(CommandSetup setup) {
-  registry().push_back(std::move(setup));
-  return static_cast<int>(registry().size());
-}
-
-void setup_commands(CLI::App& root) {
-  for (const auto& setup : registry()) setup(root);
-}
 
 }  // namespace pairlab::cli
 
