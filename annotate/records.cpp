@@ -1,7 +1,11 @@
 #include "annotate/records.h"
 
 #include <cstdio>
+#include <limits>
 #include <sstream>
+#include <string_view>
+
+#include "dataset/number_text.h"
 
 namespace pairlab::annotate {
 namespace {
@@ -54,21 +58,24 @@ std::pair<Hand, Hand> parse_hands(const std::string& code) {
 
 std::pair<int, int> parse_trim(const std::string& t) {
   const auto colon = t.find(':');
-  int a = 0;
-  int b = 0;
-  std::size_t used_a = 0;
-  std::size_t used_b = 0;
-  try {
-    if (colon == std::string::npos) throw std::invalid_argument("");
-    const std::string first = t.substr(0, colon);
-    const std::string second = t.substr(colon + 1);
-    a = std::stoi(first, &used_a);
-    b = std::stoi(second, &used_b);
-    if (used_a != first.size() || used_b != second.size()) throw std::invalid_argument("");
-  } catch (const std::exception&) {
-    throw AnnotationError("trim: '" + t + "' is not START:END (two frame numbers)");
+  const std::string_view text = t;
+  std::string why;
+  // Frame numbers by PairLab's number rule (dataset/number_text.h): "010" is not frame 10.
+  const auto frame = [&](std::string_view part) -> std::optional<int> {
+    const auto v = read_whole_number(part, &why);
+    if (v && (*v < std::numeric_limits<int>::min() || *v > std::numeric_limits<int>::max())) {
+      why = "is too large";
+    }
+    if (!why.empty()) why = shown_number_text(part) + " " + why;
+    return why.empty() ? std::optional<int>(static_cast<int>(*v)) : std::nullopt;
+  };
+  const auto a = colon == std::string::npos ? std::nullopt : frame(text.substr(0, colon));
+  const auto b = a ? frame(text.substr(colon + 1)) : std::nullopt;
+  if (!a || !b) {
+    throw AnnotationError("trim: '" + t + "' is not START:END (two frame numbers" +
+                          (why.empty() ? "" : "; " + why) + ")");
   }
-  return {a, b};
+  return {*a, *b};
 }
 
 unsigned parse_flags(const std::string& t) {

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "capture/session.h"
+#include "dataset/number_text.h"
 
 namespace pairlab::capture {
 
@@ -56,18 +57,12 @@ std::vector<Id> split_ids(const std::string& text, const std::string& what) {
   std::string item;
   while (std::getline(stream, item, ',')) {
     if (item.empty()) continue;
-    std::size_t used = 0;
-    long long value = 0;
-    try {
-      value = std::stoll(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || value <= 0) {
+    const auto value = read_whole_number(item);
+    if (!value || *value <= 0) {
       throw SessionError("study setting " + what + " holds '" + text +
                          "', not a list of ids (at '" + item + "')");
     }
-    ids.push_back(value);
+    ids.push_back(*value);
   }
   return ids;
 }

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dataset/number_text.h"
+
 namespace pairlab::live {
 
 PartnerStart parse_partner_start(const std::string& text) {
@@ -22,15 +24,10 @@ PartnerStart parse_partner_start(const std::string& text) {
   std::string item;
   int n = 0;
   while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    float v = 0.0f;
-    try {
-      v = std::stof(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (n >= 3 || used != item.size() || !std::isfinite(v)) n = 4;
-    if (n < 3) s.root[n] = v;
+    // PairLab's number rule (dataset/number_text.h), as on every flag: no hex, NaN or "1abc".
+    const auto v = read_real_number(item);
+    if (n >= 3 || !v || std::abs(*v) > 1000.0) n = 4;
+    if (n < 3) s.root[n] = static_cast<float>(*v);
     ++n;
   }
   if (n != 3) {

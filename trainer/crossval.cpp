@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dataset/number_text.h"
 #include "dataset/split.h"
 
 namespace pairlab::trainer {
@@ -72,11 +73,13 @@ std::vector<int> parse_train_sizes(const std::string& text) {
       out.push_back(0);
       continue;
     }
-    if (item.size() > 6 || item.find_first_not_of("0123456789") != std::string::npos ||
-        std::stoi(item) < 1) {
-      throw std::invalid_argument("'" + item + "' is not a number of takes 1..999999 or 'all'");
+    // PairLab's number rule (dataset/number_text.h): "010" is refused, not read as 10 or 8.
+    const auto size = read_whole_number(item);
+    if (!size || *size < 1 || *size > 999999) {
+      throw std::invalid_argument(shown_number_text(item) +
+                                  " is not a number of takes 1..999999 or 'all'");
     }
-    out.push_back(std::stoi(item));
+    out.push_back(static_cast<int>(*size));
   }
   if (out.empty()) throw std::invalid_argument("no training sizes given");
   return out;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "dataset/number_text.h"
 #include "trainer/crossval.h"
 #include "trainer/run_configuration.h"
 
@@ -21,13 +22,18 @@ std::optional<CrossvalSplit> parse_split_name(const std::string& name) {
   static const std::regex pattern{R"(^cv-s(\d{1,10})-k(\d{1,4})-f(\d{1,4})-n(all|\d{1,9})$)"};
   std::smatch m;
   if (!std::regex_match(name, m, pattern)) return std::nullopt;
+  // The numbers as split_name writes them (PairLab's number rule): "cv-s01-..." is another name.
+  const auto seed = read_whole_number(m[1].str());
+  const auto folds = read_whole_number(m[2].str());
+  const auto fold = read_whole_number(m[3].str());
+  const auto size =
+      m[4].str() == "all" ? std::optional<std::int64_t>(0) : read_whole_number(m[4].str());
+  if (!seed || !folds || !fold || !size || *seed > 0xFFFFFFFFll) return std::nullopt;
   CrossvalSplit s;
-  const unsigned long long seed = std::stoull(m[1].str());
-  if (seed > 0xFFFFFFFFull) return std::nullopt;
-  s.seed = static_cast<unsigned>(seed);
-  s.folds = std::stoi(m[2].str());
-  s.fold = std::stoi(m[3].str());
-  s.size = m[4].str() == "all" ? 0 : std::stoi(m[4].str());
+  s.seed = static_cast<unsigned>(*seed);
+  s.folds = static_cast<int>(*folds);
+  s.fold = static_cast<int>(*fold);
+  s.size = static_cast<int>(*size);
   if (s.folds < 2 || s.fold < 1 || s.fold > s.folds) return std::nullopt;
   return s;
 }

@@ -60,10 +60,9 @@ requires std::is_integral_v<typename detail_number_type<T>::type> CLI::Option* n
 // Real numbers: T is float or double (or std::optional of one); finite, lo <= x <= hi (lo < x
 // when `above_lo`).
 template <typename T>
-  requires std::is_floating_point_v<typename detail_number_type<T>::type>
-CLI::Option* number_option(CLI::App* cmd, const std::string& name, T& value,
-                           const std::string& description, double lo, double hi,
-                           bool above_lo = false) {
+requires std::is_floating_point_v<typename detail_number_type<T>::type> CLI::Option* number_option(
+    CLI::App* cmd, const std::string& name, T& value, const std::string& description, double lo,
+    double hi, bool above_lo = false) {
   return cmd->add_option(name, value, description)
       ->check(real_number(lo, hi, above_lo), kRealNumberRule);
 }

@@ -2,6 +2,7 @@
 // the study as a generated take; pairlab model-export / model-import move models as files.
 #include <cstdio>
 
+#include "app/cli/annotate_util.h"
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
 #include "trainer/model_file.h"
@@ -9,17 +10,6 @@
 
 namespace pairlab::cli {
 namespace {
-
-Id take_id_of(const Study& study, const std::string& key_or_id) {
-  if (auto t = study.find_take(key_or_id)) return t->id;
-  try {
-    const Id id = std::stoll(key_or_id);
-    (void)study.take(id);
-    return id;
-  } catch (const std::exception&) {
-    throw UsageError("no take '" + key_or_id + "' in " + study.path().string());
-  }
-}
 
 void register_generate(CLI::App& root) {
   auto* cmd =
@@ -36,7 +26,7 @@ void register_generate(CLI::App& root) {
       ->check(CLI::IsMember({"true", "mean"}));
   cmd->callback([args] {
     Study study = open_study(args->study);
-    const Id take = take_id_of(study, args->take);
+    const Id take = find_take_arg(study, args->take).id;
     const trainer::Model model =
         trainer::deserialize_model(study.model_blob(args->model),
                                    "model " + std::to_string(args->model) + " of " + args->study);

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "dataset/number_text.h"
+
 namespace pairlab::capture::driver {
 namespace {
 
@@ -21,24 +23,18 @@ std::string trim(const std::string& s) {
   throw std::invalid_argument(where + ": " + key + "=" + value + ": " + why);
 }
 
+// PairLab's number rule (dataset/number_text.h), as on every command-line flag: stoll read
+// "010" as 10 here but as 8 elsewhere, and stod took "0x10", "nan" and "inf".
 long long to_int(const std::string& where, const std::string& key, const std::string& value) {
-  try {
-    std::size_t used = 0;
-    const long long v = std::stoll(value, &used);
-    if (used == value.size()) return v;
-  } catch (const std::exception&) {
-  }
-  bad(where, key, value, "not an integer");
+  std::string why;
+  if (const auto v = read_whole_number(value, &why)) return *v;
+  bad(where, key, value, "not an integer: it " + why);
 }
 
 double to_double(const std::string& where, const std::string& key, const std::string& value) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(value, &used);
-    if (used == value.size()) return v;
-  } catch (const std::exception&) {
-  }
-  bad(where, key, value, "not a number");
+  std::string why;
+  if (const auto v = read_real_number(value, &why)) return *v;
+  bad(where, key, value, "not a number: it " + why);
 }
 
 void apply(Scenario& s, const std::string& key, const std::string& value,
