@@ -1,4 +1,5 @@
-pairlab_gtest(cli_test DIRS ${CMAKE_CURRENT_SOURCE_DIR} LIBS pairlab::dataset pairlab::capture nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+# The command objects too: the numeric-flag tests walk the very command tree the program builds.
+pairlab_gtest(cli_test DIRS ${CMAKE_CURRENT_SOURCE_DIR} LIBS pairlab_cli_commands pairlab::dataset pairlab::capture nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 # OpenCV reads back the learning-curve PNG the crossval test makes.
 target_include_directories(cli_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_dependencies(cli_test pairlab)
