@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "dataset/names.h"
 #include "dataset/number_text.h"
 
 namespace pairlab::annotate {
@@ -33,7 +34,7 @@ std::string text(const std::optional<bool>& v) {
 }
 
 bool reserved(const std::string& name) {
-  return name == kSimulatorAnnotator || name == kSuggestionAnnotator;
+  return is_reserved_annotator(name);
 }
 
 }  // namespace

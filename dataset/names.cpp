@@ -50,6 +50,17 @@ std::optional<std::string> name_problem(const std::string& text, const std::stri
   return std::nullopt;
 }
 
+std::optional<std::string> take_key_problem(const std::string& key) {
+  return name_problem(key, "take key", kMaxTakeKeyLength);
+}
+
+bool is_reserved_annotator(const std::string& name) {
+  std::string lower = name;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return lower == kSimulatorAnnotator || lower == kSuggestionAnnotator;
+}
+
 bool is_calendar_date(const std::string& text) {
   if (text.size() != 10 || text[4] != '-' || text[7] != '-') return false;
   for (std::size_t i : {0u, 1u, 2u, 3u, 5u, 6u, 8u, 9u}) {

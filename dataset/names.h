@@ -16,6 +16,9 @@ namespace pairlab {
 
 inline constexpr std::size_t kMaxParticipantCodeLength = 32;
 inline constexpr std::size_t kMaxAnnotatorNameLength = 64;
+// A take key becomes a file name in every export (NTU, BVH, C3D, EAF, CSV): bounded well below
+// a file system's 255 bytes, with room for the suffix an export adds.
+inline constexpr std::size_t kMaxTakeKeyLength = 128;
 // Standing heights (metres, both inclusive) a participant may have: the one range the store,
 // the CSV import, the CLI and the studio's dialog all apply.
 inline constexpr double kMinBodyHeightM = 1.0;
@@ -25,6 +28,15 @@ inline constexpr double kMaxBodyHeightM = 2.3;
 // "participant code"); nullopt when it can.
 std::optional<std::string> name_problem(const std::string& text, const std::string& what,
                                         std::size_t max_length);
+
+// Why `key` cannot be a take key (the same alphabet, at most kMaxTakeKeyLength), or nullopt.
+// Every take is begun through Study::begin_take, which refuses what this refuses: a '/' or a
+// newline in a key, or 300 characters, would break every export of the take.
+std::optional<std::string> take_key_problem(const std::string& key);
+
+// Whether `name` is one of the annotator names PairLab writes itself (the simulator's ground
+// truth, the suggestions), ignoring case: "Simulator" would pass for the ground truth in a table.
+bool is_reserved_annotator(const std::string& name);
 
 // A real calendar date written yyyy-mm-dd (2026-02-30 and 2026-13-45 are not).
 bool is_calendar_date(const std::string& text);

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "dataset/frame_blob.h"
+#include "dataset/names.h"
 #include "dataset/recording_owner.h"
 #include "dataset/study.h"
 #include "dataset/study_impl.h"
@@ -64,7 +65,7 @@ int layout_joints(const std::string& layout, const std::string& what) {
 Id Study::begin_take(const Take& given) {
   Take take = given;
   const std::string what = "take '" + take.key + "'";
-  if (take.key.empty()) throw StudyError("a take needs a key");
+  if (auto problem = take_key_problem(take.key)) throw StudyError(*problem);
   layout_joints(take.layout, what);
   if (!(take.fps > 0))
     throw StudyError(what + ": fps " + std::to_string(take.fps) + " must be positive");

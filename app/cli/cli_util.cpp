@@ -103,6 +103,8 @@ TextTable::TextTable(std::vector<std::string> header) {
 }
 
 void TextTable::add(std::vector<std::string> row) {
+  // Cells hold what people stored (notes, names, keys): shown as the terminal cannot misread.
+  for (auto& cell : row) cell = terminal_safe(cell);
   rows_.push_back(std::move(row));
 }
 

@@ -13,7 +13,7 @@ namespace {
 
 void print_info(const Study& study, std::ostream& out) {
   const StudyInfo info = study.info();
-  out << "study " << info.name << " (" << study.path().string() << ", schema "
+  out << "study " << terminal_safe(info.name) << " (" << study.path().string() << ", schema "
       << info.schema_version << ")\n"
       << "sensor " << format_fixed(info.sensor_height_m, 2) << " m high, "
       << format_fixed(info.sensor_distance_m, 2) << " m from the performers\n";
@@ -72,12 +72,12 @@ void print_info(const Study& study, std::ostream& out) {
   print_counts("plan cells:     ", cells_by_status);
   const auto annotators = study.annotators();
   out << "annotators:      " << (annotators.empty() ? "none" : "");
-  for (const auto& a : annotators) out << " " << a;
+  for (const auto& a : annotators) out << " " << terminal_safe(a);
   out << "\n";
   const auto splits = study.splits();
   out << "splits:          " << (splits.empty() ? "none" : "");
   for (const auto& s : splits) {
-    out << " " << s.name << " (" << s.train.size() << "/" << s.test.size() << ")";
+    out << " " << terminal_safe(s.name) << " (" << s.train.size() << "/" << s.test.size() << ")";
   }
   out << "\n";
 }

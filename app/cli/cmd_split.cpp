@@ -31,7 +31,8 @@ void register_split(CLI::App& root) {
                   "Delete the split of this name instead (refused while training runs use it)")
       ->excludes(list_flag);
   cmd->callback([=] {
-    Study study = open_study(*study_path);
+    // Listing only reads: it works on read-only media and beside a writer.
+    Study study = open_study(*study_path, *list ? StudyAccess::ReadOnly : StudyAccess::ReadWrite);
     if (!remove->empty()) {
       const auto split = study.find_split(*remove);
       if (!split) throw UsageError("no split named '" + *remove + "' in " + *study_path);
@@ -40,8 +41,8 @@ void register_split(CLI::App& root) {
       } catch (const StudyError& e) {
         throw UsageError(std::string(e.what()) + " in " + *study_path);
       }
-      std::cout << "deleted split " << split->name << " (" << split->train.size() << " train, "
-                << split->test.size() << " test takes; the takes stay)\n";
+      std::cout << "deleted split " << terminal_safe(split->name) << " (" << split->train.size()
+                << " train, " << split->test.size() << " test takes; the takes stay)\n";
       return;
     }
     if (*list) {
@@ -55,7 +56,7 @@ void register_split(CLI::App& root) {
     }
     options->kind = split_kind_from_code(*kind);
     const Split split = write_split(study, *options);
-    std::cout << "split " << split.name << ": " << split.train.size() << " train, "
+    std::cout << "split " << terminal_safe(split.name) << ": " << split.train.size() << " train, "
               << split.test.size() << " test takes (" << split_kind_code(split.kind) << ", seed "
               << split.seed << ")\n";
   });

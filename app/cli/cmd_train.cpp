@@ -115,6 +115,10 @@ void register_train(CLI::App& root) {
     trainer::check_hyperparameters(h);
     const auto labels = annotate::LabelPolicy::from_code(args->labels);
     Study study = open_study(args->study);
+    // Before the labels line: a split that is not there is the one line of a refusal.
+    if (!study.find_split(args->split)) {
+      throw UsageError("no split named '" + args->split + "' in " + args->study);
+    }
     trainer::RunRequest request{args->split, method, h, {args->both_directions}, labels};
     std::cerr << "labels: " << request.labels.code() << " (" << request.labels.description()
               << ")\n";

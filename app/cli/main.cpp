@@ -53,26 +53,55 @@ std::string command_names(const CLI::App& app) {
   return names;
 }
 
-std::string usage_message(CLI::App& root, const CLI::ParseError& e) {
-  const auto chain = parsed_chain(root);
+std::string where_of(const std::vector<CLI::App*>& chain) {
   std::string where;
   for (std::size_t k = 1; k < chain.size(); ++k) where += (k > 1 ? " " : "") + chain[k]->get_name();
+  return where;
+}
+
+std::string help_of(const std::string& where) {
+  return "pairlab" + (where.empty() ? "" : " " + where) + " --help";
+}
+
+// The word given where a command was expected that is not one, as the error line; "" when the
+// command line named one (or named none).
+std::string unknown_command(CLI::App& root) {
+  const auto chain = parsed_chain(root);
   CLI::App& deepest = *chain.back();
-  const std::string help = "pairlab" + (where.empty() ? "" : " " + where) + " --help";
+  if (deepest.get_require_subcommand_min() == 0 || !deepest.get_subcommands().empty()) return "";
+  const auto left = deepest.remaining();
+  if (left.empty()) return "";
+  const std::string where = where_of(chain);
+  const std::string in = where.empty() ? "" : " of '" + where + "'";
+  return "unknown command '" + left.front() + "'" + in + " (commands: " + command_names(deepest) +
+         "; see " + help_of(where) + ")";
+}
+
+std::string usage_message(CLI::App& root, const CLI::ParseError& e) {
+  const auto chain = parsed_chain(root);
+  const std::string where = where_of(chain);
+  CLI::App& deepest = *chain.back();
+  const std::string help = help_of(where);
   // CLI11 says "A subcommand is required" both when none was given and when the word given is
   // not one: name the word and the commands there are.
   if (dynamic_cast<const CLI::RequiredError*>(&e) && deepest.get_require_subcommand_min() > 0 &&
       deepest.get_subcommands().empty()) {
-    const auto left = deepest.remaining();
+    if (std::string unknown = unknown_command(root); !unknown.empty()) return unknown;
     const std::string in = where.empty() ? "" : " of '" + where + "'";
-    if (!left.empty()) {
-      return "unknown command '" + left.front() + "'" + in +
-             " (commands: " + command_names(deepest) + "; see " + help + ")";
-    }
     return "a command" + in + " is needed (commands: " + command_names(deepest) + "; see " + help +
            ")";
   }
   return (where.empty() ? "" : where + ": ") + e.what() + " (see " + help + ")";
+}
+
+// `pairlab NOSUCH --help` is an unknown command, not a request for the root's help: a script
+// that asks whether a command exists must not be told it does.
+int help_or_unknown_command(CLI::App& root, const CLI::Error& e) {
+  if (std::string unknown = unknown_command(root); !unknown.empty()) {
+    std::cerr << "pairlab: " << one_line(unknown) << std::endl;
+    return kUsage;
+  }
+  return root.exit(e);
 }
 
 }  // namespace
@@ -92,9 +121,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return help_or_unknown_command(app, e);
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return help_or_unknown_command(app, e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
