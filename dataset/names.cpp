@@ -51,14 +51,33 @@ std::optional<std::string> name_problem(const std::string& text, const std::stri
 }
 
 std::optional<std::string> take_key_problem(const std::string& key) {
-  return name_problem(key, "take key", kMaxTakeKeyLength);
+  if (key.empty()) return "a take needs a key";
+  if (key.size() > kMaxTakeKeyLength) {
+    return "take key '" + shown(key) + "' is longer than " + std::to_string(kMaxTakeKeyLength) +
+           " characters";
+  }
+  for (unsigned char c : key) {
+    if (c < 0x20 || c == 0x7f) {
+      return "take key '" + shown(key) + "' holds a control character (" +
+             shown(std::string(1, static_cast<char>(c))) + ")";
+    }
+  }
+  if (key.front() == ' ' || key.back() == ' ') {
+    return "take key '" + shown(key) + "' starts or ends with a space";
+  }
+  return std::nullopt;
+}
+
+bool same_ignoring_case(const std::string& a, const std::string& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
 }
 
 bool is_reserved_annotator(const std::string& name) {
-  std::string lower = name;
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return lower == kSimulatorAnnotator || lower == kSuggestionAnnotator;
+  return same_ignoring_case(name, kSimulatorAnnotator) ||
+         same_ignoring_case(name, kSuggestionAnnotator);
 }
 
 bool is_calendar_date(const std::string& text) {
@@ -97,14 +116,9 @@ std::vector<std::string> participant_problems(const Participant& candidate,
                                               const std::vector<Participant>& existing) {
   std::vector<std::string> problems = participant_problems(candidate);
   if (name_problem(candidate.code, "participant code", kMaxParticipantCodeLength)) return problems;
-  auto lower = [](std::string text) {
-    std::transform(text.begin(), text.end(), text.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return text;
-  };
   for (const Participant& other : existing) {
     if (candidate.id != 0 && other.id == candidate.id) continue;
-    if (lower(other.code) != lower(candidate.code)) continue;
+    if (!same_ignoring_case(other.code, candidate.code)) continue;
     problems.push_back(other.code == candidate.code
                            ? "participant code '" + candidate.code + "' already exists"
                            : "participant code '" + candidate.code + "' is already used by " +

@@ -29,14 +29,18 @@ inline constexpr double kMaxBodyHeightM = 2.3;
 std::optional<std::string> name_problem(const std::string& text, const std::string& what,
                                         std::size_t max_length);
 
-// Why `key` cannot be a take key (the same alphabet, at most kMaxTakeKeyLength), or nullopt.
-// Every take is begun through Study::begin_take, which refuses what this refuses: a '/' or a
-// newline in a key, or 300 characters, would break every export of the take.
+// Why `key` cannot be a take key, or nullopt. Keys come from other tools (NTU file names, CSV
+// columns) and may hold spaces or a '/' (every export maps those to '_' in file names), but not a
+// control character (a newline splits every line the key is shown on), not space at either end,
+// and at most kMaxTakeKeyLength bytes (300 made every NTU/BVH/C3D/EAF export fail). Every take is
+// begun through Study::begin_take, which refuses what this refuses.
 std::optional<std::string> take_key_problem(const std::string& key);
 
 // Whether `name` is one of the annotator names PairLab writes itself (the simulator's ground
 // truth, the suggestions), ignoring case: "Simulator" would pass for the ground truth in a table.
 bool is_reserved_annotator(const std::string& name);
+// ASCII letters compared without case, the rest byte for byte: how codes and names clash.
+bool same_ignoring_case(const std::string& a, const std::string& b);
 
 // A real calendar date written yyyy-mm-dd (2026-02-30 and 2026-13-45 are not).
 bool is_calendar_date(const std::string& text);

@@ -59,7 +59,7 @@ Id Study::add_annotation(const Annotation& annotation, bool allow_reserved) {
           name_problem(annotation.annotator, "annotator name", kMaxAnnotatorNameLength)) {
     throw StudyError("annotation of " + take_name(annotation.take_id) + ": " + *problem);
   }
-  if (is_reserved_annotator(annotation.annotator) && !allow_reserved) {
+  if (same_ignoring_case(annotation.annotator, kSimulatorAnnotator) && !allow_reserved) {
     throw StudyError("annotator '" + annotation.annotator +
                      "' is reserved for the simulator's ground truth");
   }

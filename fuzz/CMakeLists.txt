@@ -2,8 +2,10 @@
 # PAIRLAB_FUZZ_TARGET; seed corpora in corpus/<target>/; scripts/fuzz.sh runs them.
 add_executable(pairlab_fuzz fuzz_main.cpp model_file_target.cpp frame_blob_target.cpp
                             csv_import_target.cpp ntu_import_target.cpp eaf_import_target.cpp
-                            scratch_study.cpp)
-target_link_libraries(pairlab_fuzz PRIVATE pairlab::trainer pairlab::formats pairlab::dataset)
+                            cli_flags_target.cpp scratch_study.cpp)
+# The command objects: the cli-flags target parses with the program's own command tree.
+target_link_libraries(pairlab_fuzz PRIVATE pairlab_cli_commands pairlab::trainer pairlab::formats
+                      pairlab::dataset)
 target_link_options(pairlab_fuzz PRIVATE -fsanitize=fuzzer)
 pairlab_warnings(pairlab_fuzz)
 # formats/ (NTU pair assignment) brings capture/ and with it the virtual Kinect driver, a shared

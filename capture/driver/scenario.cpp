@@ -28,13 +28,15 @@ std::string trim(const std::string& s) {
 long long to_int(const std::string& where, const std::string& key, const std::string& value) {
   std::string why;
   if (const auto v = read_whole_number(value, &why)) return *v;
-  bad(where, key, value, "not an integer: it " + why);
+  bad(where, key, value,
+      why == "is not a number" || why == "is not a whole number" ? "not an integer"
+                                                                 : "not an integer: it " + why);
 }
 
 double to_double(const std::string& where, const std::string& key, const std::string& value) {
   std::string why;
   if (const auto v = read_real_number(value, &why)) return *v;
-  bad(where, key, value, "not a number: it " + why);
+  bad(where, key, value, why == "is not a number" ? "not a number" : "not a number: it " + why);
 }
 
 void apply(Scenario& s, const std::string& key, const std::string& value,

@@ -177,11 +177,15 @@ TEST(HostileNames, ATakeKeyOutsideTheNamingRuleIsRefused) {
   Study s = Study::create(dir / "s.pairlab", StudyInfo{});
   test_support::add_simulated_takes(s, 1, 3);
   Take take = s.takes().front();
-  for (const std::string& key : {std::string("a/b"), std::string("a\nb"), std::string(300, 'k')}) {
+  // A '/' and spaces are fine (exports map them to '_'); a newline or 300 characters are not.
+  for (const std::string& key :
+       {std::string("a\nb"), std::string(300, 'k'), std::string(" T9"), std::string("T9\x1b[2J")}) {
     take.key = key;
     EXPECT_THROW(s.begin_take(take), StudyError) << key;
   }
   EXPECT_EQ(s.takes().size(), 1u);
+  take.key = "T9 odd/key";
+  EXPECT_NO_THROW(s.begin_take(take));
 }
 
 TEST(HostileCommands, AnUnknownCommandWithHelpIsAnErrorNotTheRootHelp) {
