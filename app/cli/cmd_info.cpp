@@ -12,8 +12,9 @@ namespace pairlab::cli {
 namespace {
 
 void print_info(const Study& study, std::ostream& out) {
-  const StudyInfo info = study.info();
-  out << "study " << terminal_safe(info.name) << " (" << study.path().string() << ", schema "
+  StudyInfo info = study.info();
+  info.name = terminal_safe(info.name);  // stored text, shown as a terminal cannot misread it
+  out << "study " << info.name << " (" << study.path().string() << ", schema "
       << info.schema_version << ")\n"
       << "sensor " << format_fixed(info.sensor_height_m, 2) << " m high, "
       << format_fixed(info.sensor_distance_m, 2) << " m from the performers\n";
