@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/cli_util.h"
 #include "app/cli/command.h"
 #include "app/cli/command_tree.h"
 #include "dataset/number_text.h"
@@ -21,6 +22,11 @@ namespace {
   std::abort();
 }
 
+// Thrown once the whole command line is parsed, validated and checked for requirements, before
+// any command's callback: parse only. (Clearing the callbacks would free the variables the
+// options write into: each command's callback owns them.)
+struct Parsed {};
+
 struct ParseOnlyTree {
   CLI::App root;
   std::vector<cli::CommandOption> options;
@@ -28,7 +34,7 @@ struct ParseOnlyTree {
     root.require_subcommand(1);
     cli::setup_commands(root);
     options = cli::all_options(root);
-    for (const auto& o : options) o.app->callback({});  // parse only: no command runs
+    root.parse_complete_callback([] { throw Parsed{}; });
   }
 };
 
@@ -88,6 +94,8 @@ void cli_flags(const std::uint8_t* data, std::size_t size) {
   tree.root.clear();
   try {
     tree.root.parse(static_cast<int>(argv.size()), argv.data());
+    finding("a command line ran past the parse");
+  } catch (const Parsed&) {
   } catch (const CLI::Error&) {
     return;  // refused (or help asked for): nothing was accepted
   }
