@@ -2,6 +2,7 @@
 // the study as a generated take; pairlab model-export / model-import move models as files.
 #include <cstdio>
 
+#include "app/cli/annotate_util.h"
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
 #include "trainer/model_file.h"
@@ -9,17 +10,6 @@
 
 namespace pairlab::cli {
 namespace {
-
-Id take_id_of(const Study& study, const std::string& key_or_id) {
-  if (auto t = study.find_take(key_or_id)) return t->id;
-  try {
-    const Id id = std::stoll(key_or_id);
-    (void)study.take(id);
-    return id;
-  } catch (const std::exception&) {
-    throw UsageError("no take '" + key_or_id + "' in " + study.path().string());
-  }
-}
 
 void register_generate(CLI::App& root) {
   auto* cmd =
@@ -30,15 +20,13 @@ void register_generate(CLI::App& root) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("study", args->study, "study file")->required();
-  cmd->add_option("--model", args->model, "model id (see the run's model)")
-      ->required()
-      ->check(whole_number(1));
+  number_option(cmd, "--model", args->model, "model id (see the run's model)", 1)->required();
   cmd->add_option("--take", args->take, "take key or id")->required();
   cmd->add_option("--y0", args->start, "start pose: true | mean")
       ->check(CLI::IsMember({"true", "mean"}));
   cmd->callback([args] {
     Study study = open_study(args->study);
-    const Id take = take_id_of(study, args->take);
+    const Id take = find_take_arg(study, args->take).id;
     const trainer::Model model =
         trainer::deserialize_model(study.model_blob(args->model),
                                    "model " + std::to_string(args->model) + " of " + args->study);
@@ -52,7 +40,7 @@ void register_generate(CLI::App& root) {
   auto* exp = root.add_subcommand("model-export", "Write a stored model to a file");
   auto eargs = std::make_shared<std::tuple<std::string, long long, std::string>>();
   exp->add_option("study", std::get<0>(*eargs), "study file")->required();
-  exp->add_option("--model", std::get<1>(*eargs), "model id")->required()->check(whole_number(1));
+  number_option(exp, "--model", std::get<1>(*eargs), "model id", 1)->required();
   exp->add_option("--out", std::get<2>(*eargs), "file to write")->required();
   exp->callback([eargs] {
     Study study = open_study(std::get<0>(*eargs));
@@ -66,9 +54,7 @@ void register_generate(CLI::App& root) {
   auto* imp = root.add_subcommand("model-import", "Store a model file with a run of the study");
   auto iargs = std::make_shared<std::tuple<std::string, long long, std::string>>();
   imp->add_option("study", std::get<0>(*iargs), "study file")->required();
-  imp->add_option("--run", std::get<1>(*iargs), "run the model belongs to")
-      ->required()
-      ->check(whole_number(1));
+  number_option(imp, "--run", std::get<1>(*iargs), "run the model belongs to", 1)->required();
   imp->add_option("file", std::get<2>(*iargs), "model file")->required();
   imp->callback([iargs] {
     const trainer::Model model = trainer::load_model_file(std::get<2>(*iargs));

@@ -13,7 +13,8 @@ namespace pairlab::cli {
 namespace {
 
 void print_info(const Study& study, std::ostream& out) {
-  const StudyInfo info = study.info();
+  StudyInfo info = study.info();
+  info.name = terminal_safe(info.name);  // stored text, shown as a terminal cannot misread it
   out << "study " << info.name << " (" << printable_location(study.path().string()) << ", schema "
       << info.schema_version << ")\n"
       << "sensor " << format_fixed(info.sensor_height_m, 2) << " m high, "
@@ -73,12 +74,12 @@ void print_info(const Study& study, std::ostream& out) {
   print_counts("plan cells:     ", cells_by_status);
   const auto annotators = study.annotators();
   out << "annotators:      " << (annotators.empty() ? "none" : "");
-  for (const auto& a : annotators) out << " " << a;
+  for (const auto& a : annotators) out << " " << terminal_safe(a);
   out << "\n";
   const auto splits = study.splits();
   out << "splits:          " << (splits.empty() ? "none" : "");
   for (const auto& s : splits) {
-    out << " " << s.name << " (" << s.train.size() << "/" << s.test.size() << ")";
+    out << " " << terminal_safe(s.name) << " (" << s.train.size() << "/" << s.test.size() << ")";
   }
   out << "\n";
 }

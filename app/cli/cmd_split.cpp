@@ -22,18 +22,17 @@ void register_split(CLI::App& root) {
   cmd->add_option("--kind", *kind, "stratified (by condition) or participant-disjoint")
       ->check(CLI::IsMember({"stratified", "participant-disjoint"}))
       ->capture_default_str();
-  cmd->add_option("--seed", options->seed, "Seed of the shuffle")
-      ->check(seed_number(64))
-      ->capture_default_str();
-  cmd->add_option("--test-fraction", options->test_fraction, "Share of takes in test")
-      ->check(real_number(0.01, 0.99))
+  number_option(cmd, "--seed", options->seed, "Seed of the shuffle")->capture_default_str();
+  number_option(cmd, "--test-fraction", options->test_fraction, "Share of takes in test", 0.01,
+                0.99)
       ->capture_default_str();
   auto* list_flag = cmd->add_flag("--list", *list, "List the study's splits instead");
   cmd->add_option("--delete", *remove,
                   "Delete the split of this name instead (refused while training runs use it)")
       ->excludes(list_flag);
   cmd->callback([=] {
-    Study study = open_study(*study_path);
+    // Listing only reads: it works on read-only media and beside a writer.
+    Study study = open_study(*study_path, *list ? StudyAccess::ReadOnly : StudyAccess::ReadWrite);
     if (!remove->empty()) {
       const auto split = study.find_split(*remove);
       if (!split) throw UsageError("no split named '" + *remove + "' in " + *study_path);
@@ -42,8 +41,8 @@ void register_split(CLI::App& root) {
       } catch (const StudyError& e) {
         throw UsageError(std::string(e.what()) + " in " + *study_path);
       }
-      std::cout << "deleted split " << split->name << " (" << split->train.size() << " train, "
-                << split->test.size() << " test takes; the takes stay)\n";
+      std::cout << "deleted split " << terminal_safe(split->name) << " (" << split->train.size()
+                << " train, " << split->test.size() << " test takes; the takes stay)\n";
       return;
     }
     if (*list) {
@@ -57,7 +56,7 @@ void register_split(CLI::App& root) {
     }
     options->kind = split_kind_from_code(*kind);
     const Split split = write_split(study, *options);
-    std::cout << "split " << split.name << ": " << split.train.size() << " train, "
+    std::cout << "split " << terminal_safe(split.name) << ": " << split.train.size() << " train, "
               << split.test.size() << " test takes (" << split_kind_code(split.kind) << ", seed "
               << split.seed << ")\n";
   });
