@@ -73,9 +73,23 @@ int apply(SQLite::Database& db, const std::filesystem::path& path,
 
 }  // namespace
 
+std::string dangling_link_problem(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) ||
+      !std::filesystem::is_symlink(std::filesystem::symlink_status(path, ec))) {
+    return {};
+  }
+  return quoted(path) + " is a symbolic link to " +
+         quoted(std::filesystem::read_symlink(path, ec)) +
+         ", which does not exist; point the link at the study, or remove the link and create "
+         "the study with: pairlab init " +
+         path.string();
+}
+
 int check(const std::filesystem::path& path, int latest_version) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
+  if (const std::string link = dangling_link_problem(path); !link.empty()) throw StudyError(link);
   if (!std::filesystem::exists(status)) throw StudyError("no study file at " + quoted(path));
   if (std::filesystem::is_directory(status)) {
     throw StudyError(quoted(path) + " is a folder, not a study file");
@@ -126,7 +140,12 @@ void create_empty(const std::filesystem::path& path, std::optional<unsigned> exa
   const auto mode = static_cast<mode_t>(exact_mode.value_or(0644));
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL, mode);
   if (fd < 0) {
-    if (errno == EEXIST) throw StudyError(quoted(path) + " already exists; not overwriting it");
+    if (errno == EEXIST) {
+      if (const std::string link = dangling_link_problem(path); !link.empty()) {
+        throw StudyError(link);
+      }
+      throw StudyError(quoted(path) + " already exists; not overwriting it");
+    }
     throw StudyError("cannot create " + quoted(path) + ": " + std::strerror(errno));
   }
   // What the umask took away: a private study's copy stays private, a shared one shared.

@@ -32,6 +32,10 @@ inline constexpr std::int32_t kApplicationId = 0x504C4142;
 // How long a connection waits for another connection's write before giving up (ms).
 inline constexpr int kBusyTimeoutMs = 10000;
 
+// When `path` is a symbolic link to nothing, what every command says of it (a study is
+// neither opened nor created through such a link); otherwise "".
+std::string dangling_link_problem(const std::filesystem::path& path);
+
 // Throws StudyError unless `path` is an existing PairLab study whose version is at most
 // `latest_version`; returns its version (0..latest). The file is not modified.
 int check(const std::filesystem::path& path, int latest_version);

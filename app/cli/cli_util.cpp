@@ -9,6 +9,7 @@
 
 #include "app/cli/command.h"
 #include "dataset/number_text.h"
+#include "dataset/study_file.h"
 #include "dataset/study_location.h"
 
 namespace pairlab::cli {
@@ -18,6 +19,9 @@ Study open_study(const std::string& path, StudyAccess access) {
   // (postgresql://...) is checked by the server itself.
   if (!StudyLocation::parse(path).is_server() && !std::filesystem::exists(path)) {
     const std::string shown = printable_location(path);
+    if (const std::string link = study_file::dangling_link_problem(path); !link.empty()) {
+      throw UsageError(link);
+    }
     throw UsageError("no study file at '" + shown + "' (create one with: pairlab init " + shown +
                      ")");
   }

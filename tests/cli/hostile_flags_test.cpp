@@ -197,6 +197,22 @@ TEST(HostileCommands, AnUnknownCommandWithHelpIsAnErrorNotTheRootHelp) {
   EXPECT_NE(help.output.find("adjudicate"), std::string::npos);
 }
 
+// A study path that is a link to nothing: `info` and `init` say the same thing of it (before,
+// info advised `pairlab init`, which then said the file already exists).
+TEST(HostileCommands, ADanglingLinkGetsTheSameAdviceFromEveryCommand) {
+  ScratchDir dir("pairlab-hostile-dangling");
+  const std::string link = dir / "s.pairlab";
+  const std::string gone = dir / "gone.pairlab";
+  std::filesystem::create_symlink(gone, link);
+  for (const std::string command : {"info", "init", "participants list", "check"}) {
+    expect_one_line(
+        run_pairlab(command + " " + link), 1,
+        {"is a symbolic link to '" + gone + "', which does not exist", "remove the link"});
+  }
+  EXPECT_FALSE(std::filesystem::exists(gone));
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+}
+
 TEST(HostileCommands, TrainWithASplitThatIsNotThereIsOneLine) {
   HostileStudy s("pairlab-hostile-train-split");
   expect_one_line(run_pairlab("train " + s.path + " --split nosuch"), 1,
