@@ -55,9 +55,11 @@ test-sanitizers: deps
 	PAIRLAB_FUZZ_BUILD=$(CURDIR)/$(FUZZ_BUILD) ./scripts/fuzz.sh --configure-only $(CMAKE_FLAGS)
 	cmake --build $(FUZZ_BUILD) -j $(JOBS)
 	# The trainer suite's reruns per kernel variant repeat it three times; its KernelVariant
-	# tests already run each variant against the generic kernels under the sanitizers.
+	# tests already run each variant against the generic kernels under the sanitizers. The
+	# bad-value table starts `pairlab` about 480 times (minutes under ASan); the cli-flags fuzzer
+	# runs the same parser under the sanitizers, and the release suite runs the table.
 	cd $(FUZZ_BUILD) && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) --timeout 900 \
-	  -E '^trainer_test[.]kernels_'
+	  -E '^trainer_test[.]kernels_|BadValueOnEveryFlag'
 
 bench: build
 	./scripts/bench.sh $(BUILD)
