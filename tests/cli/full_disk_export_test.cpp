@@ -28,40 +28,15 @@ using testing::ScratchDir;
 // exports below write.
 constexpr rlim_t kFileLimit = 64 * 1024;
 
-struct LimitedRun {
-  int status = 0;  // as waitpid gives it
-  std::string output;
-};
+using LimitedRun = testing::Run;
 
 // `pairlab arguments...` whose files may not grow beyond `limit` bytes.
 LimitedRun run_with_file_limit(const std::vector<std::string>& arguments, rlim_t limit) {
-  int out[2];
-  if (::pipe(out) != 0) return {};
-  const std::string program = testing::pairlab_program().string();
-  std::vector<char*> argv{const_cast<char*>(program.c_str())};
-  for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
+  return testing::run_pairlab_prepared(arguments, [limit] {
     const rlimit rl{limit, limit};
-    ::setrlimit(RLIMIT_FSIZE, &rl);
     ::signal(SIGXFSZ, SIG_IGN);  // stays ignored across exec: writes fail with EFBIG
-    ::dup2(out[1], STDOUT_FILENO);
-    ::dup2(out[1], STDERR_FILENO);
-    ::close(out[0]);
-    ::close(out[1]);
-    ::execv(program.c_str(), argv.data());
-    ::_exit(127);
-  }
-  ::close(out[1]);
-  LimitedRun run;
-  char buffer[4096];
-  for (ssize_t n; (n = ::read(out[0], buffer, sizeof buffer)) > 0;) {
-    run.output.append(buffer, static_cast<std::size_t>(n));
-  }
-  ::close(out[0]);
-  ::waitpid(pid, &run.status, 0);
-  return run;
+    return ::setrlimit(RLIMIT_FSIZE, &rl) == 0;
+  });
 }
 
 // What is in `folder` besides a study's -wal and -shm (SQLite's, which any reader may leave).
@@ -112,9 +87,9 @@ TEST(FullDiskExport, EveryFormatExitsOneNamingTheFileAndLeavesNothing) {
     const std::string out = dir / ("out-" + format);
     const LimitedRun run =
         run_with_file_limit({"export", study, out, "--format", format}, kFileLimit);
-    ASSERT_TRUE(WIFEXITED(run.status))
-        << format << " died of signal " << WTERMSIG(run.status) << ": " << run.output;
-    EXPECT_EQ(WEXITSTATUS(run.status), 1) << format << ": " << run.output;
+    ASSERT_TRUE(WIFEXITED(run.wait_status))
+        << format << " died of signal " << WTERMSIG(run.wait_status) << ": " << run.output;
+    EXPECT_EQ(WEXITSTATUS(run.wait_status), 1) << format << ": " << run.output;
     EXPECT_EQ(lines(run.output), 1) << format << ": " << run.output;
     EXPECT_EQ(run.output.rfind(
                   "pairlab: export to " + out + " failed and changed nothing there: writing ", 0),
@@ -184,7 +159,7 @@ TEST(FullDiskTorture, ExportsIntoAFullDiskBesideARecorderAndAnnotatorsLoseNothin
           run_with_file_limit({"export", study, out, "--format", format}, kFileLimit);
       std::lock_guard lock(mutex);
       ++exports;
-      if (!WIFEXITED(run.status) || WEXITSTATUS(run.status) != 1 ||
+      if (!WIFEXITED(run.wait_status) || WEXITSTATUS(run.wait_status) != 1 ||
           run.output.find("failed and changed nothing there") == std::string::npos ||
           fs::exists(out)) {
         troubles.push_back("export --format " + format + ": " + run.output);

@@ -225,33 +225,12 @@ testing::Run as_reader(const std::filesystem::path& folder, const std::vector<st
   testing::Run r;
   const bool root = ::geteuid() == 0;
   ::chmod(folder.c_str(), root ? 0755 : 0555);
-  int out[2];
-  if (::pipe(out) != 0) return r;
   const passwd* nobody = ::getpwnam("nobody");
-  const std::string program = test_support::pairlab_program().string();
-  std::vector<char*> argv{const_cast<char*>(program.c_str())};
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t child = ::fork();
-  if (child == 0) {
-    ::dup2(out[1], STDOUT_FILENO);
-    ::dup2(out[1], STDERR_FILENO);
-    ::close(out[0]);
-    if (root && (!nobody || ::setgid(nobody->pw_gid) != 0 || ::setuid(nobody->pw_uid) != 0)) {
-      ::_exit(126);
-    }
-    ::execv(program.c_str(), argv.data());
-    ::_exit(127);
-  }
-  ::close(out[1]);
-  char buffer[4096];
-  for (ssize_t n; (n = ::read(out[0], buffer, sizeof buffer)) > 0;) {
-    r.output.append(buffer, static_cast<std::size_t>(n));
-  }
-  ::close(out[0]);
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const uid_t uid = nobody ? nobody->pw_uid : 0;
+  const gid_t gid = nobody ? nobody->pw_gid : 0;
+  r = testing::run_pairlab_prepared(args, [root, nobody, uid, gid] {
+    return !root || (nobody && ::setgid(gid) == 0 && ::setuid(uid) == 0);
+  });
   ::chmod(folder.c_str(), 0755);
   return r;
 }

@@ -15,6 +15,7 @@ namespace pairlab::testing {
 using Run = test_support::ProgramRun;
 using test_support::pairlab_program;
 using test_support::run_pairlab;
+using test_support::run_pairlab_prepared;
 
 // How many lines a program wrote (the one-line error rule of docs/cli.md).
 inline int lines(const std::string& text) {

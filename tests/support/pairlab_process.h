@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,43 @@ inline std::filesystem::path studio_program() {
 }
 
 struct ProgramRun {
-  int exit_code = -1;  // -1: killed by a signal
-  std::string output;  // stdout and stderr together
+  int exit_code = -1;   // -1: killed by a signal
+  std::string output;   // stdout and stderr together
+  int wait_status = 0;  // as waitpid gave it (run_pairlab_prepared), for the signal's number
 };
+
+// `pairlab arguments...` (no shell) to the end, with `prepare` called in the child between fork
+// and exec: a file-size limit (a full disk), another user (a reader without write rights).
+// `prepare` may only make async-signal-safe calls; returning false ends the child with 126.
+inline ProgramRun run_pairlab_prepared(const std::vector<std::string>& arguments,
+                                       const std::function<bool()>& prepare) {
+  ProgramRun run;
+  int out[2];
+  if (::pipe(out) != 0) return run;
+  const std::string program = pairlab_program().string();
+  std::vector<char*> argv{const_cast<char*>(program.c_str())};
+  for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::dup2(out[1], STDOUT_FILENO);
+    ::dup2(out[1], STDERR_FILENO);
+    ::close(out[0]);
+    ::close(out[1]);
+    if (!prepare()) ::_exit(126);
+    ::execv(program.c_str(), argv.data());
+    ::_exit(127);
+  }
+  ::close(out[1]);
+  char buffer[4096];
+  for (ssize_t n; (n = ::read(out[0], buffer, sizeof buffer)) > 0;) {
+    run.output.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(out[0]);
+  ::waitpid(child, &run.wait_status, 0);
+  run.exit_code = WIFEXITED(run.wait_status) ? WEXITSTATUS(run.wait_status) : -1;
+  return run;
+}
 
 // `arguments` go through the shell, so quote paths with spaces.
 inline ProgramRun run_pairlab(const std::string& arguments) {
