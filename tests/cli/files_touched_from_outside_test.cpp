@@ -293,8 +293,10 @@ TEST(FilesTouchedFromOutside, KilledSimulateOfANewStudyLeavesNothingAtItsName) {
     const auto deadline = Clock::now() + std::chrono::seconds(60);
     auto recording = [&] {
       for (const auto& name : files_starting(dir.path(), "new.pairlab.partial")) {
+        // The -wal may go between the listing and the size (a checkpoint, a new partial).
+        std::error_code gone;
         if (name.size() > 4 && name.compare(name.size() - 4, 4, "-wal") == 0 &&
-            std::filesystem::file_size(dir.path() / name) > 1000000) {
+            std::filesystem::file_size(dir.path() / name, gone) > 1000000 && !gone) {
           return true;
         }
       }
