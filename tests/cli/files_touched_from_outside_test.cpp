@@ -160,8 +160,10 @@ TEST(FilesTouchedFromOutside, AnnotationWhoseShmWasDeletedIsNotSaidSavedAndNoneS
       auto waiting = [&] {
         return holds_shm(annotator->pid(), study) && sleeping(annotator->pid());
       };
-      while (!waiting() && Clock::now() < deadline) std::this_thread::yield();
-      ASSERT_TRUE(waiting());
+      // Seen once is enough: between two of its busy-wait sleeps a second look would miss it.
+      bool seen_waiting = false;
+      while (!(seen_waiting = waiting()) && Clock::now() < deadline) std::this_thread::yield();
+      ASSERT_TRUE(seen_waiting);
       ASSERT_EQ(::unlink((study + "-shm").c_str()), 0);
     }),
                  StudyError);
