@@ -15,6 +15,7 @@ option(PAIRLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(PAIRLAB_TSAN "Build with ThreadSanitizer" OFF)
 option(PAIRLAB_BUILD_STUDIO "Build the Qt studio" ON)
 option(PAIRLAB_BUILD_BENCH "Build the benchmarks" ON)
+option(PAIRLAB_BUILD_PYTHON "Build the Python module (import pairlab)" ON)
 # Project-wide so every translation unit agrees on Eigen's alignment (a per-target -mavx2
 # crashes: docs/decisions/2026-12-13-trainer-threading-and-build.md). Binaries then run only on
 # CPUs like the build machine's, so it is off by default.
@@ -89,6 +90,11 @@ add_subdirectory(formats)
 add_subdirectory(trainer)
 add_subdirectory(live)
 add_subdirectory(app)
+# `import pairlab` (python/). Not in the sanitizer builds: python3 cannot load a module built
+# with ASan or TSan without their runtime preloaded.
+if(PAIRLAB_BUILD_PYTHON AND NOT (PAIRLAB_SANITIZE OR PAIRLAB_TSAN OR PAIRLAB_FUZZ))
+  add_subdirectory(python)
+endif()
 add_subdirectory(tests)
 if(PAIRLAB_FUZZ)
   add_subdirectory(fuzz)

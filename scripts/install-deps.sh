@@ -17,10 +17,13 @@ packages=(
   qt6-base-dev qt6-charts-dev libqt6charts6 libqt6opengl6-dev libgl-dev libxkbcommon-dev
   xvfb xauth openbox qt6-qpa-plugins
   clang libclang-rt-14-dev
+  python3-dev python3-numpy pybind11-dev
+  debhelper help2man lintian debootstrap
 )
-# The PyTorch reference (bench/reference and tools/) is optional: tests never need Python.
+# The PyTorch reference (bench/reference and tools/) is optional: only tests/python needs Python,
+# and only the system's python3 with NumPy (the module python3-pairlab is built against).
 if [[ "${PAIRLAB_WITH_TORCH:-0}" == "1" ]]; then
-  packages+=(python3-torch python3-numpy libopenblas0-pthread)
+  packages+=(python3-torch libopenblas0-pthread)
 fi
 # Blender is only for the independent BVH check (tools/blender_check.py), never for tests.
 if [[ "${PAIRLAB_WITH_BLENDER:-0}" == "1" ]]; then

@@ -7,3 +7,7 @@ endforeach()
 if(PAIRLAB_BUILD_STUDIO AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
   add_subdirectory(studio)
 endif()
+# The Python module's tests run with the system's python3 (tests/python/).
+if(TARGET pairlab_python)
+  add_subdirectory(python)
+endif()
