@@ -107,6 +107,17 @@ void bind_training(py::module_& m) {
       .def_readonly("code_version", &TrainingRun::code_version)
       .def("__repr__", [](const TrainingRun& r) { return shown("Run", r, r.method); });
 
+  py::class_<Metric>(m, "Metric", "A run's metric on one test take (take None: the mean).")
+      .def_readonly("run", &Metric::run_id)
+      .def_readonly("take", &Metric::take_id)
+      .def_readonly("name", &Metric::name)
+      .def_readonly("variant", &Metric::variant)
+      .def_readonly("value", &Metric::value)
+      .def("__repr__", [](const Metric& x) {
+        return "<pairlab.Metric " + x.name + " " + x.variant + " = " + std::to_string(x.value) +
+               ">";
+      });
+
   py::class_<annotate::SkippedTake>(m, "SkippedTake",
                                     "A take the training set leaves out, and why.")
       .def_readonly("take", &annotate::SkippedTake::take_id)

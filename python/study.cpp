@@ -146,6 +146,12 @@ void bind_study(py::module_& m) {
           py::arg("name"))
       .def("runs", [](OpenStudy& s) { return unlocked(s, [](Study& st) { return st.runs(); }); })
       .def(
+          "metrics",
+          [](OpenStudy& s, Id run) {
+            return unlocked(s, [&](Study& st) { return st.metrics(run); });
+          },
+          py::arg("run"), "The run's metrics: per test take and their means.")
+      .def(
           "model_of_run",
           [](OpenStudy& s, Id run) {
             return unlocked(s, [&](Study& st) { return st.model_of_run(run); });
