@@ -78,6 +78,9 @@ endif()
 set(PAIRLAB_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 # Where programs find the OpenNI2 runtime with our virtual Kinect driver (see capture/).
 set(PAIRLAB_OPENNI_DIR ${CMAKE_BINARY_DIR}/openni)
+# Programs in the build tree load the private folder first (capture/driver); `cmake --install`
+# drops this RUNPATH, so installed programs use the system's OpenNI2 and its driver folder.
+set(CMAKE_BUILD_RPATH ${PAIRLAB_OPENNI_DIR})
 
 enable_testing()
 

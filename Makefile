@@ -10,7 +10,9 @@ CMAKE_FLAGS ?=
 CTEST_FLAGS ?=
 STUDY ?= demo.pairlab
 
-.PHONY: deps build demo test test-asan test-tsan test-sanitizers fuzz fuzz-ci bench format format-check clean
+# make deb   the Debian packages in build-packages/ (scripts/build-debs.sh)
+# make test-packages   install them into a fresh Debian 12 root and try them (slow, not in CI)
+.PHONY: deb test-packages deps build demo test test-asan test-tsan test-sanitizers fuzz fuzz-ci bench format format-check clean
 
 deps:
 	./scripts/install-deps.sh
@@ -77,3 +79,11 @@ format-check:
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD)
+
+# Debian packages (docs/decisions/2026-12-24-debian-packages.md) and their test in a fresh
+# Debian 12 root made by debootstrap (minutes; downloads Debian's packages, never in `make test`).
+deb: deps
+	JOBS=$(JOBS) ./scripts/build-debs.sh
+
+test-packages: deb
+	./scripts/test-packages.sh build-packages

@@ -18,7 +18,7 @@ packages=(
   xvfb xauth openbox qt6-qpa-plugins
   clang libclang-rt-14-dev
   python3-dev python3-numpy pybind11-dev
-  debhelper help2man lintian debootstrap
+  debhelper dh-python help2man lintian debootstrap
 )
 # The PyTorch reference (bench/reference and tools/) is optional: only tests/python needs Python,
 # and only the system's python3 with NumPy (the module python3-pairlab is built against).

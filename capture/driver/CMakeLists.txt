@@ -34,8 +34,9 @@ pairlab_warnings(pairlab_virtual_kinect)
 install(TARGETS pairlab_virtual_kinect
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/OpenNI2/Drivers)
 
-# Programs link this (through pairlab::capture): it builds the driver first and puts the
-# private folder at the head of their RUNPATH, ahead of the system's libOpenNI2.
+# Programs link this (through pairlab::capture): it builds the driver first. The private
+# folder is in every program's RUNPATH in the build tree only (CMAKE_BUILD_RPATH, set at the
+# top): an installed program has no RUNPATH and finds the driver where the package put it, in
+# the system's OpenNI2 driver folder (docs/decisions/2026-12-24-debian-packages.md).
 add_library(pairlab_openni_runtime INTERFACE)
 add_dependencies(pairlab_openni_runtime pairlab_virtual_kinect)
-target_link_options(pairlab_openni_runtime INTERFACE "LINKER:-rpath,${PAIRLAB_OPENNI_DIR}")
