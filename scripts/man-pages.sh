@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Man pages from the real program: pairlab.1 and one pairlab-<command>[-<sub>].1 per command of
 # the tree `pairlab --help` shows, each made by help2man from that command's own --help, so a
-# page can never say what the program does not. Usage: scripts/man-pages.sh PAIRLAB OUT_FOLDER
+# page can never say what the program does not; given the studio, pairlab-studio.1 from its
+# --help into STUDIO_OUT_FOLDER.
+#   scripts/man-pages.sh PAIRLAB OUT_FOLDER [PAIRLAB_STUDIO STUDIO_OUT_FOLDER]
 set -euo pipefail
 
-if (($# != 2)); then
-  echo "usage: $0 PAIRLAB_PROGRAM OUT_FOLDER" >&2
+if (($# != 2 && $# != 4)); then
+  echo "usage: $0 PAIRLAB OUT_FOLDER [PAIRLAB_STUDIO STUDIO_OUT_FOLDER]" >&2
   exit 2
 fi
 program=$(realpath "$1")
@@ -29,11 +31,17 @@ commands_of() {
 page() {
   local name=$1 summary=$2 include=$3
   shift 3
+  to_page "$program" pairlab "$out" "$name" "$summary" "$include" "$@"
+}
+
+to_page() {  # PROGRAM ARGV0 FOLDER PAGE SUMMARY INCLUDE WORDS...
+  local real=$1 argv0=$2 folder=$3 name=$4 summary=$5 include=$6
+  shift 6
   local wrapper="$work/$name"
-  printf '#!/bin/bash\nexec -a pairlab "%s" %s "$@"\n' "$program" "$*" >"$wrapper"
+  printf '#!/bin/bash\nexec -a %s "%s" %s "$@"\n' "$argv0" "$real" "$*" >"$wrapper"
   chmod +x "$wrapper"
   help2man --no-info --section=1 --source="PairLab $version" --version-string="$version" \
-    --name="$summary" --include="$include" --output="$out/$name.1" "$wrapper"
+    --name="$summary" --include="$include" --output="$folder/$name.1" "$wrapper"
 }
 
 see_also() {  # the include file: SEE ALSO the main page and the other pages
@@ -72,3 +80,12 @@ for p in "${pages[@]}"; do
   page "$p" "${summary[$p]}" "$work/$p.h2m" ${words[$p]}
 done
 echo "man-pages: ${#pages[@]} commands and pairlab.1 in $out"
+
+if (($# == 4)); then
+  mkdir -p "$4"
+  see_also "$work/studio.h2m" pairlab
+  # The studio is a Qt program: its --help needs a platform, never a display.
+  QT_QPA_PLATFORM=offscreen to_page "$(realpath "$3")" pairlab-studio "$4" pairlab-studio \
+    "the PairLab studio: participants, plan, recording, annotation, training" "$work/studio.h2m"
+  echo "man-pages: pairlab-studio.1 in $4"
+fi

@@ -45,10 +45,13 @@ in_root() { chroot "$root" /usr/bin/env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HO
   LANG=C.UTF-8 DEBIAN_FRONTEND=noninteractive "$@"; }
 step() { printf '\n== %s\n' "$*"; }
 
-# What a desktop PC has before anyone installs PairLab: man-db to read man pages.
-step "apt-get update; man-db"
+# What a desktop PC has before anyone installs PairLab: man pages, the MIME and desktop
+# databases a file manager reads. Its only package source is Debian's archive.
+step "apt-get update; man-db shared-mime-info desktop-file-utils"
+cat "$root/etc/apt/sources.list"
 in_root apt-get update -qq
-in_root apt-get install -y -qq --no-install-recommends man-db >/dev/null
+in_root apt-get install -y -qq --no-install-recommends man-db shared-mime-info \
+  desktop-file-utils >/dev/null
 snapshot() {  # every file and every package, but logs, caches and apt's own state
   in_root find / -xdev \( -path /proc -o -path /tmp -o -path /var/cache -o -path /var/log \
     -o -path /var/lib/apt -o -path /var/lib/dpkg -o -path /root \) -prune -o -print | sort
@@ -62,8 +65,6 @@ cp "${packages[@]}" "$root/tmp/debs/"
 (cd "$root/tmp/debs" && ls *.deb)
 in_root sh -c 'cd /tmp/debs && apt-get install -y -q --no-install-recommends ./*.deb' |
   tail -n 3
-# Only Debian's archive was asked: every installed package but ours came from it.
-in_root apt-cache policy pairlab | sed -n 1,3p
 
 step "pairlab --version"
 in_root pairlab --version
@@ -90,7 +91,7 @@ in_root env QT_QPA_PLATFORM=offscreen XDG_RUNTIME_DIR=/tmp pairlab-studio \
 in_root sh -c 'test -s /tmp/studio.png && head -c 8 /tmp/studio.png | od -An -c | head -n 1'
 step "the desktop knows .pairlab"
 in_root grep -l "application/x-pairlab-study" /usr/share/mime/globs2 \
-  /usr/share/applications/pairlab-studio.desktop
+  /usr/share/applications/mimeinfo.cache
 
 step "apt-get purge, autoremove"
 rm -f "$root"/tmp/study.pairlab* "$root/tmp/studio.png" "$root/tmp/devices.txt"
