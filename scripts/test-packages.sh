@@ -40,6 +40,13 @@ cleanup() {
 trap cleanup EXIT
 tar -C "$root" -xf "$base"
 cp /etc/resolv.conf "$root/etc/resolv.conf"
+# A Debian 12 as the installer leaves it: the release, its updates and security updates.
+security=${PAIRLAB_DEBIAN_SECURITY_MIRROR:-http://deb.debian.org/debian-security}
+cat >"$root/etc/apt/sources.list" <<SOURCES
+deb $mirror bookworm main
+deb $mirror bookworm-updates main
+deb $security bookworm-security main
+SOURCES
 mount -t proc proc "$root/proc"
 in_root() { chroot "$root" /usr/bin/env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/root \
   LANG=C.UTF-8 DEBIAN_FRONTEND=noninteractive "$@"; }
