@@ -1,5 +1,5 @@
 # One GoogleTest suite per library, in tests/<library>/; studio tests run under QTest.
-foreach(suite dataset sim capture annotate formats trainer live cli)
+foreach(suite dataset sim capture annotate formats trainer live cli slurm)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()
