@@ -196,6 +196,15 @@ class Study {
   void update_run(const TrainingRun& run);
   std::vector<TrainingRun> runs() const;
   TrainingRun run(Id id) const;
+  // ---- pending runs: stored first, trained by whichever worker claims them (docs/cluster.md)
+  // Stores them in one transaction (each checked as a run is); returns their ids.
+  std::vector<Id> add_pending_runs(const std::vector<PendingRun>& runs);
+  // Claims the oldest pending run in one write transaction, so two workers never claim the
+  // same one: stores its training run as running, with this connection as its writer, and
+  // returns it; nothing when none is left. A claim whose worker died is claimable again.
+  std::optional<TrainingRun> claim_pending_run();
+  std::vector<PendingRun> pending_runs() const;  // ordered by id
+
   Id add_model(Id run_id, const std::string& name, const std::vector<unsigned char>& blob);
   std::vector<unsigned char> model_blob(Id model_id) const;
   std::optional<Id> model_of_run(Id run_id) const;

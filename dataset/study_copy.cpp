@@ -32,6 +32,7 @@ constexpr Table kTables[] = {
     {"plan_cell", "id", true},
     {"split", "id", false},
     {"training_run", "id", true},
+    {"pending_run", "id", true},
     {"model", "id", false},
     {"take", "id", true},
     {"live_partner", "take_id", false},

@@ -71,6 +71,10 @@ void bind_optional_text(storage::Statement& statement, int index,
 std::optional<long long> column_optional_id(storage::Statement& statement, int index);
 std::optional<int> column_optional_int(storage::Statement& statement, int index);
 
+// Refuses a run (or a pending run) with no method, a missing split or hyper-parameters that
+// are not JSON; `what` names it in the message.
+void check_run(Study::Impl& impl, const TrainingRun& run, const std::string& what);
+
 // Whether `text` is valid JSON (what SQLite's json_valid accepts), checked before writing so
 // every engine refuses the same values with the same message.
 bool json_valid(const std::string& text);

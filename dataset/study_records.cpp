@@ -383,6 +383,17 @@ void Study::delete_split(const std::string& name) {
                        (runs.size() == 1 ? " training run uses it (" : " training runs use it (") +
                        list + ")");
     }
+    {
+      // A pending run still to be trained keeps its split as a stored run does.
+      auto q = impl_->query("SELECT count(*) FROM pending_run WHERE split_id = ?");
+      q->bind(1, static_cast<int64_t>(split->id));
+      q.step();
+      const auto pending = q->getColumn(0).getInt64();
+      if (pending > 0) {
+        throw StudyError("split '" + name + "' is kept: " + std::to_string(pending) +
+                         (pending == 1 ? " pending run uses it" : " pending runs use it"));
+      }
+    }
     auto q = impl_->query("DELETE FROM split WHERE id = ?");
     q->bind(1, static_cast<int64_t>(split->id));
     q->exec();
@@ -420,6 +431,8 @@ TrainingRun read_run(storage::Statement& s) {
   return r;
 }
 
+}  // namespace
+
 void check_run(Study::Impl& impl, const TrainingRun& run, const std::string& what) {
   if (run.method.empty()) throw StudyError(what + " needs a method");
   {
@@ -433,6 +446,8 @@ void check_run(Study::Impl& impl, const TrainingRun& run, const std::string& wha
     throw StudyError(what + ": hyper-parameters are not valid JSON: " + run.hyperparameters);
   }
 }
+
+namespace {
 
 // A running run remembers this connection as its writer (dataset/recording_owner.h).
 void bind_run(storage::Statement& q, const TrainingRun& run, const std::string& token) {

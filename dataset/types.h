@@ -195,6 +195,20 @@ struct TrainingRun {
   std::string code_version;
 };
 
+// A run stored before it is trained (Study::add_pending_runs), for any worker to claim.
+struct PendingRun {
+  // Pending: nobody trains it (never claimed, or its worker died or was cancelled);
+  // Running: a live worker trains it; Done: its run is complete; Failed: its run failed.
+  enum class State { Pending, Running, Done, Failed };
+  Id id = 0;
+  Id split_id = 0;
+  std::string method;
+  std::string hyperparameters;  // JSON
+  unsigned seed = 0;
+  std::optional<Id> run_id;  // the latest claim's training run
+  State state = State::Pending;
+};
+
 struct Metric {
   Id run_id = 0;
   std::optional<Id> take_id;  // empty: the run's aggregate

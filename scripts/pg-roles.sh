@@ -54,6 +54,7 @@ FROM (VALUES
   ('trainer', 'split', 'INSERT'),
   ('trainer', 'split_member', 'INSERT'),
   ('trainer', 'training_run', 'INSERT, UPDATE'),
+  ('trainer', 'pending_run', 'INSERT, UPDATE'),
   ('trainer', 'model', 'INSERT'),
   ('trainer', 'metric', 'INSERT, UPDATE'),
   ('trainer', 'take', 'INSERT, DELETE'),
