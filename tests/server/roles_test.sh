@@ -78,6 +78,9 @@ expect_refused "UPDATE take SET status = 'interrupted'" "permission denied"
 expect_refused "INSERT INTO take (key, participant_a, participant_b, fps, layout, source, status, started_at) VALUES ('t2', 1, 2, 30, 'kinect_v2', 'virtual', 'complete', 'now')" "permission denied"
 expect_refused "UPDATE annotation SET note = 'x'" "permission denied"
 expect_refused "CREATE TABLE $schema.mine (x int)" "permission denied"
+# Only a trainer queues or claims runs (docs/cluster.md).
+expect_refused "INSERT INTO pending_run (split_id, method, seed, stored_at) VALUES (1, 'vogt', 1, 'now')" "permission denied"
+expect_refused "UPDATE pending_run SET run_id = NULL" "permission denied"
 # Append-only holds even for the schema's owner: the triggers, not only the grants.
 if out=$(psql "$study_uri" -Xq -v ON_ERROR_STOP=1 -c "DELETE FROM annotation" 2>&1); then
   echo "FAILED: the owner deleted annotations"
