@@ -67,6 +67,14 @@ void fill(Study& study, const std::string& prefix) {
   study.add_take(live, testing::sample_frames(4));
   study.add_metrics({{run_id, std::nullopt, "rmse_cm", "", 3.14159265358979},
                      {run_id, take, "rmse_cm", "y0=true", 1e-300}});
+  PendingRun queued;
+  queued.split_id = run.split_id;
+  queued.method = "vogt";
+  queued.seed = 3;
+  study.add_pending_runs({queued, queued});
+  TrainingRun claimed = study.claim_pending_run().value();
+  claimed.status = RunStatus::Complete;
+  study.update_run(claimed);
   study.set_setting(prefix + "seed", "7");
   KeptDraft draft;
   draft.annotation = annotation;
@@ -92,6 +100,10 @@ TEST(StudyCopy, AStudyCopiedToTheOtherEngineAndBackHasTheSameRowsAndExportsTheSa
                           [](const std::string& r) { return r.rfind("live_partner:", 0) == 0; }),
             1)
       << "the live take's model is copied";
+  EXPECT_EQ(std::count_if(rows.begin(), rows.end(),
+                          [](const std::string& r) { return r.rfind("pending_run:", 0) == 0; }),
+            2)
+      << "the pending runs are copied, with their claims";
   EXPECT_EQ(study_rows(middle), rows);
   EXPECT_EQ(study_rows(back), rows);
   export_csv(Study::open(source, StudyAccess::ReadOnly), dir / "csv-source");
