@@ -47,10 +47,27 @@ TrainingRun as_run(const PendingRun& pending) {
   return run;
 }
 
+// On a server a login without a trainer's grants would be refused mid-way by the server's
+// "permission denied"; said first, in the words of the roles (docs/server.md, docs/cluster.md).
+void require_trainer(Study::Impl& impl, const std::string& doing) {
+  if (impl.db->dialect() != storage::Dialect::PostgreSQL) return;
+  auto q = impl.query(
+      "SELECT current_user, CASE WHEN has_table_privilege('training_run', 'INSERT') AND "
+      "has_table_privilege('training_run', 'UPDATE') AND has_table_privilege('pending_run', "
+      "'INSERT') AND has_table_privilege('pending_run', 'UPDATE') THEN 1 ELSE 0 END");
+  q.step();
+  const std::string login = q->getColumn(0).getString();
+  if (q->getColumn(1).getInt64() != 0) return;
+  throw StudyError(impl.path.string() + ": the login '" + login + "' may not " + doing +
+                   ": it may not write training runs (it needs the study's trainer role, "
+                   "pairlab_<schema>_trainer; docs/cluster.md)");
+}
+
 }  // namespace
 
 std::vector<Id> Study::add_pending_runs(const std::vector<PendingRun>& runs) {
   std::vector<Id> ids;
+  require_trainer(*impl_, "queue runs");
   impl_->transaction([&] {
     const std::string stored_at = now_iso();
     for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -81,6 +98,7 @@ std::vector<PendingRun> Study::pending_runs() const {
 
 std::optional<TrainingRun> Study::claim_pending_run() {
   std::optional<TrainingRun> claimed;
+  require_trainer(*impl_, "claim runs");
   impl_->transaction([&] {
     // Only runs not finished can be claimable; whether a running one's worker lives is
     // decided by reading its run. The write transaction keeps a second worker out until

@@ -404,10 +404,48 @@ void Study::delete_split(const std::string& name) {
 
 namespace {
 
-constexpr const char* kRunColumns =
-    "SELECT id, split_id, method, hyperparameters, seed, status, started_at, finished_at, "
-    "seconds, log, code_version, writer_host, writer_pid, writer_start, writer_token "
-    "FROM training_run ";
+// On a server a running run is tied to its writer's session, not only its process: the session
+// holds an advisory lock named by the study's schema and the run's id while the run is running, and
+// the server drops it when the session ends, whichever host the writer was on (a node that
+// died, a worker killed on a cluster). Everyone may read pg_locks, so any reader can tell.
+constexpr const char* kRunLockClass =
+    "(SELECT CAST(CAST(oid AS bigint) % 2147483647 AS integer) FROM pg_namespace "
+    "WHERE nspname = current_schema())";
+
+std::string run_lock_held(const std::string& run_id, bool by_this_session) {
+  return std::string(
+             "EXISTS (SELECT 1 FROM pg_locks l WHERE l.locktype = 'advisory' AND "
+             "l.granted AND l.objsubid = 2 AND l.database = (SELECT oid FROM pg_database "
+             "WHERE datname = current_database()) AND CAST(l.classid AS bigint) = ") +
+         kRunLockClass + " AND CAST(l.objid AS bigint) = " + run_id +
+         (by_this_session ? " AND l.pid = pg_backend_pid())" : ")");
+}
+
+// The columns of read_run; the last says on a server whether the run's session holds it (NULL
+// in a file, where the writer's process says).
+std::string run_columns(const Study::Impl& impl) {
+  const bool server = impl.db->dialect() == storage::Dialect::PostgreSQL;
+  return std::string(
+             "SELECT id, split_id, method, hyperparameters, seed, status, started_at, "
+             "finished_at, seconds, log, code_version, writer_host, writer_pid, writer_start, "
+             "writer_token, ") +
+         (server ? "CASE WHEN " + run_lock_held("training_run.id", false) + " THEN 1 ELSE 0 END"
+                 : std::string("NULL")) +
+         " FROM training_run ";
+}
+
+// A server session keeps the lock of each run it stores as running, and lets it go when it
+// stores the run as anything else.
+void hold_run_lock(Study::Impl& impl, Id run_id, bool running) {
+  if (impl.db->dialect() != storage::Dialect::PostgreSQL) return;
+  auto q = impl.query(running ? "SELECT pg_try_advisory_lock(" + std::string(kRunLockClass) +
+                                    ", CAST(?1 AS integer)) WHERE NOT " + run_lock_held("?1", true)
+                              : "SELECT pg_advisory_unlock(" + std::string(kRunLockClass) +
+                                    ", CAST(?1 AS integer)) WHERE " + run_lock_held("?1", true));
+  q->bind(1, static_cast<int64_t>(run_id));
+  while (q.step()) {
+  }
+}
 
 TrainingRun read_run(storage::Statement& s) {
   TrainingRun r;
@@ -423,10 +461,13 @@ TrainingRun read_run(storage::Statement& s) {
   r.log = s.getColumn(9).getString();
   r.code_version = s.getColumn(10).getString();
   // A run whose trainer died reads as interrupted, as a take whose recorder died does.
-  if (r.status == RunStatus::Running &&
-      !writer_alive({s.getColumn(11).getString(), s.getColumn(12).getInt64(),
-                     s.getColumn(13).getInt64(), s.getColumn(14).getString()})) {
-    r.status = RunStatus::Interrupted;
+  if (r.status == RunStatus::Running) {
+    // On a server both must hold: the lock covers other hosts, where writer_alive cannot look,
+    // and the process here is known dead at once, before the server has noticed its session end.
+    const bool alive = writer_alive({s.getColumn(11).getString(), s.getColumn(12).getInt64(),
+                                     s.getColumn(13).getInt64(), s.getColumn(14).getString()}) &&
+                       (s.getColumn(15).isNull() || s.getColumn(15).getInt64() != 0);
+    if (!alive) r.status = RunStatus::Interrupted;
   }
   return r;
 }
@@ -481,6 +522,7 @@ Id Study::add_run(const TrainingRun& run) {
         "writer_token) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id");
     bind_run(*q, run, impl_->token);
     id = q.returning_id();
+    hold_run_lock(*impl_, id, run.status == RunStatus::Running);
   });
   return id;
 }
@@ -496,19 +538,18 @@ void Study::update_run(const TrainingRun& run) {
     bind_run(*q, run, impl_->token);
     q->bind(15, static_cast<int64_t>(run.id));
     if (q->exec() == 0) throw StudyError(what + " does not exist");
+    hold_run_lock(*impl_, run.id, run.status == RunStatus::Running);
   });
 }
 
 std::vector<TrainingRun> Study::runs() const {
-  return reading(*impl_, "training runs", [&] {
-    return read_rows(*impl_, std::string(kRunColumns) + "ORDER BY id", read_run);
-  });
+  return reading(*impl_, "training runs",
+                 [&] { return read_rows(*impl_, run_columns(*impl_) + "ORDER BY id", read_run); });
 }
 
 TrainingRun Study::run(Id id) const {
   return reading(*impl_, "training run " + std::to_string(id), [&] {
-    return read_row(*impl_, std::string(kRunColumns) + "WHERE id = ?", id, "training run",
-                    read_run);
+    return read_row(*impl_, run_columns(*impl_) + "WHERE id = ?", id, "training run", read_run);
   });
 }
 

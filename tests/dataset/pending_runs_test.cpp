@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <set>
+#include <thread>
 
 #include "backend.h"
 #include "dataset/study.h"
@@ -114,6 +116,54 @@ TEST(PendingRuns, ARunWhoseWorkerDiedIsClaimedAgainAndItsOldRunReadsInterrupted)
   EXPECT_EQ(pending[0].run_id, std::optional<Id>(again->id));
   EXPECT_EQ(pending[0].state, PendingRun::State::Running);
   EXPECT_EQ(study.run(dead_run).status, RunStatus::Interrupted);  // kept, as every run is
+}
+
+// A worker whose connection to the server is gone while its process lives (a node cut off
+// from the network, a node on another host that died: no process can be looked at there) has
+// lost its claim on a server study, which ties the claim to the session; in a file the claim
+// is the live process's.
+TEST(PendingRuns, AClaimOnAServerEndsWithItsSessionEvenWhileItsProcessLives) {
+  TempDir dir;
+  const auto path = dir / "s.pairlab";
+  study_with_pending_runs(path, 1);
+  int claimed[2], release[2];
+  ASSERT_EQ(::pipe(claimed), 0);
+  ASSERT_EQ(::pipe(release), 0);
+  const pid_t worker = ::fork();
+  ASSERT_GE(worker, 0);
+  if (worker == 0) {
+    char ok = 'n';
+    try {
+      Study study = Study::open(testing::study_at(path));
+      if (study.claim_pending_run()) ok = 'y';
+    } catch (...) {
+    }
+    (void)!::write(claimed[1], &ok, 1);  // the study is closed: its session has ended
+    char any;
+    (void)!::read(release[0], &any, 1);
+    ::_exit(0);
+  }
+  char ok = 'n';
+  ASSERT_EQ(::read(claimed[0], &ok, 1), 1);
+  ASSERT_EQ(ok, 'y');
+  Study study = Study::open(testing::study_at(path));
+  if (testing::on_server()) {
+    // The server drops the session's locks as it ends it, a moment after the client left.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (study.pending_runs()[0].state != PendingRun::State::Pending &&
+           std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    EXPECT_EQ(study.pending_runs()[0].state, PendingRun::State::Pending);
+    EXPECT_TRUE(study.claim_pending_run());
+  } else {
+    EXPECT_EQ(study.pending_runs()[0].state, PendingRun::State::Running);
+    EXPECT_FALSE(study.claim_pending_run());
+  }
+  (void)!::write(release[1], "x", 1);
+  int status = 0;
+  ::waitpid(worker, &status, 0);
+  for (int fd : {claimed[0], claimed[1], release[0], release[1]}) ::close(fd);
 }
 
 TEST(PendingRuns, DoneAndFailedRunsAreCountedAndACancelledOneIsClaimedAgain) {
