@@ -10,6 +10,7 @@
 
 #include "dataset/number_text.h"
 #include "dataset/split.h"
+#include "trainer/pending_runs.h"
 
 namespace pairlab::trainer {
 namespace {
@@ -185,9 +186,19 @@ std::vector<CrossvalSummary> summarise(const std::vector<CrossvalRow>& rows) {
   return out;
 }
 
-std::vector<CrossvalRow> run_crossval(Study& study, const CrossvalRequest& request,
-                                      const std::function<void(const std::string&)>& progress,
-                                      const std::atomic<bool>* cancel) {
+namespace {
+
+// One run of a cross-validation: its row's fields and the request that trains it.
+struct CrossvalCell {
+  CrossvalRow row;  // without run and metrics
+  int fold_count = 0;
+  RunRequest request;
+};
+
+// Every cell in run_crossval's order (fold, size, method, augmentation), each fold's splits
+// stored as they are reached; `each` returns false to stop.
+void for_each_cell(Study& study, const CrossvalRequest& request,
+                   const std::function<bool(const CrossvalCell&)>& each) {
   if (request.train_sizes.empty() || request.methods.empty() || request.augment.empty())
     throw std::invalid_argument("cross-validation needs sizes, methods and augmentation settings");
   for (int size : request.train_sizes) {
@@ -195,7 +206,6 @@ std::vector<CrossvalRow> run_crossval(Study& study, const CrossvalRequest& reque
   }
   for (Method m : request.methods) check_hyperparameters(request.hyper(m));
   const auto folds = participant_folds(study, request.folds, request.seed, request.labels);
-  std::vector<CrossvalRow> rows;
   for (const CrossvalFold& f : folds) {
     for (int size : request.train_sizes) {
       const int n = size == 0 ? static_cast<int>(f.pool.size())
@@ -205,34 +215,56 @@ std::vector<CrossvalRow> run_crossval(Study& study, const CrossvalRequest& reque
                                        train, f.test, request.seed);
       for (Method m : request.methods) {
         for (bool augment : request.augment) {
-          if (cancel && cancel->load()) return rows;
-          if (progress) {
-            progress("fold " + std::to_string(f.fold) + "/" + std::to_string(folds.size()) + ", " +
-                     std::to_string(n) + " training takes, " + method_code(m) + ", augment " +
-                     (augment ? "on" : "off"));
-          }
-          RunRequest r;
-          r.split = split.name;
-          r.method = m;
-          r.hyper = request.hyper(m);
-          r.hyper.augment = augment;
-          r.hyper.small_data_takes = 0;  // compared on and off at every size
-          r.labels = request.labels;
-          const RunOutcome outcome = train_run(study, r, {}, cancel);
-          CrossvalRow row;
-          row.method = m;
-          row.augment = augment;
-          row.size = size;
-          row.fold = f.fold;
-          row.train_takes = n;
-          row.run_id = outcome.run_id;
-          row.metrics = outcome.evaluations.front().mean;
-          rows.push_back(row);
+          CrossvalCell cell;
+          cell.row.method = m;
+          cell.row.augment = augment;
+          cell.row.size = size;
+          cell.row.fold = f.fold;
+          cell.row.train_takes = n;
+          cell.fold_count = static_cast<int>(folds.size());
+          cell.request.split = split.name;
+          cell.request.method = m;
+          cell.request.hyper = request.hyper(m);
+          cell.request.hyper.augment = augment;
+          cell.request.hyper.small_data_takes = 0;  // compared on and off at every size
+          cell.request.labels = request.labels;
+          if (!each(cell)) return;
         }
       }
     }
   }
+}
+
+}  // namespace
+
+std::vector<CrossvalRow> run_crossval(Study& study, const CrossvalRequest& request,
+                                      const std::function<void(const std::string&)>& progress,
+                                      const std::atomic<bool>* cancel) {
+  std::vector<CrossvalRow> rows;
+  for_each_cell(study, request, [&](const CrossvalCell& cell) {
+    if (cancel && cancel->load()) return false;
+    if (progress) {
+      progress("fold " + std::to_string(cell.row.fold) + "/" + std::to_string(cell.fold_count) +
+               ", " + std::to_string(cell.row.train_takes) + " training takes, " +
+               method_code(cell.row.method) + ", augment " + (cell.row.augment ? "on" : "off"));
+    }
+    const RunOutcome outcome = train_run(study, cell.request, {}, cancel);
+    CrossvalRow row = cell.row;
+    row.run_id = outcome.run_id;
+    row.metrics = outcome.evaluations.front().mean;
+    rows.push_back(row);
+    return true;
+  });
   return rows;
+}
+
+std::vector<Id> queue_crossval(Study& study, const CrossvalRequest& request) {
+  std::vector<RunRequest> runs;
+  for_each_cell(study, request, [&](const CrossvalCell& cell) {
+    runs.push_back(cell.request);
+    return true;
+  });
+  return queue_runs(study, runs);
 }
 
 std::string crossval_csv(const std::vector<CrossvalRow>& rows,

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "dataset/study.h"
+#include "trainer/pending_runs.h"
 #include "trainer/study_runs.h"
 
 namespace pairlab::trainer {
@@ -74,13 +75,22 @@ std::vector<CrossvalRow> run_crossval(Study& study, const CrossvalRequest& reque
                                       const std::function<void(const std::string&)>& progress = {},
                                       const std::atomic<bool>* cancel = nullptr);
 
+// The same runs stored as pending runs instead (docs/cluster.md), for `pairlab work` processes
+// to train: the folds' splits are stored as run_crossval stores them and each cell is queued
+// with the request run_crossval trains it with, so a worker stores the same run. A cell already
+// queued and not failed is not queued again (queue_runs). Returns the pending runs' ids.
+std::vector<Id> queue_crossval(Study& study, const CrossvalRequest& request);
+
 // A cross-validation found again in a study from its stored runs and their splits' names
 // (cv-s<seed>-k<K>-f<fold>-n<size>), so its learning curve can be shown after a restart or on
-// another machine. Where a cell was trained more than once, the latest complete run counts.
+// another machine, and while workers still train it. Where a cell was trained more than once,
+// the latest complete run counts. A queued one with no run done yet is listed with no rows.
 struct StoredCrossval {
   unsigned seed = 0;
   int folds = 0;
   std::vector<CrossvalRow> rows;  // in the order of run_crossval: fold, size, method, augment
+  // Its queued runs (queue_crossval) by state; all zero when it was trained in one process.
+  PendingCounts queued;
 };
 std::vector<StoredCrossval> stored_crossvals(const Study& study);
 

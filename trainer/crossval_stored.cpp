@@ -90,12 +90,21 @@ std::vector<StoredCrossval> stored_crossvals(const Study& study) {
     found[{name.seed, name.folds}]
          [Cell{name.fold, size_order, static_cast<int>(row.method), row.augment}] = row;
   }
+  std::map<std::pair<unsigned, int>, std::vector<PendingRun>> queued;
+  for (const PendingRun& pending : study.pending_runs()) {
+    const auto split = splits.find(pending.split_id);
+    if (split == splits.end()) continue;
+    const CrossvalSplit& name = split->second.first;
+    queued[{name.seed, name.folds}].push_back(pending);
+    found[{name.seed, name.folds}];  // listed before any of its runs is done
+  }
   std::vector<StoredCrossval> out;
   for (const auto& [key, cells] : found) {
     StoredCrossval c;
     c.seed = key.first;
     c.folds = key.second;
     for (const auto& [cell, row] : cells) c.rows.push_back(row);
+    if (const auto q = queued.find(key); q != queued.end()) c.queued = count_states(q->second);
     out.push_back(std::move(c));
   }
   return out;

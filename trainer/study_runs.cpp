@@ -193,7 +193,12 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
   run.status = RunStatus::Running;
   run.started_at = utc_now_iso();
   run.code_version = trainer_code_version();
-  run.id = study.add_run(run);
+  if (request.claimed_run != 0) {
+    run.id = request.claimed_run;
+    study.update_run(run);  // the claim, now with the configuration as trained
+  } else {
+    run.id = study.add_run(run);
+  }
   outcome.run_id = run.id;
   try {
     outcome.result = train_model(request.method, layout, train, hyper, progress, cancel);

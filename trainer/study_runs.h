@@ -52,6 +52,9 @@ struct RunRequest {
   HyperParameters hyper;
   ClipOptions clips;
   annotate::LabelPolicy labels;  // stored with the run (run_configuration.h)
+  // A running run already stored for this request (a claimed pending run, docs/cluster.md):
+  // trained into instead of storing a new one. 0: store a new run.
+  Id claimed_run = 0;
 };
 
 struct RunOutcome {

@@ -11,6 +11,7 @@
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
 #include "app/cli/learning_curve_png.h"
+#include "app/cli/work_submit.h"
 #include "trainer/crossval.h"
 
 namespace pairlab::cli {
@@ -75,8 +76,12 @@ void report_stored(const std::string& path, int folds, unsigned seed, const std:
   const Study study = open_study(path, StudyAccess::ReadOnly);
   std::string kept;
   for (const auto& stored : trainer::stored_crossvals(study)) {
-    if (stored.folds == folds && stored.seed == seed)
+    if (stored.folds == folds && stored.seed == seed) {
+      // A queued one says how far its workers are; the table has the cells done so far.
+      if (stored.queued.total() > 0)
+        std::cout << "runs: " << trainer::counts_text(stored.queued) << "\n";
       return report(stored.rows, folds, path, csv, plot);
+    }
     kept += (kept.empty() ? "" : ", ") + std::to_string(stored.folds) + " folds seed " +
             std::to_string(stored.seed);
   }
@@ -114,7 +119,10 @@ void register_crossval(CLI::App& root) {
   cmd->add_option("--csv", args->csv, "write every fold's row and the summary as CSV");
   cmd->add_option("--plot", args->plot, "write the learning curve as a PNG");
   cmd->add_flag("--stored", args->stored,
-                "train nothing: report the study's stored cross-validation of --folds and --seed");
+                "train nothing: report the study's stored cross-validation of --folds and --seed "
+                "(with its queued runs' pending / running / done / failed counts)");
+  auto work = std::make_shared<WorkOptions>();
+  add_work_options(cmd, *work);
   cmd->callback([=] {
     if (args->stored)
       return report_stored(args->study, args->folds, args->seed, args->csv, args->plot);
@@ -155,6 +163,17 @@ void register_crossval(CLI::App& root) {
       for (trainer::Method m : request.methods) trainer::check_hyperparameters(request.hyper(m));
     } catch (const nlohmann::json::exception& e) {
       throw std::invalid_argument(std::string("--hyper is not a JSON object: ") + e.what());
+    }
+    if (work->queued()) {
+      int queued = 0, claimable = 0;
+      {
+        Study study = open_study(args->study);
+        queued = static_cast<int>(trainer::queue_crossval(study, request).size());
+        claimable = trainer::count_states(study.pending_runs()).pending;
+      }
+      hand_to_workers(args->study, *work, queued, claimable);
+      if (!work->slurm) report_stored(args->study, args->folds, args->seed, args->csv, args->plot);
+      return;
     }
     Study study = open_study(args->study);
     const auto rows = trainer::run_crossval(
