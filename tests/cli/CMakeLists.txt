@@ -32,3 +32,15 @@ foreach(server_test
                ENVIRONMENT "PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR};PAIRLAB_TEST_POSTGRESQL=${CMAKE_BINARY_DIR}/pg-cluster"
                SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
+
+# crossval --slurm on the private Slurm cluster (tests/slurm's fixture); skipped in the plain run.
+foreach(slurm_test
+        SlurmCrossval.ACurveSubmittedAsAnArrayJobEqualsTheLocalOneBitForBit
+        SlurmCrossval.ACancelledJobLeavesItsRunsClaimableAndASecondSubmissionFinishesTheCurve)
+  add_test(NAME slurm.${slurm_test} COMMAND cli_test --gtest_filter=${slurm_test})
+  set_tests_properties(
+    slurm.${slurm_test}
+    PROPERTIES LABELS "cli_test;slurm_test" FIXTURES_REQUIRED slurm
+               ENVIRONMENT "PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR};PAIRLAB_TEST_SLURM=${CMAKE_BINARY_DIR}/slurm-cluster"
+               SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endforeach()

@@ -5,13 +5,11 @@
 #include <signal.h>
 #include <sys/wait.h>
 
-#include <map>
 #include <memory>
-#include <tuple>
 
 #include "dataset/study.h"
 #include "tests/cli/run_pairlab.h"
-#include "tests/support/simulated_study.h"
+#include "tests/cli/work_checks.h"
 #include "trainer/crossval.h"
 #include "trainer/pending_runs.h"
 
@@ -21,44 +19,10 @@ namespace {
 using test_support::PairlabProcess;
 using test_support::run_pairlab;
 
-constexpr const char* kTinyCrossval =
-    " --folds 2 --train-sizes 2,all --methods vogt --augment off --epochs 1 --hidden 8 "
-    "--labels simulator";
-
-void make_study(const std::string& path) {
-  Study study = Study::create(path, StudyInfo{});
-  test_support::add_simulated_takes(study, 16, 5);
-}
-
-// Every complete run's metrics by (split, method, metric, variant, take), to compare two
-// studies trained the same way.
-using Cell = std::tuple<std::string, std::string, std::string, std::string, Id>;
-std::map<Cell, double> stored_metrics(const std::string& path) {
-  const Study study = Study::open(path, StudyAccess::ReadOnly);
-  std::map<Cell, double> out;
-  for (const TrainingRun& run : study.runs()) {
-    if (run.status != RunStatus::Complete) continue;
-    const std::string split = study.split(run.split_id).name;
-    for (const Metric& m : study.metrics(run.id))
-      out[{split, run.method, m.name, m.variant, m.take_id.value_or(0)}] = m.value;
-  }
-  return out;
-}
-
-// Each queued run trained exactly once: done, its own complete run, and no other complete run.
-void expect_each_run_trained_once(const std::string& path) {
-  const Study study = Study::open(path, StudyAccess::ReadOnly);
-  const auto pending = study.pending_runs();
-  ASSERT_FALSE(pending.empty());
-  int complete = 0;
-  for (const TrainingRun& run : study.runs()) complete += run.status == RunStatus::Complete;
-  EXPECT_EQ(complete, static_cast<int>(pending.size()));
-  for (const PendingRun& p : pending) {
-    EXPECT_EQ(p.state, PendingRun::State::Done) << "pending run " << p.id;
-    ASSERT_TRUE(p.run_id);
-    EXPECT_EQ(study.run(*p.run_id).status, RunStatus::Complete);
-  }
-}
+using work_checks::expect_each_run_trained_once;
+using work_checks::kTinyCrossval;
+using work_checks::make_study;
+using work_checks::stored_metrics;
 
 TEST(CrossvalCommand, LocalWorkersStoreTheCurveOneProcessStoresBitForBit) {
   testing::ScratchDir dir("pairlab-crossval-jobs");

@@ -20,3 +20,11 @@ add_test(NAME slurm.StoppingTheClusterEndsTheJobsStillRunning
                  ${CMAKE_SOURCE_DIR}/scripts/slurm-cluster.sh ${CMAKE_CURRENT_BINARY_DIR}/stop-test)
 set_tests_properties(slurm.StoppingTheClusterEndsTheJobsStillRunning
                      PROPERTIES SKIP_RETURN_CODE 77 LABELS slurm_test)
+
+# What a --slurm job's tasks run, refused for a login without a trainer's grants.
+add_test(NAME postgresql.slurm.AWorkerWhoseLoginMayNotWriteRunsIsRefused
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/worker_role_test.sh ${CMAKE_BINARY_DIR}/pg-cluster
+                 $<TARGET_FILE:pairlab>)
+set_tests_properties(
+  postgresql.slurm.AWorkerWhoseLoginMayNotWriteRunsIsRefused
+  PROPERTIES FIXTURES_REQUIRED postgresql SKIP_RETURN_CODE 77 LABELS slurm_test)
