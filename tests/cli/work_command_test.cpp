@@ -6,12 +6,14 @@
 #include <sys/wait.h>
 
 #include <memory>
+#include <set>
 
 #include "dataset/study.h"
 #include "tests/cli/run_pairlab.h"
 #include "tests/cli/work_checks.h"
 #include "trainer/crossval.h"
 #include "trainer/pending_runs.h"
+#include "trainer/run_configuration.h"
 
 namespace pairlab {
 namespace {
@@ -178,6 +180,49 @@ TEST(WorkCommand, StopsAfterTheRunsAskedForAndTrainsNothingWhenNothingIsQueued) 
   EXPECT_EQ(trainer::counts_text(trainer::count_states(study.pending_runs())),
             "1 pending, 0 running, 1 done, 0 failed");
   EXPECT_EQ(run_pairlab("work " + path + " --runs 0").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace pairlab
+
+namespace pairlab {
+namespace {
+
+TEST(SweepCommand, EveryGridPointIsOneRunTrainedOnceAndAWrongGridIsAUsageError) {
+  testing::ScratchDir dir("pairlab-sweep");
+  const std::string path = dir / "study.pairlab";
+  work_checks::make_study(path);
+  const std::string sweep = "sweep " + path +
+                            " --split main --method vogt --labels simulator --hyper "
+                            "'{\"epochs\":1}' --grid 'vogt_hidden=4,8;lr=1e-3,3e-3'";
+  const auto r = test_support::run_pairlab(sweep + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("runs: 0 pending, 0 running, 4 done, 0 failed"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("vogt_hidden  learning_rate"), std::string::npos) << r.output;
+  work_checks::expect_each_run_trained_once(path);
+  {
+    const Study study = Study::open(path, StudyAccess::ReadOnly);
+    std::set<std::pair<int, float>> points;
+    for (const TrainingRun& run : study.runs()) {
+      const auto h = trainer::RunConfiguration::from_json(run.hyperparameters).hyper;
+      points.insert({h.vogt_hidden, h.learning_rate});
+    }
+    EXPECT_EQ(points,
+              (std::set<std::pair<int, float>>{{4, 1e-3f}, {4, 3e-3f}, {8, 1e-3f}, {8, 3e-3f}}));
+  }
+  // Again: the grid is trained, nothing is queued twice.
+  const auto again = test_support::run_pairlab(sweep + " --stored");
+  EXPECT_NE(again.output.find("4 done"), std::string::npos) << again.output;
+
+  const auto typo =
+      test_support::run_pairlab("sweep " + path + " --split main --method vogt --grid 'hiden=3'");
+  EXPECT_EQ(typo.exit_code, 2) << typo.output;
+  EXPECT_NE(typo.output.find("'hiden' is not a hyper-parameter"), std::string::npos) << typo.output;
+  const auto octal = test_support::run_pairlab("sweep " + path +
+                                               " --split main --method vogt --grid 'hidden=010'");
+  EXPECT_EQ(octal.exit_code, 2) << octal.output;
+  EXPECT_EQ(testing::lines(octal.output), 1) << octal.output;
 }
 
 }  // namespace
