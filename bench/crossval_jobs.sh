@@ -30,7 +30,11 @@ echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 TIMEFORMAT='%R %U %S'
 measure() { # prints "wall cpu" of the command after it (its children included)
   local t wall user sys
-  t=$({ time "$@" >/dev/null 2>&1; } 2>&1)
+  if ! t=$({ time "$@" >"$work/log" 2>&1; } 2>&1); then
+    echo "failed: $*" >&2
+    cat "$work/log" >&2
+    return 1
+  fi
   read -r wall user sys <<<"$t"
   echo "$wall $(echo "$user + $sys" | bc)"
 }

@@ -50,12 +50,16 @@ std::string sh_quoted(const std::string& text) {
 }  // namespace
 
 void add_work_options(CLI::App* cmd, WorkOptions& options) {
-  number_option(cmd, "--jobs", options.jobs,
-                "train with N local `pairlab work` processes instead of this one", 1, kMaxJobs);
-  cmd->add_flag("--slurm", options.slurm,
-                "submit the runs as a Slurm array job of `pairlab work` tasks; prints the job id");
+  auto* jobs =
+      number_option(cmd, "--jobs", options.jobs,
+                    "train with N local `pairlab work` processes instead of this one", 1, kMaxJobs);
+  auto* slurm = cmd->add_flag(
+      "--slurm", options.slurm,
+      "submit the runs as a Slurm array job of `pairlab work` tasks; prints the job id");
+  jobs->excludes(slurm);
   cmd->add_option("--slurm-args", options.slurm_args,
-                  "options for sbatch, e.g. '--partition=short --time=1:00:00 --cpus-per-task=2'");
+                  "options for sbatch, e.g. '--partition=short --time=1:00:00 --cpus-per-task=2'")
+      ->needs(slurm);
 }
 
 std::vector<std::string> shell_words(const std::string& text) {

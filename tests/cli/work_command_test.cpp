@@ -50,6 +50,9 @@ TEST(CrossvalCommand, LocalWorkersStoreTheCurveOneProcessStoresBitForBit) {
   expect_each_run_trained_once(shared);
   const auto stored = run_pairlab("crossval " + shared + " --folds 2 --stored");
   EXPECT_NE(stored.output.find("4 done"), std::string::npos) << stored.output;
+  // Local workers or a cluster, not both; sbatch's options only with --slurm.
+  EXPECT_EQ(run_pairlab("crossval " + shared + " --jobs 2 --slurm").exit_code, 2);
+  EXPECT_EQ(run_pairlab("crossval " + shared + " --slurm-args '--time=5'").exit_code, 2);
 }
 
 // Several rounds: three workers race for one study's runs while a fourth is killed with its
@@ -115,21 +118,27 @@ TEST(WorkCommand, WorkersRacingForOneStudyNeverTrainARunTwice) {
   }
 }
 
+// A small network on the simulated study's split.
+trainer::RunRequest small_run(int epochs) {
+  trainer::RunRequest request;
+  request.split = "main";
+  request.method = trainer::Method::Vogt;
+  request.hyper = trainer::default_hyperparameters(trainer::Method::Vogt);
+  request.hyper.vogt_hidden = 8;
+  request.hyper.epochs = epochs;
+  request.hyper.threads = 1;
+  request.labels = annotate::LabelPolicy::from_code("simulator");
+  return request;
+}
+
 TEST(WorkCommand, SigtermStoresTheRunCancelledAndItIsClaimableAgain) {
   testing::ScratchDir dir("pairlab-work-term");
   const std::string path = dir / "study.pairlab";
   make_study(path);
   {
     Study study = Study::open(path);
-    trainer::RunRequest request;
-    request.split = "main";
-    request.method = trainer::Method::Vogt;
-    request.hyper = trainer::default_hyperparameters(trainer::Method::Vogt);
-    request.hyper.vogt_hidden = 8;
-    request.hyper.epochs = 1000000;  // ends only when told
+    trainer::RunRequest request = small_run(1000000);  // ends only when told
     request.hyper.patience = 1000000;
-    request.hyper.threads = 1;
-    request.labels = annotate::LabelPolicy::from_code("simulator");
     ASSERT_EQ(trainer::queue_runs(study, {request}).size(), 1u);
   }
   PairlabProcess worker({"work", path}, PairlabProcess::Stream::Both);
@@ -160,13 +169,7 @@ TEST(WorkCommand, StopsAfterTheRunsAskedForAndTrainsNothingWhenNothingIsQueued) 
   EXPECT_NE(idle.output.find("trained 0 runs, 0 failed"), std::string::npos) << idle.output;
   {
     Study study = Study::open(path);
-    trainer::RunRequest request;
-    request.split = "main";
-    request.method = trainer::Method::Vogt;
-    request.hyper = trainer::default_hyperparameters(trainer::Method::Vogt);
-    request.hyper.vogt_hidden = 8;
-    request.hyper.epochs = 1;
-    request.labels = annotate::LabelPolicy::from_code("simulator");
+    const trainer::RunRequest request = small_run(1);
     auto second = request;
     second.hyper.seed = 2;
     ASSERT_EQ(trainer::queue_runs(study, {request, second}).size(), 2u);
