@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "dataset/names.h"
 #include "dataset/number_text.h"
 
 namespace pairlab::capture::driver {
@@ -42,7 +43,11 @@ double to_double(const std::string& where, const std::string& key, const std::st
 void apply(Scenario& s, const std::string& key, const std::string& value,
            const std::string& where) {
   auto positive_height = [&](double v) {
-    if (v < 1.0 || v > 2.3) bad(where, key, value, "height must be within 1.0 .. 2.3 m");
+    if (v < kMinBodyHeightM || v > kMaxBodyHeightM) {
+      std::ostringstream range;
+      range << "height must be within " << kMinBodyHeightM << " .. " << kMaxBodyHeightM << " m";
+      bad(where, key, value, range.str());
+    }
     return v;
   };
   auto handedness = [&]() {
@@ -50,11 +55,9 @@ void apply(Scenario& s, const std::string& key, const std::string& value,
     return value[0];
   };
   if (key == "a_code" || key == "b_code") {
-    const bool ok = !value.empty() && value.size() <= 16 &&
-                    value.find_first_not_of(
-                        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
-                        "0123456789-_") == std::string::npos;
-    if (!ok) bad(where, key, value, "a participant code is 1-16 letters, digits, - or _");
+    // The store's rule (dataset/names.h): every code a study holds can be played, and no other.
+    if (auto problem = name_problem(value, "participant code", kMaxParticipantCodeLength))
+      bad(where, key, value, *problem);
     (key == "a_code" ? s.a_code : s.b_code) = value;
   } else if (key == "noise") {
     if (value != "0" && value != "1" && value != "on" && value != "off")

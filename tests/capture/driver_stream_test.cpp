@@ -6,6 +6,7 @@
 #include <mutex>
 #include <thread>
 
+#include "dataset/names.h"
 #include "driver_support.h"
 #include "sim/depth_render.h"
 #include "sim/performer.h"
@@ -226,6 +227,27 @@ TEST(VirtualKinectStream, NoiseOffReportsTheTruthEveryJointTracked) {
   for (const sim::VirtualBody& body : bodies->bodies) {
     EXPECT_TRUE(body.pose == body.truth);
     for (JointState s : body.pose.state) EXPECT_EQ(s, JointState::Tracked);
+  }
+}
+
+// The virtual Kinect plays every participant code a study can hold (dataset/names.h: up to 32
+// characters, '.' included) and refuses the others with the store's own sentence.
+TEST(VirtualKinectStream, PlaysEveryParticipantCodeAStudyCanHold) {
+  const std::string code = "lab.B-participant_2026.07";  // 25 characters, a '.'
+  ASSERT_TRUE(participant_problems(Participant{0, code, 1.7, Handedness::Right, "", ""}).empty());
+  Sensor sensor;
+  sensor.open(virtual_uri("long-code", "speed=0&depth=off&a_code=" + code + "&b_code=P02"));
+  EXPECT_NE(sensor.virtual_scenario().find("a_code=" + code), std::string::npos)
+      << sensor.virtual_scenario();
+
+  Sensor refused;
+  try {
+    refused.open(virtual_uri("dash-code", "speed=0&depth=off&a_code=-P01"));
+    ADD_FAILURE() << "a code starting with '-' was played";
+  } catch (const SensorError& e) {
+    EXPECT_NE(std::string(e.what()).find("participant code '-P01' must not start with '-'"),
+              std::string::npos)
+        << e.what();
   }
 }
 
