@@ -9,6 +9,7 @@
 
 #include "capture/session_order.h"
 #include "capture/virtual_tracker.h"
+#include "dataset/cell_take.h"
 #include "dataset/study.h"
 
 namespace pairlab::capture {
@@ -168,7 +169,7 @@ struct Session::Impl {
     p.cell_total = static_cast<int>(order.size());
     p.repetition = cell.repetition;
     const auto takes = study.takes_of_cell(cell_id);
-    p.attempt = static_cast<int>(takes.size()) + 1;
+    p.attempt = next_attempt(study, cell_id);
     p.a = study.participant(pairing.participant_a);
     p.b = study.participant(pairing.participant_b);
     p.hands = condition.hands;
@@ -241,12 +242,7 @@ struct Session::Impl {
 
   void begin_recording() {
     settle_takes();
-    Take take;
-    take.plan_cell_id = prompt->cell_id;
-    take.participant_a = pairing.participant_a;
-    take.participant_b = pairing.participant_b;
-    take.hands = prompt->hands;
-    take.height = prompt->height;
+    Take take = cell_take(study, cell_people(study, prompt->cell_id));
     take.fps = options.fps;
     const LiveSnapshot live_now = live->snapshot();
     take.layout = live_now.layout.empty() ? "kinect_v2" : live_now.layout;
@@ -255,11 +251,6 @@ struct Session::Impl {
                                                                            : TakeSource::Live;
     take.status = TakeStatus::Recording;
     take.started_at = utc_now_iso();
-    const std::string base = take_key(prompt->a.code, prompt->b.code, prompt->condition,
-                                      prompt->repetition, prompt->attempt);
-    std::string key = base;
-    for (int n = 2; study.find_take(key); ++n) key = base + "-" + std::to_string(n);
-    take.key = key;
 
     RecorderOptions recorder_options = options.recorder;
     recorder_options.fps = options.fps;
@@ -318,11 +309,8 @@ struct Session::Impl {
     // The session's own bookkeeping may fail on the same full disk: the review must still
     // come, so the operator reads why and can retake once space returns.
     try {
+      // A complete take has made its pending cell recorded already (Study::set_take_status).
       settle_takes();
-      if (s.status == TakeStatus::Complete &&
-          study.plan_cell(prompt->cell_id).status == CellStatus::Pending) {
-        study.set_cell_status(prompt->cell_id, CellStatus::Recorded);
-      }
       store("review", std::to_string(s.take_id));
     } catch (const std::exception& e) {
       s.warnings.push_back(std::string("the session's progress was not saved: ") + e.what());

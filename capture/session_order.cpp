@@ -71,10 +71,4 @@ std::string session_setting_key(Id pairing_id, const std::string& name) {
   return "session/" + std::to_string(pairing_id) + "/" + name;
 }
 
-std::string take_key(const std::string& a_code, const std::string& b_code,
-                     const std::string& condition, int repetition, int attempt) {
-  return a_code + "-" + b_code + "-" + condition + "-r" + std::to_string(repetition) + "-t" +
-         std::to_string(attempt);
-}
-
 }  // namespace pairlab::capture

@@ -26,9 +26,4 @@ std::string session_setting_key(Id pairing_id, const std::string& name);
 // the plan it is skipped, not waiting. A malformed stored list counts as none.
 std::set<Id> skipped_cells(const Study& study);
 
-// "P01-P02-RR-high-r1-t2": who, which condition, which repetition, which attempt. The session
-// and `pairlab record` add "-2", "-3", ... when a key is taken already.
-std::string take_key(const std::string& a_code, const std::string& b_code,
-                     const std::string& condition, int repetition, int attempt);
-
 }  // namespace pairlab::capture

@@ -9,6 +9,7 @@
 #include <ctime>
 #include <nlohmann/json.hpp>
 
+#include "dataset/cell_take.h"
 #include "dataset/names.h"
 #include "dataset/recording_owner.h"
 #include "dataset/storage_postgresql.h"
@@ -679,12 +680,20 @@ void Study::delete_plan_cells(const std::vector<Id>& cell_ids) {
 }
 
 void Study::set_cell_status(Id cell_id, CellStatus status) {
+  const std::string cell_name = "plan cell " + std::to_string(cell_id);
+  if (status != CellStatus::Pending && status != CellStatus::Recorded &&
+      status != CellStatus::Accepted && status != CellStatus::Rejected) {
+    throw StudyError(cell_name + ": status " + std::to_string(static_cast<int>(status)) +
+                     " is not one of pending, recorded, accepted, rejected");
+  }
   impl_->transaction([&] {
+    const PlanCell cell = plan_cell(cell_id);  // throws naming a missing cell
+    if (auto problem = cell_status_change_problem(cell.status, status))
+      throw StudyError(cell_name + ": " + *problem);
     auto q = impl_->query("UPDATE plan_cell SET status = ? WHERE id = ?");
     q->bind(1, cell_status_code(status));
     q->bind(2, static_cast<int64_t>(cell_id));
-    if (q->exec() == 0)
-      throw StudyError("plan cell " + std::to_string(cell_id) + " does not exist");
+    q->exec();
   });
 }
 

@@ -7,6 +7,7 @@
 
 #include "capture/recorder.h"
 #include "capture/virtual_tracker.h"
+#include "dataset/cell_take.h"
 #include "dataset/study.h"
 #include "trainer/method.h"
 
@@ -72,8 +73,7 @@ LiveRun::LiveRun(const std::filesystem::path& study_path, trainer::Model model,
                          trainer::method_code(d.model.method) + " " + options.model_name +
                          ", start " + describe(options.partner.start) + ", A from " + description;
     const Study study = Study::open(study_path);
-    const std::string base = take.key;
-    for (int n = 2; study.find_take(take.key); ++n) take.key = base + "-" + std::to_string(n);
+    take.key = free_take_key(study, take.key);
     d.recorder = std::make_shared<capture::Recorder>(study_path, take);
     d.take_key = take.key;
   }

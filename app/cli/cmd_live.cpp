@@ -14,8 +14,8 @@
 
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
-#include "capture/session_order.h"
 #include "capture/virtual_tracker.h"
+#include "dataset/cell_take.h"
 #include "live/live_run.h"
 #include "trainer/method.h"
 #include "trainer/model_file.h"
@@ -45,12 +45,6 @@ struct LiveArgs {
   unsigned seed = 0;
 };
 
-struct CellPeople {
-  Participant a, b;
-  Condition condition;
-  PlanCell cell;
-};
-
 void live(const LiveArgs& args) {
   Study study = open_study(args.study);
   const std::string model_name = "model " + std::to_string(args.model);
@@ -72,17 +66,11 @@ void live(const LiveArgs& args) {
 
   std::optional<CellPeople> people;
   if (args.cell != 0) {
-    CellPeople p;
     try {
-      p.cell = study.plan_cell(args.cell);
+      people = cell_people(study, args.cell);
     } catch (const StudyError& e) {
       throw UsageError("--cell " + std::to_string(args.cell) + ": " + e.what());
     }
-    const Pairing pairing = study.pairing(p.cell.pairing_id);
-    p.a = study.participant(pairing.participant_a);
-    p.b = study.participant(pairing.participant_b);
-    p.condition = study.condition(p.cell.condition_id);
-    people = p;
   } else if (args.record) {
     throw UsageError("--record needs --cell N: the live take names its participants and condition");
   }
@@ -94,17 +82,7 @@ void live(const LiveArgs& args) {
                                args.virtual_options)
                          : "pairlab-virtual://kinect/0?" + args.virtual_options;
   }
-  if (args.record) {
-    Take take;
-    take.participant_a = people->a.id;
-    take.participant_b = people->b.id;
-    take.hands = people->condition.hands;
-    take.height = people->condition.height;
-    take.key = capture::take_key(people->a.code, people->b.code, people->condition.code(),
-                                 people->cell.repetition, 1) +
-               "-live-m" + std::to_string(args.model);
-    options.record = take;
-  }
+  if (args.record) options.record = live_partner_take(*people, args.model);
 
   std::atomic<int> lost{0};
   options.on_device_lost = [&lost](const std::string& why) {

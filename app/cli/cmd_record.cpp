@@ -10,8 +10,8 @@
 #include "app/cli/command.h"
 #include "capture/pair_assignment.h"
 #include "capture/recorder.h"
-#include "capture/session_order.h"
 #include "capture/virtual_tracker.h"
+#include "dataset/cell_take.h"
 #include "dataset/study.h"
 
 namespace pairlab::cli {
@@ -36,36 +36,27 @@ void record(const RecordArgs& args) {
   using namespace capture;
   Study study = open_study(args.study);
   study.mark_stale_recordings_interrupted();
-  PlanCell cell;
+  CellPeople people;
   try {
-    cell = study.plan_cell(args.cell);
+    people = cell_people(study, args.cell);
   } catch (const StudyError& e) {
     throw UsageError("--cell " + std::to_string(args.cell) + ": " + e.what());
   }
-  const Pairing pairing = study.pairing(cell.pairing_id);
-  const Participant a = study.participant(pairing.participant_a);
-  const Participant b = study.participant(pairing.participant_b);
-  const Condition condition = study.condition(cell.condition_id);
+  const PlanCell& cell = people.cell;
+  const Participant& a = people.a;
+  const Participant& b = people.b;
+  const Condition& condition = people.condition;
   const unsigned seed = args.seed != 0 ? args.seed : static_cast<unsigned>(cell.id);
   const std::string uri = args.uri.empty() ? virtual_kinect_uri(a, b, condition, cell.repetition,
                                                                 seed, args.virtual_options)
                                            : args.uri;
 
   auto tracker = open_tracker(uri);
-  Take take;
-  take.plan_cell_id = cell.id;
-  take.participant_a = a.id;
-  take.participant_b = b.id;
-  take.hands = condition.hands;
-  take.height = condition.height;
+  Take take = cell_take(study, people);
   take.fps = args.fps;
   take.layout = tracker->layout().name;
   take.source = uri.rfind("pairlab-virtual://", 0) == 0 ? TakeSource::Virtual : TakeSource::Live;
   take.source_detail = tracker->description();
-  const int attempt = static_cast<int>(study.takes_of_cell(cell.id).size()) + 1;
-  const std::string base = take_key(a.code, b.code, condition.code(), cell.repetition, attempt);
-  take.key = base;
-  for (int n = 2; study.find_take(take.key); ++n) take.key = base + "-" + std::to_string(n);
 
   std::mutex out_mutex;
   RecorderOptions options;

@@ -12,8 +12,8 @@
 #include "app/studio/background_task.h"
 #include "app/studio/live_view.h"
 #include "app/studio/study_document.h"
-#include "capture/session_order.h"
 #include "capture/virtual_tracker.h"
+#include "dataset/cell_take.h"
 #include "dataset/layout.h"
 #include "dataset/study.h"
 #include "trainer/method.h"
@@ -285,21 +285,7 @@ bool LivePage::startLive(bool record) {
         options.model_name = "model " + std::to_string(model_id);
         options.model_id = model_id;
         options.partner.start = live::parse_partner_start("partner");
-        if (record) {
-          const PlanCell cell = study.plan_cell(cell_id);
-          const Pairing pairing = study.pairing(cell.pairing_id);
-          const Participant a = study.participant(pairing.participant_a);
-          const Participant b = study.participant(pairing.participant_b);
-          const Condition condition = study.condition(cell.condition_id);
-          Take take;
-          take.participant_a = a.id;
-          take.participant_b = b.id;
-          take.hands = condition.hands;
-          take.height = condition.height;
-          take.key = capture::take_key(a.code, b.code, condition.code(), cell.repetition, 1) +
-                     "-live-m" + std::to_string(model_id);
-          options.record = take;
-        }
+        if (record) options.record = live_partner_take(cell_people(study, cell_id), model_id);
         return std::make_shared<live::LiveRun>(path, std::move(model), std::move(options));
       },
       [this](std::shared_ptr<live::LiveRun> run) {
