@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "annotate/signal.h"
+#include "dataset/contact_frame.h"
 
 namespace pairlab::annotate {
 namespace {
@@ -128,24 +129,14 @@ HandSuggestion decide_hand(const HandEvidence& left, const HandEvidence& right,
   return out;
 }
 
+// The decided hands' cleaned distance per frame, by the one definition (dataset/contact_frame.h).
 std::vector<double> named_distance(const std::vector<double> (&pair)[2][2], Hand a, Hand b) {
   const std::size_t n = pair[0][0].size();
   std::vector<double> out(n, kNaN);
   auto side = [](Hand h) { return h == Hand::Left ? 0 : 1; };
   for (std::size_t f = 0; f < n; ++f) {
-    if (a == Hand::Both && b == Hand::Both) {
-      const double x = pair[0][1][f];
-      const double y = pair[1][0][f];
-      out[f] = std::isfinite(x) && std::isfinite(y) ? 0.5 * (x + y) : (std::isfinite(x) ? x : y);
-    } else if (a == Hand::Both || b == Hand::Both) {
-      // One person used both hands, the other one: whichever of the pair is closer.
-      for (int k = 0; k < 2; ++k) {
-        const double v = a == Hand::Both ? pair[k][side(b)][f] : pair[side(a)][k][f];
-        if (std::isfinite(v) && !(out[f] <= v)) out[f] = v;
-      }
-    } else {
-      out[f] = pair[side(a)][side(b)][f];
-    }
+    out[f] =
+        named_hands_distance(a, b, [&](Hand ha, Hand hb) { return pair[side(ha)][side(hb)][f]; });
   }
   return out;
 }
@@ -192,11 +183,7 @@ Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
       }
     }
   }
-  int best = -1;
-  for (int f = 0; f < n; ++f) {
-    if (std::isfinite(out.distance_m[f]) && (best < 0 || out.distance_m[f] < out.distance_m[best]))
-      best = f;
-  }
+  int best = contact_frame(out.distance_m);
   if (best < 0) return out;
 
   // A first estimate from the closest pair of any hands, good enough to judge the hands.
@@ -236,14 +223,9 @@ Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
                            evidence(pose_b, pose_a, Hand::Right, false), options);
 
   // The contact frame proper, on the distance of the hands just decided (the paper's "hand"
-  // of the clip; both hands: the mean of the two crossing pairs, A's left with B's right and
-  // A's right with B's left).
+  // of the clip), as dataset/contact_frame.h defines it for the truth and the metrics too.
   const std::vector<double> named = named_distance(pair, out.hand_a->hand, out.hand_b->hand);
-  best = -1;
-  for (int f = std::max(0, rough - options.refine_window);
-       f <= std::min(n - 1, rough + options.refine_window); ++f) {
-    if (std::isfinite(named[f]) && (best < 0 || named[f] < named[best])) best = f;
-  }
+  best = contact_frame(named, rough - options.refine_window, rough + options.refine_window);
   if (best < 0) best = rough;
   const std::vector<double>& d = std::isfinite(named[best]) ? named : out.distance_m;
   const double minimum = d[best];

@@ -9,8 +9,8 @@
 //      removes jitter and bridges short losses;
 //   4. a first estimate is the minimum of the closest pair of any two hands;
 //   5. the hand of each person is decided there (below);
-//   6. the contact frame is found on the decided hands' distance (both hands: the mean of the
-//      two crossing pairs, as the metrics define it): its minimum, then moved back to the
+//   6. the contact frame is found on the decided hands' distance (dataset/contact_frame.h, the
+//      definition of the truth and the metrics too): its minimum, then moved back to the
 //      first frame of the final approach within `arrival_m` of that minimum. Fists arrive
 //      fast and then rest or recoil slowly, so the lowest point of the rest is decided by
 //      jitter while the arrival is sharp.

@@ -1,10 +1,12 @@
 #include "sim/performer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "dataset/contact_frame.h"
 #include "sim/choreography.h"
 #include "sim/random.h"
 
@@ -62,11 +64,9 @@ void TakeScenario::validate() const {
 }
 
 double hand_distance(const Frame& frame, const HandCombination& hands) {
-  if (hands.a == Hand::Both || hands.b == Hand::Both) {
-    return 0.5 * (pair_distance(frame, Side::Left, Side::Right) +
-                  pair_distance(frame, Side::Right, Side::Left));
-  }
-  return pair_distance(frame, side_of(hands.a), side_of(hands.b));
+  return named_hands_distance(hands.a, hands.b, [&](Hand a, Hand b) {
+    return pair_distance(frame, side_of(a), side_of(b));
+  });
 }
 
 SimulatedTake simulate_take(const TakeScenario& scenario) {
@@ -95,14 +95,10 @@ SimulatedTake simulate_take(const TakeScenario& scenario) {
     frame.b = to_pose(pose_joints(scenario.b, posture_at(plan.people[1], frame.time_s)));
     take.truth.push_back(std::move(frame));
   }
-  double best = std::numeric_limits<double>::infinity();
-  for (const Frame& frame : take.truth) {
-    const double d = hand_distance(frame, scenario.hands);
-    if (d < best) {
-      best = d;
-      take.contact_frame = frame.index;
-    }
-  }
+  std::vector<double> distance;
+  distance.reserve(take.truth.size());
+  for (const Frame& frame : take.truth) distance.push_back(hand_distance(frame, scenario.hands));
+  take.contact_frame = std::max(0, contact_frame(distance));  // truth frames are numbered 0..n-1
   take.frames = scenario.noise.enabled ? observe(take.truth, scenario.a, scenario.b, scenario.noise,
                                                  derive_seed(scenario.seed, "sensor"))
                                        : take.truth;

@@ -49,7 +49,7 @@ struct TakeScenario {
 struct SimulatedTake {
   std::vector<Frame> frames;  // what the sensor reports: noisy, with tracking states
   std::vector<Frame> truth;   // noise-free, every joint Tracked, bone lengths exact
-  int contact_frame = 0;      // argmin over truth frames of the named hands' distance
+  int contact_frame = 0;      // of the truth frames, by dataset/contact_frame.h
   double contact_time_s = 0;  // the planned instant of contact (a frame time)
   HandCombination hands;
   Height height = Height::Middle;
@@ -61,8 +61,9 @@ struct SimulatedTake {
 
 SimulatedTake simulate_take(const TakeScenario& scenario);
 
-// Distance between the named hands in one frame (for BB: the mean of A.left-B.right and
-// A.right-B.left), or NaN when a hand is not known. Works on truth and on sensor frames.
+// Distance between the named hands in one frame as dataset/contact_frame.h defines it (for BB:
+// the mean of A.left-B.right and A.right-B.left), or NaN when a hand is not known. Works on
+// truth and on sensor frames.
 double hand_distance(const Frame& frame, const HandCombination& hands);
 
 // The take of one plan cell: bodies from the participants (constant per participant and

@@ -60,19 +60,19 @@ ClipMetrics clip_metrics(const Layout& layout, const Clip& clip, const std::vect
   }
   m.bone_std_cm = bones ? 100.0 * bone_sum / bones : 0.0;
 
-  double frame_err = 0.0, hand_err = 0.0;
-  int pairs = 0;
-  for (const HandPair& h : contact_hand_pairs(layout, clip)) {
-    const int f_col = closest_frame(clip.input, clip.target, h);
-    const int f_hat = closest_frame(clip.input, gen, h);
-    if (f_col < 0 || f_hat < 0) continue;
-    frame_err += std::abs(f_hat - f_col);
-    hand_err += (gen[f_col].position.col(h.y) - clip.target[f_col].position.col(h.y)).norm();
-    ++pairs;
-  }
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  m.contact_frame_error = pairs ? frame_err / pairs : nan;
-  m.hand_error_cm = pairs ? 100.0 * hand_err / pairs : nan;
+  m.contact_frame_error = nan;
+  m.hand_error_cm = nan;
+  const int f_col = clip_contact_frame(layout, clip, clip.target);
+  const int f_hat = clip_contact_frame(layout, clip, gen);
+  if (f_col >= 0 && f_hat >= 0) {
+    m.contact_frame_error = std::abs(f_hat - f_col);
+    const std::vector<int> hands = partner_hand_joints(layout, clip);
+    double hand_err = 0.0;
+    for (int j : hands)
+      hand_err += (gen[f_col].position.col(j) - clip.target[f_col].position.col(j)).norm();
+    m.hand_error_cm = 100.0 * hand_err / static_cast<double>(hands.size());
+  }
 
   double jerk = 0.0, jump = 0.0;
   long long nj = 0;

@@ -3,13 +3,14 @@
 //   rmse_cm             sqrt(mean over frames f>=1 and known joints of |ŷ-y|²)
 //   bone_std_cm         per bone of the kinematic tree, std over frames of its generated length;
 //                       mean over bones
-//   contact_frame_error |f̂_col - f_col|, f_col = argmin_f |x_hand - y_hand|,
-//                       f̂_col = argmin_f |x_hand - ŷ_hand|
-//   hand_error_cm       |ŷ_hand - y_hand| at f_col
+//   contact_frame_error |f̂_col - f_col|, f_col = argmin_f d(x_hands, y_hands),
+//                       f̂_col = argmin_f d(x_hands, ŷ_hands)
+//   hand_error_cm       |ŷ_hand - y_hand| at f_col (both hands: the mean of the two)
 //   jerk_cm             mean |third difference| of generated joint positions (cm per frame³)
 //   max_jump_cm         largest frame-to-frame move of any generated joint
-// "hand" pairs the input person's annotated hand with the target's; for both hands the two
-// pairs (x.left with y.right, x.right with y.left) are measured and averaged. Joints unknown
+// d is the named hands' distance of dataset/contact_frame.h, the simulator's truth's and the
+// suggestion's too: for both hands the mean of the two facing pairs (x.left with y.right,
+// x.right with y.left), so a both-hands clip has one contact frame. Joints unknown
 // in the target's frame, or excluded by the model, count nowhere. Frame 0 is the start pose
 // (given, not generated) and is left out of RMSE.
 #pragma once

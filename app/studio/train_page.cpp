@@ -815,8 +815,8 @@ void TrainPage::showPlayback() {
         p->target = clip.target;
         p->generated = trainer::generate_clip(model, clip, trainer::StartPose::TrueFirstFrame);
         const Layout& layout = layout_by_name(model.layout);
-        p->true_contact = trainer::contact_frames(layout, clip, clip.target).front();
-        p->generated_contact = trainer::contact_frames(layout, clip, p->generated).front();
+        p->true_contact = trainer::clip_contact_frame(layout, clip, clip.target);
+        p->generated_contact = trainer::clip_contact_frame(layout, clip, p->generated);
         return p;
       },
       [this](std::shared_ptr<Playback> p) {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 #include <fstream>
-#include <limits>
 
+#include "dataset/contact_frame.h"
 #include "dataset/layout.h"
 #include "dataset/study.h"
 #include "tests/cli/run_pairlab.h"
@@ -171,29 +171,16 @@ TEST(CommandLine, SplitDeleteRemovesAnUnusedSplitAndKeepsOneWithRuns) {
   EXPECT_EQ(run_pairlab("split " + study + " --delete paper --list").exit_code, 2);
 }
 
-// Distance of the hands a take names (both hands: the mean of the two crossing pairs), as the
-// simulator defines its contact frame; NaN where a hand is not known.
-double named_hands_distance(const Frame& f, const HandCombination& hands) {
-  const Layout& layout = kinect_v2_layout();
-  const int left = layout.index_of("HandLeft");
-  const int right = layout.index_of("HandRight");
-  auto between = [&](int ja, int jb) {
-    if (!f.a.known(ja) || !f.b.known(jb)) return std::numeric_limits<double>::quiet_NaN();
-    return static_cast<double>((f.a.position.col(ja) - f.b.position.col(jb)).norm());
-  };
-  auto joint = [&](Hand h) { return h == Hand::Left ? left : right; };
-  if (hands.a == Hand::Both) return 0.5 * (between(left, right) + between(right, left));
-  return between(joint(hands.a), joint(hands.b));
-}
-
+// The contact frame of a stored take's frames, by the definition the simulator's truth uses
+// (dataset/contact_frame.h), in the take's frame numbering.
 int closest_frame(const std::vector<Frame>& frames, const HandCombination& hands) {
-  int best = -1;
-  double best_d = std::numeric_limits<double>::infinity();
+  std::vector<Pose> a, b;
   for (const Frame& f : frames) {
-    const double d = named_hands_distance(f, hands);
-    if (d < best_d) best_d = d, best = f.index;
+    a.push_back(f.a);
+    b.push_back(f.b);
   }
-  return best;
+  const int at = contact_frame(kinect_v2_layout(), a, b, hands.a, hands.b);
+  return at < 0 ? -1 : frames[static_cast<std::size_t>(at)].index;
 }
 
 TEST(CommandLine, SimulatedTakeThroughTheVirtualKinectIsTheCellTheInProcessOneIs) {
