@@ -23,11 +23,11 @@ else
   "$pairlab" simulate "$study" --takes 60 --direct >/dev/null
   "$pairlab" annotate suggest "$study" >/dev/null
 fi
-"$pairlab" annotate set "$study" P01-P02-RR-high-1 --annotator ana --contact 55 --hands RR --accept
-"$pairlab" annotate set "$study" P03-P04-LR-low-1 --annotator ana --reject --flag glitch
-"$pairlab" annotate set "$study" P04-P05-LL-high-1 --annotator ana --hands BB
-"$pairlab" annotate set "$study" P05-P06-BB-middle-1 --annotator ana --contact 40 --hands BB --accept
-"$pairlab" annotate set "$study" P05-P06-BB-middle-1 --annotator ben --contact 52 --hands BB --accept
+"$pairlab" annotate set "$study" P01-P02-RR-high-r1-t1 --annotator ana --contact 55 --hands RR --accept
+"$pairlab" annotate set "$study" P03-P04-LR-low-r1-t1 --annotator ana --reject --flag glitch
+"$pairlab" annotate set "$study" P04-P05-LL-high-r1-t1 --annotator ana --hands BB
+"$pairlab" annotate set "$study" P05-P06-BB-middle-r1-t1 --annotator ana --contact 40 --hands BB --accept
+"$pairlab" annotate set "$study" P05-P06-BB-middle-r1-t1 --annotator ben --contact 52 --hands BB --accept
 if [[ -z $source_study ]]; then
   "$pairlab" split "$study" --name paper --seed 1 >/dev/null
   "$pairlab" train "$study" --split paper --method vogt --labels simulator --epochs 3 >/dev/null
@@ -45,7 +45,7 @@ size=${PAIRLAB_SHOT_SIZE:-1280x800}
 shot participants
 shot grid
 shot takes
-shot clips --take P04-P05-LL-high-1
+shot clips --take P04-P05-LL-high-r1-t1
 shot train
 shot live
 # The Session page writes the session's progress into the study: it goes last, on a copy.

@@ -135,7 +135,7 @@ bool sleeping(pid_t pid) {
 TEST(FilesTouchedFromOutside, AnnotationWhoseShmWasDeletedIsNotSaidSavedAndNoneSavedIsLost) {
   ScratchDir dir("pairlab-outside-annotate");
   const std::string study = simulated_study(dir, "s.pairlab", 3);
-  const std::string take = "P01-P02-RR-high-1";
+  const std::string take = "P01-P02-RR-high-r1-t1";
   std::vector<SavedAnnotation> saved;
   auto annotate = [&](int contact) {
     const auto run = run_pairlab("annotate set " + study + " " + take +
@@ -376,7 +376,7 @@ TEST(FilesTouchedFromOutside, DamageOnlyCheckSeesIsRefusedByWritersInCheckWords)
   const std::string problem = first.substr(first.find(": ") + 2);
   const auto before = study_rows(StudyLocation::parse(study));
   const auto annotate =
-      run_pairlab("annotate set " + study + " P01-P02-RR-high-1 --annotator ana --contact 5");
+      run_pairlab("annotate set " + study + " P01-P02-RR-high-r1-t1 --annotator ana --contact 5");
   EXPECT_EQ(annotate.exit_code, 1) << annotate.output;
   EXPECT_TRUE(contains(annotate.output, "is damaged (" + problem)) << annotate.output;
   EXPECT_FALSE(saved_annotation_in(annotate.output)) << annotate.output;
