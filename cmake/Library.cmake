@@ -29,7 +29,7 @@ function(pairlab_gtest name)
     list(APPEND sources ${found})
   endforeach()
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   pairlab_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name} ENVIRONMENT
                        "PAIRLAB_BUILD_DIR=${CMAKE_BINARY_DIR}")

@@ -13,6 +13,7 @@
 #include <cstring>
 
 #include "dataset/study.h"
+#include "dataset/study_failure.h"
 
 namespace pairlab {
 namespace fs = std::filesystem;
@@ -73,8 +74,8 @@ fs::path make_incomplete_folder(const fs::path& parent, const std::string& prefi
         parent / (prefix + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1)));
     if (::mkdir(path.c_str(), 0777) == 0) return path;
     if (errno != EEXIST) {
-      throw StudyError("cannot create a folder in " + parent.string() + ": " +
-                       std::strerror(errno));
+      throw_study_error(kind_of_errno(errno), "cannot create a folder in " + parent.string() +
+                                                  ": " + std::strerror(errno));
     }
   }
   throw StudyError("cannot create a folder in " + parent.string() + ": too many exports at once");
@@ -98,7 +99,8 @@ void publish(const fs::path& ready, const fs::path& folder, const ExportFolderRu
       return;
     }
   }
-  throw StudyError("cannot move the export into " + folder.string() + ": " + std::strerror(errno));
+  throw_study_error(kind_of_errno(errno),
+                    "cannot move the export into " + folder.string() + ": " + std::strerror(errno));
 }
 
 // "out/" and "out" name the same destination; its parent is where the work folder goes.
@@ -121,7 +123,8 @@ void sync_files(const fs::path& folder) {
     const int status = ::fsync(fd);
     ::close(fd);
     if (status != 0) {
-      throw StudyError("could not write " + entry.path().string() + ": " + std::strerror(errno));
+      throw_study_error(kind_of_errno(errno),
+                        "could not write " + entry.path().string() + ": " + std::strerror(errno));
     }
   }
 }
@@ -154,8 +157,8 @@ void write_export_folder(const fs::path& given, const ExportFolderRules& rules,
     sync_folder(parent);
   } catch (const StudyError& e) {
     fs::remove_all(work, ec);
-    throw StudyError("export to " + folder.string() +
-                     " failed and changed nothing there: " + e.what());
+    throw_study_error(kind_of(e), "export to " + folder.string() +
+                                      " failed and changed nothing there: " + e.what());
   } catch (...) {
     fs::remove_all(work, ec);
     throw;

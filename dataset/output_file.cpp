@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "dataset/study.h"
+#include "dataset/study_failure.h"
 
 namespace pairlab {
 namespace {
@@ -18,7 +19,9 @@ constexpr std::size_t kWriteChunk = 1 << 20;
 OutputFile::OutputFile(const std::filesystem::path& path) : path_(path) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
   if (fd_ < 0) {
-    throw StudyError("cannot write " + path_.filename().string() + ": " + std::strerror(errno));
+    const int error = errno;
+    throw_study_error(kind_of_errno(error),
+                      "cannot write " + path_.filename().string() + ": " + std::strerror(error));
   }
   buffer_.reserve(kWriteChunk);
 }
@@ -34,11 +37,14 @@ void OutputFile::fail(int error) const {
   }
   // The file's own name: the folder it is written in is the export's hidden work folder,
   // which is gone by the time the message is read.
-  throw StudyError("writing " + path_.filename().string() + " failed: " + reason);
+  throw_study_error(kind_of_errno(error),
+                    "writing " + path_.filename().string() + " failed: " + reason);
 }
 
 void OutputFile::write(std::string_view bytes) {
-  if (fd_ < 0) throw StudyError("writing " + path_.filename().string() + " after it was closed");
+  if (fd_ < 0) {
+    throw InternalError("writing " + path_.filename().string() + " after it was closed");
+  }
   if (buffer_.size() + bytes.size() > kWriteChunk) flush();
   if (bytes.size() >= kWriteChunk) {
     buffer_.assign(bytes);

@@ -16,6 +16,8 @@
 #include <utility>
 #include <vector>
 
+#include "dataset/errors.h"
+
 namespace pairlab::storage {
 
 enum class Dialect { SQLite, PostgreSQL };
@@ -23,11 +25,13 @@ enum class Dialect { SQLite, PostgreSQL };
 // What a value of the current row holds (a copy between engines binds it as the same kind).
 enum class Kind { Null, Integer, Real, Text, Blob };
 
-// A failure of the engine (a constraint, a lost connection, a full disk): its own words.
-// Study turns it into a StudyError that names the study and what was being done.
-class Error : public std::runtime_error {
+// A failure of the engine (a constraint, a lost connection, a full disk): its own words and
+// its kind (RefusedInput unless the disk or the server failed). Study turns it into a
+// StudyError of the same kind that names the study and what was being done.
+class Error : public pairlab::Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit Error(const std::string& what, ErrorKind kind = ErrorKind::RefusedInput)
+      : pairlab::Error(kind, what) {}
 };
 
 class Statement;

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <optional>
+#include <string_view>
 #include <unordered_map>
 
 #include "dataset/study_file.h"
@@ -40,6 +41,17 @@ std::string server_message(const PGresult* result, PGconn* connection) {
   if (PQstatus(connection) == CONNECTION_BAD)
     return "lost the connection to the server (" + text + ")";
   return text;
+}
+
+// Whose failure a refused statement is: the server's when the connection is gone or the server
+// is shutting down or out of resources (SQLSTATE classes 08, 57, 53), the input's otherwise.
+ErrorKind server_kind(const PGresult* result, PGconn* connection) {
+  if (PQstatus(connection) == CONNECTION_BAD) return ErrorKind::Server;
+  const char* state = result ? PQresultErrorField(result, PG_DIAG_SQLSTATE) : nullptr;
+  if (!state) return ErrorKind::Server;  // no answer from the server at all
+  const std::string_view code(state);
+  const bool server = code.starts_with("08") || code.starts_with("57") || code.starts_with("53");
+  return server ? ErrorKind::Server : ErrorKind::RefusedInput;
 }
 
 using Result = std::unique_ptr<PGresult, decltype(&PQclear)>;
@@ -78,7 +90,7 @@ std::string seconds_text(std::chrono::milliseconds ms) {
   }
   link.given_up = "gave up the connection to the server " + link.server +
                   " after it did not answer within " + waited;
-  throw Error(why);
+  throw Error(why, ErrorKind::Server);
 }
 
 bool wait_for_socket(PGconn* pg, bool writing, std::chrono::steady_clock::time_point deadline) {
@@ -145,13 +157,15 @@ Result await(Link& link, bool sent, bool commit, bool in_transaction) {
 Result checked(Link& link, Result result) {
   const auto status = result ? PQresultStatus(result.get()) : PGRES_FATAL_ERROR;
   if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) {
-    throw Error(server_message(result.get(), link.pg));
+    throw Error(server_message(result.get(), link.pg), server_kind(result.get(), link.pg));
   }
   return result;
 }
 
 void usable(const Link& link) {
-  if (!link.given_up.empty()) throw Error(link.given_up + "; open the study again");
+  if (!link.given_up.empty()) {
+    throw Error(link.given_up + "; open the study again", ErrorKind::Server);
+  }
 }
 
 bool in_transaction(const Link& link) {
@@ -380,7 +394,7 @@ class PgConnection final : public Connection {
     if (PQstatus(link_.pg) != CONNECTION_OK) {
       const std::string reason = one_line(PQerrorMessage(link_.pg));
       PQfinish(link_.pg);
-      throw Error(reason);
+      throw Error(reason, ErrorKind::Server);
     }
     link_.server = server_name(link_.pg);
     // NOTICEs ("schema already exists, skipping") are not the user's business.

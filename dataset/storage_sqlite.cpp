@@ -26,7 +26,9 @@ auto guarded(F&& f, const Refusal* refusal = nullptr) -> decltype(f()) {
     if (refusal && !refusal->empty() && e.getExtendedErrorCode() == SQLITE_CONSTRAINT_COMMITHOOK) {
       throw Error(*refusal);
     }
-    throw Error(e.what());
+    const int code = e.getErrorCode() & 0xff;
+    const bool disk = code == SQLITE_FULL || code == SQLITE_IOERR;
+    throw Error(e.what(), disk ? ErrorKind::Disk : ErrorKind::RefusedInput);
   }
 }
 

@@ -13,6 +13,7 @@
 #include "dataset/recording_owner.h"
 #include "dataset/storage_postgresql.h"
 #include "dataset/storage_sqlite.h"
+#include "dataset/study_failure.h"
 #include "dataset/study_file.h"
 #include "dataset/study_impl.h"
 #include "schema/migrations.h"
@@ -50,7 +51,7 @@ void Study::Impl::transaction(const std::function<void()>& work) {
       db->exec("SAVEPOINT " + savepoint);
     }
   } catch (const storage::Error& e) {
-    throw StudyError("cannot start writing to '" + path.string() + "': " + e.what());
+    throw_study_error(e.kind(), "cannot start writing to '" + path.string() + "': " + e.what());
   }
   const auto undo = [&] {
     try {
@@ -70,7 +71,7 @@ void Study::Impl::transaction(const std::function<void()>& work) {
   } catch (const storage::Error& e) {
     --depth;
     undo();
-    throw StudyError("writing to '" + path.string() + "' failed: " + e.what());
+    throw_study_error(e.kind(), "writing to '" + path.string() + "' failed: " + e.what());
   } catch (...) {
     --depth;
     undo();
@@ -81,7 +82,7 @@ void Study::Impl::transaction(const std::function<void()>& work) {
     db->exec(outer ? std::string("COMMIT") : "RELEASE SAVEPOINT " + savepoint);
   } catch (const storage::Error& e) {
     undo();
-    throw StudyError("saving to '" + path.string() + "' failed: " + e.what());
+    throw_study_error(e.kind(), "saving to '" + path.string() + "' failed: " + e.what());
   }
 }
 
@@ -159,7 +160,7 @@ std::unique_ptr<Study::Impl> create_on_server(const StudyLocation& location) {
     db = storage::open_postgresql(location.uri(), true);
     storage::create_postgresql_study(*db, schema::postgresql_migrations());
   } catch (const storage::Error& e) {
-    throw StudyError("cannot create a study at '" + location.text() + "': " + e.what());
+    throw_study_error(e.kind(), "cannot create a study at '" + location.text() + "': " + e.what());
   }
   return std::make_unique<Study::Impl>(location, std::move(db), true);
 }
@@ -173,7 +174,7 @@ std::unique_ptr<Study::Impl> open_on_server(const StudyLocation& location, Study
     db = storage::open_postgresql(location.uri(), write);
     version = db->schema_version();
   } catch (const storage::Error& e) {
-    throw StudyError("cannot open the study at " + where + ": " + e.what());
+    throw_study_error(e.kind(), "cannot open the study at " + where + ": " + e.what());
   }
   if (version < 0) {
     throw StudyError("no PairLab study at " + where +
@@ -194,7 +195,7 @@ std::unique_ptr<Study::Impl> open_on_server(const StudyLocation& location, Study
     try {
       storage::upgrade_postgresql_study(*db, schema::postgresql_migrations());
     } catch (const storage::Error& e) {
-      throw StudyError("cannot upgrade the study at " + where + ": " + e.what());
+      throw_study_error(e.kind(), "cannot upgrade the study at " + where + ": " + e.what());
     }
   }
   return std::make_unique<Study::Impl>(location, std::move(db), write);
@@ -232,7 +233,7 @@ bool Study::holds_study(const std::filesystem::path& where) {
   try {
     return storage::open_postgresql(location.uri(), false)->schema_version() >= 0;
   } catch (const storage::Error& e) {
-    throw StudyError("cannot open the study at '" + location.text() + "': " + e.what());
+    throw_study_error(e.kind(), "cannot open the study at '" + location.text() + "': " + e.what());
   }
 }
 
@@ -276,7 +277,8 @@ Study Study::open(const std::filesystem::path& where, StudyAccess access) {
         }
         if (!has_row) insert_study_row(*study.impl_, StudyInfo{});
       } catch (const storage::Error& e) {
-        throw StudyError("cannot open the study at '" + location.text() + "': " + e.what());
+        throw_study_error(e.kind(),
+                          "cannot open the study at '" + location.text() + "': " + e.what());
       }
     }
     return study;
@@ -325,7 +327,7 @@ Study Study::open(const std::filesystem::path& where, StudyAccess access) {
       });
     return study;
   } catch (const storage::Error& e) {
-    throw StudyError("cannot open '" + path.string() + "': " + e.what());
+    throw_study_error(e.kind(), "cannot open '" + path.string() + "': " + e.what());
   }
 }
 

@@ -10,6 +10,7 @@
 #include "dataset/storage_postgresql.h"
 #include "dataset/storage_sqlite.h"
 #include "dataset/study.h"
+#include "dataset/study_failure.h"
 #include "dataset/study_file.h"
 #include "dataset/study_integrity.h"
 #include "dataset/study_location.h"
@@ -208,7 +209,8 @@ StudyCheck check_study(const std::filesystem::path& path) {
     db->exec("COMMIT");
     if (!where.is_server()) remember_damage(path, out, damage_remembered);
   } catch (const storage::Error& e) {
-    if (where.is_server()) throw StudyError("checking '" + where.text() + "' failed: " + e.what());
+    if (where.is_server())
+      throw_study_error(e.kind(), "checking '" + where.text() + "' failed: " + e.what());
     out.sqlite.push_back(e.what());
   }
   return out;
@@ -219,7 +221,7 @@ std::vector<std::string> study_integrity_problems(const std::filesystem::path& p
     const auto db = storage::open_sqlite(path, false);
     return pragma_lines(*db, "PRAGMA integrity_check");
   } catch (const storage::Error& e) {
-    throw StudyError("integrity check of " + path.string() + ": " + e.what());
+    throw_study_error(e.kind(), "integrity check of " + path.string() + ": " + e.what());
   }
 }
 

@@ -9,6 +9,7 @@
 #include "dataset/storage_postgresql.h"
 #include "dataset/storage_sqlite.h"
 #include "dataset/study.h"
+#include "dataset/study_failure.h"
 #include "dataset/study_file.h"
 #include "dataset/study_integrity.h"
 #include "schema/migrations.h"
@@ -50,7 +51,7 @@ std::unique_ptr<storage::Connection> raw(const StudyLocation& where, bool writab
     if (where.is_server()) return storage::open_postgresql(where.uri(), writable);
     return storage::open_sqlite(where.file(), writable);
   } catch (const storage::Error& e) {
-    throw StudyError("cannot open '" + where.text() + "': " + e.what());
+    throw_study_error(e.kind(), "cannot open '" + where.text() + "': " + e.what());
   }
 }
 
@@ -320,8 +321,8 @@ StudyCopyReport copy_study(const StudyLocation& source, const StudyLocation& des
     report.rows_compared = static_cast<long long>(copied.size());
   } catch (const storage::Error& e) {
     discard();
-    throw StudyError("copying '" + source.text() + "' to '" + destination.text() +
-                     "' stopped: " + why_stopped(source, e.what()));
+    throw_study_error(e.kind(), "copying '" + source.text() + "' to '" + destination.text() +
+                                    "' stopped: " + why_stopped(source, e.what()));
   } catch (...) {
     discard();
     throw;
@@ -345,7 +346,7 @@ std::vector<std::string> study_rows(const StudyLocation& location) {
   try {
     return rows_of(*db);
   } catch (const storage::Error& e) {
-    throw StudyError("reading '" + location.text() + "' failed: " + e.what());
+    throw_study_error(e.kind(), "reading '" + location.text() + "' failed: " + e.what());
   }
 }
 

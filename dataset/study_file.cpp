@@ -20,7 +20,6 @@
 #include <set>
 
 #include "dataset/study.h"
-#include "dataset/study_vfs.h"
 
 namespace pairlab::study_file {
 namespace {
@@ -224,8 +223,7 @@ SQLite::Database immutable_connection(const std::filesystem::path& path) {
 
 SQLite::Database connect(const std::filesystem::path& path, bool writable) {
   if (writable) {
-    return SQLite::Database(path.string(), SQLite::OPEN_READWRITE, kBusyTimeoutMs,
-                            study_connection_vfs());
+    return SQLite::Database(path.string(), SQLite::OPEN_READWRITE, kBusyTimeoutMs);
   }
   const auto folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   std::error_code ec;
@@ -241,7 +239,7 @@ SQLite::Database connect(const std::filesystem::path& path, bool writable) {
   // it is made writable again).
   if (!wal_has_frames && (read_only_medium || write_protected)) return immutable_connection(path);
   // The normal, live read: shares the -shm with writers in other processes.
-  SQLite::Database db(path.string(), SQLite::OPEN_READONLY, kBusyTimeoutMs, study_connection_vfs());
+  SQLite::Database db(path.string(), SQLite::OPEN_READONLY, kBusyTimeoutMs);
   try {
     db.exec("SELECT 1 FROM sqlite_master LIMIT 1");  // opens the -wal and -shm now
     return db;

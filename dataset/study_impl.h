@@ -11,6 +11,7 @@
 
 #include "dataset/storage.h"
 #include "dataset/study.h"
+#include "dataset/study_failure.h"
 #include "dataset/study_location.h"
 
 namespace pairlab {
@@ -81,7 +82,8 @@ auto reading(const Study::Impl& impl, const std::string& what, F&& f) -> decltyp
   try {
     return f();
   } catch (const storage::Error& e) {
-    throw StudyError("reading " + what + " from '" + impl.path.string() + "' failed: " + e.what());
+    throw_study_error(e.kind(),
+                      "reading " + what + " from '" + impl.path.string() + "' failed: " + e.what());
   }
 }
 

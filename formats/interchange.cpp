@@ -1,136 +1,87 @@
-// One door to every format (interchange.h).
+// One door to every format (interchange.h): the format's entry in the table (format_table.h)
+// does the work; this checks the name and the options and adds what every export says.
 #include "formats/interchange.h"
 
 #include <algorithm>
-#include <sstream>
-#include <stdexcept>
 
-#include "dataset/csv.h"
-#include "formats/bvh.h"
-#include "formats/c3d.h"
-#include "formats/eaf.h"
 #include "formats/export_takes.h"
-#include "formats/hdf5.h"
-#include "formats/ntu.h"
+#include "formats/format_table.h"
 
 namespace pairlab::formats {
 namespace {
 
-void require(const std::vector<std::string>& known, const std::string& format, const char* what) {
-  if (std::find(known.begin(), known.end(), format) == known.end()) {
-    throw std::invalid_argument("no " + std::string(what) + " format '" + format + "'");
+const Format& require(const std::string& name, bool importing) {
+  const Format* format = find_format(name);
+  if (!format ||
+      !(importing ? static_cast<bool>(format->import) : static_cast<bool>(format->exporter))) {
+    const char* what = importing ? "import" : "export";
+    throw UsageError("no " + std::string(what) + " format '" + name + "' (" + what +
+                     " formats: " + format_names(importing) + ")");
   }
+  return *format;
 }
 
-std::string ntu_details(const NtuImportReport& r) {
-  std::ostringstream out;
-  if (r.files_filtered) out << "; " << r.files_filtered << " files of other actions left out";
-  if (r.files_without_bodies)
-    out << "; " << r.files_without_bodies << " files without skeletons skipped";
-  if (r.files_damaged) out << "; " << r.files_damaged << " damaged files skipped";
-  if (r.frames_without_bodies)
-    out << "; " << r.frames_without_bodies << " frames without bodies kept empty";
-  if (r.frames_with_extra_bodies) {
-    out << "; a third body dropped in " << r.frames_with_extra_bodies << " frames of "
-        << r.takes_with_extra_bodies << " takes";
+// Every option of the format, at its default unless given; an option it does not have, or a
+// value not among its choices, is refused.
+std::map<std::string, std::string> checked_options(
+    const Format& format, const std::map<std::string, std::string>& given) {
+  std::map<std::string, std::string> options;
+  for (const auto& [name, value] : given) {
+    const auto known = std::find_if(format.export_options.begin(), format.export_options.end(),
+                                    [&](const FormatOption& o) { return o.name == name; });
+    if (known == format.export_options.end()) {
+      throw UsageError(format.name + " export has no option '" + name + "'");
+    }
+    if (std::find(known->choices.begin(), known->choices.end(), value) == known->choices.end()) {
+      std::string choices;
+      for (const auto& c : known->choices) choices += (choices.empty() ? "" : ", ") + c;
+      throw UsageError(format.name + " export: " + name + " '" + value + "' is not one of " +
+                       choices);
+    }
   }
-  return out.str();
+  for (const FormatOption& option : format.export_options) {
+    const auto it = given.find(option.name);
+    options[option.name] = it != given.end() ? it->second : option.choices.front();
+  }
+  return options;
+}
+
+std::vector<std::string> names(bool importable) {
+  std::vector<std::string> out;
+  for (const Format& format : format_table()) {
+    if (importable ? static_cast<bool>(format.import) : static_cast<bool>(format.exporter)) {
+      out.push_back(format.name);
+    }
+  }
+  return out;
 }
 
 }  // namespace
 
 const std::vector<std::string>& import_formats() {
-  static const std::vector<std::string> formats{"csv", "ntu", "eaf"};
+  static const std::vector<std::string> formats = names(true);
   return formats;
 }
 
 const std::vector<std::string>& export_formats() {
-  static const std::vector<std::string> formats{"csv", "ntu", "bvh", "c3d", "hdf5", "eaf"};
+  static const std::vector<std::string> formats = names(false);
   return formats;
 }
 
 InterchangeResult import_into(Study& study, const ImportRequest& request) {
-  require(import_formats(), request.format, "import");
-  InterchangeResult result;
-  std::ostringstream out;
-  std::ostringstream more;
-  if (request.format == "csv") {
-    const CsvImportReport r = import_csv(study, request.path, request.progress);
-    out << "imported " << r.takes << " takes, " << r.frames << " frames, " << r.annotations
-        << " annotations (" << r.participants_created << " participants created)";
-    result.take_ids = r.take_ids;
-  } else if (request.format == "eaf") {
-    const EafImportReport r = import_eaf(study, request.path, request.progress);
-    out << "imported " << r.annotations << " annotations from " << r.files << " ELAN files";
-    if (r.tiers_ignored) more << "; " << r.tiers_ignored << " other tiers left out";
-    if (r.ground_truth_left_out) {
-      more << "; " << r.ground_truth_left_out << " simulator ground truths left out";
-    }
-  } else {
-    NtuImportOptions options;
-    options.actions = request.ntu_actions;
-    options.skip_damaged = request.skip_damaged;
-    options.progress = request.progress;
-    const NtuImportReport r = import_ntu(study, request.path, options);
-    out << "imported " << r.takes << " takes, " << r.frames << " frames from " << r.files
-        << " NTU files (" << r.participants_created << " participants created)";
-    more << ntu_details(r);
-    result.skipped = r.damaged;
-    result.take_ids = r.take_ids;
-    if (const std::string warning = ntu_assumed_warning(r); !warning.empty()) {
-      result.warnings.push_back(warning);
-    }
-  }
-  result.summary = out.str();
-  result.details = more.str();
-  return result;
+  return require(request.format, true).import(study, request);
 }
 
 InterchangeResult export_from(const Study& study, const ExportRequest& request) {
-  require(export_formats(), request.format, "export");
-  const auto& folder = request.folder;
+  const Format& format = require(request.format, false);
+  ExportRequest checked = request;
+  checked.options = checked_options(format, request.options);
   const ExportChoice choice =
       choose_export_takes(study, request.takes, request.include_interrupted);
-  const auto& ids = choice.takes;
-  const auto& progress = request.progress;
-  std::ostringstream out;
-  std::ostringstream more;
-  if (request.format == "csv") {
-    CsvExportOptions options;
-    options.takes = ids;
-    options.annotations = request.csv_annotations;
-    options.notes = request.notes;
-    options.progress = progress;
-    const CsvExportReport r = export_csv(study, folder, options);
-    out << "exported " << r.takes << " takes, " << r.frames << " frames, " << r.annotations
-        << " annotations, " << r.participants << " participants"
-        << (request.notes ? " with notes" : "");
-  } else if (request.format == "eaf") {
-    const auto r = export_eaf(study, folder, ids, progress,
-                              request.notes ? EafNotes::Carried : EafNotes::LeftOut);
-    out << "exported " << r.annotations << " annotations of " << r.takes << " takes as ELAN files"
-        << (request.notes ? " with notes" : "");
-  } else if (request.format == "c3d") {
-    const auto r = export_c3d(study, folder, ids, progress);
-    out << "exported " << r.takes << " takes, " << r.frames << " frames as C3D files";
-  } else if (request.format == "bvh") {
-    const auto r = export_bvh(study, folder, ids, progress);
-    out << "exported " << r.files << " BVH files of " << r.takes << " takes";
-    if (r.persons_absent) more << " (" << r.persons_absent << " persons never tracked: no file)";
-  } else if (request.format == "hdf5") {
-    const auto r = export_hdf5(study, folder, ids, progress);
-    out << "exported " << r.takes << " takes, " << r.frames << " frames (" << r.annotated
-        << " with an adjudicated annotation, " << r.splits << " splits) as HDF5 (" << kHdf5File
-        << ")";
-  } else {
-    const auto r = export_ntu(study, folder, ids, progress);
-    out << "exported " << r.takes << " takes, " << r.frames << " frames as NTU RGB+D files";
-  }
-  out << " to " << folder.string();
-  more << left_out_text(choice);
+  const ExportSummary written = format.exporter(study, checked, choice.takes);
   InterchangeResult result;
-  result.summary = out.str();
-  result.details = more.str();
+  result.summary = written.summary + " to " + request.folder.string();
+  result.details = written.details + left_out_text(choice);
   result.interrupted_left_out = choice.interrupted_left_out;
   return result;
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,9 +15,9 @@
 
 namespace pairlab::formats {
 
-// "csv", "ntu", "eaf"
+// The names of the formats that can be imported ("csv", "ntu", "eaf") and exported ("csv",
+// "ntu", "bvh", ...), in the table's order (format_table.h).
 const std::vector<std::string>& import_formats();
-// "csv", "ntu", "bvh", "c3d", "hdf5", "eaf"
 const std::vector<std::string>& export_formats();
 
 struct ImportRequest {
@@ -34,7 +35,10 @@ struct ExportRequest {
   bool include_interrupted = false;      // with no takes named: interrupted ones too
   bool csv_annotations = true;           // csv: write annotations.csv
   bool notes = false;  // csv, eaf: free-text notes (left out by default: written about people)
-  Progress progress;   // per take
+  // The format's own options (Format::export_options) by name, e.g. {"units", "m"}; the ones
+  // not given take their default.
+  std::map<std::string, std::string> options;
+  Progress progress;  // per take
 };
 
 struct InterchangeResult {
@@ -49,7 +53,8 @@ struct InterchangeResult {
 };
 
 // Throws StudyError (FormatError, CsvError) naming file and line for bad input, with nothing
-// written; std::invalid_argument for a format it does not know.
+// written; UsageError for a format it does not know (or cannot import, or export) and for an
+// option the format does not have or a value not among its choices.
 InterchangeResult import_into(Study& study, const ImportRequest& request);
 InterchangeResult export_from(const Study& study, const ExportRequest& request);
 

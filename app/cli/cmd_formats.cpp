@@ -1,14 +1,18 @@
-// pairlab import --format ntu|eaf, export --format ntu|bvh|c3d|hdf5|eaf: the interchange
-// formats (formats/interchange.h, docs/formats.md).
+// pairlab import --format and export --format other than csv: the interchange formats, their
+// names, help and options from the one table (formats/format_table.h, docs/formats.md).
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
 #include "app/cli/formats_dispatch.h"
+#include "dataset/errors.h"
+#include "formats/format_table.h"
 #include "formats/ntu.h"
 
 namespace pairlab::cli {
@@ -65,11 +69,20 @@ Progress progress_bar(const std::string& what) {
   };
 }
 
+// "csv (a PairLab CSV folder), ntu (.skeleton files or folders), ...": the table's formats.
+static std::string format_help(bool importing) {
+  std::string help;
+  for (const formats::Format& format : formats::format_table()) {
+    if (importing ? !format.import : !format.exporter) continue;
+    const std::string& what = importing ? format.import_what : format.label;
+    help += (help.empty() ? "" : ", ") + format.name + (what.empty() ? "" : " (" + what + ")");
+  }
+  return help;
+}
+
 std::shared_ptr<FormatChoice> add_import_format(CLI::App& import) {
   auto choice = std::make_shared<FormatChoice>();
-  import
-      .add_option("--format", choice->format,
-                  "csv (a folder), ntu (.skeleton files or folders), eaf (ELAN annotations)")
+  import.add_option("--format", choice->format, format_help(true))
       ->check(CLI::IsMember(formats::import_formats()));
   import.add_option("--action", choice->actions, "NTU: only these actions, e.g. A058,A059")
       ->delimiter(',');
@@ -80,14 +93,25 @@ std::shared_ptr<FormatChoice> add_import_format(CLI::App& import) {
 
 std::shared_ptr<FormatChoice> add_export_format(CLI::App& exporter) {
   auto choice = std::make_shared<FormatChoice>();
-  exporter
-      .add_option("--format", choice->format,
-                  "csv, ntu (.skeleton files), bvh (per person), c3d, hdf5 (one pairlab.h5), "
-                  "eaf (ELAN)")
+  exporter.add_option("--format", choice->format, format_help(false))
       ->check(CLI::IsMember(formats::export_formats()));
   exporter.add_flag("--include-interrupted", choice->include_interrupted,
                     "Export interrupted takes too, with the frames they have (no format "
                     "carries a take's status; see docs/formats.md)");
+  // Each format's own options; one flag per name, whichever formats share it.
+  std::set<std::string> added;
+  for (const formats::Format& format : formats::format_table()) {
+    for (const formats::FormatOption& option : format.export_options) {
+      if (!added.insert(option.name).second) continue;
+      const std::string name = option.name;
+      exporter
+          .add_option_function<std::string>(
+              "--" + name,
+              [choice, name](const std::string& value) { choice->options[name] = value; },
+              option.help + " (default " + option.choices.front() + ")")
+          ->check(CLI::IsMember(option.choices));
+    }
+  }
   return choice;
 }
 
@@ -124,6 +148,14 @@ bool import_other_format(const FormatChoice& choice, const std::string& study,
 bool export_other_format(const FormatChoice& choice, const std::string& study_path,
                          const std::string& folder, const std::vector<std::string>& takes,
                          bool with_notes) {
+  const formats::Format* format = formats::find_format(choice.format);
+  if (!format) throw pairlab::UsageError("no export format '" + choice.format + "'");
+  for (const auto& [name, value] : choice.options) {
+    const auto& own = format->export_options;
+    if (std::none_of(own.begin(), own.end(), [&](const auto& o) { return o.name == name; })) {
+      throw pairlab::UsageError("--" + name + " is not an option of --format " + choice.format);
+    }
+  }
   if (choice.format == "csv") return false;
   Study study = open_study(study_path, StudyAccess::ReadOnly);
   formats::ExportRequest request;
@@ -132,6 +164,7 @@ bool export_other_format(const FormatChoice& choice, const std::string& study_pa
   request.takes = take_ids(study, study_path, takes);
   request.include_interrupted = choice.include_interrupted;
   request.notes = with_notes;
+  request.options = choice.options;
   request.progress = progress_bar("takes");
   const auto result = formats::export_from(study, request);
   std::cout << result.summary << result.details

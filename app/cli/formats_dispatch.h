@@ -9,6 +9,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,12 +23,15 @@ struct FormatChoice {
   std::vector<std::string> actions;  // NTU import: A058 A059 ...
   bool skip_damaged = false;         // NTU import
   bool include_interrupted = false;  // export, every format: interrupted takes too
+  // Export: the formats' own options given on the command line (--units m), by option name.
+  std::map<std::string, std::string> options;
 };
 
 // After an export's summary: how to get the interrupted takes it left out, or empty.
 std::string include_interrupted_hint(int left_out);
 
-// Adds --format and the options of the other formats to the command.
+// Adds --format (its choices and help from formats/format_table.h) and the options of the
+// formats to the command: an export option of any format is a flag --NAME.
 std::shared_ptr<FormatChoice> add_import_format(CLI::App& import);
 std::shared_ptr<FormatChoice> add_export_format(CLI::App& exporter);
 

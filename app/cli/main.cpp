@@ -1,18 +1,18 @@
-// pairlab: the command line. Every error is one line on stderr, `pairlab: <what, where>`;
-// exit code 1 for input that was refused (nothing changed), 2 for a command line that does not
-// parse (unknown command or flag, a value out of its range), 0 otherwise (docs/cli.md).
+// pairlab: the command line. Every error is one line on stderr, `pairlab: <what, where>`, and
+// an exit code that says whose failure it was (failure_report.h, docs/cli.md): 1 refused input,
+// 2 usage, 3 disk, 4 server, 5 device, 70 a bug in PairLab; 0 otherwise.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 
 #include "app/cli/command.h"
+#include "app/cli/failure_report.h"
 #include "schema/version.h"
 
 namespace pairlab::cli {
 namespace {
 
-constexpr int kBadInput = 1;
-constexpr int kUsage = 2;
+constexpr int kUsage = kExitUsage;
 
 // A message as one line: a newline or control character a user typed (a name, a file name)
 // cannot split the error or hide its end.
@@ -113,10 +113,12 @@ int main(int argc, char** argv) {
   CLI::App app{"PairLab: record, annotate and learn two-person cooperative motion"};
   app.require_subcommand(1);
   app.set_version_flag("--version", pairlab::code_version());
+  report_crashes();
   app.footer(
       "Errors are one line on stderr, 'pairlab: <what, where>'. Exit code 0: done; 1: the input "
       "was refused and nothing was changed; 2: the command line is wrong (unknown command or "
-      "flag, a value out of its range).");
+      "flag, a value out of its range); 3: the disk failed (full, failing, read-only); 4: the "
+      "server failed; 5: the device failed; 70: a bug in PairLab (please report it).");
   setup_commands(app);
   try {
     app.parse(argc, argv);
@@ -129,9 +131,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "pairlab: " << one_line(usage_message(app, e)) << std::endl;
     return kUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "pairlab: " << one_line(e.what()) << std::endl;
-    return kBadInput;
+  } catch (...) {
+    const Failure failure = failure_of(std::current_exception());
+    std::cerr << "pairlab: " << one_line(failure.message) << std::endl;
+    return failure.exit_code;
   }
   return 0;
 }

@@ -13,6 +13,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "annotate/suggest_study.h"
@@ -23,6 +24,7 @@
 #include "formats/bvh.h"
 #include "formats/c3d.h"
 #include "formats/eaf.h"
+#include "formats/format_table.h"
 #include "formats/interchange.h"
 #include "formats/ntu.h"
 
@@ -97,11 +99,13 @@ PlanFields planFields(QDialog& dialog, PairingRule rule, int repetitions_now) {
 
 }  // namespace
 
+// The formats `pairlab import/export --format` know, from the one table both use.
 QStringList importFormats() {
-  return {QStringLiteral("csv"), QStringLiteral("ntu"), QStringLiteral("eaf")};
+  QStringList out;
+  for (const std::string& code : formats::import_formats()) out << QString::fromStdString(code);
+  return out;
 }
 QStringList exportFormats() {
-  // The formats `pairlab export --format` knows, from the one dispatch both use.
   QStringList out;
   for (const std::string& code : formats::export_formats()) out << QString::fromStdString(code);
   return out;
@@ -290,6 +294,9 @@ bool StudyActions::exportTo(const ExportRequest& request) {
   job.format = request.format.toStdString();
   job.folder = folder;
   job.notes = request.with_notes;
+  for (auto it = request.options.begin(); it != request.options.end(); ++it) {
+    job.options[it.key().toStdString()] = it.value().toStdString();
+  }
   return task_->run<std::optional<QString>>(
       [path, job](TaskContext& ctx) mutable -> std::optional<QString> {
         const Study study = Study::open(path, StudyAccess::ReadOnly);
@@ -489,9 +496,9 @@ void StudyActions::askImport() {
   QFormLayout* form = dialogForm(dialog, QStringLiteral("importDialog"), tr("Import"));
   auto* format = new QComboBox(&dialog);
   format->setObjectName(QStringLiteral("format"));
-  format->addItem(tr("PairLab CSV folder"), QStringLiteral("csv"));
-  format->addItem(tr("NTU RGB+D .skeleton files"), QStringLiteral("ntu"));
-  format->addItem(tr("ELAN annotations (.eaf)"), QStringLiteral("eaf"));
+  for (const formats::Format& f : formats::format_table()) {
+    if (f.import) format->addItem(QString::fromStdString(f.label), QString::fromStdString(f.name));
+  }
   form->addRow(tr("Format"), format);
   QLineEdit* path = pathRow(dialog, form, tr("From"), [&dialog] {
     return QFileDialog::getExistingDirectory(&dialog, tr("Import from folder"));
@@ -519,13 +526,36 @@ void StudyActions::askExport() {
   QFormLayout* form = dialogForm(dialog, QStringLiteral("exportDialog"), tr("Export"));
   auto* format = new QComboBox(&dialog);
   format->setObjectName(QStringLiteral("format"));
-  format->addItem(tr("PairLab CSV"), QStringLiteral("csv"));
-  format->addItem(tr("NTU RGB+D .skeleton"), QStringLiteral("ntu"));
-  format->addItem(tr("BVH, one per person per take"), QStringLiteral("bvh"));
-  format->addItem(tr("C3D, one per take"), QStringLiteral("c3d"));
-  format->addItem(tr("HDF5, one pairlab.h5 (Python, h5py)"), QStringLiteral("hdf5"));
-  format->addItem(tr("ELAN annotations (.eaf)"), QStringLiteral("eaf"));
+  for (const formats::Format& f : formats::format_table()) {
+    if (f.exporter)
+      format->addItem(QString::fromStdString(f.label), QString::fromStdString(f.name));
+  }
   form->addRow(tr("Format"), format);
+  // Each format's own options (TRC's units), a combo per name, usable when the format has it.
+  std::map<std::string, QComboBox*> options;
+  for (const formats::Format& f : formats::format_table()) {
+    for (const formats::FormatOption& option : f.export_options) {
+      if (options.count(option.name)) continue;
+      auto* combo = new QComboBox(&dialog);
+      combo->setObjectName(QStringLiteral("option_") + QString::fromStdString(option.name));
+      combo->setToolTip(QString::fromStdString(option.help));
+      for (const std::string& c : option.choices) combo->addItem(QString::fromStdString(c));
+      form->addRow(QString::fromStdString(option.name), combo);
+      options[option.name] = combo;
+    }
+  }
+  const auto enable_options = [format, options] {
+    const formats::Format* chosen =
+        formats::find_format(format->currentData().toString().toStdString());
+    for (const auto& [name, combo] : options) {
+      bool has = false;
+      for (const auto& o : chosen ? chosen->export_options : std::vector<formats::FormatOption>{})
+        has = has || o.name == name;
+      combo->setEnabled(has);
+    }
+  };
+  QObject::connect(format, &QComboBox::currentIndexChanged, &dialog, enable_options);
+  enable_options();
   QLineEdit* folder = pathRow(dialog, form, tr("New folder"), [&dialog] {
     return QFileDialog::getSaveFileName(&dialog, tr("Export to a new folder"));
   });
@@ -538,6 +568,9 @@ void StudyActions::askExport() {
   request.format = format->currentData().toString();
   request.folder = folder->text();
   request.with_notes = notes->isChecked();
+  for (const auto& [name, combo] : options) {
+    if (combo->isEnabled()) request.options[QString::fromStdString(name)] = combo->currentText();
+  }
   exportTo(request);
 }
 

@@ -5,6 +5,7 @@
 // reloads the open document when done. One job at a time; a second is refused with a message.
 #pragma once
 
+#include <QMap>
 #include <QObject>
 #include <QString>
 #include <optional>
@@ -21,8 +22,7 @@ namespace pairlab::studio {
 class BackgroundTask;
 class StudyDocument;
 
-// Import and export formats, by the CLI's --format codes: csv ntu eaf (import), csv ntu bvh c3d
-// hdf5 eaf (export, formats::export_formats()).
+// Import and export formats, by the CLI's --format codes, from formats/format_table.h.
 QStringList importFormats();
 QStringList exportFormats();
 
@@ -37,6 +37,7 @@ struct ExportRequest {
   QString format = QStringLiteral("csv");
   QString folder;  // must not exist yet: a cancelled export removes what it wrote
   bool with_notes = false;
+  QMap<QString, QString> options;  // the format's own (formats::Format::export_options)
 };
 
 class StudyActions : public QObject {

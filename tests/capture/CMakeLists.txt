@@ -1,5 +1,7 @@
 # annotate: its suggestions tell which hand the recorded performers used.
-pairlab_gtest(capture_test DIRS ${CMAKE_CURRENT_SOURCE_DIR} LIBS pairlab::capture pairlab::annotate)
+# pairlab_fault_vfs: the full-disk tests run `pairlab` with the fault VFS preloaded.
+pairlab_gtest(capture_test DIRS ${CMAKE_CURRENT_SOURCE_DIR} LIBS pairlab::capture pairlab::annotate
+              pairlab_fault_vfs)
 
 # A stand-in for NiTE2 (libNiTE2.so) exporting the same C symbols with scripted users, so the
 # run-time loading and joint mapping of capture/nite2_tracker can be tested without NiTE2.

@@ -11,6 +11,7 @@
 #include "dataset/study.h"
 #include "dataset/study_integrity.h"
 #include "session_fixture.h"
+#include "tests/fault_vfs/fault_vfs.h"
 #include "tests/support/pairlab_process.h"
 
 namespace pairlab::capture {
@@ -26,7 +27,7 @@ long long committed_in(const std::string& line) {
 TEST(RecorderFullDisk, ATakeThatFillsTheDiskEndsInterruptedWithItsFramesAndTheNextOneRecords) {
   StudyFixture fx(1);
   const auto full = fx.dir / "disk-full";
-  const std::vector<std::string> fault{"PAIRLAB_FAULT_VFS=full-while:" + full.string()};
+  const std::vector<std::string> fault = fault_vfs::environment("full-while:" + full.string());
   const std::string cell = std::to_string(fx.cells[0]);
   std::string output;
   long long last_committed = 0;

@@ -14,6 +14,7 @@
 #include "dataset/study_integrity.h"
 #include "session_fixture.h"
 #include "session_keys.h"
+#include "tests/fault_vfs/fault_vfs.h"
 #include "tests/support/pairlab_process.h"
 
 namespace pairlab::capture {
@@ -30,7 +31,7 @@ TEST(SessionFullDisk, TheReviewSaysTheDiskIsFullAndTheRetakeRecordsOnceSpaceRetu
   PairlabProcess child(
       {"session", fx.path.string(), "--pairing", std::to_string(fx.pairing), "--uri",
        "pairlab-virtual://kinect/0?seed=4&depth=off", "--countdown", "0.2", "--duration", "4"},
-      PairlabProcess::Stream::Both, {"PAIRLAB_FAULT_VFS=full-while:" + full.string()},
+      PairlabProcess::Stream::Both, fault_vfs::environment("full-while:" + full.string()),
       /*input=*/true);
   ASSERT_TRUE(child.started());
   std::string output;

@@ -17,14 +17,15 @@ set_tests_properties(
   PROPERTIES FIXTURES_REQUIRED postgresql SKIP_RETURN_CODE 77 LABELS cli_test)
 
 # The torture test's recording day on a server study, each station its own login and role.
-pairlab_test_paths(FILES server_torture_test.cpp frozen_server_test.cpp DEFINITIONS
+pairlab_test_paths(FILES server_torture_test.cpp frozen_server_test.cpp error_kinds_test.cpp DEFINITIONS
                    PAIRLAB_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The command-line tests against the server; they skip in the plain run of cli_test.
 foreach(server_test
         IntegrityTortureOnAServer.EveryAcknowledgedWriteSurvivesStationsWithTheirOwnRoles
         CopyCommandOnAServer.AFileCopiedToAServerAndBackExportsTheSame
         CopyCommandOnAServer.ACopyKilledHalfwayIsFinishedByRunningItAgain
-        FrozenServer.EveryCommandReturnsWithinTheDeadlineAndKeepsWhatItAcknowledged)
+        FrozenServer.EveryCommandReturnsWithinTheDeadlineAndKeepsWhatItAcknowledged
+        ErrorKinds.ALostServerExitsFourNamingTheServerNotTheInput)
   add_test(NAME postgresql.${server_test} COMMAND cli_test --gtest_filter=${server_test})
   set_tests_properties(
     postgresql.${server_test}

@@ -159,7 +159,7 @@ TEST(FrozenServer, EveryCommandReturnsWithinTheDeadlineAndKeepsWhatItAcknowledge
   std::cout << annotator.output() << recorder.output().substr(recorder.output().rfind("take "))
             << reader.output();
   const std::string annotated = annotator.output();
-  EXPECT_EQ(annotator.exit_code(), 1) << annotated;
+  EXPECT_EQ(annotator.exit_code(), 4) << annotated;  // the server failed, not the input
   EXPECT_NE(annotated.find("the server " + server_name), std::string::npos) << annotated;
   EXPECT_NE(annotated.find("not acknowledged"), std::string::npos) << annotated;
   EXPECT_EQ(testing::lines(annotated), 1) << annotated;
@@ -174,7 +174,7 @@ TEST(FrozenServer, EveryCommandReturnsWithinTheDeadlineAndKeepsWhatItAcknowledge
   EXPECT_EQ(recorded.find("did not take the last"), std::string::npos) << recorded;
 
   const std::string read = reader.output();
-  EXPECT_EQ(reader.exit_code(), 1) << read;
+  EXPECT_EQ(reader.exit_code(), 4) << read;
   EXPECT_NE(read.find(cluster.port), std::string::npos) << read;
 
   // The server runs again: what was acknowledged is there, what was refused is not.

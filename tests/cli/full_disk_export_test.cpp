@@ -1,7 +1,8 @@
-// Every export format against a full disk, through the real `pairlab`: exit 1, one line naming
-// the file that did not fit, nothing left beside the destination, no crash. The disk is made
-// full without root or a small mount: the child runs with a file-size limit (RLIMIT_FSIZE,
-// SIGXFSZ ignored), so its writes past the limit fail with EFBIG as they would with ENOSPC.
+// Every export format against a full disk, through the real `pairlab`: exit 3 (the disk
+// failed, docs/cli.md), one line naming the file that did not fit, nothing left beside the
+// destination, no crash. The disk is made full without root or a small mount: the child runs with a
+// file-size limit (RLIMIT_FSIZE, SIGXFSZ ignored), so its writes past the limit fail with EFBIG as
+// they would with ENOSPC.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -75,21 +76,21 @@ void make_study(const std::string& study) {
   }
 }
 
-TEST(FullDiskExport, EveryFormatExitsOneNamingTheFileAndLeavesNothing) {
+TEST(FullDiskExport, EveryFormatExitsThreeTheDiskFailedNamingTheFileAndLeavesNothing) {
   ScratchDir dir("pairlab-full-disk");
   const std::string study = dir / "s.pairlab";
   make_study(study);
   const auto before = names_in(dir.path());
   const std::map<std::string, std::string> first_file = {
-      {"csv", "frames.csv"}, {"ntu", ".skeleton"},   {"bvh", ".bvh"},
-      {"c3d", ".c3d"},       {"hdf5", "pairlab.h5"}, {"eaf", ".eaf"}};
+      {"csv", "frames.csv"},  {"ntu", ".skeleton"}, {"bvh", ".bvh"}, {"c3d", ".c3d"},
+      {"hdf5", "pairlab.h5"}, {"eaf", ".eaf"},      {"trc", ".trc"}};
   for (const auto& [format, file] : first_file) {
     const std::string out = dir / ("out-" + format);
     const LimitedRun run =
         run_with_file_limit({"export", study, out, "--format", format}, kFileLimit);
     ASSERT_TRUE(WIFEXITED(run.wait_status))
         << format << " died of signal " << WTERMSIG(run.wait_status) << ": " << run.output;
-    EXPECT_EQ(WEXITSTATUS(run.wait_status), 1) << format << ": " << run.output;
+    EXPECT_EQ(WEXITSTATUS(run.wait_status), 3) << format << ": " << run.output;
     EXPECT_EQ(lines(run.output), 1) << format << ": " << run.output;
     EXPECT_EQ(run.output.rfind(
                   "pairlab: export to " + out + " failed and changed nothing there: writing ", 0),
@@ -97,6 +98,8 @@ TEST(FullDiskExport, EveryFormatExitsOneNamingTheFileAndLeavesNothing) {
         << format << ": " << run.output;
     EXPECT_NE(run.output.find(file), std::string::npos) << format << ": " << run.output;
     EXPECT_NE(run.output.find("File too large"), std::string::npos) << format << ": " << run.output;
+    EXPECT_NE(run.output.find("(the disk failed: "), std::string::npos)
+        << format << ": " << run.output;
     EXPECT_EQ(names_in(dir.path()), before) << format << " left something beside " << out;
   }
   // The same exports with room to write succeed: the limit, not the study, refused them.
@@ -159,7 +162,7 @@ TEST(FullDiskTorture, ExportsIntoAFullDiskBesideARecorderAndAnnotatorsLoseNothin
           run_with_file_limit({"export", study, out, "--format", format}, kFileLimit);
       std::lock_guard lock(mutex);
       ++exports;
-      if (!WIFEXITED(run.wait_status) || WEXITSTATUS(run.wait_status) != 1 ||
+      if (!WIFEXITED(run.wait_status) || WEXITSTATUS(run.wait_status) != 3 ||
           run.output.find("failed and changed nothing there") == std::string::npos ||
           fs::exists(out)) {
         troubles.push_back("export --format " + format + ": " + run.output);

@@ -136,6 +136,8 @@ class PrivateCluster {
   // its kernel still accepts connections and ACKs what clients send (a hung VM, a stalled disk).
   void freeze() { signal_server(SIGSTOP); }
   void thaw() { signal_server(SIGCONT); }
+  // The server is gone (shut down as a crashed host's would be): clients cannot connect.
+  bool stop() { return unavailable_.empty() && run("stop") == 0; }
 
  private:
   int run(const std::string& what) {

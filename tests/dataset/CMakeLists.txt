@@ -1,4 +1,5 @@
-pairlab_gtest(dataset_test DIRS ${CMAKE_CURRENT_SOURCE_DIR} LIBS pairlab::dataset)
+pairlab_gtest(dataset_test DIRS ${CMAKE_CURRENT_SOURCE_DIR} LIBS pairlab::dataset pairlab_fault_vfs
+              SQLite::SQLite3)
 pairlab_test_paths(FILES backend.cpp layout_test.cpp DEFINITIONS PAIRLAB_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The same suite once more against a PostgreSQL server: ctest starts a private cluster with

@@ -1,12 +1,12 @@
 // Faults below SQLite through the fault VFS: a full disk or failing writes in the middle of a
 // take keep every frame committed before them, leave an intact file, and the study records
 // again once the fault is gone.
-#include "dataset/fault_vfs.h"
+#include "tests/fault_vfs/fault_vfs.h"
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include "dataset/study_integrity.h"
-#include "dataset/study_vfs.h"
 #include "fixtures.h"
 
 namespace pairlab {
@@ -19,7 +19,7 @@ class FaultVfs : public ::testing::Test {
  protected:
   void SetUp() override {
     fault_vfs::install();
-    ASSERT_EQ(study_connection_vfs(), fault_vfs::kName);
+    ASSERT_STREQ(sqlite3_vfs_find(nullptr)->zName, fault_vfs::kName);
   }
   void TearDown() override { fault_vfs::disarm(); }
 

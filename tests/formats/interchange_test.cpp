@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "formats/format_table.h"
 #include "tests/dataset/fixtures.h"
 #include "tests/formats/ntu_generator.h"
 
@@ -77,16 +78,47 @@ TEST_F(Interchange, ACancelledNtuImportStoresNothing) {
             "imported 2 takes, 80 frames from 2 NTU files (4 participants created)");
 }
 
-TEST_F(Interchange, AnUnknownFormatIsRefusedByName) {
+TEST_F(Interchange, AnUnknownFormatIsRefusedByNameAndNeverWrittenAsNtu) {
   ExportRequest request;
   request.format = "fbx";
   request.folder = dir / "out";
   try {
     export_from(study, request);
     FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "no export format 'fbx'");
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(),
+                 "no export format 'fbx' (export formats: csv, ntu, bvh, c3d, hdf5, eaf, trc)");
   }
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  // A format that exists but cannot be imported is refused the same way, not read as NTU.
+  ImportRequest import;
+  import.format = "bvh";
+  import.path = dir;
+  EXPECT_THROW(import_into(study, import), UsageError);
+}
+
+TEST_F(Interchange, EveryFormatOfTheTableIsOfferedByTheLists) {
+  std::vector<std::string> importable, exportable;
+  for (const Format& format : format_table()) {
+    EXPECT_FALSE(format.label.empty()) << format.name;
+    if (format.import) importable.push_back(format.name);
+    if (format.exporter) exportable.push_back(format.name);
+  }
+  EXPECT_EQ(import_formats(), importable);
+  EXPECT_EQ(export_formats(), exportable);
+  EXPECT_EQ(import_formats(), (std::vector<std::string>{"csv", "ntu", "eaf"}));
+}
+
+TEST_F(Interchange, AnOptionTheFormatDoesNotHaveOrAValueNotAmongItsChoicesIsRefused) {
+  ExportRequest request;
+  request.format = "c3d";
+  request.folder = dir / "out";
+  request.options = {{"units", "m"}};
+  EXPECT_THROW(export_from(study, request), UsageError);
+  request.format = "trc";
+  request.options = {{"units", "inch"}};
+  EXPECT_THROW(export_from(study, request), UsageError);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 }  // namespace

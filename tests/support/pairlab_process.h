@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -108,7 +109,17 @@ class PairlabProcess {
     for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     std::vector<char*> envp;
-    for (char** e = environ; *e; ++e) envp.push_back(*e);
+    // A variable given in `environment` replaces the inherited one (getenv finds the first).
+    const auto given = [&environment](const char* entry) {
+      for (const auto& e : environment) {
+        const auto name = e.find('=');
+        if (name != std::string::npos && std::strncmp(entry, e.c_str(), name + 1) == 0) return true;
+      }
+      return false;
+    };
+    for (char** e = environ; *e; ++e) {
+      if (!given(*e)) envp.push_back(*e);
+    }
     for (const auto& e : environment) envp.push_back(const_cast<char*>(e.c_str()));
     envp.push_back(nullptr);
     pid_ = ::fork();

@@ -1,7 +1,7 @@
 // The fault VFS (fault_vfs.h). Each file of ours is the unix VFS's file placed right after a
 // small header, so locking, WAL shared memory and mmap stay the unix VFS's own code (and its
 // per-inode lock bookkeeping is shared with connections that use the default VFS).
-#include "dataset/fault_vfs.h"
+#include "tests/fault_vfs/fault_vfs.h"
 
 #include <sqlite3.h>
 #include <unistd.h>
@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <charconv>
+#include <cstdlib>
 #include <mutex>
 #include <stdexcept>
 
@@ -281,7 +282,7 @@ void install() {
       g_vfs.xGetSystemCall = v_get_system_call;
       g_vfs.xNextSystemCall = v_next_system_call;
     }
-    if (sqlite3_vfs_register(&g_vfs, /*makeDflt=*/0) != SQLITE_OK) {
+    if (sqlite3_vfs_register(&g_vfs, /*makeDflt=*/1) != SQLITE_OK) {
       throw std::runtime_error("SQLite refused to register the fault VFS");
     }
     g_installed = true;
@@ -316,6 +317,17 @@ long long writes_refused() {
   State& s = state();
   std::lock_guard lock(s.mutex);
   return s.refused;
+}
+
+std::vector<std::string> environment(const std::string& plan) {
+  std::vector<std::string> env{"LD_PRELOAD=" PAIRLAB_FAULT_VFS_PRELOAD,
+                               "PAIRLAB_FAULT_VFS=" + plan};
+  // gcc's ASan runtime is a shared library that wants to be loaded first; ours is harmless
+  // before it (clang links its runtime into the program, where the check does not apply).
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  env.push_back(std::string("ASAN_OPTIONS=") + (asan && *asan ? std::string(asan) + ":" : "") +
+                "verify_asan_link_order=0");
+  return env;
 }
 
 }  // namespace pairlab::fault_vfs

@@ -1,0 +1,114 @@
+// Each kind of failure (dataset/errors.h) through the real `pairlab`: its exit code and its
+// words (docs/cli.md, "Exit codes"). The full disk is full_disk_export_test.cpp's; a lost server
+// runs in the server run (ctest -R postgresql) with a cluster of the test's own.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include "dataset/study.h"
+#include "schema/version.h"
+#include "tests/cli/run_pairlab.h"
+#include "tests/cli/server_cluster.h"
+
+namespace pairlab {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using test_support::PairlabProcess;
+using testing::lines;
+using testing::run_pairlab;
+using testing::ScratchDir;
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(ErrorKinds, RefusedInputExitsOneAndAWrongCommandLineTwo) {
+  ScratchDir dir("pairlab-error-kinds");
+  const std::string study = dir / "s.pairlab";
+  ASSERT_EQ(run_pairlab("simulate " + study + " --takes 1 --direct").exit_code, 0);
+  const auto refused = run_pairlab("info " + (dir / "none.pairlab"));
+  EXPECT_EQ(refused.exit_code, 1) << refused.output;
+  EXPECT_EQ(lines(refused.output), 1) << refused.output;
+  // An export format or option the table does not have is the command line's fault.
+  for (const std::string& wrong :
+       {" --format fbx", " --format trc --units inch", " --format c3d --units m"}) {
+    const auto run = run_pairlab("export " + study + " " + (dir / "out") + wrong);
+    EXPECT_EQ(run.exit_code, 2) << wrong << ": " << run.output;
+    EXPECT_EQ(lines(run.output), 1) << run.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+// `pid` sleeps in SQLite's busy handler waiting for the write lock (nanosleep or
+// clock_nanosleep on x86-64 Linux, the first field of /proc/PID/syscall).
+bool sleeping(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/syscall");
+  long number = -1;
+  in >> number;
+  return number == 35 || number == 230;
+}
+
+// A crash is PairLab's bug whatever the command: the one line names the version and asks for
+// a report, and the process still ends by its signal (a core dump, a debugger see the crash).
+// The crash is real to the program: SIGSEGV arrives while it waits for a study's lock.
+TEST(ErrorKinds, ACrashSaysItIsABugNamingTheVersionAndAsksForAReport) {
+  ScratchDir dir("pairlab-error-kinds-crash");
+  const std::string study = dir / "s.pairlab";
+  ASSERT_EQ(run_pairlab("simulate " + study + " --takes 1 --direct").exit_code, 0);
+  std::unique_ptr<PairlabProcess> waiter;
+  {
+    Study holder = Study::open(study);
+    holder.transaction([&] {
+      waiter = std::make_unique<PairlabProcess>(
+          std::vector<std::string>{"participants", "add", study, "--code", "P77", "--height",
+                                   "1.7"},
+          PairlabProcess::Stream::Both);
+      ASSERT_TRUE(waiter->started());
+      const auto deadline = Clock::now() + std::chrono::seconds(60);
+      bool seen_waiting = false;
+      while (!(seen_waiting = sleeping(waiter->pid())) && Clock::now() < deadline) {
+        std::this_thread::yield();
+      }
+      ASSERT_TRUE(seen_waiting);
+      waiter->send(SIGSEGV);
+    });
+  }
+  std::string line, output;
+  while (waiter->read_line(line)) output += line + "\n";
+  const int status = waiter->wait();
+  ASSERT_TRUE(WIFSIGNALED(status)) << output;
+  EXPECT_EQ(WTERMSIG(status), SIGSEGV);
+  EXPECT_EQ(lines(output), 1) << output;
+  EXPECT_TRUE(contains(output, "pairlab: internal error in PairLab " + code_version())) << output;
+  EXPECT_TRUE(contains(output, "please report it")) << output;
+  EXPECT_FALSE(Study::open(study, StudyAccess::ReadOnly).find_participant("P77"));
+}
+
+// Runs as postgresql.ErrorKinds.* (the fixture tells whether the server programs exist).
+TEST(ErrorKinds, ALostServerExitsFourNamingTheServerNotTheInput) {
+  const char* server_run = std::getenv("PAIRLAB_TEST_POSTGRESQL");
+  if (!server_run || !*server_run) GTEST_SKIP() << "runs in the server run (ctest -R postgresql)";
+  testing::PrivateCluster server(PAIRLAB_TEST_SOURCE_DIR "/scripts/pg-cluster.sh");
+  if (!server.unavailable().empty()) GTEST_SKIP() << server.unavailable();
+  const auto& cluster = server.cluster();
+  ::setenv("PGPASSFILE", cluster.pgpass.c_str(), 1);
+  const std::string study = "'" + cluster.admin_study("lost") + "'";
+  ASSERT_EQ(run_pairlab("init " + study).exit_code, 0);
+  ASSERT_TRUE(server.stop());
+  for (const std::string& command :
+       {"info " + study, "participants add " + study + " --code P01 --height 1.7"}) {
+    const auto run = run_pairlab(command);
+    EXPECT_EQ(run.exit_code, 4) << command << ": " << run.output;
+    EXPECT_EQ(lines(run.output), 1) << run.output;
+    EXPECT_TRUE(contains(run.output, cluster.port)) << run.output;
+    EXPECT_TRUE(contains(run.output, "the server failed")) << run.output;
+  }
+}
+
+}  // namespace
+}  // namespace pairlab
