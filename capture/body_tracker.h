@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "dataset/body_frame.h"
 #include "dataset/layout.h"
 #include "dataset/pose.h"
 
@@ -24,25 +25,10 @@ class TrackerError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct TrackedBody {
-  int id = 0;  // the tracker's id; a person who leaves and re-enters usually gets a new one
-  Pose pose;   // [3 x joints] metres, camera space, in the tracker's layout
-};
-
-// The depth image the bodies were found in, for the live view.
-struct DepthImage {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint16_t> mm;  // row-major millimetres, 0 = no reading
-};
-
-struct BodyFrame {
-  long long sequence = 0;        // the device's frame number
-  long long device_time_us = 0;  // device clock (may be synthetic: sequence x 33369 us)
-  long long host_time_us = 0;    // host steady clock at arrival (host_now_us())
-  std::vector<TrackedBody> bodies;
-  std::shared_ptr<const DepthImage> depth;  // null when the tracker gives none (NiTE2, depth off)
-};
+// The frames a tracker gives are plain data below capture/ (dataset/body_frame.h).
+using pairlab::BodyFrame;
+using pairlab::DepthImage;
+using pairlab::TrackedBody;
 
 class BodyTracker {
  public:
@@ -67,8 +53,6 @@ class BodyTracker {
 // Frame::host_time_us, comparable across threads of one process.
 long long host_now_us();
 
-// Where a body stands: the mean of its known joints (metres, camera space); nullopt when the
-// pose has no known joint.
-std::optional<Eigen::Vector3f> body_centre(const Pose& pose);
+using pairlab::body_centre;
 
 }  // namespace pairlab::capture

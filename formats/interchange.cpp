@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "dataset/errors.h"
 #include "formats/export_takes.h"
 #include "formats/format_table.h"
 

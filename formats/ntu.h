@@ -2,7 +2,7 @@
 // kinect_v2 layout). Mapping and what is lossy: docs/formats.md, "NTU RGB+D".
 //
 // Import reads files or folders of .skeleton files. Bodies become persons A and B by the rule
-// of a live recording (capture/pair_assignment.h: continuity, then A on the sensor's +x side),
+// of a live recording (dataset/pair_assignment.h: continuity, then A on the sensor's +x side),
 // so who is A stays consistent over a take; bodies beyond two are dropped and counted. The
 // sample name SsssCcccPpppRrrrAaaa gives the take key and its source detail; performer ppp
 // becomes participant NTU-Pppp and the unnamed partner NTU-Pppp-partner. A participant the study

@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <map>
 
-#include "capture/pair_assignment.h"
 #include "dataset/csv.h"
 #include "dataset/layout.h"
 #include "dataset/names.h"
+#include "dataset/pair_assignment.h"
 #include "dataset/plausibility.h"
 #include "formats/format_error.h"
 #include "formats/ntu.h"
@@ -211,13 +211,13 @@ class Importer {
 
   std::vector<Frame> pair_by_position(const std::vector<NtuFrame>& frames, double fps) {
     const Layout& layout = kinect_v2_layout();
-    capture::PairAssigner assigner(layout);
+    PairAssigner assigner(layout);
     std::map<std::uint64_t, int> small_id;  // the assigner's ids are ints
     std::vector<Frame> out;
     bool extra = false;
     for (std::size_t i = 0; i < frames.size(); ++i) {
       count_frame(frames[i], extra);
-      capture::BodyFrame body_frame;
+      BodyFrame body_frame;
       body_frame.sequence = static_cast<long long>(i);
       body_frame.device_time_us = static_cast<long long>(static_cast<double>(i) * 1e6 / fps);
       for (const NtuBody& body : frames[i].bodies) {

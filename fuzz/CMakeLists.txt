@@ -8,7 +8,8 @@ target_link_libraries(pairlab_fuzz PRIVATE pairlab_cli_commands pairlab::trainer
                       pairlab::dataset)
 target_link_options(pairlab_fuzz PRIVATE -fsanitize=fuzzer)
 pairlab_warnings(pairlab_fuzz)
-# formats/ (NTU pair assignment) brings capture/ and with it the virtual Kinect driver, a shared
+# The cli-flags target's command objects bring capture/ (formats/ no longer does: the pair
+# assignment is dataset's) and with it the virtual Kinect driver, a shared
 # module linked with -z defs. Clang leaves the sanitizer runtimes out of shared objects (the
 # fuzzing program provides them), so in this build the module may have undefined symbols.
 if(TARGET pairlab_virtual_kinect)

@@ -19,6 +19,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using test_support::PairlabProcess;
+using test_support::sleeping;
 using testing::lines;
 using testing::run_pairlab;
 using testing::ScratchDir;
@@ -42,15 +43,6 @@ TEST(ErrorKinds, RefusedInputExitsOneAndAWrongCommandLineTwo) {
     EXPECT_EQ(lines(run.output), 1) << run.output;
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
-}
-
-// `pid` sleeps in SQLite's busy handler waiting for the write lock (nanosleep or
-// clock_nanosleep on x86-64 Linux, the first field of /proc/PID/syscall).
-bool sleeping(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/syscall");
-  long number = -1;
-  in >> number;
-  return number == 35 || number == 230;
 }
 
 // A crash is PairLab's bug whatever the command: the one line names the version and asks for

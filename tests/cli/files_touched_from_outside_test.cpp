@@ -27,6 +27,7 @@ namespace pairlab::testing {
 namespace {
 
 using test_support::PairlabProcess;
+using test_support::sleeping;
 using Clock = std::chrono::steady_clock;
 
 bool contains(const std::string& text, const std::string& part) {
@@ -121,15 +122,6 @@ bool holds_shm(pid_t pid, const std::string& study) {
     if (std::filesystem::read_symlink(fd.path(), gone).string() == shm) return true;
   }
   return false;
-}
-
-// `pid` sleeps in a system call: SQLite's busy handler waiting for the write lock
-// (nanosleep or clock_nanosleep on x86-64 Linux, the first field of /proc/PID/syscall).
-bool sleeping(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/syscall");
-  long number = -1;
-  in >> number;
-  return number == 35 || number == 230;
 }
 
 TEST(FilesTouchedFromOutside, AnnotationWhoseShmWasDeletedIsNotSaidSavedAndNoneSavedIsLost) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "dataset/errors.h"
 #include "formats/format_table.h"
 #include "tests/dataset/fixtures.h"
 #include "tests/formats/ntu_generator.h"
@@ -93,7 +94,7 @@ TEST_F(Interchange, AnUnknownFormatIsRefusedByNameAndNeverWrittenAsNtu) {
   // A format that exists but cannot be imported is refused the same way, not read as NTU.
   ImportRequest import;
   import.format = "bvh";
-  import.path = dir;
+  import.path = dir / "";
   EXPECT_THROW(import_into(study, import), UsageError);
 }
 

@@ -149,6 +149,39 @@ void WorkflowTest::exportAndImportRunFromTheFileMenu() {
   QCOMPARE(Study::open(copy).takes().size(), original.takes().size());
 }
 
+// A format added to formats/format_table.h alone (TRC) is in the dialog with its own option,
+// which is usable only while that format is chosen.
+void WorkflowTest::exportDialogOffersTheFormatTableWithEachFormatsOptions() {
+  openFixture();
+  const std::filesystem::path out = fixture_->path.parent_path() / "export-trc";
+  std::filesystem::remove_all(out);
+  QStringList offered;
+  bool units_for_c3d = true;
+  whenDialog(QStringLiteral("exportDialog"), [&](QDialog* d) {
+    auto* format = d->findChild<QComboBox*>(QStringLiteral("format"));
+    auto* units = d->findChild<QComboBox*>(QStringLiteral("option_units"));
+    for (int i = 0; i < format->count(); ++i) offered << format->itemData(i).toString();
+    format->setCurrentIndex(format->findData(QStringLiteral("c3d")));
+    units_for_c3d = units->isEnabled();
+    format->setCurrentIndex(format->findData(QStringLiteral("trc")));
+    units->setCurrentIndex(units->findText(QStringLiteral("m")));
+    d->findChild<QLineEdit*>(QStringLiteral("path"))->setText(QString::fromStdString(out.string()));
+  });
+  QSignalSpy done(window_->actions(), &StudyActions::done);
+  action(*window_, "exportAction")->trigger();
+  QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, kWaitMs);
+  QCOMPARE(offered, exportFormats());
+  QVERIFY(offered.contains(QStringLiteral("trc")) && offered.contains(QStringLiteral("hdf5")));
+  QVERIFY(!units_for_c3d);
+  QVERIFY2(done.front().front().toString().contains(QStringLiteral("TRC files (m)")),
+           qPrintable(done.front().front().toString()));
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(out)) {
+    files += entry.path().extension() == ".trc";
+  }
+  QVERIFY(files > 0);
+}
+
 void WorkflowTest::gridCellLeadsToItsTakesAndOnToClipsAtTheContactFrame() {
   openFixture();
   window_->showPage(QStringLiteral("grid"));

@@ -20,6 +20,7 @@ class WorkflowTest : public QObject {
   void cleanup();
   void cancelledSuggestionsKeepWhatIsDoneAndSayCancelled();
   void exportAndImportRunFromTheFileMenu();
+  void exportDialogOffersTheFormatTableWithEachFormatsOptions();
   void gridCellLeadsToItsTakesAndOnToClipsAtTheContactFrame();
   void threeClipsAnnotatedWithTheKeyboardFromTheList();
   void takesPageKeysWorkWhileTheListHasTheFocus();

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
@@ -204,5 +205,14 @@ class PairlabProcess {
   bool waited_ = false;
   std::string buffer_;
 };
+
+// `pid` sleeps in a system call: SQLite's busy handler waiting for the write lock (nanosleep
+// or clock_nanosleep on x86-64 Linux, the first field of /proc/PID/syscall).
+inline bool sleeping(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/syscall");
+  long number = -1;
+  in >> number;
+  return number == 35 || number == 230;
+}
 
 }  // namespace pairlab::test_support

@@ -1,11 +1,13 @@
-#include "capture/pair_assignment.h"
+#include "dataset/pair_assignment.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
-namespace pairlab::capture {
+#include "dataset/errors.h"
+
+namespace pairlab {
 namespace {
 
 // Prefer the body the tracker still calls by the same id when two are about equally near.
@@ -171,9 +173,11 @@ PairedFrame PairAssigner::assign(const BodyFrame& frame) {
   for (int i = 0; i < static_cast<int>(frame.bodies.size()); ++i) {
     const auto& body = frame.bodies[i];
     if (body.pose.joint_count() != layout_.joint_count()) {
-      throw TrackerError("body " + std::to_string(body.id) + " has " +
-                         std::to_string(body.pose.joint_count()) + " joints; layout " +
-                         layout_.name + " has " + std::to_string(layout_.joint_count()));
+      // The tracker broke its promise of poses in its own layout: the device's failure.
+      throw EnvironmentFailed(ErrorKind::Device, "body " + std::to_string(body.id) + " has " +
+                                                     std::to_string(body.pose.joint_count()) +
+                                                     " joints; layout " + layout_.name + " has " +
+                                                     std::to_string(layout_.joint_count()));
     }
     if (auto centre = body_centre(body.pose)) candidates.push_back({i, body.id, *centre});
   }
@@ -209,4 +213,4 @@ PairedFrame PairAssigner::assign(const BodyFrame& frame) {
   return out;
 }
 
-}  // namespace pairlab::capture
+}  // namespace pairlab

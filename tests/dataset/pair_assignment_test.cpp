@@ -1,8 +1,8 @@
-#include "capture/pair_assignment.h"
+#include "dataset/pair_assignment.h"
 
 #include <gtest/gtest.h>
 
-namespace pairlab::capture {
+namespace pairlab {
 namespace {
 
 constexpr long long kFrameUs = 33369;
@@ -152,16 +152,17 @@ TEST(PairAssignment, AbsentPersonIsAllNotTrackedAndFramesCountFromTheTakeStart) 
   EXPECT_NEAR(out.frame.time_s, kFrameUs * 1e-6, 1e-9);
 }
 
-TEST(PairAssignment, BodyOfAnotherLayoutIsRefusedWithItsId) {
+TEST(PairAssignment, BodyOfAnotherLayoutIsRefusedWithItsIdAsTheDevicesFailure) {
   PairAssigner assigner(nite2_layout());
   Pose wrong(kinect_v2_layout().joint_count());
   try {
     assigner.assign(frame_with(0, {{3, wrong}}));
-    FAIL() << "expected TrackerError";
-  } catch (const TrackerError& e) {
+    FAIL() << "expected EnvironmentFailed";
+  } catch (const EnvironmentFailed& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Device);
     EXPECT_NE(std::string(e.what()).find("body 3"), std::string::npos);
   }
 }
 
 }  // namespace
-}  // namespace pairlab::capture
+}  // namespace pairlab
