@@ -45,6 +45,26 @@ TEST(ErrorKinds, RefusedInputExitsOneAndAWrongCommandLineTwo) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
+// A tracker that cannot be loaded is the device's failure (its driver), not the input's.
+TEST(ErrorKinds, ADeviceWhoseTrackerCannotBeLoadedExitsFive) {
+  ScratchDir dir("pairlab-error-kinds-device");
+  const std::string study = dir / "s.pairlab";
+  ASSERT_EQ(run_pairlab("simulate " + study + " --takes 1 --direct").exit_code, 0);
+  const std::string missing = dir / "no-nite" / "libNiTE2.so";
+  PairlabProcess record(
+      {"record", study, "--cell", "3", "--uri", "sensor://in-the-lab", "--duration", "1"},
+      PairlabProcess::Stream::Both, {"PAIRLAB_NITE2_LIBRARY=" + missing});
+  ASSERT_TRUE(record.started());
+  std::string line, output;
+  while (record.read_line(line)) output += line + "\n";
+  const int status = record.wait();
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  EXPECT_EQ(WEXITSTATUS(status), 5) << output;
+  EXPECT_EQ(lines(output), 1) << output;
+  EXPECT_TRUE(contains(output, "(the device failed: ")) << output;
+  EXPECT_EQ(Study::open(study, StudyAccess::ReadOnly).takes().size(), 1u);
+}
+
 // A crash is PairLab's bug whatever the command: the one line names the version and asks for
 // a report, and the process still ends by its signal (a core dump, a debugger see the crash).
 // The crash is real to the program: SIGSEGV arrives while it waits for a study's lock.
