@@ -36,7 +36,7 @@ TEST(ErrorKinds, RefusedInputExitsOneAndAWrongCommandLineTwo) {
   EXPECT_EQ(refused.exit_code, 1) << refused.output;
   EXPECT_EQ(lines(refused.output), 1) << refused.output;
   // An export format or option the table does not have is the command line's fault.
-  for (const std::string& wrong :
+  for (const char* wrong :
        {" --format fbx", " --format trc --units inch", " --format c3d --units m"}) {
     const auto run = run_pairlab("export " + study + " " + (dir / "out") + wrong);
     EXPECT_EQ(run.exit_code, 2) << wrong << ": " << run.output;
@@ -50,7 +50,7 @@ TEST(ErrorKinds, ADeviceWhoseTrackerCannotBeLoadedExitsFive) {
   ScratchDir dir("pairlab-error-kinds-device");
   const std::string study = dir / "s.pairlab";
   ASSERT_EQ(run_pairlab("simulate " + study + " --takes 1 --direct").exit_code, 0);
-  const std::string missing = dir / "no-nite" / "libNiTE2.so";
+  const std::string missing = dir / "no-nite-libNiTE2.so";
   PairlabProcess record(
       {"record", study, "--cell", "3", "--uri", "sensor://in-the-lab", "--duration", "1"},
       PairlabProcess::Stream::Both, {"PAIRLAB_NITE2_LIBRARY=" + missing});

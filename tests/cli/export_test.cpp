@@ -84,7 +84,7 @@ TEST_F(ExportFaults, AnExportThatCannotWriteLeavesTheEarlierExportAsItWas) {
   }
   const int status = ::pclose(pipe);
   ASSERT_TRUE(WIFEXITED(status)) << output;
-  EXPECT_EQ(WEXITSTATUS(status), 1) << output;
+  EXPECT_EQ(WEXITSTATUS(status), 3) << output;  // the disk failed (docs/cli.md)
   EXPECT_EQ(lines(output), 1) << output;
   EXPECT_EQ(output.rfind("pairlab: export to " + csv + " failed and changed nothing there: ", 0),
             0u)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "dataset/errors.h"
+
 namespace pairlab {
 namespace {
 
