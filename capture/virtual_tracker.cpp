@@ -5,20 +5,41 @@
 
 #include "capture/nite2_tracker.h"
 #include "capture/openni_threads.h"
+#include "dataset/errors.h"
 
 namespace pairlab::capture {
+namespace {
+
+// The virtual Kinect is software: when it refuses to open, it is the URI (its scenario options,
+// or a URI that is not the virtual Kinect's) that is wrong, refused input rather than a device
+// that failed (dataset/errors.h). Still a TrackerError for the code that catches those.
+class UriRefused : public TrackerError, public Kinded {
+ public:
+  explicit UriRefused(const std::string& what)
+      : TrackerError(what), Kinded(ErrorKind::RefusedInput) {}
+};
+
+// The driver's own words for a scenario it refused (capture/driver/virtual_kinect.cpp), the
+// only channel across OpenNI2 is its extended error text.
+bool scenario_refused(const SensorError& e) {
+  return e.detail().find("virtual Kinect scenario: ") != std::string::npos;
+}
+
+}  // namespace
 
 VirtualTracker::VirtualTracker(const std::string& uri, StreamRequest request) : uri_(uri) {
   try {
     sensor_.open(uri);
     if (!sensor_.is_virtual() || sensor_.is_playback()) {
-      throw TrackerError("the virtual body tracker needs the virtual Kinect; " + uri +
-                         " is not it (use NiTE2 for other devices)");
+      throw UriRefused("the virtual body tracker needs the virtual Kinect; " + uri +
+                       " is not it (use NiTE2 for other devices)");
     }
     request.color = false;
     sensor_.start(request);
   } catch (const SensorError& e) {
-    throw TrackerError(std::string("virtual tracker on ") + uri + ": " + e.what());
+    const std::string what = std::string("virtual tracker on ") + uri + ": " + e.what();
+    if (scenario_refused(e)) throw UriRefused(what);
+    throw TrackerError(what);
   }
 }
 

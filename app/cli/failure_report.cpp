@@ -53,6 +53,12 @@ Failure of_kind(ErrorKind kind, const std::string& what) {
   return {exit_code_of(kind), what + advice_for(kind)};
 }
 
+// A sensor's or tracker's failure is the device's unless it says otherwise (the virtual
+// Kinect refusing a URI's options is the input's: capture/virtual_tracker.cpp).
+ErrorKind device_unless_kinded(const std::exception& e) {
+  return dynamic_cast<const Kinded*>(&e) ? kind_of(e) : ErrorKind::Device;
+}
+
 // Written by the crash handler with write(2) only: composed before any crash.
 char crash_line[512];
 std::size_t crash_line_size = 0;
@@ -77,9 +83,9 @@ Failure failure_of(std::exception_ptr failure) {
   try {
     std::rethrow_exception(failure);
   } catch (const capture::SensorError& e) {
-    return of_kind(ErrorKind::Device, e.what());
+    return of_kind(device_unless_kinded(e), e.what());
   } catch (const capture::TrackerError& e) {
-    return of_kind(ErrorKind::Device, e.what());
+    return of_kind(device_unless_kinded(e), e.what());
   } catch (const Cancelled& e) {
     return {kExitRefused, e.what()};
   } catch (const std::exception& e) {
