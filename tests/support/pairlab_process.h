@@ -9,7 +9,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
@@ -108,7 +110,17 @@ class PairlabProcess {
     for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     std::vector<char*> envp;
-    for (char** e = environ; *e; ++e) envp.push_back(*e);
+    // A variable given in `environment` replaces the inherited one (getenv finds the first).
+    const auto given = [&environment](const char* entry) {
+      for (const auto& e : environment) {
+        const auto name = e.find('=');
+        if (name != std::string::npos && std::strncmp(entry, e.c_str(), name + 1) == 0) return true;
+      }
+      return false;
+    };
+    for (char** e = environ; *e; ++e) {
+      if (!given(*e)) envp.push_back(*e);
+    }
     for (const auto& e : environment) envp.push_back(const_cast<char*>(e.c_str()));
     envp.push_back(nullptr);
     pid_ = ::fork();
@@ -193,5 +205,14 @@ class PairlabProcess {
   bool waited_ = false;
   std::string buffer_;
 };
+
+// `pid` sleeps in a system call: SQLite's busy handler waiting for the write lock (nanosleep
+// or clock_nanosleep on x86-64 Linux, the first field of /proc/PID/syscall).
+inline bool sleeping(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/syscall");
+  long number = -1;
+  in >> number;
+  return number == 35 || number == 230;
+}
 
 }  // namespace pairlab::test_support
