@@ -32,6 +32,7 @@
 #include "app/studio/list_detail_layout.h"
 #include "app/studio/skeleton_view.h"
 #include "app/studio/study_document.h"
+#include "app/studio/study_writer.h"
 #include "app/studio/timeline.h"
 
 namespace pairlab::studio {
@@ -47,6 +48,12 @@ struct ClipsPage::Row {
 struct ClipsPage::LoadedRows {
   std::vector<Row> rows;
   std::vector<KeptDraft> kept;
+};
+
+// A save as the worker did it: the draft saved there, and the take's versions read back after.
+struct ClipsPage::Written {
+  std::optional<annotate::AnnotationDraft> draft;
+  std::vector<Annotation> history;
 };
 
 struct ClipsPage::LoadedTake {
@@ -356,6 +363,7 @@ void ClipsPage::setDocument(StudyDocument* document) {
   // Drafts not saved nor discarded stay in the file (a window closed without asking, a test):
   // the keeper writes what is pending before it goes, and they are offered on the next open.
   keeper_.reset();
+  writer_.reset();
   document_ = document;
   ++document_generation_;
   me_ = rememberedAnnotator();
@@ -366,6 +374,7 @@ void ClipsPage::setDocument(StudyDocument* document) {
   keep_state_->hide();
   if (document_) {
     keeper_ = std::make_unique<DraftKeeper>(document_->path());
+    writer_ = std::make_unique<StudyWriter>(document_->path());
     connect(keeper_.get(), &DraftKeeper::failed, this, [this](const QString& message) {
       keep_state_->setText(tr("Unsaved edits are not kept in the study file: %1").arg(message));
       keep_state_->show();
@@ -788,7 +797,14 @@ annotate::AnnotationDraft* ClipsPage::editableDraft() {
   return it == drafts_.end() ? nullptr : &it->second;
 }
 
+bool ClipsPage::refuseWhileWriting() {
+  if (!writer_ || !writer_->busy()) return false;
+  edit_state_->setText(tr("Still saving to the study (it is busy); try again in a moment."));
+  return true;
+}
+
 void ClipsPage::edit(const std::function<void(annotate::AnnotationDraft&)>& change) {
+  if (refuseWhileWriting()) return;
   if (auto* d = editableDraft()) {
     change(*d);
     draftChanged(shown_take_);
@@ -831,6 +847,7 @@ void ClipsPage::askAnnotatorName() {
 
 bool ClipsPage::switchAnnotator(const QString& name) {
   if (name == me_) return true;
+  if (refuseWhileWriting()) return false;
   if (!maybeSave()) return false;
   me_ = name;
   setRememberedAnnotator(name);
@@ -948,6 +965,7 @@ void ClipsPage::setAccepted(std::optional<bool> accepted) {
 }
 
 void ClipsPage::undo() {
+  if (refuseWhileWriting()) return;
   if (auto it = drafts_.find(shown_take_); it != drafts_.end()) {
     it->second.undo();
     draftChanged(shown_take_);
@@ -956,6 +974,7 @@ void ClipsPage::undo() {
 }
 
 void ClipsPage::redo() {
+  if (refuseWhileWriting()) return;
   if (auto it = drafts_.find(shown_take_); it != drafts_.end()) {
     it->second.redo();
     draftChanged(shown_take_);
@@ -978,12 +997,19 @@ bool ClipsPage::saveTake(Id take_id) {
     if (take_id == shown_take_) edit_state_->setText(edit_state_->text() + tr("  (no changes)"));
     return true;
   }
+  if (refuseWhileWriting()) return false;
   // The save discards the kept draft in its own transaction; a keep still on its way must
   // neither outrun it nor bring the draft back after it.
-  keeper_->settle();
+  keeper_->settleAnswering();
   keeper_->forget(take_id, me_.toStdString());
+  // The worker saves a copy; edits wait meanwhile (refuseWhileWriting), so the copy is the draft.
+  std::optional<Written> written;
   try {
-    d.save(document_->study());
+    written = writer_->write<Written>([draft = d](Study& study) mutable {
+      draft.save(study);
+      std::vector<Annotation> history = study.annotation_history(draft.take().id);
+      return Written{std::move(draft), std::move(history)};
+    });
   } catch (const annotate::DraftConflict& conflict) {
     return resolveConflict(take_id, conflict);
   } catch (const std::exception& e) {
@@ -991,7 +1017,9 @@ bool ClipsPage::saveTake(Id take_id) {
     showError(this, tr("Annotation not saved"), QString::fromUtf8(e.what()));
     return false;
   }
-  reloadRow(take_id);
+  if (const Row* row = rowOf(take_id)) written->draft->refresh_take(row->take);
+  drafts_.insert_or_assign(take_id, std::move(*written->draft));
+  applyHistory(take_id, std::move(written->history));
   fillTable();
   showDraft();
   publishUnsaved();
@@ -1021,15 +1049,21 @@ bool ClipsPage::resolveConflict(Id take_id, const annotate::DraftConflict& confl
     return saveTake(take_id);
   }
   if (answer == QMessageBox::Discard && conflict.current()) {
-    keeper_->settle();
+    if (refuseWhileWriting()) return false;
+    keeper_->settleAnswering();
     keeper_->forget(take_id, me_.toStdString());
+    std::vector<Annotation> history;
     try {
-      document_->study().discard_draft(take_id, me_.toStdString());
+      history =
+          writer_->write<std::vector<Annotation>>([take_id, me = me_.toStdString()](Study& study) {
+            study.discard_draft(take_id, me);
+            return study.annotation_history(take_id);
+          });
     } catch (const std::exception& e) {
       showError(this, tr("Draft not discarded"), QString::fromUtf8(e.what()));
       return false;
     }
-    reloadRow(take_id);
+    applyHistory(take_id, std::move(history));
     drafts_.erase(take_id);
     if (const Row* row = rowOf(take_id)) drafts_.emplace(take_id, freshDraft(*row));
     fillTable();
@@ -1041,17 +1075,10 @@ bool ClipsPage::resolveConflict(Id take_id, const annotate::DraftConflict& confl
   return false;
 }
 
-void ClipsPage::reloadRow(Id take_id) {
-  // The row shows the stored state: read back this take's versions (one small query).
+void ClipsPage::applyHistory(Id take_id, std::vector<Annotation> history) {
+  // The row shows the stored state: the take's versions, read back by the write itself.
   for (Row& row : rows_) {
     if (row.take.id != take_id) continue;
-    std::vector<Annotation> history;
-    try {
-      history = document_->study().annotation_history(row.take.id);
-    } catch (const std::exception& e) {
-      showError(this, tr("Annotations not read"), QString::fromUtf8(e.what()));
-      return;
-    }
     row.current.clear();
     for (Annotation& a : history) row.current[a.annotator] = std::move(a);
     row.settlement = annotate::settlement(row.current);
@@ -1074,14 +1101,19 @@ void ClipsPage::adjudicateShown() {
       key, row->current, row->take.frame_count > 0 ? row->take.frame_count : kAnyLength, me_, this);
   if (dialog.exec() != QDialog::Accepted) return;
   const std::optional<Annotation> chosen = dialog.chosen();
-  if (!chosen) return;
+  if (!chosen || refuseWhileWriting()) return;
+  std::vector<Annotation> history;
   try {
-    annotate::adjudicate(document_->study(), *chosen, dialog.adjudicator().toStdString());
+    history = writer_->write<std::vector<Annotation>>(
+        [chosen = *chosen, adjudicator = dialog.adjudicator().toStdString()](Study& study) {
+          annotate::adjudicate(study, chosen, adjudicator);
+          return study.annotation_history(chosen.take_id);
+        });
   } catch (const std::exception& e) {
     showError(this, tr("Adjudication not saved"), QString::fromUtf8(e.what()));
     return;
   }
-  reloadRow(take_id);
+  applyHistory(take_id, std::move(history));
   // The draft starts again from the version that now speaks for the take.
   drafts_.erase(take_id);
   if (const Row* now = rowOf(take_id)) drafts_.emplace(take_id, freshDraft(*now));
@@ -1104,14 +1136,16 @@ bool ClipsPage::saveAll() {
 void ClipsPage::discardAll() {
   const std::vector<Id> takes = unsavedTakes();
   const std::string me = me_.toStdString();
-  if (keeper_) keeper_->settle();
+  if (keeper_) keeper_->settleAnswering();
   for (Id take : takes) {
     if (keeper_) keeper_->forget(take, me);
   }
   if (document_ && !takes.empty()) {
     try {
-      document_->study().transaction([&] {
-        for (Id take : takes) document_->study().discard_draft(take, me);
+      writer_->write([takes, me](Study& study) {
+        study.transaction([&] {
+          for (Id take : takes) study.discard_draft(take, me);
+        });
       });
     } catch (const std::exception& e) {
       showError(this, tr("Drafts not discarded"), QString::fromUtf8(e.what()));
@@ -1127,6 +1161,8 @@ void ClipsPage::discardAll() {
 bool ClipsPage::maybeSave() {
   const std::vector<Id> takes = unsavedTakes();
   if (takes.empty()) return true;
+  // Closing now would ask about a draft whose save is still on its way.
+  if (refuseWhileWriting()) return false;
   QStringList keys;
   for (Id take : takes) keys << takeKey(take);
   QMessageBox box(QMessageBox::Question, tr("Unsaved annotations"),
@@ -1151,6 +1187,13 @@ bool ClipsPage::maybeSave() {
 
 void ClipsPage::offerKeptDrafts(unsigned generation) {
   if (generation != document_generation_ || !document_ || me_.isEmpty() || offered_) return;
+  if (writer_->busy()) {
+    // Not a modal box inside a save: offered once the save has ended.
+    connect(
+        writer_.get(), &StudyWriter::busyChanged, this,
+        [this, generation] { offerKeptDrafts(generation); }, Qt::SingleShotConnection);
+    return;
+  }
   offered_ = true;  // before the box: rows may load again while it is open
   const std::string me = me_.toStdString();
   std::vector<KeptDraft> mine;
@@ -1185,13 +1228,14 @@ void ClipsPage::offerKeptDrafts(unsigned generation) {
   const int answer = box.exec();
   if (generation != document_generation_ || !document_) return;
   if (answer == QMessageBox::Discard) {
-    keeper_->settle();
+    if (refuseWhileWriting()) return;
+    keeper_->settleAnswering();
+    for (const KeptDraft& k : mine) keeper_->forget(k.annotation.take_id, me);
     try {
-      document_->study().transaction([&] {
-        for (const KeptDraft& k : mine) {
-          keeper_->forget(k.annotation.take_id, me);
-          document_->study().discard_draft(k.annotation.take_id, me);
-        }
+      writer_->write([mine, me](Study& study) {
+        study.transaction([&] {
+          for (const KeptDraft& k : mine) study.discard_draft(k.annotation.take_id, me);
+        });
       });
     } catch (const std::exception& e) {
       showError(this, tr("Drafts not discarded"), QString::fromUtf8(e.what()));

@@ -45,6 +45,7 @@ namespace pairlab::studio {
 
 class BackgroundTask;
 class DraftKeeper;
+class StudyWriter;
 class DistancePlot;
 class SkeletonView;
 class Timeline;
@@ -117,6 +118,8 @@ class ClipsPage : public Page {
   int unsavedDrafts() const;
   // The keeper of this study's drafts (tests wait for it to be idle); nullptr without a study.
   const DraftKeeper* keeper() const { return keeper_.get(); }
+  // The page's writes (tests see a save waiting); nullptr without a study.
+  const StudyWriter* writer() const { return writer_.get(); }
   std::optional<int> suggestedContact() const { return suggested_contact_; }
 
   // The edits behind the buttons and keys. Each asks for the annotator's name first if needed.
@@ -153,6 +156,7 @@ class ClipsPage : public Page {
   struct Row;
   struct LoadedRows;
   struct LoadedTake;
+  struct Written;
   void loadRows();
   void fillTable();
   void applyFilter();
@@ -172,7 +176,11 @@ class ClipsPage : public Page {
   bool resolveConflict(Id take_id, const annotate::DraftConflict& conflict);
   bool saveAll();
   void discardAll();
-  void reloadRow(Id take_id);
+  // The take's versions as a write read them back.
+  void applyHistory(Id take_id, std::vector<Annotation> history);
+  // While a write waits (StudyWriter) the window answers, but edits and writes wait: true (and
+  // says so) then.
+  bool refuseWhileWriting();
   void offerKeptDrafts(unsigned generation);
   QString takeKey(Id take_id) const;
   std::vector<Id> unsavedTakes() const;
@@ -194,8 +202,9 @@ class ClipsPage : public Page {
   std::vector<Row> rows_;
   std::map<Id, annotate::AnnotationDraft> drafts_;  // of me_
   std::unique_ptr<DraftKeeper> keeper_;
-  std::vector<KeptDraft> kept_;  // in the file when the rows were read, every annotator's
-  bool offered_ = false;         // kept drafts of me_ offered back for this study
+  std::unique_ptr<StudyWriter> writer_;  // every write of the page, off the GUI thread
+  std::vector<KeptDraft> kept_;          // in the file when the rows were read, every annotator's
+  bool offered_ = false;                 // kept drafts of me_ offered back for this study
   QTableWidget* table_;
   QComboBox* participant_;
   QComboBox* hands_;

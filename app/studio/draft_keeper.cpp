@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QEvent>
+#include <QEventLoop>
 #include <QTimer>
 #include <QtGlobal>
 
@@ -65,6 +66,14 @@ void DraftKeeper::settle() {
   // Deliver the job's end now, so a failed batch is back in pending_ before the caller's
   // forget() and not after it.
   QCoreApplication::sendPostedEvents(writer_, QEvent::MetaCall);
+}
+
+void DraftKeeper::settleAnswering() {
+  if (!writer_->running()) return;
+  QEventLoop loop;
+  // finished comes after succeeded / failed: a failed batch is back in pending_ by then.
+  connect(writer_, &BackgroundTask::finished, &loop, &QEventLoop::quit);
+  loop.exec();
 }
 
 bool DraftKeeper::idle() const {

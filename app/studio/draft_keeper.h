@@ -5,8 +5,8 @@
 // keeper's own, opened by the first and used by one job at a time (never two threads at once),
 // so a keep does not reopen the study.
 //
-// Before the GUI thread itself saves or discards a draft (one transaction with the version),
-// it calls settle() and forget(), so a write still in flight cannot bring the draft back.
+// Before a page saves or discards a draft (one transaction with the version, StudyWriter),
+// it calls settleAnswering() and forget(), so a write still in flight cannot bring the draft back.
 // Destroying the keeper writes what is still pending: a window closed without saving keeps its
 // drafts for the next start.
 #pragma once
@@ -46,6 +46,9 @@ class DraftKeeper : public QObject {
   void forget(Id take_id, const std::string& annotator);
   // Waits for the write in flight, if any (it is one small transaction).
   void settle();
+  // The same, while the window keeps answering (a local event loop): before a page's own write,
+  // when the keep in flight may be waiting for a lock held elsewhere.
+  void settleAnswering();
   // Nothing pending and nothing being written.
   bool idle() const;
 

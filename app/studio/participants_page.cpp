@@ -14,6 +14,7 @@
 #include "app/studio/participant_dialog.h"
 #include "app/studio/participant_model.h"
 #include "app/studio/study_document.h"
+#include "app/studio/study_writer.h"
 
 namespace pairlab::studio {
 
@@ -75,9 +76,12 @@ ParticipantsPage::ParticipantsPage(QWidget* parent) : Page(parent) {
   setDocument(nullptr);
 }
 
+ParticipantsPage::~ParticipantsPage() = default;
+
 void ParticipantsPage::setDocument(StudyDocument* document) {
   if (document_) disconnect(document_, nullptr, this, nullptr);
   document_ = document;
+  writer_.reset(document_ ? new StudyWriter(document_->path()) : nullptr);
   if (document_) {
     connect(document_, &StudyDocument::participantsChanged, this, &ParticipantsPage::refresh);
     connect(document_, &StudyDocument::planChanged, this, &ParticipantsPage::refresh);
@@ -152,7 +156,7 @@ bool ParticipantsPage::remove(Id participant) {
   bool removed = false;
   try {
     // The store refuses a participant any take names, whatever this snapshot shows.
-    document_->study().delete_participant(participant);
+    writer_->write([participant](Study& study) { study.delete_participant(participant); });
     removed = true;
   } catch (const std::exception& e) {
     showError(this, tr("Participant not deleted"), QString::fromUtf8(e.what()));
@@ -170,11 +174,13 @@ bool ParticipantsPage::store(const Participant& participant) {
   if (!document_) return false;
   bool stored = false;
   try {
-    if (participant.id == 0) {
-      document_->study().add_participant(participant);
-    } else {
-      document_->study().update_participant(participant);
-    }
+    writer_->write([participant](Study& study) {
+      if (participant.id == 0) {
+        study.add_participant(participant);
+      } else {
+        study.update_participant(participant);
+      }
+    });
     stored = true;
   } catch (const std::exception& e) {
     showError(this, tr("Participant not saved"), QString::fromUtf8(e.what()));

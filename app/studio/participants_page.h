@@ -1,8 +1,11 @@
 // Participants: the study's table of pseudonymous participants, with add, edit and delete (of a
-// participant no take names). Every change
-// goes through the participant rules (dialog), then Study; a refusal by the store (e.g. a code
-// another program added meanwhile) becomes an error dialog and nothing changes.
+// participant no take names). Every change goes through the participant rules (dialog), then
+// Study on the page's StudyWriter (a worker with its own connection: the window answers while a
+// busy study makes the write wait); a refusal by the store (e.g. a code another program added
+// meanwhile) becomes an error dialog and nothing changes.
 #pragma once
+
+#include <memory>
 
 #include "app/studio/page.h"
 #include "dataset/types.h"
@@ -14,11 +17,13 @@ namespace pairlab::studio {
 
 class ParticipantDialog;
 class ParticipantModel;
+class StudyWriter;
 
 class ParticipantsPage : public Page {
   Q_OBJECT
  public:
   explicit ParticipantsPage(QWidget* parent = nullptr);
+  ~ParticipantsPage() override;
   void setDocument(StudyDocument* document) override;
 
   ParticipantModel* model() const { return model_; }
@@ -50,6 +55,7 @@ class ParticipantsPage : public Page {
   ParticipantDialog* openDialog(const Participant& initial);
 
   StudyDocument* document_ = nullptr;
+  std::unique_ptr<StudyWriter> writer_;
   ParticipantModel* model_;
   QTableView* view_;
   QPushButton* add_;

@@ -5,6 +5,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "tests/studio/busy_study_test.h"
 #include "tests/studio/clips_test.h"
 #include "tests/studio/drafts_test.h"
 #include "tests/studio/live_test.h"
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
   run(NewStudyTest{}, "NewStudyTest");
   run(PlanTest{}, "PlanTest");
   run(DraftsTest{}, "DraftsTest");
+  run(BusyStudyTest{}, "BusyStudyTest");
   run(SessionTest{}, "SessionTest");
   run(TrainTest{}, "TrainTest");
   run(LiveTest{}, "LiveTest");

@@ -1,0 +1,194 @@
+#include "tests/studio/busy_study_test.h"
+
+#include <QCheckBox>
+#include <QLabel>
+#include <QSignalSpy>
+#include <QTableView>
+#include <QTableWidget>
+#include <QTimer>
+#include <QtTest>
+#include <atomic>
+#include <chrono>
+#include <future>
+#include <thread>
+
+#include "app/studio/clips_page.h"
+#include "app/studio/draft_keeper.h"
+#include "app/studio/participant_model.h"
+#include "app/studio/participants_page.h"
+#include "app/studio/study_writer.h"
+#include "app/studio/timeline.h"
+#include "dataset/study.h"
+
+namespace pairlab::studio::testing {
+namespace {
+
+constexpr int kWaitMs = 20000;
+// How long the lock is held once the page's write is waiting on it: long enough that the write
+// is surely inside SQLite's busy wait, far below its 10 s busy timeout.
+constexpr int kHoldMs = 400;
+
+// A second real connection in a write transaction (IMMEDIATE: the file's write lock), on its
+// own thread, until release(). Released anyway after a minute, so a failing test cannot hang.
+class WriteLock {
+ public:
+  explicit WriteLock(std::filesystem::path path) {
+    std::promise<void> locked;
+    std::future<void> is_locked = locked.get_future();
+    thread_ = std::thread([this, path = std::move(path), locked = std::move(locked)]() mutable {
+      try {
+        Study study = Study::open(path);
+        study.transaction([&] {
+          locked.set_value();
+          released_future_.wait_for(std::chrono::minutes(1));
+        });
+      } catch (...) {
+        try {
+          locked.set_exception(std::current_exception());
+        } catch (const std::future_error&) {
+          // Locked already: the commit itself failed, which the test sees as its save failing.
+        }
+      }
+    });
+    is_locked.get();
+  }
+  ~WriteLock() {
+    release();
+    thread_.join();
+  }
+  void release() {
+    if (!released_set_.exchange(true)) released_.set_value();
+  }
+
+ private:
+  std::promise<void> released_;
+  std::shared_future<void> released_future_ = released_.get_future().share();
+  std::atomic<bool> released_set_{false};
+  std::thread thread_;
+};
+
+}  // namespace
+
+void BusyStudyTest::init() {
+  fixture_ = std::make_unique<FixtureStudy>();
+  build_fixture(*fixture_);
+  ClipsPage::setRememberedAnnotator(QStringLiteral("tester"));
+  window_ = std::make_unique<MainWindow>();
+  window_->resize(1300, 860);
+  window_->show();
+}
+
+void BusyStudyTest::cleanup() {
+  window_.reset();
+  fixture_.reset();
+}
+
+void BusyStudyTest::openFixture() {
+  QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
+  window_->openStudy(QString::fromStdString(fixture_->path.string()));
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
+}
+
+void BusyStudyTest::
+    aClipSavedWhileAnotherWriterHoldsTheStudyWaitsWithTheWindowAnsweringThenLands() {
+  openFixture();
+  const Id take = fixture_->first_take;
+  window_->showPage(QStringLiteral("clips"));
+  auto* page = window_->page<ClipsPage>(QStringLiteral("clips"));
+  QVERIFY(page);
+  QTRY_VERIFY_WITH_TIMEOUT(page->table()->rowCount() > 0 && !page->loading(), kWaitMs);
+  QVERIFY(page->selectTake(take));
+  QTRY_VERIFY_WITH_TIMEOUT(page->shownTakeId() == take && !page->loading(), kWaitMs);
+  page->setContact(kContactFrame);
+  page->setAccepted(true);
+  QVERIFY(page->hasUnsavedDraft(take));
+  // The draft is kept in the file first (its keep would otherwise wait on the lock too).
+  QTRY_VERIFY_WITH_TIMEOUT(page->keeper()->idle(), kWaitMs);
+
+  WriteLock lock(fixture_->path);
+  struct WhileWaiting {
+    bool fired = false;
+    bool writing = false;
+    bool filter_answered = false;
+    bool timeline_answered = false;
+    bool edit_refused = false;
+    bool nothing_written_yet = false;
+  } seen;
+  QTimer::singleShot(kHoldMs, page, [&] {
+    seen.fired = true;
+    seen.writing = page->writer() && page->writer()->busy();
+    // A checkbox answers a click and the list follows it.
+    QCheckBox* interrupted = page->interruptedFilter();
+    QTest::mouseClick(interrupted, Qt::LeftButton, {}, QPoint(8, interrupted->height() / 2));
+    seen.filter_answered = interrupted->isChecked() && interrupted->text().contains("shown");
+    // The page's keys that do not write still work: one frame on.
+    const int frame = page->timeline()->frame();
+    QTest::keyClick(page, frame > 0 ? Qt::Key_Left : Qt::Key_Right);
+    seen.timeline_answered = page->timeline()->frame() != frame;
+    // An edit waits for the save instead of changing the draft being saved.
+    QTest::keyClick(page, Qt::Key_X);
+    seen.edit_refused = page->draftOf(take)->annotation().accepted == true &&
+                        page->editState()->text().contains("Still saving");
+    seen.nothing_written_yet =
+        !Study::open(fixture_->path, StudyAccess::ReadOnly).current_annotation(take, "tester");
+    lock.release();
+  });
+  const bool saved = page->save();
+  QVERIFY(seen.fired);  // the event loop ran while the save waited
+  QVERIFY(seen.writing);
+  QVERIFY(seen.filter_answered);
+  QVERIFY(seen.timeline_answered);
+  QVERIFY(seen.edit_refused);
+  QVERIFY(seen.nothing_written_yet);
+  QVERIFY(saved);
+  QVERIFY(!page->hasUnsavedDraft(take));
+  QVERIFY(!page->writer()->busy());
+
+  const Study study = Study::open(fixture_->path, StudyAccess::ReadOnly);
+  const auto version = study.current_annotation(take, "tester");
+  QVERIFY(version);
+  QCOMPARE(version->contact_frame, std::optional<int>(kContactFrame));
+  QCOMPARE(version->accepted, std::optional<bool>(true));
+  // The kept draft went with the save.
+  for (const KeptDraft& k : study.kept_drafts()) QVERIFY(k.annotation.take_id != take);
+}
+
+void BusyStudyTest::
+    aParticipantAddedWhileAnotherWriterHoldsTheStudyWaitsWithTheWindowAnsweringThenLands() {
+  openFixture();
+  window_->showPage(QStringLiteral("participants"));
+  auto* page = window_->page<ParticipantsPage>(QStringLiteral("participants"));
+  QVERIFY(page);
+  const int before = page->model()->rowCount();
+  QVERIFY(before >= 2);
+  page->view()->setFocus();
+  page->view()->setCurrentIndex(page->model()->index(0, 0));
+
+  WriteLock lock(fixture_->path);
+  bool fired = false;
+  bool list_answered = false;
+  bool nothing_written_yet = false;
+  QTimer::singleShot(kHoldMs, page, [&] {
+    fired = true;
+    QTest::keyClick(page->view(), Qt::Key_Down);
+    list_answered = page->view()->currentIndex().row() == 1;
+    nothing_written_yet =
+        Study::open(fixture_->path, StudyAccess::ReadOnly).participants().size() ==
+        static_cast<std::size_t>(before);
+    lock.release();
+  });
+  Participant newcomer;
+  newcomer.code = "P09";
+  const bool stored = page->store(newcomer);
+  QVERIFY(fired);
+  QVERIFY(list_answered);
+  QVERIFY(nothing_written_yet);
+  QVERIFY(stored);
+  QCOMPARE(page->model()->rowCount(), before + 1);
+  bool found = false;
+  for (const Participant& p : Study::open(fixture_->path, StudyAccess::ReadOnly).participants())
+    found = found || p.code == "P09";
+  QVERIFY(found);
+}
+
+}  // namespace pairlab::studio::testing
