@@ -14,7 +14,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QShowEvent>
-#include <QTableWidget>
+#include <QTableView>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -37,14 +37,6 @@
 
 namespace pairlab::studio {
 
-struct ClipsPage::Row {
-  Take take;
-  QString persons;
-  std::map<std::string, Annotation> current;  // per annotator, latest version
-  // The Grid's and Takes page's rule too (annotate/review.h): "!" or "=".
-  annotate::Settlement settlement = annotate::Settlement::None;
-};
-
 struct ClipsPage::LoadedRows {
   std::vector<Row> rows;
   std::vector<KeptDraft> kept;
@@ -66,10 +58,6 @@ struct ClipsPage::LoadedTake {
 namespace {
 
 const QString kAnnotatorSetting = QStringLiteral("clips/annotator");
-const QString kUnsavedMark = QString::fromUtf8("\u25CF");  // ●
-
-constexpr int kTakeIdRole = Qt::UserRole + 1;
-
 QString frameText(const std::optional<int>& f) {
   return f ? QString::number(*f) : QString("-");
 }
@@ -114,19 +102,9 @@ void ClipsPage::setRememberedAnnotator(const QString& name) {
 }
 
 ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
-  table_ = new QTableWidget(0, Count, this);
-  // What the annotator decides by comes first: the status, flags and disagreement stay in view
-  // beside the key at 1280 px; persons and height are last.
-  table_->setHorizontalHeaderLabels({tr("take"), tr("status"), kUnsavedMark, tr("!"), tr("flags"),
-                                     tr("hands"), tr("contact"), tr("sugg."), tr("persons"),
-                                     tr("height")});
-  table_->horizontalHeaderItem(Unsaved)->setToolTip(tr("● edits not saved yet"));
-  table_->horizontalHeaderItem(Disagree)->setToolTip(
-      tr("! people who annotated it disagree; = adjudicated (D)"));
-  table_->horizontalHeaderItem(Annotated)->setToolTip(tr("annotated contact frame"));
-  table_->horizontalHeaderItem(Suggested)->setToolTip(tr("suggested contact frame"));
-  table_->horizontalHeaderItem(Hands)->setToolTip(
-      tr("planned hands; LL≠BB: annotated BB on a take planned LL"));
+  table_ = new QTableView(this);
+  model_ = new ClipTableModel(workspace_, this);
+  table_->setModel(model_);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -334,7 +312,8 @@ ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
     connect(b, &QComboBox::currentIndexChanged, this, &ClipsPage::applyFilter);
   connect(disagreement_, &QCheckBox::toggled, this, &ClipsPage::applyFilter);
   connect(interrupted_, &QCheckBox::toggled, this, &ClipsPage::applyFilter);
-  connect(table_, &QTableWidget::currentCellChanged, this, &ClipsPage::onCurrentRowChanged);
+  connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+          &ClipsPage::onCurrentRowChanged);
   connect(timeline_, &Timeline::frameChanged, this, &ClipsPage::showFrame);
   connect(plot_, &DistancePlot::contactDragged, this, &ClipsPage::setContact);
   connect(plot_, &DistancePlot::trimStartDragged, this,
@@ -366,11 +345,7 @@ void ClipsPage::setDocument(StudyDocument* document) {
   writer_.reset();
   document_ = document;
   ++document_generation_;
-  me_ = rememberedAnnotator();
-  rows_.clear();
-  drafts_.clear();
-  kept_.clear();
-  offered_ = false;
+  workspace_ = annotate::ClipReviewWorkspace(rememberedAnnotator().toStdString());
   keep_state_->hide();
   if (document_) {
     keeper_ = std::make_unique<DraftKeeper>(document_->path());
@@ -390,7 +365,7 @@ void ClipsPage::setDocument(StudyDocument* document) {
   plot_->setDistances({});
   info_->setText(document_ ? tr("Select a take.") : tr("No study open."));
   if (document_) {
-    document_->setAnnotator(me_);
+    document_->setAnnotator(me());
     connect(document_, &StudyDocument::takesChanged, this, &ClipsPage::loadRows);
     view_->setFloorY(-document_->snapshot().info.sensor_height_m);
   }
@@ -409,36 +384,19 @@ void ClipsPage::loadRows() {
   rows_again_ = false;
   const auto path = document_->path();
   std::vector<Take> takes = document_->snapshot().takes;
-  std::map<Id, QString> codes;
-  for (const auto& p : document_->snapshot().participants)
-    codes[p.id] = QString::fromStdString(p.code);
+  std::map<Id, std::string> codes;
+  for (const auto& p : document_->snapshot().participants) codes[p.id] = p.code;
   row_loader_->run<LoadedRows>(
       [path, takes, codes](TaskContext&) {
         const Study study = Study::open(path);
         LoadedRows loaded;
         loaded.kept = study.kept_drafts();
-        std::vector<Row>& rows = loaded.rows;
-        for (const Take& take : takes) {
-          Row row;
-          row.take = take;
-          row.persons = codes.count(take.participant_a) && codes.count(take.participant_b)
-                            ? codes.at(take.participant_a) + QString::fromUtf8("–") +
-                                  codes.at(take.participant_b)
-                            : QString("?");
-          for (Annotation& a : study.annotation_history(take.id))
-            row.current[a.annotator] = std::move(a);
-          row.settlement = annotate::settlement(row.current);
-          rows.push_back(std::move(row));
-        }
+        loaded.rows = annotate::read_clip_rows(study, takes, codes);
         return loaded;
       },
       [this](LoadedRows loaded) {
         if (rows_again_) return;  // stale: the next read follows
-        rows_ = std::move(loaded.rows);
-        // A draft begun while its take was recorded validates against the take as it is now.
-        for (auto& [take_id, draft] : drafts_)
-          if (const Row* row = rowOf(take_id)) draft.refresh_take(row->take);
-        kept_ = std::move(loaded.kept);
+        workspace_.set_rows(std::move(loaded.rows), std::move(loaded.kept));
         fillTable();
         reloadShownIfStale();
         emit rowsLoaded();
@@ -452,7 +410,7 @@ void ClipsPage::reloadShownIfStale() {
   // The page reads the first clip as soon as takes are listed, also while that take is still
   // being recorded (0 frames, no suggestion): once the list says the take has more frames, or a
   // suggestion was stored since (Study > Suggest contacts), the shown clip is read again.
-  const Row* row = rowOf(shown_take_);
+  const Row* row = workspace_.row(shown_take_);
   if (!row || wanted_take_ != shown_take_ || loader_->running()) return;
   const auto stored = row->current.find(kSuggestionAnnotator);
   const bool new_frames = row->take.frame_count != static_cast<int>(frames_.size());
@@ -463,76 +421,18 @@ void ClipsPage::reloadShownIfStale() {
   startLoad();
 }
 
-std::optional<Annotation> ClipsPage::shownAnnotation(const Row& row) const {
-  return annotate::speaking_annotation(row.current, me_.toStdString());
-}
-
-QString ClipsPage::handsText(const Row& row) const {
-  const QString planned =
-      row.take.hands ? QString::fromStdString(row.take.hands->code()) : QString("-");
-  // The draft when there is one (what the annotator just set), else the version shown.
-  std::optional<Annotation> a;
-  if (const auto* d = draftOf(row.take.id)) {
-    a = d->annotation();
-  } else {
-    a = shownAnnotation(row);
-  }
-  if (a && annotate::hands_differ_from_plan(row.take, *a)) {
-    return planned + QString::fromUtf8("\u2260") +  // ≠
-           QString(hand_code(*a->hand_a)) + QString(hand_code(*a->hand_b));
-  }
-  return planned;
-}
-
-QString ClipsPage::statusText(const Row& row) const {
-  // The same words as the Takes page's review column (annotate/review.h).
-  const auto a = shownAnnotation(row);
-  const annotate::ReviewState state = !a             ? annotate::ReviewState::Unannotated
-                                      : !a->accepted ? annotate::ReviewState::Undecided
-                                      : *a->accepted ? annotate::ReviewState::Accepted
-                                                     : annotate::ReviewState::Rejected;
-  return QString::fromStdString(annotate::review_state_text(state));
-}
-
 void ClipsPage::publishUnsaved() {
   if (!document_) return;
-  const std::vector<Id> takes = unsavedTakes();
+  const std::vector<Id> takes = workspace_.unsaved_takes();
   document_->setUnsavedTakes(std::set<Id>(takes.begin(), takes.end()));
 }
 
 void ClipsPage::fillTable() {
   const Id keep = shown_take_;
   {
-    const QSignalBlocker block(table_);
-    table_->setRowCount(0);
-    table_->setRowCount(static_cast<int>(rows_.size()));
-    for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
-      const Row& row = rows_[r];
-      const auto shown = shownAnnotation(row);
-      auto suggested = row.current.find(kSuggestionAnnotator);
-      const std::optional<int> suggested_contact =
-          suggested != row.current.end() ? suggested->second.contact_frame : std::nullopt;
-      QStringList cells;
-      for (int c = 0; c < Count; ++c) cells << QString();
-      cells[Key] = QString::fromStdString(row.take.key);
-      cells[Status] = statusText(row);
-      cells[Unsaved] = hasUnsavedDraft(row.take.id) ? kUnsavedMark : QString();
-      // Settled once adjudicated: "=" (the people still differ, the history keeps both).
-      cells[Disagree] = QString::fromStdString(annotate::settlement_mark(row.settlement));
-      cells[Flags] = shown ? QString::fromStdString(annotate::flags_text(shown->flags)) : QString();
-      cells[Annotated] = frameText(shown ? shown->contact_frame : std::nullopt);
-      cells[Suggested] = frameText(suggested_contact);
-      cells[Hands] = handsText(row);
-      cells[Persons] = row.persons;
-      cells[Height] =
-          row.take.height ? QString::fromStdString(height_code(*row.take.height)) : QString("-");
-      for (int c = 0; c < Count; ++c) {
-        auto* item = new QTableWidgetItem(cells[c]);
-        item->setData(kTakeIdRole, QVariant::fromValue(row.take.id));
-        table_->setItem(r, c, item);
-      }
-      table_->item(r, Unsaved)->setToolTip(tr("● edits not saved yet"));
-    }
+    // The list's reset must not read as the user choosing another clip.
+    const QSignalBlocker block(table_->selectionModel());
+    model_->reset();
   }
   // Participants and annotators of the filters follow the study.
   const QVariant keep_participant = participant_->currentData();
@@ -546,11 +446,7 @@ void ClipsPage::fillTable() {
       for (const auto& p : document_->snapshot().participants)
         participant_->addItem(QString::fromStdString(p.code), QVariant::fromValue(p.id));
     }
-    std::set<std::string> names;
-    for (const Row& row : rows_) {
-      for (const auto& [name, a] : row.current) names.insert(name);
-    }
-    for (const auto& name : names)
+    for (const auto& name : workspace_.annotators())
       annotator_->addItem(QString::fromStdString(name), QString::fromStdString(name));
     participant_->setCurrentIndex(std::max(0, participant_->findData(keep_participant)));
     annotator_->setCurrentIndex(std::max(0, annotator_->findData(keep_annotator)));
@@ -560,7 +456,7 @@ void ClipsPage::fillTable() {
   if (keep != 0) {
     keepCurrent(keep);
   } else if (visibleRows() > 0) {
-    for (int r = 0; r < table_->rowCount(); ++r) {
+    for (int r = 0; r < model_->rowCount(); ++r) {
       if (!table_->isRowHidden(r)) {
         table_->selectRow(r);
         break;
@@ -570,98 +466,75 @@ void ClipsPage::fillTable() {
 }
 
 void ClipsPage::applyFilter() {
-  const QVariant participant = participant_->currentData();
-  const QVariant hands = hands_->currentData();
-  const QVariant height = height_->currentData();
-  const QVariant status = status_->currentData();
-  const QVariant flag = flag_->currentData();
-  const QVariant annotator = annotator_->currentData();
-  int interrupted = 0;
-  for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
-    const Row& row = rows_[r];
-    const auto shown = shownAnnotation(row);
-    bool visible = true;
-    if (participant.isValid()) {
-      const Id p = participant.toLongLong();
-      visible &= row.take.participant_a == p || row.take.participant_b == p;
-    }
-    if (hands.isValid())
-      visible &= row.take.hands && QString::fromStdString(row.take.hands->code()) == hands;
-    if (height.isValid())
-      visible &= row.take.height && QString::fromStdString(height_code(*row.take.height)) == height;
-    if (status.isValid()) visible &= statusText(row) == status.toString();
-    if (flag.isValid()) visible &= shown && (shown->flags & flag.toUInt()) != 0;
-    if (annotator.isValid()) visible &= row.current.count(annotator.toString().toStdString()) > 0;
-    // The adjudicator's worklist: the disagreements not settled yet.
-    if (disagreement_->isChecked()) visible &= row.settlement == annotate::Settlement::Disagreement;
-    // The worklist is of complete takes; interrupted ones only on demand.
-    if (row.take.status == TakeStatus::Interrupted) {
-      ++interrupted;
-      visible &= interrupted_->isChecked();
-    }
-    table_->setRowHidden(r, !visible);
-  }
+  annotate::ClipFilter filter;
+  if (const QVariant v = participant_->currentData(); v.isValid())
+    filter.participant = v.toLongLong();
+  if (const QVariant v = hands_->currentData(); v.isValid())
+    filter.hands = v.toString().toStdString();
+  if (const QVariant v = height_->currentData(); v.isValid())
+    filter.height = v.toString().toStdString();
+  if (const QVariant v = status_->currentData(); v.isValid())
+    filter.status = v.toString().toStdString();
+  if (const QVariant v = flag_->currentData(); v.isValid()) filter.flags = v.toUInt();
+  if (const QVariant v = annotator_->currentData(); v.isValid())
+    filter.annotator = v.toString().toStdString();
+  filter.disagreement_only = disagreement_->isChecked();
+  filter.show_interrupted = interrupted_->isChecked();
+  const auto& rows = workspace_.rows();
+  for (int r = 0; r < model_->rowCount() && r < static_cast<int>(rows.size()); ++r)
+    table_->setRowHidden(r, !workspace_.visible(rows[r], filter));
+  const int interrupted = workspace_.interrupted_takes();
   interrupted_->setText(interrupted_->isChecked()
                             ? tr("show interrupted takes (%1 shown)").arg(interrupted)
                             : tr("show interrupted takes (%1 hidden)").arg(interrupted));
-  count_->setText(tr("%1 of %2 takes").arg(visibleRows()).arg(rows_.size()));
+  count_->setText(tr("%1 of %2 takes").arg(visibleRows()).arg(rows.size()));
 }
 
 int ClipsPage::visibleRows() const {
   int n = 0;
-  for (int r = 0; r < table_->rowCount(); ++r) n += table_->isRowHidden(r) ? 0 : 1;
+  for (int r = 0; r < model_->rowCount(); ++r) n += table_->isRowHidden(r) ? 0 : 1;
   return n;
 }
 
 bool ClipsPage::selectTake(Id take_id) {
-  for (int r = 0; r < table_->rowCount(); ++r) {
-    if (table_->item(r, 0)->data(kTakeIdRole).toLongLong() != take_id) continue;
+  if (const int r = model_->rowOf(take_id); r >= 0) {
     if (table_->isRowHidden(r)) {
       for (QComboBox* b : {participant_, hands_, height_, status_, flag_, annotator_})
         b->setCurrentIndex(0);
       disagreement_->setChecked(false);
-      if (rowOf(take_id) && rowOf(take_id)->take.status == TakeStatus::Interrupted)
+      if (workspace_.row(take_id)->take.status == TakeStatus::Interrupted)
         interrupted_->setChecked(true);
     }
     table_->selectRow(r);
-    table_->setCurrentCell(r, 0);
+    table_->setCurrentIndex(model_->index(r, 0));
     return true;
   }
   return false;
 }
 
 void ClipsPage::keepCurrent(Id take_id) {
-  for (int r = 0; r < table_->rowCount(); ++r) {
-    if (table_->item(r, 0)->data(kTakeIdRole).toLongLong() != take_id) continue;
-    if (!table_->isRowHidden(r)) {
-      table_->selectRow(r);
-      table_->setCurrentCell(r, 0);
-      return;
-    }
-    // The edit took the clip out of the filtered list (annotated, settled): the filters stay,
-    // the clip stays shown, and Down goes on to the next one in the list.
-    const QSignalBlocker block(table_);
-    table_->clearSelection();
-    table_->setCurrentCell(r, 0, QItemSelectionModel::NoUpdate);
+  const int r = model_->rowOf(take_id);
+  if (r < 0) return;
+  if (!table_->isRowHidden(r)) {
+    table_->selectRow(r);
+    table_->setCurrentIndex(model_->index(r, 0));
     return;
   }
+  // The edit took the clip out of the filtered list (annotated, settled): the filters stay,
+  // the clip stays shown, and Down goes on to the next one in the list.
+  const QSignalBlocker block(table_->selectionModel());
+  table_->clearSelection();
+  table_->selectionModel()->setCurrentIndex(model_->index(r, 0), QItemSelectionModel::NoUpdate);
 }
 
 bool ClipsPage::loading() const {
   return loader_->running() || row_loader_->running() || rows_again_;
 }
 
-const ClipsPage::Row* ClipsPage::rowOf(Id take_id) const {
-  for (const Row& row : rows_) {
-    if (row.take.id == take_id) return &row;
-  }
-  return nullptr;
-}
-
 void ClipsPage::onCurrentRowChanged() {
-  const int r = table_->currentRow();
-  if (r < 0 || !table_->item(r, 0)) return;
-  wanted_take_ = table_->item(r, 0)->data(kTakeIdRole).toLongLong();
+  const Id take = model_->takeAt(table_->currentIndex().row());
+  if (take == 0) return;
+  wanted_take_ = take;
   if (!loader_->running() && wanted_take_ != shown_take_) startLoad();
 }
 
@@ -670,7 +543,7 @@ void ClipsPage::startLoad() {
   const Id take_id = wanted_take_;
   attempted_take_ = take_id;
   const auto path = document_->path();
-  const Row* row = rowOf(take_id);
+  const Row* row = workspace_.row(take_id);
   const std::string layout = row ? row->take.layout : "kinect_v2";
   loader_->run<LoadedTake>(
       [path, take_id, layout](TaskContext&) {
@@ -690,7 +563,7 @@ void ClipsPage::startLoad() {
       },
       [this](LoadedTake loaded) {
         if (!document_ || loaded.take_id != wanted_take_) return;
-        const Row* row = rowOf(loaded.take_id);
+        const Row* row = workspace_.row(loaded.take_id);
         if (!row) return;
         shown_take_ = loaded.take_id;
         frames_ = std::move(loaded.frames);
@@ -701,7 +574,7 @@ void ClipsPage::startLoad() {
         plot_->setSuggestedContact(suggested_contact_);
         ensureShownDraft();
         info_->setText(tr("%1   %2   %3 frames")
-                           .arg(QString::fromStdString(row->take.key), row->persons)
+                           .arg(QString::fromStdString(row->take.key), QString::fromStdString(row->persons))
                            .arg(frames_.size()));
         // Open where the work is: the draft's contact (the annotator's own, else the
         // suggestion's), else the suggested contact, else the first frame.
@@ -727,63 +600,29 @@ const annotate::AnnotationDraft* ClipsPage::draft() const {
 }
 
 const annotate::AnnotationDraft* ClipsPage::draftOf(Id take_id) const {
-  auto it = drafts_.find(take_id);
-  return it == drafts_.end() ? nullptr : &it->second;
+  return workspace_.draft(take_id);
 }
 
 bool ClipsPage::hasUnsavedDraft(Id take_id) const {
-  const auto* d = draftOf(take_id);
-  return d && d->dirty();
-}
-
-std::vector<Id> ClipsPage::unsavedTakes() const {
-  std::vector<Id> out;
-  for (const auto& [take, d] : drafts_) {
-    if (d.dirty()) out.push_back(take);
-  }
-  return out;
+  return workspace_.has_unsaved(take_id);
 }
 
 int ClipsPage::unsavedDrafts() const {
-  return static_cast<int>(unsavedTakes().size());
+  return static_cast<int>(workspace_.unsaved_takes().size());
 }
 
 QString ClipsPage::takeKey(Id take_id) const {
-  const Row* row = rowOf(take_id);
+  const Row* row = workspace_.row(take_id);
   return row ? QString::fromStdString(row->take.key) : QString::number(take_id);
 }
 
-annotate::AnnotationDraft ClipsPage::freshDraft(const Row& row) const {
-  // The annotator's own saved version, else the suggestion's frame and hands (no version).
-  // Adjudicated since the annotator's own version: the adjudicated values, on top of that
-  // version (an edit saves the annotator's next version, never a conflict).
-  Annotation base;
-  const std::string me = me_.toStdString();
-  const auto mine = me.empty() ? row.current.end() : row.current.find(me);
-  const auto adjudicated = annotate::adjudicated_version(row.current);
-  if (adjudicated && (mine == row.current.end() || adjudicated->id > mine->second.id)) {
-    annotate::AnnotationDraft draft(row.take, *adjudicated, me);
-    if (mine != row.current.end()) draft.rebase(mine->second);
-    return draft;
-  }
-  if (mine != row.current.end()) {
-    base = mine->second;
-  } else if (auto s = row.current.find(kSuggestionAnnotator); s != row.current.end()) {
-    base.contact_frame = s->second.contact_frame;
-    base.hand_a = s->second.hand_a;
-    base.hand_b = s->second.hand_b;
-  }
-  return annotate::AnnotationDraft(row.take, base, me);
-}
-
 void ClipsPage::ensureShownDraft() {
-  if (shown_take_ == 0 || drafts_.count(shown_take_)) return;
-  if (const Row* row = rowOf(shown_take_)) drafts_.emplace(shown_take_, freshDraft(*row));
+  workspace_.ensure_draft(shown_take_);
 }
 
 annotate::AnnotationDraft* ClipsPage::editableDraft() {
-  if (!drafts_.count(shown_take_)) return nullptr;
-  if (me_.isEmpty()) {
+  if (!workspace_.draft(shown_take_)) return nullptr;
+  if (workspace_.annotator().empty()) {
     bool ok = false;
     const QString name = QInputDialog::getText(this, tr("Annotator"), tr("Your name:"),
                                                QLineEdit::Normal, QString(), &ok)
@@ -793,8 +632,7 @@ annotate::AnnotationDraft* ClipsPage::editableDraft() {
     // from this annotator's saved version, and the edit applies to that.
     if (!switchAnnotator(name)) return nullptr;
   }
-  auto it = drafts_.find(shown_take_);
-  return it == drafts_.end() ? nullptr : &it->second;
+  return workspace_.editable_draft(shown_take_);
 }
 
 bool ClipsPage::refuseWhileWriting() {
@@ -814,8 +652,8 @@ void ClipsPage::edit(const std::function<void(annotate::AnnotationDraft&)>& chan
 
 void ClipsPage::draftChanged(Id take_id) {
   const auto* d = draftOf(take_id);
-  if (d && keeper_ && !me_.isEmpty()) {
-    keeper_->keep(take_id, me_.toStdString(),
+  if (d && keeper_ && !workspace_.annotator().empty()) {
+    keeper_->keep(take_id, workspace_.annotator(),
                   d->dirty() ? std::optional<KeptDraft>(d->kept()) : std::nullopt);
   }
   updateMarker(take_id);
@@ -823,38 +661,30 @@ void ClipsPage::draftChanged(Id take_id) {
 }
 
 void ClipsPage::updateMarker(Id take_id) {
-  const Row* row = rowOf(take_id);
-  for (int r = 0; r < table_->rowCount(); ++r) {
-    QTableWidgetItem* item = table_->item(r, Unsaved);
-    if (!item || item->data(kTakeIdRole).toLongLong() != take_id) continue;
-    item->setText(hasUnsavedDraft(take_id) ? kUnsavedMark : QString());
-    if (row && table_->item(r, Hands)) table_->item(r, Hands)->setText(handsText(*row));
-  }
+  model_->takeChanged(take_id);
 }
 
 void ClipsPage::updateAnnotatorLabel() {
-  me_label_->setText(me_.isEmpty() ? tr("Annotator: (asked at the first edit)")
-                                   : tr("Annotator: %1").arg(me_));
+  me_label_->setText(me().isEmpty() ? tr("Annotator: (asked at the first edit)")
+                                    : tr("Annotator: %1").arg(me()));
 }
 
 void ClipsPage::askAnnotatorName() {
   bool ok = false;
   const QString name =
-      QInputDialog::getText(this, tr("Annotator"), tr("Your name:"), QLineEdit::Normal, me_, &ok)
+      QInputDialog::getText(this, tr("Annotator"), tr("Your name:"), QLineEdit::Normal, me(), &ok)
           .trimmed();
   if (ok && !name.isEmpty()) switchAnnotator(name);
 }
 
 bool ClipsPage::switchAnnotator(const QString& name) {
-  if (name == me_) return true;
+  if (name == me()) return true;
   if (refuseWhileWriting()) return false;
   if (!maybeSave()) return false;
-  me_ = name;
+  workspace_.switch_annotator(name.toStdString());
   setRememberedAnnotator(name);
-  if (document_) document_->setAnnotator(me_);
+  if (document_) document_->setAnnotator(name);
   updateAnnotatorLabel();
-  drafts_.clear();
-  offered_ = false;
   ensureShownDraft();
   fillTable();
   showDraft();
@@ -870,10 +700,7 @@ void ClipsPage::showDraft() {
   for (QPushButton* b : hand_b_buttons_) b->setEnabled(has);
   for (QPushButton* b : flag_buttons_) b->setEnabled(has);
   for (QPushButton* b : {accept_, reject_}) b->setEnabled(has);
-  const Row* shown_row = rowOf(shown_take_);
-  adjudicate_->setEnabled(shown_row &&
-                          std::any_of(shown_row->current.begin(), shown_row->current.end(),
-                                      [](const auto& v) { return annotate::is_person(v.first); }));
+  adjudicate_->setEnabled(workspace_.can_adjudicate(shown_take_));
   undo_->setEnabled(has && d->can_undo());
   redo_->setEnabled(has && d->can_redo());
   save_->setEnabled(has && d->dirty());
@@ -885,17 +712,11 @@ void ClipsPage::showDraft() {
     return;
   }
   const Annotation& a = d->annotation();
-  if (const Row* row = rowOf(shown_take_)) {
-    // The adjudicator has decided the hands: the warning is for hands nobody settled.
-    const auto adjudicated = annotate::adjudicated_version(row->current);
-    const bool settled =
-        adjudicated && adjudicated->hand_a == a.hand_a && adjudicated->hand_b == a.hand_b;
-    if (auto differ = annotate::hands_differ_from_plan(row->take, a); differ && !settled) {
-      hands_warning_->setText(
-          tr("⚠ Hands %1: check the hands, or the take was performed otherwise than planned.")
-              .arg(QString::fromStdString(*differ)));
-      hands_warning_->show();
-    }
+  if (const auto differ = workspace_.hands_warning(shown_take_)) {
+    hands_warning_->setText(
+        tr("⚠ Hands %1: check the hands, or the take was performed otherwise than planned.")
+            .arg(QString::fromStdString(*differ)));
+    hands_warning_->show();
   }
   const Hand hands[] = {Hand::Left, Hand::Right, Hand::Both};
   for (int i = 0; i < 3; ++i) {
@@ -966,8 +787,8 @@ void ClipsPage::setAccepted(std::optional<bool> accepted) {
 
 void ClipsPage::undo() {
   if (refuseWhileWriting()) return;
-  if (auto it = drafts_.find(shown_take_); it != drafts_.end()) {
-    it->second.undo();
+  if (auto* d = workspace_.editable_draft(shown_take_)) {
+    d->undo();
     draftChanged(shown_take_);
   }
   showDraft();
@@ -975,8 +796,8 @@ void ClipsPage::undo() {
 
 void ClipsPage::redo() {
   if (refuseWhileWriting()) return;
-  if (auto it = drafts_.find(shown_take_); it != drafts_.end()) {
-    it->second.redo();
+  if (auto* d = workspace_.editable_draft(shown_take_)) {
+    d->redo();
     draftChanged(shown_take_);
   }
   showDraft();
@@ -989,10 +810,9 @@ bool ClipsPage::save() {
 }
 
 bool ClipsPage::saveTake(Id take_id) {
-  auto it = drafts_.find(take_id);
-  if (it == drafts_.end() || !document_ || me_.isEmpty()) return false;
-  annotate::AnnotationDraft& d = it->second;
-  if (!d.dirty()) {
+  const annotate::AnnotationDraft* d = workspace_.draft(take_id);
+  if (!d || !document_ || workspace_.annotator().empty()) return false;
+  if (!d->dirty()) {
     // Saving an unchanged draft would only repeat (or, from the suggestion, invent) a version.
     if (take_id == shown_take_) edit_state_->setText(edit_state_->text() + tr("  (no changes)"));
     return true;
@@ -1001,11 +821,11 @@ bool ClipsPage::saveTake(Id take_id) {
   // The save discards the kept draft in its own transaction; a keep still on its way must
   // neither outrun it nor bring the draft back after it.
   keeper_->settleAnswering();
-  keeper_->forget(take_id, me_.toStdString());
+  keeper_->forget(take_id, workspace_.annotator());
   // The worker saves a copy; edits wait meanwhile (refuseWhileWriting), so the copy is the draft.
   std::optional<Written> written;
   try {
-    written = writer_->write<Written>([draft = d](Study& study) mutable {
+    written = writer_->write<Written>([draft = *d](Study& study) mutable {
       draft.save(study);
       std::vector<Annotation> history = study.annotation_history(draft.take().id);
       return Written{std::move(draft), std::move(history)};
@@ -1017,9 +837,8 @@ bool ClipsPage::saveTake(Id take_id) {
     showError(this, tr("Annotation not saved"), QString::fromUtf8(e.what()));
     return false;
   }
-  if (const Row* row = rowOf(take_id)) written->draft->refresh_take(row->take);
-  drafts_.insert_or_assign(take_id, std::move(*written->draft));
-  applyHistory(take_id, std::move(written->history));
+  workspace_.replace_draft(take_id, std::move(*written->draft));
+  workspace_.set_history(take_id, written->history);
   fillTable();
   showDraft();
   publishUnsaved();
@@ -1029,7 +848,7 @@ bool ClipsPage::saveTake(Id take_id) {
 }
 
 bool ClipsPage::resolveConflict(Id take_id, const annotate::DraftConflict& conflict) {
-  annotate::AnnotationDraft& d = drafts_.at(take_id);
+  annotate::AnnotationDraft& d = *workspace_.editable_draft(take_id);
   QMessageBox box(QMessageBox::Warning, tr("Saved elsewhere meanwhile"),
                   QString::fromUtf8(conflict.what()), QMessageBox::NoButton, this);
   box.setObjectName(QStringLiteral("draftConflictBox"));
@@ -1051,11 +870,11 @@ bool ClipsPage::resolveConflict(Id take_id, const annotate::DraftConflict& confl
   if (answer == QMessageBox::Discard && conflict.current()) {
     if (refuseWhileWriting()) return false;
     keeper_->settleAnswering();
-    keeper_->forget(take_id, me_.toStdString());
+    keeper_->forget(take_id, workspace_.annotator());
     std::vector<Annotation> history;
     try {
-      history =
-          writer_->write<std::vector<Annotation>>([take_id, me = me_.toStdString()](Study& study) {
+      history = writer_->write<std::vector<Annotation>>(
+          [take_id, me = workspace_.annotator()](Study& study) {
             study.discard_draft(take_id, me);
             return study.annotation_history(take_id);
           });
@@ -1063,9 +882,8 @@ bool ClipsPage::resolveConflict(Id take_id, const annotate::DraftConflict& confl
       showError(this, tr("Draft not discarded"), QString::fromUtf8(e.what()));
       return false;
     }
-    applyHistory(take_id, std::move(history));
-    drafts_.erase(take_id);
-    if (const Row* row = rowOf(take_id)) drafts_.emplace(take_id, freshDraft(*row));
+    workspace_.set_history(take_id, history);
+    workspace_.restart_draft(take_id);
     fillTable();
     showDraft();
     return true;
@@ -1075,18 +893,8 @@ bool ClipsPage::resolveConflict(Id take_id, const annotate::DraftConflict& confl
   return false;
 }
 
-void ClipsPage::applyHistory(Id take_id, std::vector<Annotation> history) {
-  // The row shows the stored state: the take's versions, read back by the write itself.
-  for (Row& row : rows_) {
-    if (row.take.id != take_id) continue;
-    row.current.clear();
-    for (Annotation& a : history) row.current[a.annotator] = std::move(a);
-    row.settlement = annotate::settlement(row.current);
-  }
-}
-
 void ClipsPage::adjudicateShown() {
-  const Row* row = rowOf(shown_take_);
+  const Row* row = workspace_.row(shown_take_);
   if (!row || !document_ || !adjudicate_->isEnabled()) return;
   const Id take_id = row->take.id;
   const QString key = QString::fromStdString(row->take.key);
@@ -1097,8 +905,9 @@ void ClipsPage::adjudicateShown() {
     return;
   }
   constexpr int kAnyLength = 10000000;  // the take's length is not known yet
-  AdjudicationDialog dialog(
-      key, row->current, row->take.frame_count > 0 ? row->take.frame_count : kAnyLength, me_, this);
+  AdjudicationDialog dialog(key, row->current,
+                            row->take.frame_count > 0 ? row->take.frame_count : kAnyLength, me(),
+                            this);
   if (dialog.exec() != QDialog::Accepted) return;
   const std::optional<Annotation> chosen = dialog.chosen();
   if (!chosen || refuseWhileWriting()) return;
@@ -1113,10 +922,9 @@ void ClipsPage::adjudicateShown() {
     showError(this, tr("Adjudication not saved"), QString::fromUtf8(e.what()));
     return;
   }
-  applyHistory(take_id, std::move(history));
+  workspace_.set_history(take_id, history);
   // The draft starts again from the version that now speaks for the take.
-  drafts_.erase(take_id);
-  if (const Row* now = rowOf(take_id)) drafts_.emplace(take_id, freshDraft(*now));
+  workspace_.restart_draft(take_id);
   fillTable();
   showDraft();
   publishUnsaved();
@@ -1127,15 +935,15 @@ void ClipsPage::adjudicateShown() {
 }
 
 bool ClipsPage::saveAll() {
-  for (Id take : unsavedTakes()) {
+  for (Id take : workspace_.unsaved_takes()) {
     if (!saveTake(take)) return false;
   }
   return true;
 }
 
 void ClipsPage::discardAll() {
-  const std::vector<Id> takes = unsavedTakes();
-  const std::string me = me_.toStdString();
+  const std::vector<Id> takes = workspace_.unsaved_takes();
+  const std::string me = workspace_.annotator();
   if (keeper_) keeper_->settleAnswering();
   for (Id take : takes) {
     if (keeper_) keeper_->forget(take, me);
@@ -1151,7 +959,7 @@ void ClipsPage::discardAll() {
       showError(this, tr("Drafts not discarded"), QString::fromUtf8(e.what()));
     }
   }
-  for (Id take : takes) drafts_.erase(take);
+  workspace_.drop_unsaved();
   ensureShownDraft();
   fillTable();
   showDraft();
@@ -1159,7 +967,7 @@ void ClipsPage::discardAll() {
 }
 
 bool ClipsPage::maybeSave() {
-  const std::vector<Id> takes = unsavedTakes();
+  const std::vector<Id> takes = workspace_.unsaved_takes();
   if (takes.empty()) return true;
   // Closing now would ask about a draft whose save is still on its way.
   if (refuseWhileWriting()) return false;
@@ -1167,7 +975,7 @@ bool ClipsPage::maybeSave() {
   for (Id take : takes) keys << takeKey(take);
   QMessageBox box(QMessageBox::Question, tr("Unsaved annotations"),
                   tr("Edits by %1 not saved yet in %2 %3: %4")
-                      .arg(me_)
+                      .arg(me())
                       .arg(takes.size())
                       .arg(takes.size() == 1 ? tr("take") : tr("takes"), keyList(keys)),
                   QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
@@ -1186,7 +994,7 @@ bool ClipsPage::maybeSave() {
 }
 
 void ClipsPage::offerKeptDrafts(unsigned generation) {
-  if (generation != document_generation_ || !document_ || me_.isEmpty() || offered_) return;
+  if (generation != document_generation_ || !document_) return;
   if (writer_->busy()) {
     // Not a modal box inside a save: offered once the save has ended.
     connect(
@@ -1194,14 +1002,10 @@ void ClipsPage::offerKeptDrafts(unsigned generation) {
         [this, generation] { offerKeptDrafts(generation); }, Qt::SingleShotConnection);
     return;
   }
-  offered_ = true;  // before the box: rows may load again while it is open
-  const std::string me = me_.toStdString();
-  std::vector<KeptDraft> mine;
-  for (const KeptDraft& k : kept_) {
-    const Id take = k.annotation.take_id;
-    if (k.annotation.annotator == me && rowOf(take) && !hasUnsavedDraft(take)) mine.push_back(k);
-  }
+  // Once per study and annotator, marked before the box: rows may load again while it is open.
+  const std::vector<KeptDraft> mine = workspace_.drafts_to_offer();
   if (mine.empty()) return;
+  const std::string who = workspace_.annotator();
   QString latest;
   QStringList keys;
   for (const KeptDraft& k : mine) {
@@ -1213,7 +1017,7 @@ void ClipsPage::offerKeptDrafts(unsigned generation) {
       QMessageBox::Question, tr("Unsaved annotations"),
       tr("Restore %1 unsaved %2 of %3 from %4?")
           .arg(mine.size())
-          .arg(mine.size() == 1 ? tr("draft") : tr("drafts"), me_,
+          .arg(mine.size() == 1 ? tr("draft") : tr("drafts"), me(),
                when.isValid() ? when.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm"))
                               : latest),
       QMessageBox::NoButton, this);
@@ -1230,11 +1034,11 @@ void ClipsPage::offerKeptDrafts(unsigned generation) {
   if (answer == QMessageBox::Discard) {
     if (refuseWhileWriting()) return;
     keeper_->settleAnswering();
-    for (const KeptDraft& k : mine) keeper_->forget(k.annotation.take_id, me);
+    for (const KeptDraft& k : mine) keeper_->forget(k.annotation.take_id, who);
     try {
-      writer_->write([mine, me](Study& study) {
+      writer_->write([mine, who](Study& study) {
         study.transaction([&] {
-          for (const KeptDraft& k : mine) study.discard_draft(k.annotation.take_id, me);
+          for (const KeptDraft& k : mine) study.discard_draft(k.annotation.take_id, who);
         });
       });
     } catch (const std::exception& e) {
@@ -1242,26 +1046,19 @@ void ClipsPage::offerKeptDrafts(unsigned generation) {
     }
     return;
   }
-  for (const KeptDraft& k : mine) {
-    const Id take = k.annotation.take_id;
-    const Row* row = rowOf(take);
-    if (!row || hasUnsavedDraft(take)) continue;  // edited while the box was open
-    drafts_.erase(take);
-    auto draft = freshDraft(*row);
-    draft.restore(k);
-    drafts_.emplace(take, std::move(draft));
+  // Not over a take edited while the box was open.
+  for (Id take : workspace_.restore(mine))
     draftChanged(take);  // one equal to the saved version is removed from the file
-  }
   fillTable();
   showDraft();
 }
 
 bool ClipsPage::moveClip(int delta) {
-  const int from = table_->currentRow();
-  for (int r = from + delta; r >= 0 && r < table_->rowCount(); r += delta) {
+  const int from = table_->currentIndex().row();
+  for (int r = from + delta; r >= 0 && r < model_->rowCount(); r += delta) {
     if (table_->isRowHidden(r)) continue;
     table_->selectRow(r);
-    table_->setCurrentCell(r, 0);
+    table_->setCurrentIndex(model_->index(r, 0));
     return true;
   }
   return false;

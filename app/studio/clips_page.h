@@ -14,14 +14,20 @@
 // keeps only Up/Down and Page Up/Down); each clip opens at its contact frame (the draft's, else
 // the suggestion's). The list of keys the Help sheet shows is shortcuts.cpp.
 //
-// Edits live in an annotate::AnnotationDraft per take until saved, so moving to another take
-// and back keeps them (and their undo). A draft starts from the annotator's current saved
-// version (else the suggestion). Saving appends one version through the library's validation,
-// and only when something changed; a version the same annotator saved elsewhere meanwhile is
-// shown as a conflict, never silently superseded. Takes with unsaved edits are marked "●".
-// Unsaved drafts are kept in the study file as the annotator works (DraftKeeper), offered back
-// when the study opens again after a crash, and Close, Open and Quit ask to save or discard
-// them (maybeSave). Rows and frames load on workers.
+// The page is a view: what it shows and the rules of the drafts are the clip review workspace's
+// (annotate/clip_review.h: an annotate::AnnotationDraft per take until saved, so moving to
+// another take and back keeps its edits and undo; the filters; the review state), the list is
+// a ClipTableModel over it. Saving appends one version through the library's validation, and
+// only when something changed; a version the same annotator saved elsewhere meanwhile is shown
+// as a conflict, never silently superseded. Takes with unsaved edits are marked "●". Unsaved
+// drafts are kept in the study file as the annotator works (DraftKeeper), offered back when the
+// study opens again after a crash, and Close, Open and Quit ask to save or discard them
+// (maybeSave). Rows and frames load on workers; saves, discards and adjudications are written
+// by a StudyWriter (a worker with its own connection) while the window keeps answering.
+//
+// Its sources: clips_page.cpp (the study, the list, the shown clip), clips_page_layout.cpp (the
+// widgets), clips_page_writes.cpp (save, conflicts, adjudication, discard, kept drafts),
+// clips_page_keys.cpp (the keys).
 #pragma once
 
 #include <QString>
@@ -31,7 +37,9 @@
 #include <optional>
 #include <vector>
 
+#include "annotate/clip_review.h"
 #include "annotate/draft.h"
+#include "app/studio/clip_table_model.h"
 #include "app/studio/page.h"
 #include "dataset/study.h"
 
@@ -39,7 +47,7 @@ class QCheckBox;
 class QComboBox;
 class QLabel;
 class QPushButton;
-class QTableWidget;
+class QTableView;
 
 namespace pairlab::studio {
 
@@ -53,19 +61,18 @@ class Timeline;
 class ClipsPage : public Page {
   Q_OBJECT
  public:
-  enum Column {
-    Key,
-    Status,
-    Unsaved,  // "●" while the take has edits not saved as a version
-    Disagree,
-    Flags,
-    Hands,  // planned; "LL≠BB" when the annotation's hands differ
-    Annotated,
-    Suggested,
-    Persons,
-    Height,
-    Count
-  };
+  // The list's columns (ClipsPage::Key, ...).
+  using Column = ClipTableModel::Column;
+  static constexpr Column Key = ClipTableModel::Key;
+  static constexpr Column Status = ClipTableModel::Status;
+  static constexpr Column Unsaved = ClipTableModel::Unsaved;
+  static constexpr Column Disagree = ClipTableModel::Disagree;
+  static constexpr Column Flags = ClipTableModel::Flags;
+  static constexpr Column Hands = ClipTableModel::Hands;
+  static constexpr Column Annotated = ClipTableModel::Annotated;
+  static constexpr Column Suggested = ClipTableModel::Suggested;
+  static constexpr Column Persons = ClipTableModel::Persons;
+  static constexpr Column Height = ClipTableModel::Height;
 
   explicit ClipsPage(QWidget* parent = nullptr);
   ~ClipsPage() override;
@@ -77,13 +84,15 @@ class ClipsPage : public Page {
   // it when a study opens. Empty: asked with a dialog at the first edit.
   static QString rememberedAnnotator();
   static void setRememberedAnnotator(const QString& name);
-  QString annotator() const { return me_; }
+  QString annotator() const { return me(); }
   // Asks to save or discard the current annotator's unsaved drafts first (false on Cancel),
   // then every take's draft starts again from the new annotator's saved version and that
   // annotator's kept drafts are offered back. The name is remembered.
   bool switchAnnotator(const QString& name);
 
-  QTableWidget* table() const { return table_; }
+  QTableView* table() const { return table_; }
+  ClipTableModel* model() const { return model_; }
+  const annotate::ClipReviewWorkspace& workspace() const { return workspace_; }
   QComboBox* participantFilter() const { return participant_; }
   QComboBox* handsFilter() const { return hands_; }
   QComboBox* heightFilter() const { return height_; }
@@ -153,7 +162,7 @@ class ClipsPage : public Page {
   void showEvent(QShowEvent* event) override;
 
  private:
-  struct Row;
+  using Row = annotate::ClipRow;
   struct LoadedRows;
   struct LoadedTake;
   struct Written;
@@ -165,7 +174,6 @@ class ClipsPage : public Page {
   void showFrame(int frame);
   void showDraft();
   annotate::AnnotationDraft* editableDraft();
-  annotate::AnnotationDraft freshDraft(const Row& row) const;
   void ensureShownDraft();
   void edit(const std::function<void(annotate::AnnotationDraft&)>& change);
   void draftChanged(Id take_id);
@@ -176,36 +184,27 @@ class ClipsPage : public Page {
   bool resolveConflict(Id take_id, const annotate::DraftConflict& conflict);
   bool saveAll();
   void discardAll();
-  // The take's versions as a write read them back.
-  void applyHistory(Id take_id, std::vector<Annotation> history);
   // While a write waits (StudyWriter) the window answers, but edits and writes wait: true (and
   // says so) then.
   bool refuseWhileWriting();
   void offerKeptDrafts(unsigned generation);
   QString takeKey(Id take_id) const;
-  std::vector<Id> unsavedTakes() const;
-  const Row* rowOf(Id take_id) const;
+  QString me() const { return QString::fromStdString(workspace_.annotator()); }
   // After the rows are read again: the shown clip is read again when the file has more of it.
   void reloadShownIfStale();
   // After a refresh: the take stays current, also when the filters now hide it.
   void keepCurrent(Id take_id);
-  QString statusText(const Row& row) const;
-  QString handsText(const Row& row) const;
   bool moveClip(int delta);
   // Tells the document which takes have unsaved edits (the Grid and Takes pages show them).
   void publishUnsaved();
-  std::optional<Annotation> shownAnnotation(const Row& row) const;
 
   StudyDocument* document_ = nullptr;
-  unsigned document_generation_ = 0;  // bumped by setDocument: late callbacks check it
-  QString me_;                        // the annotator of the drafts
-  std::vector<Row> rows_;
-  std::map<Id, annotate::AnnotationDraft> drafts_;  // of me_
+  unsigned document_generation_ = 0;         // bumped by setDocument: late callbacks check it
+  annotate::ClipReviewWorkspace workspace_;  // the rows, the drafts and their annotator
   std::unique_ptr<DraftKeeper> keeper_;
   std::unique_ptr<StudyWriter> writer_;  // every write of the page, off the GUI thread
-  std::vector<KeptDraft> kept_;          // in the file when the rows were read, every annotator's
-  bool offered_ = false;                 // kept drafts of me_ offered back for this study
-  QTableWidget* table_;
+  QTableView* table_;
+  ClipTableModel* model_;
   QComboBox* participant_;
   QComboBox* hands_;
   QComboBox* height_;

@@ -96,7 +96,7 @@ void BusyStudyTest::
   window_->showPage(QStringLiteral("clips"));
   auto* page = window_->page<ClipsPage>(QStringLiteral("clips"));
   QVERIFY(page);
-  QTRY_VERIFY_WITH_TIMEOUT(page->table()->rowCount() > 0 && !page->loading(), kWaitMs);
+  QTRY_VERIFY_WITH_TIMEOUT(page->model()->rowCount() > 0 && !page->loading(), kWaitMs);
   QVERIFY(page->selectTake(take));
   QTRY_VERIFY_WITH_TIMEOUT(page->shownTakeId() == take && !page->loading(), kWaitMs);
   page->setContact(kContactFrame);

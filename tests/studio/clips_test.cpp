@@ -10,6 +10,7 @@
 #include <QMessageBox>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTimer>
 #include <QtTest>
@@ -38,7 +39,7 @@ ClipsPage* showClips(MainWindow& window, Id take) {
   auto* page = window.page<ClipsPage>(QStringLiteral("clips"));
   if (!page) return nullptr;
   QSignalSpy rows(page, &ClipsPage::rowsLoaded);
-  if (page->table()->rowCount() == 0 && !rows.wait(kWaitMs)) return nullptr;
+  if (page->model()->rowCount() == 0 && !rows.wait(kWaitMs)) return nullptr;
   if (!page->selectTake(take)) return nullptr;
   if (!QTest::qWaitFor([&] { return page->shownTakeId() == take && !page->loading(); }, kWaitMs))
     return nullptr;
@@ -133,12 +134,14 @@ void ClipsTest::annotateATakeEndToEndUndoSaveReopenAndFindIt() {
   annotator->setCurrentIndex(annotator->findData(QStringLiteral("tester")));
   QCOMPARE(page->visibleRows(), 1);
   int row = -1;
-  for (int r = 0; r < page->table()->rowCount(); ++r) {
+  for (int r = 0; r < page->model()->rowCount(); ++r) {
     if (!page->table()->isRowHidden(r)) row = r;
   }
   QVERIFY(row >= 0);
-  QCOMPARE(page->table()->item(row, ClipsPage::Annotated)->text(), QString::number(kContactFrame));
-  QCOMPARE(page->table()->item(row, ClipsPage::Status)->text(), QStringLiteral("accepted"));
+  QCOMPARE(page->model()->index(row, ClipsPage::Annotated).data().toString(),
+           QString::number(kContactFrame));
+  QCOMPARE(page->model()->index(row, ClipsPage::Status).data().toString(),
+           QStringLiteral("accepted"));
   QCOMPARE(page->draft()->annotation().contact_frame, std::optional<int>(kContactFrame));
 }
 
@@ -213,9 +216,9 @@ void ClipsTest::twoAnnotatorsDisagreeTheAdjudicationFromThePageIsWhatTrainingUse
   QVERIFY(page);
   page->setFocus();
   auto disagreeCell = [&] {
-    for (int r = 0; r < page->table()->rowCount(); ++r) {
-      if (page->table()->item(r, ClipsPage::Key)->data(Qt::UserRole + 1).value<Id>() == take)
-        return page->table()->item(r, ClipsPage::Disagree)->text();
+    for (int r = 0; r < page->model()->rowCount(); ++r) {
+      if (page->model()->takeAt(r) == take)
+        return page->model()->index(r, ClipsPage::Disagree).data().toString();
     }
     return QStringLiteral("(no row)");
   };
@@ -316,9 +319,8 @@ namespace {
 
 // The text of `column` in the Clips list's row of `take`.
 QString clipsCell(ClipsPage* page, Id take, int column) {
-  for (int r = 0; r < page->table()->rowCount(); ++r) {
-    if (page->table()->item(r, ClipsPage::Key)->data(Qt::UserRole + 1).value<Id>() == take)
-      return page->table()->item(r, column)->text();
+  for (int r = 0; r < page->model()->rowCount(); ++r) {
+    if (page->model()->takeAt(r) == take) return page->model()->index(r, column).data().toString();
   }
   return QStringLiteral("(no row)");
 }
@@ -467,24 +469,20 @@ void ClipsTest::interruptedTakesAreLeftOutOfTheWorklistAndCounted() {
   openFixture();
   window_->showPage(QStringLiteral("clips"));
   auto* page = window_->page<ClipsPage>(QStringLiteral("clips"));
-  QTRY_VERIFY_WITH_TIMEOUT(page->table()->rowCount() > 0 && !page->loading(), kWaitMs);
-  const int all = page->table()->rowCount();
+  QTRY_VERIFY_WITH_TIMEOUT(page->model()->rowCount() > 0 && !page->loading(), kWaitMs);
+  const int all = page->model()->rowCount();
   QVERIFY(!page->interruptedFilter()->isChecked());
   QCOMPARE(page->visibleRows(), all - 1);
   QVERIFY2(page->interruptedFilter()->text().contains("1 hidden"),
            qPrintable(page->interruptedFilter()->text()));
-  for (int r = 0; r < page->table()->rowCount(); ++r) {
-    if (page->table()->item(r, ClipsPage::Key)->data(Qt::UserRole + 1).value<Id>() == interrupted)
-      QVERIFY(page->table()->isRowHidden(r));
+  for (int r = 0; r < page->model()->rowCount(); ++r) {
+    if (page->model()->takeAt(r) == interrupted) QVERIFY(page->table()->isRowHidden(r));
   }
   // Keys walk only the worklist: Down from the first never lands on the interrupted take.
   page->setFocus();
   QVERIFY(page->selectTake(fixture_->first_take));
   while (page->nextClip()) {
-    QVERIFY(page->table()
-                ->item(page->table()->currentRow(), ClipsPage::Key)
-                ->data(Qt::UserRole + 1)
-                .value<Id>() != interrupted);
+    QVERIFY(page->model()->takeAt(page->table()->currentIndex().row()) != interrupted);
   }
   page->interruptedFilter()->setChecked(true);
   QCOMPARE(page->visibleRows(), all);

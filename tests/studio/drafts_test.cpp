@@ -8,6 +8,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTextStream>
 #include <QTimer>
@@ -94,7 +95,7 @@ ClipsPage* showClips(MainWindow& window, Id take) {
   auto* page = window.page<ClipsPage>(QStringLiteral("clips"));
   if (!page) return nullptr;
   QSignalSpy rows(page, &ClipsPage::rowsLoaded);
-  if (page->table()->rowCount() == 0 && !rows.wait(kWaitMs)) return nullptr;
+  if (page->model()->rowCount() == 0 && !rows.wait(kWaitMs)) return nullptr;
   if (!page->selectTake(take)) return nullptr;
   if (!QTest::qWaitFor([&] { return page->shownTakeId() == take && !page->loading(); }, kWaitMs))
     return nullptr;
@@ -140,10 +141,10 @@ std::vector<Annotation> versionsBy(const std::filesystem::path& path, Id take,
 }
 
 QString markOf(ClipsPage* page, Id take) {
-  QTableWidget* table = page->table();
-  for (int r = 0; r < table->rowCount(); ++r) {
-    if (table->item(r, ClipsPage::Key)->data(Qt::UserRole + 1).toLongLong() == take)
-      return table->item(r, ClipsPage::Unsaved)->text();
+  const ClipTableModel* model = page->model();
+  for (int r = 0; r < model->rowCount(); ++r) {
+    if (model->index(r, ClipsPage::Key).data(ClipTableModel::kTakeIdRole).toLongLong() == take)
+      return model->index(r, ClipsPage::Unsaved).data().toString();
   }
   return QStringLiteral("(no row)");
 }
@@ -349,8 +350,8 @@ void DraftsTest::takesWithUnsavedEditsAreMarkedInTheList() {
   QCOMPARE(markOf(page, take), mark);
   QCOMPARE(markOf(page, fixture_->import_take), QString());
   int marked = 0;
-  for (int r = 0; r < page->table()->rowCount(); ++r)
-    marked += page->table()->item(r, ClipsPage::Unsaved)->text() == mark ? 1 : 0;
+  for (int r = 0; r < page->model()->rowCount(); ++r)
+    marked += page->model()->index(r, ClipsPage::Unsaved).data().toString() == mark ? 1 : 0;
   QCOMPARE(marked, 1);
   page = showClips(*window_, take);
   QTest::keyClick(page, Qt::Key_Z, Qt::ControlModifier);

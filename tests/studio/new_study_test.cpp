@@ -270,8 +270,8 @@ void NewStudyTest::newStudyToATrainedModelWithoutTheCommandLine() {
   // to it, C sets it, the planned hands are typed, A accepts, Enter saves and moves on.
   QVERIFY(window_->showPage(QStringLiteral("clips")));
   auto* clips = window_->page<ClipsPage>(QStringLiteral("clips"));
-  QTRY_COMPARE_WITH_TIMEOUT(clips->table()->rowCount(), kTakes, wait);
-  QTableWidget* list = clips->table();
+  QTRY_COMPARE_WITH_TIMEOUT(clips->model()->rowCount(), kTakes, wait);
+  QTableView* list = clips->table();
   list->setFocus();
   std::vector<Id> annotated;
   for (int clip = 0; clip < kTakes; ++clip) {
@@ -299,7 +299,11 @@ void NewStudyTest::newStudyToATrainedModelWithoutTheCommandLine() {
     };
     QVERIFY2(clips->suggestedContact(), qPrintable(takeInFile()));
     QCOMPARE(clips->timeline()->frame(), *clips->suggestedContact());
-    const QString planned = list->item(list->currentRow(), ClipsPage::Hands)->text().left(2);
+    const QString planned = clips->model()
+                                ->index(list->currentIndex().row(), ClipsPage::Hands)
+                                .data()
+                                .toString()
+                                .left(2);
     QCOMPARE(planned.size(), 2);
     QTest::keyClick(list, Qt::Key_End);
     QTest::keyClick(list, Qt::Key_J);

@@ -64,7 +64,7 @@ ClipsPage* clipsShowing(MainWindow& window) {
   return page;
 }
 
-bool columnVisible(QTableWidget* table, int column) {
+bool columnVisible(QTableView* table, int column) {
   const int x = table->columnViewportPosition(column);
   return x >= 0 && x + table->columnWidth(column) <= table->viewport()->width() &&
          !table->isColumnHidden(column);
@@ -189,7 +189,7 @@ void WorkflowTest::threeClipsAnnotatedWithTheKeyboardFromTheList() {
   openFixture();
   ClipsPage* page = clipsShowing(*window_);
   QVERIFY(page);
-  QTableWidget* list = page->table();
+  QTableView* list = page->table();
   list->setFocus();
   QVERIFY(list->hasFocus());
   // Space from the list plays and pauses (the list would select with it).
@@ -277,8 +277,9 @@ void WorkflowTest::handsThatDifferFromThePlanAreWarned() {
   QTest::keyClick(page->table(), Qt::Key_9);  // B: both
   QVERIFY(!page->handsWarning()->isHidden());
   QVERIFY(page->handsWarning()->text().contains(QStringLiteral("annotated BB, planned RR")));
-  const int row = page->table()->currentRow();
-  QCOMPARE(page->table()->item(row, ClipsPage::Hands)->text(), QString::fromUtf8("RR≠BB"));
+  const int row = page->table()->currentIndex().row();
+  QCOMPARE(page->model()->index(row, ClipsPage::Hands).data().toString(),
+           QString::fromUtf8("RR≠BB"));
   QTest::keyClick(page->table(), Qt::Key_Z, Qt::ControlModifier);
   QTest::keyClick(page->table(), Qt::Key_Z, Qt::ControlModifier);
   QVERIFY(page->handsWarning()->isHidden());
