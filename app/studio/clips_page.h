@@ -27,7 +27,7 @@
 //
 // Its sources: clips_page.cpp (the study, the list, the shown clip), clips_page_layout.cpp (the
 // widgets), clips_page_writes.cpp (save, conflicts, adjudication, discard, kept drafts),
-// clips_page_keys.cpp (the keys).
+// clips_page_keys.cpp (the edits behind the buttons and keys, the keys).
 #pragma once
 
 #include <QString>
@@ -83,6 +83,8 @@ class ClipsPage : public Page {
   // The annotator name remembered across restarts (QSettings "clips/annotator"); a page takes
   // it when a study opens. Empty: asked with a dialog at the first edit.
   static QString rememberedAnnotator();
+  // A frame number, "-" for none: the page's way to show a contact or trim frame.
+  static QString frameText(const std::optional<int>& frame);
   static void setRememberedAnnotator(const QString& name);
   QString annotator() const { return me(); }
   // Asks to save or discard the current annotator's unsaved drafts first (false on Cancel),
