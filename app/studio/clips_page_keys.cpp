@@ -1,11 +1,11 @@
-#include "app/studio/clips_page.h"
-
-// The edits behind the buttons and keys, the keys themselves and moving along the list.
+// The Clips page: the edits behind the buttons and keys, the keys themselves and moving along the
+// list.
 #include <QApplication>
 #include <QKeyEvent>
 #include <QShowEvent>
 #include <QTableView>
 
+#include "app/studio/clips_page.h"
 #include "app/studio/timeline.h"
 
 namespace pairlab::studio {

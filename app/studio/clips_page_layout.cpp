@@ -1,6 +1,4 @@
-#include "app/studio/clips_page.h"
-
-// The page's widgets and what they are connected to.
+// The Clips page: the page's widgets and what they are connected to.
 #include <QCheckBox>
 #include <QComboBox>
 #include <QGridLayout>
@@ -12,6 +10,7 @@
 #include <QTableView>
 
 #include "app/studio/background_task.h"
+#include "app/studio/clips_page.h"
 #include "app/studio/distance_plot.h"
 #include "app/studio/draft_keeper.h"
 #include "app/studio/list_detail_layout.h"

@@ -1,8 +1,6 @@
-#include "app/studio/clips_page.h"
-
-// What the page writes to the study, each write on the StudyWriter: saving a draft (and the
-// conflict with a version saved elsewhere meanwhile), adjudicating, discarding, and the drafts
-// a crashed studio kept, offered back.
+// The Clips page: what the page writes to the study, each write on the StudyWriter: saving a draft
+// (and the conflict with a version saved elsewhere meanwhile), adjudicating, discarding, and the
+// drafts a crashed studio kept, offered back.
 #include <QCheckBox>
 #include <QDateTime>
 #include <QLabel>
@@ -13,6 +11,7 @@
 
 #include "annotate/records.h"
 #include "app/studio/adjudication_dialog.h"
+#include "app/studio/clips_page.h"
 #include "app/studio/draft_keeper.h"
 #include "app/studio/study_document.h"
 #include "app/studio/study_writer.h"
@@ -193,16 +192,16 @@ bool ClipsPage::saveAll() {
 
 void ClipsPage::discardAll() {
   const std::vector<Id> takes = workspace_.unsaved_takes();
-  const std::string me = workspace_.annotator();
+  const std::string who = workspace_.annotator();
   if (keeper_) keeper_->settleAnswering();
   for (Id take : takes) {
-    if (keeper_) keeper_->forget(take, me);
+    if (keeper_) keeper_->forget(take, who);
   }
   if (document_ && !takes.empty()) {
     try {
-      writer_->write([takes, me](Study& study) {
+      writer_->write([takes, who](Study& study) {
         study.transaction([&] {
-          for (Id take : takes) study.discard_draft(take, me);
+          for (Id take : takes) study.discard_draft(take, who);
         });
       });
     } catch (const std::exception& e) {
