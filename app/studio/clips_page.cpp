@@ -1,48 +1,30 @@
 #include "app/studio/clips_page.h"
 
-#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDateTime>
-#include <QGridLayout>
-#include <QHBoxLayout>
-#include <QHeaderView>
 #include <QInputDialog>
-#include <QKeyEvent>
 #include <QLabel>
-#include <QMessageBox>
 #include <QPushButton>
-#include <QSettings>
-#include <QShowEvent>
-#include <QTableWidget>
+#include <QTableView>
 #include <QTimer>
-#include <QVBoxLayout>
 #include <algorithm>
-#include <cmath>
 #include <set>
 
-#include "annotate/agreement.h"
-#include "annotate/records.h"
 #include "annotate/review.h"
 #include "annotate/suggest.h"
-#include "app/studio/adjudication_dialog.h"
 #include "app/studio/background_task.h"
 #include "app/studio/distance_plot.h"
 #include "app/studio/draft_keeper.h"
-#include "app/studio/list_detail_layout.h"
 #include "app/studio/skeleton_view.h"
 #include "app/studio/study_document.h"
+#include "app/studio/study_writer.h"
 #include "app/studio/timeline.h"
 
 namespace pairlab::studio {
 
-struct ClipsPage::Row {
-  Take take;
-  QString persons;
-  std::map<std::string, Annotation> current;  // per annotator, latest version
-  // The Grid's and Takes page's rule too (annotate/review.h): "!" or "=".
-  annotate::Settlement settlement = annotate::Settlement::None;
-};
+QString ClipsPage::frameText(const std::optional<int>& frame) {
+  return frame ? QString::number(*frame) : QString("-");
+}
 
 struct ClipsPage::LoadedRows {
   std::vector<Row> rows;
@@ -56,316 +38,19 @@ struct ClipsPage::LoadedTake {
   std::optional<int> suggested_contact;
 };
 
-namespace {
-
-const QString kAnnotatorSetting = QStringLiteral("clips/annotator");
-const QString kUnsavedMark = QString::fromUtf8("\u25CF");  // ●
-
-constexpr int kTakeIdRole = Qt::UserRole + 1;
-
-QString frameText(const std::optional<int>& f) {
-  return f ? QString::number(*f) : QString("-");
-}
-
-QPushButton* button(const QString& text, const QString& tip, QWidget* parent) {
-  auto* b = new QPushButton(text, parent);
-  b->setToolTip(tip);
-  b->setFocusPolicy(Qt::NoFocus);  // keys stay with the page
-  return b;
-}
-
-// What a version or draft says, for the boxes: "contact 64, hands L R, glitch, accepted".
-QString annotationText(const Annotation& a) {
-  QStringList parts;
-  parts << QObject::tr("contact %1").arg(frameText(a.contact_frame));
-  parts << QObject::tr("hands %1 %2")
-               .arg(a.hand_a ? QString(hand_code(*a.hand_a)) : QString("-"),
-                    a.hand_b ? QString(hand_code(*a.hand_b)) : QString("-"));
-  if (a.trim_start || a.trim_end)
-    parts << QObject::tr("trim %1:%2").arg(frameText(a.trim_start), frameText(a.trim_end));
-  if (a.flags) parts << QString::fromStdString(annotate::flags_text(a.flags));
-  parts << (!a.accepted   ? QObject::tr("undecided")
-            : *a.accepted ? QObject::tr("accepted")
-                          : QObject::tr("rejected"));
-  return parts.join(QStringLiteral(", "));
-}
-
-QString keyList(const QStringList& keys) {
-  constexpr int kShown = 6;
-  QString text = keys.mid(0, kShown).join(QStringLiteral(", "));
-  if (keys.size() > kShown) text += QObject::tr(" and %1 more").arg(keys.size() - kShown);
-  return text;
-}
-
-}  // namespace
-
-QString ClipsPage::rememberedAnnotator() {
-  return QSettings().value(kAnnotatorSetting).toString();
-}
-void ClipsPage::setRememberedAnnotator(const QString& name) {
-  QSettings().setValue(kAnnotatorSetting, name);
-}
-
-ClipsPage::ClipsPage(QWidget* parent) : Page(parent) {
-  table_ = new QTableWidget(0, Count, this);
-  // What the annotator decides by comes first: the status, flags and disagreement stay in view
-  // beside the key at 1280 px; persons and height are last.
-  table_->setHorizontalHeaderLabels({tr("take"), tr("status"), kUnsavedMark, tr("!"), tr("flags"),
-                                     tr("hands"), tr("contact"), tr("sugg."), tr("persons"),
-                                     tr("height")});
-  table_->horizontalHeaderItem(Unsaved)->setToolTip(tr("● edits not saved yet"));
-  table_->horizontalHeaderItem(Disagree)->setToolTip(
-      tr("! people who annotated it disagree; = adjudicated (D)"));
-  table_->horizontalHeaderItem(Annotated)->setToolTip(tr("annotated contact frame"));
-  table_->horizontalHeaderItem(Suggested)->setToolTip(tr("suggested contact frame"));
-  table_->horizontalHeaderItem(Hands)->setToolTip(
-      tr("planned hands; LL≠BB: annotated BB on a take planned LL"));
-  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  table_->setSelectionMode(QAbstractItemView::SingleSelection);
-  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  table_->verticalHeader()->hide();
-  table_->verticalHeader()->setDefaultSectionSize(22);
-  table_->horizontalHeader()->setStretchLastSection(true);
-
-  auto box = [this] {
-    auto* b = new QComboBox(this);
-    b->setSizeAdjustPolicy(QComboBox::AdjustToContents);
-    return b;
-  };
-  participant_ = box();
-  hands_ = box();
-  height_ = box();
-  status_ = box();
-  flag_ = box();
-  annotator_ = box();
-  disagreement_ = new QCheckBox(tr("disagreement only"), this);
-  disagreement_->setToolTip(tr("clips whose annotators disagree and that are not adjudicated"));
-  interrupted_ = new QCheckBox(this);
-  interrupted_->setObjectName(QStringLiteral("showInterrupted"));
-  interrupted_->setToolTip(
-      tr("Takes that ended before they were complete (a Stop too soon, a device lost) are kept "
-         "in the study but are not the annotator's work; shown here on demand"));
-  count_ = new QLabel(this);
-  info_ = new QLabel(this);
-  info_->setWordWrap(true);
-  edit_state_ = new QLabel(this);
-  edit_state_->setWordWrap(true);
-  hands_warning_ = new QLabel(this);
-  hands_warning_->setObjectName(QStringLiteral("handsWarning"));
-  hands_warning_->setStyleSheet(QStringLiteral("color: #b35900; font-weight: bold;"));
-  hands_warning_->hide();
-  keep_state_ = new QLabel(this);
-  keep_state_->setWordWrap(true);
-  keep_state_->hide();  // only while keeping fails
-  me_label_ = new QLabel(this);
-  auto* switch_annotator =
-      button(tr("Switch…"), tr("Annotate under another name (your drafts are asked about)"), this);
-  switch_annotator->setObjectName(QStringLiteral("switchAnnotator"));
-  connect(switch_annotator, &QPushButton::clicked, this, &ClipsPage::askAnnotatorName);
-  view_ = new SkeletonView(this);
-  timeline_ = new Timeline(this);
-  plot_ = new DistancePlot(this);
-  plot_->setMinimumHeight(110);
-  row_loader_ = new BackgroundTask(this);
-  loader_ = new BackgroundTask(this);
-
-  const QString any = tr("any");
-  for (QComboBox* b : {participant_, hands_, height_, status_, flag_, annotator_}) b->addItem(any);
-  for (const auto& h : HandCombination::all()) {
-    const QString code = QString::fromStdString(h.code());
-    hands_->addItem(code, code);
-  }
-  for (pairlab::Height h : {pairlab::Height::High, pairlab::Height::Middle, pairlab::Height::Low}) {
-    const QString code = QString::fromStdString(height_code(h));
-    height_->addItem(code, code);
-  }
-  status_->addItem(tr("not annotated"), QStringLiteral("-"));
-  for (const char* s : {"undecided", "accepted", "rejected"}) status_->addItem(s, QString(s));
-  flag_->addItem(tr("flagged"), QVariant::fromValue(~0u));
-  for (auto [bit, name] : {std::pair{kFlagTrackingGlitch, "glitch"},
-                           {kFlagOcclusion, "occlusion"},
-                           {kFlagPersonsSwapped, "swapped"},
-                           {kFlagIncomplete, "incomplete"},
-                           {kFlagOther, "other"}}) {
-    flag_->addItem(name, QVariant::fromValue(static_cast<unsigned>(bit)));
-  }
-
-  adjudicate_ =
-      button(tr("Adjudicate D"), tr("Choose the annotators' version training uses (D)"), this);
-  adjudicate_->setObjectName(QStringLiteral("adjudicate"));
-  auto* filters = new QGridLayout;
-  int cell = 0;
-  for (auto [label, b] : {std::pair{tr("Participant"), participant_},
-                          {tr("Hands"), hands_},
-                          {tr("Height"), height_},
-                          {tr("Status"), status_},
-                          {tr("Flags"), flag_},
-                          {tr("Annotator"), annotator_}}) {
-    filters->addWidget(new QLabel(label, this), cell / 2, 2 * (cell % 2), Qt::AlignRight);
-    filters->addWidget(b, cell / 2, 2 * (cell % 2) + 1);
-    ++cell;
-  }
-  // The adjudicator's worklist and its action side by side.
-  filters->addWidget(disagreement_, cell / 2 + 1, 0, 1, 3);
-  filters->addWidget(adjudicate_, cell / 2 + 1, 3, Qt::AlignRight);
-  filters->addWidget(interrupted_, cell / 2 + 2, 0, 1, 4);
-
-  // Edit controls.
-  auto* edits = new QGridLayout;
-  edits->addWidget(new QLabel(tr("Hand of A"), this), 0, 0);
-  edits->addWidget(new QLabel(tr("Hand of B"), this), 1, 0);
-  int k = 0;
-  for (auto [hand, text] : {std::pair{Hand::Left, "L"}, {Hand::Right, "R"}, {Hand::Both, "B"}}) {
-    auto* a = button(text, tr("Hand of A (key %1)").arg(k + 1), this);
-    auto* b = button(text, tr("Hand of B (key %1)").arg(k + 7), this);
-    for (QPushButton* one : {a, b}) {
-      one->setCheckable(true);
-      one->setMaximumWidth(40);  // one letter: no need for a full button width
-    }
-    connect(a, &QPushButton::clicked, this, [this, hand] { setHandA(hand); });
-    connect(b, &QPushButton::clicked, this, [this, hand] { setHandB(hand); });
-    edits->addWidget(a, 0, 1 + k);
-    edits->addWidget(b, 1, 1 + k);
-    hand_a_buttons_.push_back(a);
-    hand_b_buttons_.push_back(b);
-    ++k;
-  }
-  // Flags sit beside the hands: the page must fit the window's smallest height.
-  auto* flags_row = edits;
-  int flag_cell = 0;
-  for (auto [bit, text, key] : {std::tuple{kFlagTrackingGlitch, "glitch", "G"},
-                                {kFlagOcclusion, "occlusion", "O"},
-                                {kFlagPersonsSwapped, "swapped", "S"},
-                                {kFlagIncomplete, "incomplete", "N"},
-                                {kFlagOther, "other", "T"}}) {
-    auto* f = button(text, tr("Quality flag (key %1)").arg(key), this);
-    f->setCheckable(true);
-    connect(f, &QPushButton::clicked, this, [this, bit] { toggleFlag(bit); });
-    flags_row->addWidget(f, flag_cell / 3, 5 + flag_cell % 3);
-    ++flag_cell;
-    flag_buttons_.push_back(f);
-  }
-  // The actions: two compact rows under the hands and flags, their keys in their labels, so
-  // the viewer keeps the page's height.
-  auto* contact = button(tr("Contact C"), tr("Contact frame = current frame (C)"), this);
-  auto* jump = button(tr("Suggested J"), tr("Jump to the suggested contact (J)"), this);
-  auto* trim_start = button(tr("Trim ["), tr("First frame kept = current frame ([)"), this);
-  auto* trim_end = button(tr("Trim ]"), tr("Last frame kept = current frame (])"), this);
-  accept_ = button(tr("Accept A"), tr("Accept the take for training (A)"), this);
-  reject_ = button(tr("Reject X"), tr("Reject the take (X)"), this);
-  undo_ = button(tr("Undo"), tr("Undo the last edit (Ctrl+Z)"), this);
-  redo_ = button(tr("Redo"), tr("Redo (Ctrl+Y)"), this);
-  save_ = button(tr("Save"), tr("Save a new version (Ctrl+S)"), this);
-  auto* save_next = button(tr("Save, next ⏎"), tr("Save and go to the next clip (Enter)"), this);
-  save_next->setObjectName(QStringLiteral("saveAndNext"));
-  accept_->setCheckable(true);
-  reject_->setCheckable(true);
-  auto* actions = new QGridLayout;
-  actions->addWidget(contact, 0, 0);
-  actions->addWidget(jump, 0, 1);
-  actions->addWidget(trim_start, 0, 2);
-  actions->addWidget(trim_end, 0, 3);
-  actions->addWidget(save_, 0, 4);
-  actions->addWidget(accept_, 1, 0);
-  actions->addWidget(reject_, 1, 1);
-  actions->addWidget(undo_, 1, 2);
-  actions->addWidget(redo_, 1, 3);
-  actions->addWidget(save_next, 1, 4);
-  actions->setColumnStretch(5, 1);
-  edits->setColumnStretch(8, 1);
-  for (QPushButton* b : {contact, jump, trim_start, trim_end, accept_, reject_, undo_, redo_, save_,
-                         save_next, adjudicate_})
-    b->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Fixed);
-  for (QPushButton* b : flag_buttons_) b->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Fixed);
-  connect(save_next, &QPushButton::clicked, this, &ClipsPage::saveAndNext);
-  connect(contact, &QPushButton::clicked, this, &ClipsPage::setContactHere);
-  connect(jump, &QPushButton::clicked, this, &ClipsPage::jumpToSuggestedContact);
-  connect(trim_start, &QPushButton::clicked, this, &ClipsPage::setTrimStartHere);
-  connect(trim_end, &QPushButton::clicked, this, &ClipsPage::setTrimEndHere);
-  connect(accept_, &QPushButton::clicked, this, [this] {
-    const auto* d = draft();
-    setAccepted(d && d->annotation().accepted == true ? std::nullopt : std::optional(true));
-  });
-  connect(reject_, &QPushButton::clicked, this, [this] {
-    const auto* d = draft();
-    setAccepted(d && d->annotation().accepted == false ? std::nullopt : std::optional(false));
-  });
-  connect(undo_, &QPushButton::clicked, this, &ClipsPage::undo);
-  connect(redo_, &QPushButton::clicked, this, &ClipsPage::redo);
-  connect(save_, &QPushButton::clicked, this, &ClipsPage::save);
-  connect(adjudicate_, &QPushButton::clicked, this, &ClipsPage::adjudicateShown);
-
-  // A little more than the Takes page's share: the suggestion column stays in view at 1280 px
-  // beside the long take keys, and the viewer keeps its height.
-  const ListDetailLayout columns = makeListDetailLayout(this, 44);
-  columns.list->addLayout(filters);
-  columns.list->addWidget(table_, 1);
-  // Beside the count, not above the filters: the page must fit the window's smallest height.
-  auto* who = new QHBoxLayout;
-  who->addWidget(count_, 1);
-  who->addWidget(me_label_);
-  who->addWidget(switch_annotator);
-  columns.list->addLayout(who);
-  columns.list->addWidget(keep_state_);
-  columns.detail->addWidget(info_);
-  columns.detail->addWidget(view_, 3);
-  columns.detail->addWidget(timeline_);
-  columns.detail->addWidget(plot_, 1);
-  edits->setColumnMinimumWidth(4, 12);
-  columns.detail->addLayout(edits);
-  columns.detail->addLayout(actions);
-  columns.detail->addWidget(hands_warning_);
-  columns.detail->addWidget(edit_state_);
-  setFocusPolicy(Qt::StrongFocus);
-  // The page's keys work while the list (or a filter) has the focus: the list keeps only what
-  // moves in it (Up/Down, Page Up/Down), every other key is the page's.
-  table_->installEventFilter(this);
-  for (QComboBox* b : {participant_, hands_, height_, status_, flag_, annotator_})
-    connect(b, &QComboBox::activated, table_, [this] { table_->setFocus(); });
-
-  for (QComboBox* b : {participant_, hands_, height_, status_, flag_, annotator_})
-    connect(b, &QComboBox::currentIndexChanged, this, &ClipsPage::applyFilter);
-  connect(disagreement_, &QCheckBox::toggled, this, &ClipsPage::applyFilter);
-  connect(interrupted_, &QCheckBox::toggled, this, &ClipsPage::applyFilter);
-  connect(table_, &QTableWidget::currentCellChanged, this, &ClipsPage::onCurrentRowChanged);
-  connect(timeline_, &Timeline::frameChanged, this, &ClipsPage::showFrame);
-  connect(plot_, &DistancePlot::contactDragged, this, &ClipsPage::setContact);
-  connect(plot_, &DistancePlot::trimStartDragged, this,
-          [this](int f) { edit([f](annotate::AnnotationDraft& d) { d.set_trim_start(f); }); });
-  connect(plot_, &DistancePlot::trimEndDragged, this,
-          [this](int f) { edit([f](annotate::AnnotationDraft& d) { d.set_trim_end(f); }); });
-  for (BackgroundTask* task : {row_loader_, loader_}) {
-    connect(task, &BackgroundTask::failed, this,
-            [this](const QString& message) { showError(this, tr("Takes not loaded"), message); });
-  }
-  connect(loader_, &BackgroundTask::finished, this, [this] {
-    if (wanted_take_ != attempted_take_) startLoad();
-  });
-  connect(row_loader_, &BackgroundTask::finished, this, [this] {
-    if (rows_again_) loadRows();
-  });
-  setDocument(nullptr);
-}
-
-ClipsPage::~ClipsPage() {
-  keeper_.reset();  // writes what is pending while the page is still whole
-}
-
 void ClipsPage::setDocument(StudyDocument* document) {
   if (document_) disconnect(document_, nullptr, this, nullptr);
   // Drafts not saved nor discarded stay in the file (a window closed without asking, a test):
   // the keeper writes what is pending before it goes, and they are offered on the next open.
   keeper_.reset();
+  writer_.reset();
   document_ = document;
   ++document_generation_;
-  me_ = rememberedAnnotator();
-  rows_.clear();
-  drafts_.clear();
-  kept_.clear();
-  offered_ = false;
+  workspace_ = annotate::ClipReviewWorkspace(rememberedAnnotator().toStdString());
   keep_state_->hide();
   if (document_) {
     keeper_ = std::make_unique<DraftKeeper>(document_->path());
+    writer_ = std::make_unique<StudyWriter>(document_->path());
     connect(keeper_.get(), &DraftKeeper::failed, this, [this](const QString& message) {
       keep_state_->setText(tr("Unsaved edits are not kept in the study file: %1").arg(message));
       keep_state_->show();
@@ -381,7 +66,7 @@ void ClipsPage::setDocument(StudyDocument* document) {
   plot_->setDistances({});
   info_->setText(document_ ? tr("Select a take.") : tr("No study open."));
   if (document_) {
-    document_->setAnnotator(me_);
+    document_->setAnnotator(me());
     connect(document_, &StudyDocument::takesChanged, this, &ClipsPage::loadRows);
     view_->setFloorY(-document_->snapshot().info.sensor_height_m);
   }
@@ -400,36 +85,19 @@ void ClipsPage::loadRows() {
   rows_again_ = false;
   const auto path = document_->path();
   std::vector<Take> takes = document_->snapshot().takes;
-  std::map<Id, QString> codes;
-  for (const auto& p : document_->snapshot().participants)
-    codes[p.id] = QString::fromStdString(p.code);
+  std::map<Id, std::string> codes;
+  for (const auto& p : document_->snapshot().participants) codes[p.id] = p.code;
   row_loader_->run<LoadedRows>(
       [path, takes, codes](TaskContext&) {
         const Study study = Study::open(path);
         LoadedRows loaded;
         loaded.kept = study.kept_drafts();
-        std::vector<Row>& rows = loaded.rows;
-        for (const Take& take : takes) {
-          Row row;
-          row.take = take;
-          row.persons = codes.count(take.participant_a) && codes.count(take.participant_b)
-                            ? codes.at(take.participant_a) + QString::fromUtf8("–") +
-                                  codes.at(take.participant_b)
-                            : QString("?");
-          for (Annotation& a : study.annotation_history(take.id))
-            row.current[a.annotator] = std::move(a);
-          row.settlement = annotate::settlement(row.current);
-          rows.push_back(std::move(row));
-        }
+        loaded.rows = annotate::read_clip_rows(study, takes, codes);
         return loaded;
       },
       [this](LoadedRows loaded) {
         if (rows_again_) return;  // stale: the next read follows
-        rows_ = std::move(loaded.rows);
-        // A draft begun while its take was recorded validates against the take as it is now.
-        for (auto& [take_id, draft] : drafts_)
-          if (const Row* row = rowOf(take_id)) draft.refresh_take(row->take);
-        kept_ = std::move(loaded.kept);
+        workspace_.set_rows(std::move(loaded.rows), std::move(loaded.kept));
         fillTable();
         reloadShownIfStale();
         emit rowsLoaded();
@@ -443,7 +111,7 @@ void ClipsPage::reloadShownIfStale() {
   // The page reads the first clip as soon as takes are listed, also while that take is still
   // being recorded (0 frames, no suggestion): once the list says the take has more frames, or a
   // suggestion was stored since (Study > Suggest contacts), the shown clip is read again.
-  const Row* row = rowOf(shown_take_);
+  const Row* row = workspace_.row(shown_take_);
   if (!row || wanted_take_ != shown_take_ || loader_->running()) return;
   const auto stored = row->current.find(kSuggestionAnnotator);
   const bool new_frames = row->take.frame_count != static_cast<int>(frames_.size());
@@ -454,76 +122,18 @@ void ClipsPage::reloadShownIfStale() {
   startLoad();
 }
 
-std::optional<Annotation> ClipsPage::shownAnnotation(const Row& row) const {
-  return annotate::speaking_annotation(row.current, me_.toStdString());
-}
-
-QString ClipsPage::handsText(const Row& row) const {
-  const QString planned =
-      row.take.hands ? QString::fromStdString(row.take.hands->code()) : QString("-");
-  // The draft when there is one (what the annotator just set), else the version shown.
-  std::optional<Annotation> a;
-  if (const auto* d = draftOf(row.take.id)) {
-    a = d->annotation();
-  } else {
-    a = shownAnnotation(row);
-  }
-  if (a && annotate::hands_differ_from_plan(row.take, *a)) {
-    return planned + QString::fromUtf8("\u2260") +  // ≠
-           QString(hand_code(*a->hand_a)) + QString(hand_code(*a->hand_b));
-  }
-  return planned;
-}
-
-QString ClipsPage::statusText(const Row& row) const {
-  // The same words as the Takes page's review column (annotate/review.h).
-  const auto a = shownAnnotation(row);
-  const annotate::ReviewState state = !a             ? annotate::ReviewState::Unannotated
-                                      : !a->accepted ? annotate::ReviewState::Undecided
-                                      : *a->accepted ? annotate::ReviewState::Accepted
-                                                     : annotate::ReviewState::Rejected;
-  return QString::fromStdString(annotate::review_state_text(state));
-}
-
 void ClipsPage::publishUnsaved() {
   if (!document_) return;
-  const std::vector<Id> takes = unsavedTakes();
+  const std::vector<Id> takes = workspace_.unsaved_takes();
   document_->setUnsavedTakes(std::set<Id>(takes.begin(), takes.end()));
 }
 
 void ClipsPage::fillTable() {
   const Id keep = shown_take_;
   {
-    const QSignalBlocker block(table_);
-    table_->setRowCount(0);
-    table_->setRowCount(static_cast<int>(rows_.size()));
-    for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
-      const Row& row = rows_[r];
-      const auto shown = shownAnnotation(row);
-      auto suggested = row.current.find(kSuggestionAnnotator);
-      const std::optional<int> suggested_contact =
-          suggested != row.current.end() ? suggested->second.contact_frame : std::nullopt;
-      QStringList cells;
-      for (int c = 0; c < Count; ++c) cells << QString();
-      cells[Key] = QString::fromStdString(row.take.key);
-      cells[Status] = statusText(row);
-      cells[Unsaved] = hasUnsavedDraft(row.take.id) ? kUnsavedMark : QString();
-      // Settled once adjudicated: "=" (the people still differ, the history keeps both).
-      cells[Disagree] = QString::fromStdString(annotate::settlement_mark(row.settlement));
-      cells[Flags] = shown ? QString::fromStdString(annotate::flags_text(shown->flags)) : QString();
-      cells[Annotated] = frameText(shown ? shown->contact_frame : std::nullopt);
-      cells[Suggested] = frameText(suggested_contact);
-      cells[Hands] = handsText(row);
-      cells[Persons] = row.persons;
-      cells[Height] =
-          row.take.height ? QString::fromStdString(height_code(*row.take.height)) : QString("-");
-      for (int c = 0; c < Count; ++c) {
-        auto* item = new QTableWidgetItem(cells[c]);
-        item->setData(kTakeIdRole, QVariant::fromValue(row.take.id));
-        table_->setItem(r, c, item);
-      }
-      table_->item(r, Unsaved)->setToolTip(tr("● edits not saved yet"));
-    }
+    // The list's reset must not read as the user choosing another clip.
+    const QSignalBlocker block(table_->selectionModel());
+    model_->reset();
   }
   // Participants and annotators of the filters follow the study.
   const QVariant keep_participant = participant_->currentData();
@@ -537,11 +147,7 @@ void ClipsPage::fillTable() {
       for (const auto& p : document_->snapshot().participants)
         participant_->addItem(QString::fromStdString(p.code), QVariant::fromValue(p.id));
     }
-    std::set<std::string> names;
-    for (const Row& row : rows_) {
-      for (const auto& [name, a] : row.current) names.insert(name);
-    }
-    for (const auto& name : names)
+    for (const auto& name : workspace_.annotators())
       annotator_->addItem(QString::fromStdString(name), QString::fromStdString(name));
     participant_->setCurrentIndex(std::max(0, participant_->findData(keep_participant)));
     annotator_->setCurrentIndex(std::max(0, annotator_->findData(keep_annotator)));
@@ -551,7 +157,7 @@ void ClipsPage::fillTable() {
   if (keep != 0) {
     keepCurrent(keep);
   } else if (visibleRows() > 0) {
-    for (int r = 0; r < table_->rowCount(); ++r) {
+    for (int r = 0; r < model_->rowCount(); ++r) {
       if (!table_->isRowHidden(r)) {
         table_->selectRow(r);
         break;
@@ -561,98 +167,75 @@ void ClipsPage::fillTable() {
 }
 
 void ClipsPage::applyFilter() {
-  const QVariant participant = participant_->currentData();
-  const QVariant hands = hands_->currentData();
-  const QVariant height = height_->currentData();
-  const QVariant status = status_->currentData();
-  const QVariant flag = flag_->currentData();
-  const QVariant annotator = annotator_->currentData();
-  int interrupted = 0;
-  for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
-    const Row& row = rows_[r];
-    const auto shown = shownAnnotation(row);
-    bool visible = true;
-    if (participant.isValid()) {
-      const Id p = participant.toLongLong();
-      visible &= row.take.participant_a == p || row.take.participant_b == p;
-    }
-    if (hands.isValid())
-      visible &= row.take.hands && QString::fromStdString(row.take.hands->code()) == hands;
-    if (height.isValid())
-      visible &= row.take.height && QString::fromStdString(height_code(*row.take.height)) == height;
-    if (status.isValid()) visible &= statusText(row) == status.toString();
-    if (flag.isValid()) visible &= shown && (shown->flags & flag.toUInt()) != 0;
-    if (annotator.isValid()) visible &= row.current.count(annotator.toString().toStdString()) > 0;
-    // The adjudicator's worklist: the disagreements not settled yet.
-    if (disagreement_->isChecked()) visible &= row.settlement == annotate::Settlement::Disagreement;
-    // The worklist is of complete takes; interrupted ones only on demand.
-    if (row.take.status == TakeStatus::Interrupted) {
-      ++interrupted;
-      visible &= interrupted_->isChecked();
-    }
-    table_->setRowHidden(r, !visible);
-  }
+  annotate::ClipFilter filter;
+  if (const QVariant v = participant_->currentData(); v.isValid())
+    filter.participant = v.toLongLong();
+  if (const QVariant v = hands_->currentData(); v.isValid())
+    filter.hands = v.toString().toStdString();
+  if (const QVariant v = height_->currentData(); v.isValid())
+    filter.height = v.toString().toStdString();
+  if (const QVariant v = status_->currentData(); v.isValid())
+    filter.status = v.toString().toStdString();
+  if (const QVariant v = flag_->currentData(); v.isValid()) filter.flags = v.toUInt();
+  if (const QVariant v = annotator_->currentData(); v.isValid())
+    filter.annotator = v.toString().toStdString();
+  filter.disagreement_only = disagreement_->isChecked();
+  filter.show_interrupted = interrupted_->isChecked();
+  const auto& rows = workspace_.rows();
+  for (int r = 0; r < model_->rowCount() && r < static_cast<int>(rows.size()); ++r)
+    table_->setRowHidden(r, !workspace_.visible(rows[r], filter));
+  const int interrupted = workspace_.interrupted_takes();
   interrupted_->setText(interrupted_->isChecked()
                             ? tr("show interrupted takes (%1 shown)").arg(interrupted)
                             : tr("show interrupted takes (%1 hidden)").arg(interrupted));
-  count_->setText(tr("%1 of %2 takes").arg(visibleRows()).arg(rows_.size()));
+  count_->setText(tr("%1 of %2 takes").arg(visibleRows()).arg(rows.size()));
 }
 
 int ClipsPage::visibleRows() const {
   int n = 0;
-  for (int r = 0; r < table_->rowCount(); ++r) n += table_->isRowHidden(r) ? 0 : 1;
+  for (int r = 0; r < model_->rowCount(); ++r) n += table_->isRowHidden(r) ? 0 : 1;
   return n;
 }
 
 bool ClipsPage::selectTake(Id take_id) {
-  for (int r = 0; r < table_->rowCount(); ++r) {
-    if (table_->item(r, 0)->data(kTakeIdRole).toLongLong() != take_id) continue;
+  if (const int r = model_->rowOf(take_id); r >= 0) {
     if (table_->isRowHidden(r)) {
       for (QComboBox* b : {participant_, hands_, height_, status_, flag_, annotator_})
         b->setCurrentIndex(0);
       disagreement_->setChecked(false);
-      if (rowOf(take_id) && rowOf(take_id)->take.status == TakeStatus::Interrupted)
+      if (workspace_.row(take_id)->take.status == TakeStatus::Interrupted)
         interrupted_->setChecked(true);
     }
     table_->selectRow(r);
-    table_->setCurrentCell(r, 0);
+    table_->setCurrentIndex(model_->index(r, 0));
     return true;
   }
   return false;
 }
 
 void ClipsPage::keepCurrent(Id take_id) {
-  for (int r = 0; r < table_->rowCount(); ++r) {
-    if (table_->item(r, 0)->data(kTakeIdRole).toLongLong() != take_id) continue;
-    if (!table_->isRowHidden(r)) {
-      table_->selectRow(r);
-      table_->setCurrentCell(r, 0);
-      return;
-    }
-    // The edit took the clip out of the filtered list (annotated, settled): the filters stay,
-    // the clip stays shown, and Down goes on to the next one in the list.
-    const QSignalBlocker block(table_);
-    table_->clearSelection();
-    table_->setCurrentCell(r, 0, QItemSelectionModel::NoUpdate);
+  const int r = model_->rowOf(take_id);
+  if (r < 0) return;
+  if (!table_->isRowHidden(r)) {
+    table_->selectRow(r);
+    table_->setCurrentIndex(model_->index(r, 0));
     return;
   }
+  // The edit took the clip out of the filtered list (annotated, settled): the filters stay,
+  // the clip stays shown, and Down goes on to the next one in the list.
+  const QSignalBlocker block(table_->selectionModel());
+  table_->clearSelection();
+  table_->selectionModel()->setCurrentIndex(model_->index(r, 0), QItemSelectionModel::NoUpdate);
 }
 
 bool ClipsPage::loading() const {
   return loader_->running() || row_loader_->running() || rows_again_;
 }
 
-const ClipsPage::Row* ClipsPage::rowOf(Id take_id) const {
-  for (const Row& row : rows_) {
-    if (row.take.id == take_id) return &row;
-  }
-  return nullptr;
-}
-
 void ClipsPage::onCurrentRowChanged() {
-  const int r = table_->currentRow();
-  if (r < 0 || !table_->item(r, 0)) return;
-  wanted_take_ = table_->item(r, 0)->data(kTakeIdRole).toLongLong();
+  const Id take = model_->takeAt(table_->currentIndex().row());
+  if (take == 0) return;
+  wanted_take_ = take;
   if (!loader_->running() && wanted_take_ != shown_take_) startLoad();
 }
 
@@ -661,7 +244,7 @@ void ClipsPage::startLoad() {
   const Id take_id = wanted_take_;
   attempted_take_ = take_id;
   const auto path = document_->path();
-  const Row* row = rowOf(take_id);
+  const Row* row = workspace_.row(take_id);
   const std::string layout = row ? row->take.layout : "kinect_v2";
   loader_->run<LoadedTake>(
       [path, take_id, layout](TaskContext&) {
@@ -681,7 +264,7 @@ void ClipsPage::startLoad() {
       },
       [this](LoadedTake loaded) {
         if (!document_ || loaded.take_id != wanted_take_) return;
-        const Row* row = rowOf(loaded.take_id);
+        const Row* row = workspace_.row(loaded.take_id);
         if (!row) return;
         shown_take_ = loaded.take_id;
         frames_ = std::move(loaded.frames);
@@ -691,9 +274,10 @@ void ClipsPage::startLoad() {
         plot_->setDistances(std::move(loaded.distance_m));
         plot_->setSuggestedContact(suggested_contact_);
         ensureShownDraft();
-        info_->setText(tr("%1   %2   %3 frames")
-                           .arg(QString::fromStdString(row->take.key), row->persons)
-                           .arg(frames_.size()));
+        info_->setText(
+            tr("%1   %2   %3 frames")
+                .arg(QString::fromStdString(row->take.key), QString::fromStdString(row->persons))
+                .arg(frames_.size()));
         // Open where the work is: the draft's contact (the annotator's own, else the
         // suggestion's), else the suggested contact, else the first frame.
         const auto* d = draft();
@@ -718,63 +302,29 @@ const annotate::AnnotationDraft* ClipsPage::draft() const {
 }
 
 const annotate::AnnotationDraft* ClipsPage::draftOf(Id take_id) const {
-  auto it = drafts_.find(take_id);
-  return it == drafts_.end() ? nullptr : &it->second;
+  return workspace_.draft(take_id);
 }
 
 bool ClipsPage::hasUnsavedDraft(Id take_id) const {
-  const auto* d = draftOf(take_id);
-  return d && d->dirty();
-}
-
-std::vector<Id> ClipsPage::unsavedTakes() const {
-  std::vector<Id> out;
-  for (const auto& [take, d] : drafts_) {
-    if (d.dirty()) out.push_back(take);
-  }
-  return out;
+  return workspace_.has_unsaved(take_id);
 }
 
 int ClipsPage::unsavedDrafts() const {
-  return static_cast<int>(unsavedTakes().size());
+  return static_cast<int>(workspace_.unsaved_takes().size());
 }
 
 QString ClipsPage::takeKey(Id take_id) const {
-  const Row* row = rowOf(take_id);
+  const Row* row = workspace_.row(take_id);
   return row ? QString::fromStdString(row->take.key) : QString::number(take_id);
 }
 
-annotate::AnnotationDraft ClipsPage::freshDraft(const Row& row) const {
-  // The annotator's own saved version, else the suggestion's frame and hands (no version).
-  // Adjudicated since the annotator's own version: the adjudicated values, on top of that
-  // version (an edit saves the annotator's next version, never a conflict).
-  Annotation base;
-  const std::string me = me_.toStdString();
-  const auto mine = me.empty() ? row.current.end() : row.current.find(me);
-  const auto adjudicated = annotate::adjudicated_version(row.current);
-  if (adjudicated && (mine == row.current.end() || adjudicated->id > mine->second.id)) {
-    annotate::AnnotationDraft draft(row.take, *adjudicated, me);
-    if (mine != row.current.end()) draft.rebase(mine->second);
-    return draft;
-  }
-  if (mine != row.current.end()) {
-    base = mine->second;
-  } else if (auto s = row.current.find(kSuggestionAnnotator); s != row.current.end()) {
-    base.contact_frame = s->second.contact_frame;
-    base.hand_a = s->second.hand_a;
-    base.hand_b = s->second.hand_b;
-  }
-  return annotate::AnnotationDraft(row.take, base, me);
-}
-
 void ClipsPage::ensureShownDraft() {
-  if (shown_take_ == 0 || drafts_.count(shown_take_)) return;
-  if (const Row* row = rowOf(shown_take_)) drafts_.emplace(shown_take_, freshDraft(*row));
+  workspace_.ensure_draft(shown_take_);
 }
 
 annotate::AnnotationDraft* ClipsPage::editableDraft() {
-  if (!drafts_.count(shown_take_)) return nullptr;
-  if (me_.isEmpty()) {
+  if (!workspace_.draft(shown_take_)) return nullptr;
+  if (workspace_.annotator().empty()) {
     bool ok = false;
     const QString name = QInputDialog::getText(this, tr("Annotator"), tr("Your name:"),
                                                QLineEdit::Normal, QString(), &ok)
@@ -784,11 +334,17 @@ annotate::AnnotationDraft* ClipsPage::editableDraft() {
     // from this annotator's saved version, and the edit applies to that.
     if (!switchAnnotator(name)) return nullptr;
   }
-  auto it = drafts_.find(shown_take_);
-  return it == drafts_.end() ? nullptr : &it->second;
+  return workspace_.editable_draft(shown_take_);
+}
+
+bool ClipsPage::refuseWhileWriting() {
+  if (!writer_ || !writer_->busy()) return false;
+  edit_state_->setText(tr("Still saving to the study (it is busy); try again in a moment."));
+  return true;
 }
 
 void ClipsPage::edit(const std::function<void(annotate::AnnotationDraft&)>& change) {
+  if (refuseWhileWriting()) return;
   if (auto* d = editableDraft()) {
     change(*d);
     draftChanged(shown_take_);
@@ -798,8 +354,8 @@ void ClipsPage::edit(const std::function<void(annotate::AnnotationDraft&)>& chan
 
 void ClipsPage::draftChanged(Id take_id) {
   const auto* d = draftOf(take_id);
-  if (d && keeper_ && !me_.isEmpty()) {
-    keeper_->keep(take_id, me_.toStdString(),
+  if (d && keeper_ && !workspace_.annotator().empty()) {
+    keeper_->keep(take_id, workspace_.annotator(),
                   d->dirty() ? std::optional<KeptDraft>(d->kept()) : std::nullopt);
   }
   updateMarker(take_id);
@@ -807,37 +363,30 @@ void ClipsPage::draftChanged(Id take_id) {
 }
 
 void ClipsPage::updateMarker(Id take_id) {
-  const Row* row = rowOf(take_id);
-  for (int r = 0; r < table_->rowCount(); ++r) {
-    QTableWidgetItem* item = table_->item(r, Unsaved);
-    if (!item || item->data(kTakeIdRole).toLongLong() != take_id) continue;
-    item->setText(hasUnsavedDraft(take_id) ? kUnsavedMark : QString());
-    if (row && table_->item(r, Hands)) table_->item(r, Hands)->setText(handsText(*row));
-  }
+  model_->takeChanged(take_id);
 }
 
 void ClipsPage::updateAnnotatorLabel() {
-  me_label_->setText(me_.isEmpty() ? tr("Annotator: (asked at the first edit)")
-                                   : tr("Annotator: %1").arg(me_));
+  me_label_->setText(me().isEmpty() ? tr("Annotator: (asked at the first edit)")
+                                    : tr("Annotator: %1").arg(me()));
 }
 
 void ClipsPage::askAnnotatorName() {
   bool ok = false;
   const QString name =
-      QInputDialog::getText(this, tr("Annotator"), tr("Your name:"), QLineEdit::Normal, me_, &ok)
+      QInputDialog::getText(this, tr("Annotator"), tr("Your name:"), QLineEdit::Normal, me(), &ok)
           .trimmed();
   if (ok && !name.isEmpty()) switchAnnotator(name);
 }
 
 bool ClipsPage::switchAnnotator(const QString& name) {
-  if (name == me_) return true;
+  if (name == me()) return true;
+  if (refuseWhileWriting()) return false;
   if (!maybeSave()) return false;
-  me_ = name;
+  workspace_.switch_annotator(name.toStdString());
   setRememberedAnnotator(name);
-  if (document_) document_->setAnnotator(me_);
+  if (document_) document_->setAnnotator(name);
   updateAnnotatorLabel();
-  drafts_.clear();
-  offered_ = false;
   ensureShownDraft();
   fillTable();
   showDraft();
@@ -853,10 +402,7 @@ void ClipsPage::showDraft() {
   for (QPushButton* b : hand_b_buttons_) b->setEnabled(has);
   for (QPushButton* b : flag_buttons_) b->setEnabled(has);
   for (QPushButton* b : {accept_, reject_}) b->setEnabled(has);
-  const Row* shown_row = rowOf(shown_take_);
-  adjudicate_->setEnabled(shown_row &&
-                          std::any_of(shown_row->current.begin(), shown_row->current.end(),
-                                      [](const auto& v) { return annotate::is_person(v.first); }));
+  adjudicate_->setEnabled(workspace_.can_adjudicate(shown_take_));
   undo_->setEnabled(has && d->can_undo());
   redo_->setEnabled(has && d->can_redo());
   save_->setEnabled(has && d->dirty());
@@ -868,17 +414,11 @@ void ClipsPage::showDraft() {
     return;
   }
   const Annotation& a = d->annotation();
-  if (const Row* row = rowOf(shown_take_)) {
-    // The adjudicator has decided the hands: the warning is for hands nobody settled.
-    const auto adjudicated = annotate::adjudicated_version(row->current);
-    const bool settled =
-        adjudicated && adjudicated->hand_a == a.hand_a && adjudicated->hand_b == a.hand_b;
-    if (auto differ = annotate::hands_differ_from_plan(row->take, a); differ && !settled) {
-      hands_warning_->setText(
-          tr("⚠ Hands %1: check the hands, or the take was performed otherwise than planned.")
-              .arg(QString::fromStdString(*differ)));
-      hands_warning_->show();
-    }
+  if (const auto differ = workspace_.hands_warning(shown_take_)) {
+    hands_warning_->setText(
+        tr("⚠ Hands %1: check the hands, or the take was performed otherwise than planned.")
+            .arg(QString::fromStdString(*differ)));
+    hands_warning_->show();
   }
   const Hand hands[] = {Hand::Left, Hand::Right, Hand::Both};
   for (int i = 0; i < 3; ++i) {
@@ -907,432 +447,6 @@ void ClipsPage::showDraft() {
                                 a.hand_b ? QString(hand_code(*a.hand_b)) : QString("-"),
                                 frameText(a.trim_start), frameText(a.trim_end),
                                 d->dirty() ? tr("  (not saved)") : QString()));
-}
-
-void ClipsPage::setContact(int frame) {
-  edit([frame](annotate::AnnotationDraft& d) { d.set_contact(frame); });
-}
-
-void ClipsPage::setContactHere() {
-  setContact(timeline_->frame());
-}
-
-void ClipsPage::jumpToSuggestedContact() {
-  if (suggested_contact_) timeline_->setFrame(*suggested_contact_);
-}
-
-void ClipsPage::setHandA(Hand hand) {
-  edit([hand](annotate::AnnotationDraft& d) { d.set_hand_a(hand); });
-}
-
-void ClipsPage::setHandB(Hand hand) {
-  edit([hand](annotate::AnnotationDraft& d) { d.set_hand_b(hand); });
-}
-
-void ClipsPage::toggleFlag(QualityFlag flag) {
-  edit([flag](annotate::AnnotationDraft& d) { d.toggle_flag(flag); });
-}
-
-void ClipsPage::setTrimStartHere() {
-  const int f = timeline_->frame();
-  edit([f](annotate::AnnotationDraft& d) { d.set_trim_start(f); });
-}
-
-void ClipsPage::setTrimEndHere() {
-  const int f = timeline_->frame();
-  edit([f](annotate::AnnotationDraft& d) { d.set_trim_end(f); });
-}
-
-void ClipsPage::setAccepted(std::optional<bool> accepted) {
-  edit([accepted](annotate::AnnotationDraft& d) { d.set_accepted(accepted); });
-}
-
-void ClipsPage::undo() {
-  if (auto it = drafts_.find(shown_take_); it != drafts_.end()) {
-    it->second.undo();
-    draftChanged(shown_take_);
-  }
-  showDraft();
-}
-
-void ClipsPage::redo() {
-  if (auto it = drafts_.find(shown_take_); it != drafts_.end()) {
-    it->second.redo();
-    draftChanged(shown_take_);
-  }
-  showDraft();
-}
-
-bool ClipsPage::save() {
-  // Without a name this asks it; the draft then starts from that annotator's version.
-  if (!editableDraft()) return false;
-  return saveTake(shown_take_);
-}
-
-bool ClipsPage::saveTake(Id take_id) {
-  auto it = drafts_.find(take_id);
-  if (it == drafts_.end() || !document_ || me_.isEmpty()) return false;
-  annotate::AnnotationDraft& d = it->second;
-  if (!d.dirty()) {
-    // Saving an unchanged draft would only repeat (or, from the suggestion, invent) a version.
-    if (take_id == shown_take_) edit_state_->setText(edit_state_->text() + tr("  (no changes)"));
-    return true;
-  }
-  // The save discards the kept draft in its own transaction; a keep still on its way must
-  // neither outrun it nor bring the draft back after it.
-  keeper_->settle();
-  keeper_->forget(take_id, me_.toStdString());
-  try {
-    d.save(document_->study());
-  } catch (const annotate::DraftConflict& conflict) {
-    return resolveConflict(take_id, conflict);
-  } catch (const std::exception& e) {
-    draftChanged(take_id);
-    showError(this, tr("Annotation not saved"), QString::fromUtf8(e.what()));
-    return false;
-  }
-  reloadRow(take_id);
-  fillTable();
-  showDraft();
-  publishUnsaved();
-  document_->reloadReviews();
-  emit saved(take_id);
-  return true;
-}
-
-bool ClipsPage::resolveConflict(Id take_id, const annotate::DraftConflict& conflict) {
-  annotate::AnnotationDraft& d = drafts_.at(take_id);
-  QMessageBox box(QMessageBox::Warning, tr("Saved elsewhere meanwhile"),
-                  QString::fromUtf8(conflict.what()), QMessageBox::NoButton, this);
-  box.setObjectName(QStringLiteral("draftConflictBox"));
-  QString details = tr("Yours (not saved): %1").arg(annotationText(d.annotation()));
-  if (conflict.current()) {
-    details = tr("Saved: %1\n%2").arg(annotationText(*conflict.current()), details);
-    box.addButton(QMessageBox::Save)->setText(tr("Save mine after it"));
-    box.addButton(QMessageBox::Discard)->setText(tr("Use the saved one"));
-  }
-  box.setInformativeText(details);
-  box.addButton(QMessageBox::Cancel);
-  box.setDefaultButton(QMessageBox::Cancel);
-  const int answer = box.exec();
-  if (answer == QMessageBox::Save && conflict.current()) {
-    // The user has seen the other version; theirs stays in the history before this one.
-    d.rebase(*conflict.current());
-    return saveTake(take_id);
-  }
-  if (answer == QMessageBox::Discard && conflict.current()) {
-    keeper_->settle();
-    keeper_->forget(take_id, me_.toStdString());
-    try {
-      document_->study().discard_draft(take_id, me_.toStdString());
-    } catch (const std::exception& e) {
-      showError(this, tr("Draft not discarded"), QString::fromUtf8(e.what()));
-      return false;
-    }
-    reloadRow(take_id);
-    drafts_.erase(take_id);
-    if (const Row* row = rowOf(take_id)) drafts_.emplace(take_id, freshDraft(*row));
-    fillTable();
-    showDraft();
-    return true;
-  }
-  // Cancel: the draft stays as it was, and kept.
-  draftChanged(take_id);
-  return false;
-}
-
-void ClipsPage::reloadRow(Id take_id) {
-  // The row shows the stored state: read back this take's versions (one small query).
-  for (Row& row : rows_) {
-    if (row.take.id != take_id) continue;
-    std::vector<Annotation> history;
-    try {
-      history = document_->study().annotation_history(row.take.id);
-    } catch (const std::exception& e) {
-      showError(this, tr("Annotations not read"), QString::fromUtf8(e.what()));
-      return;
-    }
-    row.current.clear();
-    for (Annotation& a : history) row.current[a.annotator] = std::move(a);
-    row.settlement = annotate::settlement(row.current);
-  }
-}
-
-void ClipsPage::adjudicateShown() {
-  const Row* row = rowOf(shown_take_);
-  if (!row || !document_ || !adjudicate_->isEnabled()) return;
-  const Id take_id = row->take.id;
-  const QString key = QString::fromStdString(row->take.key);
-  if (hasUnsavedDraft(take_id)) {
-    // The adjudication becomes the adjudicator's current version; an unsaved draft of the same
-    // take would then be based on a version that is no longer the current one.
-    edit_state_->setText(tr("Save or undo your edits of %1 before adjudicating it.").arg(key));
-    return;
-  }
-  constexpr int kAnyLength = 10000000;  // the take's length is not known yet
-  AdjudicationDialog dialog(
-      key, row->current, row->take.frame_count > 0 ? row->take.frame_count : kAnyLength, me_, this);
-  if (dialog.exec() != QDialog::Accepted) return;
-  const std::optional<Annotation> chosen = dialog.chosen();
-  if (!chosen) return;
-  try {
-    annotate::adjudicate(document_->study(), *chosen, dialog.adjudicator().toStdString());
-  } catch (const std::exception& e) {
-    showError(this, tr("Adjudication not saved"), QString::fromUtf8(e.what()));
-    return;
-  }
-  reloadRow(take_id);
-  // The draft starts again from the version that now speaks for the take.
-  drafts_.erase(take_id);
-  if (const Row* now = rowOf(take_id)) drafts_.emplace(take_id, freshDraft(*now));
-  fillTable();
-  showDraft();
-  publishUnsaved();
-  document_->reloadReviews();
-  emit saved(take_id);
-  // On the worklist ("disagreement only") the next disagreement comes up, as after Enter.
-  if (disagreement_->isChecked()) nextClip();
-}
-
-bool ClipsPage::saveAll() {
-  for (Id take : unsavedTakes()) {
-    if (!saveTake(take)) return false;
-  }
-  return true;
-}
-
-void ClipsPage::discardAll() {
-  const std::vector<Id> takes = unsavedTakes();
-  const std::string me = me_.toStdString();
-  if (keeper_) keeper_->settle();
-  for (Id take : takes) {
-    if (keeper_) keeper_->forget(take, me);
-  }
-  if (document_ && !takes.empty()) {
-    try {
-      document_->study().transaction([&] {
-        for (Id take : takes) document_->study().discard_draft(take, me);
-      });
-    } catch (const std::exception& e) {
-      showError(this, tr("Drafts not discarded"), QString::fromUtf8(e.what()));
-    }
-  }
-  for (Id take : takes) drafts_.erase(take);
-  ensureShownDraft();
-  fillTable();
-  showDraft();
-  publishUnsaved();
-}
-
-bool ClipsPage::maybeSave() {
-  const std::vector<Id> takes = unsavedTakes();
-  if (takes.empty()) return true;
-  QStringList keys;
-  for (Id take : takes) keys << takeKey(take);
-  QMessageBox box(QMessageBox::Question, tr("Unsaved annotations"),
-                  tr("Edits by %1 not saved yet in %2 %3: %4")
-                      .arg(me_)
-                      .arg(takes.size())
-                      .arg(takes.size() == 1 ? tr("take") : tr("takes"), keyList(keys)),
-                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
-  box.setObjectName(QStringLiteral("unsavedDraftsBox"));
-  box.setInformativeText(tr("Save them as new versions, or discard the edits?"));
-  box.setDefaultButton(QMessageBox::Save);
-  switch (box.exec()) {
-    case QMessageBox::Save:
-      return saveAll();
-    case QMessageBox::Discard:
-      discardAll();
-      return true;
-    default:
-      return false;
-  }
-}
-
-void ClipsPage::offerKeptDrafts(unsigned generation) {
-  if (generation != document_generation_ || !document_ || me_.isEmpty() || offered_) return;
-  offered_ = true;  // before the box: rows may load again while it is open
-  const std::string me = me_.toStdString();
-  std::vector<KeptDraft> mine;
-  for (const KeptDraft& k : kept_) {
-    const Id take = k.annotation.take_id;
-    if (k.annotation.annotator == me && rowOf(take) && !hasUnsavedDraft(take)) mine.push_back(k);
-  }
-  if (mine.empty()) return;
-  QString latest;
-  QStringList keys;
-  for (const KeptDraft& k : mine) {
-    latest = std::max(latest, QString::fromStdString(k.kept_at));
-    keys << takeKey(k.annotation.take_id);
-  }
-  const QDateTime when = QDateTime::fromString(latest, Qt::ISODateWithMs);
-  QMessageBox box(
-      QMessageBox::Question, tr("Unsaved annotations"),
-      tr("Restore %1 unsaved %2 of %3 from %4?")
-          .arg(mine.size())
-          .arg(mine.size() == 1 ? tr("draft") : tr("drafts"), me_,
-               when.isValid() ? when.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm"))
-                              : latest),
-      QMessageBox::NoButton, this);
-  box.setObjectName(QStringLiteral("restoreDraftsBox"));
-  box.setInformativeText(
-      tr("The studio stopped before they were saved or discarded. Takes: %1").arg(keyList(keys)));
-  QPushButton* restore = box.addButton(QMessageBox::Yes);
-  restore->setText(tr("Restore"));
-  box.addButton(QMessageBox::Discard);
-  box.setDefaultButton(restore);
-  box.setEscapeButton(restore);  // closing the box must not throw work away
-  const int answer = box.exec();
-  if (generation != document_generation_ || !document_) return;
-  if (answer == QMessageBox::Discard) {
-    keeper_->settle();
-    try {
-      document_->study().transaction([&] {
-        for (const KeptDraft& k : mine) {
-          keeper_->forget(k.annotation.take_id, me);
-          document_->study().discard_draft(k.annotation.take_id, me);
-        }
-      });
-    } catch (const std::exception& e) {
-      showError(this, tr("Drafts not discarded"), QString::fromUtf8(e.what()));
-    }
-    return;
-  }
-  for (const KeptDraft& k : mine) {
-    const Id take = k.annotation.take_id;
-    const Row* row = rowOf(take);
-    if (!row || hasUnsavedDraft(take)) continue;  // edited while the box was open
-    drafts_.erase(take);
-    auto draft = freshDraft(*row);
-    draft.restore(k);
-    drafts_.emplace(take, std::move(draft));
-    draftChanged(take);  // one equal to the saved version is removed from the file
-  }
-  fillTable();
-  showDraft();
-}
-
-bool ClipsPage::moveClip(int delta) {
-  const int from = table_->currentRow();
-  for (int r = from + delta; r >= 0 && r < table_->rowCount(); r += delta) {
-    if (table_->isRowHidden(r)) continue;
-    table_->selectRow(r);
-    table_->setCurrentCell(r, 0);
-    return true;
-  }
-  return false;
-}
-
-bool ClipsPage::nextClip() {
-  return moveClip(1);
-}
-
-bool ClipsPage::previousClip() {
-  return moveClip(-1);
-}
-
-bool ClipsPage::saveAndNext() {
-  if (!save()) return false;
-  nextClip();
-  return true;
-}
-
-void ClipsPage::showEvent(QShowEvent* event) {
-  Page::showEvent(event);
-  if (event->spontaneous()) return;  // the window came back: the focus is where it was
-  QWidget* focus = QApplication::focusWidget();
-  if (!focus || !isAncestorOf(focus)) table_->setFocus(Qt::OtherFocusReason);
-}
-
-void ClipsPage::openTake(Id take_id) {
-  selectTake(take_id);
-  table_->setFocus();
-}
-
-bool ClipsPage::eventFilter(QObject* watched, QEvent* event) {
-  if (watched == table_ && event->type() == QEvent::KeyPress) {
-    auto* key = static_cast<QKeyEvent*>(event);
-    switch (key->key()) {
-      case Qt::Key_Up:
-      case Qt::Key_Down:
-      case Qt::Key_PageUp:
-      case Qt::Key_PageDown:
-      case Qt::Key_Tab:
-      case Qt::Key_Backtab:
-        break;  // the list's own
-      default:
-        keyPressEvent(key);
-        return true;
-    }
-  }
-  return Page::eventFilter(watched, event);
-}
-
-void ClipsPage::keyPressEvent(QKeyEvent* event) {
-  const auto mods = event->modifiers();
-  if (event->key() == Qt::Key_Down && !(mods & Qt::ControlModifier)) {
-    nextClip();
-    return;
-  }
-  if (event->key() == Qt::Key_Up && !(mods & Qt::ControlModifier)) {
-    previousClip();
-    return;
-  }
-  if (event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter) {
-    saveAndNext();
-    return;
-  }
-  const bool ctrl = mods & Qt::ControlModifier;
-  if (ctrl && event->key() == Qt::Key_Z) {
-    (mods & Qt::ShiftModifier) ? redo() : undo();
-    return;
-  }
-  if (ctrl && event->key() == Qt::Key_Y) return redo();
-  if (ctrl && event->key() == Qt::Key_S) {
-    save();
-    return;
-  }
-  switch (event->key()) {
-    case Qt::Key_J:
-      return jumpToSuggestedContact();
-    case Qt::Key_C:
-      return setContactHere();
-    case Qt::Key_1:
-      return setHandA(Hand::Left);
-    case Qt::Key_2:
-      return setHandA(Hand::Right);
-    case Qt::Key_3:
-      return setHandA(Hand::Both);
-    case Qt::Key_7:
-      return setHandB(Hand::Left);
-    case Qt::Key_8:
-      return setHandB(Hand::Right);
-    case Qt::Key_9:
-      return setHandB(Hand::Both);
-    case Qt::Key_BracketLeft:
-      return setTrimStartHere();
-    case Qt::Key_BracketRight:
-      return setTrimEndHere();
-    case Qt::Key_G:
-      return toggleFlag(kFlagTrackingGlitch);
-    case Qt::Key_O:
-      return toggleFlag(kFlagOcclusion);
-    case Qt::Key_S:
-      return toggleFlag(kFlagPersonsSwapped);
-    case Qt::Key_N:
-      return toggleFlag(kFlagIncomplete);
-    case Qt::Key_T:
-      return toggleFlag(kFlagOther);
-    case Qt::Key_A:
-      return setAccepted(true);
-    case Qt::Key_X:
-      return setAccepted(false);
-    case Qt::Key_D:
-      return adjudicateShown();
-    default:
-      break;
-  }
-  if (!timeline_->handleKey(event->key(), mods)) Page::keyPressEvent(event);
 }
 
 }  // namespace pairlab::studio
