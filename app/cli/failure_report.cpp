@@ -74,7 +74,7 @@ void on_crash(int signal) {
 }  // namespace
 
 std::string internal_error_message(const std::string& what) {
-  return "internal error in PairLab " + code_version() + ": " + what +
+  return "internal error in " + code_version() + ": " + what +
          "; this is a bug, not your input: please report it with this line and the command "
          "that caused it";
 }

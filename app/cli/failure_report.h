@@ -23,7 +23,7 @@ struct Failure {
 // What to say about `failure`, an exception a command let out.
 Failure failure_of(std::exception_ptr failure);
 
-// "internal error in PairLab VERSION: WHAT; this is a bug: please report it ..."
+// "internal error in pairlab 0.1.0 (COMMIT): WHAT; this is a bug, ...: please report it ..."
 std::string internal_error_message(const std::string& what);
 
 // From now on a crash (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, std::terminate) first writes

@@ -10,7 +10,6 @@
 #include <thread>
 
 #include "dataset/study.h"
-#include "schema/version.h"
 #include "tests/cli/run_pairlab.h"
 #include "tests/cli/server_cluster.h"
 
@@ -96,7 +95,11 @@ TEST(ErrorKinds, ACrashSaysItIsABugNamingTheVersionAndAsksForAReport) {
   ASSERT_TRUE(WIFSIGNALED(status)) << output;
   EXPECT_EQ(WTERMSIG(status), SIGSEGV);
   EXPECT_EQ(lines(output), 1) << output;
-  EXPECT_TRUE(contains(output, "pairlab: internal error in PairLab " + code_version())) << output;
+  // The version of the program that crashed, as `pairlab --version` says it.
+  std::string version = run_pairlab("--version").output;
+  while (!version.empty() && version.back() == '\n') version.pop_back();
+  ASSERT_FALSE(version.empty());
+  EXPECT_TRUE(contains(output, "pairlab: internal error in " + version + ": ")) << output;
   EXPECT_TRUE(contains(output, "please report it")) << output;
   EXPECT_FALSE(Study::open(study, StudyAccess::ReadOnly).find_participant("P77"));
 }
