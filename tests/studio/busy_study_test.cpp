@@ -1,8 +1,12 @@
 #include "tests/studio/busy_study_test.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QLabel>
+#include <QPushButton>
 #include <QSignalSpy>
+#include <QSpinBox>
+#include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
 #include <QTimer>
@@ -18,7 +22,9 @@
 #include "app/studio/participants_page.h"
 #include "app/studio/study_writer.h"
 #include "app/studio/timeline.h"
+#include "app/studio/train_page.h"
 #include "dataset/study.h"
+#include "tests/support/simulated_study.h"
 
 namespace pairlab::studio::testing {
 namespace {
@@ -189,6 +195,48 @@ void BusyStudyTest::
   for (const Participant& p : Study::open(fixture_->path, StudyAccess::ReadOnly).participants())
     found = found || p.code == "P09";
   QVERIFY(found);
+}
+
+void BusyStudyTest::
+    aRunStartedWhileAnotherWriterHoldsTheStudyWaitsWithTheWindowAnsweringThenTrains() {
+  // 12 simulated takes with their ground truth and a split "main", as TrainTest's study.
+  const auto path = std::filesystem::path(fixture_->dir.path().toStdString()) / "train.pairlab";
+  {
+    Study study = Study::create(path, StudyInfo{});
+    pairlab::test_support::add_simulated_takes(study, 12, 7);
+  }
+  QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
+  window_->openStudy(QString::fromStdString(path.string()));
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
+  QVERIFY(window_->showPage(QStringLiteral("train")));
+  auto* page = window_->page<TrainPage>(QStringLiteral("train"));
+  QVERIFY(page);
+  page->labelsBox()->setCurrentIndex(page->labelsBox()->findData(QStringLiteral("simulator")));
+  page->hiddenBox()->setValue(8);
+  page->epochsBox()->setValue(1);
+  page->batchBox()->setValue(4);
+  page->patienceBox()->setValue(1);
+  QSignalSpy finished(page, &TrainPage::runFinished);
+
+  auto lock = std::make_unique<WriteLock>(path);
+  QVERIFY(page->startButton()->isEnabled());
+  QTest::mouseClick(page->startButton(), Qt::LeftButton);
+  QVERIFY(page->training());
+  // The run's first write (its row, before the first epoch) waits; the window meanwhile
+  // answers: another tab is shown on a click.
+  QTest::qWait(kHoldMs);
+  QTabWidget* tabs = page->tabs();
+  const int other = tabs->currentIndex() == 0 ? 1 : 0;
+  tabs->setCurrentIndex(other);
+  QCOMPARE(tabs->currentIndex(), other);
+  QVERIFY(page->training());
+  QCOMPARE(finished.count(), 0);
+  QVERIFY(Study::open(path, StudyAccess::ReadOnly).runs().empty());
+  lock.reset();  // released
+  QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, kWaitMs);
+  const auto runs = Study::open(path, StudyAccess::ReadOnly).runs();
+  QCOMPARE(runs.size(), std::size_t{1});
+  QCOMPARE(runs[0].status, RunStatus::Complete);
 }
 
 }  // namespace pairlab::studio::testing

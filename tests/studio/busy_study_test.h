@@ -1,6 +1,7 @@
 // The pages write through a worker (StudyWriter): while another connection holds the study's
 // write lock, a save waits off the GUI thread, the window keeps answering, and the save lands
-// once the lock is released, nothing lost.
+// once the lock is released, nothing lost. The Train page's run is written by its own worker
+// (trainer::train_run) and is held the same way.
 #pragma once
 
 #include <QObject>
@@ -18,6 +19,7 @@ class BusyStudyTest : public QObject {
   void cleanup();
   void aClipSavedWhileAnotherWriterHoldsTheStudyWaitsWithTheWindowAnsweringThenLands();
   void aParticipantAddedWhileAnotherWriterHoldsTheStudyWaitsWithTheWindowAnsweringThenLands();
+  void aRunStartedWhileAnotherWriterHoldsTheStudyWaitsWithTheWindowAnsweringThenTrains();
 
  private:
   void openFixture();
