@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git clang-format ccache
   libeigen3-dev libsqlite3-dev libsqlitecpp-dev sqlite3
-  libpq-dev postgresql
+  libpq-dev postgresql libssl-dev
   libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenni2-dev libopenni2-0 openni2-utils libusb-1.0-0-dev

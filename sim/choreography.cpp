@@ -168,7 +168,8 @@ TakePlan plan_take(const TakeScenario& sc) {
     const Side side = hand_of[who] == Hand::Left ? Side::Left : Side::Right;
     return side == body.dominant_side() ? 1.0 : 1.08;
   };
-  const double lead_duration = rng.uniform(0.7, 1.0) * slowness(lead);
+  const ChoreographyStyle& style = sc.style;
+  const double lead_duration = rng.uniform(0.7, 1.0) * slowness(lead) / style.speed;
   const double wait = rng.uniform(0.0, 0.10);
   const double lead_start = idle_before;
   const double lead_arrive = lead_start + lead_duration;
@@ -266,15 +267,26 @@ TakePlan plan_take(const TakeScenario& sc) {
         arm.arrive_s = plan.contact_s;
         arm.truncation = rng.uniform(0.8, 0.92);  // the follower strikes into the held fist
       }
-      const double hold = rng.uniform(0.10, 0.22);
+      const double hold = rng.uniform(0.10, 0.22) * style.hold_scale;
       const Eigen::Vector3d toward = who == 0 ? axis_ab : Eigen::Vector3d(-axis_ab);
       arm.recoil_end_s = plan.contact_s + hold;
       arm.recoil = arm.contact - toward * rng.uniform(0.008, 0.025);
-      arm.return_end_s = arm.recoil_end_s + rng.uniform(0.65, 1.0);
-      // Paths curve a little outward-downward: the elbow leads the hand.
+      // Fists that keep contact and rise: both move up together instead of bouncing apart.
+      if (style.rise_after_contact_m > 0.0)
+        arm.recoil = arm.contact + Eigen::Vector3d::UnitY() * style.rise_after_contact_m;
+      arm.return_end_s = arm.recoil_end_s + rng.uniform(0.65, 1.0) / style.speed;
+      // Paths curve a little outward-downward: the elbow leads the hand (the default approach).
       const Eigen::Vector3d outward = (side == Side::Left ? 1.0 : -1.0) * left_of(p.forward);
-      arm.bulge =
-          (outward * 0.7 - Eigen::Vector3d::UnitY() * 0.3).normalized() * rng.uniform(0.01, 0.05);
+      Eigen::Vector3d curve = (outward * 0.7 - Eigen::Vector3d::UnitY() * 0.3).normalized();
+      double size = rng.uniform(0.01, 0.05) * style.bulge_scale;
+      if (style.approach == Approach::Above) {
+        curve = (Eigen::Vector3d::UnitY() * 0.9 + outward * 0.1).normalized();
+        size += 0.08 * style.bulge_scale;
+      } else if (style.approach == Approach::Below) {
+        curve = (-Eigen::Vector3d::UnitY() * 0.9 + outward * 0.1).normalized();
+        size += 0.06 * style.bulge_scale;
+      }
+      arm.bulge = curve * size;
       last_end = std::max(last_end, arm.return_end_s);
     }
   }

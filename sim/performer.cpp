@@ -46,6 +46,7 @@ void TakeScenario::validate() const {
           "sensor_height_m " + std::to_string(sensor_height_m) + " is outside 0.2-2.5 m");
   require(sensor_distance_m >= 1.0 && sensor_distance_m <= 4.0,
           "sensor_distance_m " + std::to_string(sensor_distance_m) + " is outside 1.0-4.0 m");
+  style.validate();
   require((hands.a == Hand::Both) == (hands.b == Hand::Both),
           "hands " + hands.code() + ": both persons use both hands or neither");
   require(leader >= -1 && leader <= 1, "leader " + std::to_string(leader) + " is not -1, 0 or 1");

@@ -12,6 +12,7 @@
 #include "dataset/pose.h"
 #include "dataset/types.h"
 #include "sim/body.h"
+#include "sim/choreography_style.h"
 #include "sim/sensor_model.h"
 
 namespace pairlab::sim {
@@ -41,6 +42,7 @@ struct TakeScenario {
   double clock_offset_s = 0.0;
   bool sway_from_body = false;
   NoiseModel noise;
+  ChoreographyStyle style;  // the defaults: the simulator's own choreography
 
   // Throws std::invalid_argument naming the field when a value is out of range.
   void validate() const;

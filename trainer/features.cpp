@@ -235,6 +235,15 @@ EncodedClip encode_clip(const Layout& layout, const Normalisation& norm, const C
     }
   }
   e.start_true = start_features(layout, norm, clip.target[0], StartPose::TrueFirstFrame);
+  e.first_bones.setZero(J);
+  e.first_bones_known.setZero(J);
+  const Pose& first = clip.target[0];
+  for (int j = 0; j < J; ++j) {
+    const int p = layout.parent[j];
+    if (p < 0 || norm.excluded[j] || !first.known(j) || !first.known(p)) continue;
+    e.first_bones[j] = (first.position.col(j) - first.position.col(p)).norm();
+    e.first_bones_known[j] = 1.0f;
+  }
   e.start_mean = start_features(layout, norm, clip.target[0], StartPose::MeanPose);
   return e;
 }

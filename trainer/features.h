@@ -40,11 +40,16 @@ struct EncodedClip {
   Eigen::MatrixXf absolute;  // [3J x F], metres (target positions)
   Eigen::MatrixXf absolute_mask;
   Eigen::VectorXf start_true;  // normalised representation of the start pose (ŷ_0)
+  // The length of each joint's bone to its parent in the target's first frame (metres; 0 and
+  // not known for the root, an excluded joint or a bone with an end not known then): the
+  // bone-length term's L_j (loss.h).
+  Eigen::VectorXf first_bones, first_bones_known;
   Eigen::VectorXf start_mean;
   // The multi-answer loss's other answer, B mirrored (augment.h, mirrored_partner), for a
   // clip where B may use either hand.
   bool has_alternative = false;
   Eigen::MatrixXf alt_output, alt_output_mask, alt_absolute, alt_absolute_mask;
+  Eigen::VectorXf alt_first_bones, alt_first_bones_known;
   int frames() const { return static_cast<int>(input.cols()); }
 };
 

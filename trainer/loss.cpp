@@ -7,6 +7,7 @@ LossCounts count_known(const Targets<T>& targets) {
   LossCounts counts;
   counts.rep = static_cast<double>(targets.rep_mask.sum());
   if (targets.abs_mask.size() > 0) counts.abs = static_cast<double>(targets.abs_mask.sum());
+  if (targets.bone_mask.size() > 0) counts.bone = static_cast<double>(targets.bone_mask.sum());
   return counts;
 }
 
@@ -54,6 +55,28 @@ double sequence_loss(const LossSpec& spec, const Tree& tree, const Vec<T>& mean,
       if (p >= 0) scratch.middleRows(3 * p, 3) += scratch.middleRows(3 * *it, 3);
     }
     grad += (scratch.array().colwise() * stdev.array()).matrix();
+  }
+  if (spec.representation == Representation::Relative && spec.w_bone > 0.0 && counts.bone > 0.0 &&
+      targets.bone_mask.size() > 0) {
+    const double factor = spec.w_bone / (spec.bone_scale_m * spec.bone_scale_m * counts.bone);
+    for (Eigen::Index c = 0; c < generated.cols(); ++c) {
+      double column = 0.0;
+      for (int j = 0; j < tree.joints(); ++j) {
+        if (tree.parent[j] < 0 || targets.bone_mask(j, c) == T(0)) continue;
+        const Eigen::Matrix<T, 3, 1> v =
+            mean.template segment<3>(3 * j) + stdev.template segment<3>(3 * j).cwiseProduct(
+                                                  generated.col(c).template segment<3>(3 * j));
+        const T length = v.norm();
+        if (length <= T(1e-9)) continue;  // no direction to move along; the rep term moves it
+        const T diff = length - targets.bone(j, c);
+        column += factor * static_cast<double>(diff * diff);
+        // d/dȳ of (|v| - L)² = 2 (|v| - L) v/|v| ⊙ σ
+        grad.col(c).template segment<3>(3 * j) +=
+            (T(2.0 * factor) * diff / length) * v.cwiseProduct(stdev.template segment<3>(3 * j));
+      }
+      loss += column;
+      if (per_column) (*per_column)[c] += column;
+    }
   }
   return loss;
 }

@@ -7,8 +7,12 @@
 //   abs term  = mean_known ((P(r) - p*) / s_abs)²      on absolute joint positions, only for the
 //                                                     relative representation: P sums the bone
 //                                                     vectors from the root along the tree
-// loss = w_rep · rep + w_abs · abs. P is linear, so dL/dr = Pᵀ(...) accumulates each joint's
-// gradient into every ancestor (a reverse walk of the tree), and dL/dȳ = σ ⊙ dL/dr.
+//   bone term = mean_known ((|r_j| - L_j) / s_bone)²    on each bone vector r_j of the relative
+//                                                     representation against the length L_j
+//                                                     that bone had in the clip's first frame:
+//                                                     B's body does not change within a take
+// loss = w_rep · rep + w_abs · abs + w_bone · bone. P is linear, so dL/dr = Pᵀ(...) accumulates
+// each joint's gradient into every ancestor (a reverse walk of the tree), and dL/dȳ = σ ⊙ dL/dr.
 #pragma once
 
 #include <vector>
@@ -29,8 +33,10 @@ struct Tree {
 struct LossSpec {
   Representation representation = Representation::Relative;
   double w_rep = 1.0;
-  double w_abs = 1.0;        // ignored for the absolute representation
-  double abs_scale_m = 0.1;  // s_abs: the absolute term is in units of 10 cm
+  double w_abs = 1.0;          // ignored for the absolute representation
+  double abs_scale_m = 0.1;    // s_abs: the absolute term is in units of 10 cm
+  double w_bone = 0.0;         // the bone-length term (relative representation only)
+  double bone_scale_m = 0.01;  // s_bone: in units of 1 cm
 };
 
 // One mini-batch's targets, laid out like the generated sequence.
@@ -40,6 +46,10 @@ struct Targets {
   Mat<T> rep_mask;  // 1 where known
   Mat<T> abs;       // p*, metres, [3J x (T·B)] (relative representation only)
   Mat<T> abs_mask;
+  // The bone-length term's lengths L_j (metres) per joint (the bone to its parent),
+  // [J x (T·B)]; empty when the term is off.
+  Mat<T> bone;
+  Mat<T> bone_mask;
 };
 
 // Counts used to turn sums into means; over the whole batch, so halves computed on two
@@ -47,6 +57,7 @@ struct Targets {
 struct LossCounts {
   double rep = 0.0;
   double abs = 0.0;
+  double bone = 0.0;
 };
 template <class T>
 LossCounts count_known(const Targets<T>& targets);

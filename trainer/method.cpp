@@ -85,6 +85,8 @@ std::string HyperParameters::to_json() const {
                    {"validate_by_participant", validate_by_participant},
                    {"epoch_clips", epoch_clips},
                    {"small_data_takes", small_data_takes}};
+  // Only when on: runs and model files from before the term keep their bytes.
+  if (w_bone != 0.0) j["w_bone"] = w_bone;
   return j.dump();
 }
 
@@ -135,6 +137,8 @@ HyperParameters HyperParameters::from_json(const std::string& text) {
       real(h.w_rel);
     else if (key == "w_abs")
       real(h.w_abs);
+    else if (key == "w_bone")
+      real(h.w_bone);
     else if (key == "patience")
       whole(h.patience);
     else if (key == "seed") {
@@ -196,6 +200,8 @@ void check_hyperparameters(const HyperParameters& h) {
   require(h.learning_rate > 0.0f && h.learning_rate < 1.0f, "learning_rate must be in (0, 1)");
   require(h.epochs >= 1, "epochs must be at least 1");
   require(h.batch >= 1, "batch must be at least 1");
+  require(h.w_bone >= 0.0 && h.w_bone <= 1e6 && std::isfinite(h.w_bone),
+          "w_bone must be in [0, 1e6]");
   require(h.w_rel >= 0.0 && h.w_abs >= 0.0 && std::isfinite(h.w_rel) && std::isfinite(h.w_abs) &&
               h.w_rel + h.w_abs > 0.0,
           "loss weights must be finite, non-negative and not both 0");

@@ -28,9 +28,10 @@ struct HyperParameters {
   float learning_rate = 3e-3f;
   int epochs = 60;
   int batch = 8;
-  double w_rel = 1.0;  // the representation's own term (relative, or absolute for lstm-abs)
-  double w_abs = 1.0;  // the absolute term of the proposed loss
-  int patience = 10;   // epochs without a better validation loss before stopping
+  double w_rel = 1.0;   // the representation's own term (relative, or absolute for lstm-abs)
+  double w_abs = 1.0;   // the absolute term of the proposed loss
+  double w_bone = 0.0;  // the bone-length term (relative representations; loss.h)
+  int patience = 10;    // epochs without a better validation loss before stopping
   unsigned seed = 1;
   int threads = 2;
   double validation_fraction = 0.15;

@@ -110,6 +110,7 @@ class LstmMethod : public MethodType {
     spec.representation = representation();
     spec.w_rep = hyper.w_rel;
     spec.w_abs = both_terms() ? hyper.w_abs : 0.0;
+    spec.w_bone = representation() == Representation::Relative ? hyper.w_bone : 0.0;
     return spec;
   }
   void prepare(Model&, const std::vector<EncodedClip>&) const override {}

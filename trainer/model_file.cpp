@@ -247,7 +247,7 @@ void save_model_file(const Model& model, const std::filesystem::path& path) {
   }
 }
 
-Model load_model_file(const std::filesystem::path& path) {
+std::vector<unsigned char> read_model_file(const std::filesystem::path& path) {
   const std::string name = path.string();
   // Regular files only, a FIFO refused without waiting for a writer (dataset/input_file.h).
   InputFile file(path);
@@ -271,7 +271,11 @@ Model load_model_file(const std::filesystem::path& path) {
     throw ModelFileError(name + ": " + e.what());
   }
   bytes.resize(got);
-  return deserialize_model(bytes, name);
+  return bytes;
+}
+
+Model load_model_file(const std::filesystem::path& path) {
+  return deserialize_model(read_model_file(path), path.string());
 }
 
 void require_layout(const Model& model, const std::string& layout, const std::string& what) {

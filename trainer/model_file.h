@@ -45,6 +45,9 @@ void save_model_file(const Model& model, const std::filesystem::path& path);
 // Regular files only (a FIFO or a device is refused without reading), at most
 // kMaxModelFileBytes.
 Model load_model_file(const std::filesystem::path& path);
+// The file's bytes as load_model_file reads them (the same refusals), for a caller that also
+// needs its content hash (base_model.h).
+std::vector<unsigned char> read_model_file(const std::filesystem::path& path);
 
 // Throws ModelFileError when the model was trained on another skeleton layout.
 void require_layout(const Model& model, const std::string& layout, const std::string& what);

@@ -19,6 +19,7 @@ class LstmObjective : public Objective {
       const int F = c.frames();
       rep_count_.push_back(c.output_mask.rightCols(F - 1).sum());
       abs_count_.push_back(c.absolute_mask.rightCols(F - 1).sum());
+      bone_count_.push_back(spec_.w_bone > 0.0 ? (F - 1) * c.first_bones_known.sum() : 0.0);
     }
   }
 
@@ -28,6 +29,7 @@ class LstmObjective : public Objective {
     for (int c : which) {
       counts.rep += rep_count_[c];
       counts.abs += abs_count_[c];
+      counts.bone += bone_count_[c];
     }
     const int parts = std::min<int>(pool_.size(), static_cast<int>(which.size()));
     pool_.run([&](int part) {
@@ -71,6 +73,10 @@ class LstmObjective : public Objective {
     w.targets.rep_mask.resize(D, T * B);
     w.targets.abs.resize(D, T * B);
     w.targets.abs_mask.resize(D, T * B);
+    const bool bones = spec_.w_bone > 0.0;
+    const int J = tree_.joints();
+    w.targets.bone.resize(bones ? J : 0, T * B);
+    w.targets.bone_mask.resize(bones ? J : 0, T * B);
     w.has_alternative.assign(B, false);
     bool any_alternative = false;
     for (int b = 0; b < B; ++b) {
@@ -91,6 +97,10 @@ class LstmObjective : public Objective {
           w.targets.rep_mask.col(col) = c.output_mask.col(f);
           w.targets.abs.col(col) = c.absolute.col(f);
           w.targets.abs_mask.col(col) = c.absolute_mask.col(f);
+          if (bones) {
+            w.targets.bone.col(col) = c.first_bones;
+            w.targets.bone_mask.col(col) = c.first_bones_known;
+          }
           if (any_alternative) {
             const bool alt = w.has_alternative[b];
             w.alternative.rep.col(col) = alt ? c.alt_output.col(f) : c.output.col(f);
@@ -98,17 +108,30 @@ class LstmObjective : public Objective {
             w.alternative.abs.col(col) = alt ? c.alt_absolute.col(f) : c.absolute.col(f);
             w.alternative.abs_mask.col(col) =
                 alt ? c.alt_absolute_mask.col(f) : c.absolute_mask.col(f);
+            if (bones) {
+              w.alternative.bone.col(col) = alt ? c.alt_first_bones : c.first_bones;
+              w.alternative.bone_mask.col(col) =
+                  alt ? c.alt_first_bones_known : c.first_bones_known;
+            }
           }
         } else {  // padding after the clip's end: generated, but counts for nothing
           w.targets.rep.col(col).setZero();
           w.targets.rep_mask.col(col).setZero();
           w.targets.abs.col(col).setZero();
           w.targets.abs_mask.col(col).setZero();
+          if (bones) {
+            w.targets.bone.col(col).setZero();
+            w.targets.bone_mask.col(col).setZero();
+          }
           if (any_alternative) {
             w.alternative.rep.col(col).setZero();
             w.alternative.abs.col(col).setZero();
             w.alternative.rep_mask.col(col).setZero();
             w.alternative.abs_mask.col(col).setZero();
+            if (bones) {
+              w.alternative.bone.col(col).setZero();
+              w.alternative.bone_mask.col(col).setZero();
+            }
           }
         }
       }
@@ -136,7 +159,7 @@ class LstmObjective : public Objective {
   LossSpec spec_;
   Tree tree_;
   std::vector<Worker> workers_;
-  std::vector<double> rep_count_, abs_count_;
+  std::vector<double> rep_count_, abs_count_, bone_count_;
 };
 
 }  // namespace

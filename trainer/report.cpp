@@ -63,6 +63,7 @@ std::string configuration_text(Method method, const HyperParameters& h) {
       << " · patience " << h.patience;
   if (method != Method::Vogt && (h.w_rel != 1.0 || h.w_abs != 1.0))
     out << " · weights " << h.w_rel << "/" << h.w_abs;
+  if (method != Method::Vogt && h.w_bone != 0.0) out << " · bone weight " << h.w_bone;
   // Rows that differ only in these were indistinguishable in the table before.
   if (h.augment) out << " · augmented";
   if (h.epoch_clips > 0) out << " · " << h.epoch_clips << " clips/epoch";
@@ -95,7 +96,7 @@ std::string runs_text(const ReportRow& row) {
 std::vector<ReportRow> report_table(const Study& study, std::optional<Id> split, StartPose start) {
   const std::string variant = start_pose_code(start);
   struct Group {
-    std::string labels, configuration;
+    std::string labels, configuration, base;
     std::vector<Id> runs;
     std::set<unsigned> seeds;  // of the runs with metrics
     int measured = 0;          // runs with metrics
@@ -109,11 +110,14 @@ std::vector<ReportRow> report_table(const Study& study, std::optional<Id> split,
   for (const auto& run : study.runs()) {
     if (run.status != RunStatus::Complete || (split && run.split_id != *split)) continue;
     if (!split && is_crossval_split(split_names[run.split_id])) continue;
-    std::string key = run.hyperparameters, text = "not readable";
+    std::string key = run.hyperparameters, text = "not readable", base;
     try {
       const Method method = method_from_code(run.method);
       RunConfiguration c = RunConfiguration::from_json(run.hyperparameters);
       text = configuration_text(method, c.hyper);
+      // Fine-tuned runs are rows of their own (the base is part of the key below).
+      if (c.base) base = base_model_text(c);
+      if (c.base) text += " · from " + base;
       // Seeds are what a row averages over; threads change the speed, not the model.
       c.hyper.seed = 0;
       c.hyper.threads = 0;
@@ -125,6 +129,7 @@ std::vector<ReportRow> report_table(const Study& study, std::optional<Id> split,
     Group& g = groups[{run.split_id, run.method}][{labels_of(run), key}];
     g.labels = labels_of(run);
     g.configuration = text;
+    g.base = base;
     g.runs.push_back(run.id);
     bool measured = false;
     for (const auto& m : study.metrics(run.id)) {
@@ -157,6 +162,7 @@ std::vector<ReportRow> report_table(const Study& study, std::optional<Id> split,
         row.method = method;
         row.labels = g->labels;
         row.configuration = g->configuration;
+        row.base = g->base;
         row.run_ids = g->runs;
         row.rmse_cm = stat(v["rmse_cm"]);
         row.bone_std_cm = stat(v["bone_std_cm"]);
@@ -184,7 +190,9 @@ std::string run_description(const Study& study, const TrainingRun& run) {
   out << " · labels " << labels_of(run);
   int configured = 0;
   try {
-    configured = RunConfiguration::from_json(run.hyperparameters).hyper.epochs;
+    const auto configuration = RunConfiguration::from_json(run.hyperparameters);
+    configured = configuration.hyper.epochs;
+    if (configuration.base) out << " · from " << base_model_text(configuration);
   } catch (const std::invalid_argument&) {
   }
   int trained = 0;

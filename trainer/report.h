@@ -31,6 +31,9 @@ struct ReportRow {
   // What the runs of the row share, in words: "hidden 256 · 1 layer · 30 epochs · batch 32 ·
   // lr 0.003 · patience 10" (the conventional method: its window, PCA sizes and hidden units).
   std::string configuration;
+  // The base model the runs were fine-tuned from (base_model_text), empty when they started from
+  // random weights.
+  std::string base;
   std::vector<Id> run_ids;  // the runs averaged, oldest first
   int runs = 0;             // runs with metrics
   int seeds = 0;            // distinct seeds among them

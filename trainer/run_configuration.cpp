@@ -8,6 +8,7 @@ namespace {
 
 constexpr const char* kLabels = "labels";
 constexpr const char* kBothDirections = "both_directions";
+constexpr const char* kBaseModel = "base_model";
 
 }  // namespace
 
@@ -15,6 +16,7 @@ std::string RunConfiguration::to_json() const {
   nlohmann::json j = nlohmann::json::parse(hyper.to_json());
   if (labels) j[kLabels] = labels->code();
   j[kBothDirections] = clips.both_directions;
+  if (base) j[kBaseModel] = {{"file", base->file}, {"hash", base->hash}};
   return j.dump();
 }
 
@@ -39,12 +41,30 @@ RunConfiguration RunConfiguration::from_json(const std::string& text) {
     c.clips.both_directions = j[kBothDirections].get<bool>();
     j.erase(kBothDirections);
   }
+  if (j.contains(kBaseModel)) {
+    const auto& b = j[kBaseModel];
+    if (!b.is_object() || !b.contains("file") || !b["file"].is_string() || !b.contains("hash") ||
+        !b["hash"].is_string() || b.size() != 2)
+      throw std::invalid_argument(
+          "run configuration: 'base_model' must be {\"file\": text, \"hash\": text}");
+    c.base = BaseModelProvenance{b["file"].get<std::string>(), b["hash"].get<std::string>()};
+    j.erase(kBaseModel);
+  }
   c.hyper = HyperParameters::from_json(j.dump());
   return c;
 }
 
 std::string labels_text(const RunConfiguration& configuration) {
   return configuration.labels ? configuration.labels->code() : "not recorded";
+}
+
+std::string base_model_text(const RunConfiguration& configuration) {
+  if (!configuration.base) return "none (random initialisation)";
+  const std::string& hash = configuration.base->hash;
+  // 12 hex digits tell a lab's files apart; the whole hash is in the run's configuration.
+  const std::size_t shown = hash.find(':') == std::string::npos ? 12 : hash.find(':') + 13;
+  return configuration.base->file + " (" + hash.substr(0, shown) +
+         (hash.size() > shown ? "…" : "") + ")";
 }
 
 }  // namespace pairlab::trainer

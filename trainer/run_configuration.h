@@ -17,12 +17,22 @@ struct ClipOptions {
   bool both_directions = false;
 };
 
+// Which model a fine-tuned run started from (base_model.h): the file's name as given and a hash
+// of its bytes, so a lab can tell which of its pretrained files a run used.
+struct BaseModelProvenance {
+  std::string file;  // the file name, without its folder
+  std::string hash;  // "sha256:..." of the file's bytes
+  bool operator==(const BaseModelProvenance&) const = default;
+};
+
 struct RunConfiguration {
   HyperParameters hyper;
   // Empty for runs stored before label policies existed (their labels were the adjudicated
   // version, else the simulator's ground truth).
   std::optional<annotate::LabelPolicy> labels;
   ClipOptions clips;
+  // Empty for a run that started from random weights.
+  std::optional<BaseModelProvenance> base;
 
   std::string to_json() const;
   // Throws std::invalid_argument naming the key that is wrong, like HyperParameters.
@@ -31,5 +41,8 @@ struct RunConfiguration {
 
 // "adjudicated-or-sole", or "not recorded" for an older run.
 std::string labels_text(const RunConfiguration& configuration);
+
+// "pilot-base.plm (sha256:0123456789ab…)", or "none (random initialisation)".
+std::string base_model_text(const RunConfiguration& configuration);
 
 }  // namespace pairlab::trainer

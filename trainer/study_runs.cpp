@@ -176,6 +176,11 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
     }
   }
   // Everything that can be refused is checked before the first write.
+  if (request.base) {
+    check_base_model(*request.base, request.method, layout,
+                     "split '" + request.split + "' of " + study.path().filename().string());
+    (void)with_base_shape(request.hyper, request.base->model, true);  // the caller took it
+  }
   check_hyperparameters(request.hyper);
   (void)compute_normalisation(layout_by_name(layout), representation_of(request.method), train);
   if (!test.empty())
@@ -188,7 +193,10 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
   TrainingRun run;
   run.split_id = split->id;
   run.method = method_code(request.method);
-  run.hyperparameters = RunConfiguration{hyper, request.labels, request.clips}.to_json();
+  run.hyperparameters =
+      RunConfiguration{hyper, request.labels, request.clips,
+                       request.base ? std::optional(request.base->provenance) : std::nullopt}
+          .to_json();
   run.seed = hyper.seed;
   run.status = RunStatus::Running;
   run.started_at = utc_now_iso();
@@ -196,7 +204,8 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
   run.id = study.add_run(run);
   outcome.run_id = run.id;
   try {
-    outcome.result = train_model(request.method, layout, train, hyper, progress, cancel);
+    outcome.result = train_model(request.method, layout, train, hyper, progress, cancel,
+                                 request.base ? &request.base->model : nullptr);
     const Model& model = outcome.result.model;
     study.transaction([&] {
       outcome.model_id = study.add_model(run.id, run.method + "-seed" + std::to_string(hyper.seed),

@@ -12,6 +12,7 @@
 
 #include "annotate/training_set.h"
 #include "dataset/study.h"
+#include "trainer/base_model.h"
 #include "trainer/metrics.h"
 #include "trainer/run_configuration.h"
 #include "trainer/train.h"
@@ -52,6 +53,9 @@ struct RunRequest {
   HyperParameters hyper;
   ClipOptions clips;
   annotate::LabelPolicy labels;  // stored with the run (run_configuration.h)
+  // Fine-tuning: start from this model (base_model.h), refused before anything is written when
+  // it is of another method or layout; its provenance is stored with the run.
+  std::optional<BaseModel> base;
 };
 
 struct RunOutcome {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "trainer/augment.h"
+#include "trainer/base_model.h"
 #include "trainer/method_type.h"
 #include "trainer/objective.h"
 #include "trainer/optimizer.h"
@@ -26,6 +27,8 @@ EncodedClip encode_for_training(const Layout& layout, const Model& model, const 
     e.alt_output_mask = std::move(m.output_mask);
     e.alt_absolute = std::move(m.absolute);
     e.alt_absolute_mask = std::move(m.absolute_mask);
+    e.alt_first_bones = std::move(m.first_bones);
+    e.alt_first_bones_known = std::move(m.first_bones_known);
   }
   return e;
 }
@@ -47,7 +50,8 @@ double mean_loss(Objective& objective, const Eigen::VectorXf& params, int count,
 
 TrainResult train_model(Method method, const std::string& layout_name,
                         const std::vector<Clip>& clips, const HyperParameters& hyper,
-                        const ProgressCallback& progress, const std::atomic<bool>* cancel) {
+                        const ProgressCallback& progress, const std::atomic<bool>* cancel,
+                        const Model* base) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   check_hyperparameters(hyper);
@@ -65,17 +69,25 @@ TrainResult train_model(Method method, const std::string& layout_name,
   result.validation_clips = static_cast<int>(val_clips.size());
   result.validation_participants = parts.held_back;
   Model& model = result.model;
-  model.method = method;
-  model.layout = layout.name;
-  model.hyper = hyper;
-  model.code_version = trainer_code_version();
-  model.norm = compute_normalisation(layout, representation_of(method), train_clips);
+  if (base) {
+    if (base->method != method || base->layout != layout.name)
+      throw std::invalid_argument("the base model is of another method or layout");
+    model = start_from_base(*base, hyper, train_clips);
+  } else {
+    model.method = method;
+    model.layout = layout.name;
+    model.hyper = hyper;
+    model.code_version = trainer_code_version();
+    model.norm = compute_normalisation(layout, representation_of(method), train_clips);
+  }
   std::vector<EncodedClip> train_enc, val_enc;
   for (const Clip& c : train_clips) train_enc.push_back(encode_for_training(layout, model, c));
   for (const Clip& c : val_clips) val_enc.push_back(encode_for_training(layout, model, c));
-  const MethodType& type = method_type(method);
-  type.prepare(model, train_enc);
-  type.initialise(model, rng);
+  if (!base) {
+    const MethodType& type = method_type(method);
+    type.prepare(model, train_enc);
+    type.initialise(model, rng);
+  }
 
   ThreadPool pool(hyper.threads);
   // The PCA and the normalisation above saw the recorded clips; each epoch's objective sees

@@ -40,10 +40,12 @@ struct TrainResult {
 using ProgressCallback = std::function<void(const EpochReport&)>;
 
 // Throws std::invalid_argument for no clips, a clip of another layout or non-finite values,
-// or hyper-parameters out of range.
+// or hyper-parameters out of range. With `base` (checked by check_base_model, its shape in
+// `hyper`: base_model.h) training starts from the base's weights, normalisation and PCA
+// instead of fitting and drawing them: the first mini-batch's loss is the base's.
 TrainResult train_model(Method method, const std::string& layout, const std::vector<Clip>& clips,
                         const HyperParameters& hyper, const ProgressCallback& progress = {},
-                        const std::atomic<bool>* cancel = nullptr);
+                        const std::atomic<bool>* cancel = nullptr, const Model* base = nullptr);
 
 // A clip in feature space as training sees it: with B mirrored as the other answer
 // (EncodedClip::alt_*) when B may use either hand and hyper.multi_answer is on.

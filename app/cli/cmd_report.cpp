@@ -70,6 +70,8 @@ void register_report(CLI::App& root) {
             return r.method == row.method && r.split_id == row.split_id;
           }) > 1)
         labels += "; " + row.configuration;
+      else if (!row.base.empty())
+        labels += "; from " + row.base;  // a fine-tuned run says which base it started from
       char paper[96] = "—";
       if (row.paper) {
         std::snprintf(paper, sizeof paper, "%.2f / %.2f / %.2f / %.1f", row.paper->rmse_cm,

@@ -33,6 +33,7 @@
 #include "dataset/study.h"
 #include "sim/body.h"
 #include "sim/performer.h"
+#include "sim/pilot.h"
 
 namespace pairlab::cli {
 namespace {
@@ -45,6 +46,7 @@ struct SimulateArgs {
   bool direct = false;
   std::string virtual_options;   // extra scenario keys (faults, noise) for the virtual Kinect
   std::string sensor = "ideal";  // sim::NoiseModel::from_mode
+  std::optional<sim::PilotStudy> pilot;  // --pilot: a lab's first study (sim/pilot.h)
 };
 
 constexpr int kPaperParticipants = 22;
@@ -62,6 +64,30 @@ void add_paper_plan(Study& study, std::uint64_t seed) {
     for (const auto& p : people) ids.push_back(study.add_participant(p));
     write_plan(study, ids, PlanRule{});
     study.set_setting("simulator.seed", std::to_string(seed));
+  });
+}
+
+// A pilot's participants, pairs of them and one condition repeated: every cell of the plan.
+void add_pilot_plan(Study& study, std::uint64_t seed, const sim::PilotStudy& pilot) {
+  study.transaction([&] {
+    const auto people = sim::simulated_participants(2 * pilot.pairs, seed);
+    std::vector<Id> ids;
+    for (const auto& p : people) ids.push_back(study.add_participant(p));
+    const Condition condition = study.condition(pilot.hands, pilot.height);
+    int position = 0;
+    for (int pair = 0; pair < pilot.pairs; ++pair) {
+      const Id pairing = study.add_pairing(ids[2 * pair], ids[2 * pair + 1]);
+      for (int r = 1; r <= pilot.repetitions; ++r) {
+        PlanCell cell;
+        cell.pairing_id = pairing;
+        cell.condition_id = condition.id;
+        cell.repetition = r;
+        cell.position = position++;
+        study.add_plan_cell(cell);
+      }
+    }
+    study.set_setting("simulator.seed", std::to_string(seed));
+    study.set_setting("simulator.choreography", sim::choreography_code(true));
   });
 }
 
@@ -231,6 +257,7 @@ RecordedCell record_cell(const std::string& study_path, const CellToSimulate& c,
 struct Pending {
   std::vector<CellToSimulate> cells;
   std::uint64_t seed = 1;
+  sim::ChoreographyStyle style;  // the study's ("simulator.choreography")
 };
 
 Pending pending_cells(Study& study, const SimulateArgs& args) {
@@ -241,6 +268,13 @@ Pending pending_cells(Study& study, const SimulateArgs& args) {
     out.seed = std::stoull(*stored);
   } else {
     study.set_setting("simulator.seed", std::to_string(out.seed));
+  }
+  if (auto choreography = study.setting("simulator.choreography")) {
+    out.style = sim::choreography_from_code(*choreography);
+    // The virtual Kinect plays the simulator's own choreography only.
+    if (*choreography != sim::choreography_code(false) && !args.direct)
+      throw UsageError(args.study + " is a pilot study (choreography " + *choreography +
+                       "): fill it with --direct");
   }
   std::map<Id, Participant> people;
   for (const auto& p : study.participants()) people[p.id] = p;
@@ -276,10 +310,14 @@ long long simulate_direct(Study& study, const Pending& pending, int threads,
   long long frames = 0;
   auto launch = [&] {
     const CellToSimulate c = pending.cells[next++];
-    inflight.push_back(std::async(std::launch::async, [c, seed = pending.seed, sensor] {
-      return sim::simulate_cell(c.a, c.b, c.condition.hands, c.condition.height, c.cell.repetition,
-                                seed, sim::NoiseModel::from_mode(sensor));
-    }));
+    inflight.push_back(
+        std::async(std::launch::async, [c, seed = pending.seed, sensor, style = pending.style] {
+          sim::TakeScenario scenario =
+              sim::cell_scenario(c.a, c.b, c.condition.hands, c.condition.height, c.cell.repetition,
+                                 seed, sim::NoiseModel::from_mode(sensor));
+          scenario.style = style;
+          return sim::simulate_take(scenario);
+        }));
   };
   while (next < pending.cells.size() && inflight.size() < static_cast<std::size_t>(threads)) {
     launch();
@@ -411,7 +449,15 @@ void simulate(const SimulateArgs& args) {
   }
   check_virtual_options(args.virtual_options);
   check_seed(args, args.seed);
+  if (args.pilot && !args.direct)
+    throw UsageError(
+        "--pilot records in process: add --direct (the virtual Kinect plays the "
+        "simulator's own choreography only)");
   if (Study::holds_study(args.study)) {
+    if (args.pilot)
+      throw UsageError("--pilot makes a new study; " + args.study +
+                       " exists (fill it without "
+                       "--pilot, its plan and choreography are kept)");
     Study study = open_study(args.study);
     fill(study, args.study, args);
     return;
@@ -425,7 +471,11 @@ void simulate(const SimulateArgs& args) {
   info.name = "fist bump (simulated performers)";
   std::optional<TakesFailed> failed;
   Study::build(args.study, info, [&](Study& study) {
-    add_paper_plan(study, args.seed);
+    if (args.pilot) {
+      add_pilot_plan(study, args.seed, *args.pilot);
+    } else {
+      add_paper_plan(study, args.seed);
+    }
     try {
       fill(study, study.path().string(), args);
     } catch (const TakesFailed& e) {
@@ -458,7 +508,30 @@ void register_simulate(CLI::App& root) {
   cmd->add_option("--virtual", args->virtual_options,
                   "Extra virtual Kinect keys (faults, noise), e.g. noise=off&drop_frames=0,7 "
                   "or disconnect_after=60");
-  cmd->callback([args] { simulate(*args); });
+  // A pilot study: the flags fill a sim::PilotStudy, the plan and choreography are sim/'s.
+  auto pilot = std::make_shared<sim::PilotStudy>();
+  auto pilot_hands = std::make_shared<std::string>(pilot->hands.code());
+  auto* pilot_flag = cmd->add_flag("--pilot",
+                                   "Make a lab's pilot study instead of the paper's: a few pairs, "
+                                   "one hand combination, a dozen repetitions, the pilot "
+                                   "choreography (docs/simulator.md); needs --direct");
+  number_option(cmd, "--pilot-pairs", pilot->pairs, "Pairs in a --pilot study (default 3)", 1, 20)
+      ->needs(pilot_flag);
+  number_option(cmd, "--pilot-repetitions", pilot->repetitions,
+                "Takes per pair in a --pilot study (default 12)", 1, 200)
+      ->needs(pilot_flag);
+  cmd->add_option("--pilot-hands", *pilot_hands,
+                  "Hand combination of a --pilot study: RR (default), RL, LR, LL or BB")
+      ->check(CLI::IsMember({"RR", "RL", "LR", "LL", "BB"}))
+      ->needs(pilot_flag);
+  cmd->callback([args, pilot, pilot_hands, pilot_flag] {
+    if (pilot_flag->count()) {
+      pilot->hands = HandCombination::from_code(*pilot_hands);
+      pilot->validate();
+      args->pilot = *pilot;
+    }
+    simulate(*args);
+  });
 }
 
 }  // namespace

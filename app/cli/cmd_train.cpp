@@ -8,6 +8,7 @@
 
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
+#include "trainer/model_file.h"
 #include "trainer/study_runs.h"
 
 namespace pairlab::cli {
@@ -57,10 +58,10 @@ void register_train(CLI::App& root) {
       "train", "Train a method on a split and store the run, model and test metrics");
   struct Args {
     std::string study, method = "proposed", split = "default", hyper_json,
-                       labels = "adjudicated-or-sole", augment;
+                       labels = "adjudicated-or-sole", augment, init_from;
     int epochs = 0, hidden = 0, layers = 0, batch = 0, patience = 0, threads = 0;
     float lr = 0.0f;
-    double w_rel = 0.0, w_abs = 0.0;
+    double w_rel = 0.0, w_abs = 0.0, w_bone = 0.0;
     unsigned seed = 0;
     bool both_directions = false;
   };
@@ -78,6 +79,9 @@ void register_train(CLI::App& root) {
                               "weight of the representation's own loss term", 0.0, 1e6);
   auto* w_abs = number_option(cmd, "--w-abs", args->w_abs,
                               "weight of the absolute-position loss term", 0.0, 1e6);
+  auto* w_bone =
+      number_option(cmd, "--w-bone", args->w_bone,
+                    "weight of the bone-length term (relative methods; 0: off)", 0.0, 1e6);
   auto* patience = number_option(cmd, "--patience", args->patience,
                                  "early-stopping patience in epochs", 1, 1000000);
   auto* seed = number_option(cmd, "--seed", args->seed, "random seed");
@@ -88,6 +92,9 @@ void register_train(CLI::App& root) {
                       "per-epoch augmentation (docs/trainer.md): on (the default) | off")
           ->check(CLI::IsMember({"on", "off"}));
   cmd->add_flag("--both-directions", args->both_directions, "also learn A from B");
+  cmd->add_option("--init-from", args->init_from,
+                  "start from this model file's weights (same method and layout; "
+                  "pairlab pretrain makes one) instead of random ones");
   cmd->add_option("--labels", args->labels,
                   "where the labels come from: adjudicated-or-sole (default: the adjudicated "
                   "version, else the only annotator's accepted one) | adjudicated | "
@@ -106,10 +113,20 @@ void register_train(CLI::App& root) {
     if (given(lr)) h.learning_rate = args->lr;
     if (given(w_rel)) h.w_rel = args->w_rel;
     if (given(w_abs)) h.w_abs = args->w_abs;
+    if (given(w_bone)) h.w_bone = args->w_bone;
     if (given(seed)) h.seed = args->seed;
     if (given(augment)) {
       h.augment = args->augment == "on";
       h.small_data_takes = 0;  // asked for: at any size
+    }
+    std::optional<trainer::BaseModel> base;
+    if (!args->init_from.empty()) {
+      try {
+        base = trainer::load_base_model(args->init_from);
+      } catch (const trainer::ModelFileError& e) {
+        throw std::invalid_argument(std::string("--init-from ") + e.what());
+      }
+      h = trainer::with_base_shape(h, base->model, given(hidden) || given(layers));
     }
     // Before the study is opened: a refused combination (both weights 0) writes no run.
     trainer::check_hyperparameters(h);
@@ -119,9 +136,14 @@ void register_train(CLI::App& root) {
     if (!study.find_split(args->split)) {
       throw UsageError("no split named '" + args->split + "' in " + args->study);
     }
-    trainer::RunRequest request{args->split, method, h, {args->both_directions}, labels};
+    trainer::RunRequest request{args->split, method,         h, {args->both_directions},
+                                labels,      std::move(base)};
     std::cerr << "labels: " << request.labels.code() << " (" << request.labels.description()
               << ")\n";
+    if (request.base) {
+      std::cerr << "base model: "
+                << trainer::base_model_text({h, labels, {}, request.base->provenance}) << "\n";
+    }
     const bool terminal = isatty(STDERR_FILENO);
     g_cancel = false;
     auto previous = std::signal(SIGINT, on_interrupt);
@@ -165,9 +187,10 @@ void register_train(CLI::App& root) {
     Study study = open_study(eargs->first);
     const auto evaluations = trainer::evaluate_run(study, eargs->second);
     const auto run = study.run(eargs->second);
-    std::printf(
-        "run %lld (%s, seed %u, labels %s)\n", run.id, run.method.c_str(), run.seed,
-        trainer::labels_text(trainer::RunConfiguration::from_json(run.hyperparameters)).c_str());
+    const auto configuration = trainer::RunConfiguration::from_json(run.hyperparameters);
+    std::printf("run %lld (%s, seed %u, labels %s, base model %s)\n", run.id, run.method.c_str(),
+                run.seed, trainer::labels_text(configuration).c_str(),
+                trainer::base_model_text(configuration).c_str());
     for (const auto& e : evaluations) print_evaluation(e);
   });
 }

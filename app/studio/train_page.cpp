@@ -102,6 +102,7 @@ TrainPage::TrainPage(QWidget* parent)
       w_abs_(dspin(0.0, 100.0, 3, 0.1)),
       patience_(spin(1, 100000)),
       seed_(spin(0, std::numeric_limits<int>::max())),
+      init_from_(new QLineEdit),
       vogt_window_(spin(1, 1000)),
       vogt_pca_input_(spin(1, 10000)),
       vogt_pca_output_(spin(1, 10000)),
@@ -190,6 +191,12 @@ TrainPage::TrainPage(QWidget* parent)
   form->addRow(tr("Hidden (MLP)"), vogt_hidden_);
   form->addRow(tr("Patience"), patience_);
   form->addRow(tr("Seed"), seed_);
+  init_from_->setObjectName(QStringLiteral("trainInitFrom"));
+  init_from_->setPlaceholderText(tr("none: random weights"));
+  init_from_->setToolTip(
+      tr("A model file to fine-tune (pairlab pretrain OUT.plm --like STUDY makes one): same "
+         "method and layout; the run keeps its network's shape and records which file it was"));
+  form->addRow(tr("Start from model"), init_from_);
   auto* settings = new QGroupBox(tr("Training"));
   settings->setLayout(form);
   // Scrolling the form must not change its values on the way (Hidden 64 became 62).
@@ -715,6 +722,7 @@ void TrainPage::start() {
   request.method = trainer::method_from_code(method_->currentData().toString().toStdString());
   request.hyper = hyperParameters();
   request.labels = labelPolicy();
+  const std::string init_from = init_from_->text().trimmed().toStdString();
   const auto path = document_->path();
   live_ = std::make_shared<LiveRun>();
   shown_epochs_ = 0;
@@ -724,7 +732,14 @@ void TrainPage::start() {
   status_->setText(tr("Loading the clips…"));
   auto live = live_;
   const bool started = train_task_->run<Id>(
-      [path, request, live](TaskContext& ctx) {
+      [path, form_request = request, live, init_from](TaskContext& ctx) {
+        trainer::RunRequest request = form_request;
+        // The model file is read here, off the GUI thread; its network's shape replaces the
+        // form's (the weights fix it), as `pairlab train --init-from` does.
+        if (!init_from.empty()) {
+          request.base = trainer::load_base_model(init_from);
+          request.hyper = trainer::with_base_shape(request.hyper, request.base->model, false);
+        }
         // The worker's own connection: a Study is never shared between threads.
         Study study = Study::open(path);
         std::atomic<bool> cancel{false};

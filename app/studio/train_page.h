@@ -89,6 +89,9 @@ class TrainPage : public Page {
   QSpinBox* vogtWindowBox() const { return vogt_window_; }
   QDoubleSpinBox* weightAbsBox() const { return w_abs_; }
   QSpinBox* seedBox() const { return seed_; }
+  // A model file to start from (pairlab pretrain's, or any of the same method and layout);
+  // empty: random weights.
+  QLineEdit* initFromEdit() const { return init_from_; }
 
   // Cross-validation (trainer::run_crossval, as `pairlab crossval`), on the learning-curve tab:
   // the folds, training sizes, methods and augmentation asked for; every method with its
@@ -153,6 +156,7 @@ class TrainPage : public Page {
   QDoubleSpinBox* w_abs_;
   QSpinBox* patience_;
   QSpinBox* seed_;
+  QLineEdit* init_from_;
   QSpinBox* vogt_window_;
   QSpinBox* vogt_pca_input_;
   QSpinBox* vogt_pca_output_;

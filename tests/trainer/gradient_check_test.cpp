@@ -57,6 +57,11 @@ Problem make_problem(const NetShape& shape, const LossSpec& spec, std::mt19937& 
   p.targets.rep_mask = random_mask(shape.output, cols, rng);
   p.targets.abs = random_matrix(shape.output, cols, rng, 0.3);
   p.targets.abs_mask = random_mask(shape.output, cols, rng);
+  if (spec.w_bone > 0.0) {  // drawn last: the other checks keep their numbers
+    const int joints = p.tree.joints();
+    p.targets.bone = (random_matrix(joints, cols, rng, 0.3).array().abs() + 0.05).matrix();
+    p.targets.bone_mask = random_mask(joints, cols, rng);
+  }
   return p;
 }
 
@@ -117,6 +122,17 @@ TEST(GradientCheck, RelativeOnlyModelMatchesFiniteDifferences) {
 
 TEST(GradientCheck, NoResidualModelMatchesFiniteDifferences) {
   expect_gradients_match({5, 12, 6, 2, false}, {Representation::Relative, 1.0, 1.0, 0.5}, 5);
+}
+
+// The bone-length term (B's bones as long as in the clip's first frame), with the other two.
+TEST(GradientCheck, BoneLengthTermMatchesFiniteDifferences) {
+  LossSpec spec{Representation::Relative, 1.0, 0.7, 0.5};
+  spec.w_bone = 0.3;
+  spec.bone_scale_m = 0.2;
+  expect_gradients_match({5, 12, 6, 1, true}, spec, 6);
+  spec.w_rep = 0.0;  // the term alone
+  spec.w_abs = 0.0;
+  expect_gradients_match({5, 12, 6, 2, true}, spec, 7);
 }
 
 // The multi-answer loss: per sequence the lower of two answers, its gradient that answer's.

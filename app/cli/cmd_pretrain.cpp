@@ -1,0 +1,78 @@
+// pairlab pretrain OUT.plm --like STUDY: a base model trained on simulated performers matched to
+// a study, for `pairlab train --init-from` (trainer/pretrain.h, docs/trainer.md).
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli/cli_util.h"
+#include "app/cli/command.h"
+#include "trainer/model_file.h"
+#include "trainer/pretrain.h"
+#include "trainer/train.h"
+
+namespace pairlab::cli {
+namespace {
+
+void register_pretrain(CLI::App& root) {
+  auto* cmd = root.add_subcommand(
+      "pretrain", "Train a base model on simulated performers like a study's (for --init-from)");
+  struct Args {
+    std::string out, like, method = "proposed";
+    int takes = 240, epochs = 0, hidden = 0, threads = 0;
+    unsigned seed = 1;
+    bool replace = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("out", args->out, "model file to write (.plm)")->required();
+  cmd->add_option("--like", args->like, "study whose layout, heights and hands to match")
+      ->required();
+  cmd->add_option("--method", args->method, "proposed | lstm-abs | lstm-rel | no-residual | vogt");
+  number_option(cmd, "--takes", args->takes, "simulated takes to train on", 1, 100000);
+  number_option(cmd, "--seed", args->seed, "seed of the simulated population and the training");
+  auto* epochs = number_option(cmd, "--epochs", args->epochs, "maximum epochs", 1, 1000000);
+  auto* hidden = number_option(cmd, "--hidden", args->hidden, "LSTM hidden size", 1, 4096);
+  auto* threads = number_option(cmd, "--threads", args->threads, "threads", 1, 64);
+  cmd->add_flag("--replace", args->replace, "overwrite OUT if it exists");
+  cmd->callback([=] {
+    const auto method = trainer::method_from_code(args->method);
+    if (!args->replace && std::filesystem::exists(args->out))
+      throw UsageError(args->out + " exists (use --replace to overwrite it)");
+    trainer::PretrainPopulation population;
+    {
+      const Study study = open_study(args->like, StudyAccess::ReadOnly);
+      population = trainer::population_like(study);
+    }
+    auto h = trainer::default_hyperparameters(method);
+    if (epochs->count()) h.epochs = args->epochs;
+    if (hidden->count()) h.hidden = args->hidden;
+    if (threads->count()) h.threads = args->threads;
+    h.seed = args->seed;
+    h = trainer::for_training_set(h, args->takes);
+    trainer::check_hyperparameters(h);
+    std::cerr << "simulating " << args->takes << " takes like " << args->like << " ("
+              << population.heights_m.size() << " participants' heights, "
+              << (population.hands.empty() ? 15 : population.hands.size())
+              << " hand combinations, seed " << args->seed << ")\n";
+    const auto clips = trainer::pretraining_clips(population, args->takes, args->seed);
+    const bool terminal = isatty(STDERR_FILENO);
+    const auto result = trainer::train_model(
+        method, population.layout, clips, h, [&](const trainer::EpochReport& e) {
+          std::fprintf(stderr, "%sepoch %d/%d  train %.4f  val %.4f  best %.4f (epoch %d)%s",
+                       terminal ? "\r" : "", e.epoch, e.epochs, e.train_loss, e.validation_loss,
+                       e.best_validation_loss, e.best_epoch, terminal ? "\x1b[K" : "\n");
+        });
+    if (terminal) std::cerr << "\n";
+    trainer::save_model_file(result.model, args->out);
+    std::printf("%s: %s base model of layout %s, %zu epochs (best %d) on %zu simulated takes\n",
+                args->out.c_str(), args->method.c_str(), population.layout.c_str(),
+                result.history.size(), result.best_epoch, clips.size());
+  });
+}
+
+}  // namespace
+
+PAIRLAB_COMMAND(register_pretrain);
+
+}  // namespace pairlab::cli

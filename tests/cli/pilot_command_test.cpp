@@ -1,0 +1,83 @@
+// A lab's pilot as a user runs it: `pairlab simulate --pilot`, `pairlab pretrain`, and
+// `pairlab train --init-from` (docs/trainer.md, "Pretraining and fine-tuning").
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "dataset/study.h"
+#include "tests/cli/run_pairlab.h"
+#include "tests/support/simulated_study.h"
+
+namespace pairlab {
+namespace {
+
+using test_support::run_pairlab;
+
+TEST(PilotCommands, SimulatePilotMakesAFewPairsOneHandCombinationAndADozenRepetitions) {
+  testing::ScratchDir dir("pairlab-simulate-pilot");
+  const std::string path = dir / "pilot.pairlab";
+  // The virtual Kinect plays the simulator's own choreography only.
+  auto r = run_pairlab("simulate " + path + " --pilot");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--direct"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(path));
+
+  r = run_pairlab("simulate " + path + " --pilot --direct --pilot-pairs 2 --pilot-hands RL");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  Study study = Study::open(path, StudyAccess::ReadOnly);
+  EXPECT_EQ(study.participants().size(), 4u);
+  const auto takes = study.takes();
+  ASSERT_EQ(takes.size(), 24u);
+  std::set<std::pair<Id, Id>> pairs;
+  for (const Take& t : takes) {
+    ASSERT_TRUE(t.hands);
+    EXPECT_EQ(t.hands->code(), "RL");
+    pairs.insert({t.participant_a, t.participant_b});
+  }
+  EXPECT_EQ(pairs.size(), 2u);
+  EXPECT_EQ(study.setting("simulator.choreography").value_or(""), "pilot");
+  // A pilot option without --pilot is a usage error.
+  r = run_pairlab("simulate " + (dir / "other.pairlab") + " --pilot-pairs 2 --direct");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+TEST(PilotCommands, FineTuningFromAPretrainedBaseIsRefusedForAnotherMethodAndRecordedOtherwise) {
+  testing::ScratchDir dir("pairlab-pretrain-fine-tune");
+  const std::string path = dir / "lab.pairlab";
+  {
+    Study study = Study::create(path, StudyInfo{});
+    test_support::add_simulated_takes(study, 12, 5);
+  }
+  const std::string base = dir / "base.plm";
+  auto r = run_pairlab("pretrain " + base + " --like " + path +
+                       " --method vogt --takes 6 --epochs 1 --seed 3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("vogt base model of layout kinect_v2"), std::string::npos) << r.output;
+  // Not overwritten by accident.
+  r = run_pairlab("pretrain " + base + " --like " + path + " --takes 6 --epochs 1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--replace"), std::string::npos) << r.output;
+
+  r = run_pairlab("train " + path + " --split main --labels simulator --epochs 1 --init-from " +
+                  base);  // the default method is the proposed one
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("pairlab: --init-from base.plm: a vogt model cannot start a proposed "
+                          "run on split 'main' of lab.pairlab"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(Study::open(path, StudyAccess::ReadOnly).runs().empty());
+
+  r = run_pairlab("train " + path +
+                  " --split main --labels simulator --method vogt --epochs 1 --init-from " + base);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("base model: base.plm (sha256:"), std::string::npos) << r.output;
+  r = run_pairlab("report " + path + " --split main");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("from base.plm (sha256:"), std::string::npos) << r.output;
+  r = run_pairlab("eval " + path + " --run 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("base model base.plm (sha256:"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace pairlab

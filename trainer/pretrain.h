@@ -1,0 +1,36 @@
+// Pretraining: a base model for fine-tuning (base_model.h) trained on simulated performers
+// matched to a lab's study, so a pilot of a dozen takes starts from a network that already
+// knows what a fist bump looks like.
+//
+// Matched: the study's layout, its participants' heights (each simulated performer a few cm
+// from one of them) and the hand combinations its takes use. Randomised, so that the lab's
+// own sensor and choreography fall inside what the base has seen: per take the speed, the
+// path and the hold of the bump (sim/choreography_style.h; never the pilot choreography of
+// sim/pilot.h) and the sensor (jitter, tracking
+// losses of joints and arms, bone-length noise, occluded hands at contact) each drawn from
+// wide ranges. Everything comes from the seed: the same study and seed give the same clips.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "dataset/study.h"
+#include "trainer/clip.h"
+
+namespace pairlab::trainer {
+
+struct PretrainPopulation {
+  std::string layout = "kinect_v2";
+  std::vector<double> heights_m;       // the participants'; empty: 1.55-1.90 m
+  std::vector<HandCombination> hands;  // the takes'; empty: all 15
+};
+
+// Throws std::invalid_argument when the study's layout is one the simulator cannot make.
+PretrainPopulation population_like(const Study& study);
+
+// `takes` simulated takes of performers like the population's, as clips (A the input, B the
+// target, the simulator's hands), different for every seed.
+std::vector<Clip> pretraining_clips(const PretrainPopulation& population, int takes,
+                                    std::uint64_t seed);
+
+}  // namespace pairlab::trainer
