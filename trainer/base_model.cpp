@@ -46,16 +46,17 @@ void check_base_model(const BaseModel& base, Method method, const std::string& l
   }
 }
 
-HyperParameters with_base_shape(HyperParameters hyper, const Model& base, bool shape_asked) {
-  const HyperParameters& b = base.hyper;
+HyperParameters with_base_shape(HyperParameters hyper, const BaseModel& base, bool shape_asked) {
+  const HyperParameters& b = base.model.hyper;
   const bool same =
       hyper.hidden == b.hidden && hyper.layers == b.layers && hyper.vogt_window == b.vogt_window &&
       hyper.vogt_pca_input == b.vogt_pca_input && hyper.vogt_pca_output == b.vogt_pca_output &&
       hyper.vogt_hidden == b.vogt_hidden;
   if (shape_asked && !same) {
     throw std::invalid_argument(
-        "--init-from: the base model's network is hidden " + std::to_string(b.hidden) + ", " +
-        std::to_string(b.layers) + (b.layers == 1 ? " layer" : " layers") +
+        "--init-from " + base.provenance.file + ": the base model's network is hidden " +
+        std::to_string(b.hidden) + ", " + std::to_string(b.layers) +
+        (b.layers == 1 ? " layer" : " layers") +
         "; a fine-tuned run keeps the base's shape (leave out --hidden and --layers)");
   }
   hyper.hidden = b.hidden;

@@ -36,7 +36,7 @@ void check_base_model(const BaseModel& base, Method method, const std::string& l
 // `hyper` with the network's shape (hidden size, layers, the conventional method's window, PCA
 // sizes and hidden units) taken from the base: the weights fix it. Throws
 // std::invalid_argument when `asked` says a shape hyper-parameter was set to another value.
-HyperParameters with_base_shape(HyperParameters hyper, const Model& base, bool shape_asked);
+HyperParameters with_base_shape(HyperParameters hyper, const BaseModel& base, bool shape_asked);
 
 // The model a fine-tuned run starts from: the base's weights, normalisation and PCA, with every
 // joint the training clips never track excluded as well.

@@ -3,12 +3,12 @@
 // knows what a fist bump looks like.
 //
 // Matched: the study's layout, its participants' heights (each simulated performer a few cm
-// from one of them) and the hand combinations its takes use. Randomised, so that the lab's
-// own sensor and choreography fall inside what the base has seen: per take the speed, the
-// path and the hold of the bump (sim/choreography_style.h; never the pilot choreography of
-// sim/pilot.h) and the sensor (jitter, tracking
-// losses of joints and arms, bone-length noise, occluded hands at contact) each drawn from
-// wide ranges. Everything comes from the seed: the same study and seed give the same clips.
+// from one of them) and the hand combinations its takes use. Randomised per take, so that a
+// sensor that is not ours falls inside what the base has seen: the sensor (jitter, tracking
+// losses of joints and arms, bone-length noise, occluded hands at contact) and the speed, path
+// and hold of the bump (sim/choreography_style.h), each from wide ranges; never the pilot
+// choreography of sim/pilot.h, so a pilot measures a choreography the base has not seen.
+// Everything comes from the seed: the same study and seed give the same clips.
 #pragma once
 
 #include <cstdint>

@@ -132,6 +132,13 @@ std::vector<Metric> metric_rows(Id run_id, const std::vector<Clip>& clips, const
   return rows;
 }
 
+void check_base_for_split(const Study& study, const Split& split, Method method,
+                          const BaseModel& base) {
+  if (split.train.empty()) return;
+  check_base_model(base, method, study.take(split.train.front()).layout,
+                   "split '" + split.name + "' of " + study.path().filename().string());
+}
+
 RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCallback& progress,
                      const std::atomic<bool>* cancel, const LoadingCallback& loading) {
   const auto split = study.find_split(request.split);
@@ -177,9 +184,8 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
   }
   // Everything that can be refused is checked before the first write.
   if (request.base) {
-    check_base_model(*request.base, request.method, layout,
-                     "split '" + request.split + "' of " + study.path().filename().string());
-    (void)with_base_shape(request.hyper, request.base->model, true);  // the caller took it
+    check_base_for_split(study, *split, request.method, *request.base);
+    (void)with_base_shape(request.hyper, *request.base, true);  // the caller took it
   }
   check_hyperparameters(request.hyper);
   (void)compute_normalisation(layout_by_name(layout), representation_of(request.method), train);

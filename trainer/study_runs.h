@@ -55,7 +55,7 @@ struct RunRequest {
   annotate::LabelPolicy labels;  // stored with the run (run_configuration.h)
   // Fine-tuning: start from this model (base_model.h), refused before anything is written when
   // it is of another method or layout; its provenance is stored with the run.
-  std::optional<BaseModel> base;
+  std::optional<BaseModel> base = std::nullopt;
 };
 
 struct RunOutcome {
@@ -74,6 +74,11 @@ struct RunOutcome {
 // `loading` is told how many of the split's takes have been read before training starts; a
 // cancel while they are read returns a cancelled outcome with nothing written (run_id 0).
 using LoadingCallback = std::function<void(int done, int total)>;
+// The refusal train_run makes of a base of another method or layout than the split's takes
+// (check_base_model, naming the split and the study), for a caller that wants it before it
+// prints anything; a split without training takes passes (train_run refuses it).
+void check_base_for_split(const Study& study, const Split& split, Method method,
+                          const BaseModel& base);
 RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCallback& progress = {},
                      const std::atomic<bool>* cancel = nullptr,
                      const LoadingCallback& loading = {});

@@ -150,7 +150,9 @@ TrainResult train_model(Method method, const std::string& layout_name,
         val_enc.empty()
             ? report.train_loss
             : mean_loss(*val_objective, params, static_cast<int>(val_enc.size()), hyper.batch);
-    if (report.validation_loss < best_val) {
+    // Without held-back clips there is nothing to choose an epoch by: the run trains the
+    // epochs asked for and keeps the last (a fixed epoch count, chosen by cross-validation).
+    if (val_enc.empty() || report.validation_loss < best_val) {
       best_val = report.validation_loss;
       best = params;
       result.best_epoch = epoch;

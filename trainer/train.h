@@ -3,7 +3,8 @@
 // train_model() runs on the caller's thread (plus the pool's workers) and calls `progress`
 // from that same thread after every epoch; a GUI forwards it with a queued signal. Setting
 // `cancel` stops at the next mini-batch; the result then holds the best model so far.
-// Validation uses a held-back part of the clips given (never the test split).
+// Validation uses a held-back part of the clips given (never the test split); with none held
+// back (validation_fraction 0) the last epoch is kept.
 #pragma once
 
 #include <atomic>

@@ -511,7 +511,8 @@ void register_simulate(CLI::App& root) {
   // A pilot study: the flags fill a sim::PilotStudy, the plan and choreography are sim/'s.
   auto pilot = std::make_shared<sim::PilotStudy>();
   auto pilot_hands = std::make_shared<std::string>(pilot->hands.code());
-  auto* pilot_flag = cmd->add_flag("--pilot",
+  auto pilot_on = std::make_shared<bool>(false);
+  auto* pilot_flag = cmd->add_flag("--pilot", *pilot_on,
                                    "Make a lab's pilot study instead of the paper's: a few pairs, "
                                    "one hand combination, a dozen repetitions, the pilot "
                                    "choreography (docs/simulator.md); needs --direct");
@@ -524,8 +525,8 @@ void register_simulate(CLI::App& root) {
                   "Hand combination of a --pilot study: RR (default), RL, LR, LL or BB")
       ->check(CLI::IsMember({"RR", "RL", "LR", "LL", "BB"}))
       ->needs(pilot_flag);
-  cmd->callback([args, pilot, pilot_hands, pilot_flag] {
-    if (pilot_flag->count()) {
+  cmd->callback([args, pilot, pilot_hands, pilot_on] {
+    if (*pilot_on) {
       pilot->hands = HandCombination::from_code(*pilot_hands);
       pilot->validate();
       args->pilot = *pilot;

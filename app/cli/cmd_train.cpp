@@ -61,7 +61,7 @@ void register_train(CLI::App& root) {
                        labels = "adjudicated-or-sole", augment, init_from;
     int epochs = 0, hidden = 0, layers = 0, batch = 0, patience = 0, threads = 0;
     float lr = 0.0f;
-    double w_rel = 0.0, w_abs = 0.0, w_bone = 0.0;
+    double w_rel = 0.0, w_abs = 0.0, w_bone = 0.0, validation = 0.0;
     unsigned seed = 0;
     bool both_directions = false;
   };
@@ -84,6 +84,11 @@ void register_train(CLI::App& root) {
                     "weight of the bone-length term (relative methods; 0: off)", 0.0, 1e6);
   auto* patience = number_option(cmd, "--patience", args->patience,
                                  "early-stopping patience in epochs", 1, 1000000);
+  auto* validation =
+      number_option(cmd, "--validation-fraction", args->validation,
+                    "share of the training takes held back for early stopping (0: none, train "
+                    "the --epochs given)",
+                    0.0, 0.9);
   auto* seed = number_option(cmd, "--seed", args->seed, "random seed");
   auto* threads = number_option(cmd, "--threads", args->threads, "threads", 1, 64);
   cmd->add_option("--hyper", args->hyper_json, "hyper-parameters as JSON (flags override)");
@@ -114,6 +119,7 @@ void register_train(CLI::App& root) {
     if (given(w_rel)) h.w_rel = args->w_rel;
     if (given(w_abs)) h.w_abs = args->w_abs;
     if (given(w_bone)) h.w_bone = args->w_bone;
+    if (given(validation)) h.validation_fraction = args->validation;
     if (given(seed)) h.seed = args->seed;
     if (given(augment)) {
       h.augment = args->augment == "on";
@@ -126,16 +132,18 @@ void register_train(CLI::App& root) {
       } catch (const trainer::ModelFileError& e) {
         throw std::invalid_argument(std::string("--init-from ") + e.what());
       }
-      h = trainer::with_base_shape(h, base->model, given(hidden) || given(layers));
+      h = trainer::with_base_shape(h, *base, given(hidden) || given(layers));
     }
     // Before the study is opened: a refused combination (both weights 0) writes no run.
     trainer::check_hyperparameters(h);
     const auto labels = annotate::LabelPolicy::from_code(args->labels);
     Study study = open_study(args->study);
     // Before the labels line: a split that is not there is the one line of a refusal.
-    if (!study.find_split(args->split)) {
+    const auto split = study.find_split(args->split);
+    if (!split) {
       throw UsageError("no split named '" + args->split + "' in " + args->study);
     }
+    if (base) trainer::check_base_for_split(study, *split, method, *base);
     trainer::RunRequest request{args->split, method,         h, {args->both_directions},
                                 labels,      std::move(base)};
     std::cerr << "labels: " << request.labels.code() << " (" << request.labels.description()

@@ -738,7 +738,7 @@ void TrainPage::start() {
         // form's (the weights fix it), as `pairlab train --init-from` does.
         if (!init_from.empty()) {
           request.base = trainer::load_base_model(init_from);
-          request.hyper = trainer::with_base_shape(request.hyper, request.base->model, false);
+          request.hyper = trainer::with_base_shape(request.hyper, *request.base, false);
         }
         // The worker's own connection: a Study is never shared between threads.
         Study study = Study::open(path);

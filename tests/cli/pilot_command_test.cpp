@@ -65,6 +65,7 @@ TEST(PilotCommands, FineTuningFromAPretrainedBaseIsRefusedForAnotherMethodAndRec
                           "run on split 'main' of lab.pairlab"),
             std::string::npos)
       << r.output;
+  EXPECT_EQ(testing::lines(r.output), 1) << r.output;  // the refusal, nothing before it
   EXPECT_TRUE(Study::open(path, StudyAccess::ReadOnly).runs().empty());
 
   r = run_pairlab("train " + path +

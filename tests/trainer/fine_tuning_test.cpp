@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "tests/support/simulated_study.h"
@@ -70,13 +71,14 @@ TEST(FineTuning, AFineTunedRunStartsFromExactlyTheBaseModelsWeights) {
   const double base_loss = evaluate_loss(base.model, clips);
   const auto tuned = train_model(Method::Proposed, "kinect_v2", clips, h, {}, nullptr, &base.model);
   ASSERT_EQ(tuned.history.size(), 1u);
-  EXPECT_DOUBLE_EQ(tuned.history[0].train_loss, base_loss);
+  // The same sums, split over the threads in another clip order: equal to float rounding.
+  EXPECT_NEAR(tuned.history[0].train_loss, base_loss, 1e-5 * base_loss);
   // The normalisation is the base's: its weights mean nothing in other units.
   EXPECT_EQ(tuned.model.norm.output_mean, base.model.norm.output_mean);
   EXPECT_EQ(tuned.model.norm.input_std, base.model.norm.input_std);
   // From random weights the same clips start elsewhere.
   const auto fresh = train_model(Method::Proposed, "kinect_v2", clips, h);
-  EXPECT_NE(fresh.history[0].train_loss, base_loss);
+  EXPECT_GT(std::abs(fresh.history[0].train_loss - base_loss), 1e-2 * base_loss);
 }
 
 TEST(FineTuning, AJointTheLabsSensorNeverTracksIsMaskedNotFilledIn) {
@@ -123,7 +125,7 @@ TEST(FineTuning, ABaseOfAnotherMethodOrLayoutIsRefusedAndWritesNothing) {
   BaseModel other_layout = vogt;
   other_layout.model.layout = "nite2";
   request.method = Method::Vogt;
-  request.hyper = with_base_shape(tiny(), vogt.model, false);
+  request.hyper = with_base_shape(tiny(), vogt, false);
   request.base = other_layout;
   try {
     train_run(lab.study, request);
@@ -142,8 +144,8 @@ TEST(FineTuning, TheNetworksShapeComesFromTheBaseAndAnotherAskedForIsRefused) {
   fs::remove(file);
   HyperParameters h = tiny();
   h.hidden = 32;
-  EXPECT_EQ(with_base_shape(h, base.model, false).hidden, 16);
-  EXPECT_THROW(with_base_shape(h, base.model, true), std::invalid_argument);
+  EXPECT_EQ(with_base_shape(h, base, false).hidden, 16);
+  EXPECT_THROW(with_base_shape(h, base, true), std::invalid_argument);
 }
 
 TEST(FineTuning, TheRunStoresWhichBaseItStartedFromAndTheReportShowsIt) {
