@@ -20,7 +20,8 @@ void register_pretrain(CLI::App& root) {
       "pretrain", "Train a base model on simulated performers like a study's (for --init-from)");
   struct Args {
     std::string out, like, method = "proposed";
-    int takes = 240, epochs = 0, hidden = 0, threads = 0;
+    // As measured (docs/decisions/2026-12-24-pilot-studies.md): 160 takes, 30 epochs.
+    int takes = 160, epochs = 30, hidden = 0, threads = 0;
     unsigned seed = 1;
     bool replace = false;
   };
@@ -29,9 +30,10 @@ void register_pretrain(CLI::App& root) {
   cmd->add_option("--like", args->like, "study whose layout, heights and hands to match")
       ->required();
   cmd->add_option("--method", args->method, "proposed | lstm-abs | lstm-rel | no-residual | vogt");
-  number_option(cmd, "--takes", args->takes, "simulated takes to train on", 1, 100000);
+  number_option(cmd, "--takes", args->takes, "simulated takes to train on (default 160)", 1,
+                100000);
   number_option(cmd, "--seed", args->seed, "seed of the simulated population and the training");
-  auto* epochs = number_option(cmd, "--epochs", args->epochs, "maximum epochs", 1, 1000000);
+  number_option(cmd, "--epochs", args->epochs, "maximum epochs (default 30)", 1, 1000000);
   auto* hidden = number_option(cmd, "--hidden", args->hidden, "LSTM hidden size", 1, 4096);
   auto* threads = number_option(cmd, "--threads", args->threads, "threads", 1, 64);
   cmd->add_flag("--replace", args->replace, "overwrite OUT if it exists");
@@ -45,7 +47,7 @@ void register_pretrain(CLI::App& root) {
       population = trainer::population_like(study);
     }
     auto h = trainer::default_hyperparameters(method);
-    if (epochs->count()) h.epochs = args->epochs;
+    h.epochs = args->epochs;
     if (hidden->count()) h.hidden = args->hidden;
     if (threads->count()) h.threads = args->threads;
     h.seed = args->seed;
