@@ -18,7 +18,7 @@ TEST(PilotCommands, SimulatePilotMakesAFewPairsOneHandCombinationAndADozenRepeti
   const std::string path = dir / "pilot.pairlab";
   // The virtual Kinect plays the simulator's own choreography only.
   auto r = run_pairlab("simulate " + path + " --pilot");
-  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("--direct"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(path));
 
@@ -36,6 +36,10 @@ TEST(PilotCommands, SimulatePilotMakesAFewPairsOneHandCombinationAndADozenRepeti
   }
   EXPECT_EQ(pairs.size(), 2u);
   EXPECT_EQ(study.setting("simulator.choreography").value_or(""), "pilot");
+  // A pilot is made once; filling it again keeps its plan and choreography.
+  r = run_pairlab("simulate " + path + " --pilot --direct");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("exists"), std::string::npos) << r.output;
   // A pilot option without --pilot is a usage error.
   r = run_pairlab("simulate " + (dir / "other.pairlab") + " --pilot-pairs 2 --direct");
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -55,7 +59,7 @@ TEST(PilotCommands, FineTuningFromAPretrainedBaseIsRefusedForAnotherMethodAndRec
   EXPECT_NE(r.output.find("vogt base model of layout kinect_v2"), std::string::npos) << r.output;
   // Not overwritten by accident.
   r = run_pairlab("pretrain " + base + " --like " + path + " --takes 6 --epochs 1");
-  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("--replace"), std::string::npos) << r.output;
 
   r = run_pairlab("train " + path + " --split main --labels simulator --epochs 1 --init-from " +
