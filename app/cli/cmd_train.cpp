@@ -118,7 +118,14 @@ void register_train(CLI::App& root) {
     if (given(lr)) h.learning_rate = args->lr;
     if (given(w_rel)) h.w_rel = args->w_rel;
     if (given(w_abs)) h.w_abs = args->w_abs;
-    if (given(w_bone)) h.w_bone = args->w_bone;
+    if (given(w_bone)) {
+      if (args->w_bone > 0.0 &&
+          trainer::representation_of(method) != trainer::Representation::Relative)
+        throw UsageError("--w-bone: " + args->method +
+                         " generates absolute positions; the bone-length term is for the relative "
+                         "methods (proposed, lstm-rel, no-residual)");
+      h.w_bone = args->w_bone;
+    }
     if (given(validation)) h.validation_fraction = args->validation;
     if (given(seed)) h.seed = args->seed;
     if (given(augment)) {

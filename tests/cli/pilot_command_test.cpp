@@ -72,6 +72,11 @@ TEST(PilotCommands, FineTuningFromAPretrainedBaseIsRefusedForAnotherMethodAndRec
   EXPECT_EQ(testing::lines(r.output), 1) << r.output;  // the refusal, nothing before it
   EXPECT_TRUE(Study::open(path, StudyAccess::ReadOnly).runs().empty());
 
+  // The bone-length term is the relative methods': asked of the conventional one, refused.
+  r = run_pairlab("train " + path + " --split main --labels simulator --method vogt --w-bone 0.1");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("--w-bone"), std::string::npos) << r.output;
+
   r = run_pairlab("train " + path +
                   " --split main --labels simulator --method vogt --epochs 1 --init-from " + base);
   ASSERT_EQ(r.exit_code, 0) << r.output;
