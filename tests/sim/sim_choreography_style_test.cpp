@@ -1,6 +1,8 @@
 // Choreography styles (sim/choreography_style.h) and the pilot's choreography (sim/pilot.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "sim/pilot.h"
 #include "tests/sim/sim_support.h"
 
@@ -40,14 +42,17 @@ TEST(ChoreographyStyle, PilotFistsStayTogetherAndRiseAfterContactAndReachFaster)
     const SimulatedTake p = simulate_take(pilot), d = simulate_take(plain);
     // A faster reach: contact comes earlier after the leader sets off.
     EXPECT_LT(p.contact_time_s - p.onset_s[p.leader], d.contact_time_s - d.onset_s[d.leader]);
-    // Some frames after contact the fists are still together, higher than at contact.
+    // Within the hold after contact the fists rise (12 cm asked) and are still together there.
     const int c = p.contact_frame;
-    const int later = c + 6;
-    ASSERT_LT(later, static_cast<int>(p.truth.size()));
     const HandCombination rr = HandCombination::from_code("RR");
-    EXPECT_LT(hand_distance(p.truth[later], rr), 0.06) << "repetition " << repetition;
+    int top = c;
+    for (int f = c; f < std::min<int>(c + 30, static_cast<int>(p.truth.size())); ++f)
+      if (hand_height(p, f, 0) > hand_height(p, top, 0)) top = f;
+    EXPECT_GT(top, c) << "repetition " << repetition;
+    EXPECT_LT(hand_distance(p.truth[top], rr), 0.06) << "repetition " << repetition;
     for (int who = 0; who < 2; ++who)
-      EXPECT_GT(hand_height(p, later, who), hand_height(p, c, who) + 0.02);
+      EXPECT_GT(hand_height(p, top, who), hand_height(p, c, who) + 0.08)
+          << "repetition " << repetition << " person " << who;
   }
 }
 
