@@ -1,5 +1,7 @@
 #include "tests/studio/train_test.h"
 
+#include <unistd.h>
+
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
@@ -43,6 +45,7 @@
 #include "tests/studio/pixels.h"
 #include "tests/support/simulated_study.h"
 #include "trainer/crossval.h"
+#include "trainer/model_file.h"
 #include "trainer/report.h"
 #include "trainer/study_runs.h"
 
@@ -789,6 +792,46 @@ void TrainTest::exportDialogWritesHdf5() {
            qPrintable(done.front().front().toString()));
   QVERIFY(std::filesystem::is_regular_file(out / formats::kHdf5File));
   QVERIFY(std::filesystem::file_size(out / formats::kHdf5File) > 1000);
+}
+
+// The form's "Start from model": the run starts from the file's weights, stores which file it
+// was, and the run list and table 1 say so.
+void TrainTest::aRunStartedFromAModelFileRecordsAndShowsItsBase() {
+  QVERIFY(window_->showPage(QStringLiteral("train")));
+  auto* page = window_->page<TrainPage>(QStringLiteral("train"));
+  page->labelsBox()->setCurrentIndex(page->labelsBox()->findData(QStringLiteral("simulator")));
+  QSignalSpy finished(page, &TrainPage::runFinished);
+  setTiny(page, 2);
+  QTest::mouseClick(page->startButton(), Qt::LeftButton);
+  QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, kWaitMs);
+  // That run's model, saved as a lab would keep a pretrained base.
+  const std::filesystem::path base = std::filesystem::path(path_).parent_path() /
+                                     ("pilot-base-" + std::to_string(::getpid()) + ".plm");
+  {
+    const Study study = Study::open(path_);
+    trainer::save_model_file(trainer::load_run_model(study, study.runs().back().id), base);
+  }
+  page->initFromEdit()->setText(QString::fromStdString(base.string()));
+  QTest::mouseClick(page->startButton(), Qt::LeftButton);
+  QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, kWaitMs);
+  const Study study = Study::open(path_);
+  const auto runs = study.runs();
+  QCOMPARE(runs.size(), std::size_t{2});
+  const auto stored = trainer::RunConfiguration::from_json(runs.back().hyperparameters);
+  QVERIFY(stored.base);
+  QCOMPARE(QString::fromStdString(stored.base->file),
+           QString::fromStdString(base.filename().string()));
+  std::filesystem::remove(base);
+  const QString from = QStringLiteral("from ") + QString::fromStdString(base.filename().string());
+  bool listed = false;
+  for (int k = 0; k < page->runBox()->count(); ++k)
+    listed = listed || page->runBox()->itemText(k).contains(from);
+  QVERIFY2(listed, qPrintable(page->runBox()->itemText(0)));
+  QTRY_COMPARE_WITH_TIMEOUT(page->results()->rowCount(), 2, kWaitMs);
+  bool in_table = false;
+  for (int row = 0; row < 2; ++row)
+    in_table = in_table || page->results()->item(row, kResultConfiguration)->text().contains(from);
+  QVERIFY(in_table);
 }
 
 }  // namespace pairlab::studio::testing

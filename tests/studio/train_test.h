@@ -34,6 +34,7 @@ class TrainTest : public QObject {
   void crossValidationRunsFromThePageIntoTheLearningCurve();
   void modelsAreToldApartBySplitLabelsEpochsAndRmse();
   void exportDialogWritesHdf5();
+  void aRunStartedFromAModelFileRecordsAndShowsItsBase();
 
  private:
   QTemporaryDir dir_;
