@@ -21,6 +21,7 @@
 #include "dataset/study.h"
 #include "sim/body.h"
 #include "sim/performer.h"
+#include "sim/pilot.h"
 
 namespace pairlab::capture {
 namespace {
@@ -40,6 +41,30 @@ void add_paper_plan(Study& study, std::uint64_t seed) {
     for (const auto& p : people) ids.push_back(study.add_participant(p));
     write_plan(study, ids, PlanRule{});
     study.set_setting("simulator.seed", std::to_string(seed));
+  });
+}
+
+// A pilot's participants, pairs of them and one condition repeated: every cell of the plan.
+void add_pilot_plan(Study& study, std::uint64_t seed, const sim::PilotStudy& pilot) {
+  study.transaction([&] {
+    const auto people = sim::simulated_participants(2 * pilot.pairs, seed);
+    std::vector<Id> ids;
+    for (const auto& p : people) ids.push_back(study.add_participant(p));
+    const Condition condition = study.condition(pilot.hands, pilot.height);
+    int position = 0;
+    for (int pair = 0; pair < pilot.pairs; ++pair) {
+      const Id pairing = study.add_pairing(ids[2 * pair], ids[2 * pair + 1]);
+      for (int r = 1; r <= pilot.repetitions; ++r) {
+        PlanCell cell;
+        cell.pairing_id = pairing;
+        cell.condition_id = condition.id;
+        cell.repetition = r;
+        cell.position = position++;
+        study.add_plan_cell(cell);
+      }
+    }
+    study.set_setting("simulator.seed", std::to_string(seed));
+    study.set_setting("simulator.choreography", sim::choreography_code(true));
   });
 }
 
@@ -185,6 +210,7 @@ RecordedCell record_cell(const std::string& study_path, const CellPeople& c, Tak
 struct Pending {
   std::vector<CellPeople> cells;
   std::uint64_t seed = 1;
+  sim::ChoreographyStyle style;  // the study's ("simulator.choreography")
 };
 
 Pending pending_cells(Study& study, const SimulateOptions& args) {
@@ -195,6 +221,13 @@ Pending pending_cells(Study& study, const SimulateOptions& args) {
     out.seed = std::stoull(*stored);
   } else {
     study.set_setting("simulator.seed", std::to_string(out.seed));
+  }
+  if (auto choreography = study.setting("simulator.choreography")) {
+    out.style = sim::choreography_from_code(*choreography);
+    // The virtual Kinect plays the simulator's own choreography only.
+    if (*choreography != sim::choreography_code(false) && !args.direct)
+      throw SimulateRefused(args.study + " is a pilot study (choreography " + *choreography +
+                            "): fill it with --direct");
   }
   std::map<Id, Participant> people;
   for (const auto& p : study.participants()) people[p.id] = p;
@@ -224,10 +257,14 @@ long long simulate_direct(Study& study, const Pending& pending, int threads,
   long long frames = 0;
   auto launch = [&] {
     const CellPeople c = pending.cells[next++];
-    inflight.push_back(std::async(std::launch::async, [c, seed = pending.seed, sensor] {
-      return sim::simulate_cell(c.a, c.b, c.condition.hands, c.condition.height, c.cell.repetition,
-                                seed, sim::NoiseModel::from_mode(sensor));
-    }));
+    inflight.push_back(
+        std::async(std::launch::async, [c, seed = pending.seed, sensor, style = pending.style] {
+          sim::TakeScenario scenario =
+              sim::cell_scenario(c.a, c.b, c.condition.hands, c.condition.height, c.cell.repetition,
+                                 seed, sim::NoiseModel::from_mode(sensor));
+          scenario.style = style;
+          return sim::simulate_take(scenario);
+        }));
   };
   while (next < pending.cells.size() && inflight.size() < static_cast<std::size_t>(threads)) {
     launch();
@@ -353,7 +390,15 @@ SimulateReport simulate_study(const SimulateOptions& args, const SimulateProgres
   }
   check_virtual_options(args.virtual_options);
   check_seed(args, args.seed);
+  if (args.pilot && !args.direct)
+    throw SimulateRefused(
+        "--pilot records in process: add --direct (the virtual Kinect plays the "
+        "simulator's own choreography only)");
   if (Study::holds_study(args.study)) {
+    if (args.pilot)
+      throw SimulateRefused("--pilot makes a new study; " + args.study +
+                            " exists (fill it without --pilot, its plan and choreography are "
+                            "kept)");
     Study study = Study::open(args.study);
     return fill(study, args.study, args, progress);
   }
@@ -367,7 +412,11 @@ SimulateReport simulate_study(const SimulateOptions& args, const SimulateProgres
   std::optional<SimulatedTakesFailed> failed;
   SimulateReport report;
   Study::build(args.study, info, [&](Study& study) {
-    add_paper_plan(study, args.seed);
+    if (args.pilot) {
+      add_pilot_plan(study, args.seed, *args.pilot);
+    } else {
+      add_paper_plan(study, args.seed);
+    }
     try {
       report = fill(study, study.path().string(), args, progress);
     } catch (const SimulatedTakesFailed& e) {

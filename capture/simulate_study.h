@@ -14,8 +14,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
+
+#include "sim/pilot.h"
 
 namespace pairlab::capture {
 
@@ -28,6 +31,7 @@ struct SimulateOptions {
   bool direct = false;           // the simulator's frames straight in, without the virtual Kinect
   std::string virtual_options;   // extra scenario keys (faults, noise) for the virtual Kinect
   std::string sensor = "ideal";  // sim::NoiseModel::from_mode
+  std::optional<sim::PilotStudy> pilot;  // a new study is a lab's pilot (sim/pilot.h): direct only
 };
 
 struct SimulateReport {

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git clang-format ccache
   libeigen3-dev libsqlite3-dev libsqlitecpp-dev sqlite3
-  libpq-dev postgresql
+  libpq-dev postgresql libssl-dev
   slurm-wlm munge
   libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -132,6 +132,13 @@ std::vector<Metric> metric_rows(Id run_id, const std::vector<Clip>& clips, const
   return rows;
 }
 
+void check_base_for_split(const Study& study, const Split& split, Method method,
+                          const BaseModel& base) {
+  if (split.train.empty()) return;
+  check_base_model(base, method, study.take(split.train.front()).layout,
+                   "split '" + split.name + "' of " + study.path().filename().string());
+}
+
 RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCallback& progress,
                      const std::atomic<bool>* cancel, const LoadingCallback& loading) {
   const auto split = study.find_split(request.split);
@@ -176,6 +183,10 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
     }
   }
   // Everything that can be refused is checked before the first write.
+  if (request.base) {
+    check_base_for_split(study, *split, request.method, *request.base);
+    (void)with_base_shape(request.hyper, *request.base, true);  // the caller took it
+  }
   check_hyperparameters(request.hyper);
   (void)compute_normalisation(layout_by_name(layout), representation_of(request.method), train);
   if (!test.empty())
@@ -188,7 +199,10 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
   TrainingRun run;
   run.split_id = split->id;
   run.method = method_code(request.method);
-  run.hyperparameters = RunConfiguration{hyper, request.labels, request.clips}.to_json();
+  run.hyperparameters =
+      RunConfiguration{hyper, request.labels, request.clips,
+                       request.base ? std::optional(request.base->provenance) : std::nullopt}
+          .to_json();
   run.seed = hyper.seed;
   run.status = RunStatus::Running;
   run.started_at = utc_now_iso();
@@ -201,7 +215,8 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
   }
   outcome.run_id = run.id;
   try {
-    outcome.result = train_model(request.method, layout, train, hyper, progress, cancel);
+    outcome.result = train_model(request.method, layout, train, hyper, progress, cancel,
+                                 request.base ? &request.base->model : nullptr);
     const Model& model = outcome.result.model;
     study.transaction([&] {
       outcome.model_id = study.add_model(run.id, run.method + "-seed" + std::to_string(hyper.seed),

@@ -6,6 +6,7 @@
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
 #include "capture/simulate_study.h"
+#include "sim/pilot.h"
 
 namespace pairlab::cli {
 namespace {
@@ -55,7 +56,31 @@ void register_simulate(CLI::App& root) {
   cmd->add_option("--virtual", args->virtual_options,
                   "Extra virtual Kinect keys (faults, noise), e.g. noise=off&drop_frames=0,7 "
                   "or disconnect_after=60");
-  cmd->callback([args] { simulate(*args); });
+  // A pilot study: the flags fill a sim::PilotStudy, the plan and choreography are sim/'s.
+  auto pilot = std::make_shared<sim::PilotStudy>();
+  auto pilot_hands = std::make_shared<std::string>(pilot->hands.code());
+  auto pilot_on = std::make_shared<bool>(false);
+  auto* pilot_flag = cmd->add_flag("--pilot", *pilot_on,
+                                   "Make a lab's pilot study instead of the paper's: a few pairs, "
+                                   "one hand combination, a dozen repetitions, the pilot "
+                                   "choreography (docs/simulator.md); needs --direct");
+  number_option(cmd, "--pilot-pairs", pilot->pairs, "Pairs in a --pilot study (default 3)", 1, 20)
+      ->needs(pilot_flag);
+  number_option(cmd, "--pilot-repetitions", pilot->repetitions,
+                "Takes per pair in a --pilot study (default 12)", 1, 200)
+      ->needs(pilot_flag);
+  cmd->add_option("--pilot-hands", *pilot_hands,
+                  "Hand combination of a --pilot study: RR (default), RL, LR, LL or BB")
+      ->check(CLI::IsMember({"RR", "RL", "LR", "LL", "BB"}))
+      ->needs(pilot_flag);
+  cmd->callback([args, pilot, pilot_hands, pilot_on] {
+    if (*pilot_on) {
+      pilot->hands = HandCombination::from_code(*pilot_hands);
+      pilot->validate();
+      args->pilot = *pilot;
+    }
+    simulate(*args);
+  });
 }
 
 }  // namespace
