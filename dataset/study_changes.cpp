@@ -49,7 +49,10 @@ Study::ChangeSummary Study::change_summary() const {
         rows_of(*impl_, {"SELECT count(*), coalesce(max(id), 0) FROM split",
                          "SELECT status, count(*), coalesce(max(id), 0) FROM training_run "
                          "GROUP BY status ORDER BY status",
-                         "SELECT count(*), coalesce(max(id), 0) FROM model"});
+                         "SELECT count(*), coalesce(max(id), 0) FROM model",
+                         // Queued runs (docs/cluster.md): a queue filled elsewhere shows up before
+                         // its first run is claimed.
+                         "SELECT count(*), coalesce(max(id), 0) FROM pending_run"});
     return summary;
   });
 }

@@ -18,6 +18,7 @@
 
 #include "app/studio/loss_chart.h"
 #include "trainer/method.h"
+#include "trainer/pending_runs.h"
 
 namespace pairlab::studio {
 namespace {
@@ -54,8 +55,10 @@ LearningCurveView::LearningCurveView(QWidget* parent)
       experiment_(new QComboBox),
       metric_(new QComboBox),
       view_(new QChartView),
-      hint_(new QLabel) {
+      hint_(new QLabel),
+      queue_(new QLabel) {
   setObjectName(QStringLiteral("learningCurve"));
+  queue_->setObjectName(QStringLiteral("learningCurveQueue"));
   experiment_->setObjectName(QStringLiteral("learningCurveExperiment"));
   metric_->setObjectName(QStringLiteral("learningCurveMetric"));
   metric_->addItem(tr("RMSE (cm)"));
@@ -70,6 +73,7 @@ LearningCurveView::LearningCurveView(QWidget* parent)
   pick->addWidget(metric_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(pick);
+  layout->addWidget(queue_);
   layout->addWidget(view_, 1);
   layout->addWidget(hint_);
   connect(experiment_, &QComboBox::currentIndexChanged, this, [this] { redraw(); });
@@ -84,10 +88,11 @@ void LearningCurveView::setCrossvals(std::vector<trainer::StoredCrossval> crossv
     const QSignalBlocker quiet(experiment_);
     experiment_->clear();
     for (const auto& c : crossvals_) {
-      experiment_->addItem(tr("%1 folds, seed %2 (%3 runs)")
-                               .arg(c.folds)
-                               .arg(c.seed)
-                               .arg(static_cast<int>(c.rows.size())));
+      // A queued one fills in as its runs land: its label says how far it is.
+      const QString runs = c.queued.total() > 0
+                               ? tr("%1 of %2 runs done").arg(c.queued.done).arg(c.queued.total())
+                               : tr("%1 runs").arg(static_cast<int>(c.rows.size()));
+      experiment_->addItem(tr("%1 folds, seed %2 (%3)").arg(c.folds).arg(c.seed).arg(runs));
     }
     if (!crossvals_.empty())
       experiment_->setCurrentIndex(std::clamp(keep, 0, static_cast<int>(crossvals_.size()) - 1));
@@ -112,7 +117,12 @@ void LearningCurveView::redraw() {
   chart->setMargins(QMargins(4, 4, 4, 4));
   shown_.clear();
   const int index = experiment_->currentIndex();
-  if (index < 0 || index >= static_cast<int>(crossvals_.size())) {
+  const bool some = index >= 0 && index < static_cast<int>(crossvals_.size());
+  const trainer::PendingCounts queued =
+      some ? crossvals_[static_cast<std::size_t>(index)].queued : trainer::PendingCounts{};
+  queue_->setVisible(queued.total() > 0);
+  queue_->setText(tr("runs: %1").arg(QString::fromStdString(trainer::counts_text(queued))));
+  if (!some) {
     chart->setTitle(tr("No learning curve yet"));
     hint_->setText(
         tr("No cross-validation is stored in this study. Run cross-validation above (or "

@@ -31,6 +31,9 @@ class LearningCurveView : public QWidget {
   QComboBox* metricBox() const { return metric_; }
   QChartView* chartView() const { return view_; }
   QLabel* hint() const { return hint_; }
+  // The shown cross-validation's queued runs (pairlab crossval --jobs/--slurm, pairlab work):
+  // "runs: 3 pending, 1 running, 8 done, 0 failed"; hidden when it was trained in one process.
+  QLabel* queue() const { return queue_; }
   // The summary drawn: one row per method, augmentation setting and size.
   const std::vector<trainer::CrossvalSummary>& shown() const { return shown_; }
 
@@ -41,6 +44,7 @@ class LearningCurveView : public QWidget {
   QComboBox* metric_;
   QChartView* view_;
   QLabel* hint_;
+  QLabel* queue_;
   std::vector<trainer::StoredCrossval> crossvals_;
   std::vector<trainer::CrossvalSummary> shown_;
 };

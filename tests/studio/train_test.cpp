@@ -43,6 +43,8 @@
 #include "formats/hdf5.h"
 #include "tests/studio/modal.h"
 #include "tests/studio/pixels.h"
+#include "tests/support/pairlab_process.h"
+#include "tests/support/pairlab_process.h"
 #include "tests/support/simulated_study.h"
 #include "trainer/crossval.h"
 #include "trainer/model_file.h"
@@ -337,6 +339,50 @@ void TrainTest::learningCurveShowsTheStudysStoredCrossValidation() {
   // The proposed method's line is drawn in its colour.
   QVERIFY(pixels_of(curve->chartView()->grab().toImage(),
                     learningCurveColor(trainer::Method::Proposed)) > 20);
+}
+
+// Queued by `pairlab crossval --jobs/--slurm` (here queue_crossval, the same call) and trained
+// by `pairlab work` in another process: the tab counts the runs and draws each one that lands.
+void TrainTest::aQueuedCrossValidationShowsItsCountsAndFillsInAsAWorkerStoresRuns() {
+  {
+    Study study = Study::open(path_);
+    trainer::CrossvalRequest r;
+    r.folds = 2;
+    r.train_sizes = {2};
+    r.methods = {trainer::Method::Proposed};
+    r.labels = annotate::LabelPolicy::from_code("simulator");
+    r.hyper = [](trainer::Method m) {
+      trainer::HyperParameters h = trainer::default_hyperparameters(m);
+      h.hidden = 8;
+      h.epochs = 1;
+      h.threads = 1;
+      return h;
+    };
+    QCOMPARE(trainer::queue_crossval(study, r).size(), std::size_t{2});
+  }
+  QVERIFY(window_->showPage(QStringLiteral("train")));
+  auto* page = window_->page<TrainPage>(QStringLiteral("train"));
+  LearningCurveView* curve = page->learningCurve();
+  QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
+  window_->openStudy(QString::fromStdString(path_.string()));
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
+  page->tabs()->setCurrentWidget(page->crossvalTab());
+  QVERIFY(curve->queue()->isVisible());
+  QCOMPARE(curve->queue()->text(), QStringLiteral("runs: 2 pending, 0 running, 0 done, 0 failed"));
+  QVERIFY2(curve->experimentBox()->currentText().contains(QStringLiteral("0 of 2 runs done")),
+           qPrintable(curve->experimentBox()->currentText()));
+  QVERIFY(curve->shown().empty());
+
+  // A worker in another process trains one of them; the page reads it by itself.
+  const auto work = test_support::run_pairlab("work " + path_.string() + " --runs 1");
+  QVERIFY2(work.exit_code == 0, work.output.c_str());
+  QTRY_COMPARE_WITH_TIMEOUT(curve->queue()->text(),
+                            QStringLiteral("runs: 1 pending, 0 running, 1 done, 0 failed"),
+                            kWaitMs);
+  QVERIFY2(curve->experimentBox()->currentText().contains(QStringLiteral("1 of 2 runs done")),
+           qPrintable(curve->experimentBox()->currentText()));
+  QCOMPARE(curve->shown().size(), std::size_t{1});
+  QCOMPARE(curve->shown().front().rmse_cm.n, 1);
 }
 
 void TrainTest::formFollowsTheMethod() {

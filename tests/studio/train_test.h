@@ -23,6 +23,7 @@ class TrainTest : public QObject {
   void trainCancelAndPlayBackATestTake();
   void runsOfTwoConfigurationsAreTwoRowsReadableAt1280WithTheirCurves();
   void learningCurveShowsTheStudysStoredCrossValidation();
+  void aQueuedCrossValidationShowsItsCountsAndFillsInAsAWorkerStoresRuns();
   void formFollowsTheMethod();
   void ticksAndEtaReadAsAPersonWouldWrite();
   void startAndTheStatusAreInViewWithoutScrolling();
