@@ -12,7 +12,9 @@ work=build-packages
 base="$work/debian12-minbase.tar"
 mirror=${PAIRLAB_DEBIAN_MIRROR:-http://deb.debian.org/debian}
 shopt -s nullglob
-packages=("$debs"/*.deb)
+# The -dbgsym packages hold debug symbols for a debugger, not what a lab installs.
+packages=()
+for deb in "$debs"/*.deb; do [[ $deb == *-dbgsym_* ]] || packages+=("$deb"); done
 if ((${#packages[@]} == 0)); then
   echo "test-packages: no .deb files in $debs (make deb first)" >&2
   exit 1
