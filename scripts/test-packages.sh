@@ -59,6 +59,7 @@ step() { printf '\n== %s\n' "$*"; }
 step "apt-get update; man-db shared-mime-info desktop-file-utils"
 cat "$root/etc/apt/sources.list"
 in_root apt-get update -qq
+in_root apt-get upgrade -y -qq >/dev/null  # up to date, as a PC with security updates is
 in_root apt-get install -y -qq --no-install-recommends man-db shared-mime-info \
   desktop-file-utils >/dev/null
 snapshot() {  # every file and every package, but logs, caches and apt's own state
@@ -95,7 +96,8 @@ s = pairlab.open("/tmp/study.pairlab")
 t = s.takes()[0]
 print(pairlab.__version__, t.key, s.frames(t.key).a.shape)'
 step "pairlab-studio --screenshot (offscreen)"
-in_root env QT_QPA_PLATFORM=offscreen XDG_RUNTIME_DIR=/tmp pairlab-studio \
+in_root install -d -m 700 /tmp/runtime
+in_root env QT_QPA_PLATFORM=offscreen XDG_RUNTIME_DIR=/tmp/runtime pairlab-studio \
   --screenshot /tmp/studio.png --open /tmp/study.pairlab
 in_root sh -c 'test -s /tmp/studio.png && head -c 8 /tmp/studio.png | od -An -c | head -n 1'
 step "the desktop knows .pairlab"
@@ -103,7 +105,7 @@ in_root grep -l "application/x-pairlab-study" /usr/share/mime/globs2 \
   /usr/share/applications/mimeinfo.cache
 
 step "apt-get purge, autoremove"
-rm -f "$root"/tmp/study.pairlab* "$root/tmp/studio.png" "$root/tmp/devices.txt"
+rm -rf "$root"/tmp/study.pairlab* "$root/tmp/studio.png" "$root/tmp/devices.txt" "$root/tmp/runtime"
 in_root apt-get purge -y -q pairlab pairlab-studio pairlab-virtual-kinect python3-pairlab |
   tail -n 1
 in_root apt-get autoremove --purge -y -q | tail -n 1
