@@ -14,6 +14,11 @@ mkdir -p "$source"
 git ls-files -z --cached --others --exclude-standard |
   (while IFS= read -r -d '' f; do [[ -e $f ]] && printf '%s\0' "$f"; done) |
   tar --null -T - -cf - | tar -xf - -C "$source"
+# The copy has no .git: the commit it was made from goes beside it for `pairlab --version`
+# (schema/version.cmake).
+commit=$(git rev-parse --short=12 HEAD)
+git diff --quiet HEAD -- || commit="$commit-dirty"
+echo "$commit" >"$source/.pairlab-commit"
 (cd "$source" && dpkg-buildpackage -b -us -uc -j"${JOBS:-2}")
 mv "$out"/source/*.deb "$out"/source/*.changes "$out"/source/*.buildinfo "$out"/
 echo "make deb: $(ls "$out"/*.deb | wc -l) packages in $out/"

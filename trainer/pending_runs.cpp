@@ -25,7 +25,14 @@ PendingRun pending_of(const Study& study, const RunRequest& request) {
   PendingRun run;
   run.split_id = split->id;
   run.method = method_code(request.method);
-  run.hyperparameters = RunConfiguration{request.hyper, request.labels, request.clips}.to_json();
+  // Queued runs start from random weights: crossval and sweep have no --init-from, and a worker
+  // on another host could not read the base's file anyway.
+  if (request.base)
+    throw std::invalid_argument(
+        "a queued run cannot start from a model file (train it with "
+        "pairlab train --init-from)");
+  run.hyperparameters =
+      RunConfiguration{request.hyper, request.labels, request.clips, std::nullopt}.to_json();
   run.seed = request.hyper.seed;
   return run;
 }
