@@ -90,20 +90,23 @@ std::vector<Clip> pretraining_clips(const PretrainPopulation& population, int ta
     sim::TakeScenario scenario =
         sim::cell_scenario(a, *b, combination, height, 1 + k, seed, random_sensor(rng));
     scenario.style = random_style(rng);
-    const sim::SimulatedTake take = sim::simulate_take(scenario);
-    Clip c;
-    c.take_key = "pretrain-" + std::to_string(k);
-    c.hands = take.hands;
-    c.height = take.height;
-    c.input_hand = take.hands.a;
-    c.target_hand = take.hands.b;
-    for (const Frame& f : take.frames) {
-      c.input.push_back(f.a);
-      c.target.push_back(f.b);
-    }
-    clips.push_back(std::move(c));
+    clips.push_back(simulated_clip(sim::simulate_take(scenario), "pretrain-" + std::to_string(k)));
   }
   return clips;
+}
+
+Clip simulated_clip(const sim::SimulatedTake& take, const std::string& key) {
+  Clip c;
+  c.take_key = key;
+  c.hands = take.hands;
+  c.height = take.height;
+  c.input_hand = take.hands.a;
+  c.target_hand = take.hands.b;
+  for (const Frame& f : take.frames) {
+    c.input.push_back(f.a);
+    c.target.push_back(f.b);
+  }
+  return c;
 }
 
 }  // namespace pairlab::trainer

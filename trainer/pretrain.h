@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "dataset/study.h"
+#include "sim/performer.h"
 #include "trainer/clip.h"
 
 namespace pairlab::trainer {
@@ -32,5 +33,8 @@ PretrainPopulation population_like(const Study& study);
 // target, the simulator's hands), different for every seed.
 std::vector<Clip> pretraining_clips(const PretrainPopulation& population, int takes,
                                     std::uint64_t seed);
+
+// A simulated take as the clip training sees: A's frames in, B's out, its hands and height.
+Clip simulated_clip(const sim::SimulatedTake& take, const std::string& key);
 
 }  // namespace pairlab::trainer

@@ -5,21 +5,12 @@
 
 #include "sim/performer.h"
 #include "trainer/clip.h"
+#include "trainer/pretrain.h"
 
 namespace pairlab::trainer::testing {
 
 inline Clip clip_of(const sim::SimulatedTake& take, const std::string& key) {
-  Clip c;
-  c.take_key = key;
-  c.hands = take.hands;
-  c.height = take.height;
-  c.input_hand = take.hands.a;
-  c.target_hand = take.hands.b;
-  for (const Frame& f : take.frames) {
-    c.input.push_back(f.a);
-    c.target.push_back(f.b);
-  }
-  return c;
+  return simulated_clip(take, key);
 }
 
 // `count` clips over the 15 conditions and a few participants, deterministic.
