@@ -53,12 +53,12 @@ struct RunRequest {
   HyperParameters hyper;
   ClipOptions clips;
   annotate::LabelPolicy labels;  // stored with the run (run_configuration.h)
-  // A running run already stored for this request (a claimed pending run, docs/cluster.md):
-  // trained into instead of storing a new one. 0: store a new run.
-  Id claimed_run = 0;
   // Fine-tuning: start from this model (base_model.h), refused before anything is written when
   // it is of another method or layout; its provenance is stored with the run.
   std::optional<BaseModel> base = std::nullopt;
+  // A running run already stored for this request (a claimed pending run, docs/cluster.md):
+  // trained into instead of storing a new one. 0: store a new run.
+  Id claimed_run = 0;
 };
 
 struct RunOutcome {

@@ -40,9 +40,10 @@ void report(const std::string& path, const std::vector<trainer::SweepPoint>& poi
     std::vector<std::string> row;
     for (const auto& [key, value] : point.values) row.push_back(value);
     const auto& r = point.request;
-    const auto found = latest.find({split_id, trainer::method_code(r.method),
-                                    trainer::RunConfiguration{r.hyper, r.labels, r.clips}.to_json(),
-                                    r.hyper.seed});
+    const auto found =
+        latest.find({split_id, trainer::method_code(r.method),
+                     trainer::RunConfiguration{r.hyper, r.labels, r.clips, std::nullopt}.to_json(),
+                     r.hyper.seed});
     if (found == latest.end()) continue;
     const PendingRun& p = found->second;
     mine.push_back(p);
