@@ -18,13 +18,20 @@ def run(*args, check=True):
     return done
 
 
-def cli_error(*args):
-    """The one-line error `pairlab ARGS` refuses with, without its "pairlab: "."""
+def cli_error(*args, code=1):
+    """The one-line error `pairlab ARGS` exits `code` with (docs/cli.md), without its "pairlab: "
+    and, for a failed disk, server or device (3, 4, 5), without the advice the command adds in
+    parentheses: the message is the library's, the advice the terminal's."""
     done = run(*args, check=False)
-    assert done.returncode == 1, done
+    assert done.returncode == code, done
     line = done.stderr.strip().splitlines()[-1]
     assert line.startswith("pairlab: "), line
-    return line[len("pairlab: "):]
+    line = line[len("pairlab: "):]
+    if code in (3, 4, 5):
+        advice = line.rindex(" (the ")
+        assert line.endswith(")") and " failed: " in line[advice:], line
+        line = line[:advice]
+    return line
 
 
 class Folder:

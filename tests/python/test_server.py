@@ -46,7 +46,7 @@ class ServerTest(unittest.TestCase):
 
     def test_AServerThatIsNotThereRaisesTheCliMessage(self):
         gone = "postgresql://nobody@127.0.0.1:1/nothing"
-        message = sm.cli_error("info", gone)
+        message = sm.cli_error("info", gone, code=4)  # the server failed
         with self.assertRaises(pairlab.StudyError) as raised:
             pairlab.open(gone)
         self.assertEqual(str(raised.exception), message)
