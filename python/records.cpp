@@ -17,7 +17,7 @@ py::object hand_or_none(const std::optional<Hand>& hand) {
   return hand ? py::cast(std::string(1, hand_code(*hand))) : py::none();
 }
 
-// "<pairlab.Take 12 'p01-p02-RR-high-1'>": enough to tell records apart in a notebook.
+// "<pairlab.Take 12 'P01-P02-RR-high-r1-t1'>": enough to tell records apart in a notebook.
 template <class T>
 std::string shown(const char* kind, const T& record, const std::string& name) {
   return std::string("<pairlab.") + kind + " " + std::to_string(record.id) + " '" + name + "'>";
