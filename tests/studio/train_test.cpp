@@ -44,7 +44,6 @@
 #include "tests/studio/modal.h"
 #include "tests/studio/pixels.h"
 #include "tests/support/pairlab_process.h"
-#include "tests/support/pairlab_process.h"
 #include "tests/support/simulated_study.h"
 #include "trainer/crossval.h"
 #include "trainer/model_file.h"
