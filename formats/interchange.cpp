@@ -27,7 +27,10 @@ const Format& require(const std::string& name, bool importing) {
 std::map<std::string, std::string> checked_options(
     const Format& format, const std::map<std::string, std::string>& given) {
   std::map<std::string, std::string> options;
-  for (const auto& [name, value] : given) {
+  for (const auto& entry : given) {
+    // Not a structured binding: clang 14 cannot capture one in the lambda below.
+    const std::string& name = entry.first;
+    const std::string& value = entry.second;
     const auto known = std::find_if(format.export_options.begin(), format.export_options.end(),
                                     [&](const FormatOption& o) { return o.name == name; });
     if (known == format.export_options.end()) {

@@ -150,7 +150,8 @@ bool export_other_format(const FormatChoice& choice, const std::string& study_pa
                          bool with_notes) {
   const formats::Format* format = formats::find_format(choice.format);
   if (!format) throw pairlab::UsageError("no export format '" + choice.format + "'");
-  for (const auto& [name, value] : choice.options) {
+  for (const auto& entry : choice.options) {
+    const std::string& name = entry.first;  // clang 14 cannot capture a structured binding
     const auto& own = format->export_options;
     if (std::none_of(own.begin(), own.end(), [&](const auto& o) { return o.name == name; })) {
       throw pairlab::UsageError("--" + name + " is not an option of --format " + choice.format);
