@@ -88,6 +88,35 @@ std::string runs_text(const ReportRow& row) {
          std::to_string(row.seeds) + (row.seeds == 1 ? " seed" : " seeds");
 }
 
+ReportCells report_cells(const ReportRow& row) {
+  const auto fixed = [](double value, int decimals) {
+    std::ostringstream out;
+    out << std::fixed << std::setprecision(decimals) << value;
+    return out.str();
+  };
+  const auto metric = [&](const Stat& ours, double PaperRow::*paper, int decimals) {
+    return MetricCell{stat_text(ours, decimals),
+                      row.paper ? fixed((*row.paper).*paper, decimals) : std::string()};
+  };
+  ReportCells c;
+  c.split = row.split;
+  c.method = method_title(row.method);
+  c.runs = runs_text(row);
+  c.labels = row.labels;
+  c.configuration = row.configuration;
+  if (row.seeds != row.runs)
+    c.runs_note =
+        "Runs of one configuration with the same seed repeat one experiment: the mean and spread "
+        "are over distinct seeds.";
+  c.rmse_cm = metric(row.rmse_cm, &PaperRow::rmse_cm, 2);
+  c.bone_std_cm = metric(row.bone_std_cm, &PaperRow::bone_std_cm, 2);
+  c.contact_frame_error = metric(row.contact_frame_error, &PaperRow::contact_frame_error, 2);
+  c.hand_error_cm = metric(row.hand_error_cm, &PaperRow::hand_error_cm, 1);
+  // The paper gives no jerk; the table has always shown its mean alone.
+  c.jerk_cm.ours = row.jerk_cm.n ? fixed(row.jerk_cm.mean, 3) : "—";
+  return c;
+}
+
 std::vector<ReportRow> report_table(const Study& study, std::optional<Id> split, StartPose start) {
   const std::string variant = start_pose_code(start);
   struct Group {

@@ -59,6 +59,23 @@ std::string stat_text(const Stat& stat, int decimals);
 // The runs cell: "3" when every run has its own seed, "2 runs, 1 seed" when seeds repeat.
 std::string runs_text(const ReportRow& row);
 
+// A metric's cell: ours (stat_text; jerk its mean alone, to 3 decimals) and the paper's value at
+// the same decimals, empty where the paper has none (a method it lacks, or jerk).
+struct MetricCell {
+  std::string ours, paper;
+};
+
+// The texts of one row of table 1, as the Train page's cells and `pairlab report`'s columns show
+// them: one function so the two cannot drift, and GoogleTest pins what both show.
+struct ReportCells {
+  std::string split, method, runs, labels, configuration;
+  // Why a row counts fewer seeds than runs (the Train page's tooltip on its runs cell); empty
+  // when every run has its own seed.
+  std::string runs_note;
+  MetricCell rmse_cm, bone_std_cm, contact_frame_error, hand_error_cm, jerk_cm;
+};
+ReportCells report_cells(const ReportRow& row);
+
 // A stored run (and its model) told apart from the others, as every list of models shows it:
 // "run #3 proposed on main · labels simulator · 30 epochs · RMSE 4.21 cm · seed 1", with
 // "5 of 60 epochs" for a run stopped early and " (cancelled)" for a run that was.

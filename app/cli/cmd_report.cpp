@@ -64,27 +64,23 @@ void register_report(CLI::App& root) {
                     row.split.c_str(), row.seeds);
         continue;
       }
+      const trainer::ReportCells c = trainer::report_cells(row);
       // A method with runs of several configurations has a row per configuration: say which.
-      std::string labels = row.labels;
+      std::string labels = c.labels;
       if (std::count_if(rows.begin(), rows.end(), [&](const trainer::ReportRow& r) {
             return r.method == row.method && r.split_id == row.split_id;
           }) > 1)
         labels += "; " + row.configuration;
       else if (!row.base.empty())
         labels += "; from " + row.base;  // a fine-tuned run says which base it started from
-      char paper[96] = "—";
-      if (row.paper) {
-        std::snprintf(paper, sizeof paper, "%.2f / %.2f / %.2f / %.1f", row.paper->rmse_cm,
-                      row.paper->bone_std_cm, row.paper->contact_frame_error,
-                      row.paper->hand_error_cm);
-      }
-      char jerk[32] = "—";
-      if (s[4].n) std::snprintf(jerk, sizeof jerk, "%.3f", s[4].mean);
-      std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", row.split.c_str(),
-                  trainer::method_title(row.method).c_str(), trainer::runs_text(row).c_str(),
-                  labels.c_str(), trainer::stat_text(s[0], 2).c_str(),
-                  trainer::stat_text(s[1], 2).c_str(), trainer::stat_text(s[2], 2).c_str(),
-                  trainer::stat_text(s[3], 1).c_str(), jerk, paper);
+      const std::string paper = row.paper ? c.rmse_cm.paper + " / " + c.bone_std_cm.paper + " / " +
+                                                c.contact_frame_error.paper + " / " +
+                                                c.hand_error_cm.paper
+                                          : "—";
+      std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", c.split.c_str(),
+                  c.method.c_str(), c.runs.c_str(), labels.c_str(), c.rmse_cm.ours.c_str(),
+                  c.bone_std_cm.ours.c_str(), c.contact_frame_error.ours.c_str(),
+                  c.hand_error_cm.ours.c_str(), c.jerk_cm.ours.c_str(), paper.c_str());
     }
   });
 }

@@ -21,7 +21,7 @@
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTabWidget>
-#include <QTableWidget>
+#include <QTableView>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <atomic>
@@ -83,7 +83,8 @@ TrainPage::TrainPage(QWidget* parent)
       status_(new QLabel),
       chart_(new LossChart),
       learning_curve_(new LearningCurveView),
-      results_(new QTableWidget),
+      results_(new QTableView),
+      results_model_(new ResultsModel(*workspace_, this)),
       run_(new QComboBox),
       take_(new QComboBox),
       show_(new QPushButton(tr("Generate"))),
@@ -116,7 +117,7 @@ TrainPage::TrainPage(QWidget* parent)
   progress_->setRange(0, 1000);
   progress_->setTextVisible(false);  // the status line says how far; "50%" was cut by the fill
   status_->setWordWrap(true);
-  setupResultsTable(results_);
+  setupResultsTable(results_, results_model_);
   // The legend names the colours; labels in the view would overlap where the partners meet.
   view_->setLabels(SkeletonView::Set::Primary, tr("A"), QString());
   view_->setLabels(SkeletonView::Set::Secondary, QString(), QString());
@@ -241,11 +242,11 @@ TrainPage::TrainPage(QWidget* parent)
     showStoredCurve();
   });
   // A row of table 1 picks its newest run: its curve and its test takes.
-  connect(results_, &QTableWidget::itemSelectionChanged, this, [this] {
-    const auto selected = results_->selectedItems();
+  connect(results_->selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] {
+    const auto selected = results_->selectionModel()->selectedRows();
     if (selected.isEmpty()) return;
     const auto run =
-        workspace_->newest_run_of_row(static_cast<std::size_t>(selected.front()->row()));
+        workspace_->newest_run_of_row(static_cast<std::size_t>(selected.front().row()));
     if (!run) return;
     const int index = run_->findData(QVariant::fromValue<qlonglong>(*run));
     if (index >= 0) run_->setCurrentIndex(index);

@@ -22,7 +22,7 @@ class QLineEdit;
 class QScrollArea;
 class QSpinBox;
 class QTabWidget;
-class QTableWidget;
+class QTableView;
 class QToolButton;
 
 namespace pairlab::trainer {
@@ -37,6 +37,7 @@ class LearningCurveView;
 class LossChart;
 class SkeletonView;
 class StudyDocument;
+class ResultsModel;
 class Timeline;
 struct LiveRun;
 struct Playback;
@@ -83,7 +84,8 @@ class TrainPage : public Page {
   QLabel* statusLabel() const { return status_; }
   LossChart* chart() const { return chart_; }
   LearningCurveView* learningCurve() const { return learning_curve_; }
-  QTableWidget* results() const { return results_; }
+  // Table 1: a view over the workspace's rows (results_model.h).
+  QTableView* results() const { return results_; }
   QComboBox* runBox() const { return run_; }
   QComboBox* takeBox() const { return take_; }
   QPushButton* showButton() const { return show_; }
@@ -171,7 +173,8 @@ class TrainPage : public Page {
   QLabel* status_;
   LossChart* chart_;
   LearningCurveView* learning_curve_;
-  QTableWidget* results_;
+  QTableView* results_;
+  ResultsModel* results_model_;
   QComboBox* run_;
   QComboBox* take_;
   QPushButton* show_;

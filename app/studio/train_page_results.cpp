@@ -16,7 +16,6 @@
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTabWidget>
-#include <QTableWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <atomic>
@@ -31,7 +30,7 @@
 #include "app/studio/label_remedy.h"
 #include "app/studio/learning_curve_view.h"
 #include "app/studio/loss_chart.h"
-#include "app/studio/results_table.h"
+#include "app/studio/results_model.h"
 #include "app/studio/skeleton_view.h"
 #include "app/studio/study_document.h"
 #include "app/studio/timeline.h"
@@ -197,13 +196,13 @@ void TrainPage::fillTakes() {
 void TrainPage::refreshResults() {
   if (!document_) {
     workspace_->set_results({});
-    fillResultsTable(results_, {});
+    results_model_->reset();
     learning_curve_->setCrossvals({});
     return;
   }
   try {
     workspace_->set_results(trainer::report_table(document_->study()));
-    fillResultsTable(results_, workspace_->results());
+    results_model_->reset();
     learning_curve_->setCrossvals(trainer::stored_crossvals(document_->study()));
   } catch (const std::exception& e) {
     showError(this, tr("Cannot read the results"), QString::fromUtf8(e.what()));

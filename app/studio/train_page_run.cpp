@@ -16,7 +16,6 @@
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTabWidget>
-#include <QTableWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <atomic>
@@ -31,7 +30,6 @@
 #include "app/studio/label_remedy.h"
 #include "app/studio/learning_curve_view.h"
 #include "app/studio/loss_chart.h"
-#include "app/studio/results_table.h"
 #include "app/studio/skeleton_view.h"
 #include "app/studio/study_document.h"
 #include "app/studio/timeline.h"

@@ -42,6 +42,7 @@
 #include "dataset/study.h"
 #include "dataset/timeouts.h"
 #include "tests/studio/modal.h"
+#include "tests/studio/view_cell.h"
 
 namespace pairlab::studio::testing {
 namespace {
@@ -356,7 +357,7 @@ void NewStudyTest::newStudyToATrainedModelWithoutTheCommandLine() {
            qPrintable(train->statusLabel()->text()));
   QVERIFY2(train->splitBox()->currentText().startsWith(QStringLiteral("first")),
            qPrintable(train->splitBox()->currentText()));
-  QCOMPARE(train->results()->rowCount(), 0);
+  QCOMPARE(train->results()->model()->rowCount(), 0);
   QCOMPARE(train->labelsBox()->currentData().toString(), QStringLiteral("adjudicated-or-sole"));
   const QString n = QString::number(train_takes);
   QTRY_VERIFY_WITH_TIMEOUT(train->censusLabel()->text().startsWith(n + QStringLiteral(" of ") + n),
@@ -374,14 +375,13 @@ void NewStudyTest::newStudyToATrainedModelWithoutTheCommandLine() {
            qPrintable(train->statusLabel()->text()));
 
   // Table 1 has the run; the model is stored and offered on the Live page.
-  QCOMPARE(train->results()->rowCount(), 1);
-  QCOMPARE(train->results()->item(0, kResultRuns)->text(), QStringLiteral("1"));
-  QCOMPARE(train->results()->item(0, kResultMethod)->data(Qt::UserRole).toString(),
-           QStringLiteral("proposed"));
-  QVERIFY2(train->results()->item(0, kResultConfiguration)->text().contains("2 epochs"),
-           qPrintable(train->results()->item(0, kResultConfiguration)->text()));
+  QCOMPARE(train->results()->model()->rowCount(), 1);
+  QCOMPARE(cell(train->results(), 0, kResultRuns), QStringLiteral("1"));
+  QCOMPARE(cell(train->results(), 0, kResultMethod, Qt::UserRole), QStringLiteral("proposed"));
+  QVERIFY2(cell(train->results(), 0, kResultConfiguration).contains("2 epochs"),
+           qPrintable(cell(train->results(), 0, kResultConfiguration)));
   bool ok = false;
-  const QString rmse = train->results()->item(0, kResultRmse)->text();
+  const QString rmse = cell(train->results(), 0, kResultRmse);
   QVERIFY2(rmse.section(QStringLiteral(" ± "), 0, 0).toDouble(&ok) > 0.0 && ok, qPrintable(rmse));
   {
     const Study study = Study::open(file);

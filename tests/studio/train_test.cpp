@@ -24,7 +24,7 @@
 #include <QSet>
 #include <QSignalSpy>
 #include <QSpinBox>
-#include <QTableWidget>
+#include <QTableView>
 #include <QToolButton>
 #include <QWheelEvent>
 #include <QtCharts/QChart>
@@ -47,6 +47,7 @@
 #include "formats/hdf5.h"
 #include "tests/studio/modal.h"
 #include "tests/studio/pixels.h"
+#include "tests/studio/view_cell.h"
 #include "tests/support/pairlab_process.h"
 #include "tests/support/simulated_study.h"
 #include "trainer/crossval.h"
@@ -55,6 +56,7 @@
 #include "trainer/model_file.h"
 #include "trainer/report.h"
 #include "trainer/study_runs.h"
+#include "trainer/train_workspace.h"
 
 namespace pairlab::studio::testing {
 namespace {
@@ -121,7 +123,7 @@ void TrainTest::trainCancelAndPlayBackATestTake() {
   QVERIFY(page);
   QCOMPARE(page->splitBox()->count(), 1);
   QVERIFY(page->splitBox()->currentText().startsWith(QStringLiteral("main")));
-  QCOMPARE(page->results()->rowCount(), 0);
+  QCOMPARE(page->results()->model()->rowCount(), 0);
   // The form starts from the trainer's measured defaults.
   QCOMPARE(page->hiddenBox()->value(),
            trainer::default_hyperparameters(trainer::method_from_code("proposed")).hidden);
@@ -163,18 +165,17 @@ void TrainTest::trainCancelAndPlayBackATestTake() {
   QCOMPARE(page->chart()->points(), 3);
   QCOMPARE(page->progressBar()->value(), page->progressBar()->maximum());
   QVERIFY(!page->training());
-  QCOMPARE(page->results()->rowCount(), 1);
-  QCOMPARE(page->results()->item(0, kResultMethod)->data(Qt::UserRole).toString(),
-           QStringLiteral("proposed"));
-  QCOMPARE(page->results()->item(0, kResultRuns)->text(), QStringLiteral("1"));
-  QCOMPARE(page->results()->item(0, kResultLabels)->text(), QStringLiteral("simulator"));
+  QCOMPARE(page->results()->model()->rowCount(), 1);
+  QCOMPARE(cell(page->results(), 0, kResultMethod, Qt::UserRole), QStringLiteral("proposed"));
+  QCOMPARE(cell(page->results(), 0, kResultRuns), QStringLiteral("1"));
+  QCOMPARE(cell(page->results(), 0, kResultLabels), QStringLiteral("simulator"));
   bool ok = false;
-  const QString rmse = page->results()->item(0, kResultRmse)->text();
+  const QString rmse = cell(page->results(), 0, kResultRmse);
   const double rmse_cm = rmse.section(QStringLiteral(" ± "), 0, 0).toDouble(&ok);
   QVERIFY2(ok && rmse_cm > 0.0, qPrintable(rmse));
   QVERIFY2(rmse.endsWith(QStringLiteral("\npaper 3.64")), qPrintable(rmse));
-  QVERIFY2(page->results()->item(0, kResultConfiguration)->text().contains("3 epochs"),
-           qPrintable(page->results()->item(0, kResultConfiguration)->text()));
+  QVERIFY2(cell(page->results(), 0, kResultConfiguration).contains("3 epochs"),
+           qPrintable(cell(page->results(), 0, kResultConfiguration)));
   QCOMPARE(page->runBox()->count(), 1);
 
   // A long run, cancelled after its first epoch: kept as cancelled, the page idle again.
@@ -200,7 +201,7 @@ void TrainTest::trainCancelAndPlayBackATestTake() {
     QCOMPARE(runs[1].status, RunStatus::Cancelled);
   }
   // A cancelled run is not averaged into table 1.
-  QCOMPARE(page->results()->item(0, kResultRuns)->text(), QStringLiteral("1"));
+  QCOMPARE(cell(page->results(), 0, kResultRuns), QStringLiteral("1"));
 
   // Figure 7: the complete run on a test take, real and generated partner, contact marked.
   page->runBox()->setCurrentIndex(0);
@@ -238,11 +239,11 @@ void TrainTest::runsOfTwoConfigurationsAreTwoRowsReadableAt1280WithTheirCurves()
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), epochs == 2 ? 1 : 2, kWaitMs);
   }
   // One method, two configurations: two rows, each naming its epochs.
-  QCOMPARE(page->results()->rowCount(), 2);
+  QCOMPARE(page->results()->model()->rowCount(), 2);
   QStringList configurations;
   for (int row = 0; row < 2; ++row) {
-    QCOMPARE(page->results()->item(row, kResultRuns)->text(), QStringLiteral("1"));
-    configurations << page->results()->item(row, kResultConfiguration)->text();
+    QCOMPARE(cell(page->results(), row, kResultRuns), QStringLiteral("1"));
+    configurations << cell(page->results(), row, kResultConfiguration);
   }
   QVERIFY2(configurations[0].contains("2 epochs") && configurations[1].contains("4 epochs"),
            qPrintable(configurations.join(" | ")));
@@ -251,15 +252,15 @@ void TrainTest::runsOfTwoConfigurationsAreTwoRowsReadableAt1280WithTheirCurves()
   page->tabs()->setCurrentIndex(0);
   QTRY_COMPARE_WITH_TIMEOUT(window_->size(), QSize(1280, 800), kWaitMs);
   QCoreApplication::processEvents();
-  QTableWidget* table = page->results();
+  QTableView* table = page->results();
   QCOMPARE(table->horizontalScrollBar()->maximum(), 0);
   for (int c = 0; c < kResultColumns; ++c) {
-    const QString header = table->horizontalHeaderItem(c)->text();
+    const QString header = table->model()->headerData(c, Qt::Horizontal).toString();
     QVERIFY2(
         table->columnWidth(c) >= table->fontMetrics().horizontalAdvance(header.section(' ', 0, 0)),
         qPrintable(header));
   }
-  const QString rmse = table->item(0, kResultRmse)->text().section('\n', 0, 0);
+  const QString rmse = cell(table, 0, kResultRmse).section('\n', 0, 0);
   QVERIFY2(table->columnWidth(kResultRmse) >= table->fontMetrics().horizontalAdvance(rmse),
            qPrintable(rmse));
 
@@ -755,27 +756,30 @@ void TrainTest::wheelOverTheFormScrollsItAndChangesNoValue() {
 
 void TrainTest::tableOneGroupsBySplitAndCountsSeedsNotRuns() {
   addSplit(path_, "other", 9);
-  trainInFile(path_, "other", 1);
   trainInFile(path_, "main", 1);
-  trainInFile(path_, "main", 1);  // the same command again: the same seed, not a second one
+  // The same command again: the same seed, not a second one.
+  const Id newest_on_main = trainInFile(path_, "main", 1);
+  const Id on_other = trainInFile(path_, "other", 1);  // the run list starts on the newest run
   reopen(*window_, path_);
   window_->resize(1280, 800);
   QVERIFY(window_->showPage(QStringLiteral("train")));
   auto* page = window_->page<TrainPage>(QStringLiteral("train"));
   page->tabs()->setCurrentIndex(0);
-  QTableWidget* table = page->results();
-  QCOMPARE(table->rowCount(), 2);
-  QCOMPARE(table->horizontalHeaderItem(kResultSplit)->text(), QStringLiteral("split"));
+  QTableView* table = page->results();
+  QCOMPARE(table->model()->rowCount(), 2);
+  QCOMPARE(table->model()->headerData(kResultSplit, Qt::Horizontal).toString(),
+           QStringLiteral("split"));
   // Grouped by split (main was made first), each row naming its split.
-  QCOMPARE(table->item(0, kResultSplit)->text(), QStringLiteral("main"));
-  QCOMPARE(table->item(1, kResultSplit)->text(), QStringLiteral("other"));
-  QCOMPARE(table->item(0, kResultRuns)->text(), QStringLiteral("2 runs, 1 seed"));
-  QVERIFY(table->item(0, kResultRuns)->toolTip().contains(QStringLiteral("distinct seeds")));
-  QCOMPARE(table->item(1, kResultRuns)->text(), QStringLiteral("1"));
+  QCOMPARE(cell(table, 0, kResultSplit), QStringLiteral("main"));
+  QCOMPARE(cell(table, 1, kResultSplit), QStringLiteral("other"));
+  QCOMPARE(cell(table, 0, kResultRuns), QStringLiteral("2 runs, 1 seed"));
+  QVERIFY(cell(table, 0, kResultRuns, Qt::ToolTipRole).contains(QStringLiteral("distinct seeds")));
+  QCOMPARE(cell(table, 1, kResultRuns), QStringLiteral("1"));
+  QCOMPARE(cell(table, 1, kResultRuns, Qt::ToolTipRole), QString());  // nothing to explain
   for (int row = 0; row < 2; ++row) {
     for (int c = kResultRmse; c < kResultJerk; ++c) {
-      const QString cell = table->item(row, c)->text().section('\n', 0, 0);
-      QVERIFY2(cell.endsWith(QStringLiteral(" ± —")), qPrintable(cell));  // one seed: no spread
+      const QString text = cell(table, row, c).section('\n', 0, 0);
+      QVERIFY2(text.endsWith(QStringLiteral(" ± —")), qPrintable(text));  // one seed: no spread
     }
   }
   // The split column costs no horizontal scroll at 1280 px.
@@ -783,7 +787,17 @@ void TrainTest::tableOneGroupsBySplitAndCountsSeedsNotRuns() {
   settle();
   QCOMPARE(table->horizontalScrollBar()->maximum(), 0);
   QVERIFY(table->columnWidth(kResultRuns) >=
-          table->fontMetrics().horizontalAdvance(table->item(0, kResultRuns)->text()));
+          table->fontMetrics().horizontalAdvance(cell(table, 0, kResultRuns)));
+
+  // Clicking a row picks its newest run: the run list and the chart follow.
+  QCOMPARE(page->runBox()->currentData().toLongLong(), on_other);
+  QSignalSpy shown(page, &TrainPage::curveShown);
+  const QRect main_row = table->visualRect(table->model()->index(0, kResultRuns));
+  QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, main_row.center());
+  QTRY_VERIFY_WITH_TIMEOUT(shown.count() >= 1, kWaitMs);
+  QCOMPARE(page->runBox()->currentData().toLongLong(), newest_on_main);
+  QCOMPARE(page->workspace().selected_run(), std::optional<Id>(newest_on_main));
+  QCOMPARE(page->chart()->points(), 1);  // its one epoch, read from the file
 }
 
 void TrainTest::splitDialogOpensWithTheFocusInName() {
@@ -944,7 +958,7 @@ void TrainTest::crossValidationRunsFromThePageIntoTheLearningCurve() {
     QCOMPARE(stored.front().rows.size(), std::size_t{4});
   }
   // The folds' runs are the learning curve's, not rows of table 1.
-  QCOMPARE(page->results()->rowCount(), 0);
+  QCOMPARE(page->results()->model()->rowCount(), 0);
 
   // A long one, cancelled during its first run: the page says so and is idle again.
   setTiny(page, 5000);
@@ -1049,10 +1063,10 @@ void TrainTest::aRunStartedFromAModelFileRecordsAndShowsItsBase() {
   for (int k = 0; k < page->runBox()->count(); ++k)
     listed = listed || page->runBox()->itemText(k).contains(from);
   QVERIFY2(listed, qPrintable(page->runBox()->itemText(0)));
-  QTRY_COMPARE_WITH_TIMEOUT(page->results()->rowCount(), 2, kWaitMs);
+  QTRY_COMPARE_WITH_TIMEOUT(page->results()->model()->rowCount(), 2, kWaitMs);
   bool in_table = false;
   for (int row = 0; row < 2; ++row)
-    in_table = in_table || page->results()->item(row, kResultConfiguration)->text().contains(from);
+    in_table = in_table || cell(page->results(), row, kResultConfiguration).contains(from);
   QVERIFY(in_table);
 }
 

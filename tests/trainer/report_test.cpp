@@ -234,5 +234,56 @@ TEST_F(ReportStudy, AStudyWithoutCompleteRunsHasAnEmptyTable) {
   EXPECT_TRUE(report_table(study).empty());
 }
 
+// The texts the Train page's table 1 and `pairlab report` show for a row (report_cells).
+TEST(ReportCells, ShowOursAtTheColumnsDecimalsWithThePapersValueAndWhySeedsAreFewer) {
+  ReportRow row;
+  row.split = "main";
+  row.method = method_from_code("proposed");
+  row.labels = "simulator";
+  row.configuration = "hidden 8 · 1 layer · 3 epochs";
+  row.runs = 3;
+  row.seeds = 2;
+  row.rmse_cm = {4.2149, 0.1251, 2};
+  row.bone_std_cm = {2.0, 0.5, 2};
+  row.contact_frame_error = {3.456, 1.0, 2};
+  row.hand_error_cm = {12.34, 1.26, 2};
+  row.jerk_cm = {0.01234, 0.002, 2};
+  row.paper = paper_row(row.method);
+  const ReportCells c = report_cells(row);
+  EXPECT_EQ(c.split, "main");
+  EXPECT_EQ(c.method, method_title(row.method));
+  EXPECT_EQ(c.runs, "3 runs, 2 seeds");
+  EXPECT_NE(c.runs_note.find("same seed repeat one experiment"), std::string::npos) << c.runs_note;
+  EXPECT_EQ(c.labels, "simulator");
+  EXPECT_EQ(c.configuration, "hidden 8 · 1 layer · 3 epochs");
+  EXPECT_EQ(c.rmse_cm.ours, "4.21 ± 0.13");
+  EXPECT_EQ(c.rmse_cm.paper, "3.64");
+  EXPECT_EQ(c.bone_std_cm.ours, "2.00 ± 0.50");
+  EXPECT_EQ(c.bone_std_cm.paper, "3.10");
+  EXPECT_EQ(c.contact_frame_error.ours, "3.46 ± 1.00");
+  EXPECT_EQ(c.contact_frame_error.paper, "3.69");
+  EXPECT_EQ(c.hand_error_cm.ours, "12.3 ± 1.3");  // centimetres at contact: one decimal
+  EXPECT_EQ(c.hand_error_cm.paper, "13.4");
+  EXPECT_EQ(c.jerk_cm.ours, "0.012");  // the mean alone; the paper has no jerk
+  EXPECT_EQ(c.jerk_cm.paper, "");
+}
+
+TEST(ReportCells, AMethodThePaperLacksAndOneSeedPerRunShowNoPaperAndNoNote) {
+  ReportRow row;
+  row.split = "other";
+  row.method = method_from_code("mean-pose");
+  row.runs = 1;
+  row.seeds = 1;
+  row.rmse_cm = {9.5, 0.0, 1};
+  const ReportCells c = report_cells(row);
+  EXPECT_EQ(c.runs, "1");
+  EXPECT_EQ(c.runs_note, "");
+  EXPECT_EQ(c.rmse_cm.ours, "9.50 ± —");  // one seed: no spread to show
+  EXPECT_EQ(c.rmse_cm.paper, "");
+  EXPECT_EQ(c.hand_error_cm.ours, "—");  // no seed measured it
+  EXPECT_EQ(c.hand_error_cm.paper, "");
+  EXPECT_EQ(c.jerk_cm.ours, "—");
+}
+
 }  // namespace
 }  // namespace pairlab::trainer
