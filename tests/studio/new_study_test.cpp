@@ -30,7 +30,7 @@
 #include "app/studio/participant_dialog.h"
 #include "app/studio/participants_page.h"
 #include "app/studio/prompt_view.h"
-#include "app/studio/results_table.h"
+#include "app/studio/results_model.h"
 #include "app/studio/session_page.h"
 #include "app/studio/study_document.h"
 #include "app/studio/take_model.h"

@@ -37,7 +37,7 @@
 
 #include "app/studio/learning_curve_view.h"
 #include "app/studio/loss_chart.h"
-#include "app/studio/results_table.h"
+#include "app/studio/results_model.h"
 #include "app/studio/skeleton_view.h"
 #include "app/studio/study_actions.h"
 #include "app/studio/timeline.h"
