@@ -51,26 +51,11 @@ class MeanPoseStep : public GeneratorStep {
   Eigen::VectorXf pose_;
 };
 
-class MeanPose final : public MethodType {
+class MeanPose final : public AbsoluteBaseline {
  public:
   std::string code() const override { return "mean-pose"; }
   std::string title() const override { return "floor: B's mean pose (ignores A)"; }
   std::optional<PaperRow> paper_row() const override { return std::nullopt; }
-  Representation representation() const override { return Representation::Absolute; }
-  bool residual_path() const override { return false; }
-  bool uses(const std::string& field) const override {
-    // No network; its one term's weight only scales the loss, which Adam's step does not see.
-    return field != "hidden" && field != "layers" && field != "w_rel" && field != "w_abs" &&
-           field != "w_bone" && field != "keep_bones" && field != "w_contact" &&
-           field != "w_contact_near";
-  }
-  LossSpec loss(const HyperParameters& hyper) const override {
-    LossSpec spec;
-    spec.representation = Representation::Absolute;
-    spec.w_rep = hyper.w_rel;
-    spec.w_abs = 0.0;
-    return spec;
-  }
   void prepare(Model&, const std::vector<EncodedClip>&) const override {}
   // The normalised features' origin is the training mean already: training starts there.
   void initialise(Model& model, std::mt19937&) const override {
@@ -92,7 +77,6 @@ class MeanPose final : public MethodType {
     return {3 * model.joints(), 0};
   }
   std::string size_text(const HyperParameters&) const override { return "one pose"; }
-  std::string loss_weights_text(const HyperParameters&) const override { return ""; }
 };
 
 }  // namespace

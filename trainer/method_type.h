@@ -59,6 +59,12 @@ class MethodType {
   // Whether the method reads this shared hyper-parameter (the form shows only those it reads);
   // its own ones (the schema's owner) are always its.
   virtual bool uses(const std::string& shared_field) const = 0;
+  // Whether a run of this method reads `field` at all: a shared field when uses() says so, a
+  // method's own field when it is this method's. The CLI refuses a flag or grid key the method
+  // does not read (its value would change nothing), the form does not show it.
+  bool reads(const HyperField& field) const {
+    return field.shared() ? uses(field.name) : field.owner == code();
+  }
   // The LSTM's residual path: ŷ_f = ŷ_{f-1} + change (false for methods without one).
   virtual bool residual_path() const = 0;
   // The loss terms the objective minimises.
@@ -92,6 +98,24 @@ class MethodType {
   // training settings, for the loss weights this method uses (" · weights 1/2", or "").
   virtual std::string size_text(const HyperParameters& hyper) const = 0;
   virtual std::string loss_weights_text(const HyperParameters& hyper) const = 0;
+};
+
+// The shared fields only a method generating relative positions reads: the bone-length and
+// contact terms, which act on the relative outputs, and kept bones.
+bool relative_only(const std::string& shared_field);
+
+// A method without an LSTM that generates absolute positions with one loss term (the
+// conventional method, the mean-pose floor): it reads none of the LSTM's size, none of the
+// relative methods' fields and no loss weight, since its one term's weight only scales the loss,
+// which Adam's step does not see.
+class AbsoluteBaseline : public MethodType {
+ public:
+  Representation representation() const final { return Representation::Absolute; }
+  bool residual_path() const final { return false; }
+  bool uses(const std::string& shared_field) const final;
+  LossSpec loss(const HyperParameters& hyper) const final;
+  // One term of fixed weight: the weights do not describe the run.
+  std::string loss_weights_text(const HyperParameters&) const final { return ""; }
 };
 
 // Every method, in table 1's order (conventional first).

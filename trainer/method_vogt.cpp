@@ -162,30 +162,15 @@ class VogtStep : public GeneratorStep {
   Eigen::VectorXf window_, centred_, coeff_, hidden_, out_;
 };
 
-class Vogt final : public MethodType {
+class Vogt final : public AbsoluteBaseline {
  public:
   std::string code() const override { return "vogt"; }
   std::string title() const override { return "conventional (Vogt et al.)"; }
   std::optional<PaperRow> paper_row() const override { return PaperRow{8.18, 4.91, 12.74, 54.4}; }
-  Representation representation() const override { return Representation::Absolute; }
-  bool residual_path() const override { return false; }
   // The paper's comparison: the proposed method against this one.
   bool compared_by_default() const override { return true; }
-  bool uses(const std::string& field) const override {
-    // Its network is its own (vogt_hidden); its one term's weight only scales the loss, which
-    // Adam's step does not see, so the form does not offer it.
-    return field != "hidden" && field != "layers" && field != "w_rel" && field != "w_abs" &&
-           field != "w_bone" && field != "keep_bones" && field != "w_contact" &&
-           field != "w_contact_near";
-  }
-  LossSpec loss(const HyperParameters& hyper) const override {
-    LossSpec spec;
-    spec.representation = Representation::Absolute;
-    spec.w_rep = hyper.w_rel;
-    spec.w_abs = 0.0;
-    return spec;
-  }
 
+  // Its network is its own: vogt_hidden, not the LSTM's hidden (which it does not read).
   std::vector<HyperField> own_hyperparameters() const override {
     return {
         whole_field("vogt_window", 1, 1000, 10, "Window (frames)",
@@ -319,8 +304,6 @@ class Vogt final : public MethodType {
     return "window " + std::to_string(h.window) + " · PCA " + std::to_string(h.pca_input) + "/" +
            std::to_string(h.pca_output) + " · hidden " + std::to_string(h.hidden);
   }
-  // One term of fixed weight: the weights do not describe the run.
-  std::string loss_weights_text(const HyperParameters&) const override { return ""; }
 };
 
 }  // namespace
