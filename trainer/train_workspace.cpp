@@ -26,7 +26,7 @@ std::string number_text(double v) {
 }  // namespace
 
 TrainWorkspace::TrainWorkspace() {
-  choose_method("proposed");
+  choose_method(method_code(Method()));  // the method table's default, as every command's
 }
 
 void TrainWorkspace::choose_method(const std::string& code) {
@@ -39,10 +39,9 @@ void TrainWorkspace::reset() {
 }
 
 bool TrainWorkspace::uses(const HyperField& field) const {
-  // The method's type says which shared entries it reads (Vogt has no LSTM, the absolute
-  // methods keep no bones); its own entries are always its.
-  if (field.shared()) return method_from_code(method_).type().uses(field.name);
-  return field.owner == method_;
+  // The method's type says which entries it reads (Vogt has no LSTM, the absolute methods keep
+  // no bones): the rule by which the CLI refuses a flag (app/cli/hyper_flags.h).
+  return method_from_code(method_).type().reads(field);
 }
 
 std::vector<const HyperField*> TrainWorkspace::fields() const {

@@ -40,7 +40,7 @@ void register_pretrain(CLI::App& root) {
   auto* cmd = root.add_subcommand(
       "pretrain", "Train a base model on simulated performers like a study's (for --init-from)");
   struct Args {
-    std::string out, like, method = "proposed";
+    std::string out, like, method = trainer::method_code(trainer::Method());
     // As measured (docs/decisions/2026-12-24-pilot-studies.md): 160 takes, 30 epochs (--epochs
     // overrides).
     int takes = 160, epochs = 30;
@@ -61,7 +61,7 @@ void register_pretrain(CLI::App& root) {
   const auto hyper_flags = std::make_shared<HyperFlags>(cmd, std::set<std::string>{"seed"});
   cmd->add_flag("--replace", args->replace, "overwrite OUT if it exists");
   cmd->callback([=] {
-    const auto method = trainer::method_from_code(args->method);
+    const trainer::Method method = method_of_flag(args->method);
     if (args->cache) {
       if (!args->out.empty() || !args->like.empty())
         throw UsageError("--cache builds the default base model: give no OUT and no --like");

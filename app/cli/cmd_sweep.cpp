@@ -10,6 +10,7 @@
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
 #include "app/cli/flag_refusal.h"
+#include "app/cli/hyper_flags.h"
 #include "app/cli/work_submit.h"
 #include "dataset/errors.h"
 #include "trainer/pending_runs.h"
@@ -72,7 +73,8 @@ void register_sweep(CLI::App& root) {
   auto* cmd = root.add_subcommand(
       "sweep", "One run per point of a hyper-parameter grid on a split, trained by workers");
   struct Args {
-    std::string study, split, method = "proposed", grid, labels = "adjudicated-or-sole", hyper_json;
+    std::string study, split, method = trainer::method_code(trainer::Method()), grid,
+                              labels = "adjudicated-or-sole", hyper_json;
     unsigned seed = 1;
     int threads = 0;
     bool stored = false;
@@ -81,7 +83,7 @@ void register_sweep(CLI::App& root) {
   auto work = std::make_shared<WorkOptions>();
   cmd->add_option("study", args->study, "study file or server")->required();
   cmd->add_option("--split", args->split, "split every run trains and is tested on")->required();
-  cmd->add_option("--method", args->method, "method code");
+  cmd->add_option("--method", args->method, trainer::method_codes_text());
   cmd->add_option("--grid", args->grid,
                   "hyper-parameters and their values, e.g. 'hidden=32,64,128;lr=1e-3,3e-3'")
       ->required();
@@ -95,11 +97,7 @@ void register_sweep(CLI::App& root) {
   add_work_options(cmd, *work);
   cmd->callback([=] {
     trainer::RunRequest base;
-    try {
-      base.method = trainer::method_from_code(args->method);
-    } catch (const std::exception& e) {
-      refuse_flag("--method", e);
-    }
+    base.method = method_of_flag(args->method);
     base.split = args->split;
     base.labels = annotate::LabelPolicy::from_code(args->labels);
     base.hyper = trainer::default_hyperparameters(base.method);
@@ -114,12 +112,23 @@ void register_sweep(CLI::App& root) {
     }
     base.hyper.seed = args->seed;
     if (threads->count() > 0) base.hyper.threads = args->threads;
+    std::vector<trainer::GridAxis> grid;
     std::vector<trainer::SweepPoint> points;
     try {
-      points = trainer::sweep_points(base, trainer::parse_grid(args->grid));
+      grid = trainer::parse_grid(args->grid);
     } catch (const std::exception& e) {
-      // A point the hyper-parameters refuse is said as the flag's; the grid's own text is a
-      // usage error already naming --grid (trainer/sweep.cpp), rethrown as it is.
+      // The grid's own text is a usage error already naming --grid (trainer/sweep.cpp), rethrown
+      // as it is.
+      refuse_flag("--grid", e);
+    }
+    // A key the method does not read would make runs that differ in nothing (as a flag would).
+    for (const trainer::GridAxis& axis : grid) {
+      refuse_unread("--grid " + axis.key, *trainer::hyper_field(axis.key), {args->method});
+    }
+    try {
+      points = trainer::sweep_points(base, grid);
+    } catch (const std::exception& e) {
+      // A point the hyper-parameters refuse is said as the flag's.
       refuse_flag("--grid", e);
     }
     if (args->stored) return report(args->study, points);

@@ -84,25 +84,11 @@ void register_train(CLI::App& root) {
                   "version, else the only annotator's accepted one) | adjudicated | "
                   "annotator:NAME | suggested | simulator");
   cmd->callback([=] {
-    const auto method = trainer::method_from_code(args->method);
+    const trainer::Method method = method_of_flag(args->method);
     auto h = args->hyper_json.empty() ? trainer::default_hyperparameters(method)
                                       : trainer::HyperParameters::from_json(args->hyper_json);
     hyper_flags->refuse_unused({args->method});
     hyper_flags->apply(h, args->method);
-    // The bone-length term and kept bones act on relative outputs only.
-    auto relative_only = [&](const std::string& field, const std::string& flag, bool on,
-                             const std::string& what) {
-      if (hyper_flags->given(field) && on &&
-          trainer::representation_of(method) != trainer::Representation::Relative)
-        throw UsageError(flag + ": " + args->method + " generates absolute positions; " + what +
-                         " for the relative methods (" +
-                         trainer::method_codes_text(trainer::Representation::Relative, ", ") + ")");
-    };
-    relative_only("w_bone", "--w-bone", h.w_bone > 0.0, "the bone-length term is");
-    relative_only("keep_bones", "--keep-bones", h.keep_bones, "kept bones are");
-    relative_only("w_contact", "--w-contact", h.w_contact > 0.0, "the contact-timing term is");
-    relative_only("w_contact_near", "--w-contact-near", h.w_contact_near > 0.0,
-                  "the near-contact term is");
     if (args->no_pretrain && !args->init_from.empty() && args->init_from != "none")
       throw UsageError("--no-pretrain and --init-from " + args->init_from +
                        ": give one (--init-from none is --no-pretrain)");

@@ -1,8 +1,11 @@
 #include "app/cli/hyper_flags.h"
 
-#include <algorithm>
+#include <string>
+#include <vector>
 
 #include "app/cli/cli_util.h"
+#include "app/cli/flag_refusal.h"
+#include "trainer/method_type.h"
 
 namespace pairlab::cli {
 
@@ -62,15 +65,7 @@ void HyperFlags::apply(trainer::HyperParameters& h, const std::string& method) c
 
 void HyperFlags::refuse_unused(const std::vector<std::string>& methods) const {
   for (const auto& flag : flags_) {
-    const trainer::HyperField& field = *flag->field;
-    if (flag->option->count() == 0 || field.shared()) continue;
-    if (std::find(methods.begin(), methods.end(), field.owner) == methods.end()) {
-      std::string list;
-      for (const auto& m : methods) list += (list.empty() ? "" : ", ") + m;
-      // The command line is wrong (exit 2), as for a value out of its range.
-      throw CLI::ValidationError(
-          field.flag(), "is " + field.owner + "'s own hyper-parameter, not used by " + list);
-    }
+    if (flag->option->count() > 0) refuse_unread(flag->field->flag(), *flag->field, methods);
   }
 }
 
@@ -79,6 +74,43 @@ bool HyperFlags::given(const std::string& name) const {
     if (flag->field->name == name) return flag->option->count() > 0;
   }
   return false;
+}
+
+namespace {
+
+// "a", "a or b", "a, b or c"
+std::string listed(const std::vector<std::string>& codes, const std::string& last) {
+  std::string out;
+  for (std::size_t k = 0; k < codes.size(); ++k) {
+    out += (k == 0 ? "" : k + 1 == codes.size() ? last : ", ") + codes[k];
+  }
+  return out;
+}
+
+}  // namespace
+
+trainer::Method method_of_flag(const std::string& code, const std::string& flag) {
+  try {
+    return trainer::method_from_code(code);
+  } catch (const std::exception& e) {
+    refuse_flag(flag, e);
+  }
+}
+
+void refuse_unread(const std::string& where, const trainer::HyperField& field,
+                   const std::vector<std::string>& methods) {
+  for (const std::string& code : methods) {
+    if (trainer::method_from_code(code).type().reads(field)) return;
+  }
+  std::vector<std::string> readers;
+  for (const trainer::Method method : trainer::all_methods()) {
+    if (method.type().reads(field)) readers.push_back(trainer::method_code(method));
+  }
+  const std::string who = readers.empty()       ? "no method uses it"
+                          : readers.size() == 1 ? "only " + readers[0] + " uses it"
+                                                : "only " + listed(readers, " and ") + " use it";
+  // The command line is wrong (exit 2), as for a value out of its range.
+  throw CLI::ValidationError(where, "not used by " + listed(methods, " or ") + "; " + who);
 }
 
 }  // namespace pairlab::cli

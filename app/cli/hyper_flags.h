@@ -23,8 +23,7 @@ class HyperFlags {
   // Writes the flags given into `h`: the shared ones, and those of `method`'s own fields (a
   // crossval over several methods gives --vogt-window to vogt alone).
   void apply(trainer::HyperParameters& h, const std::string& method) const;
-  // CLI::ValidationError (exit 2) when a flag given belongs to none of `methods`: its value would
-  // be stored nowhere and a user would believe it was used.
+  // refuse_unread for every flag given: one none of `methods` reads is the command line's error.
   void refuse_unused(const std::vector<std::string>& methods) const;
   bool given(const std::string& name) const;
 
@@ -38,5 +37,16 @@ class HyperFlags {
   };
   std::vector<std::unique_ptr<Flag>> flags_;
 };
+
+// The method `code` of the flag `flag` names; an unknown code is the command line's error (exit
+// 2, naming the flag and the codes there are).
+trainer::Method method_of_flag(const std::string& code, const std::string& flag = "--method");
+
+// CLI::ValidationError (exit 2, `where` first: "--w-bone", "--grid hidden") when none of the
+// method codes `methods` reads `field` (trainer::MethodType::reads, the one rule the form also
+// follows), naming the methods that do: its value would change nothing and a user would believe
+// it was used.
+void refuse_unread(const std::string& where, const trainer::HyperField& field,
+                   const std::vector<std::string>& methods);
 
 }  // namespace pairlab::cli

@@ -61,8 +61,13 @@ TEST(ErrorKinds, ALibrarysRefusalOfAFlagIsTheCommandLinesAndOfAFileTheInputs) {
   std::ofstream(not_a_model) << "no model here\n";
   for (const Refusal& r : std::vector<Refusal>{
            {sweep + "--method nope --grid 'lr=1e-3'", 2, "--method: unknown method 'nope'"},
+           {"train " + study + " --method nope", 2, "--method: unknown method 'nope'"},
+           {"pretrain --cache --method nope", 2, "--method: unknown method 'nope'"},
            // Each value is fine alone; the point leaves no loss to train on (trainer/sweep.cpp).
-           {sweep + "--method vogt --grid 'w_rel=0;w_abs=0'", 2, "--grid: "},
+           {sweep + "--method proposed --grid 'w_rel=0;w_abs=0'", 2, "--grid: "},
+           // A key the method does not read, as its flag would be (app/cli/hyper_flags.h).
+           {sweep + "--method vogt --grid 'w_abs=0,1'", 2, "--grid w_abs: not used by vogt"},
+           {"train " + study + " --method vogt --hidden 8", 2, "--hidden: not used by vogt"},
            {sweep + "--method vogt --grid 'lr=1e-3' --labels truth", 1, "unknown labels 'truth'"},
            {"train " + study + " --split main --init-from " + not_a_model, 1,
             "--init-from " + not_a_model},

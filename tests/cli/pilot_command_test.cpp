@@ -72,28 +72,24 @@ TEST(PilotCommands, FineTuningFromAPretrainedBaseIsRefusedForAnotherMethodAndRec
   EXPECT_EQ(testing::lines(r.output), 1) << r.output;  // the refusal, nothing before it
   EXPECT_TRUE(Study::open(path, StudyAccess::ReadOnly).runs().empty());
 
-  // The bone-length term is the relative methods': asked of the conventional one, refused.
+  // The bone-length term is the relative methods': asked of the conventional one, the command
+  // line is wrong (HyperFlags.EveryFlagTheMethodDoesNotReadIsRefusedNamingTheMethodsThatDo).
   r = run_pairlab("train " + path + " --split main --labels simulator --method vogt --w-bone 0.1");
-  EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("--w-bone"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--w-bone: not used by vogt"), std::string::npos) << r.output;
   // And the contact terms (trainer/contact_loss.h).
   r = run_pairlab("train " + path +
-                  " --split main --labels simulator --method vogt --w-contact 0.3");
-  EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("--w-contact: vogt generates absolute positions"), std::string::npos)
-      << r.output;
-  r = run_pairlab("train " + path +
                   " --split main --labels simulator --method lstm-abs --w-contact-near 0.05");
-  EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("--w-contact-near: lstm-abs generates absolute positions"),
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--w-contact-near: not used by lstm-abs; only lstm-rel, proposed and "
+                          "no-residual use it"),
             std::string::npos)
       << r.output;
   // So are kept bones; the refusal writes no run.
   r = run_pairlab("train " + path +
                   " --split main --labels simulator --method vogt --keep-bones on --epochs 1");
-  EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("--keep-bones: vogt generates absolute positions"), std::string::npos)
-      << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--keep-bones: not used by vogt"), std::string::npos) << r.output;
   EXPECT_TRUE(Study::open(path, StudyAccess::ReadOnly).runs().empty());
 
   r = run_pairlab("train " + path +

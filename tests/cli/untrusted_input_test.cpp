@@ -53,9 +53,9 @@ struct TrainedStudy {
     test_support::add_simulated_takes(s, 8, 3);
   }
   std::string train(const std::string& method) {
-    const auto r =
-        run("train " + study + " --labels simulator --split main --epochs 1 --hidden 8 --batch 4 " +
-            "--method " + method);
+    // A small LSTM; vogt's network is its own (its type does not read --hidden, refused).
+    const auto r = run("train " + study + " --labels simulator --split main --epochs 1 --batch 4 " +
+                       (method == "vogt" ? "" : "--hidden 8") + " --method " + method);
     EXPECT_EQ(r.exit_code, 0) << r.output;
     const Study s = Study::open(study);
     const Id run_id = s.runs().back().id;
@@ -205,12 +205,12 @@ TEST(UntrustedFlags, GivenTrainingFlagsAreStoredAsGiven) {
   }
   const auto r = run("train " + study +
                      " --labels simulator --split main --method vogt --epochs 1 --seed 0 "
-                     "--w-abs 0 --patience 3");
+                     "--clip-norm 0 --patience 3");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto stored = nlohmann::json::parse(Study::open(study).runs().at(0).hyperparameters);
   EXPECT_EQ(stored.at("epochs"), 1);
-  EXPECT_EQ(stored.at("seed"), 0);  // 0 is a seed, not "use the default"
-  EXPECT_EQ(stored.at("w_abs"), 0.0);
+  EXPECT_EQ(stored.at("seed"), 0);         // 0 is a seed, not "use the default"
+  EXPECT_EQ(stored.at("clip_norm"), 0.0);  // 0: no clipping, not the default 1
   EXPECT_EQ(stored.at("patience"), 3);
 }
 

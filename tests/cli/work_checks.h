@@ -15,12 +15,12 @@ namespace pairlab::work_checks {
 
 // Four runs of a second or so each.
 inline constexpr const char* kTinyCrossval =
-    " --folds 2 --train-sizes 2,all --methods vogt --augment off --epochs 1 --hidden 8 "
+    " --folds 2 --train-sizes 2,all --methods vogt --augment off --epochs 1 "
     "--labels simulator";
 // Two runs of several seconds each, long enough to be stopped while they train.
 inline constexpr const char* kSlowCrossval =
     " --folds 2 --train-sizes all --methods vogt --augment off --epochs 40 --patience 40 "
-    "--hidden 8 --labels simulator";
+    "--labels simulator";
 
 inline void make_study(const std::string& path) {
   Study study = Study::create(path, StudyInfo{});
