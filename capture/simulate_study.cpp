@@ -111,8 +111,9 @@ struct RecordedCell {
   std::string key;
   TakeStatus status = TakeStatus::Interrupted;
   long long frames = 0;
-  std::optional<Annotation> truth;  // complete takes: in the recorded frame numbering
-  std::string failure;              // empty when complete
+  std::optional<Annotation> truth;     // complete takes: in the recorded frame numbering
+  std::string failure;                 // empty when complete
+  ErrorKind kind = ErrorKind::Device;  // whose failure it was
 };
 
 // Runs on a pooled OpenNI2 thread: the device, the tracker and the recorder of one cell.
@@ -177,6 +178,13 @@ RecordedCell record_cell(const std::string& study_path, const CellPeople& c, Tak
         out.failure = e.what();
       }
     }
+    // A write that failed is the disk's or the server's, whatever else happened (as `pairlab
+    // record` says it).
+    if (const auto write_error = recorder.error()) {
+      out.status = TakeStatus::Interrupted;
+      out.failure = *write_error;
+      out.kind = recorder.error_kind();
+    }
     const RecorderStats stats = recorder.stats();
     out.frames = stats.committed;
     if (out.status != TakeStatus::Complete) {
@@ -199,6 +207,7 @@ RecordedCell record_cell(const std::string& study_path, const CellPeople& c, Tak
         first->frame_index - first->frame_in_take));
     if (static_cast<int>(performed.frames.size()) != first->take_frames ||
         first->contact_frame != performed.contact_frame) {
+      out.kind = ErrorKind::Internal;  // both are PairLab's: one of them broke the promise
       out.failure = "the take the virtual Kinect performed (" + std::to_string(first->take_frames) +
                     " frames, contact at " + std::to_string(first->contact_frame.value_or(-1)) +
                     ") is not the simulator's (" + std::to_string(performed.frames.size()) +
@@ -209,8 +218,11 @@ RecordedCell record_cell(const std::string& study_path, const CellPeople& c, Tak
     truth.take_id = out.take_id;
     truth.contact_frame = before_contact;
     out.truth = truth;
+  } catch (const TrackerError& e) {
+    out.failure = e.what();  // the virtual Kinect did not open (kind: the device)
   } catch (const std::exception& e) {
     out.failure = e.what();
+    out.kind = kind_of(e);  // the study refusing the take, its disk or server
   }
   return out;
 }
@@ -313,6 +325,7 @@ long long simulate_virtual(Study& study, const SimulateOptions& args, const Pend
   std::size_t next = 0, done = 0;
   long long frames = 0;
   std::vector<std::string> failures;
+  std::optional<ErrorKind> failed_kind;  // the first failure's
   auto launch = [&] {
     Slot slot;
     slot.index = next;
@@ -343,6 +356,7 @@ long long simulate_virtual(Study& study, const SimulateOptions& args, const Pend
       ++done;
       if (progress) progress(done, pending.cells.size());
     } else {
+      if (!failed_kind) failed_kind = r.kind;
       failures.push_back("take " + r.key +
                          (r.take_id != 0 ? " " + take_status_code(r.status) : " not recorded") +
                          ": " + r.failure);
@@ -353,7 +367,7 @@ long long simulate_virtual(Study& study, const SimulateOptions& args, const Pend
     message << failures.size() << " of " << (done + failures.size())
             << " simulated takes failed (the cells stay pending; " << done << " recorded)";
     for (const auto& f : failures) message << "\n  " << f;
-    throw SimulatedTakesFailed(message.str());
+    throw SimulatedTakesFailed(*failed_kind, message.str());
   }
   return frames;
 }

@@ -53,10 +53,13 @@ struct SimulateRefused : RefusedInput {
   using RefusedInput::RefusedInput;
 };
 
-// Takes that failed (a device lost) while the rest of the study stayed consistent: their cells
-// stay pending, a second run fills them. The message lists them.
-struct SimulatedTakesFailed : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// Takes that failed while the rest of the study stayed consistent: their cells stay pending, a
+// second run fills them. The message lists them. Its kind is the first failed take's: the
+// device (a virtual Kinect lost or not opened; exit 5 from the CLI), the disk or the server
+// that did not take the frames (as `pairlab record` says), a bug when the virtual Kinect
+// performed another take than the simulator's.
+struct SimulatedTakesFailed : Error {
+  using Error::Error;
 };
 
 // Called after each stored take with (stored, of).

@@ -255,14 +255,17 @@ TEST(CommandLine, TruthContactFrameOfAVirtualTakeIsWhereTheRecordedHandsMeet) {
   }
 }
 
-TEST(CommandLine, DeviceLostDuringASimulatedTakeLeavesItInterruptedAndFails) {
+// The virtual Kinect's failure is the device's (exit 5, capture::SimulatedTakesFailed), as a
+// sensor lost under `pairlab record` is: not input refused.
+TEST(CommandLine, DeviceLostDuringASimulatedTakeLeavesItInterruptedAndExitsFive) {
   ScratchDir dir("pairlab-cli-lost");
   const std::string study = dir / "s.pairlab";
   const auto run =
       run_pairlab("simulate " + study + " --takes 3 --threads 1 --virtual disconnect_after=40");
-  EXPECT_EQ(run.exit_code, 1) << run.output;
-  EXPECT_NE(run.output.find("interrupted"), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("device lost"), std::string::npos) << run.output;
+  EXPECT_EQ(run.exit_code, 5) << run.output;
+  EXPECT_NE(run.output.find("1 of 1 simulated takes failed"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("interrupted: device lost"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("(the device failed: "), std::string::npos) << run.output;
   const Study s = Study::open(study);
   const auto takes = s.takes();
   ASSERT_EQ(takes.size(), 1u);  // no further cell is started after a failure
