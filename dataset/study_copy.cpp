@@ -25,7 +25,7 @@ struct Table {
   bool mutable_rows;
 };
 
-// The condition grid is made by the schema itself and never copied.
+// Left out: tables_left_out() below.
 constexpr Table kTables[] = {
     {"study", "id", true},
     {"participant", "id", true},
@@ -340,6 +340,22 @@ StudyCopyReport copy_study(const StudyLocation& source, const StudyLocation& des
     }
   }
   return report;
+}
+
+std::vector<std::string> copied_tables() {
+  std::vector<std::string> names;
+  for (const Table& table : kTables) names.emplace_back(table.name);
+  return names;
+}
+
+const std::vector<TableLeftOut>& tables_left_out() {
+  static const std::vector<TableLeftOut> left_out = {
+      {"condition", "the condition grid is made by the schema itself, the same in every study"},
+      {"pairlab_study",
+       "the server's record of its schema version (an SQLite file keeps it in its header), "
+       "written by the migrations that make the destination"},
+  };
+  return left_out;
 }
 
 std::vector<std::string> study_rows(const StudyLocation& location) {

@@ -40,4 +40,15 @@ StudyCopyReport copy_study(const StudyLocation& source, const StudyLocation& des
 // exactly (doubles to 17 digits, blobs in hex): two studies are the same when these are equal.
 std::vector<std::string> study_rows(const StudyLocation& location);
 
+// The tables copy_study copies, in the order it copies them (every referenced row first), and
+// those it leaves out, each with the reason. Together they are every table of a new study on
+// either engine (StudyCopy.EveryTableOfANewStudyIsCopiedOrLeftOutForAReason), so a table a
+// migration adds cannot be forgotten by the copy.
+std::vector<std::string> copied_tables();
+struct TableLeftOut {
+  const char* name;
+  const char* reason;
+};
+const std::vector<TableLeftOut>& tables_left_out();
+
 }  // namespace pairlab

@@ -5,9 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
+#include <set>
 
 #include "backend.h"
 #include "dataset/csv.h"
+#include "dataset/storage_postgresql.h"
+#include "dataset/storage_sqlite.h"
 #include "fixtures.h"
 
 namespace pairlab {
@@ -80,6 +84,68 @@ void fill(Study& study, const std::string& prefix) {
   draft.annotation = annotation;
   draft.annotation.annotator = "bo";
   study.keep_draft(draft);
+}
+
+// The names of the tables a new study of this run's engine holds, read as a tool that
+// bypasses PairLab would (the engine's own catalogue, not PairLab's list).
+std::set<std::string> tables_of_a_new_study(const std::filesystem::path& path) {
+  const std::filesystem::path at = testing::study_at(path);
+  { Study::create(at, {}); }
+  const StudyLocation where(at);
+  const auto db = where.is_server() ? storage::open_postgresql(where.uri(), false)
+                                    : storage::open_sqlite(where.file(), false);
+  auto& q = db->prepare(db->dialect() == storage::Dialect::SQLite
+                            ? "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT "
+                              "LIKE 'sqlite!_%' ESCAPE '!'"
+                            : "SELECT table_name FROM information_schema.tables WHERE "
+                              "table_schema = current_schema() AND table_type = 'BASE TABLE'");
+  std::set<std::string> names;
+  while (q.step()) names.insert(q.column_text(0));
+  q.reset();
+  return names;
+}
+
+TEST(StudyCopy, EveryTableOfANewStudyIsCopiedOrLeftOutForAReason) {
+  TempDir dir;
+  const std::set<std::string> tables = tables_of_a_new_study(dir / "s.pairlab");
+  ASSERT_GT(tables.size(), 10u);
+  std::set<std::string> accounted;
+  for (const std::string& name : copied_tables()) {
+    EXPECT_TRUE(accounted.insert(name).second) << name << " is copied twice";
+    EXPECT_TRUE(tables.count(name)) << name << " is copied but no study has it";
+  }
+  for (const TableLeftOut& table : tables_left_out()) {
+    EXPECT_TRUE(accounted.insert(table.name).second) << table.name << " is copied and left out";
+    EXPECT_GT(std::string(table.reason).size(), 20u) << table.name << " is left out for no reason";
+  }
+  for (const std::string& name : tables) {
+    EXPECT_TRUE(accounted.count(name))
+        << "the schema's table " << name
+        << " is neither copied nor left out: add it to kTables (dataset/study_copy.cpp) after "
+           "the tables it refers to, or to tables_left_out() with the reason";
+  }
+}
+
+// A row goes over after the rows it refers to, or the destination's foreign keys refuse it.
+TEST(StudyCopy, EveryTableIsCopiedAfterTheTablesItRefersTo) {
+  if (testing::on_server()) GTEST_SKIP() << "SQLite's catalogue names the references";
+  TempDir dir;
+  const auto path = dir / "s.pairlab";
+  { Study::create(path, {}); }
+  const auto db = storage::open_sqlite(path, false);
+  auto& q = db->prepare("SELECT DISTINCT \"table\" FROM pragma_foreign_key_list(?)");
+  std::set<std::string> before;
+  for (const TableLeftOut& table : tables_left_out()) before.insert(table.name);
+  for (const std::string& name : copied_tables()) {
+    q.bind(1, name);
+    while (q.step()) {
+      const std::string parent = q.column_text(0);
+      EXPECT_TRUE(before.count(parent) || parent == name)
+          << name << " refers to " << parent << ", which is copied after it";
+    }
+    q.reset();
+    before.insert(name);
+  }
 }
 
 TEST(StudyCopy, AStudyCopiedToTheOtherEngineAndBackHasTheSameRowsAndExportsTheSame) {
