@@ -9,7 +9,7 @@ packages=(
   libpq-dev postgresql libssl-dev
   slurm-wlm munge
   libcli11-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev
   libopenni2-dev libopenni2-0 openni2-utils libusb-1.0-0-dev
   libfreenect-dev libfreenect0.5 libfreenect-bin
   libopencv-dev
