@@ -1,13 +1,17 @@
 // PairLab's errors in Python: every message is the one the `pairlab` command prints after
 // "pairlab: ", so a notebook and a terminal read the same words.
 //
-//   pairlab.Error           everything PairLab refuses (except Exception as the base)
+//   pairlab.Error           everything PairLab refuses, and the disk, the server or the device
+//                           that failed (Exception as the base)
 //   pairlab.StudyError      the study: missing, damaged, newer, not a study, an unknown record
 //   pairlab.ModelFileError  a stored model that cannot be read
 //   pairlab.InputError      a value PairLab refuses (a label policy, a take key); also ValueError
+//
+// A study's or a model file's error has its class; any other is given one by its kind
+// (dataset/errors.h). A bug in PairLab is none of them: Python's RuntimeError, with its words.
 #include "dataset/errors.h"
 
-#include <stdexcept>
+#include <exception>
 
 #include "python/bindings.h"
 #include "trainer/model_file.h"
@@ -49,14 +53,21 @@ void bind_errors(py::module_& m) {
       PyErr_SetString(g_model_file_error, e.what());
     } catch (const py::builtin_exception&) {
       throw;  // this module's own ValueError and friends: pybind11 raises them as they are
-    } catch (const RefusedInput& e) {
-      PyErr_SetString(g_input_error, e.what());
-    } catch (const UsageError& e) {  // a call Python made wrongly: a value refused, to Python
-      PyErr_SetString(g_input_error, e.what());
-    } catch (const std::invalid_argument& e) {
-      PyErr_SetString(g_input_error, e.what());
-    } catch (const std::runtime_error& e) {
-      PyErr_SetString(g_error, e.what());
+    } catch (const std::exception& e) {
+      // The rest by the library's kind (dataset/errors.h), as the CLI gives exit codes.
+      switch (kind_of(e)) {
+        case ErrorKind::RefusedInput:
+        case ErrorKind::Usage:  // a call Python made wrongly: a value refused, to Python
+          PyErr_SetString(g_input_error, e.what());
+          return;
+        case ErrorKind::Disk:
+        case ErrorKind::Server:
+        case ErrorKind::Device:
+          PyErr_SetString(g_error, e.what());
+          return;
+        case ErrorKind::Internal:
+          throw;  // a bug, not a refusal: pybind11's RuntimeError (MemoryError, ...) with its words
+      }
     }
   });
 }
