@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <vector>
 
 #include "dataset/study.h"
 #include "tests/cli/run_pairlab.h"
@@ -76,35 +78,56 @@ std::string a_value_of(const trainer::HyperField& field) {
 
 // The refusal follows the method's type, whatever the field: a field a new method does not
 // read, or a new field the LSTMs do not, is refused without a line of the CLI's. Refused before
-// the study is opened, so the study named need not exist, and is not made.
+// the study is opened, so the study named need not exist, and is not made. Every field some
+// method does not read meets the program once, given to one of those methods in turn, and every
+// method meets it at least once (the whole cross product would be about 40 process starts).
 TEST(HyperFlags, EveryFlagTheMethodDoesNotReadIsRefusedNamingTheMethodsThatDo) {
   testing::ScratchDir dir("pairlab-hyper-unread");
   const std::string study = dir / "never.pairlab";
-  int refusals = 0;
-  for (const trainer::Method method : trainer::all_methods()) {
+  const auto methods = trainer::all_methods();
+  auto expect_refused = [&](trainer::Method method, const trainer::HyperField& field) {
     const std::string code = trainer::method_code(method);
+    const auto r = run_pairlab("train " + study + " --method " + code + " " + field.flag() + " " +
+                               a_value_of(field));
+    EXPECT_EQ(r.exit_code, 2) << code << " " << field.flag() << ": " << r.output;
+    EXPECT_EQ(testing::lines(r.output), 1) << r.output;
+    const std::string said = field.flag() + ": not used by " + code + "; only ";
+    const auto at = r.output.find(said);
+    ASSERT_NE(at, std::string::npos) << r.output;
+    std::string who = " " + r.output.substr(at + said.size());  // "a, b and c use it"
+    std::replace(who.begin(), who.end(), ',', ' ');
+    for (const trainer::Method other : methods) {
+      const std::string other_code = " " + trainer::method_code(other) + " ";
+      EXPECT_EQ(other.type().reads(field), who.find(other_code) != std::string::npos)
+          << other_code << "in " << r.output;
+    }
+  };
+  std::set<std::string> refused_fields, methods_met;
+  std::size_t turn = 0;
+  for (const trainer::HyperField& field : trainer::hyper_schema()) {
+    std::vector<trainer::Method> not_reading;
+    for (const trainer::Method m : methods) {
+      if (!m.type().reads(field)) not_reading.push_back(m);
+    }
+    if (not_reading.empty()) continue;
+    const trainer::Method method = not_reading[turn++ % not_reading.size()];
+    expect_refused(method, field);
+    refused_fields.insert(field.name);
+    methods_met.insert(trainer::method_code(method));
+  }
+  for (const trainer::Method method : methods) {
+    if (methods_met.count(trainer::method_code(method))) continue;
     for (const trainer::HyperField& field : trainer::hyper_schema()) {
       if (method.type().reads(field)) continue;
-      const auto r = run_pairlab("train " + study + " --method " + code + " " + field.flag() + " " +
-                                 a_value_of(field));
-      EXPECT_EQ(r.exit_code, 2) << code << " " << field.flag() << ": " << r.output;
-      EXPECT_EQ(testing::lines(r.output), 1) << r.output;
-      const std::string said = field.flag() + ": not used by " + code + "; only ";
-      const auto at = r.output.find(said);
-      ASSERT_NE(at, std::string::npos) << r.output;
-      std::string who = " " + r.output.substr(at + said.size());  // "a, b and c use it"
-      std::replace(who.begin(), who.end(), ',', ' ');
-      for (const trainer::Method other : trainer::all_methods()) {
-        const std::string other_code = " " + trainer::method_code(other) + " ";
-        EXPECT_EQ(other.type().reads(field), who.find(other_code) != std::string::npos)
-            << other_code << "in " << r.output;
-      }
-      ++refusals;
+      expect_refused(method, field);
+      methods_met.insert(trainer::method_code(method));
+      break;
     }
   }
-  // vogt and mean-pose read neither the LSTM's size nor any loss weight; lstm-abs no relative
-  // term; every method but vogt none of vogt's own.
-  EXPECT_GE(refusals, 20);
+  // vogt and mean-pose read neither the LSTM's size nor any loss weight, lstm-abs no relative
+  // term, every method but vogt none of vogt's own.
+  EXPECT_GE(refused_fields.size(), 12u);
+  EXPECT_EQ(methods_met.size(), methods.size());
   const auto bone = run_pairlab("train " + study + " --method vogt --w-bone 0.1");
   EXPECT_NE(bone.output.find("--w-bone: not used by vogt; only lstm-rel, proposed and "
                              "no-residual use it"),
