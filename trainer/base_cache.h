@@ -49,8 +49,8 @@ struct BaseRecipe {
 std::filesystem::path base_cache_dir();
 
 // PAIRLAB_PRETRAIN: unset or empty for the defaults, "off" for no default pretraining, or the
-// recipe's sizes as "takes=N,epochs=N,seed=N" (each optional). Throws std::invalid_argument
-// naming the variable and the part it cannot read.
+// recipe's sizes as "takes=N,epochs=N,seed=N" (each optional). Throws RefusedInput naming the
+// variable and the part it cannot read.
 struct PretrainSetting {
   bool off = false;
   std::optional<int> takes, epochs;

@@ -31,7 +31,7 @@ class Method {
 };
 
 std::string method_code(Method method);            // "proposed", "vogt", ...
-Method method_from_code(const std::string& code);  // throws std::invalid_argument listing codes
+Method method_from_code(const std::string& code);  // throws RefusedInput listing codes
 std::vector<Method> all_methods();                 // the method table's order
 // "proposed | lstm-abs | ... | vogt" for a command's help: the proposed method first, then the
 // table's order; with a representation, only the methods generating it.
@@ -95,7 +95,7 @@ struct HyperParameters {
   static HyperParameters from_json(const std::string& json);
 };
 
-// Throws std::invalid_argument naming the first hyper-parameter out of its range. Training and
+// Throws RefusedInput naming the first hyper-parameter out of its range. Training and
 // the model-file reader share it, so a model file cannot carry a size training would refuse;
 // the upper bounds keep every product of sizes far from overflow.
 void check_hyperparameters(const HyperParameters& h);
