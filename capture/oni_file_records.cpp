@@ -29,19 +29,28 @@ std::uint32_t u32(const std::vector<char>& bytes, std::size_t at) {
 OniFileRecords read_oni_records(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open the .oni file");
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.seekg(0, std::ios::end);
+  const auto file_size = static_cast<std::size_t>(in.tellg());
+  in.seekg(0);
   OniFileRecords out;
-  if (bytes.size() < kFileHeader) return out;  // the header is not written yet
-  if (std::memcmp(bytes.data(), "NI10", 4) != 0)
+  if (file_size < kFileHeader) return out;  // the header is not written yet
+  char magic[4];
+  in.read(magic, sizeof magic);
+  if (!in || std::memcmp(magic, "NI10", 4) != 0)
     throw std::runtime_error(path + ": not an OpenNI2 .oni file (no NI10 header)");
+  // Only the records' headers are read, the frames skipped: a long recording is never loaded.
+  std::vector<char> header(kRecordHeader);
   std::size_t at = kFileHeader;
-  while (at + kRecordHeader <= bytes.size()) {
-    if (std::memcmp(bytes.data() + at, "NIR", 4) != 0)
+  while (at + kRecordHeader <= file_size) {
+    in.seekg(static_cast<std::streamoff>(at));
+    in.read(header.data(), static_cast<std::streamsize>(header.size()));
+    if (!in) break;
+    if (std::memcmp(header.data(), "NIR", 4) != 0)
       break;  // the seek table and whatever follows the end record
-    const std::uint32_t type = u32(bytes, at + 4);
-    const std::size_t size = static_cast<std::size_t>(u32(bytes, at + 12)) +
-                             static_cast<std::size_t>(u32(bytes, at + 16));
-    if (size < kRecordHeader || at + size > bytes.size()) break;  // still being written
+    const std::uint32_t type = u32(header, 4);
+    const std::size_t size =
+        static_cast<std::size_t>(u32(header, 12)) + static_cast<std::size_t>(u32(header, 16));
+    if (size < kRecordHeader || at + size > file_size) break;  // still being written
     if (type == kNodeAdded) ++out.streams_added;
     if (type == kNodeDataBegin) ++out.streams_begun;
     if (type == kNewData) ++out.frames;

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "capture/session_order.h"
+#include "capture/take_depth.h"
 #include "capture/virtual_tracker.h"
 #include "dataset/cell_take.h"
 #include "dataset/study.h"
@@ -116,6 +117,7 @@ struct Session::Impl {
   Clock::time_point record_start;
   std::shared_ptr<Recorder> recorder;
   std::string recording_key;
+  std::string recording_depth;  // the take's oni_path as stored, empty when none was asked
   RecorderStats last_stats;
   std::optional<SessionTakeSummary> last_take;
   // Takes that ended while the disk refused even their final status: they read `recording`
@@ -222,6 +224,7 @@ struct Session::Impl {
     s.status = take.status;
     s.frames = study.frame_count(take_id);
     s.seconds = s.frames / (take.fps > 0 ? take.fps : options.fps);
+    s.depth = take.oni_path;
     if (take.status == TakeStatus::Interrupted) s.note = "interrupted";
     return s;
   }
@@ -253,6 +256,15 @@ struct Session::Impl {
                                                                            : TakeSource::Live;
     take.status = TakeStatus::Recording;
     take.started_at = utc_now_iso();
+    // The take's depth is kept where `pairlab record` keeps it, when PairLab's tracker reads a
+    // stream of ours. The take's row names the file before the file begins, so no crash can
+    // leave a file that no take names.
+    std::filesystem::path depth_file;
+    if (options.capture.depth && options.capture.depth->connected()) {
+      const DepthFile depth = new_depth_file(path.string(), take.key);
+      take.oni_path = depth.stored;
+      depth_file = depth.file;
+    }
 
     RecorderOptions recorder_options = options.recorder;
     recorder_options.fps = options.fps;
@@ -265,8 +277,9 @@ struct Session::Impl {
     // The performers start the take when the recording starts, as a pair does on "go", so the
     // take holds one whole performance from its first frame.
     ask_to_perform();
-    live->attach(recorder);
+    live->attach(recorder, depth_file);
     recording_key = take.key;
+    recording_depth = take.oni_path;
     record_start = options.now();
     state = SessionState::Recording;
     message = "recording take " + take.key;
@@ -275,6 +288,7 @@ struct Session::Impl {
   void end_recording(const std::optional<std::string>& interrupted_because) {
     auto taken = live->detach();
     const LiveSnapshot live_now = live->snapshot();
+    const TakeDepth depth = live->take_depth();
     SessionTakeSummary s;
     s.take_id = recorder->take_id();
     s.key = recording_key;
@@ -307,6 +321,7 @@ struct Session::Impl {
     last_stats = s.recorder;
     recorder.reset();
     taken.reset();
+    if (!depth.file.empty()) s.depth = recording_depth;
     // The take itself is settled (its frames committed, its status written by the recorder).
     // The session's own bookkeeping may fail on the same full disk: the review must still
     // come, so the operator reads why and can retake once space returns.
@@ -316,6 +331,17 @@ struct Session::Impl {
       store("review", std::to_string(s.take_id));
     } catch (const std::exception& e) {
       s.warnings.push_back(std::string("the session's progress was not saved: ") + e.what());
+    }
+    if (!depth.not_kept.empty()) {
+      // The file is deleted (it would not line up with the take's frames): the take no longer
+      // names it.
+      s.warnings.push_back("its depth was not kept, so it cannot be retracked: " + depth.not_kept);
+      try {
+        study.set_take_oni_path(s.take_id, "");
+      } catch (const std::exception& e) {
+        s.warnings.push_back("the take still names its deleted depth " + recording_depth + ": " +
+                             e.what());
+      }
     }
     if (std::find(unsettled_takes.begin(), unsettled_takes.end(), s.take_id) !=
         unsettled_takes.end()) {

@@ -100,6 +100,10 @@ struct SessionTakeSummary {
   PairReport pairs;
   std::string note;  // why it was interrupted, recorder errors
   std::vector<std::string> warnings;
+  // Where its depth is kept for retracking (Take::oni_path), empty when none is: the session
+  // keeps one .oni per take when PairLab's tracker reads the depth (SessionOptions::capture's
+  // depth keeper; capture/take_depth.h says where).
+  std::string depth;
 };
 
 struct SessionView {

@@ -5,6 +5,7 @@
 #include "capture/depth_stream.h"
 #include "capture/nite2_tracker.h"
 #include "capture/pairlab_tracker.h"
+#include "capture/take_depth.h"
 #include "capture/virtual_tracker.h"
 #include "dataset/errors.h"
 
@@ -125,7 +126,15 @@ std::unique_ptr<BodyTracker> open_tracker(const std::string& uri, const TrackerR
   }
   const std::filesystem::path file =
       request.tracker_file.empty() ? default_tracker_file() : request.tracker_file;
-  return open_pairlab_tracker(std::make_unique<DepthStream>(uri, request.oni_path), file);
+  auto depth = std::make_unique<DepthStream>(uri, request.oni_path, request.depth_keeper);
+  try {
+    return open_pairlab_tracker(std::move(depth), file);
+  } catch (...) {
+    // The stream (closed by now: open_pairlab_tracker owned it) began the file; a tracker that
+    // cannot load records no take into it.
+    remove_unkept_depth(request.oni_path, false);
+    throw;
+  }
 }
 
 std::unique_ptr<BodyTracker> open_tracker(const std::string& uri) {

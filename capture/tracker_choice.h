@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "capture/body_tracker.h"
+#include "capture/depth_stream.h"
 
 namespace pairlab::capture {
 
@@ -46,6 +47,10 @@ struct TrackerRequest {
   std::filesystem::path tracker_file;   // PairLab's tracker; empty: default_tracker_file()
   // Also record the depth stream, lossless, to this .oni (pairlab only: the stream is ours).
   std::filesystem::path oni_path;
+  // PairLab's depth stream connects to it, so a session can keep one .oni per take while the
+  // stream runs (capture/depth_stream.h); the other trackers read no stream of ours and leave
+  // it unconnected.
+  std::shared_ptr<DepthKeeper> depth_keeper;
 };
 
 // Opens the chosen tracker on `uri`. A choice that cannot run there is refused with

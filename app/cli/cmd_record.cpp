@@ -11,12 +11,12 @@
 #include "app/cli/command.h"
 #include "capture/pair_assignment.h"
 #include "capture/recorder.h"
+#include "capture/take_depth.h"
 #include "capture/tracker_choice.h"
 #include "capture/virtual_tracker.h"
 #include "dataset/cell_take.h"
 #include "dataset/errors.h"
 #include "dataset/study.h"
-#include "dataset/study_location.h"
 
 namespace pairlab::cli {
 namespace {
@@ -40,28 +40,14 @@ struct RecordArgs {
   bool no_oni = false;
 };
 
-// Where PairLab's tracker keeps the take's depth: --oni, else beside a study file in
-// "<study>-depth/<take key>.oni" (stored relative to the study's folder, so the folder can
-// move). Never over a file that exists: it may be another take's.
+// Where PairLab's tracker keeps the take's depth (capture/take_depth.h, the rule sessions
+// follow too); none with --no-oni or another tracker.
 std::filesystem::path depth_file(const RecordArgs& args, const Take& take,
                                  capture::TrackerChoice choice, std::string& stored) {
   if (args.no_oni || choice != capture::TrackerChoice::Pairlab) return {};
-  std::filesystem::path file;
-  if (!args.oni.empty()) {
-    file = args.oni;
-    stored = std::filesystem::absolute(file).string();
-  } else {
-    if (StudyLocation::parse(args.study).is_server()) return {};  // no folder beside a server
-    const std::filesystem::path study(args.study);
-    const std::string folder = study.stem().string() + "-depth";
-    std::filesystem::create_directories(study.parent_path() / folder);
-    file = study.parent_path() / folder / (take.key + ".oni");
-    stored = folder + "/" + take.key + ".oni";
-  }
-  if (std::filesystem::exists(file)) {
-    throw RefusedInput("--oni: " + file.string() + " already exists; nothing recorded");
-  }
-  return file;
+  capture::DepthFile depth = capture::new_depth_file(args.study, take.key, args.oni);
+  stored = depth.stored;
+  return depth.file;
 }
 
 void record(const RecordArgs& args) {

@@ -29,6 +29,7 @@ struct SessionArgs {
   double duration_s = 5.0;
   std::string tracker;  // empty: capture::default_tracker(uri)
   std::string tracker_file;
+  bool no_oni = false;
 };
 
 // stdin lines, read on their own thread so the session keeps ticking while nobody types. The
@@ -97,6 +98,7 @@ void print_view(const SessionView& v) {
         std::cout << "  take " << t.key << " (" << t.take_id << "): " << take_status_code(t.status)
                   << ", " << t.frames << " frames (" << format_fixed(t.seconds, 1) << " s), "
                   << t.recorder.dropped << " dropped\n";
+        if (!t.depth.empty()) std::cout << "  depth kept in " << t.depth << "\n";
         for (const auto& w : t.warnings) std::cout << "  warning: " << w << "\n";
       }
       std::cout << "  (a accept, r retake, k skip, q quit)\n";
@@ -130,6 +132,12 @@ void run_session(const SessionArgs& args) {
   const TrackerChoice choice = request.choice.value_or(default_tracker(uri));
   if (auto why = why_tracker_cannot_run(uri, choice)) {
     throw RefusedInput("--tracker " + tracker_choice_code(choice) + " on " + uri + ": " + *why);
+  }
+  // Each take keeps its depth as `record` does, when PairLab's tracker reads it (the keeper is
+  // connected only by PairLab's depth stream).
+  if (!args.no_oni) {
+    request.depth_keeper = std::make_shared<DepthKeeper>();
+    options.capture.depth = request.depth_keeper;
   }
   Session session(
       args.study, [uri, request] { return open_tracker(uri, request); }, options);
@@ -198,6 +206,9 @@ void register_session(CLI::App& root) {
                       "else PairLab's; see `pairlab devices`)");
   cmd->add_option("--tracker-file", args->tracker_file,
                   "PairLab tracker file (default: the built one, or PAIRLAB_TRACKER_FILE)");
+  cmd->add_flag("--no-oni", args->no_oni,
+                "Keep no depth (with --tracker pairlab each take keeps its .oni beside the "
+                "study, <study>-depth/<take>.oni, for `pairlab retrack`)");
   cmd->add_option("--order", args->order, "Condition order: plan or shuffled")
       ->capture_default_str();
   number_option(cmd, "--seed", args->seed, "Seed of the shuffled order (stored in the study)")

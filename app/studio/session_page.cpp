@@ -4,6 +4,7 @@
 
 #include "app/studio/session_page.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
@@ -94,6 +95,12 @@ SessionPage::SessionPage(QWidget* parent)
          "NiTE2 where installed, else PairLab's (pairlab devices lists them)"));
   for (const char* code : {"", "pairlab", "nite2", "virtual"})
     tracker_->addItem(*code ? QString::fromLatin1(code) : tr("default tracker"), code);
+  keep_depth_ = new QCheckBox(tr("Keep depth"));
+  keep_depth_->setObjectName(QStringLiteral("keepDepthBox"));
+  keep_depth_->setChecked(true);
+  keep_depth_->setToolTip(
+      tr("With PairLab's tracker, each take keeps its depth beside the study "
+         "(STUDY-depth/TAKE.oni) so it can be retracked later"));
   refresh_ = new QPushButton(tr("Refresh devices"));
   refresh_->setObjectName(QStringLiteral("refreshDevicesButton"));
   duration_ = new QDoubleSpinBox;
@@ -116,6 +123,7 @@ SessionPage::SessionPage(QWidget* parent)
   top->addWidget(new QLabel(tr("Device")));
   top->addWidget(uri_, 1);
   top->addWidget(tracker_);
+  top->addWidget(keep_depth_);
   top->addWidget(refresh_);
   top->addSpacing(8);
   top->addWidget(new QLabel(tr("Take")));

@@ -25,6 +25,7 @@
 #include "app/studio/page.h"
 #include "capture/session.h"
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -54,6 +55,9 @@ class SessionPage : public Page {
   void setSessionOptions(const capture::SessionOptions& options);
   void setDeviceUri(const QString& uri);
   QComboBox* trackerBox() const { return tracker_; }
+  // Each take keeps its depth (.oni) for retracking when PairLab's tracker reads it; on by
+  // default, as `pairlab session` without --no-oni.
+  QCheckBox* keepDepthBox() const { return keep_depth_; }
   QString deviceUri() const;
   bool selectPairing(Id pairing_id);
 
@@ -155,6 +159,7 @@ class SessionPage : public Page {
   QComboBox* pairing_;
   QComboBox* uri_;
   QComboBox* tracker_;  // capture/tracker_choice.h; data: its code, empty for the default
+  QCheckBox* keep_depth_;
   QPushButton* refresh_;
   QDoubleSpinBox* duration_;
   QPushButton* begin_;

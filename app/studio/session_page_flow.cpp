@@ -1,5 +1,6 @@
 // The Session page's protocol flow: a session begun, its events sent, its state, prompt, plan
 // progress and buttons shown as the capture thread changes it, and the session ended.
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
@@ -97,12 +98,18 @@ void SessionPage::beginSession() {
   rememberPairing();
   capture::SessionOptions options = options_;
   options.duration_s = duration_->value();
+  // The same rule as `pairlab session`: the keeper is connected only by PairLab's depth stream.
+  capture::TrackerRequest session_tracker = tracker;
+  if (keep_depth_->isChecked()) {
+    session_tracker.depth_keeper = std::make_shared<capture::DepthKeeper>();
+    options.capture.depth = session_tracker.depth_keeper;
+  }
   auto link = std::make_shared<SessionLink>();
   link->page = this;
   link_ = link;
   status_->setText(tr("Opening %1 ...").arg(QString::fromStdString(uri)));
   opener_->run<std::shared_ptr<capture::Session>>(
-      [path, uri, tracker, options, pairing, link](TaskContext&) {
+      [path, uri, tracker, session_tracker, options, pairing, link](TaskContext&) {
         // The device is tried once before the session exists: a wrong address is one clear
         // message, never an open session whose Record does nothing.
         if (uri.rfind("pairlab-virtual://", 0) != 0) {
@@ -123,7 +130,8 @@ void SessionPage::beginSession() {
           throw std::runtime_error("the device " + uri + " could not be opened: " + e.what());
         }
         auto session = std::make_shared<capture::Session>(
-            path, [uri, tracker] { return capture::open_tracker(uri, tracker); }, options);
+            path, [uri, session_tracker] { return capture::open_tracker(uri, session_tracker); },
+            options);
         session->set_on_change([link] { link->notify(); });
         session->choose_pairing(pairing);
         return session;
@@ -271,6 +279,9 @@ void SessionPage::refresh() {
                        .arg(QString::fromStdString(take_status_code(t.status)))
                        .arg(t.frames)
                        .arg(t.seconds, 0, 'f', 1);
+    if (!t.depth.empty())
+      text += QStringLiteral("<br>") +
+              tr("depth kept in %1").arg(QString::fromStdString(t.depth).toHtmlEscaped());
     for (const auto& w : t.warnings)
       text += QStringLiteral("<br>⚠ ") + QString::fromStdString(w).toHtmlEscaped();
     if (t.warnings.empty() && !t.note.empty())
@@ -431,6 +442,7 @@ void SessionPage::updateControls() {
   pairing_->setEnabled(idle && document_);
   uri_->setEnabled(idle);
   tracker_->setEnabled(idle);
+  keep_depth_->setEnabled(idle);
   duration_->setEnabled(idle);
   begin_->setText(session_ ? tr("End session") : tr("Begin session"));
   begin_->setEnabled(document_ && !opener_->running() && !lister_->running() &&

@@ -8,6 +8,7 @@
 
 #include "dataset/study.h"
 #include "dataset/study_copy.h"
+#include "joint_distance.h"
 #include "session_fixture.h"
 #include "tests/support/pairlab_process.h"
 
@@ -16,6 +17,7 @@ namespace {
 
 using test_support::PairlabProcess;
 using test_support::run_pairlab;
+using testing::mean_joint_distance;
 using testing::StudyFixture;
 
 // One take of the first cell, live, by PairLab's tracker over the virtual Kinect's depth (its
@@ -29,23 +31,6 @@ Take record_live(const StudyFixture& fx, double seconds) {
   const auto takes = study.takes();
   EXPECT_EQ(takes.size(), 1u) << run.output;
   return takes.empty() ? Take{} : takes[0];
-}
-
-// Mean distance over the joints both versions track, in metres.
-double mean_joint_distance(const std::vector<Frame>& x, const std::vector<Frame>& y, int& count) {
-  double sum = 0.0;
-  count = 0;
-  for (std::size_t f = 0; f < x.size() && f < y.size(); ++f) {
-    for (const auto& [p, q] : {std::pair{&x[f].a, &y[f].a}, std::pair{&x[f].b, &y[f].b}}) {
-      for (int j = 0; j < p->joint_count(); ++j) {
-        if (p->state[j] == JointState::NotTracked || q->state[j] == JointState::NotTracked)
-          continue;
-        sum += (p->position.col(j) - q->position.col(j)).norm();
-        ++count;
-      }
-    }
-  }
-  return count ? sum / count : 0.0;
 }
 
 TEST(Retrack, NewVersionAgreesWithTheLiveTrackingAndTheRecordedFramesStayBitForBit) {

@@ -1,5 +1,6 @@
 #include "tests/studio/session_test.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QLabel>
 #include <QMessageBox>
@@ -15,6 +16,7 @@
 #include "app/studio/prompt_view.h"
 #include "app/studio/session_page.h"
 #include "app/studio/takes_page.h"
+#include "capture/retrack.h"
 #include "dataset/study.h"
 
 namespace pairlab::studio::testing {
@@ -604,6 +606,65 @@ void SessionTest::thePairingIsRememberedPerStudy() {
   pairing = page->findChild<QComboBox*>(QStringLiteral("pairingBox"));
   QCOMPARE(pairing->currentData().toLongLong(), second);
   QCOMPARE(page->progressTable()->rowCount(), 1);  // the second pairing's one cell
+}
+
+}  // namespace pairlab::studio::testing
+
+namespace pairlab::studio::testing {
+
+// The Session page records as `pairlab session` does: with PairLab's tracker over depth alone,
+// each take keeps its .oni beside the study (what the Takes page's Retrack reads); with "Keep
+// depth" cleared, none.
+void SessionTest::takesByPairLabsTrackerKeepTheirDepthUnlessTheBoxIsCleared() {
+  const QString depth_only =
+      QStringLiteral("pairlab-virtual://kinect/0?seed=11&bodies=off&depth=on");
+  std::optional<capture::SessionTakeSummary> kept;
+  SessionPage* page = openSessionPage(depth_only, 1.0);
+  QVERIFY(page);
+  for (const bool keep : {true, false}) {
+    auto* tracker = page->trackerBox();
+    tracker->setCurrentIndex(tracker->findData(QStringLiteral("pairlab")));
+    if (keep) QVERIFY(page->keepDepthBox()->isChecked());  // the default, as `pairlab session`
+    page->keepDepthBox()->setChecked(keep);
+    auto* begin = page->findChild<QPushButton*>(QStringLiteral("beginButton"));
+    QTRY_VERIFY_WITH_TIMEOUT(begin->isEnabled(), kWaitMs);
+    QTest::mouseClick(begin, Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(page->sessionOpen(), kWaitMs);
+    QVERIFY(!page->keepDepthBox()->isEnabled());  // fixed while the session is open
+    QTRY_VERIFY_WITH_TIMEOUT(page->lastView() && page->lastView()->preflight.ok(), 4 * kWaitMs);
+    QCOMPARE(QString::fromStdString(page->lastView()->live.tracker), QStringLiteral("pairlab"));
+    QTest::keyClick(page, Qt::Key_Space);
+    QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Review), kWaitMs);
+    const auto take = *page->lastView()->last_take;
+    auto* review = page->findChild<QLabel*>(QStringLiteral("reviewLabel"));
+    if (keep) {
+      QCOMPARE(QString::fromStdString(take.depth),
+               QStringLiteral("session-depth/%1.oni").arg(QString::fromStdString(take.key)));
+      QVERIFY2(review->text().contains(QStringLiteral("depth kept in session-depth/")),
+               qPrintable(review->text()));
+      kept = take;
+      QTest::keyClick(page, Qt::Key_A);
+      QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Preparing), kWaitMs);
+    } else {
+      QVERIFY2(take.depth.empty(), take.depth.c_str());
+      QVERIFY2(!review->text().contains(QStringLiteral("depth kept")), qPrintable(review->text()));
+    }
+    page->endSession();
+    QTRY_VERIFY_WITH_TIMEOUT(!page->busy(), kWaitMs);
+  }
+  QVERIFY(kept);
+  const Study study = Study::open(path_);
+  const Take first = study.take(kept->take_id);
+  QCOMPARE(QString::fromStdString(first.oni_path), QString::fromStdString(kept->depth));
+  QVERIFY(std::filesystem::is_regular_file(capture::take_depth_file(path_, first)));
+  const auto second = study.takes_of_cell(cells_[1]);
+  QCOMPARE(second.size(), std::size_t{1});
+  QVERIFY(second[0].oni_path.empty());
+  int files = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(path_.parent_path() / "session-depth"))
+    files += entry.is_regular_file();
+  QCOMPARE(files, 1);
 }
 
 }  // namespace pairlab::studio::testing

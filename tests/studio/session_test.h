@@ -33,6 +33,7 @@ class SessionTest : public QObject {
   void anAcceptCanBeUndoneAndTheTakeIsReviewedAgain();
   void aSkippedCellReadsSkippedOnTheSessionGridAndTakesPages();
   void thePairingIsRememberedPerStudy();
+  void takesByPairLabsTrackerKeepTheirDepthUnlessTheBoxIsCleared();
 
  private:
   SessionPage* openSessionPage(const QString& uri, double duration_s,
