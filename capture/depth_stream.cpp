@@ -11,7 +11,7 @@ namespace {
 // The last guard before OpenNI2's recorder truncates a file: never another take's depth.
 void refuse_existing(const std::filesystem::path& file, const std::string& what) {
   std::error_code ec;
-  if (std::filesystem::exists(file, ec) || ec)
+  if (std::filesystem::exists(file, ec))
     throw TrackerError(what + ": " + file.string() + " already exists; nothing is written over it");
 }
 

@@ -20,7 +20,7 @@ DepthFile new_depth_file(const std::string& study, const std::string& take_key,
     out.stored = folder + "/" + take_key + ".oni";
   }
   std::error_code ec;
-  if (std::filesystem::exists(out.file, ec) || ec) {
+  if (std::filesystem::exists(out.file, ec)) {
     throw RefusedInput((chosen.empty() ? "" : "--oni: ") + out.file.string() + " already exists" +
                        (chosen.empty() ? " (the depth of another take?)" : "") +
                        "; nothing recorded");

@@ -84,7 +84,7 @@ SessionPage::SessionPage(QWidget* parent)
   uri_ = new QComboBox;
   uri_->setObjectName(QStringLiteral("deviceUriBox"));
   uri_->setEditable(true);
-  uri_->setMinimumContentsLength(14);
+  uri_->setMinimumContentsLength(12);
   uri_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   uri_->addItem(QString::fromLatin1(kDefaultUri));
   uri_->setToolTip(tr("OpenNI2 device URI; the virtual Kinect takes seed=, speed=, faults"));
@@ -95,11 +95,12 @@ SessionPage::SessionPage(QWidget* parent)
          "NiTE2 where installed, else PairLab's (pairlab devices lists them)"));
   for (const char* code : {"", "pairlab", "nite2", "virtual"})
     tracker_->addItem(*code ? QString::fromLatin1(code) : tr("default tracker"), code);
-  keep_depth_ = new QCheckBox(tr("Keep depth"));
+  // A short word: the top row must fit the lab's 1024 px window.
+  keep_depth_ = new QCheckBox(tr("Depth"));
   keep_depth_->setObjectName(QStringLiteral("keepDepthBox"));
   keep_depth_->setChecked(true);
   keep_depth_->setToolTip(
-      tr("With PairLab's tracker, each take keeps its depth beside the study "
+      tr("Keep depth: with PairLab's tracker, each take keeps its depth beside the study "
          "(STUDY-depth/TAKE.oni) so it can be retracked later"));
   refresh_ = new QPushButton(tr("Refresh devices"));
   refresh_->setObjectName(QStringLiteral("refreshDevicesButton"));
