@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "dataset/errors.h"
+#include "trainer/method_schema.h"
 #include "trainer/method_type.h"
 
 namespace pairlab::trainer {
@@ -101,6 +102,27 @@ std::string start_pose_code(StartPose start) {
   return start == StartPose::TrueFirstFrame ? "y0=true" : "y0=mean";
 }
 
+namespace {
+
+bool relative(Method method) {
+  return method_type(method).representation() == Representation::Relative;
+}
+
+// The values of the fields a study's size decides, on a study that is not small: no
+// augmentation and one pass over the clips (they cost the proposed method RMSE at the demo's 477
+// training takes, docs/decisions/2026-12-20-small-data-defaults.md), and the contact terms at
+// what the demo measured best (docs/decisions/2026-12-24-pilot-studies.md, fifth session).
+HyperParameters large_study_values(Method method, HyperParameters h) {
+  h.augment = false;
+  h.epoch_clips = 0;
+  h.w_contact = 0.0;
+  h.w_contact_near = 0.0;
+  (void)relative(method);
+  return h;
+}
+
+}  // namespace
+
 HyperParameters default_hyperparameters(Method method) {
   // One set for all methods: docs/decisions/2026-12-13-trainer-defaults.md, and for small studies
   // docs/decisions/2026-12-20-small-data-defaults.md; a method's type changes what it measured
@@ -113,15 +135,24 @@ HyperParameters default_hyperparameters(Method method) {
   h.multi_answer = true;
   // B keeps the start pose's bones (kept_bones.h): bone-length std 0 by construction, hand error
   // lower on pilots and the demo (docs/decisions/2026-12-24-pilot-studies.md, second section).
-  h.keep_bones = method_type(method).representation() == Representation::Relative;
+  h.keep_bones = relative(method);
   method_type(method).adjust_defaults(h);
   return h;
 }
 
-HyperParameters for_training_set(HyperParameters hyper, int training_takes) {
-  if (hyper.small_data_takes > 0 && training_takes >= hyper.small_data_takes) {
-    hyper.augment = false;
-    hyper.epoch_clips = 0;
+const std::vector<std::string>& fields_decided_by_study_size() {
+  static const std::vector<std::string> names{"augment", "epoch_clips", "w_contact",
+                                              "w_contact_near"};
+  return names;
+}
+
+HyperParameters for_training_set(Method method, HyperParameters hyper, int training_takes) {
+  if (hyper.small_data_takes <= 0 || training_takes < hyper.small_data_takes) return hyper;
+  const HyperParameters large = large_study_values(method, hyper);
+  for (const std::string& name : fields_decided_by_study_size()) {
+    if (hyper.given.count(name)) continue;  // what a user asked for holds at any size
+    const HyperField* field = hyper_field(name);
+    field->set(hyper, field->value(large));
   }
   return hyper;
 }

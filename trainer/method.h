@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,10 @@ struct HyperParameters {
   // Measured: they help the proposed method at 9-48 takes and hurt it at 477
   // (docs/decisions/2026-12-20-small-data-defaults.md).
   int small_data_takes = 0;
+  // The fields a user gave by name (a flag, the Train page's form): the study-size rule
+  // (for_training_set) leaves them as given. Stored with the run ("given", when there are any),
+  // so a queued run a worker trains later keeps them too.
+  std::set<std::string> given;
   // Each method's own hyper-parameters (the schema's entries its type declares, with its code
   // as owner), by name; one not here has its schema default. Read them with hyper_value()
   // (trainer/method_schema.h).
@@ -104,8 +109,12 @@ void check_hyperparameters(const HyperParameters& h);
 // docs/decisions/2026-12-13-trainer-defaults.md).
 HyperParameters default_hyperparameters(Method method);
 
-// The hyper-parameters a run on `training_takes` takes actually uses: `hyper` with
-// augmentation and clip repetition off when the study is not small (small_data_takes).
-HyperParameters for_training_set(HyperParameters hyper, int training_takes);
+// The hyper-parameters a run of `method` on `training_takes` takes actually uses: from
+// small_data_takes training takes on (a study that is not small), the fields a study's size
+// decides (augmentation, clip repetition, the contact terms) take their large-study values,
+// except those the user gave (hyper.given). default_hyperparameters() holds the small-study ones.
+HyperParameters for_training_set(Method method, HyperParameters hyper, int training_takes);
+// The fields for_training_set decides by the study's size, by schema name.
+const std::vector<std::string>& fields_decided_by_study_size();
 
 }  // namespace pairlab::trainer

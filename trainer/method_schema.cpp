@@ -307,6 +307,7 @@ std::string HyperParameters::to_json() const {
         },
         f.member);
   }
+  if (!given.empty()) j["given"] = given;  // a sorted list of the fields' names
   return j.dump();
 }
 
@@ -322,6 +323,17 @@ HyperParameters HyperParameters::from_json(const std::string& text) {
   for (const auto& item : j.items()) {
     const std::string key = item.key();
     const nlohmann::json& value = item.value();
+    if (key == "given") {
+      if (!value.is_array()) throw RefusedInput("hyper-parameter 'given' must be a list of names");
+      for (const nlohmann::json& name : value) {
+        if (!name.is_string() || !hyper_field(name.get<std::string>())) {
+          throw RefusedInput("hyper-parameter 'given' names " + name.dump() +
+                             ", not a hyper-parameter");
+        }
+        h.given.insert(name.get<std::string>());
+      }
+      continue;
+    }
     const HyperField* f = hyper_field(key);
     // Unknown keys are refused so a typo does not silently train with a default.
     if (!f) throw RefusedInput("unknown hyper-parameter '" + key + "'");

@@ -116,6 +116,8 @@ std::vector<ReportRow> report_table(const Study& study, std::optional<Id> split,
       // Seeds are what a row averages over; threads change the speed, not the model.
       c.hyper.seed = 0;
       c.hyper.threads = 0;
+      // Which fields a user typed is not what was trained: `--seed 2` and no flag are one row.
+      c.hyper.given.clear();
       c.labels.reset();
       key = c.to_json();
     } catch (const RefusedInput&) {

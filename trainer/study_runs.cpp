@@ -193,9 +193,9 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
     (void)compute_normalisation(layout_by_name(layout), representation_of(request.method), test);
   std::set<Id> training_takes;
   for (const Clip& clip : train) training_takes.insert(clip.take_id);
-  // Stored as used: a large study's run says augmentation off, whatever the defaults were.
+  // Stored as used: a large study's run says augmentation off unless its user asked for it.
   const HyperParameters hyper =
-      for_training_set(request.hyper, static_cast<int>(training_takes.size()));
+      for_training_set(request.method, request.hyper, static_cast<int>(training_takes.size()));
   TrainingRun run;
   run.split_id = split->id;
   run.method = method_code(request.method);

@@ -44,7 +44,10 @@ HyperParameters with_values(const HyperParameters& base,
                             const std::vector<std::pair<std::string, std::string>>& values) {
   auto json = nlohmann::json::parse(base.to_json());
   for (const auto& [key, value] : values) json[key] = nlohmann::json::parse(value);
-  return HyperParameters::from_json(json.dump());
+  HyperParameters h = HyperParameters::from_json(json.dump());
+  // A grid's values are asked for at any size of study (for_training_set).
+  for (const auto& value : values) h.given.insert(value.first);
+  return h;
 }
 
 }  // namespace

@@ -62,6 +62,7 @@ std::string TrainWorkspace::set(const std::string& name, double value) {
   if (!uses(field)) return what + " is " + field.owner + "'s own, not used by " + method_;
   if (field.kind == FieldKind::Flag) {
     field.set(hyper_, value != 0.0 ? 1.0 : 0.0);
+    hyper_.given.insert(field.name);  // meant at any size of study (for_training_set)
     return {};
   }
   // The range check training makes (check_hyperparameters), so the form cannot hold what
@@ -71,6 +72,7 @@ std::string TrainWorkspace::set(const std::string& name, double value) {
   if (field.kind != FieldKind::Real && value != static_cast<double>(static_cast<long long>(value)))
     return what + " must be a whole number (is " + number_text(value) + ")";
   field.set(hyper_, value);
+  hyper_.given.insert(field.name);
   return {};
 }
 

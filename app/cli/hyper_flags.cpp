@@ -54,10 +54,8 @@ void HyperFlags::apply(trainer::HyperParameters& h, const std::string& method) c
         field.set(h, flag->on_off == "on" ? 1.0 : 0.0);
         break;
     }
+    h.given.insert(field.name);  // meant at any size of study (for_training_set)
   }
-  // Augmentation asked for on the command line is meant at any size of study, not switched off
-  // again by the small-study rule (for_training_set).
-  if (given("augment") && !given("small_data_takes")) h.small_data_takes = 0;
 }
 
 void HyperFlags::refuse_unused(const std::vector<std::string>& methods) const {

@@ -21,7 +21,7 @@ class HyperFlags {
   explicit HyperFlags(CLI::App* cmd, const std::set<std::string>& left_out = {});
 
   // Writes the flags given into `h`: the shared ones, and those of `method`'s own fields (a
-  // crossval over several methods gives --vogt-window to vogt alone).
+  // crossval over several methods gives --vogt-window to vogt alone), their names into h.given.
   void apply(trainer::HyperParameters& h, const std::string& method) const;
   // CLI::ValidationError (exit 2) when a flag given belongs to none of `methods`: its value would
   // be stored nowhere and a user would believe it was used.

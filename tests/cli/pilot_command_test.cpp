@@ -2,11 +2,14 @@
 // `pairlab train --init-from` (docs/trainer.md, "Pretraining and fine-tuning").
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <set>
+#include <string>
 
 #include "dataset/study.h"
 #include "tests/cli/run_pairlab.h"
 #include "tests/support/simulated_study.h"
+#include "trainer/method.h"
 
 namespace pairlab {
 namespace {
@@ -127,6 +130,53 @@ TEST(PilotCommands, TrainKeepsTheStartPosesBonesByDefaultAndKeepBonesOffTurnsItO
   EXPECT_TRUE(keeps(runs[0])) << runs[0].hyperparameters;
   EXPECT_FALSE(keeps(runs[1])) << runs[1].hyperparameters;
   EXPECT_FALSE(keeps(runs[2])) << runs[2].hyperparameters;  // absolute positions: nothing to keep
+}
+
+// A flag given is meant at any size of study: the study-size rule decides only the fields left
+// to it (augmentation, clip repetition, the contact terms), and the run stores what it used and
+// what was given.
+TEST(PilotCommands, AFlagGivenHoldsAtAnyStudySizeAndTheRunStoresWhatItUsed) {
+  testing::ScratchDir dir("pairlab-given-flags");
+  const std::string path = dir / "lab.pairlab";
+  {
+    Study study = Study::create(path, StudyInfo{});
+    test_support::add_simulated_takes(study, 12, 5);
+  }
+  const std::string train = "train " + path + " --split main --labels simulator --epochs 1 ";
+  // --small-data-takes 2: this study's training takes count as many (a large study).
+  const std::string large = "--small-data-takes 2 ";
+  for (const std::string& flags :
+       {large + "--seed 1", large + "--seed 2 --augment on --w-contact 0.3",
+        std::string("--seed 3 --augment off --w-contact 0"), std::string("--seed 4")}) {
+    const auto r = run_pairlab(train + flags);
+    ASSERT_EQ(r.exit_code, 0) << flags << "\n" << r.output;
+  }
+  const auto runs = Study::open(path, StudyAccess::ReadOnly).runs();
+  ASSERT_EQ(runs.size(), 4u);
+  std::vector<nlohmann::json> used;
+  for (const auto& run : runs) used.push_back(nlohmann::json::parse(run.hyperparameters));
+  const auto defaults = trainer::default_hyperparameters(trainer::method_from_code("proposed"));
+  const auto given = [](const nlohmann::json& j) {
+    return j.value("given", std::vector<std::string>{});
+  };
+  // Large, nothing asked: the large study's values.
+  EXPECT_EQ(used[0]["augment"], false) << used[0];
+  EXPECT_EQ(used[0]["epoch_clips"], 0) << used[0];
+  EXPECT_EQ(given(used[0]), (std::vector<std::string>{"epochs", "seed", "small_data_takes"}));
+  // Large, augmentation and the timing term asked for: kept; clip repetition left: off.
+  EXPECT_EQ(used[1]["augment"], true) << used[1];
+  EXPECT_EQ(used[1]["w_contact"], 0.3) << used[1];
+  EXPECT_EQ(used[1]["epoch_clips"], 0) << used[1];
+  EXPECT_EQ(given(used[1]), (std::vector<std::string>{"augment", "epochs", "seed",
+                                                      "small_data_takes", "w_contact"}));
+  // Small, switched off by hand: off, the rest the small study's.
+  EXPECT_EQ(used[2]["augment"], false) << used[2];
+  EXPECT_FALSE(used[2].contains("w_contact")) << used[2];  // 0, the value stored only when set
+  EXPECT_EQ(used[2]["epoch_clips"], defaults.epoch_clips) << used[2];
+  // Small, nothing asked: the defaults as they are.
+  EXPECT_EQ(used[3]["augment"], defaults.augment) << used[3];
+  EXPECT_EQ(used[3].value("w_contact", 0.0), defaults.w_contact) << used[3];
+  EXPECT_EQ(given(used[3]), (std::vector<std::string>{"epochs", "seed"}));
 }
 
 }  // namespace

@@ -99,6 +99,24 @@ TEST(HyperSchema, AValueOutOfItsRangeIsRefusedNamingTheFieldTheValueAndTheRange)
   }
 }
 
+// The fields a user gave travel with the run (a queued run trained later by a worker keeps
+// them), as a sorted list written only when there is one: a run without keeps its bytes.
+TEST(HyperSchema, TheFieldsAUserGaveAreStoredAndReadBackAndAnUnknownOneIsRefused) {
+  HyperParameters h;
+  EXPECT_EQ(h.to_json().find("given"), std::string::npos);
+  h.given = {"w_contact", "augment"};
+  EXPECT_NE(h.to_json().find(R"("given":["augment","w_contact"])"), std::string::npos)
+      << h.to_json();
+  EXPECT_EQ(HyperParameters::from_json(h.to_json()).given, h.given);
+  try {
+    (void)HyperParameters::from_json(R"({"given":["augmnet"]})");
+    ADD_FAILURE() << "a given name that is no hyper-parameter was read";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("\"augmnet\""), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)HyperParameters::from_json(R"({"given":"augment"})"), std::exception);
+}
+
 TEST(HyperSchema, AnUnknownOrMistypedKeyIsRefusedWithItsName) {
   try {
     (void)HyperParameters::from_json(R"({"hiden": 64})");

@@ -127,16 +127,19 @@ TEST_F(ReportStudy, RunsOfOtherConfigurationsAreOtherRowsAndSeedsAreAveraged) {
   add_run(method_from_code("proposed"), main_split, 3.0, complete, R"({"epochs": 4, "seed": 1})");
   add_run(method_from_code("proposed"), main_split, 5.0, complete, R"({"epochs": 30, "seed": 1})");
   add_run(method_from_code("proposed"), main_split, 7.0, complete, R"({"epochs": 30, "seed": 2})");
+  // The same configuration with the seed typed: which fields were given is not what was trained.
+  add_run(method_from_code("proposed"), main_split, 9.0, complete,
+          R"({"epochs": 30, "seed": 3, "given": ["seed"]})");
 
   const auto rows = report_table(study, main_split);
   ASSERT_EQ(rows.size(), 2u);  // a 4-epoch run is never averaged with 30-epoch ones
   EXPECT_EQ(rows[0].runs, 1);
   EXPECT_DOUBLE_EQ(rows[0].rmse_cm.mean, 3.0);
   EXPECT_NE(rows[0].configuration.find("4 epochs"), std::string::npos) << rows[0].configuration;
-  EXPECT_EQ(rows[1].runs, 2);
-  EXPECT_DOUBLE_EQ(rows[1].rmse_cm.mean, 6.0);
+  EXPECT_EQ(rows[1].runs, 3);
+  EXPECT_DOUBLE_EQ(rows[1].rmse_cm.mean, 7.0);
   EXPECT_NE(rows[1].configuration.find("30 epochs"), std::string::npos) << rows[1].configuration;
-  EXPECT_EQ(rows[1].run_ids.size(), 2u);
+  EXPECT_EQ(rows[1].run_ids.size(), 3u);
 }
 
 // Two runs of the default seed are one experiment done twice: "2 runs, 1 seed", no spread; a

@@ -6,12 +6,15 @@
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "dataset/errors.h"
 #include "tests/support/simulated_study.h"
 #include "trainer/method_schema.h"
 #include "trainer/model_file.h"
+#include "trainer/train_workspace.h"
 
 namespace pairlab::trainer {
 namespace {
@@ -147,14 +150,64 @@ TEST(StudyRuns, AugmentationIsSwitchedOffAndStoredOffOnAStudyThatIsNotSmall) {
   EXPECT_TRUE(kept.hyper.augment);
   EXPECT_EQ(kept.hyper.epoch_clips, 96);
 
-  EXPECT_TRUE(for_training_set(h, 99).augment);
-  EXPECT_FALSE(for_training_set(h, 100).augment);
+  const Method proposed = method_from_code("proposed");
+  EXPECT_TRUE(for_training_set(proposed, h, 99).augment);
+  EXPECT_FALSE(for_training_set(proposed, h, 100).augment);
   h.small_data_takes = 0;
-  EXPECT_TRUE(for_training_set(h, 100000).augment);
+  EXPECT_TRUE(for_training_set(proposed, h, 100000).augment);
   EXPECT_FALSE(default_hyperparameters(method_from_code("vogt")).augment);
   EXPECT_FALSE(default_hyperparameters(method_from_code("vogt")).validate_by_participant);
   EXPECT_TRUE(default_hyperparameters(method_from_code("proposed")).validate_by_participant);
   EXPECT_TRUE(default_hyperparameters(method_from_code("proposed")).augment);
+}
+
+// What a user gave (a flag, the form, a sweep's grid) holds at any size of study; the fields
+// they left are decided by the size. One rule for every way in: it lives in for_training_set,
+// which every run and the default base go through.
+TEST(StudyRuns, AFieldTheUserGaveKeepsItsValueOnAStudyThatIsNotSmall) {
+  const Method proposed = method_from_code("proposed");
+  HyperParameters h = default_hyperparameters(proposed);
+  h.small_data_takes = 100;
+  h.w_contact = 0.7;
+  h.w_contact_near = 0.2;
+  h.given = {"augment", "w_contact"};
+  const HyperParameters large = for_training_set(proposed, h, 100);
+  EXPECT_TRUE(large.augment);              // given
+  EXPECT_DOUBLE_EQ(large.w_contact, 0.7);  // given
+  EXPECT_EQ(large.epoch_clips, 0);         // left: a large study's one pass
+  EXPECT_DOUBLE_EQ(
+      large.w_contact_near,
+      for_training_set(proposed, default_hyperparameters(proposed), 100000).w_contact_near);
+  EXPECT_EQ(large.given, h.given);  // stored with the run: a worker training it later keeps them
+  const HyperParameters small = for_training_set(proposed, h, 99);
+  EXPECT_DOUBLE_EQ(small.w_contact_near, 0.2);
+  EXPECT_EQ(small.epoch_clips, h.epoch_clips);
+  // Every field the size decides is in the schema, so a flag and the form can give it.
+  for (const std::string& name : fields_decided_by_study_size())
+    EXPECT_NE(hyper_field(name), nullptr) << name;
+  // The absolute methods never get a contact term, whatever the size.
+  for (const Method m : all_methods()) {
+    if (representation_of(m) == Representation::Relative) continue;
+    for (int takes : {1, 100000}) {
+      const HyperParameters used = for_training_set(m, default_hyperparameters(m), takes);
+      EXPECT_EQ(used.w_contact, 0.0) << method_code(m);
+      EXPECT_EQ(used.w_contact_near, 0.0) << method_code(m);
+    }
+  }
+}
+
+// The Train page's form gives what a user sets there, as a flag does; choosing another method
+// starts again from its defaults with nothing given.
+TEST(StudyRuns, TheTrainPagesFormGivesTheFieldsAUserSets) {
+  TrainWorkspace workspace;
+  EXPECT_TRUE(workspace.hyper().given.empty());
+  ASSERT_EQ(workspace.set("augment", 1.0), "");
+  ASSERT_EQ(workspace.set("w_contact", 0.0), "");
+  EXPECT_EQ(workspace.hyper().given, (std::set<std::string>{"augment", "w_contact"}));
+  EXPECT_NE(workspace.set("epochs", -1.0), "");  // refused: not given
+  EXPECT_EQ(workspace.hyper().given.count("epochs"), 0u);
+  workspace.choose_method("vogt");
+  EXPECT_TRUE(workspace.hyper().given.empty());
 }
 
 TEST(StudyRuns, SplitWithoutTrainingClipsIsRefusedAndWritesNothing) {
