@@ -6,10 +6,15 @@
 # base pretrained on another simulated population (other performers, the default choreography
 # varied). Prints one line per run and the table with 95 % intervals over seeds.
 #   scripts/measure-pilot.sh [build-dir]      SEEDS="11 12 13" TAKES=120 PRETRAIN_EPOCHS=30
+# DEMO=1: the demo's study instead (`pairlab simulate --seed 1 --sensor realistic --direct`, the
+# paper split of seed 1, 477 training takes), each seed of SEEDS (default 1 2 3) one run of 20
+# epochs (EPOCHS) on it: the decision note's demo rows.
 set -euo pipefail
 build=${1:-build}
 pairlab=$build/app/cli/pairlab
-seeds=${SEEDS:-"11 12 13 14 15"}
+demo=${DEMO:-0}
+if [[ $demo == 1 ]]; then seeds=${SEEDS:-"1 2 3"}; else seeds=${SEEDS:-"11 12 13 14 15"}; fi
+demo_epochs=${EPOCHS:-20}
 takes=${TAKES:-160}
 pretrain_epochs=${PRETRAIN_EPOCHS:-30}
 methods=${METHODS:-"proposed vogt"}
@@ -40,18 +45,27 @@ fi
 metrics() {  # the y0=true line of `pairlab train` as CSV fields
   sed -n 's/^y0=true: RMSE \([0-9.]*\) cm, bone-length std \([0-9.]*\) cm, contact-frame error \([0-9.]*\), hand error \([0-9.]*\) cm.*/\1,\2,\3,\4/p'
 }
+if [[ $demo == 1 ]]; then
+  nice -n 10 "$pairlab" simulate "$work/demo.pairlab" --seed 1 --sensor realistic --direct \
+    >/dev/null 2>&1
+  nice -n 10 "$pairlab" split "$work/demo.pairlab" --name paper --seed 1 >/dev/null
+fi
 for s in $seeds; do
-  study=$work/pilot-$s.pairlab
-  nice -n 10 "$pairlab" simulate "$study" --pilot --direct --pilot-pairs 2 --seed "$s" >/dev/null
-  nice -n 10 "$pairlab" split "$study" --kind participant-disjoint --test-fraction 0.5 \
-    --seed "$s" --name pilot >/dev/null
+  if [[ $demo == 1 ]]; then
+    study=$work/demo.pairlab split=paper run_flags="--epochs $demo_epochs"
+  else
+    study=$work/pilot-$s.pairlab split=pilot run_flags=
+    nice -n 10 "$pairlab" simulate "$study" --pilot --direct --pilot-pairs 2 --seed "$s" >/dev/null
+    nice -n 10 "$pairlab" split "$study" --kind participant-disjoint --test-fraction 0.5 \
+      --seed "$s" --name pilot >/dev/null
+  fi
   for m in $methods; do
     while IFS='|' read -r start flags; do
       [[ -z $start ]] && continue
       flags=${flags//BASE/$work/base-$m.plm}
       # shellcheck disable=SC2086  # the variant's flags are words
-      out=$(nice -n 10 "$pairlab" train "$study" --split pilot --labels simulator --method "$m" \
-        --seed "$s" $flags 2>"$work/stderr") || {
+      out=$(nice -n 10 "$pairlab" train "$study" --split "$split" --labels simulator --method "$m" \
+        --seed "$s" $run_flags $flags 2>"$work/stderr") || {
         # A flag the method does not take (--keep-bones for vogt): no row, the reason shown.
         echo "$s,$m,$start: refused: $(tail -n 1 "$work/stderr")" >&2
         continue

@@ -107,7 +107,7 @@ BaseRecipe default_recipe(Method method, const std::string& layout,
   h.keep_bones = run_hyper.keep_bones;
   h.epochs = recipe.epochs;
   h.seed = recipe.seed;
-  recipe.hyper = for_training_set(recipe.method, h, recipe.takes);
+  recipe.hyper = for_training_set(h, recipe.takes);
   check_hyperparameters(recipe.hyper);
   return recipe;
 }

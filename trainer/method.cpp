@@ -104,20 +104,16 @@ std::string start_pose_code(StartPose start) {
 
 namespace {
 
-bool relative(Method method) {
-  return method_type(method).representation() == Representation::Relative;
-}
-
 // The values of the fields a study's size decides, on a study that is not small: no
 // augmentation and one pass over the clips (they cost the proposed method RMSE at the demo's 477
-// training takes, docs/decisions/2026-12-20-small-data-defaults.md), and the contact terms at
-// what the demo measured best (docs/decisions/2026-12-24-pilot-studies.md, fifth session).
-HyperParameters large_study_values(Method method, HyperParameters h) {
+// training takes, docs/decisions/2026-12-20-small-data-defaults.md) and no contact terms (none
+// measured won the demo without costing RMSE, docs/decisions/2026-12-24-pilot-studies.md, fifth
+// session). The same for every method: the absolute ones have no contact terms at any size.
+HyperParameters large_study_values(HyperParameters h) {
   h.augment = false;
   h.epoch_clips = 0;
   h.w_contact = 0.0;
   h.w_contact_near = 0.0;
-  (void)relative(method);
   return h;
 }
 
@@ -135,7 +131,7 @@ HyperParameters default_hyperparameters(Method method) {
   h.multi_answer = true;
   // B keeps the start pose's bones (kept_bones.h): bone-length std 0 by construction, hand error
   // lower on pilots and the demo (docs/decisions/2026-12-24-pilot-studies.md, second section).
-  h.keep_bones = relative(method);
+  h.keep_bones = method_type(method).representation() == Representation::Relative;
   method_type(method).adjust_defaults(h);
   return h;
 }
@@ -146,9 +142,9 @@ const std::vector<std::string>& fields_decided_by_study_size() {
   return names;
 }
 
-HyperParameters for_training_set(Method method, HyperParameters hyper, int training_takes) {
+HyperParameters for_training_set(HyperParameters hyper, int training_takes) {
   if (hyper.small_data_takes <= 0 || training_takes < hyper.small_data_takes) return hyper;
-  const HyperParameters large = large_study_values(method, hyper);
+  const HyperParameters large = large_study_values(hyper);
   for (const std::string& name : fields_decided_by_study_size()) {
     if (hyper.given.count(name)) continue;  // what a user asked for holds at any size
     const HyperField* field = hyper_field(name);

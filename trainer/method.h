@@ -109,11 +109,11 @@ void check_hyperparameters(const HyperParameters& h);
 // docs/decisions/2026-12-13-trainer-defaults.md).
 HyperParameters default_hyperparameters(Method method);
 
-// The hyper-parameters a run of `method` on `training_takes` takes actually uses: from
-// small_data_takes training takes on (a study that is not small), the fields a study's size
-// decides (augmentation, clip repetition, the contact terms) take their large-study values,
-// except those the user gave (hyper.given). default_hyperparameters() holds the small-study ones.
-HyperParameters for_training_set(Method method, HyperParameters hyper, int training_takes);
+// The hyper-parameters a run on `training_takes` takes actually uses: from small_data_takes
+// training takes on (a study that is not small), the fields a study's size decides
+// (augmentation, clip repetition, the contact terms) take their large-study values, except those
+// the user gave (hyper.given). default_hyperparameters() holds the small-study ones.
+HyperParameters for_training_set(HyperParameters hyper, int training_takes);
 // The fields for_training_set decides by the study's size, by schema name.
 const std::vector<std::string>& fields_decided_by_study_size();
 

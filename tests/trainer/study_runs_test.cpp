@@ -150,11 +150,10 @@ TEST(StudyRuns, AugmentationIsSwitchedOffAndStoredOffOnAStudyThatIsNotSmall) {
   EXPECT_TRUE(kept.hyper.augment);
   EXPECT_EQ(kept.hyper.epoch_clips, 96);
 
-  const Method proposed = method_from_code("proposed");
-  EXPECT_TRUE(for_training_set(proposed, h, 99).augment);
-  EXPECT_FALSE(for_training_set(proposed, h, 100).augment);
+  EXPECT_TRUE(for_training_set(h, 99).augment);
+  EXPECT_FALSE(for_training_set(h, 100).augment);
   h.small_data_takes = 0;
-  EXPECT_TRUE(for_training_set(proposed, h, 100000).augment);
+  EXPECT_TRUE(for_training_set(h, 100000).augment);
   EXPECT_FALSE(default_hyperparameters(method_from_code("vogt")).augment);
   EXPECT_FALSE(default_hyperparameters(method_from_code("vogt")).validate_by_participant);
   EXPECT_TRUE(default_hyperparameters(method_from_code("proposed")).validate_by_participant);
@@ -171,15 +170,13 @@ TEST(StudyRuns, AFieldTheUserGaveKeepsItsValueOnAStudyThatIsNotSmall) {
   h.w_contact = 0.7;
   h.w_contact_near = 0.2;
   h.given = {"augment", "w_contact"};
-  const HyperParameters large = for_training_set(proposed, h, 100);
-  EXPECT_TRUE(large.augment);              // given
-  EXPECT_DOUBLE_EQ(large.w_contact, 0.7);  // given
-  EXPECT_EQ(large.epoch_clips, 0);         // left: a large study's one pass
-  EXPECT_DOUBLE_EQ(
-      large.w_contact_near,
-      for_training_set(proposed, default_hyperparameters(proposed), 100000).w_contact_near);
+  const HyperParameters large = for_training_set(h, 100);
+  EXPECT_TRUE(large.augment);                   // given
+  EXPECT_DOUBLE_EQ(large.w_contact, 0.7);       // given
+  EXPECT_EQ(large.epoch_clips, 0);              // left: a large study's one pass
+  EXPECT_DOUBLE_EQ(large.w_contact_near, 0.0);  // left: a large study has no contact terms
   EXPECT_EQ(large.given, h.given);  // stored with the run: a worker training it later keeps them
-  const HyperParameters small = for_training_set(proposed, h, 99);
+  const HyperParameters small = for_training_set(h, 99);
   EXPECT_DOUBLE_EQ(small.w_contact_near, 0.2);
   EXPECT_EQ(small.epoch_clips, h.epoch_clips);
   // Every field the size decides is in the schema, so a flag and the form can give it.
@@ -189,7 +186,7 @@ TEST(StudyRuns, AFieldTheUserGaveKeepsItsValueOnAStudyThatIsNotSmall) {
   for (const Method m : all_methods()) {
     if (representation_of(m) == Representation::Relative) continue;
     for (int takes : {1, 100000}) {
-      const HyperParameters used = for_training_set(m, default_hyperparameters(m), takes);
+      const HyperParameters used = for_training_set(default_hyperparameters(m), takes);
       EXPECT_EQ(used.w_contact, 0.0) << method_code(m);
       EXPECT_EQ(used.w_contact_near, 0.0) << method_code(m);
     }
