@@ -111,13 +111,17 @@ TEST(PilotCommands, FineTuningFromAPretrainedBaseIsRefusedForAnotherMethodAndRec
   EXPECT_NE(r.output.find("base model base.plm (sha256:"), std::string::npos) << r.output;
 }
 
+// A study of 12 simulated takes in `dir`, its path.
+std::string lab_of_twelve_takes(const testing::ScratchDir& dir) {
+  const std::string path = dir / "lab.pairlab";
+  Study study = Study::create(path, StudyInfo{});
+  test_support::add_simulated_takes(study, 12, 5);
+  return path;
+}
+
 TEST(PilotCommands, TrainKeepsTheStartPosesBonesByDefaultAndKeepBonesOffTurnsItOff) {
   testing::ScratchDir dir("pairlab-keep-bones");
-  const std::string path = dir / "lab.pairlab";
-  {
-    Study study = Study::create(path, StudyInfo{});
-    test_support::add_simulated_takes(study, 12, 5);
-  }
+  const std::string path = lab_of_twelve_takes(dir);
   const std::string train = "train " + path + " --split main --labels simulator --epochs 1 ";
   ASSERT_EQ(run_pairlab(train + "--seed 1").exit_code, 0);
   ASSERT_EQ(run_pairlab(train + "--seed 2 --keep-bones off").exit_code, 0);
@@ -137,11 +141,7 @@ TEST(PilotCommands, TrainKeepsTheStartPosesBonesByDefaultAndKeepBonesOffTurnsItO
 // what was given.
 TEST(PilotCommands, AFlagGivenHoldsAtAnyStudySizeAndTheRunStoresWhatItUsed) {
   testing::ScratchDir dir("pairlab-given-flags");
-  const std::string path = dir / "lab.pairlab";
-  {
-    Study study = Study::create(path, StudyInfo{});
-    test_support::add_simulated_takes(study, 12, 5);
-  }
+  const std::string path = lab_of_twelve_takes(dir);
   const std::string train = "train " + path + " --split main --labels simulator --epochs 1 ";
   // --small-data-takes 2: this study's training takes count as many (a large study).
   const std::string large = "--small-data-takes 2 ";
