@@ -8,6 +8,7 @@
 #include "tracker/joints.h"
 #include "tracker/kinematics.h"
 #include "tracker/legs.h"
+#include "tracker/limb_depth.h"
 #include "tracker/persons.h"
 #include "tracker/sides.h"
 #include "tracker/tracker_file.h"
@@ -130,6 +131,7 @@ std::vector<TrackedBody> DepthTracker::track(const DepthImage& depth, const Came
                     static_cast<std::uint8_t>(1 + p)};
     std::vector<JointGuess> guesses = vote_joints(*forest_, view, camera);
     check_shown(guesses, view, camera);
+    place_joints_inside_limbs(guesses, view, camera);
     if (state.floor) fit_legs_to_stature(guesses, *state.floor);
     std::optional<Eigen::Vector3f> partner;
     for (std::size_t q = 0; q < n; ++q) {

@@ -84,7 +84,8 @@ Evaluation evaluate(DepthTracker& tracker, const EvaluationOptions& o,
   long joints_tracked = 0, joints_reported = 0, hands = 0, assigned = 0;
   double seconds = 0;
   Evaluation out;
-  std::vector<double> per_error(25, 0.0), per_tracked(25, 0.0), per_seen(25, 0.0);
+  std::vector<double> per_error(25, 0.0), per_tracked(25, 0.0), per_seen(25, 0.0),
+      per_depth(25, 0.0);
   for (int t = 0; t < o.takes; ++t) {
     const sim::TakeScenario scenario = evaluation_scenario(o.seed, t);
     const sim::SimulatedTake take = sim::simulate_take(scenario);
@@ -135,6 +136,7 @@ Evaluation evaluate(DepthTracker& tracker, const EvaluationOptions& o,
           const double e = (body.pose.position.col(j) - persons[p]->position.col(j)).norm();
           joint_error += e;
           per_error[ju] += e;
+          per_depth[ju] += body.pose.position(2, j) - persons[p]->position(2, j);
           per_tracked[ju] += 1;
         }
         if (at_contact) {
@@ -161,6 +163,7 @@ Evaluation evaluate(DepthTracker& tracker, const EvaluationOptions& o,
   for (std::size_t j = 0; j < 25; ++j) {
     out.joint_error_m.push_back(per_tracked[j] > 0 ? per_error[j] / per_tracked[j] : NAN);
     out.joint_tracked.push_back(per_seen[j] > 0 ? per_tracked[j] / per_seen[j] : 0);
+    out.joint_depth_bias_m.push_back(per_tracked[j] > 0 ? per_depth[j] / per_tracked[j] : NAN);
   }
   return out;
 }

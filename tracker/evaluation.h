@@ -33,6 +33,9 @@ struct Evaluation {
   // frames it was reported Tracked, of correctly assigned bodies.
   std::vector<double> joint_error_m;
   std::vector<double> joint_tracked;
+  // Per joint, the mean signed error of its depth while Tracked (negative: nearer the sensor
+  // than the truth), NaN if never: a bias the mean error hides.
+  std::vector<double> joint_depth_bias_m;
   std::string line() const;  // "mean joint error X cm, hands at contact Y cm, ..."
 };
 

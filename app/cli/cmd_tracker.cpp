@@ -38,10 +38,11 @@ void evaluate(const std::string& file, const tracker::EvaluationOptions& options
       depth_tracker, options, [](const std::string& line) { std::cerr << line << "\n"; });
   std::cout << result.line() << "\n";
   if (!per_joint) return;
-  TextTable table({"joint", "error cm", "tracked %"});
+  TextTable table({"joint", "error cm", "depth bias cm", "tracked %"});
   const Layout& layout = kinect_v2_layout();
   for (std::size_t j = 0; j < result.joint_error_m.size(); ++j)
     table.add({layout.joints[j], format_fixed(result.joint_error_m[j] * 100, 1),
+               format_fixed(result.joint_depth_bias_m[j] * 100, 1),
                format_fixed(result.joint_tracked[j] * 100, 0)});
   table.print(std::cout);
 }
