@@ -10,7 +10,9 @@
 namespace pairlab::tracker {
 namespace {
 
-// The bone whose cross-section holds each joint (its two ends), or -1 where none is measured.
+// The bone whose cross-section holds each joint (its two ends), or -1 where none is measured:
+// the arms and the knees. The trunk is wider than deep and, seen from the side, mostly behind
+// the near arm; the hips and ankles are seen where the legs meet the seat or the foot.
 struct Limb {
   int from = -1, to = -1;
 };
@@ -19,13 +21,6 @@ const std::array<Limb, sim::kJoints>& limbs() {
   using namespace sim;
   static const std::array<Limb, kJoints> table = [] {
     std::array<Limb, kJoints> t{};
-    t[kSpineBase] = {kSpineBase, kSpineShoulder};
-    t[kSpineMid] = {kSpineBase, kSpineShoulder};
-    t[kSpineShoulder] = {kSpineBase, kSpineShoulder};
-    t[kHipLeft] = {kSpineBase, kSpineShoulder};
-    t[kHipRight] = {kSpineBase, kSpineShoulder};
-    t[kShoulderLeft] = {kSpineBase, kSpineShoulder};
-    t[kShoulderRight] = {kSpineBase, kSpineShoulder};
     for (const auto& [shoulder, elbow, wrist, hand, tip, thumb] :
          {std::array{kShoulderLeft, kElbowLeft, kWristLeft, kHandLeft, kHandTipLeft, kThumbLeft},
           std::array{kShoulderRight, kElbowRight, kWristRight, kHandRight, kHandTipRight,
@@ -36,10 +31,9 @@ const std::array<Limb, sim::kJoints>& limbs() {
       t[tip] = {wrist, hand};
       t[thumb] = {wrist, hand};
     }
-    for (const auto& [hip, knee, ankle] : {std::array{kHipLeft, kKneeLeft, kAnkleLeft},
-                                           std::array{kHipRight, kKneeRight, kAnkleRight}}) {
+    for (const auto& [hip, knee] :
+         {std::array{kHipLeft, kKneeLeft}, std::array{kHipRight, kKneeRight}})
       t[knee] = {hip, knee};
-    }
     return t;
   }();
   return table;
@@ -54,9 +48,11 @@ constexpr float kAcrossShare = 0.5f;
 // No limb of an adult is thicker than this (a radius); a wider run is the limb merged with
 // something of the same depth.
 constexpr float kMaxRadiusM = 0.2f;
-// The correction is the clothes' thickness, not a new joint: beyond this the measurement is
-// taken for wrong.
-constexpr float kMaxMoveM = 0.12f;
+// The correction is the clothes' thickness, not a new joint: clothes only bring the surface
+// nearer, so a joint moves away from the sensor by up to this much, toward it by less (a
+// surface much nearer than the forest's joint is another limb in front of it).
+constexpr float kMaxMoveAwayM = 0.1f;
+constexpr float kMaxMoveNearerM = 0.03f;
 
 struct Pixel {
   float u = 0, v = 0;
@@ -80,30 +76,23 @@ float surface_at(const PersonView& view, int u, int v, float joint_z) {
   return 0;
 }
 
-// The depths of the limb's pixels from (u, v) along (du, dv), one a pixel, until its silhouette
-// ends.
-std::vector<float> run(const PersonView& view, float u, float v, float du, float dv, float z0) {
-  std::vector<float> out;
+// How many pixels the limb runs from (u, v) along (du, dv) before its silhouette ends, or -1
+// when it ends on the partner: a limb behind someone else's shows no width.
+int run_length(const PersonView& view, float u, float v, float du, float dv, float z0) {
   float last = z0;
   for (int i = 1; i < 200; ++i) {
-    const float z = view.depth_at(static_cast<int>(std::lround(u + du * static_cast<float>(i))),
-                                  static_cast<int>(std::lround(v + dv * static_cast<float>(i))));
-    if (z >= PersonView::kBackgroundM || std::abs(z - last) > kLimbEdgeM) break;
+    const int x = static_cast<int>(std::lround(u + du * static_cast<float>(i)));
+    const int y = static_cast<int>(std::lround(v + dv * static_cast<float>(i)));
+    const float z = view.depth_at(x, y);
+    if (z >= PersonView::kBackgroundM || std::abs(z - last) > kLimbEdgeM) {
+      const bool inside = x >= 0 && y >= 0 && x < view.width && y < view.height;
+      const std::uint8_t owner =
+          inside ? view.owner[static_cast<std::size_t>(y) * view.width + x] : 0;
+      return owner != 0 && owner != view.person ? -1 : i - 1;
+    }
     last = z;
-    out.push_back(z);
   }
-  return out;
-}
-
-// An adult trunk is about 1.3 times as wide (side to side) as it is deep (front to back): chest
-// and waist breadth against depth, ANSUR II's means.
-constexpr float kTrunkBreadthPerDepth = 1.3f;
-
-// Shoulders and hips lie inside the trunk: they move with it.
-bool in_trunk(int j) {
-  using namespace sim;
-  return j == kSpineBase || j == kSpineMid || j == kSpineShoulder || j == kShoulderLeft ||
-         j == kShoulderRight || j == kHipLeft || j == kHipRight;
+  return 199;
 }
 
 }  // namespace
@@ -112,10 +101,6 @@ void place_joints_inside_limbs(std::vector<JointGuess>& joints, const PersonView
                                const CameraModel& camera) {
   if (joints.size() < sim::kJoints) return;
   const std::vector<JointGuess> voted = joints;  // every joint's limb as the forest voted it
-  struct TrunkSection {
-    float half_width = 0, move = 0;
-  };
-  std::vector<TrunkSection> trunk;
   for (int j = 0; j < sim::kJoints; ++j) {
     JointGuess& joint = joints[static_cast<std::size_t>(j)];
     const Limb limb = limbs()[static_cast<std::size_t>(j)];
@@ -135,46 +120,16 @@ void place_joints_inside_limbs(std::vector<JointGuess>& joints, const PersonView
     if (surface <= 0) continue;
     // Across the bone in the image, both ways from the joint's pixel.
     const float du = -(pb.v - pa.v) / bone_px, dv = (pb.u - pa.u) / bone_px;
-    const std::vector<float> ahead = run(view, p.u, p.v, du, dv, surface);
-    const std::vector<float> behind = run(view, p.u, p.v, -du, -dv, surface);
-    const float radius = 0.5f * static_cast<float>(1 + ahead.size() + behind.size()) * surface /
-                         static_cast<float>(camera.fx);
+    const int ahead = run_length(view, p.u, p.v, du, dv, surface);
+    const int behind = run_length(view, p.u, p.v, -du, -dv, surface);
+    if (ahead < 0 || behind < 0) continue;
+    const int across = 1 + ahead + behind;
+    const float radius =
+        0.5f * static_cast<float>(across) * surface / static_cast<float>(camera.fx);
     if (radius > kMaxRadiusM) continue;
-    float target = surface + radius;
-    if (in_trunk(j)) {
-      // The trunk is wider than deep: seen across at an angle phi between its side-to-side
-      // axis (the shoulders' line) and the ray, an ellipse of depth semi-axis D shows the
-      // half-width D sqrt(k^2 sin^2 phi + cos^2 phi) and lies D sqrt(k^2 cos^2 phi + sin^2 phi)
-      // behind its nearest surface (k = breadth / depth).
-      const Eigen::Vector3f side =
-          voted[sim::kShoulderLeft].position - voted[sim::kShoulderRight].position;
-      if (side.norm() < 0.05f) continue;
-      const float c = std::abs(side.normalized().dot(joint.position.normalized()));
-      const float c2 = c * c, s2 = 1 - c2, k2 = kTrunkBreadthPerDepth * kTrunkBreadthPerDepth;
-      const float depth = radius / std::sqrt(k2 * s2 + c2);
-      trunk.push_back({radius, surface + depth * std::sqrt(k2 * c2 + s2) - z});
-      continue;
-    }
-    if (std::abs(target - z) > kMaxMoveM) continue;
-    joint.position *= target / z;
-  }
-  // One correction for the whole trunk, from its widest sections: an arm in front of it cuts
-  // the silhouette across the others short.
-  float widest = 0;
-  for (const TrunkSection& t : trunk) widest = std::max(widest, t.half_width);
-  float move = 0, n = 0;
-  for (const TrunkSection& t : trunk)
-    if (t.half_width >= 0.8f * widest) {
-      move += t.move;
-      n += 1;
-    }
-  if (n == 0) return;
-  move /= n;
-  if (std::abs(move) > kMaxMoveM) return;
-  for (int j = 0; j < sim::kJoints; ++j) {
-    JointGuess& joint = joints[static_cast<std::size_t>(j)];
-    if (!in_trunk(j) || joint.seen <= 0 || joint.position.z() <= 0.1f) continue;
-    joint.position *= (joint.position.z() + move) / joint.position.z();
+    const float move = surface + radius - z;
+    if (move > kMaxMoveAwayM || move < -kMaxMoveNearerM) continue;
+    joint.position *= (z + move) / z;
   }
 }
 
