@@ -42,8 +42,8 @@ const std::array<Limb, sim::kJoints>& limbs() {
 // A step in depth larger than this between two neighbouring pixels ends the limb: what lies
 // beyond is another limb or the trunk behind it. A limb's own rim curves away by less.
 constexpr float kLimbEdgeM = 0.05f;
-// A bone seen within this much of end-on (its image length per metre of its length) has no
-// width across it worth measuring.
+// A bone seen within 30 degrees of end-on (its image length per metre of its length below this) has
+// no width across it worth measuring.
 constexpr float kAcrossShare = 0.5f;
 // No limb of an adult is thicker than this (a radius); a wider run is the limb merged with
 // something of the same depth.
