@@ -1,6 +1,6 @@
 // A joint lies inside its limb: its depth is the limb's visible surface plus the limb's radius.
 // The forest learnt that offset on capsules; clothes (a loose shirt, trousers standing off the
-// legs) bring the surface nearer the sensor, and the forest voted every clothed joint 2-6 cm
+// legs) bring the surface nearer the sensor, and the forest voted the clothed body's joints 2-6 cm
 // too near. The radius is measured instead, per frame, from the person's own silhouette: the
 // width of the limb's pixels across the bone's direction, in metres at the surface's depth.
 #pragma once
@@ -12,9 +12,10 @@
 
 namespace pairlab::tracker {
 
-// Moves each joint the depth shows along its pixel's ray to the surface's depth plus the
-// measured radius, where the silhouette gives one (the limb seen across, not end-on, and not
-// merged with what lies behind it); the others keep the forest's depth.
+// Moves each elbow, wrist, hand (its tip and thumb) and knee the depth shows along its pixel's
+// ray to the surface's depth plus the measured radius, where the silhouette gives one (the limb
+// seen across, not end-on, not cut by the partner, the move within what clothes can explain).
+// The trunk, shoulders, hips, ankles and feet keep the forest's depth (docs/tracker.md).
 void place_joints_inside_limbs(std::vector<JointGuess>& joints, const PersonView& view,
                                const CameraModel& camera);
 
