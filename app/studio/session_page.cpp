@@ -40,7 +40,6 @@ using capture::SessionEvent;
 
 namespace {
 
-constexpr int kTimerMs = 33;  // the sensor's rate; repaints are coalesced to it
 constexpr const char* kPairingSetting = "session/pairing";  // per study (study_settings.h)
 
 struct ButtonSpec {
@@ -281,7 +280,7 @@ SessionPage::SessionPage(QWidget* parent)
   layout->addWidget(split, 1);
 
   connect(begin_, &QPushButton::clicked, this, [this] {
-    if (session_)
+    if (worker_)
       endSession();
     else
       beginSession();
@@ -389,7 +388,7 @@ void SessionPage::fillPairings() {
                       QVariant::fromValue<qlonglong>(p.id));
   const int row = pairing_->findData(QVariant::fromValue<qlonglong>(current.toLongLong()));
   if (row >= 0) pairing_->setCurrentIndex(row);
-  if (session_ || busy()) return;
+  if (worker_ || busy()) return;
   // An empty pairing box says why and where the pairings come from.
   status_->setText(pairing_->count() == 0
                        ? tr("This study has no pairings yet: make the plan first (Study > Make "

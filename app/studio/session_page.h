@@ -3,10 +3,12 @@
 // live depth picture with both skeletons, the pre-flight checks, the prompt, the countdown, this
 // session's progress over the plan, and the dropped-frame and tracking-loss counters.
 //
-// Threads: the Session's capture thread only signals "something changed" (a queued, coalesced
-// call); a 33 ms timer on the GUI thread ticks the session and, when something changed, pulls
-// view() once and repaints. Opening and closing a session (OpenNI2, the study connection, the
-// capture thread) and listing devices run in BackgroundTasks.
+// Threads: the Session lives on its own thread (SessionWorker), since its events and ticks write
+// the study and may wait on a busy file. The worker publishes a copy of the view after each
+// change and signals the page (a queued, coalesced call); a 33 ms timer on the GUI thread repaints
+// from the latest copy. An event waits for its answer in a local event loop, the window
+// answering meanwhile. Opening and closing a session (OpenNI2, the study connection, the capture
+// thread, the worker) and listing devices run in BackgroundTasks.
 //
 // Layout (docs/studio.md): the live picture over a tab of this session's cells, pre-flight and
 // counters on the left; the prompt (PromptView: the largest type that fits), the countdown, the
@@ -17,6 +19,7 @@
 #include <QString>
 #include <QTimer>
 #include <chrono>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -28,6 +31,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QEventLoop;
 class QLabel;
 class QPushButton;
 class QTableWidget;
@@ -39,6 +43,7 @@ class BackgroundTask;
 class LiveView;
 class PromptView;
 struct SessionLink;
+class SessionWorker;
 
 class SessionPage : public Page {
   Q_OBJECT
@@ -65,13 +70,15 @@ class SessionPage : public Page {
   // error dialog follows.
   void beginSession();
   void endSession();
-  bool sessionOpen() const { return session_ != nullptr; }
+  bool sessionOpen() const { return worker_ != nullptr; }
   bool busy() const;
   bool listingDevices() const;
   // Starts a job listing OpenNI2 devices into the device box (not while a session is open).
   void refreshDevices();
 
-  // Sends an event as the buttons and shortcuts do; false when it is not allowed now.
+  // Sends an event as the buttons and shortcuts do and waits for the session's answer (the
+  // window answering meanwhile); false when it is not allowed now, or while the last event is
+  // still being written.
   bool sendEvent(capture::SessionEvent event);
 
   // What the page last pulled from the session (tests, the status line).
@@ -95,6 +102,8 @@ class SessionPage : public Page {
   // The take length a Stop must reach before the take counts as complete (capture's
   // SessionOptions::min_take_s); the page's default keeps a stray Space from ending a take.
   static constexpr double kDefaultMinTakeS = 1.5;
+  // The sensor's rate: the session is ticked and the page repainted at it.
+  static constexpr int kTimerMs = 33;
 
  signals:
   void opened();
@@ -119,7 +128,7 @@ class SessionPage : public Page {
   void showCounters(const capture::SessionView& view);
   void showLive(const capture::SessionView& view);
   void updateControls();
-  void adopt(std::shared_ptr<capture::Session> session);
+  void adopt(std::shared_ptr<SessionWorker> worker);
   void showState(const capture::SessionView& view);
   void showPrompt(const capture::SessionView& view);
   void noteTake(const capture::SessionTakeSummary& take);
@@ -128,7 +137,10 @@ class SessionPage : public Page {
 
   StudyDocument* document_ = nullptr;
   capture::SessionOptions options_;
-  std::shared_ptr<capture::Session> session_;
+  std::shared_ptr<SessionWorker> worker_;
+  // The event waiting for its answer (sendEvent's local loop), if any.
+  QEventLoop* waiting_ = nullptr;
+  std::uint64_t waiting_ticket_ = 0;
   std::shared_ptr<SessionLink> link_;
   std::optional<capture::SessionView> view_;
   std::optional<capture::SessionState> shown_state_;

@@ -47,7 +47,7 @@ bool SessionPage::listingDevices() const {
 }
 
 void SessionPage::refreshDevices() {
-  if (lister_->running() || session_ || opener_->running()) return;
+  if (lister_->running() || worker_ || opener_->running()) return;
   lister_->run<capture::DeviceListing>(
       [](TaskContext&) { return capture::list_devices(true); },
       [this](capture::DeviceListing listing) {
@@ -66,7 +66,7 @@ void SessionPage::refreshDevices() {
         uri_->setCurrentText(current);
         if (!listing.openni_error.empty())
           status_->setText(tr("OpenNI2: %1").arg(QString::fromStdString(listing.openni_error)));
-        else if (!session_)
+        else if (!worker_)
           status_->setText(
               tr("%1 OpenNI2 device(s), %2 Kinect(s) on USB%3")
                   .arg(listing.devices.size())
@@ -81,7 +81,7 @@ void SessionPage::refreshDevices() {
 }
 
 bool SessionPage::replayTake() {
-  if (!session_ || !view_ || view_->state != SessionState::Review || !view_->last_take ||
+  if (!worker_ || !view_ || view_->state != SessionState::Review || !view_->last_take ||
       !document_ || replayer_->running())
     return false;
   const Id take_id = view_->last_take->take_id;

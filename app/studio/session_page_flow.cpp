@@ -3,6 +3,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QEventLoop>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -25,6 +26,7 @@
 #include "app/studio/prompt_view.h"
 #include "app/studio/session_link.h"
 #include "app/studio/session_page.h"
+#include "app/studio/session_worker.h"
 #include "app/studio/study_document.h"
 #include "app/studio/study_settings.h"
 #include "capture/device_list.h"
@@ -74,7 +76,7 @@ QColor statusColour(CellStatus status) {
 
 void SessionPage::beginSession() {
   // Listing reads the devices' modes, which disturbs a stream being opened: one at a time.
-  if (!document_ || session_) return;
+  if (!document_ || worker_) return;
   if (busy() || lister_->running()) {
     // Never a click that does nothing without a word.
     status_->setText(lister_->running() ? tr("Reading the device list; Begin once it is done.")
@@ -108,7 +110,7 @@ void SessionPage::beginSession() {
   link->page = this;
   link_ = link;
   status_->setText(tr("Opening %1 ...").arg(QString::fromStdString(uri)));
-  opener_->run<std::shared_ptr<capture::Session>>(
+  opener_->run<std::shared_ptr<SessionWorker>>(
       [path, uri, tracker, session_tracker, options, pairing, link](TaskContext&) {
         // The device is tried once before the session exists: a wrong address is one clear
         // message, never an open session whose Record does nothing.
@@ -132,16 +134,16 @@ void SessionPage::beginSession() {
         auto session = std::make_shared<capture::Session>(
             path, [uri, session_tracker] { return capture::open_tracker(uri, session_tracker); },
             options);
-        session->set_on_change([link] { link->notify(); });
         session->choose_pairing(pairing);
-        return session;
+        return std::make_shared<SessionWorker>(
+            std::move(session), std::chrono::milliseconds(kTimerMs), [link] { link->notify(); });
       },
-      [this](std::shared_ptr<capture::Session> session) { adopt(std::move(session)); });
+      [this](std::shared_ptr<SessionWorker> worker) { adopt(std::move(worker)); });
   updateControls();
 }
 
-void SessionPage::adopt(std::shared_ptr<capture::Session> session) {
-  session_ = std::move(session);
+void SessionPage::adopt(std::shared_ptr<SessionWorker> worker) {
+  worker_ = std::move(worker);
   view_.reset();
   shown_state_.reset();
   seen_takes_.clear();
@@ -161,16 +163,20 @@ void SessionPage::endSession() {
   stopReplay();
   if (link_) link_->release();
   link_.reset();
-  if (session_) {
-    // Closing ends a take under way and joins the capture thread: off the GUI thread.
-    auto holder = std::make_shared<std::shared_ptr<capture::Session>>(std::move(session_));
+  // An event still waiting for its answer gets none: the worker finishes it before it closes.
+  if (waiting_) waiting_->quit();
+  if (worker_) {
+    // Closing finishes the events sent, ends a take under way and joins the capture thread and
+    // the worker: off the GUI thread. What the session did is taken from its last copy.
+    if (const auto latest = worker_->latest(); latest.view) view_ = latest.view;
+    auto holder = std::make_shared<std::shared_ptr<SessionWorker>>(std::move(worker_));
     if (!closer_->start([holder](TaskContext&) { holder->reset(); })) holder->reset();
     // What this session did stays on screen after it ended.
     summary_->setText(summaryText());
     summary_->show();
     emit closed();
   }
-  session_.reset();
+  worker_.reset();
   view_.reset();
   shown_state_.reset();
   live_->clear();
@@ -185,45 +191,52 @@ void SessionPage::endSession() {
 }
 
 bool SessionPage::sendEvent(SessionEvent event) {
-  if (!session_) return false;
-  bool accepted = false;
-  try {
-    accepted = session_->handle(event);
-  } catch (const std::exception& e) {
-    showError(this, tr("Session"), QString::fromStdString(e.what()));
+  if (!worker_) return false;
+  if (waiting_) {
+    // Never an event sent inside another: the operator presses it again once this one landed.
+    status_->setText(tr("Still writing the last step to the study; press it again once done."));
+    return false;
   }
+  const std::uint64_t ticket = worker_->send(event);
+  std::optional<SessionWorker::Answer> answer = worker_->answer(ticket);
+  if (!answer) {
+    QEventLoop loop;
+    waiting_ = &loop;
+    waiting_ticket_ = ticket;
+    loop.exec();
+    waiting_ = nullptr;
+    // The session may have ended meanwhile (End session, another study opened).
+    if (!worker_) return false;
+    answer = worker_->answer(ticket);
+    if (!answer) return false;
+  }
+  if (!answer->error.empty()) showError(this, tr("Session"), QString::fromStdString(answer->error));
   // A skip (or its undo) can leave the state as it was; the cells' words change all the same.
-  if (accepted && document_ &&
+  if (answer->accepted && document_ &&
       (event == SessionEvent::Skip || event == SessionEvent::UndoSkip ||
        event == SessionEvent::UndoAccept))
     document_->refreshTakes();
   dirty_ = true;
   refresh();
-  return accepted;
+  return answer->accepted;
 }
 
 void SessionPage::onSessionChanged() {
   if (link_) link_->pending = false;
   dirty_ = true;
+  if (waiting_ && worker_ && worker_->answer(waiting_ticket_)) waiting_->quit();
 }
 
 void SessionPage::onTimer() {
-  if (!session_) return;
-  try {
-    session_->tick();
-  } catch (const std::exception& e) {
-    status_->setText(tr("Session error: %1").arg(QString::fromStdString(e.what())));
-  }
-  // The countdown and the elapsed time move without a new frame.
-  const bool timed =
-      view_ && (view_->state == SessionState::Countdown || view_->state == SessionState::Recording);
-  if (dirty_ || timed) refresh();
+  if (dirty_) refresh();
 }
 
 void SessionPage::refresh() {
-  if (!session_) return;
+  if (!worker_) return;
   dirty_ = false;
-  view_ = session_->view();
+  SessionWorker::Published latest = worker_->latest();
+  if (!latest.view) return;
+  view_ = std::move(latest.view);
   const capture::SessionView& view = *view_;
 
   if (shown_state_ != view.state) {
@@ -245,6 +258,10 @@ void SessionPage::refresh() {
   } else {
     status_->setStyleSheet({});
   }
+  if (!latest.tick_error.empty())
+    status +=
+        (status.isEmpty() ? QString() : QStringLiteral("<br>")) +
+        tr("Session error: %1").arg(QString::fromStdString(latest.tick_error).toHtmlEscaped());
   if (!view.message.empty())
     status += (status.isEmpty() ? QString() : QStringLiteral("<br>")) +
               QString::fromStdString(view.message).toHtmlEscaped();
@@ -438,17 +455,17 @@ void SessionPage::fillProgress() {
 }
 
 void SessionPage::updateControls() {
-  const bool idle = !session_ && !busy();
+  const bool idle = !worker_ && !busy();
   pairing_->setEnabled(idle && document_);
   uri_->setEnabled(idle);
   tracker_->setEnabled(idle);
   keep_depth_->setEnabled(idle);
   duration_->setEnabled(idle);
-  begin_->setText(session_ ? tr("End session") : tr("Begin session"));
+  begin_->setText(worker_ ? tr("End session") : tr("Begin session"));
   begin_->setEnabled(document_ && !opener_->running() && !lister_->running() &&
-                     (session_ || pairing_->count() > 0));
+                     (worker_ || pairing_->count() > 0));
   refresh_->setEnabled(idle && !lister_->running());
-  if (!session_)
+  if (!worker_)
     for (const auto& [event, b] : buttons_) b->setEnabled(false);
 }
 
