@@ -80,6 +80,8 @@ class SessionPage : public Page {
   // window answering meanwhile); false when it is not allowed now, or while the last event is
   // still being written.
   bool sendEvent(capture::SessionEvent event);
+  // An event sent is waiting for the session's answer (the study may be busy).
+  bool waitingForTheSession() const { return waiting_ != nullptr; }
 
   // What the page last pulled from the session (tests, the status line).
   const std::optional<capture::SessionView>& lastView() const { return view_; }

@@ -11,11 +11,14 @@
 #include <QTableWidget>
 #include <QTimer>
 #include <QtTest>
+#include <algorithm>
+#include <vector>
 
 #include "app/studio/clips_page.h"
 #include "app/studio/draft_keeper.h"
 #include "app/studio/participant_model.h"
 #include "app/studio/participants_page.h"
+#include "app/studio/session_page.h"
 #include "app/studio/study_writer.h"
 #include "app/studio/timeline.h"
 #include "app/studio/train_page.h"
@@ -189,6 +192,100 @@ void BusyStudyTest::
   const auto runs = Study::open(path, StudyAccess::ReadOnly).runs();
   QCOMPARE(runs.size(), std::size_t{1});
   QCOMPARE(runs[0].status, RunStatus::Complete);
+}
+
+void BusyStudyTest::
+    aTakeStoppedWhileAnotherWriterHoldsTheStudyWaitsWithTheWindowAnsweringThenLands() {
+  using capture::SessionEvent;
+  using capture::SessionState;
+  openFixture();
+  QVERIFY(window_->showPage(QStringLiteral("session")));
+  auto* page = window_->page<SessionPage>(QStringLiteral("session"));
+  QVERIFY(page);
+  capture::SessionOptions options;
+  options.countdown_s = 0.3;
+  options.duration_s = 0.0;  // until Stop
+  options.min_take_s = SessionPage::kDefaultMinTakeS;
+  page->setSessionOptions(options);
+  page->setDeviceUri(QString::fromLatin1(SessionPage::kDefaultUri));
+  page->keepDepthBox()->setChecked(false);
+  auto* begin = page->findChild<QPushButton*>(QStringLiteral("beginButton"));
+  QTRY_VERIFY_WITH_TIMEOUT(begin->isEnabled(), kWaitMs);
+  QTest::mouseClick(begin, Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(page->sessionOpen(), kWaitMs);
+  QTRY_VERIFY_WITH_TIMEOUT(page->lastView() && page->lastView()->state == SessionState::Preparing &&
+                               page->lastView()->preflight.ok(),
+                           kWaitMs);
+  QTest::keyClick(page, Qt::Key_Space);  // record
+  // Past the minimum length, so the Stop makes a complete take.
+  QTRY_VERIFY_WITH_TIMEOUT(
+      page->lastView()->state == SessionState::Recording &&
+          page->lastView()->recording_elapsed_s > SessionPage::kDefaultMinTakeS + 0.5,
+      kWaitMs);
+  QVERIFY(page->lastView()->prompt);
+  const Id cell = page->lastView()->prompt->cell_id;
+  // The cell's takes complete before this one (the fixture's, say).
+  const auto completeTakes = [&] {
+    std::vector<Id> ids;
+    for (const Take& t : Study::open(fixture_->path, StudyAccess::ReadOnly).takes_of_cell(cell))
+      if (t.status == TakeStatus::Complete) ids.push_back(t.id);
+    return ids;
+  };
+  const std::vector<Id> complete_before = completeTakes();
+
+  WriteLock lock(fixture_->path);
+  QVERIFY(lock.held());
+  struct WhileWaiting {
+    bool fired = false;
+    bool waiting = false;
+    bool tab_answered = false;
+    bool second_key_refused = false;
+    bool still_recording_shown = false;
+    bool nothing_complete_yet = false;
+  } seen;
+  QTimer::singleShot(kHoldMs, page, [&] {
+    seen.fired = true;
+    seen.waiting = page->waitingForTheSession();
+    // A click on another tab answers.
+    auto* tabs = page->findChild<QTabWidget*>(QStringLiteral("sessionTabs"));
+    const int other = tabs->currentIndex() == 2 ? 0 : 2;
+    tabs->setCurrentIndex(other);
+    seen.tab_answered = tabs->currentIndex() == other;
+    // A key pressed meanwhile is not sent inside the Stop still being written.
+    QTest::keyClick(page, Qt::Key_Space);
+    seen.second_key_refused =
+        page->findChild<QLabel*>(QStringLiteral("sessionStatus"))->text().contains("Still writing");
+    seen.still_recording_shown = page->lastView()->state == SessionState::Recording;
+    seen.nothing_complete_yet = completeTakes() == complete_before;
+    lock.release();
+  });
+  QTest::keyClick(page, Qt::Key_Space);  // stop: waits for the lock
+  QVERIFY(seen.fired);                   // the event loop ran while the Stop waited
+  QVERIFY(seen.waiting);
+  QVERIFY(seen.tab_answered);
+  QVERIFY(seen.second_key_refused);
+  QVERIFY(seen.still_recording_shown);
+  QVERIFY(seen.nothing_complete_yet);
+  QTRY_VERIFY_WITH_TIMEOUT(page->lastView()->state == SessionState::Review, kWaitMs);
+  const auto take = page->lastView()->last_take;
+  QVERIFY(take);
+  QCOMPARE(take->status, TakeStatus::Complete);
+  QVERIFY(take->frames > 0);
+  QVERIFY(std::find(complete_before.begin(), complete_before.end(), take->take_id) ==
+          complete_before.end());
+
+  // Every frame the page reported is in the file, and the accept lands too.
+  QTest::keyClick(page, Qt::Key_A);
+  QTRY_VERIFY_WITH_TIMEOUT(page->lastView()->state != SessionState::Review, kWaitMs);
+  page->endSession();
+  QTRY_VERIFY_WITH_TIMEOUT(!page->busy(), kWaitMs);
+  const Study study = Study::open(fixture_->path, StudyAccess::ReadOnly);
+  QCOMPARE(study.take(take->take_id).status, TakeStatus::Complete);
+  QCOMPARE(static_cast<int>(study.frames(take->take_id).size()), take->frames);
+  bool accepted = false;
+  for (const PlanCell& c : study.plan_cells())
+    if (c.id == cell) accepted = c.status == CellStatus::Accepted;
+  QVERIFY(accepted);
 }
 
 }  // namespace pairlab::studio::testing

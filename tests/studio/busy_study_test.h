@@ -1,7 +1,8 @@
 // The pages write through a worker (StudyWriter): while another process (write_lock.h) holds
 // the study's write lock, a save waits off the GUI thread, the window keeps answering, and the save
 // lands once the lock is released, nothing lost. The Train page's run is written by its own worker
-// (trainer::train_run) and is held the same way.
+// (trainer::train_run) and is held the same way; so is the Session page's session, which runs on
+// a thread of its own (session_worker.h).
 #pragma once
 
 #include <QObject>
@@ -20,6 +21,7 @@ class BusyStudyTest : public QObject {
   void aClipSavedWhileAnotherWriterHoldsTheStudyWaitsWithTheWindowAnsweringThenLands();
   void aParticipantAddedWhileAnotherWriterHoldsTheStudyWaitsWithTheWindowAnsweringThenLands();
   void aRunStartedWhileAnotherWriterHoldsTheStudyWaitsWithTheWindowAnsweringThenTrains();
+  void aTakeStoppedWhileAnotherWriterHoldsTheStudyWaitsWithTheWindowAnsweringThenLands();
 
  private:
   void openFixture();

@@ -11,7 +11,8 @@ WriteLock::WriteLock(const std::filesystem::path& study) {
                {QStringLiteral("-oL"), QStringLiteral("sqlite3"), QStringLiteral("-batch"),
                 QStringLiteral("-bail"), QString::fromStdString(study.string())});
   if (!shell_.waitForStarted(10000)) return;
-  shell_.write("BEGIN IMMEDIATE;\nSELECT 'locked';\n");
+  // .timeout: a writer of the studio's own (a recorder's commit) is waited for, not failed.
+  shell_.write(".timeout 10000\nBEGIN IMMEDIATE;\nSELECT 'locked';\n");
   QByteArray out;
   const QDeadlineTimer deadline(20000);
   while (!out.contains("locked") && !deadline.hasExpired() && shell_.state() == QProcess::Running) {
