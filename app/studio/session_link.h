@@ -1,5 +1,5 @@
 // The Session page's private parts shared by its files (session_page*.cpp): the bridge from the
-// capture thread, and which events the session allows now.
+// session's worker thread, and which events the session allows now.
 #pragma once
 
 #include <QMetaObject>
@@ -11,8 +11,9 @@
 
 namespace pairlab::studio {
 
-// The bridge from the capture thread to the page: the Session's on_change posts one queued call
-// at a time (pending), and never after the page let go of the link (page == nullptr).
+// The bridge from the session's worker (session_worker.h) to the page: each copy it publishes
+// posts one queued call at a time (pending), and never after the page let go of the link
+// (page == nullptr).
 struct SessionLink {
   std::mutex mutex;
   SessionPage* page = nullptr;

@@ -10,6 +10,7 @@
 // interrupted, as Session's destructor does) and joins: destroy it off the GUI thread.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
