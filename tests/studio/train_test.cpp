@@ -563,7 +563,7 @@ void TrainTest::aRunFromTheFormStoresTheHyperParametersOfPairlabTrainWithTheSame
       "train " + path_.string() +
       " --split main --method vogt --labels simulator --epochs 2 --patience 2 --seed 4294967295"
       " --vogt-window 7 --vogt-hidden 16 --threads 1 --lr 0.0125 --weight-decay 0.001"
-      " --augment off --small-data-takes 120");
+      " --augment off");
   QVERIFY2(cli.exit_code == 0, cli.output.c_str());
   const auto runs = Study::open(path_).runs();
   QCOMPARE(runs.size(), std::size_t{2});
