@@ -11,6 +11,7 @@
 #include <QFormLayout>
 #include <QGraphicsSimpleTextItem>
 #include <QGraphicsTextItem>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
@@ -62,6 +63,11 @@ namespace pairlab::studio::testing {
 namespace {
 
 constexpr int kWaitMs = 30000;
+
+// A stored value as its JSON, lists too (a failure names what differs).
+QString jsonText(const QJsonValue& value) {
+  return QString::fromUtf8(QJsonDocument(QJsonArray{value}).toJson(QJsonDocument::Compact));
+}
 
 // 12 simulated takes among four participants with their ground-truth contact annotations and
 // a 3:1 stratified split named "main".
@@ -555,7 +561,9 @@ void TrainTest::aRunFromTheFormStoresTheHyperParametersOfPairlabTrainWithTheSame
   qobject_cast<QSpinBox*>(page->fieldWidget("threads"))->setValue(1);
   qobject_cast<QDoubleSpinBox*>(page->fieldWidget("learning_rate"))->setValue(0.0125);
   qobject_cast<QDoubleSpinBox*>(page->fieldWidget("weight_decay"))->setValue(0.001);
-  qobject_cast<QCheckBox*>(page->fieldWidget("augment"))->setChecked(false);
+  // Vogt's default is off: a field left at its default is not given, one the user changes is
+  // (it then holds at any size of study, as the flag does).
+  qobject_cast<QCheckBox*>(page->fieldWidget("augment"))->setChecked(true);
   QSignalSpy finished(page, &TrainPage::runFinished);
   QTest::mouseClick(page->startButton(), Qt::LeftButton);
   QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, kWaitMs);
@@ -563,7 +571,7 @@ void TrainTest::aRunFromTheFormStoresTheHyperParametersOfPairlabTrainWithTheSame
       "train " + path_.string() +
       " --split main --method vogt --labels simulator --epochs 2 --patience 2 --seed 4294967295"
       " --vogt-window 7 --vogt-hidden 16 --threads 1 --lr 0.0125 --weight-decay 0.001"
-      " --augment off");
+      " --augment on");
   QVERIFY2(cli.exit_code == 0, cli.output.c_str());
   const auto runs = Study::open(path_).runs();
   QCOMPARE(runs.size(), std::size_t{2});
@@ -578,10 +586,9 @@ void TrainTest::aRunFromTheFormStoresTheHyperParametersOfPairlabTrainWithTheSame
       QJsonDocument::fromJson(QByteArray::fromStdString(runs[1].hyperparameters)).object();
   QCOMPARE(form.keys(), program.keys());
   for (const QString& key : form.keys())
-    QVERIFY2(
-        form.value(key) == program.value(key),
-        qPrintable(key + QStringLiteral(": form ") + form.value(key).toVariant().toString() +
-                   QStringLiteral(", pairlab train ") + program.value(key).toVariant().toString()));
+    QVERIFY2(form.value(key) == program.value(key),
+             qPrintable(key + QStringLiteral(": form ") + jsonText(form.value(key)) +
+                        QStringLiteral(", pairlab train ") + jsonText(program.value(key))));
   QCOMPARE(QString::fromStdString(runs[0].hyperparameters),
            QString::fromStdString(runs[1].hyperparameters));
 }
