@@ -7,6 +7,8 @@ TSAN_BUILD ?= build-tsan
 FUZZ_BUILD ?= build-fuzz
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
+# Tests whose subject needs PairLab's tracker at the sensor's rate: not run instrumented.
+KEEPS_UP_WITH_30_FPS = SessionDepth[.]EachTakeKeepsItsOwnDepthAndRetracks
 CTEST_FLAGS ?=
 STUDY ?= demo.pairlab
 
@@ -41,7 +43,7 @@ test-tsan: deps
 	TSAN_OPTIONS="suppressions=$(CURDIR)/tests/tsan.supp" cmake --build $(TSAN_BUILD) -j $(JOBS) \
 	  --target dataset_test capture_test pairlab
 	cd $(TSAN_BUILD) && TSAN_OPTIONS="halt_on_error=1 suppressions=$(CURDIR)/tests/tsan.supp" ctest --output-on-failure -j $(JOBS) \
-	  --timeout 900 -L '^(dataset_test|capture_test)$$'
+	  --timeout 900 -L '^(dataset_test|capture_test)$$' -E '$(KEEPS_UP_WITH_30_FPS)'
 
 # libFuzzer targets (clang, ASan+UBSan, build-fuzz/): every importer, 60 s each; fuzz-ci 30 s.
 fuzz: deps
@@ -59,9 +61,13 @@ test-sanitizers: deps
 	# The trainer suite's reruns per kernel variant repeat it three times; its KernelVariant
 	# tests already run each variant against the generic kernels under the sanitizers. The
 	# bad-value table starts `pairlab` about 310 times (minutes under ASan); the cli-flags fuzzer
-	# runs the same parser under the sanitizers, and the release suite runs the table.
+	# runs the same parser under the sanitizers, and the release suite runs the table. A session's
+	# take against its retracked depth assumes PairLab's tracker keeps up with 30 frames/s, as an
+	# optimised build does (200 frames/s); instrumented it tracks about 6 a second, so pre-flight
+	# (a frame within 0.5 s) rarely turns green and the take has a handful of frames: the release
+	# suite runs it, and the other session-depth tests run here.
 	cd $(FUZZ_BUILD) && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) --timeout 900 \
-	  -E '^trainer_test[.]kernels_|BadValueOnEveryFlag'
+	  -E '^trainer_test[.]kernels_|BadValueOnEveryFlag|$(KEEPS_UP_WITH_30_FPS)'
 
 bench: build
 	./scripts/bench.sh $(BUILD)
