@@ -180,12 +180,14 @@ TEST(FrozenServer, EveryCommandReturnsWithinTheDeadlineAndKeepsWhatItAcknowledge
   // The server runs again: what was acknowledged is there, what was refused is not.
   const auto history = run_pairlab("annotate history " + study + " 1");
   ASSERT_EQ(history.exit_code, 0) << history.output;
+  // A contact appears in the history as the value it was set to ("-> 12"); a bare number would
+  // also match a time stamp's seconds.
   for (const char* contact : {"10", "11", "12"}) {
-    EXPECT_TRUE(std::regex_search(history.output, std::regex(std::string("\\b") + contact + "\\b")))
+    EXPECT_TRUE(std::regex_search(history.output, std::regex(std::string("-> ") + contact + "\\b")))
         << "acknowledged contact " << contact << " is gone:\n"
         << history.output;
   }
-  EXPECT_FALSE(std::regex_search(history.output, std::regex("\\b13\\b")))
+  EXPECT_FALSE(std::regex_search(history.output, std::regex("-> 13\\b")))
       << "a refused annotation was saved:\n"
       << history.output;
   const std::string stored =
