@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "capture/depth_stream.h"
+#include "capture/oni_finish.h"
 #include "capture/pairlab_tracker.h"
 #include "dataset/errors.h"
 #include "dataset/pair_assignment.h"
@@ -95,6 +96,11 @@ RetrackResult retrack_take(const std::filesystem::path& study_path, Id take_id,
   RetrackResult result;
   result.take_id = take_id;
   result.take_key = take.key;
+  // A take killed mid-recording left its depth unclosed: finished first, so it plays.
+  if (const auto finished = finish_unclosed_recording(file)) {
+    result.depth_finished = true;
+    result.depth_frames = finished->frames;
+  }
   const auto tracked = track_file(file, what, options, result.tracker_detail);
   if (tracked.empty())
     throw RefusedInput(what + ": its depth " + file.string() + " holds no frame");
@@ -109,6 +115,17 @@ RetrackResult retrack_take(const std::filesystem::path& study_path, Id take_id,
       return static_cast<double>(tracked[k].device_time_us - tracked[0].device_time_us) * 1e-6;
     };
     while (j < tracked.size() && since_first(j) < mine.time_s - half_frame_s) ++j;
+    if (j >= tracked.size() && (result.depth_finished || take.status == TakeStatus::Interrupted)) {
+      // A take cut short (killed, or its device lost) whose study kept this frame before the
+      // recorder wrote its depth: no depth, so no body was seen, and the index keeps meaning
+      // the same moment.
+      Frame f(mine);
+      f.a = Pose(mine.a.joint_count());
+      f.b = Pose(mine.b.joint_count());
+      frames.push_back(std::move(f));
+      ++result.untracked;
+      continue;
+    }
     if (j >= tracked.size() || std::abs(since_first(j) - mine.time_s) > half_frame_s) {
       throw RefusedInput(what + ": its depth " + file.string() + " has no frame at frame " +
                          std::to_string(mine.index) + " (" + std::to_string(mine.time_s) +

@@ -39,12 +39,20 @@ struct RetrackResult {
   int frames = 0;
   std::string tracker_detail;
   bool in_use = false;
+  // The take was killed mid-recording and its depth never closed: retrack finished the file
+  // first (capture/oni_finish.h), with depth_frames frames. untracked: the last frames of an
+  // interrupted take that came after the last depth written, with no body in the new version.
+  bool depth_finished = false;
+  int depth_frames = 0;
+  int untracked = 0;
 };
 
 // Where a take's depth is: its oni_path, relative to the study file's folder when not absolute
 // (`study` is a file or a postgresql:// location, as Study::open takes it).
 std::filesystem::path take_depth_file(const std::filesystem::path& study, const Take& take);
 
+// A depth file its recorder never closed (a take killed mid-recording) is finished first, in
+// place and only once the finished file is checked (finish_unclosed_recording).
 // Refused with RefusedInput, naming the take and the file, when the take has no .oni, the file
 // is missing or does not line up with the take's frames, or the take is generated or still
 // recording; nothing is written then. The new version is written in one transaction.

@@ -110,6 +110,7 @@ long long SensorFrame::host_time_us() const {
 struct Sensor::Impl {
   mutable std::mutex mutex;
   std::condition_variable arrived;
+  std::condition_variable room;  // read() took a frame from the queue
   SensorState state = SensorState::Closed;
   std::string failure;
   DeviceInfo info;
@@ -257,6 +258,17 @@ void Sensor::Impl::reader_loop() {
       // The whole file is delivered: stop asking, or the player would start it again.
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
       continue;
+    }
+    if (playback) {
+      // A file is read at the pace of whoever reads its frames: with the queue full the reader
+      // waits rather than drop the oldest, which is what a live stream must do (measured: a
+      // retrack's first slow frames cost a 6 s recording frames 14 to 110, and with them the
+      // retrack). OpenNI's manual speed gives the next frame only when it is asked for.
+      std::unique_lock lock(mutex);
+      room.wait_for(lock, std::chrono::milliseconds(100), [&] {
+        return queue.size() < request.queue_capacity || on_frame || stop_reader;
+      });
+      if (queue.size() >= request.queue_capacity && !on_frame) continue;
     }
     int which = -1;
     const openni::Status waited = openni::OpenNI::waitForAnyStream(streams, count, &which, 100);
@@ -639,6 +651,7 @@ std::optional<SensorFrame> Sensor::read(std::chrono::milliseconds timeout) {
   SensorFrame frame = std::move(s.queue.front());
   s.queue.pop_front();
   lock.unlock();
+  s.room.notify_all();
   if (s.request.auto_acknowledge && frame.kind == StreamKind::Depth) s.acknowledge(frame.index);
   return frame;
 }

@@ -23,7 +23,13 @@ struct RetrackArgs {
 void retrack(const RetrackArgs& args) {
   Id take_id = 0;
   {
-    const Study study = open_study(args.study, StudyAccess::ReadOnly);
+    // A take whose recording program died (a killed session) still reads `recording` until
+    // the next writer marks it, as a session or `pairlab record` does on opening the study.
+    Study study = open_study(args.study);
+    for (const Id stale : study.mark_stale_recordings_interrupted()) {
+      std::cout << "take " << terminal_safe(study.take(stale).key)
+                << ": interrupted (the program recording it is gone)\n";
+    }
     take_id = find_take_arg(study, args.take).id;
   }
   capture::RetrackOptions options;
@@ -39,6 +45,14 @@ void retrack(const RetrackArgs& args) {
     return true;
   };
   const capture::RetrackResult r = capture::retrack_take(args.study, take_id, options);
+  if (r.depth_finished) {
+    std::cout << "its depth was never closed (the recording was stopped before it could end the "
+                 "file): finished with its "
+              << r.depth_frames << " frames";
+    if (r.untracked > 0)
+      std::cout << "; its last " << r.untracked << " frames came after the last depth written";
+    std::cout << "\n";
+  }
   std::cout << "take " << terminal_safe(r.take_key) << ": version " << r.version
             << " of its frames, " << r.frames << " frames by " << terminal_safe(r.tracker_detail)
             << "; ";
