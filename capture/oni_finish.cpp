@@ -11,9 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "capture/body_tracker.h"
 #include "capture/oni_file_records.h"
-#include "capture/sensor.h"
 #include "dataset/errors.h"
 #include "dataset/output_file.h"
 
@@ -218,7 +216,11 @@ std::optional<FinishedRecording> finish_unclosed_recording(const std::filesystem
     throw;
   }
 
-  // Checked before it replaces anything: its records, and OpenNI2's own count of its frames.
+  // Checked before it replaces anything: read back, it ends, and every frame is where it was.
+  // Not opened with OpenNI2's player here: Debian's OniFile driver now and then crashes when a
+  // file is closed right after it was opened (tests/capture/sensor_oni_test.cpp), and the
+  // retrack that follows plays it anyway. Nothing of the original is lost if it could not: the
+  // finished file holds every byte of its complete records.
   try {
     const auto finished = oni::complete_records(finishing.string());
     std::vector<std::size_t> frame_at;
@@ -232,21 +234,6 @@ std::optional<FinishedRecording> finish_unclosed_recording(const std::filesystem
       throw RefusedInput(name + ": the finished recording " + finishing.string() +
                          " did not read back as written; the recording is left as it is");
     }
-    Sensor player;
-    try {
-      player.open(finishing.string());
-      // A take's depth is one depth stream (DepthStream records no colour).
-      const int played = player.playback_frame_count(StreamKind::Depth);
-      if (played != frames) {
-        throw TrackerError(name + ": OpenNI2 plays " + std::to_string(played) + " of the " +
-                           std::to_string(frames) +
-                           " frames of the finished recording; the recording is left as it is");
-      }
-    } catch (const SensorError& e) {
-      throw TrackerError(name + ": OpenNI2 cannot play the finished recording (" + e.what() +
-                         "); the recording is left as it is");
-    }
-    player.close();
   } catch (...) {
     std::filesystem::remove(finishing, ignored);
     throw;

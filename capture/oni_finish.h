@@ -23,12 +23,12 @@ struct FinishedRecording {
 // ("<file>.finishing": the complete records as they are, the stream's frame count and last time
 // stamp filled in, then the stream-removed, seek-table and end records the recorder writes on
 // close), makes it durable, checks it (its records complete, each frame where it was in the
-// original, and OpenNI2's player counting every frame), and only then puts it in place of the
+// original), and only then puts it in place of the
 // original in one rename: until then the original is untouched, so a failure or a second kill
 // leaves the file as it was. A record the kill cut short is no frame anyone can read, so it is
 // left out. Throws RefusedInput naming the file when there is no complete frame, or the records
-// are not as OpenNI2's recorder writes them; EnvironmentFailed (Disk) when the disk fails, and
-// TrackerError when OpenNI2 cannot play the finished file; the original is kept in every case.
+// are not as OpenNI2's recorder writes them, StudyError or EnvironmentFailed (Disk) when the
+// disk fails; the original is kept in every case.
 std::optional<FinishedRecording> finish_unclosed_recording(const std::filesystem::path& file);
 
 }  // namespace pairlab::capture

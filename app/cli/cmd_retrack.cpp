@@ -48,10 +48,12 @@ void retrack(const RetrackArgs& args) {
   if (r.depth_finished) {
     std::cout << "its depth was never closed (the recording was stopped before it could end the "
                  "file): finished with its "
-              << r.depth_frames << " frames";
-    if (r.untracked > 0)
-      std::cout << "; its last " << r.untracked << " frames came after the last depth written";
-    std::cout << "\n";
+              << r.depth_frames << " frames\n";
+  }
+  if (r.untracked > 0) {
+    std::cout << "its last " << r.untracked
+              << " frames have no depth (the recording stopped before it was written): no body "
+                 "in the new version\n";
   }
   std::cout << "take " << terminal_safe(r.take_key) << ": version " << r.version
             << " of its frames, " << r.frames << " frames by " << terminal_safe(r.tracker_detail)

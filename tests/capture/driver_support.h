@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "capture/sensor.h"
 
@@ -28,6 +31,39 @@ inline SensorFrame next_depth(Sensor& sensor) {
 
 inline int pixel(const SensorFrame& frame, int u, int v) {
   return frame.depth[static_cast<std::size_t>(v) * frame.width + u];
+}
+
+// Records exactly `count` frames to `path`: in lockstep the driver waits for each
+// acknowledgement, and the last frame stays unacknowledged until the recorder has been closed.
+inline std::vector<SensorFrame> record(const std::string& uri, const std::filesystem::path& path,
+                                       int count, std::optional<StreamMode> mode = {}) {
+  Sensor live;
+  live.open(uri);
+  if (mode) live.set_mode(StreamKind::Depth, *mode);
+  live.start_recording(path.string());
+  EXPECT_TRUE(live.recording());
+  StreamRequest request;
+  request.auto_acknowledge = false;
+  live.start(request);
+  std::vector<SensorFrame> frames;
+  for (int i = 0; i < count; ++i) {
+    frames.push_back(next_depth(live));
+    if (i + 1 < count) live.acknowledge(frames.back());
+  }
+  live.stop_recording();
+  return frames;
+}
+
+// Plays the whole file; waits on the sensor's end-of-file state, not on any one read, so a
+// loaded machine only makes it slower.
+inline std::vector<SensorFrame> play_all(Sensor& player) {
+  std::vector<SensorFrame> played;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!player.at_end() && std::chrono::steady_clock::now() < until) {
+    auto frame = player.read(std::chrono::milliseconds(500));
+    if (frame) played.push_back(std::move(*frame));
+  }
+  return played;
 }
 
 }  // namespace pairlab::capture::testing

@@ -1,7 +1,9 @@
 // Raw streams recorded to .oni beside a study and played back through the same Sensor.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include "capture/oni_file_records.h"
 #include "driver_support.h"
@@ -10,6 +12,8 @@ namespace pairlab::capture {
 namespace {
 
 using testing::next_depth;
+using testing::play_all;
+using testing::record;
 using testing::virtual_uri;
 
 std::filesystem::path temp_file(const std::string& name) {
@@ -18,39 +22,6 @@ std::filesystem::path temp_file(const std::string& name) {
   auto path = dir / (name + "-" + std::to_string(::getpid()) + ".oni");
   std::filesystem::remove(path);
   return path;
-}
-
-// Records exactly `count` frames: in lockstep the driver waits for each acknowledgement, and the
-// last frame stays unacknowledged until the recorder has been closed.
-std::vector<SensorFrame> record(const std::string& uri, const std::filesystem::path& path,
-                                int count, std::optional<StreamMode> mode = {}) {
-  Sensor live;
-  live.open(uri);
-  if (mode) live.set_mode(StreamKind::Depth, *mode);
-  live.start_recording(path.string());
-  EXPECT_TRUE(live.recording());
-  StreamRequest request;
-  request.auto_acknowledge = false;
-  live.start(request);
-  std::vector<SensorFrame> frames;
-  for (int i = 0; i < count; ++i) {
-    frames.push_back(next_depth(live));
-    if (i + 1 < count) live.acknowledge(frames.back());
-  }
-  live.stop_recording();
-  return frames;
-}
-
-// Plays the whole file; waits on the sensor's end-of-file state, not on any one read, so a
-// loaded machine only makes it slower.
-std::vector<SensorFrame> play_all(Sensor& player) {
-  std::vector<SensorFrame> played;
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!player.at_end() && std::chrono::steady_clock::now() < until) {
-    auto frame = player.read(std::chrono::milliseconds(500));
-    if (frame) played.push_back(std::move(*frame));
-  }
-  return played;
 }
 
 TEST(SensorOni, PlaybackHasTheRecordedFrameCountAndIdenticalDepth) {
@@ -78,6 +49,29 @@ TEST(SensorOni, PlaybackHasTheRecordedFrameCountAndIdenticalDepth) {
   }
   EXPECT_EQ(player.counters().dropped, 0);
   EXPECT_FALSE(player.virtual_bodies(played[0]).has_value());
+}
+
+// A recording is read at the pace of whoever reads it: a retrack whose tracker was slow on its
+// first frames lost the frames that overflowed the queue, and with them the retrack of every
+// take longer than about 2 s. Here the queue holds 2 frames and the reader waits before it
+// reads at all.
+TEST(SensorOni, ASlowReaderOfARecordingGetsEveryFrame) {
+  const auto path = temp_file("slow-reader");
+  const auto recorded = record(virtual_uri("oni-slow", "speed=0&depth=off"), path, 16);
+  Sensor player;
+  player.open(path.string());
+  player.set_playback_speed(0);
+  StreamRequest request;
+  request.queue_capacity = 2;
+  player.start(request);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a tracker loading its model
+  const auto played = play_all(player);
+  ASSERT_EQ(played.size(), recorded.size());
+  for (std::size_t i = 0; i < played.size(); ++i)
+    EXPECT_EQ(played[i].device_time_us - played[0].device_time_us,
+              recorded[i].device_time_us - recorded[0].device_time_us)
+        << "frame " << i;
+  EXPECT_EQ(player.counters().queue_overflows, 0);
 }
 
 TEST(SensorOni, RecordsThe640x480ModeToo) {

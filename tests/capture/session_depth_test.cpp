@@ -10,11 +10,11 @@
 #include <string>
 #include <thread>
 
+#include "capture/oni_file_records.h"
 #include "capture/retrack.h"
 #include "capture/take_depth.h"
 #include "dataset/errors.h"
 #include "dataset/study.h"
-#include "dataset/study_copy.h"
 #include "joint_distance.h"
 #include "session_fixture.h"
 #include "session_keys.h"
@@ -116,11 +116,12 @@ TEST(SessionDepth, EachTakeKeepsItsOwnDepthAndRetracksWithinACentimetreOfItsLive
   }
 }
 
-// A session killed during a take: the frames the recorder committed stay and the take is
-// interrupted (by the next writer, as every crashed take is); its depth file stays, named by
-// the take, but OpenNI2 never closed it (the frame count and seek table are written on close),
-// so its player cannot play it: retrack says so, naming the file, and writes nothing.
-TEST(SessionDepth, KilledMidTakeItsFramesStayAndRetrackSaysItsDepthWasNeverClosed) {
+// A session killed during a take: the frames the recorder committed stay, and so does the
+// depth: OpenNI2 never closed the file (its frame count and seek table are written on close),
+// so `pairlab retrack` first marks the take interrupted, as the next session would, then
+// finishes the file with every frame it holds and tracks it again, within a centimetre of the
+// live joints for the frames the study kept. The recorded frames are unchanged.
+TEST(SessionDepth, KilledMidTakeItsDepthIsFinishedAndRetracksWithinACentimetreOfItsLiveJoints) {
   StudyFixture fx(1);
   PairlabProcess child = session(fx, "0");  // until stopped
   ASSERT_TRUE(child.started());
@@ -142,20 +143,46 @@ TEST(SessionDepth, KilledMidTakeItsFramesStayAndRetrackSaysItsDepthWasNeverClose
   child.send(SIGKILL);
   child.wait();
 
-  Study::open(fx.path).mark_stale_recordings_interrupted();
-  const Take take = Study::open(fx.path, StudyAccess::ReadOnly).take(take_id);
-  EXPECT_EQ(take.status, TakeStatus::Interrupted);
-  EXPECT_GE(take.frame_count, 20);
-  ASSERT_EQ(take.oni_path, "study-depth/" + take.key + ".oni");
-  const auto file = take_depth_file(fx.path, take);
+  const Take killed = Study::open(fx.path, StudyAccess::ReadOnly).take(take_id);
+  // Read as interrupted already (its writer is dead); stored as recording until marked.
+  EXPECT_EQ(killed.status, TakeStatus::Interrupted);
+  ASSERT_EQ(killed.oni_path, "study-depth/" + killed.key + ".oni");
+  const auto file = take_depth_file(fx.path, killed);
   ASSERT_TRUE(std::filesystem::is_regular_file(file));
-  const auto rows = study_rows(fx.path.string());
-  const auto run = run_pairlab("retrack " + fx.path.string() + " --take " + take.key);
-  EXPECT_NE(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("depth of " + file.string() + ": the recording was never closed"),
+  const OniFileRecords before = read_oni_records(file.string());
+  ASSERT_FALSE(before.complete);
+  ASSERT_GT(before.frames, 0);
+  const auto recorded = frames_of(fx, take_id, 1);
+
+  std::string retrack_output;
+  const double error = retracked_distance(fx, killed, retrack_output);
+  EXPECT_NE(retrack_output.find("take " + killed.key +
+                                ": interrupted (the program recording it is gone)"),
             std::string::npos)
-      << run.output;
-  EXPECT_EQ(study_rows(fx.path.string()), rows);
+      << retrack_output;
+  EXPECT_NE(retrack_output.find("its depth was never closed (the recording was stopped before "
+                                "it could end the file): finished with its " +
+                                std::to_string(before.frames) + " frames"),
+            std::string::npos)
+      << retrack_output;
+  EXPECT_LE(error, 0.01) << "mean joint distance " << error << " m\n" << retrack_output;
+  RecordProperty("mean_joint_distance_mm", static_cast<int>(error * 1000.0 + 0.5));
+
+  // Marked once: the next retrack finds nothing left to mark, and the file already finished.
+  const auto again = run_pairlab("retrack " + fx.path.string() + " --take " + killed.key);
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(again.output.find("interrupted (the program"), std::string::npos) << again.output;
+  EXPECT_EQ(again.output.find("never closed"), std::string::npos) << again.output;
+  EXPECT_EQ(frames_of(fx, take_id, 1), recorded);
+  const OniFileRecords after = read_oni_records(file.string());
+  EXPECT_TRUE(after.complete);
+  EXPECT_EQ(after.frames, before.frames);
+  // The finished file took the original's place: nothing else is left in the folder.
+  int files = 0;
+  for ([[maybe_unused]] const auto& entry :
+       std::filesystem::directory_iterator(fx.dir / "study-depth"))
+    ++files;
+  EXPECT_EQ(files, 1);
 }
 
 TEST(SessionDepth, NoOniKeepsNoDepthAndMakesNoFolder) {
