@@ -6,17 +6,6 @@
 #include "capture/take_depth.h"
 
 namespace pairlab::capture {
-namespace {
-
-// The last guard before OpenNI2's recorder truncates a file: never another take's depth.
-void refuse_existing(const std::filesystem::path& file, const std::string& what) {
-  std::error_code ec;
-  if (std::filesystem::exists(file, ec))
-    throw TrackerError(what + ": " + file.string() + " already exists; nothing is written over it");
-}
-
-}  // namespace
-
 bool DepthKeeper::connected() const {
   std::lock_guard lock(mutex_);
   return stream_ != nullptr;
@@ -28,7 +17,7 @@ void DepthKeeper::start(const std::filesystem::path& file) {
     throw TrackerError("depth " + file.string() + ": " + file_.string() + " is still being kept");
   if (stream_ == nullptr)
     throw TrackerError("depth " + file.string() + ": no depth stream is open to keep");
-  refuse_existing(file, "depth");
+  refuse_existing_depth(file, "depth");
   const bool made = make_depth_folder(file);
   try {
     stream_->begin_file(file);
@@ -87,7 +76,8 @@ DepthStream::DepthStream(const std::string& uri_or_file, const std::filesystem::
       if (!closed) {
         throw TrackerError("depth of " + uri_ +
                            ": the recording was never closed (the program recording it was "
-                           "stopped before it could end the file), so OpenNI2 cannot play it");
+                           "stopped before it could end the file), so OpenNI2 cannot play it; "
+                           "pairlab retrack finishes it first");
       }
       if (!oni_path.empty()) {
         throw TrackerError("depth of " + uri_ + ": a recording is not recorded again");
@@ -96,10 +86,8 @@ DepthStream::DepthStream(const std::string& uri_or_file, const std::filesystem::
     } else if (!oni_path.empty()) {
       // Before the stream starts, so the file's first frame is the stream's first frame: a
       // retrack pairs the take's frames with the file's by their order and device times.
-      refuse_existing(oni_path, "depth of " + uri_);
-      folder_made = make_depth_folder(oni_path);
+      folder_made = begin_depth_recording(sensor_, oni_path, "depth of " + uri_);
       file_begun = true;  // from here on the file is this stream's (never one that was there)
-      sensor_.start_recording(oni_path.string());
     }
     sensor_.start(request_);
   } catch (const SensorError& e) {

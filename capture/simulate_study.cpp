@@ -16,6 +16,7 @@
 #include "capture/pair_assignment.h"
 #include "capture/pairlab_tracker.h"
 #include "capture/recorder.h"
+#include "capture/take_depth.h"
 #include "capture/virtual_tracker.h"
 #include "dataset/cell_take.h"
 #include "dataset/plan.h"
@@ -119,16 +120,24 @@ struct RecordedCell {
 // Runs on a pooled OpenNI2 thread: the device, the tracker and the recorder of one cell.
 RecordedCell record_cell(const std::string& study_path, const CellPeople& c, Take take,
                          std::uint64_t seed, const std::string& extra, bool noise,
-                         const std::string& sensor, const std::filesystem::path& tracker_file) {
+                         const std::string& sensor, const std::filesystem::path& tracker_file,
+                         const std::string& depth_beside) {
   RecordedCell out;
   out.key = take.key;
   try {
+    // PairLab's tracker made the joints from the depth: kept, so a better one can redo them.
+    std::filesystem::path depth;
+    if (!tracker_file.empty() && !depth_beside.empty()) {
+      const DepthFile file = new_depth_file(depth_beside, take.key);
+      depth = file.file;
+      take.oni_path = file.stored;
+    }
     // PairLab's tracker needs the depth the batch playback leaves out; the user's keys win.
     const std::string playback = tracker_file.empty() ? kBatchPlayback : "speed=0&depth=on";
     const std::string uri =
         virtual_kinect_uri(c.a, c.b, c.condition, c.cell.repetition, static_cast<unsigned>(seed),
                            playback + "&sensor=" + sensor + (extra.empty() ? "" : "&" + extra));
-    auto device = std::make_unique<VirtualTracker>(uri);
+    auto device = std::make_unique<VirtualTracker>(uri, StreamRequest{}, depth);
     const VirtualTracker& device_truth = *device;  // where the take is, whoever tracks
     std::unique_ptr<BodyTracker> tracker = std::move(device);
     if (!tracker_file.empty()) tracker = open_pairlab_tracker(std::move(tracker), tracker_file);
@@ -314,8 +323,11 @@ long long simulate_direct(Study& study, const Pending& pending, int threads,
 
 // Through the virtual Kinect: `threads` cells record at once; this thread stores each truth and
 // marks its cell, in plan order. After a failed take no further cell is started.
-long long simulate_virtual(Study& study, const SimulateOptions& args, const Pending& pending,
-                           int threads, bool noise, const SimulateProgress& progress) {
+// `depth_beside`: the study's own name, whose folder keeps the takes' depth (a new study is
+// recorded under a temporary name); empty: none kept.
+long long simulate_virtual(Study& study, const SimulateOptions& args,
+                           const std::string& depth_beside, const Pending& pending, int threads,
+                           bool noise, const SimulateProgress& progress) {
   struct Slot {
     std::shared_ptr<OpenniThreads::Ticket> ticket;
     std::shared_ptr<RecordedCell> result;
@@ -334,8 +346,9 @@ long long simulate_virtual(Study& study, const SimulateOptions& args, const Pend
     const Take take = simulated_take(study, c);
     slot.ticket = OpenniThreads::run([result = slot.result, c, take, path = args.study,
                                       seed = pending.seed, extra = args.virtual_options, noise,
-                                      sensor = args.sensor, tracker_file = args.tracker_file] {
-      *result = record_cell(path, c, take, seed, extra, noise, sensor, tracker_file);
+                                      sensor = args.sensor, tracker_file = args.tracker_file,
+                                      depth_beside] {
+      *result = record_cell(path, c, take, seed, extra, noise, sensor, tracker_file, depth_beside);
     });
     inflight.push_back(std::move(slot));
   };
@@ -396,10 +409,11 @@ SimulateReport fill(Study& study, const std::string& path, const SimulateOptions
   const int threads = args.threads > 0 ? args.threads : args.direct ? cores : 2 * cores;
   const auto started = std::chrono::steady_clock::now();
   SimulateReport report;
-  report.frames = args.direct
-                      ? simulate_direct(study, pending, threads, args.sensor, progress)
-                      : simulate_virtual(study, at, pending, threads,
-                                         check_virtual_options(args.virtual_options), progress);
+  report.frames =
+      args.direct
+          ? simulate_direct(study, pending, threads, args.sensor, progress)
+          : simulate_virtual(study, at, args.keep_depth ? args.study : std::string(), pending,
+                             threads, check_virtual_options(args.virtual_options), progress);
   report.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   report.takes = pending.cells.size();
@@ -440,18 +454,28 @@ SimulateReport simulate_study(const SimulateOptions& args, const SimulateProgres
   info.name = "fist bump (simulated performers)";
   std::optional<SimulatedTakesFailed> failed;
   SimulateReport report;
-  Study::build(args.study, info, [&](Study& study) {
-    if (args.pilot) {
-      add_pilot_plan(study, args.seed, *args.pilot);
-    } else {
-      add_paper_plan(study, args.seed);
-    }
-    try {
-      report = fill(study, study.path().string(), args, progress);
-    } catch (const SimulatedTakesFailed& e) {
-      failed = e;
-    }
-  });
+  // The takes' depth goes beside the study's name; a study that is never made keeps none.
+  const std::filesystem::path depth =
+      !args.tracker_file.empty() && args.keep_depth ? depth_folder(args.study) : "";
+  std::error_code ec;
+  const bool depth_there = !depth.empty() && std::filesystem::exists(depth, ec);
+  try {
+    Study::build(args.study, info, [&](Study& study) {
+      if (args.pilot) {
+        add_pilot_plan(study, args.seed, *args.pilot);
+      } else {
+        add_paper_plan(study, args.seed);
+      }
+      try {
+        report = fill(study, study.path().string(), args, progress);
+      } catch (const SimulatedTakesFailed& e) {
+        failed = e;
+      }
+    });
+  } catch (...) {
+    if (!depth.empty() && !depth_there) std::filesystem::remove_all(depth, ec);
+    throw;
+  }
   if (failed) throw *failed;
   return report;
 }

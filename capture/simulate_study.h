@@ -38,6 +38,9 @@ struct SimulateOptions {
   // file finds them in the rendered depth (with `virtual_options` bodies=off&body=clothed: the
   // depth-only session of a sensor without NiTE2); the truth annotation is still the simulator's.
   std::filesystem::path tracker_file;
+  // With tracker_file: each take keeps its depth (.oni) as a session's does, beside a study
+  // file (capture/take_depth.h), so `pairlab retrack` can track it again; a server keeps none.
+  bool keep_depth = true;
 };
 
 struct SimulateReport {

@@ -1,6 +1,7 @@
 #include "capture/take_depth.h"
 
 #include "capture/body_tracker.h"
+#include "capture/sensor.h"
 #include "dataset/errors.h"
 #include "dataset/study_location.h"
 
@@ -13,11 +14,10 @@ DepthFile new_depth_file(const std::string& study, const std::string& take_key,
     out.file = chosen;
     out.stored = std::filesystem::absolute(chosen).string();
   } else {
-    if (StudyLocation::parse(study).is_server()) return {};
-    const std::filesystem::path path(study);
-    const std::string folder = path.stem().string() + "-depth";
-    out.file = path.parent_path() / folder / (take_key + ".oni");
-    out.stored = folder + "/" + take_key + ".oni";
+    const std::filesystem::path folder = depth_folder(study);
+    if (folder.empty()) return {};
+    out.file = folder / (take_key + ".oni");
+    out.stored = folder.filename().string() + "/" + take_key + ".oni";
   }
   std::error_code ec;
   if (std::filesystem::exists(out.file, ec)) {
@@ -28,6 +28,12 @@ DepthFile new_depth_file(const std::string& study, const std::string& take_key,
   return out;
 }
 
+std::filesystem::path depth_folder(const std::string& study) {
+  if (StudyLocation::parse(study).is_server()) return {};
+  const std::filesystem::path path(study);
+  return path.parent_path() / (path.stem().string() + "-depth");
+}
+
 bool make_depth_folder(const std::filesystem::path& file) {
   if (!file.has_parent_path()) return false;
   std::error_code ec;
@@ -35,6 +41,25 @@ bool make_depth_folder(const std::filesystem::path& file) {
   if (ec) {
     throw TrackerError("depth " + file.string() + ": cannot make its folder " +
                        file.parent_path().string() + ": " + ec.message());
+  }
+  return made;
+}
+
+void refuse_existing_depth(const std::filesystem::path& file, const std::string& what) {
+  std::error_code ec;
+  if (std::filesystem::exists(file, ec))
+    throw TrackerError(what + ": " + file.string() + " already exists; nothing is written over it");
+}
+
+bool begin_depth_recording(Sensor& sensor, const std::filesystem::path& file,
+                           const std::string& what) {
+  refuse_existing_depth(file, what);
+  const bool made = make_depth_folder(file);
+  try {
+    sensor.start_recording(file.string());
+  } catch (const SensorError& e) {
+    remove_unkept_depth(file, made);
+    throw TrackerError(what + ": " + e.what());
   }
   return made;
 }

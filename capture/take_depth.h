@@ -7,6 +7,8 @@
 
 namespace pairlab::capture {
 
+class Sensor;
+
 struct DepthFile {
   std::filesystem::path file;  // where the depth is written; empty: none is kept
   std::string stored;          // what the take keeps (Take::oni_path)
@@ -20,9 +22,22 @@ struct DepthFile {
 DepthFile new_depth_file(const std::string& study, const std::string& take_key,
                          const std::filesystem::path& chosen = {});
 
+// The folder beside a study file that keeps its takes' depth ("<study>-depth"); empty for a
+// study on a server.
+std::filesystem::path depth_folder(const std::string& study);
+
 // Makes the folder `file` is written into; true when it was not there. Throws TrackerError
 // naming it when that fails.
 bool make_depth_folder(const std::filesystem::path& file);
+// Refused (TrackerError "<what>: <file> already exists; nothing is written over it") when the
+// file is there: the last guard before OpenNI2's recorder truncates one, never another take's.
+void refuse_existing_depth(const std::filesystem::path& file, const std::string& what);
+// Begins recording `sensor` (open, not streaming) into `file`, so the file's first frame is
+// the stream's first: a retrack pairs the take's frames with the file's by their order and
+// device times. Never over an existing file; makes its folder. Throws TrackerError naming
+// `what` when it cannot, with nothing left behind. Returns whether it made the folder.
+bool begin_depth_recording(Sensor& sensor, const std::filesystem::path& file,
+                           const std::string& what);
 // Deletes a depth file no take kept (a recording that failed to start, a take that never
 // began) and, with `folder_too`, its folder when that is left empty: only what PairLab made.
 // Never throws.

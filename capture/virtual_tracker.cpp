@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "capture/openni_threads.h"
+#include "capture/take_depth.h"
 #include "dataset/errors.h"
 
 namespace pairlab::capture {
@@ -26,16 +27,26 @@ bool scenario_refused(const SensorError& e) {
 
 }  // namespace
 
-VirtualTracker::VirtualTracker(const std::string& uri, StreamRequest request) : uri_(uri) {
+VirtualTracker::VirtualTracker(const std::string& uri, StreamRequest request,
+                               const std::filesystem::path& oni)
+    : uri_(uri) {
+  bool folder_made = false;
+  bool file_begun = false;
   try {
     sensor_.open(uri);
     if (!sensor_.is_virtual() || sensor_.is_playback()) {
       throw UriRefused("the virtual body tracker needs the virtual Kinect; " + uri +
                        " is not it (use NiTE2 for other devices)");
     }
+    if (!oni.empty()) {
+      folder_made = begin_depth_recording(sensor_, oni, "depth of " + uri);
+      file_begun = true;  // from here on the file is this stream's (never one that was there)
+    }
     request.color = false;
     sensor_.start(request);
   } catch (const SensorError& e) {
+    sensor_.close();
+    if (file_begun) remove_unkept_depth(oni, folder_made);  // a stream that never ran
     const std::string what = std::string("virtual tracker on ") + uri + ": " + e.what();
     if (scenario_refused(e)) throw UriRefused(what);
     throw TrackerError(what);

@@ -4,6 +4,7 @@
 // with a real tracker, so the virtual path tests the same code. Layout: kinect_v2.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "capture/body_tracker.h"
@@ -18,8 +19,11 @@ class VirtualTracker : public BodyTracker {
  public:
   // Opens `uri` (a pairlab-virtual:// URI, or an .oni file recorded from the virtual Kinect is
   // refused: it carries no bodies) and starts its depth stream. Throws TrackerError naming the
-  // URI when it cannot be opened or is not the virtual Kinect.
-  explicit VirtualTracker(const std::string& uri, StreamRequest request = {});
+  // URI when it cannot be opened or is not the virtual Kinect. With `oni`, the depth is kept
+  // there from the stream's first frame (begin_depth_recording, capture/take_depth.h); the
+  // file is closed with the tracker.
+  explicit VirtualTracker(const std::string& uri, StreamRequest request = {},
+                          const std::filesystem::path& oni = {});
   ~VirtualTracker() override;
 
   const Layout& layout() const override;

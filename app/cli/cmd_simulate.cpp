@@ -61,6 +61,10 @@ void register_simulate(CLI::App& root) {
       ->check(CLI::IsMember({"virtual", "pairlab"}));
   cmd->add_option("--tracker-file", *tracker_file,
                   "The tracker file of --tracker pairlab (default: the one PairLab finds)");
+  auto no_oni = std::make_shared<bool>(false);
+  cmd->add_flag("--no-oni", *no_oni,
+                "With --tracker pairlab: keep no depth (by default each take keeps its .oni "
+                "beside the study, <study>-depth/<take>.oni, for `pairlab retrack`)");
   cmd->add_option("--virtual", args->virtual_options,
                   "Extra virtual Kinect keys (faults, noise), e.g. noise=off&drop_frames=0,7 "
                   "or disconnect_after=60");
@@ -81,7 +85,9 @@ void register_simulate(CLI::App& root) {
                   "Hand combination of a --pilot study: RR (default), RL, LR, LL or BB")
       ->check(CLI::IsMember({"RR", "RL", "LR", "LL", "BB"}))
       ->needs(pilot_flag);
-  cmd->callback([args, pilot, pilot_hands, pilot_on, tracker, tracker_file] {
+  cmd->callback([args, pilot, pilot_hands, pilot_on, tracker, tracker_file, no_oni] {
+    if (*no_oni && *tracker != "pairlab") throw UsageError("--no-oni is for --tracker pairlab");
+    args->keep_depth = !*no_oni;
     if (*tracker == "pairlab") {
       args->tracker_file = tracker_file->empty() ? capture::default_tracker_file()
                                                  : std::filesystem::path(*tracker_file);
