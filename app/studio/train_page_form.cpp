@@ -3,9 +3,12 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QLabel>
+#include <QLocale>
 #include <QSpinBox>
 #include <cmath>
 
+#include "trainer/method.h"
 #include "trainer/method_schema.h"
 #include "trainer/train_workspace.h"
 
@@ -42,6 +45,17 @@ FieldBounds fieldBounds(const HyperField& field, double default_value) {
   return b;
 }
 
+QString baseTooltip(const HyperField& field) {
+  return QString::fromStdString(field.help + " (" + field.range_text() + "; pairlab train " +
+                                field.flag() + ")");
+}
+
+// A value as the form shows it: a flag on or off, a number with the decimals it has.
+QString valueText(const HyperField& field, double value) {
+  if (field.kind == FieldKind::Flag) return value != 0.0 ? QObject::tr("on") : QObject::tr("off");
+  return QLocale::system().toString(value, 'g', 6);
+}
+
 }  // namespace
 
 HyperForm::HyperForm(QFormLayout* form, trainer::TrainWorkspace& workspace,
@@ -72,8 +86,7 @@ HyperForm::HyperForm(QFormLayout* form, trainer::TrainWorkspace& workspace,
         break;
     }
     w->setObjectName(QStringLiteral("trainField-") + QString::fromStdString(field.name));
-    w->setToolTip(QString::fromStdString(field.help + " (" + field.range_text() +
-                                         "; pairlab train " + field.flag() + ")"));
+    w->setToolTip(baseTooltip(field));
     form_->addRow(QString::fromStdString(field.label), w);
     rows_.emplace_back(&field, w);
   }
@@ -98,7 +111,16 @@ void HyperForm::take(const HyperField& field, double value) {
   if (!refused.empty()) {
     refused_(QString::fromStdString(refused));
     show();  // the widget goes back to the value the run would get
+    return;
   }
+  // The fields the study's size decides may follow the change (the small-study limit), and this
+  // one's note goes now that it is given; the widget being edited keeps its text as typed.
+  show(widget(field.name));
+}
+
+void HyperForm::setTrainingTakes(std::optional<int> takes) {
+  training_takes_ = takes;
+  show();
 }
 
 QWidget* HyperForm::widget(const std::string& name) const {
@@ -107,11 +129,33 @@ QWidget* HyperForm::widget(const std::string& name) const {
   return nullptr;
 }
 
-void HyperForm::show() {
+void HyperForm::show(const QWidget* editing) {
   showing_ = true;
+  const trainer::HyperParameters& asked = workspace_.hyper();
+  // The trainer's own rule, so the form shows what the run will store (trainer/study_runs.cpp).
+  const trainer::HyperParameters used =
+      training_takes_ ? trainer::for_training_set(asked, *training_takes_) : asked;
   for (const auto& [field, w] : rows_) {
-    const double v = field->value(workspace_.hyper());
-    if (auto* box = qobject_cast<QSpinBox*>(w))
+    const double v = field->value(used);
+    QString note;
+    if (v != field->value(asked)) {
+      note = QObject::tr("%1 training takes: %2").arg(*training_takes_).arg(valueText(*field, v));
+      w->setToolTip(
+          QObject::tr("%1 training takes are not a small study (small study below %2 takes), so a "
+                      "run uses %3 here unless you set it.\n%4")
+              .arg(*training_takes_)
+              .arg(used.small_data_takes)
+              .arg(valueText(*field, v), baseTooltip(*field)));
+    } else {
+      w->setToolTip(baseTooltip(*field));
+    }
+    if (auto* label = qobject_cast<QLabel*>(form_->labelForField(w))) {
+      const QString name = QString::fromStdString(field->label);
+      label->setText(note.isEmpty() ? name : name + QStringLiteral(" (") + note + ")");
+    }
+    if (w == editing) {
+      // left as typed: its value is the one just taken
+    } else if (auto* box = qobject_cast<QSpinBox*>(w))
       box->setValue(static_cast<int>(v));
     else if (auto* box = qobject_cast<QDoubleSpinBox*>(w))
       box->setValue(v);

@@ -6,6 +6,7 @@
 
 #include <QString>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,8 +30,14 @@ class HyperForm {
             std::function<void(const QString&)> refused);
   // The widget of an entry (QSpinBox, QDoubleSpinBox or QCheckBox), nullptr for no such entry.
   QWidget* widget(const std::string& name) const;
-  // The workspace's values into the widgets, and the rows its method uses shown.
-  void show();
+  // The values a run will use into the widgets (the workspace's, with the fields a study's size
+  // decides as trainer::for_training_set gives them for the training takes, when known), and
+  // the rows its method uses shown. A field the rule changed says so beside its label.
+  // `editing`: the widget whose value was just taken, left as the user typed it.
+  void show(const QWidget* editing = nullptr);
+  // The chosen split's training takes with labels (what a run trains on), counted off the GUI
+  // thread; none while not known. Shows the form again.
+  void setTrainingTakes(std::optional<int> takes);
   void setEnabled(bool enabled);
 
  private:
@@ -41,6 +48,7 @@ class HyperForm {
   std::function<void(const QString&)> refused_;
   std::vector<std::pair<const trainer::HyperField*, QWidget*>> rows_;
   bool showing_ = false;  // values written by show() are the workspace's own
+  std::optional<int> training_takes_;
 };
 
 }  // namespace pairlab::studio

@@ -35,6 +35,7 @@
 #include "app/studio/study_document.h"
 #include "app/studio/timeline.h"
 #include "app/studio/train_page.h"
+#include "app/studio/train_page_form.h"
 #include "app/studio/train_page_parts.h"
 #include "app/studio/wheel_guard.h"
 #include "dataset/errors.h"
@@ -120,6 +121,7 @@ void TrainPage::countLabels() {
   census_again_ = false;
   if (!document_ || split_->currentIndex() < 0) {
     census_->clear();
+    hyper_form_->setTrainingTakes(std::nullopt);
     return;
   }
   if (census_task_->running()) {
@@ -130,7 +132,10 @@ void TrainPage::countLabels() {
   const std::string split = split_->currentData().toString().toStdString();
   const annotate::LabelPolicy labels = labelPolicy();
   census_->setText(tr("Counting the labelled training takes…"));
-  census_task_->run<QString>(
+  // Until counted, the form shows the values as asked: the study's size decides some of them.
+  hyper_form_->setTrainingTakes(std::nullopt);
+  // The text, and the takes a run trains on: those of the split with labels.
+  census_task_->run<std::pair<QString, int>>(
       [path, split, labels](TaskContext&) {
         Study study = Study::open(path);
         const auto s = study.find_split(split);
@@ -148,10 +153,11 @@ void TrainPage::countLabels() {
           const QString fix = labelRemedy(census.skipped, labels);
           if (!fix.isEmpty()) text += QObject::tr("\nTo fix: %1.").arg(fix);
         }
-        return text;
+        return std::pair(text, census.labelled);
       },
-      [this](QString text) {
-        census_->setText(text);
+      [this](std::pair<QString, int> counted) {
+        census_->setText(counted.first);
+        hyper_form_->setTrainingTakes(counted.second);
         emit censusReady();
       });
 }

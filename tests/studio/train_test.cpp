@@ -52,6 +52,7 @@
 #include "tests/support/pairlab_process.h"
 #include "tests/support/simulated_study.h"
 #include "trainer/crossval.h"
+#include "trainer/method.h"
 #include "trainer/method_schema.h"
 #include "trainer/method_type.h"
 #include "trainer/model_file.h"
@@ -591,6 +592,66 @@ void TrainTest::aRunFromTheFormStoresTheHyperParametersOfPairlabTrainWithTheSame
                         QStringLiteral(", pairlab train ") + jsonText(program.value(key))));
   QCOMPARE(QString::fromStdString(runs[0].hyperparameters),
            QString::fromStdString(runs[1].hyperparameters));
+}
+
+// The fields a study's size decides (augmentation, clip repetition, the contact terms) show the
+// value the run will use: here the small-study limit is set to 2 takes, so the study's training
+// takes make it large and the form says augmentation off and one pass, with why beside them;
+// the run stores exactly that, as `pairlab train` with the same flags does. A field the user
+// then sets holds, as its flag does.
+void TrainTest::onAStudyThatIsNotSmallTheFormShowsAndTheRunStoresTheLargeStudyValues() {
+  QVERIFY(window_->showPage(QStringLiteral("train")));
+  auto* page = window_->page<TrainPage>(QStringLiteral("train"));
+  QSignalSpy counted(page, &TrainPage::censusReady);
+  page->labelsBox()->setCurrentIndex(page->labelsBox()->findData(QStringLiteral("simulator")));
+  QTRY_VERIFY_WITH_TIMEOUT(counted.count() >= 1, kWaitMs);
+  const QString takes = QString::number(Study::open(path_).find_split("main")->train.size());
+  QTRY_VERIFY_WITH_TIMEOUT(
+      page->censusLabel()->text().startsWith(takes + QStringLiteral(" of ") + takes), kWaitMs);
+  auto* augment = qobject_cast<QCheckBox*>(page->fieldWidget("augment"));
+  auto* epoch_clips = qobject_cast<QSpinBox*>(page->fieldWidget("epoch_clips"));
+  const auto label_of = [page](QWidget* field) {
+    return qobject_cast<QLabel*>(page->formLayout()->labelForField(field))->text();
+  };
+  // A small study: the proposed method's small-study defaults, nothing to say.
+  QVERIFY(augment->isChecked());
+  QCOMPARE(epoch_clips->value(), 96);
+  QCOMPARE(label_of(augment), QStringLiteral("Augmentation"));
+
+  qobject_cast<QSpinBox*>(page->fieldWidget("small_data_takes"))->setValue(2);
+  QVERIFY(!augment->isChecked());
+  QCOMPARE(epoch_clips->value(), 0);
+  QCOMPARE(label_of(augment),
+           QStringLiteral("Augmentation (") + takes + QStringLiteral(" training takes: off)"));
+  QVERIFY2(label_of(epoch_clips).endsWith(takes + QStringLiteral(" training takes: 0)")),
+           qPrintable(label_of(epoch_clips)));
+  QVERIFY2(augment->toolTip().startsWith(takes + QStringLiteral(" training takes are not a small "
+                                                                "study (small study below 2")),
+           qPrintable(augment->toolTip()));
+
+  setTiny(page, 2);
+  QSignalSpy finished(page, &TrainPage::runFinished);
+  QTest::mouseClick(page->startButton(), Qt::LeftButton);
+  QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, kWaitMs);
+  const auto cli = test_support::run_pairlab(
+      "train " + path_.string() +
+      " --split main --labels simulator --small-data-takes 2 --hidden 8 --epochs 2 --batch 4"
+      " --patience 2");
+  QVERIFY2(cli.exit_code == 0, cli.output.c_str());
+  const auto runs = Study::open(path_).runs();
+  QCOMPARE(runs.size(), std::size_t{2});
+  const QJsonObject form =
+      QJsonDocument::fromJson(QByteArray::fromStdString(runs[0].hyperparameters)).object();
+  QCOMPARE(form.value(QStringLiteral("augment")).toBool(true), augment->isChecked());
+  QCOMPARE(form.value(QStringLiteral("epoch_clips")).toInt(-1), epoch_clips->value());
+  QCOMPARE(QString::fromStdString(runs[0].hyperparameters),
+           QString::fromStdString(runs[1].hyperparameters));
+
+  // Set by the user, augmentation holds on this study too, and says nothing more.
+  augment->setChecked(true);
+  QCOMPARE(label_of(augment), QStringLiteral("Augmentation"));
+  QVERIFY(trainer::for_training_set(page->hyperParameters(), takes.toInt()).augment);
+  QCOMPARE(epoch_clips->value(), 0);
 }
 
 void TrainTest::ticksAndEtaReadAsAPersonWouldWrite() {

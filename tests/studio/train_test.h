@@ -28,6 +28,7 @@ class TrainTest : public QObject {
   void everySchemaEntryOfEachMethodHasItsWidgetWithTheLibrarysRange();
   void aValueAtTheBoundIsTakenAndOnePastItCannotBeEntered();
   void aRunFromTheFormStoresTheHyperParametersOfPairlabTrainWithTheSameFlags();
+  void onAStudyThatIsNotSmallTheFormShowsAndTheRunStoresTheLargeStudyValues();
   void ticksAndEtaReadAsAPersonWouldWrite();
   void startAndTheStatusAreInViewWithoutScrolling();
   void wheelOverTheFormScrollsItAndChangesNoValue();
