@@ -17,7 +17,7 @@
 #include <QShowEvent>
 #include <QSplitter>
 #include <QTabWidget>
-#include <QTableWidget>
+#include <QTableView>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <atomic>
@@ -28,6 +28,7 @@
 #include "app/studio/live_view.h"
 #include "app/studio/prompt_view.h"
 #include "app/studio/session_link.h"
+#include "app/studio/session_tables.h"
 #include "app/studio/study_document.h"
 #include "app/studio/study_settings.h"
 #include "capture/device_list.h"
@@ -150,9 +151,10 @@ SessionPage::SessionPage(QWidget* parent)
   huge.setBold(true);
   countdown_->setFont(huge);
 
-  preflight_ = new QTableWidget(0, 3);
+  preflight_ = new QTableView;
   preflight_->setObjectName(QStringLiteral("preflightTable"));
-  preflight_->setHorizontalHeaderLabels({tr("Check"), tr("OK"), tr("Detail")});
+  preflight_model_ = new PreflightModel(preflight_);
+  preflight_->setModel(preflight_model_);
   preflight_->horizontalHeader()->setStretchLastSection(true);
   preflight_->verticalHeader()->hide();
   preflight_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -241,10 +243,10 @@ SessionPage::SessionPage(QWidget* parent)
   side_layout->addWidget(status_);
   side_layout->addLayout(buttons);
 
-  progress_ = new QTableWidget(0, 5);
+  progress_ = new QTableView;
   progress_->setObjectName(QStringLiteral("progressTable"));
-  progress_->setHorizontalHeaderLabels(
-      {tr("#"), tr("Condition"), tr("Repetition"), tr("Status"), tr("Takes")});
+  progress_model_ = new SessionCellsModel(progress_);
+  progress_->setModel(progress_model_);
   progress_->horizontalHeader()->setStretchLastSection(true);
   progress_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   progress_->verticalHeader()->hide();

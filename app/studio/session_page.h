@@ -34,12 +34,14 @@ class QDoubleSpinBox;
 class QEventLoop;
 class QLabel;
 class QPushButton;
-class QTableWidget;
+class QTableView;
 class QTabWidget;
 
 namespace pairlab::studio {
 
 class BackgroundTask;
+class PreflightModel;
+class SessionCellsModel;
 class LiveView;
 class PromptView;
 struct SessionLink;
@@ -87,7 +89,8 @@ class SessionPage : public Page {
   const std::optional<capture::SessionView>& lastView() const { return view_; }
   LiveView* liveView() const { return live_; }
   QPushButton* button(capture::SessionEvent event) const;
-  QTableWidget* progressTable() const { return progress_; }
+  QTableView* progressTable() const { return progress_; }
+  QTableView* preflightTable() const { return preflight_; }
   PromptView* promptView() const { return prompt_; }
   QLabel* stateLabel() const { return state_; }
   QLabel* summaryLabel() const { return summary_; }
@@ -185,10 +188,12 @@ class SessionPage : public Page {
   QLabel* summary_;
   QPushButton* replay_;
   QTabWidget* tabs_;
-  QTableWidget* preflight_;
+  QTableView* preflight_;
+  PreflightModel* preflight_model_;
   QLabel* counters_;
   QLabel* review_;
-  QTableWidget* progress_;
+  QTableView* progress_;
+  SessionCellsModel* progress_model_;
   std::vector<std::pair<capture::SessionEvent, QPushButton*>> buttons_;
 };
 

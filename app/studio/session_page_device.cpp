@@ -12,7 +12,6 @@
 #include <QShowEvent>
 #include <QSplitter>
 #include <QTabWidget>
-#include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <atomic>
@@ -23,6 +22,7 @@
 #include "app/studio/live_view.h"
 #include "app/studio/prompt_view.h"
 #include "app/studio/session_page.h"
+#include "app/studio/session_tables.h"
 #include "app/studio/study_document.h"
 #include "app/studio/study_settings.h"
 #include "capture/device_list.h"
@@ -155,22 +155,7 @@ void SessionPage::onReplayTimer() {
 }
 
 void SessionPage::showPreflight(const capture::PreflightReport& report) {
-  preflight_->setRowCount(static_cast<int>(report.checks.size()));
-  for (int row = 0; row < static_cast<int>(report.checks.size()); ++row) {
-    const auto& check = report.checks[static_cast<std::size_t>(row)];
-    const QString values[] = {QString::fromStdString(check.name),
-                              check.ok ? tr("ok") : tr("failed"),
-                              QString::fromStdString(check.detail)};
-    for (int column = 0; column < 3; ++column) {
-      auto* item = preflight_->item(row, column);
-      if (!item) {
-        item = new QTableWidgetItem;
-        preflight_->setItem(row, column, item);
-      }
-      item->setText(values[column]);
-      if (column == 1) item->setForeground(check.ok ? QColor(0, 130, 0) : QColor(190, 0, 0));
-    }
-  }
+  preflight_model_->set(report.checks);
 }
 
 void SessionPage::showCounters(const capture::SessionView& view) {

@@ -14,7 +14,7 @@
 #include <QShowEvent>
 #include <QSplitter>
 #include <QTabWidget>
-#include <QTableWidget>
+#include <QTableView>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <atomic>
@@ -26,6 +26,7 @@
 #include "app/studio/prompt_view.h"
 #include "app/studio/session_link.h"
 #include "app/studio/session_page.h"
+#include "app/studio/session_tables.h"
 #include "app/studio/session_worker.h"
 #include "app/studio/study_document.h"
 #include "app/studio/study_settings.h"
@@ -54,20 +55,6 @@ QString stateText(SessionState state) {
       return QObject::tr("Review the take");
     case SessionState::Finished:
       return QObject::tr("Session finished");
-  }
-  return {};
-}
-
-QColor statusColour(CellStatus status) {
-  switch (status) {
-    case CellStatus::Accepted:
-      return {190, 230, 190};
-    case CellStatus::Recorded:
-      return {250, 235, 170};
-    case CellStatus::Rejected:
-      return {245, 190, 190};
-    case CellStatus::Pending:
-      break;
   }
   return {};
 }
@@ -185,7 +172,7 @@ void SessionPage::endSession() {
   countdown_->clear();
   review_->clear();
   counters_->clear();
-  preflight_->setRowCount(0);
+  preflight_model_->set({});
   if (document_) document_->refreshTakes();
   updateControls();
 }
@@ -410,48 +397,30 @@ QString SessionPage::summaryText() const {
 
 void SessionPage::fillProgress() {
   if (!document_ || pairing_->currentIndex() < 0) {
-    progress_->setRowCount(0);
+    progress_model_->set({}, 0);
     return;
   }
   const Id pairing =
       view_ && view_->pairing_id ? *view_->pairing_id : pairing_->currentData().toLongLong();
   const auto& snapshot = document_->snapshot();
-  std::vector<const PlanCell*> cells;
-  for (const auto& cell : snapshot.cells)
-    if (cell.pairing_id == pairing) cells.push_back(&cell);
-  const Id current = view_ && view_->prompt ? view_->prompt->cell_id : 0;
-  progress_->setRowCount(static_cast<int>(cells.size()));
-  for (int row = 0; row < static_cast<int>(cells.size()); ++row) {
-    const PlanCell& cell = *cells[static_cast<std::size_t>(row)];
-    QString condition = QStringLiteral("?");
+  std::vector<SessionCellRow> rows;
+  for (const auto& cell : snapshot.cells) {
+    if (cell.pairing_id != pairing) continue;
+    SessionCellRow row;
+    row.cell_id = cell.id;
+    row.condition = "?";
     for (const auto& c : snapshot.conditions)
-      if (c.id == cell.condition_id) condition = QString::fromStdString(c.code());
-    const auto takes = std::count_if(snapshot.takes.begin(), snapshot.takes.end(),
-                                     [&](const Take& t) { return t.plan_cell_id == cell.id; });
-    // A skipped cell is pending in the plan, and skipped to the operator.
-    const bool skipped = snapshot.isSkipped(cell);
-    const QString values[] = {
-        QString::number(row + 1), condition, QString::number(cell.repetition),
-        skipped ? tr("skipped") : QString::fromStdString(cell_status_code(cell.status)),
-        QString::number(takes)};
-    for (int column = 0; column < 5; ++column) {
-      auto* item = progress_->item(row, column);
-      if (!item) {
-        item = new QTableWidgetItem;
-        progress_->setItem(row, column, item);
-      }
-      item->setText(values[column]);
-      item->setData(Qt::UserRole, QVariant::fromValue<qlonglong>(cell.id));
-      const QColor colour = cell.id == current ? QColor(170, 200, 250)
-                            : skipped          ? QColor(215, 218, 240)
-                                               : statusColour(cell.status);
-      item->setData(Qt::BackgroundRole, colour.isValid() ? QVariant(QBrush(colour)) : QVariant());
-      QFont font = item->font();
-      font.setBold(cell.id == current);
-      item->setFont(font);
-      if (cell.id == current && column == 0) progress_->scrollToItem(item);
-    }
+      if (c.id == cell.condition_id) row.condition = c.code();
+    row.repetition = cell.repetition;
+    row.status = cell.status;
+    row.skipped = snapshot.isSkipped(cell);
+    row.takes = std::count_if(snapshot.takes.begin(), snapshot.takes.end(),
+                              [&](const Take& t) { return t.plan_cell_id == cell.id; });
+    rows.push_back(std::move(row));
   }
+  progress_model_->set(std::move(rows), view_ && view_->prompt ? view_->prompt->cell_id : 0);
+  if (const int current = progress_model_->currentRow(); current >= 0)
+    progress_->scrollTo(progress_model_->index(current, 0));
 }
 
 void SessionPage::updateControls() {

@@ -15,7 +15,6 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTableView>
-#include <QTableWidget>
 #include <QTimer>
 #include <QtTest>
 #include <chrono>
@@ -212,7 +211,7 @@ void NewStudyTest::newStudyToATrainedModelWithoutTheCommandLine() {
   QTRY_VERIFY2_WITH_TIMEOUT(session->sessionOpen(), qPrintable(seen()), std::min(wait, 60000));
   QTRY_VERIFY_WITH_TIMEOUT(QApplication::activeWindow() == window_.get(),
                            wait);  // Space goes to it
-  QCOMPARE(session->progressTable()->rowCount(), pairing_cells);
+  QCOMPARE(session->progressTable()->model()->rowCount(), pairing_cells);
   for (int take = 0; take < kTakes; ++take) {
     QTRY_VERIFY_WITH_TIMEOUT(inState(session, SessionState::Preparing) &&
                                  session->lastView()->preflight.ok() &&
@@ -227,7 +226,7 @@ void NewStudyTest::newStudyToATrainedModelWithoutTheCommandLine() {
     auto* review = session->findChild<QLabel*>(QStringLiteral("reviewLabel"));
     QVERIFY2(review->text().contains(QStringLiteral("complete")), qPrintable(review->text()));
     QTest::keyClick(session, Qt::Key_A);
-    QTRY_COMPARE_WITH_TIMEOUT(session->progressTable()->item(take, 3)->text(),
+    QTRY_COMPARE_WITH_TIMEOUT(testing::cell(session->progressTable(), take, 3),
                               QStringLiteral("accepted"), wait);
   }
   QTest::mouseClick(begin, Qt::LeftButton);  // End session

@@ -6,7 +6,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSignalSpy>
-#include <QTableWidget>
+#include <QTableView>
 #include <QtTest>
 #include <algorithm>
 
@@ -18,6 +18,7 @@
 #include "app/studio/takes_page.h"
 #include "capture/retrack.h"
 #include "dataset/study.h"
+#include "tests/studio/view_cell.h"
 
 namespace pairlab::studio::testing {
 namespace {
@@ -154,7 +155,7 @@ SessionPage* SessionTest::openSessionPage(const QString& uri, double duration_s,
 void SessionTest::fullTakeThroughShortcutsIsStoredAndAccepted() {
   SessionPage* page = openSessionPage(QStringLiteral("pairlab-virtual://kinect/0?seed=11"), 1.0);
   QVERIFY(page);
-  QCOMPARE(page->progressTable()->rowCount(), 2);
+  QCOMPARE(page->progressTable()->model()->rowCount(), 2);
 
   auto* begin = page->findChild<QPushButton*>(QStringLiteral("beginButton"));
   QVERIFY(begin);
@@ -169,9 +170,9 @@ void SessionTest::fullTakeThroughShortcutsIsStoredAndAccepted() {
   QVERIFY(inState(page, SessionState::Preparing));
   QVERIFY(page->button(SessionEvent::Start)->isEnabled());
   QVERIFY(!page->button(SessionEvent::Accept)->isEnabled());
-  auto* preflight = page->findChild<QTableWidget*>(QStringLiteral("preflightTable"));
-  QCOMPARE(preflight->rowCount(), 6);
-  for (int row = 0; row < 6; ++row) QCOMPARE(preflight->item(row, 1)->text(), QString("ok"));
+  auto* preflight = page->findChild<QTableView*>(QStringLiteral("preflightTable"));
+  QCOMPARE(preflight->model()->rowCount(), 6);
+  for (int row = 0; row < 6; ++row) QCOMPARE(cell(preflight, row, 1), QString("ok"));
   auto* prompt = page->promptView();
   QVERIFY2(prompt->plainText().contains("P01"), qPrintable(prompt->plainText()));
   QVERIFY(prompt->plainText().contains("cell 1 of 2"));
@@ -202,13 +203,13 @@ void SessionTest::fullTakeThroughShortcutsIsStoredAndAccepted() {
   QVERIFY2(counters->text().contains("dropped 0"), qPrintable(counters->text()));
   auto* review = page->findChild<QLabel*>(QStringLiteral("reviewLabel"));
   QVERIFY2(review->text().contains("complete"), qPrintable(review->text()));
-  QCOMPARE(page->progressTable()->item(0, 3)->text(), QString("recorded"));
+  QCOMPARE(cell(page->progressTable(), 0, 3), QString("recorded"));
 
   QTest::keyClick(page, Qt::Key_A);  // accept
   QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Preparing), kWaitMs);
   QCOMPARE(page->lastView()->prompt->cell_id, cells_[1]);
-  QCOMPARE(page->progressTable()->item(0, 3)->text(), QString("accepted"));
-  QCOMPARE(page->progressTable()->item(0, 4)->text(), QString("1"));
+  QCOMPARE(cell(page->progressTable(), 0, 3), QString("accepted"));
+  QCOMPARE(cell(page->progressTable(), 0, 4), QString("1"));
 
   page->endSession();
   QTRY_VERIFY_WITH_TIMEOUT(!page->busy(), kWaitMs);
@@ -269,11 +270,12 @@ void SessionTest::promptIsNeverCutAndTheStateFollowsTheChecks() {
   // The cell list shows many of the 29 cells at the smaller size.
   window_->resize(1024, 700);
   QTRY_COMPARE_WITH_TIMEOUT(window_->size(), QSize(1024, 700), kWaitMs);
-  QCOMPARE(page->progressTable()->rowCount(), 29);
+  QCOMPARE(page->progressTable()->model()->rowCount(), 29);
   int visible = 0;
-  QTableWidget* table = page->progressTable();
-  for (int row = 0; row < table->rowCount(); ++row)
-    if (table->viewport()->rect().contains(table->visualItemRect(table->item(row, 0)))) ++visible;
+  QTableView* table = page->progressTable();
+  for (int row = 0; row < table->model()->rowCount(); ++row)
+    if (table->viewport()->rect().contains(table->visualRect(table->model()->index(row, 0))))
+      ++visible;
   QVERIFY2(visible >= 6, qPrintable(QString::number(visible)));
 
   QTest::keyClick(page, Qt::Key_Space);
@@ -511,7 +513,7 @@ void SessionTest::anAcceptCanBeUndoneAndTheTakeIsReviewedAgain() {
   QCOMPARE(take.status, TakeStatus::Complete);
   QTest::keyClick(page, Qt::Key_A);  // accepted by mistake
   QTRY_VERIFY_WITH_TIMEOUT(inState(page, SessionState::Preparing), kWaitMs);
-  QCOMPARE(page->progressTable()->item(0, 3)->text(), QString("accepted"));
+  QCOMPARE(cell(page->progressTable(), 0, 3), QString("accepted"));
   QCOMPARE(Study::open(path_).plan_cell(cells_[0]).status, CellStatus::Accepted);
   QVERIFY(page->button(SessionEvent::UndoAccept)->isVisible());
   QVERIFY(page->button(SessionEvent::UndoAccept)->isEnabled());
@@ -522,7 +524,7 @@ void SessionTest::anAcceptCanBeUndoneAndTheTakeIsReviewedAgain() {
   QCOMPARE(page->lastView()->last_take->take_id, take.take_id);
   auto* review = page->findChild<QLabel*>(QStringLiteral("reviewLabel"));
   QVERIFY2(review->text().contains(QString::fromStdString(take.key)), qPrintable(review->text()));
-  QCOMPARE(page->progressTable()->item(0, 3)->text(), QString("recorded"));
+  QCOMPARE(cell(page->progressTable(), 0, 3), QString("recorded"));
   QCOMPARE(Study::open(path_).plan_cell(cells_[0]).status, CellStatus::Recorded);
   QVERIFY(!page->button(SessionEvent::UndoAccept)->isVisible());
   // Decided again: a retake, and the first take stays in the study.
@@ -537,12 +539,12 @@ void SessionTest::aSkippedCellReadsSkippedOnTheSessionGridAndTakesPages() {
       beginOn(QStringLiteral("pairlab-virtual://kinect/0?seed=11&depth=off"), 1.0, {});
   QVERIFY(page);
   QTRY_VERIFY_WITH_TIMEOUT(page->button(SessionEvent::Skip)->isEnabled(), kWaitMs);
-  QCOMPARE(page->progressTable()->item(0, 3)->text(), QString("pending"));
+  QCOMPARE(cell(page->progressTable(), 0, 3), QString("pending"));
   QTest::keyClick(page, Qt::Key_S);
   QTRY_VERIFY_WITH_TIMEOUT(
       page->lastView()->prompt && page->lastView()->prompt->cell_id == cells_[1], kWaitMs);
-  QTRY_COMPARE_WITH_TIMEOUT(page->progressTable()->item(0, 3)->text(), QString("skipped"), kWaitMs);
-  QCOMPARE(page->progressTable()->item(1, 3)->text(), QString("pending"));
+  QTRY_COMPARE_WITH_TIMEOUT(cell(page->progressTable(), 0, 3), QString("skipped"), kWaitMs);
+  QCOMPARE(cell(page->progressTable(), 1, 3), QString("pending"));
 
   // The Grid: the skipped cell says so, in its text, its tooltip and the label its takes get.
   auto* grid = window_->page<GridPage>(QStringLiteral("grid"));
@@ -568,7 +570,7 @@ void SessionTest::aSkippedCellReadsSkippedOnTheSessionGridAndTakesPages() {
   // Undone, it waits again.
   window_->showPage(QStringLiteral("session"));
   QTest::keyClick(page, Qt::Key_U);
-  QTRY_COMPARE_WITH_TIMEOUT(page->progressTable()->item(0, 3)->text(), QString("pending"), kWaitMs);
+  QTRY_COMPARE_WITH_TIMEOUT(cell(page->progressTable(), 0, 3), QString("pending"), kWaitMs);
   QTRY_COMPARE_WITH_TIMEOUT(skipped.data().toString(), QStringLiteral("·"), kWaitMs);
 }
 
@@ -605,7 +607,7 @@ void SessionTest::thePairingIsRememberedPerStudy() {
   page = window_->page<SessionPage>(QStringLiteral("session"));
   pairing = page->findChild<QComboBox*>(QStringLiteral("pairingBox"));
   QCOMPARE(pairing->currentData().toLongLong(), second);
-  QCOMPARE(page->progressTable()->rowCount(), 1);  // the second pairing's one cell
+  QCOMPARE(page->progressTable()->model()->rowCount(), 1);  // the second pairing's one cell
 }
 
 }  // namespace pairlab::studio::testing
