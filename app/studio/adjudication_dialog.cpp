@@ -8,26 +8,15 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QTableWidget>
+#include <QTableView>
 #include <QVBoxLayout>
 
 #include "annotate/records.h"
 #include "annotate/review.h"
+#include "app/studio/adjudication_model.h"
 
 namespace pairlab::studio {
 namespace {
-
-QString frameText(const std::optional<int>& f) {
-  return f ? QString::number(*f) : QStringLiteral("-");
-}
-QString handText(const std::optional<Hand>& h) {
-  return h ? QString(hand_code(*h)) : QStringLiteral("-");
-}
-QString statusText(const std::optional<bool>& accepted) {
-  return !accepted   ? QObject::tr("undecided")
-         : *accepted ? QObject::tr("accepted")
-                     : QObject::tr("rejected");
-}
 
 void fillHands(QComboBox* box) {
   box->addItem(QStringLiteral("-"));
@@ -56,30 +45,14 @@ AdjudicationDialog::AdjudicationDialog(const QString& take_name,
     if (annotate::is_person(name)) people_.push_back(a);
   }
 
-  table_ = new QTableWidget(static_cast<int>(people_.size()), 7, this);
+  table_ = new QTableView(this);
   table_->setObjectName(QStringLiteral("adjudicationVersions"));
-  table_->setHorizontalHeaderLabels({tr("annotator"), tr("contact"), tr("hands"), tr("trim"),
-                                     tr("flags"), tr("status"), tr("saved")});
+  model_ = new AdjudicationVersionsModel(people_, table_);
+  table_->setModel(model_);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->hide();
-  for (int r = 0; r < static_cast<int>(people_.size()); ++r) {
-    const Annotation& a = people_[static_cast<std::size_t>(r)];
-    QString who = QString::fromStdString(a.annotator);
-    if (a.adjudicated) who += tr(" (adjudicated)");
-    const QStringList cells = {
-        who,
-        frameText(a.contact_frame),
-        handText(a.hand_a) + QLatin1Char(' ') + handText(a.hand_b),
-        a.trim_start || a.trim_end
-            ? frameText(a.trim_start) + QLatin1Char(':') + frameText(a.trim_end)
-            : QString(),
-        QString::fromStdString(annotate::flags_text(a.flags)),
-        statusText(a.accepted),
-        QString::fromStdString(a.created_at)};
-    for (int c = 0; c < cells.size(); ++c) table_->setItem(r, c, new QTableWidgetItem(cells[c]));
-  }
   table_->resizeColumnsToContents();
   table_->horizontalHeader()->setStretchLastSection(true);
 
@@ -94,9 +67,9 @@ AdjudicationDialog::AdjudicationDialog(const QString& take_name,
   fillHands(hand_b_);
   status_ = new QComboBox(this);
   status_->setObjectName(QStringLiteral("adjudicatedStatus"));
-  status_->addItem(statusText(std::nullopt));
-  status_->addItem(statusText(true), true);
-  status_->addItem(statusText(false), false);
+  status_->addItem(AdjudicationVersionsModel::statusText(std::nullopt));
+  status_->addItem(AdjudicationVersionsModel::statusText(true), true);
+  status_->addItem(AdjudicationVersionsModel::statusText(false), false);
   name_ = new QLineEdit(adjudicator, this);
   name_->setObjectName(QStringLiteral("adjudicatorName"));
   name_->setPlaceholderText(tr("your name"));
@@ -125,7 +98,8 @@ AdjudicationDialog::AdjudicationDialog(const QString& take_name,
   layout->addWidget(buttons_);
   resize(640, 420);
 
-  connect(table_, &QTableWidget::currentCellChanged, this, [this](int row) { choose(row); });
+  connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+          [this](const QModelIndex& current) { choose(current.isValid() ? current.row() : -1); });
   connect(name_, &QLineEdit::textChanged, this, &AdjudicationDialog::check);
   choose(-1);
 }
@@ -146,7 +120,7 @@ void AdjudicationDialog::choose(int row) {
 
 void AdjudicationDialog::check() {
   QString problem;
-  if (table_->currentRow() < 0)
+  if (table_->currentIndex().row() < 0)
     problem = tr("Choose a version in the list.");
   else if (name_->text().trimmed().isEmpty())
     problem = tr("Give your name as the adjudicator.");
@@ -155,7 +129,7 @@ void AdjudicationDialog::check() {
 }
 
 std::optional<Annotation> AdjudicationDialog::chosen() const {
-  const int row = table_->currentRow();
+  const int row = table_->currentIndex().row();
   if (row < 0 || row >= static_cast<int>(people_.size())) return std::nullopt;
   Annotation a = people_[static_cast<std::size_t>(row)];
   a.contact_frame = contact_->value() < 0 ? std::nullopt : std::optional(contact_->value());

@@ -15,9 +15,11 @@ class QDialogButtonBox;
 class QLabel;
 class QLineEdit;
 class QSpinBox;
-class QTableWidget;
+class QTableView;
 
 namespace pairlab::studio {
+
+class AdjudicationVersionsModel;
 
 class AdjudicationDialog : public QDialog {
   Q_OBJECT
@@ -31,7 +33,7 @@ class AdjudicationDialog : public QDialog {
   std::optional<Annotation> chosen() const;
   QString adjudicator() const;
 
-  QTableWidget* versions() const { return table_; }
+  QTableView* versions() const { return table_; }
   QSpinBox* contact() const { return contact_; }
   QComboBox* status() const { return status_; }
 
@@ -40,7 +42,8 @@ class AdjudicationDialog : public QDialog {
   void check();
 
   std::vector<Annotation> people_;
-  QTableWidget* table_;
+  QTableView* table_;
+  AdjudicationVersionsModel* model_;
   QSpinBox* contact_;
   QComboBox* hand_a_;
   QComboBox* hand_b_;

@@ -28,6 +28,7 @@
 #include "app/studio/timeline.h"
 #include "dataset/study.h"
 #include "tests/studio/modal.h"
+#include "tests/studio/view_cell.h"
 
 namespace pairlab::studio::testing {
 namespace {
@@ -231,8 +232,8 @@ void ClipsTest::twoAnnotatorsDisagreeTheAdjudicationFromThePageIsWhatTrainingUse
   QStringList listed;
   whenDialog(QStringLiteral("adjudicationDialog"), [&](QDialog* d) {
     auto* dialog = qobject_cast<AdjudicationDialog*>(d);
-    for (int r = 0; r < dialog->versions()->rowCount(); ++r)
-      listed << dialog->versions()->item(r, 0)->text();
+    for (int r = 0; r < dialog->versions()->model()->rowCount(); ++r)
+      listed << cell(dialog->versions(), r, 0);
     dialog->versions()->selectRow(listed.indexOf(QStringLiteral("bob")));
     QCOMPARE(dialog->contact()->value(), 26);
     dialog->contact()->setValue(24);
@@ -362,9 +363,8 @@ void ClipsTest::anAdjudicationReadsTheSameOnEveryPageWithTheAdjudicatedValues() 
 
   whenDialog(QStringLiteral("adjudicationDialog"), [&](QDialog* d) {
     auto* dialog = qobject_cast<AdjudicationDialog*>(d);
-    for (int r = 0; r < dialog->versions()->rowCount(); ++r) {
-      if (dialog->versions()->item(r, 0)->text() == QStringLiteral("bob"))
-        dialog->versions()->selectRow(r);
+    for (int r = 0; r < dialog->versions()->model()->rowCount(); ++r) {
+      if (cell(dialog->versions(), r, 0) == QStringLiteral("bob")) dialog->versions()->selectRow(r);
     }
     dialog->findChild<QLineEdit*>(QStringLiteral("adjudicatorName"))
         ->setText(QStringLiteral("lead"));
