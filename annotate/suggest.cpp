@@ -129,6 +129,49 @@ HandSuggestion decide_hand(const HandEvidence& left, const HandEvidence& right,
   return out;
 }
 
+Hand other_hand(Hand hand) {
+  return hand == Hand::Left ? Hand::Right : Hand::Left;
+}
+
+const HandEvidence& evidence_of(const HandSuggestion& s, Hand hand) {
+  return hand == Hand::Left ? s.left : s.right;
+}
+
+// Whether the evidence says, through Tracked joints, that the person's hands were not the
+// planned ones: a tracker reports a hand it cannot see as Inferred, often at the partner's fist
+// (the far hand's votes come from the near fist) or hanging (the far arm behind the trunk).
+bool clearly_not_planned(const HandSuggestion& s, Hand planned, const SuggestOptions& options) {
+  const double strong = std::max(s.left.travel_m, s.right.travel_m);
+  const auto tracked = [&](const HandEvidence& e) { return e.tracked >= options.clear_tracked; };
+  const auto hung = [&](const HandEvidence& e) {
+    return tracked(e) && std::max(0.0, e.travel_m) < options.both_ratio * strong;
+  };
+  const auto touched = [&](const HandEvidence& e) {
+    return tracked(e) && e.distance_m <= options.touch_distance_m;
+  };
+  if (planned == Hand::Both) return hung(s.left) || hung(s.right);
+  const HandEvidence& mine = evidence_of(s, planned);
+  const HandEvidence& other = evidence_of(s, other_hand(planned));
+  if (s.hand == Hand::Both) return touched(other) && !hung(other);
+  return hung(mine) && touched(other);
+}
+
+void take_plan(HandSuggestion& s, Hand planned) {
+  s.hand = planned;
+  s.from_plan = true;
+  // The plan is what was asked, not what was seen: a reviewer should look.
+  s.confidence = std::min(s.confidence, 0.4);
+}
+
+void weigh_plan(HandSuggestion& a, HandSuggestion& b, const HandCombination& planned,
+                const SuggestOptions& options) {
+  if (a.hand != planned.a && !clearly_not_planned(a, planned.a, options)) take_plan(a, planned.a);
+  if (b.hand != planned.b && !clearly_not_planned(b, planned.b, options)) take_plan(b, planned.b);
+  if ((a.hand == Hand::Both) == (b.hand == Hand::Both)) return;
+  if (a.hand != planned.a) take_plan(a, planned.a);
+  if (b.hand != planned.b) take_plan(b, planned.b);
+}
+
 // The decided hands' cleaned distance per frame, by the one definition (dataset/contact_frame.h).
 std::vector<double> named_distance(const std::vector<double> (&pair)[2][2], Hand a, Hand b) {
   const std::size_t n = pair[0][0].size();
@@ -161,7 +204,7 @@ std::vector<double> hand_distance(const Layout& layout, const std::vector<Frame>
 }
 
 Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
-                   const SuggestOptions& options) {
+                   const SuggestOptions& options, const std::optional<HandCombination>& planned) {
   Suggestion out;
   const int n = static_cast<int>(frames.size());
   out.distance_m.assign(frames.size(), kNaN);
@@ -198,8 +241,12 @@ Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
     std::vector<double> at_contact;
     double nearest = std::numeric_limits<double>::infinity();
     const int mine = hand == Hand::Left ? 0 : 1;
+    const int joint = hand_joint(layout, hand);
+    int tracked = 0;
     for (int f = std::max(0, contact - w); f <= std::min(n - 1, contact + w); ++f) {
       at_contact.push_back(r[f]);
+      const Pose& me = self(frames[f]);
+      if (joint < me.joint_count() && me.state[joint] == JointState::Tracked) ++tracked;
       for (int k = 0; k < 2; ++k) {
         const double d = person_a ? pair[mine][k][f] : pair[k][mine][f];
         if (std::isfinite(d)) nearest = std::min(nearest, d);
@@ -214,6 +261,9 @@ Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
     e.seen = std::isfinite(e.reach_m) && std::isfinite(nearest);
     e.travel_m = std::isfinite(start) ? e.reach_m - start : e.reach_m;
     e.distance_m = nearest;
+    e.tracked = at_contact.empty()
+                    ? 0.0
+                    : static_cast<double>(tracked) / static_cast<double>(at_contact.size());
     if (!e.seen) e = HandEvidence{};
     return e;
   };
@@ -221,10 +271,16 @@ Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
                            evidence(pose_a, pose_b, Hand::Right, true), options);
   out.hand_b = decide_hand(evidence(pose_b, pose_a, Hand::Left, false),
                            evidence(pose_b, pose_a, Hand::Right, false), options);
+  // The contact is timed on the hands seen meeting even where the plan names others: a hand
+  // the tracker mislabels (the far hand's votes from the near fist) still met at that moment,
+  // while the plan's hand may be the one the tracker left somewhere else.
+  const Hand seen_a = out.hand_a->hand;
+  const Hand seen_b = out.hand_b->hand;
+  if (planned) weigh_plan(*out.hand_a, *out.hand_b, *planned, options);
 
-  // The contact frame proper, on the distance of the hands just decided (the paper's "hand"
-  // of the clip), as dataset/contact_frame.h defines it for the truth and the metrics too.
-  const std::vector<double> named = named_distance(pair, out.hand_a->hand, out.hand_b->hand);
+  // The contact frame proper, on the distance of the hands seen meeting (the paper's "hand" of
+  // the clip), as dataset/contact_frame.h defines it for the truth and the metrics too.
+  const std::vector<double> named = named_distance(pair, seen_a, seen_b);
   best = contact_frame(named, rough - options.refine_window, rough + options.refine_window);
   if (best < 0) best = rough;
   const std::vector<double>& d = std::isfinite(named[best]) ? named : out.distance_m;

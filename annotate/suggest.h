@@ -18,6 +18,14 @@
 // the horizontal line between the two persons' chests) from the take's start to contact, and
 // its distance to the partner's nearest hand there. Both hands (B) when the weaker hand
 // travels at least `both_ratio` as far as the stronger one and both come close to the partner.
+// The take's planned hands (its grid cell's condition, what the operator prompted), when given,
+// decide where the tracked evidence is weak: a tracker can place a hand it does not see at the
+// partner's fist or leave it hanging. A person's hands differ from the plan only when the
+// joints that say so are Tracked around contact (at least `clear_tracked` of the frames): the
+// planned hand hung (travelled less than `both_ratio` of the other) for a single hand; the
+// other hand reached and touched too for both. The protocol has both persons use both hands or
+// neither, so a pair of one both-hands and one single-hand person is taken back to the plan for
+// whichever of them deviates from it.
 // Frames and the reported contact frame use Frame::index (the take's original numbering).
 #pragma once
 
@@ -44,6 +52,9 @@ struct SuggestOptions {
   double both_ratio = 0.55;
   // A hand farther than this from the partner's nearest hand at contact did not touch.
   double touch_distance_m = 0.25;
+  // Evidence against the planned hands counts when the hands saying so are Tracked in at least
+  // this share of the frames around contact.
+  double clear_tracked = 0.8;
 };
 
 struct ContactSuggestion {
@@ -56,12 +67,14 @@ struct HandEvidence {
   double reach_m = 0.0;     // forward reach toward the partner at contact
   double travel_m = 0.0;    // reach at contact minus reach at the take's start
   double distance_m = 0.0;  // to the partner's nearest hand around contact
+  double tracked = 0.0;     // share of the frames around contact the hand was Tracked
   bool seen = false;        // the hand had data around contact
 };
 
 struct HandSuggestion {
   Hand hand = Hand::Right;
   double confidence = 0.0;
+  bool from_plan = false;  // the evidence was too weak to differ from the planned hand
   HandEvidence left;
   HandEvidence right;
 };
@@ -78,8 +91,10 @@ struct Suggestion {
 std::vector<double> hand_distance(const Layout& layout, const std::vector<Frame>& frames,
                                   Hand hand_a, Hand hand_b, const SuggestOptions& options = {});
 
+// `planned`: the take's planned hands (Take::hands), when it has them.
 Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
-                   const SuggestOptions& options = {});
+                   const SuggestOptions& options = {},
+                   const std::optional<HandCombination>& planned = std::nullopt);
 
 // The suggestion as an annotation under the reserved annotator "suggested". Its confidence is
 // the lowest of the three; the note spells out each one.

@@ -30,7 +30,8 @@ SuggestReport suggest_and_save(Study& study, const std::vector<Take>& takes,
       report.stopped = true;
       break;
     }
-    const Suggestion s = suggest(layout_by_name(take.layout), study.frames(take.id));
+    const Suggestion s =
+        suggest(layout_by_name(take.layout), study.frames(take.id), {}, take.hands);
     SuggestedTake done{take, suggestion_annotation(take.id, s), false};
     const auto previous = study.current_annotation(take.id, kSuggestionAnnotator);
     if (!previous || !same_suggestion(*previous, done.annotation)) {

@@ -52,6 +52,99 @@ TEST(Suggest, NoContactWithoutThePartner) {
   EXPECT_FALSE(suggest(kinect_v2_layout(), {}).contact);
 }
 
+// A tracker that cannot see a hand reports it Inferred, and where: the far hand's votes come
+// from the near fist (so it is placed beside it), or the far arm behind the trunk is left
+// hanging. The plan then says which hands were used.
+void mislabel_far_hand_at_near_fist(std::vector<Frame>& frames, Hand near, Hand far) {
+  const Layout& layout = kinect_v2_layout();
+  const int from = near == Hand::Left ? layout.hand_left : layout.hand_right;
+  const int to = far == Hand::Left ? layout.hand_left : layout.hand_right;
+  for (Frame& f : frames) {
+    f.a.position.col(to) = f.a.position.col(from) + Eigen::Vector3f(0.0f, 0.03f, 0.02f);
+    f.a.state[to] = JointState::Inferred;
+  }
+}
+
+TEST(Suggest, ThePlannedHandDecidesWhereTheTrackerPutAnUnseenHandAtTheFist) {
+  FistBump spec;
+  spec.contact = 47;
+  spec.jitter_m = 0.008;
+  auto frames = make_fist_bump(spec);  // RR
+  mislabel_far_hand_at_near_fist(frames, Hand::Right, Hand::Left);
+  const auto unplanned = suggest(kinect_v2_layout(), frames);
+  ASSERT_TRUE(unplanned.hand_a);
+  EXPECT_EQ(unplanned.hand_a->hand, Hand::Both);  // what the evidence alone says
+  const auto planned = suggest(kinect_v2_layout(), frames, {}, HandCombination{});
+  ASSERT_TRUE(planned.hand_a && planned.hand_b && planned.contact);
+  EXPECT_EQ(planned.hand_a->hand, Hand::Right);
+  EXPECT_TRUE(planned.hand_a->from_plan);
+  EXPECT_LE(planned.hand_a->confidence, 0.4);
+  EXPECT_EQ(planned.hand_b->hand, Hand::Right);
+  EXPECT_FALSE(planned.hand_b->from_plan);
+  EXPECT_NEAR(planned.contact->frame, 47, 2);
+}
+
+TEST(Suggest, ThePlannedBothHandsDecideWhereTheFarHandIsLeftHangingUnseen) {
+  FistBump spec;
+  spec.hand_a = Hand::Both;
+  spec.hand_b = Hand::Both;
+  spec.contact = 47;
+  spec.jitter_m = 0.008;
+  auto frames = make_fist_bump(spec);
+  const auto rest = make_fist_bump(FistBump{});  // the same persons, A's left hand hanging
+  const Layout& layout = kinect_v2_layout();
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    for (const char* part : {"HandLeft", "WristLeft", "HandTipLeft", "ThumbLeft", "ElbowLeft"}) {
+      const int j = layout.index_of(part);
+      frames[f].a.position.col(j) = rest[f].a.position.col(j);
+      frames[f].a.state[j] = JointState::Inferred;
+    }
+  }
+  EXPECT_EQ(suggest(layout, frames).hand_a->hand, Hand::Right);
+  const auto planned = suggest(layout, frames, {}, HandCombination{Hand::Both, Hand::Both});
+  EXPECT_EQ(planned.hand_a->hand, Hand::Both);
+  EXPECT_EQ(planned.hand_b->hand, Hand::Both);
+}
+
+TEST(Suggest, HandsOtherThanThePlannedOnesAreFoundWhereTheirJointsAreTracked) {
+  struct Case {
+    HandCombination performed, planned;
+  };
+  for (const Case& c : {Case{{Hand::Left, Hand::Right}, {Hand::Right, Hand::Right}},
+                        Case{{Hand::Right, Hand::Left}, {Hand::Left, Hand::Left}},
+                        Case{{Hand::Right, Hand::Right}, {Hand::Both, Hand::Both}},
+                        Case{{Hand::Both, Hand::Both}, {Hand::Left, Hand::Right}}}) {
+    FistBump spec;
+    spec.hand_a = c.performed.a;
+    spec.hand_b = c.performed.b;
+    spec.contact = 47;
+    spec.jitter_m = 0.008;
+    const auto s = suggest(kinect_v2_layout(), make_fist_bump(spec), {}, c.planned);
+    ASSERT_TRUE(s.hand_a && s.hand_b && s.contact);
+    EXPECT_EQ(s.hand_a->hand, c.performed.a)
+        << c.performed.code() << " planned " << c.planned.code();
+    EXPECT_EQ(s.hand_b->hand, c.performed.b)
+        << c.performed.code() << " planned " << c.planned.code();
+    EXPECT_FALSE(s.hand_a->from_plan || s.hand_b->from_plan);
+    EXPECT_NEAR(s.contact->frame, 47, 2) << c.performed.code();
+  }
+}
+
+TEST(Suggest, OnePersonWithBothHandsAgainstASingleHandIsTakenBackToThePlan) {
+  // The protocol has both persons use both hands or neither: A's left hand, Tracked but placed
+  // at the fist by the tracker, is not enough to report A with both hands against B's one.
+  FistBump spec;
+  spec.contact = 47;
+  spec.jitter_m = 0.008;
+  auto frames = make_fist_bump(spec);  // RR
+  mislabel_far_hand_at_near_fist(frames, Hand::Right, Hand::Left);
+  for (Frame& f : frames) f.a.state[kinect_v2_layout().hand_left] = JointState::Tracked;
+  EXPECT_EQ(suggest(kinect_v2_layout(), frames).hand_a->hand, Hand::Both);
+  const auto planned = suggest(kinect_v2_layout(), frames, {}, HandCombination{});
+  EXPECT_EQ(planned.hand_a->hand, Hand::Right);
+  EXPECT_EQ(planned.hand_b->hand, Hand::Right);
+}
+
 TEST(Suggest, SuggestionAnnotationIsUnderTheReservedNameWithTheLowestConfidence) {
   const auto s = suggest(kinect_v2_layout(), make_fist_bump({}));
   const Annotation a = suggestion_annotation(7, s);
