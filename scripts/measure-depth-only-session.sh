@@ -4,7 +4,10 @@
 # its joints from PairLab's tracker; beside it the same takes (same seed, same plan cells) with
 # the simulator's truth joints. Prints how many takes completed with two bodies, how many
 # contact-frame suggestions fall within 2 frames of the truth, and the test RMSE of a model
-# trained on each study (the same split seed, the same method and epochs).
+# trained on each study (the same split seed, the same method and epochs), each on its own
+# study's test takes and, for the tracked one, also on the truth's test takes (the same takes:
+# a model is compared with another on the same targets; the tracked study's own targets carry
+# the tracker's error, which no model can predict).
 #   scripts/measure-depth-only-session.sh [build-dir]   TAKES=16 SEED=41 EPOCHS=10 METHOD=proposed
 # Targets (issue 22): every take complete, suggestions within 2 frames on >= 90 % of takes, the
 # depth-only model's RMSE within 10 % of the truth-trained one's.
@@ -43,12 +46,21 @@ rmse() {  # the y0=true RMSE of a run trained on the study's split
 }
 rmse_depth=$(rmse "$depth")
 rmse_truth=$(rmse "$truth")
+# The tracked study's model on the truth's test takes: a copy of the truth study with that
+# model stored under its run, evaluated there (both studies' first run and model).
+cross=$work/cross.pairlab
+cp "$truth" "$cross"
+"$pairlab" model-export "$depth" --model 1 --out "$work/tracked.model" >/dev/null
+"$pairlab" model-import "$cross" "$work/tracked.model" --run 1 >/dev/null
+rmse_cross=$("$pairlab" eval "$cross" --run 1 | sed -n 's/^y0=true: RMSE \([0-9.]*\) cm.*/\1/p')
 
 echo "takes complete: ${complete:-0} of $takes (depth only, clothed, PairLab's tracker; ${tracked_s} s)"
 echo "contact-frame suggestions within 2 frames of the truth: ${within:-none}"
-python3 - "$rmse_depth" "$rmse_truth" <<'PY'
+python3 - "$rmse_depth" "$rmse_truth" "$rmse_cross" <<'PY'
 import sys
-d, t = (float(x) for x in sys.argv[1:])
+d, t, c = (float(x) for x in sys.argv[1:])
 print(f"model RMSE (y0=true, test takes): trained on PairLab-tracked joints {d:.2f} cm, "
       f"on the truth's joints {t:.2f} cm: {100 * (d - t) / t:+.1f} %")
+print(f"on the truth's test takes: the model trained on PairLab-tracked joints {c:.2f} cm, "
+      f"on the truth's joints {t:.2f} cm: {100 * (c - t) / t:+.1f} %")
 PY

@@ -145,6 +145,7 @@ std::vector<TrackedBody> DepthTracker::track(const DepthImage& depth, const Came
     auto& t = state.tracks[static_cast<std::size_t>(track_of[p])];
     bodies.push_back(t.skeleton.update(guesses));
     t.last_pose = bodies.back().pose;
+    report_unseen_arm_joints_not_tracked(bodies.back());
     bodies.back().id = t.id;
   }
   state.tracks.erase(std::remove_if(state.tracks.begin(), state.tracks.end(),

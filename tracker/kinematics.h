@@ -22,4 +22,9 @@ class Skeleton {
   std::vector<float> bone_;                  // per bone, the median once enough frames were seen
 };
 
+// What a session is given: the arm joints the depth does not show (Inferred) as NotTracked (why:
+// kinematics.cpp). The tracker itself keeps them for the next frame, where its last skeleton
+// says whose pixels are whose where the two persons touch.
+void report_unseen_arm_joints_not_tracked(TrackedBody& body);
+
 }  // namespace pairlab::tracker

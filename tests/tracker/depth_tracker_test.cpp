@@ -153,6 +153,35 @@ TEST(DepthTracker, JointsTheDepthDoesNotShowAreNotReportedAsTracked) {
   EXPECT_GE(hidden, 2) << "the scene must hide some joints for this test to mean anything";
 }
 
+TEST(DepthTracker, AnArmJointTheDepthDoesNotShowIsNotTrackedRatherThanGuessed) {
+  // The far arm hangs behind its own trunk: its votes come from the trunk and the near arm, and
+  // a joint placed by them was 20-32 cm off in the depth-only session. Such a joint is reported
+  // NotTracked; every arm joint still reported is near the truth.
+  DepthTracker tracker = built_tracker();
+  const sim::SimulatedTake take = fist_bump(24);
+  std::vector<TrackedBody> bodies;
+  for (int f = 0; f < 3; ++f) bodies = tracker.track(depth_of(take.truth[f], f), kCamera);
+  const Frame& truth = take.truth[2];
+  ASSERT_EQ(bodies.size(), 2u);
+  const Layout& layout = kinect_v2_layout();
+  int not_tracked = 0;
+  for (const TrackedBody& body : bodies) {
+    const Pose& person = nearest_person(body, truth) == 0 ? truth.a : truth.b;
+    for (int j : {sim::kShoulderLeft, sim::kElbowLeft, sim::kWristLeft, sim::kHandLeft,
+                  sim::kShoulderRight, sim::kElbowRight, sim::kWristRight, sim::kHandRight}) {
+      EXPECT_NE(body.pose.state[j], JointState::Inferred) << layout.joints[j];
+      if (!body.pose.known(j)) {
+        ++not_tracked;
+        EXPECT_EQ(body.confidence[j], 0.0f);
+        continue;
+      }
+      EXPECT_LT((body.pose.position.col(j) - person.position.col(j)).norm(), 0.12)
+          << layout.joints[j] << " of body " << body.id;
+    }
+  }
+  EXPECT_GE(not_tracked, 1) << "the far arms must hide a joint for this test to mean anything";
+}
+
 TEST(DepthTracker, AnImageOfAnotherSizeThanTheCameraIsRefused) {
   DepthTracker tracker = built_tracker();
   DepthImage depth;
