@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "dataset/layout.h"
 #include "sim/body.h"
@@ -74,7 +75,56 @@ constexpr std::array<Arm, 2> kArms = {
 // last known place and leaves it out of the loss). Where the shoulder and elbow are Tracked the
 // arm is in view and only its end is hidden (a fist behind the partner's): the Inferred hand
 // there was 8 cm off and is kept. The legs and trunk keep Inferred (5 cm off).
+bool arm_in_view(const Pose& pose, const Arm& arm) {
+  return pose.state[static_cast<std::size_t>(arm.shoulder)] == JointState::Tracked &&
+         pose.state[static_cast<std::size_t>(arm.elbow)] == JointState::Tracked;
+}
+
+// The far hand's votes come from the near fist, which shows no side: a hand Tracked at the end
+// of an arm the depth does not show, within the forearm's reach of the other arm's elbow (in
+// view), is that arm's hand. The other hand takes its place where the depth did not show it
+// (in the depth-only session 97 % of such hands were the other hand, 8 cm from it, 63 cm from
+// their own), and the far hand is NotTracked.
+void give_the_near_fist_to_its_arm(TrackedBody& body) {
+  Pose& pose = body.pose;
+  if (pose.state[sim::kSpineBase] != JointState::Tracked ||
+      pose.state[sim::kSpineShoulder] != JointState::Tracked)
+    return;
+  const float trunk =
+      (pose.position.col(sim::kSpineShoulder) - pose.position.col(sim::kSpineBase)).norm();
+  const std::vector<float>& share = bone_share_of_trunk();
+  for (int far = 0; far < 2; ++far) {
+    const Arm& unseen = kArms[static_cast<std::size_t>(far)];
+    const Arm& near = kArms[static_cast<std::size_t>(1 - far)];
+    const int hand = unseen.end[1];
+    const auto hu = static_cast<std::size_t>(hand);
+    if (arm_in_view(pose, unseen) || !arm_in_view(pose, near) ||
+        pose.state[hu] != JointState::Tracked)
+      continue;
+    const int near_hand = near.end[1];
+    const auto nu = static_cast<std::size_t>(near_hand);
+    const float reach = 1.4f * trunk * (share[static_cast<std::size_t>(near.end[0])] + share[nu]);
+    if ((pose.position.col(hand) - pose.position.col(near.elbow)).norm() > reach) continue;
+    // Both Tracked: the near arm's hand is the one at its forearm's length from the elbow (the
+    // other is then often its wrist's votes, too near the elbow).
+    const float forearm = reach / 1.4f;
+    const auto off_length = [&](int j) {
+      return std::abs((pose.position.col(j) - pose.position.col(near.elbow)).norm() - forearm);
+    };
+    if (pose.state[nu] != JointState::Tracked || off_length(hand) < off_length(near_hand)) {
+      pose.position.col(near_hand) = pose.position.col(hand);
+      pose.state[nu] = JointState::Tracked;
+      body.confidence[nu] = body.confidence[hu];
+    }
+    for (int j : {unseen.end[0], hand, unseen.end[2], unseen.end[3]}) {
+      pose.state[static_cast<std::size_t>(j)] = JointState::NotTracked;
+      body.confidence[static_cast<std::size_t>(j)] = 0.0f;
+    }
+  }
+}
+
 void report_unseen_arm_joints_not_tracked(TrackedBody& body) {
+  give_the_near_fist_to_its_arm(body);
   auto drop = [&body](int j) {
     const auto ju = static_cast<std::size_t>(j);
     if (body.pose.state[ju] != JointState::Inferred) return;
