@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "dataset/layout.h"
 #include "sim/body.h"
@@ -30,16 +31,22 @@ const std::vector<float>& bone_share_of_trunk() {
   return share;
 }
 
+// The trunk (SpineBase to SpineShoulder) the bones' shares scale, when the depth shows both ends.
+std::optional<float> trunk_length(const Pose& pose) {
+  if (pose.state[sim::kSpineBase] != JointState::Tracked ||
+      pose.state[sim::kSpineShoulder] != JointState::Tracked)
+    return std::nullopt;
+  return (pose.position.col(sim::kSpineShoulder) - pose.position.col(sim::kSpineBase)).norm();
+}
+
 // A Tracked joint at an impossible distance from its parent (a thigh cut off by the image's edge
 // taken for the shin, an ankle voted onto the knee) is demoted to Inferred: the depth did not
 // show it where a body could have it.
 void demote_impossible_bones(Pose& pose) {
   const Layout& layout = kinect_v2_layout();
-  if (pose.state[sim::kSpineBase] != JointState::Tracked ||
-      pose.state[sim::kSpineShoulder] != JointState::Tracked)
-    return;
-  const float trunk =
-      (pose.position.col(sim::kSpineShoulder) - pose.position.col(sim::kSpineBase)).norm();
+  const std::optional<float> tracked = trunk_length(pose);
+  if (!tracked) return;
+  const float trunk = *tracked;
   const std::vector<float>& share = bone_share_of_trunk();
   for (int j : layout.order) {
     const int parent = layout.parent[static_cast<std::size_t>(j)];
@@ -87,11 +94,9 @@ bool arm_in_view(const Pose& pose, const Arm& arm) {
 // their own), and the far hand is NotTracked.
 void give_the_near_fist_to_its_arm(TrackedBody& body) {
   Pose& pose = body.pose;
-  if (pose.state[sim::kSpineBase] != JointState::Tracked ||
-      pose.state[sim::kSpineShoulder] != JointState::Tracked)
-    return;
-  const float trunk =
-      (pose.position.col(sim::kSpineShoulder) - pose.position.col(sim::kSpineBase)).norm();
+  const std::optional<float> tracked = trunk_length(pose);
+  if (!tracked) return;
+  const float trunk = *tracked;
   const std::vector<float>& share = bone_share_of_trunk();
   for (int far = 0; far < 2; ++far) {
     const Arm& unseen = kArms[static_cast<std::size_t>(far)];

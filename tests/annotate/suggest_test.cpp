@@ -65,12 +65,18 @@ void mislabel_far_hand_at_near_fist(std::vector<Frame>& frames, Hand near, Hand 
   }
 }
 
-TEST(Suggest, ThePlannedHandDecidesWhereTheTrackerPutAnUnseenHandAtTheFist) {
+// An RR bump whose A has its left hand reported beside its right fist.
+std::vector<Frame> bump_with_far_hand_at_the_fist() {
   FistBump spec;
   spec.contact = 47;
   spec.jitter_m = 0.008;
-  auto frames = make_fist_bump(spec);  // RR
+  auto frames = make_fist_bump(spec);
   mislabel_far_hand_at_near_fist(frames, Hand::Right, Hand::Left);
+  return frames;
+}
+
+TEST(Suggest, ThePlannedHandDecidesWhereTheTrackerPutAnUnseenHandAtTheFist) {
+  const auto frames = bump_with_far_hand_at_the_fist();
   const auto unplanned = suggest(kinect_v2_layout(), frames);
   ASSERT_TRUE(unplanned.hand_a);
   EXPECT_EQ(unplanned.hand_a->hand, Hand::Both);  // what the evidence alone says
@@ -133,11 +139,7 @@ TEST(Suggest, HandsOtherThanThePlannedOnesAreFoundWhereTheirJointsAreTracked) {
 TEST(Suggest, OnePersonWithBothHandsAgainstASingleHandIsTakenBackToThePlan) {
   // The protocol has both persons use both hands or neither: A's left hand, Tracked but placed
   // at the fist by the tracker, is not enough to report A with both hands against B's one.
-  FistBump spec;
-  spec.contact = 47;
-  spec.jitter_m = 0.008;
-  auto frames = make_fist_bump(spec);  // RR
-  mislabel_far_hand_at_near_fist(frames, Hand::Right, Hand::Left);
+  auto frames = bump_with_far_hand_at_the_fist();
   for (Frame& f : frames) f.a.state[kinect_v2_layout().hand_left] = JointState::Tracked;
   EXPECT_EQ(suggest(kinect_v2_layout(), frames).hand_a->hand, Hand::Both);
   const auto planned = suggest(kinect_v2_layout(), frames, {}, HandCombination{});

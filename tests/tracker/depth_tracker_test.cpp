@@ -117,14 +117,20 @@ TEST(DepthTracker, JointsSeenThroughAKinectV1sCameraAreWhereTheTruthHasThem) {
   expect_rest_pose_found(camera, v1, sim::kinect_v1_scene());
 }
 
+// The third frame of `take` tracked, both persons standing with their arms hanging.
+std::vector<TrackedBody> standing_at_rest(const sim::SimulatedTake& take) {
+  DepthTracker tracker = built_tracker();
+  std::vector<TrackedBody> bodies;
+  for (int f = 0; f < 3; ++f) bodies = tracker.track(depth_of(take.truth[f], f), kCamera);
+  return bodies;
+}
+
 TEST(DepthTracker, JointsTheDepthDoesNotShowAreNotReportedAsTracked) {
   // Seen from the side, each person's far arm hangs behind its own trunk: the sensor sees the
   // trunk 30 cm or more in front of the far elbow and wrist. Those joints may be Inferred (or
   // NotTracked), never Tracked.
-  DepthTracker tracker = built_tracker();
   const sim::SimulatedTake take = fist_bump(24);
-  std::vector<TrackedBody> bodies;
-  for (int f = 0; f < 3; ++f) bodies = tracker.track(depth_of(take.truth[f], f), kCamera);
+  const std::vector<TrackedBody> bodies = standing_at_rest(take);
   const Frame& truth = take.truth[2];
   std::vector<std::uint16_t> clean;
   sim::render_depth(sim::DepthIntrinsics{}, sim::DepthScene{}, {&truth.a, &truth.b}, clean);
@@ -157,10 +163,8 @@ TEST(DepthTracker, AnArmJointTheDepthDoesNotShowIsNotTrackedRatherThanGuessed) {
   // The far arm hangs behind its own trunk: its votes come from the trunk and the near arm, and
   // a joint placed by them was 20-32 cm off in the depth-only session. Such a joint is reported
   // NotTracked; every arm joint still reported is near the truth.
-  DepthTracker tracker = built_tracker();
   const sim::SimulatedTake take = fist_bump(24);
-  std::vector<TrackedBody> bodies;
-  for (int f = 0; f < 3; ++f) bodies = tracker.track(depth_of(take.truth[f], f), kCamera);
+  const std::vector<TrackedBody> bodies = standing_at_rest(take);
   const Frame& truth = take.truth[2];
   ASSERT_EQ(bodies.size(), 2u);
   const Layout& layout = kinect_v2_layout();
