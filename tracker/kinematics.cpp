@@ -1,6 +1,9 @@
 #include "tracker/kinematics.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
 
 #include "dataset/layout.h"
 #include "sim/body.h"
@@ -28,16 +31,22 @@ const std::vector<float>& bone_share_of_trunk() {
   return share;
 }
 
+// The trunk (SpineBase to SpineShoulder) the bones' shares scale, when the depth shows both ends.
+std::optional<float> trunk_length(const Pose& pose) {
+  if (pose.state[sim::kSpineBase] != JointState::Tracked ||
+      pose.state[sim::kSpineShoulder] != JointState::Tracked)
+    return std::nullopt;
+  return (pose.position.col(sim::kSpineShoulder) - pose.position.col(sim::kSpineBase)).norm();
+}
+
 // A Tracked joint at an impossible distance from its parent (a thigh cut off by the image's edge
 // taken for the shin, an ankle voted onto the knee) is demoted to Inferred: the depth did not
 // show it where a body could have it.
 void demote_impossible_bones(Pose& pose) {
   const Layout& layout = kinect_v2_layout();
-  if (pose.state[sim::kSpineBase] != JointState::Tracked ||
-      pose.state[sim::kSpineShoulder] != JointState::Tracked)
-    return;
-  const float trunk =
-      (pose.position.col(sim::kSpineShoulder) - pose.position.col(sim::kSpineBase)).norm();
+  const std::optional<float> tracked = trunk_length(pose);
+  if (!tracked) return;
+  const float trunk = *tracked;
   const std::vector<float>& share = bone_share_of_trunk();
   for (int j : layout.order) {
     const int parent = layout.parent[static_cast<std::size_t>(j)];
@@ -50,7 +59,93 @@ void demote_impossible_bones(Pose& pose) {
   }
 }
 
+struct Arm {
+  int shoulder, elbow;
+  std::array<int, 4> end;  // wrist, hand, tip, thumb
+};
+constexpr std::array<Arm, 2> kArms = {
+    Arm{sim::kShoulderLeft,
+        sim::kElbowLeft,
+        {sim::kWristLeft, sim::kHandLeft, sim::kHandTipLeft, sim::kThumbLeft}},
+    Arm{sim::kShoulderRight,
+        sim::kElbowRight,
+        {sim::kWristRight, sim::kHandRight, sim::kHandTipRight, sim::kThumbRight}}};
+
 }  // namespace
+
+// An arm the depth does not show is reported NotTracked from its first unseen joint, not
+// Inferred: an arm away from the sensor is behind the trunk or the near arm, and its votes come
+// from them (the far hand's from the near fist). In the depth-only session (seed 41) the
+// Inferred elbows were 32 cm from the truth on average, the Inferred shoulders 18 cm and the
+// hands below them 21-33 cm, worse for every consumer than no joint: the suggestion weighs
+// them, the trainer learns them as targets (it holds an input joint that is NotTracked at its
+// last known place and leaves it out of the loss). Where the shoulder and elbow are Tracked the
+// arm is in view and only its end is hidden (a fist behind the partner's): the Inferred hand
+// there was 8 cm off and is kept. The legs and trunk keep Inferred (5 cm off).
+bool arm_in_view(const Pose& pose, const Arm& arm) {
+  return pose.state[static_cast<std::size_t>(arm.shoulder)] == JointState::Tracked &&
+         pose.state[static_cast<std::size_t>(arm.elbow)] == JointState::Tracked;
+}
+
+// The far hand's votes come from the near fist, which shows no side: a hand Tracked at the end
+// of an arm the depth does not show, within the forearm's reach of the other arm's elbow (in
+// view), is that arm's hand. The other hand takes its place where the depth did not show it
+// (in the depth-only session 97 % of such hands were the other hand, 8 cm from it, 63 cm from
+// their own), and the far hand is NotTracked.
+void give_the_near_fist_to_its_arm(TrackedBody& body) {
+  Pose& pose = body.pose;
+  const std::optional<float> tracked = trunk_length(pose);
+  if (!tracked) return;
+  const float trunk = *tracked;
+  const std::vector<float>& share = bone_share_of_trunk();
+  for (int far = 0; far < 2; ++far) {
+    const Arm& unseen = kArms[static_cast<std::size_t>(far)];
+    const Arm& near = kArms[static_cast<std::size_t>(1 - far)];
+    const int hand = unseen.end[1];
+    const auto hu = static_cast<std::size_t>(hand);
+    if (arm_in_view(pose, unseen) || !arm_in_view(pose, near) ||
+        pose.state[hu] != JointState::Tracked)
+      continue;
+    const int near_hand = near.end[1];
+    const auto nu = static_cast<std::size_t>(near_hand);
+    const float reach = 1.4f * trunk * (share[static_cast<std::size_t>(near.end[0])] + share[nu]);
+    if ((pose.position.col(hand) - pose.position.col(near.elbow)).norm() > reach) continue;
+    // Both Tracked: the near arm's hand is the one at its forearm's length from the elbow (the
+    // other is then often its wrist's votes, too near the elbow).
+    const float forearm = reach / 1.4f;
+    const auto off_length = [&](int j) {
+      return std::abs((pose.position.col(j) - pose.position.col(near.elbow)).norm() - forearm);
+    };
+    if (pose.state[nu] != JointState::Tracked || off_length(hand) < off_length(near_hand)) {
+      pose.position.col(near_hand) = pose.position.col(hand);
+      pose.state[nu] = JointState::Tracked;
+      body.confidence[nu] = body.confidence[hu];
+    }
+    for (int j : {unseen.end[0], hand, unseen.end[2], unseen.end[3]}) {
+      pose.state[static_cast<std::size_t>(j)] = JointState::NotTracked;
+      body.confidence[static_cast<std::size_t>(j)] = 0.0f;
+    }
+  }
+}
+
+void report_unseen_arm_joints_not_tracked(TrackedBody& body) {
+  give_the_near_fist_to_its_arm(body);
+  auto drop = [&body](int j) {
+    const auto ju = static_cast<std::size_t>(j);
+    if (body.pose.state[ju] != JointState::Inferred) return;
+    body.pose.state[ju] = JointState::NotTracked;
+    body.confidence[ju] = 0.0f;
+  };
+  for (const Arm& arm : kArms) {
+    drop(arm.shoulder);
+    drop(arm.elbow);
+    const bool in_view =
+        body.pose.state[static_cast<std::size_t>(arm.shoulder)] == JointState::Tracked &&
+        body.pose.state[static_cast<std::size_t>(arm.elbow)] == JointState::Tracked;
+    if (!in_view)
+      for (int j : arm.end) drop(j);
+  }
+}
 
 TrackedBody Skeleton::update(const std::vector<JointGuess>& guesses) {
   const Layout& layout = kinect_v2_layout();
