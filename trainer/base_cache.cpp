@@ -105,6 +105,7 @@ BaseRecipe default_recipe(Method method, const std::string& layout,
   h.layers = run_hyper.layers;
   h.own = run_hyper.own;  // the method's own entries shape its model, as the run's
   h.keep_bones = run_hyper.keep_bones;
+  h.symmetric_bones = run_hyper.symmetric_bones;
   h.epochs = recipe.epochs;
   h.seed = recipe.seed;
   recipe.hyper = for_training_set(h, recipe.takes);
@@ -138,7 +139,8 @@ std::optional<BaseModel> find_cached_base(const BaseRecipe& recipe, std::string*
     const HyperParameters& h = base.model.hyper;
     if (base.model.method != recipe.method || base.model.layout != recipe.layout ||
         h.hidden != recipe.hyper.hidden || h.layers != recipe.hyper.layers ||
-        h.keep_bones != recipe.hyper.keep_bones || h.seed != recipe.seed) {
+        h.keep_bones != recipe.hyper.keep_bones ||
+        h.symmetric_bones != recipe.hyper.symmetric_bones || h.seed != recipe.seed) {
       if (problem) *problem = path.string() + ": not the base its name says";
       return std::nullopt;
     }

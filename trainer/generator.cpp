@@ -31,8 +31,16 @@ const Pose& Generator::step(const Pose& input) {
   encode_input(model_.norm, input, held_);
   step_->step(held_, prev_, first_);
   if (bones_ && !first_) bones_->apply(lengths_.data(), prev_.data());
+  if (bones_ && first_ && bones_->symmetric()) {
+    // The first frame is the start pose itself, fed back as it is (as in training), but shown
+    // with the bones every later frame has.
+    Eigen::VectorXf shown = prev_;
+    bones_->apply(lengths_.data(), shown.data());
+    decode_output(*layout_, model_.norm, shown, pose_);
+  } else {
+    decode_output(*layout_, model_.norm, prev_, pose_);
+  }
   first_ = false;
-  decode_output(*layout_, model_.norm, prev_, pose_);
   return pose_;
 }
 

@@ -1,6 +1,7 @@
 #include "trainer/kept_bones.h"
 
 #include <utility>
+#include <vector>
 
 #include "dataset/layout.h"
 #include "trainer/model.h"
@@ -20,8 +21,11 @@ constexpr T shortest_bone() {
 }  // namespace
 
 template <class T>
-KeptBones<T>::KeptBones(Tree tree, Vec<T> mean, Vec<T> stdev)
-    : tree_(std::move(tree)), mean_(std::move(mean)), stdev_(std::move(stdev)) {}
+KeptBones<T>::KeptBones(Tree tree, Vec<T> mean, Vec<T> stdev, std::vector<int> mirror)
+    : tree_(std::move(tree)),
+      mean_(std::move(mean)),
+      stdev_(std::move(stdev)),
+      mirror_(std::move(mirror)) {}
 
 template <class T>
 void KeptBones<T>::lengths_of(const T* start, T* lengths) const {
@@ -34,6 +38,14 @@ void KeptBones<T>::lengths_of(const T* start, T* lengths) const {
         mean_.template segment<3>(3 * j) +
         stdev_.template segment<3>(3 * j).cwiseProduct(Eigen::Map<const V3<T>>(start + 3 * j));
     lengths[j] = v.norm();
+  }
+  if (mirror_.empty()) return;
+  const std::vector<T> own(lengths, lengths + tree_.joints());
+  for (int j = 0; j < tree_.joints(); ++j) {
+    const int m = mirror_[j];
+    // A bone whose mirror has no length (an excluded joint) keeps its own.
+    if (m != j && own[j] > shortest_bone<T>() && own[m] > shortest_bone<T>())
+      lengths[j] = (own[j] + own[m]) / T(2);
   }
 }
 
@@ -71,8 +83,10 @@ std::unique_ptr<KeptBones<float>> kept_bones_of(const Model& model) {
   if (!model.hyper.keep_bones || model.norm.representation != Representation::Relative) {
     return nullptr;
   }
-  return std::make_unique<KeptBones<float>>(tree_of(layout_by_name(model.layout)),
-                                            model.norm.output_mean, model.norm.output_std);
+  const Layout& layout = layout_by_name(model.layout);
+  return std::make_unique<KeptBones<float>>(
+      tree_of(layout), model.norm.output_mean, model.norm.output_std,
+      model.hyper.symmetric_bones ? layout.mirror : std::vector<int>{});
 }
 
 template class KeptBones<float>;

@@ -43,6 +43,14 @@ std::vector<Method> all_methods() {
   return out;
 }
 
+std::vector<Method> methods_compared_by_default() {
+  std::vector<Method> out;
+  for (const Method m : all_methods()) {
+    if (m.type().compared_by_default()) out.push_back(m);
+  }
+  return out;
+}
+
 std::string method_codes_text(std::optional<Representation> only, const std::string& separator) {
   std::vector<const MethodType*> types{&proposed_type()};
   for (const MethodType* type : method_table()) {
@@ -132,6 +140,9 @@ HyperParameters default_hyperparameters(Method method) {
   // B keeps the start pose's bones (kept_bones.h): bone-length std 0 by construction, hand error
   // lower on pilots and the demo (docs/decisions/2026-12-24-pilot-studies.md, second section).
   h.keep_bones = method_type(method).representation() == Representation::Relative;
+  // Their lengths the mean of each left/right pair's (kept_bones.h): the start pose's noise
+  // halved, the demo's contact frame reached (pilot-studies.md, sixth session).
+  h.symmetric_bones = h.keep_bones;
   method_type(method).adjust_defaults(h);
   return h;
 }

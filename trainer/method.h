@@ -34,6 +34,8 @@ class Method {
 std::string method_code(Method method);            // "proposed", "vogt", ...
 Method method_from_code(const std::string& code);  // throws RefusedInput listing codes
 std::vector<Method> all_methods();                 // the method table's order
+// The methods a comparison trains when none are named (crossval, the Train page's boxes).
+std::vector<Method> methods_compared_by_default();
 // "proposed | lstm-abs | ... | vogt" for a command's help: the proposed method first, then the
 // table's order; with a representation, only the methods generating it.
 std::string method_codes_text(std::optional<Representation> only = std::nullopt,
@@ -60,6 +62,8 @@ struct HyperParameters {
   double w_contact_near = 0.0;  // contact_loss.h) and the near-contact distance term
   // Every generated frame keeps the start pose's bone lengths (relative LSTMs; kept_bones.h).
   bool keep_bones = false;
+  // With kept bones, a left or right bone takes the mean of its and its mirror's length.
+  bool symmetric_bones = false;
   int patience = 10;  // epochs without a better validation loss before stopping
   unsigned seed = 1;
   int threads = 2;
@@ -108,6 +112,10 @@ void check_hyperparameters(const HyperParameters& h);
 // The defaults for a method (the measured choices of
 // docs/decisions/2026-12-13-trainer-defaults.md).
 HyperParameters default_hyperparameters(Method method);
+// A command's `--hyper JSON`: the method's defaults with the object's keys replaced, and those
+// keys given (hyper.given), as a flag is, so the study-size rule leaves them as typed. Throws
+// RefusedInput naming --hyper when the text is not a JSON object, as from_json for a bad key.
+HyperParameters hyperparameters_over_defaults(Method method, const std::string& json);
 
 // The hyper-parameters a run on `training_takes` takes actually uses: from small_data_takes
 // training takes on (a study that is not small), the fields a study's size decides

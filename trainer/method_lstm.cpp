@@ -111,8 +111,7 @@ class LstmMethod : public MethodType {
   bool uses(const std::string& field) const override {
     // The single-representation LSTMs have one loss term (w_rel weighs their own one).
     if (field == "w_abs") return both_terms();
-    if (field == "w_bone" || field == "keep_bones" || field == "w_contact" ||
-        field == "w_contact_near") {
+    if (relative_only(field)) {
       return representation() == Representation::Relative;
     }
     return true;

@@ -90,6 +90,11 @@ std::vector<HyperField> make_schema() {
       flag("keep_bones", &H::keep_bones, "Keep bone lengths",
            "every generated frame keeps B's bone lengths of the start pose (relative methods)");
   keep_bones.stored_when_set = true;
+  HyperField symmetric_bones =
+      flag("symmetric_bones", &H::symmetric_bones, "Symmetric bone lengths",
+           "kept bones: a left or right bone takes the mean of its and its mirror's length in the "
+           "start pose (relative methods)");
+  symmetric_bones.stored_when_set = true;
   // Shared fields first, in the order the form shows them; then each method's own.
   return {
       whole("hidden", &H::hidden, 1, 4096, "Hidden units", "LSTM hidden size"),
@@ -108,6 +113,7 @@ std::vector<HyperField> make_schema() {
       w_contact,
       w_contact_near,
       keep_bones,
+      symmetric_bones,
       whole("patience", &H::patience, 1, 1000000, "Patience (epochs)",
             "early-stopping patience in epochs"),
       seed,
@@ -366,6 +372,24 @@ HyperParameters HyperParameters::from_json(const std::string& text) {
         f->set(h, value.get<bool>() ? 1.0 : 0.0);
         break;
     }
+  }
+  return h;
+}
+
+HyperParameters hyperparameters_over_defaults(Method method, const std::string& json) {
+  nlohmann::json merged = nlohmann::json::parse(default_hyperparameters(method).to_json());
+  nlohmann::json keys;
+  try {
+    keys = nlohmann::json::parse(json);
+  } catch (const nlohmann::json::exception& e) {
+    throw RefusedInput(std::string("--hyper is not JSON: ") + e.what());
+  }
+  if (!keys.is_object())
+    throw RefusedInput("--hyper must be a JSON object, e.g. '{\"epochs\": 5}'");
+  merged.update(keys);
+  HyperParameters h = HyperParameters::from_json(merged.dump());
+  for (const auto& item : keys.items()) {
+    if (item.key() != "given") h.given.insert(item.key());
   }
   return h;
 }

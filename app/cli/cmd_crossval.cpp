@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "app/cli/cli_util.h"
@@ -28,6 +27,14 @@ std::vector<std::string> comma_list(const std::string& text) {
     if (!item.empty()) out.push_back(item);
   }
   return out;
+}
+
+// The method table's compared-by-default methods, as --methods would name them.
+std::string default_methods_text() {
+  std::string text;
+  for (trainer::Method m : trainer::methods_compared_by_default())
+    text += (text.empty() ? "" : ",") + trainer::method_code(m);
+  return text;
 }
 
 std::vector<int> parse_sizes(const std::string& text) {
@@ -97,8 +104,8 @@ void register_crossval(CLI::App& root) {
   auto* cmd = root.add_subcommand(
       "crossval", "Participant-disjoint cross-validation: a learning curve per method");
   struct Args {
-    std::string study, sizes = trainer::kDefaultTrainSizes, methods = "proposed,vogt",
-                       augment = "both", labels = "adjudicated-or-sole", csv, plot, hyper_json;
+    std::string study, sizes = trainer::kDefaultTrainSizes, methods, augment = "both",
+                       labels = "adjudicated-or-sole", csv, plot, hyper_json;
     int folds = 5;
     unsigned seed = 1;
     bool stored = false;
@@ -107,7 +114,8 @@ void register_crossval(CLI::App& root) {
   cmd->add_option("study", args->study, "study file")->required();
   number_option(cmd, "--folds", args->folds, "folds (participant-disjoint)", 2, 100);
   cmd->add_option("--train-sizes", args->sizes, "training takes per run, e.g. 9,24,48,all");
-  cmd->add_option("--methods", args->methods, "comma-separated method codes");
+  cmd->add_option("--methods", args->methods,
+                  "comma-separated method codes (default: " + default_methods_text() + ")");
   cmd->add_option("--augment", args->augment, "on | off | both")
       ->check(CLI::IsMember({"on", "off", "both"}));
   cmd->add_option("--labels", args->labels, "label policy, as for train");
@@ -130,6 +138,7 @@ void register_crossval(CLI::App& root) {
     trainer::CrossvalRequest request;
     request.folds = args->folds;
     request.train_sizes = parse_sizes(args->sizes);
+    if (cmd->count("--methods") == 0) request.methods = trainer::methods_compared_by_default();
     for (const std::string& code : comma_list(args->methods)) {
       try {
         request.methods.push_back(trainer::method_from_code(code));
@@ -147,22 +156,14 @@ void register_crossval(CLI::App& root) {
     for (trainer::Method m : request.methods) codes.push_back(trainer::method_code(m));
     hyper_flags->refuse_unused(codes);
     request.hyper = [=](trainer::Method m) {
-      auto hp = trainer::default_hyperparameters(m);
-      if (!args->hyper_json.empty()) {
-        // Keys given replace the defaults; the others keep them.
-        auto defaults = nlohmann::json::parse(hp.to_json());
-        defaults.update(nlohmann::json::parse(args->hyper_json));
-        hp = trainer::HyperParameters::from_json(defaults.dump());
-      }
+      auto hp = args->hyper_json.empty()
+                    ? trainer::default_hyperparameters(m)
+                    : trainer::hyperparameters_over_defaults(m, args->hyper_json);
       hyper_flags->apply(hp, trainer::method_code(m));
       hp.seed = args->seed;
       return hp;
     };
-    try {
-      for (trainer::Method m : request.methods) trainer::check_hyperparameters(request.hyper(m));
-    } catch (const nlohmann::json::exception& e) {
-      throw RefusedInput(std::string("--hyper is not a JSON object: ") + e.what());
-    }
+    for (trainer::Method m : request.methods) trainer::check_hyperparameters(request.hyper(m));
     if (work->queued()) {
       int queued = 0, claimable = 0;
       {

@@ -71,7 +71,8 @@ void register_train(CLI::App& root) {
   cmd->add_option("--split", args->split, "split name");
   // Each flag given replaces its hyper-parameter; one not given keeps the default (or --hyper's).
   const auto hyper_flags = std::make_shared<HyperFlags>(cmd);
-  cmd->add_option("--hyper", args->hyper_json, "hyper-parameters as JSON (flags override)");
+  cmd->add_option("--hyper", args->hyper_json,
+                  "hyper-parameters as JSON over the method's defaults (flags override)");
   cmd->add_flag("--both-directions", args->both_directions, "also learn A from B");
   cmd->add_option("--init-from", args->init_from,
                   "start from this model file's weights (same method and layout; "
@@ -85,8 +86,9 @@ void register_train(CLI::App& root) {
                   "annotator:NAME | suggested | simulator");
   cmd->callback([=] {
     const trainer::Method method = method_of_flag(args->method);
-    auto h = args->hyper_json.empty() ? trainer::default_hyperparameters(method)
-                                      : trainer::HyperParameters::from_json(args->hyper_json);
+    auto h = args->hyper_json.empty()
+                 ? trainer::default_hyperparameters(method)
+                 : trainer::hyperparameters_over_defaults(method, args->hyper_json);
     hyper_flags->refuse_unused({args->method});
     hyper_flags->apply(h, args->method);
     if (args->no_pretrain && !args->init_from.empty() && args->init_from != "none")

@@ -98,15 +98,16 @@ double loss_and_grad(const Problem& p, const SequenceNet<double>& net, const Vd&
   return loss;
 }
 
-// With `keep_bones`, the network's output passes through the kept-bones stage (kept_bones.h).
+// With `keep_bones`, the network's output passes through the kept-bones stage (kept_bones.h),
+// its lengths symmetric with a `mirror`.
 void expect_gradients_match(const NetShape& shape, const LossSpec& spec, unsigned seed,
-                            bool keep_bones = false) {
+                            bool keep_bones = false, const std::vector<int>& mirror = {}) {
   std::mt19937 rng(seed);
   Problem p = make_problem(shape, spec, rng);
   SequenceNet<double> net(shape);
   Vd params = random_matrix(static_cast<int>(net.parameter_count()), 1, rng, 0.4);
   std::optional<KeptBones<double>> kept;
-  if (keep_bones) kept.emplace(p.tree, p.mean, p.stdev);
+  if (keep_bones) kept.emplace(p.tree, p.mean, p.stdev, mirror);
   const KeptBones<double>* bones = kept ? &*kept : nullptr;
   Vd grad;
   loss_and_grad(p, net, params, &grad, bones);
@@ -188,6 +189,16 @@ TEST(GradientCheck, KeptBonesOutputMatchesFiniteDifferences) {
   expect_gradients_match({5, 12, 6, 1, true}, {Representation::Relative, 1.0, 0.7, 0.5}, 8, true);
   expect_gradients_match({4, 12, 5, 2, true}, {Representation::Relative, 1.0, 0.0, 0.5}, 9, true);
   expect_gradients_match({5, 12, 6, 1, false}, {Representation::Relative, 1.0, 1.0, 0.5}, 10, true);
+}
+
+// Symmetric lengths (joints 1 and 3 of the small tree are a left/right pair): the lengths are
+// the start pose's, data, so the stage's Jacobian is the same with other lengths.
+TEST(GradientCheck, SymmetricKeptBonesMatchFiniteDifferences) {
+  const std::vector<int> mirror{0, 3, 2, 1};
+  expect_gradients_match({5, 12, 6, 1, true}, {Representation::Relative, 1.0, 0.7, 0.5}, 15, true,
+                         mirror);
+  expect_gradients_match({5, 12, 6, 1, false}, {Representation::Relative, 1.0, 1.0, 0.5}, 16, true,
+                         mirror);
 }
 
 // The multi-answer loss: per sequence the lower of two answers, its gradient that answer's.

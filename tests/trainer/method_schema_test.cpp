@@ -42,14 +42,17 @@ TEST(HyperSchema, ARunStoredByTheCodeBeforeTheSchemaReadsAndWritesTheSameBytes) 
   EXPECT_EQ(c.hyper.hidden, 16);
   EXPECT_EQ(c.hyper.learning_rate, 3e-3f);
   EXPECT_EQ(c.to_json(), stored);
-  // The same run configured today: the defaults have not moved but for kept bones (on since
-  // 2026-12-24, docs/decisions/2026-12-24-pilot-studies.md), stored only where they are on.
+  // The same run configured today: the defaults have not moved but for kept bones and their
+  // symmetric lengths (on since 2026-12-24, docs/decisions/2026-12-24-pilot-studies.md), stored
+  // only where they are on.
   HyperParameters today = default_hyperparameters(method_from_code("proposed"));
   today.epochs = 3;
   today.hidden = 16;
   today.threads = 1;
   EXPECT_TRUE(today.keep_bones);
+  EXPECT_TRUE(today.symmetric_bones);
   today.keep_bones = false;
+  today.symmetric_bones = false;
   EXPECT_EQ((RunConfiguration{today, c.labels, c.clips, std::nullopt}.to_json()), stored);
 }
 
