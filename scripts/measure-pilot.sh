@@ -6,6 +6,7 @@
 # base pretrained on another simulated population (other performers, the default choreography
 # varied). Prints one line per run and the table with 95 % intervals over seeds.
 #   scripts/measure-pilot.sh [build-dir]      SEEDS="11 12 13" TAKES=120 PRETRAIN_EPOCHS=30
+# PRETRAIN_FLAGS: more flags of the BASE models' `pairlab pretrain` (e.g. the contact terms).
 # DEMO=1: the demo's study instead (`pairlab simulate --seed 1 --sensor realistic --direct`, the
 # paper split of seed 1, 477 training takes), each seed of SEEDS (default 1 2 3) one run of 20
 # epochs (EPOCHS) on it: the decision note's demo rows.
@@ -17,6 +18,7 @@ if [[ $demo == 1 ]]; then seeds=${SEEDS:-"1 2 3"}; else seeds=${SEEDS:-"11 12 13
 demo_epochs=${EPOCHS:-20}
 takes=${TAKES:-160}
 pretrain_epochs=${PRETRAIN_EPOCHS:-30}
+pretrain_flags=${PRETRAIN_FLAGS:-}
 methods=${METHODS:-"proposed vogt"}
 # One variant a line: its name, '|', the flags it adds to `pairlab train` (BASE: the method's
 # pretrained base model). No flags: PairLab's defaults, which pretrain a small study's proposed
@@ -37,8 +39,9 @@ echo "seed,method,start,rmse_cm,bone_std_cm,contact_frame_error,hand_error_cm,ep
 if [[ $variants == *BASE* ]]; then
   nice -n 10 "$pairlab" simulate "$work/like.pairlab" --pilot --direct --seed 900 >/dev/null
   for m in $methods; do
+    # shellcheck disable=SC2086  # the flags are words
     nice -n 10 "$pairlab" pretrain "$work/base-$m.plm" --like "$work/like.pairlab" --method "$m" \
-      --takes "$takes" --epochs "$pretrain_epochs" --seed 901 2>/dev/null
+      --takes "$takes" --epochs "$pretrain_epochs" --seed 901 $pretrain_flags 2>/dev/null
   done
 fi
 

@@ -8,6 +8,8 @@
 #include "dataset/study.h"
 #include "tests/cli/run_pairlab.h"
 #include "tests/support/simulated_study.h"
+#include "trainer/method.h"
+#include "trainer/method_type.h"
 
 namespace pairlab {
 namespace {
@@ -59,6 +61,37 @@ TEST(CrossvalCommand, WritesTheTableTheCsvAndTheLearningCurvePng) {
   const auto too_many = run_pairlab("crossval " + path + " --folds 9 --labels simulator");
   EXPECT_EQ(too_many.exit_code, 1) << too_many.output;
   EXPECT_NE(too_many.output.find("participants"), std::string::npos) << too_many.output;
+}
+
+// No --methods: the methods the method table compares by default, not a list of the command's.
+TEST(CrossvalCommand, WithoutMethodsItComparesTheMethodTablesDefaultOnes) {
+  testing::ScratchDir dir("pairlab-crossval-methods");
+  const std::string path = dir / "study.pairlab";
+  {
+    Study study = Study::create(path, StudyInfo{});
+    test_support::add_simulated_takes(study, 8, 5);
+  }
+  const std::string csv = dir / "cv.csv";
+  const auto r = run_pairlab("crossval " + path +
+                             " --folds 2 --train-sizes all --augment off --epochs 1 --hidden 8 "
+                             "--labels simulator --csv " +
+                             csv);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string table = testing::file_bytes(csv);
+  std::vector<std::string> expected;
+  for (trainer::Method m : trainer::all_methods()) {
+    const bool trained =
+        table.find("\n" + trainer::method_code(m) + ",off,all,mean") != std::string::npos;
+    EXPECT_EQ(trained, m.type().compared_by_default()) << trainer::method_code(m) << "\n" << table;
+    if (trained) expected.push_back(trainer::method_code(m));
+  }
+  EXPECT_GE(expected.size(), 2u) << table;
+  const auto help = run_pairlab("crossval --help");
+  // The help names the same methods as the default.
+  const auto at = help.output.find("(default: ");
+  ASSERT_NE(at, std::string::npos) << help.output;
+  const std::string named = help.output.substr(at, help.output.find(')', at) - at);
+  for (const std::string& code : expected) EXPECT_NE(named.find(code), std::string::npos) << named;
 }
 
 }  // namespace

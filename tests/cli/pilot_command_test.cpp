@@ -175,5 +175,33 @@ TEST(PilotCommands, AFlagGivenHoldsAtAnyStudySizeAndTheRunStoresWhatItUsed) {
   EXPECT_EQ(given(used[3]), (std::vector<std::string>{"epochs", "seed"}));
 }
 
+// `--hyper JSON` is typed as flags are: its keys hold at any study size, and the fields it does
+// not name keep the method's defaults (kept bones, the small-study rule), not the bare struct's.
+TEST(PilotCommands, TheKeysOfHyperJsonAreGivenAndTheRestKeepTheMethodsDefaults) {
+  testing::ScratchDir dir("pairlab-given-json");
+  const std::string path = lab_of_twelve_takes(dir);
+  const auto r = run_pairlab("train " + path +
+                             " --split main --labels simulator --epochs 1 --hyper "
+                             "'{\"small_data_takes\": 2, \"augment\": true, \"w_contact\": 0.3}'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto runs = Study::open(path, StudyAccess::ReadOnly).runs();
+  ASSERT_EQ(runs.size(), 1u);
+  const auto used = nlohmann::json::parse(runs[0].hyperparameters);
+  // A large study for the rule, yet augmentation and the timing term as the JSON asked.
+  EXPECT_EQ(used["augment"], true) << used;
+  EXPECT_EQ(used["w_contact"], 0.3) << used;
+  EXPECT_EQ(used["epoch_clips"], 0) << used;
+  EXPECT_EQ(used.value("given", std::vector<std::string>{}),
+            (std::vector<std::string>{"augment", "epochs", "small_data_takes", "w_contact"}));
+  const auto defaults = trainer::default_hyperparameters(trainer::method_from_code("proposed"));
+  EXPECT_EQ(used["keep_bones"], defaults.keep_bones) << used;
+  EXPECT_EQ(used["validate_by_participant"], defaults.validate_by_participant) << used;
+  // Not an object: refused, naming --hyper, and no run.
+  const auto bad = run_pairlab("train " + path + " --split main --hyper '[1]'");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("--hyper"), std::string::npos) << bad.output;
+  EXPECT_EQ(Study::open(path, StudyAccess::ReadOnly).runs().size(), 1u);
+}
+
 }  // namespace
 }  // namespace pairlab
