@@ -109,6 +109,9 @@ BaseRecipe default_recipe(Method method, const std::string& layout,
   h.epochs = recipe.epochs;
   h.seed = recipe.seed;
   recipe.hyper = for_training_set(h, recipe.takes);
+  // The base the pilots were measured with has no contact term: the size rule would give its 160
+  // takes the large study's (docs/decisions/2026-12-24-pilot-studies.md, sixth session).
+  recipe.hyper.w_contact = 0.0;
   check_hyperparameters(recipe.hyper);
   return recipe;
 }

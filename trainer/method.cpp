@@ -114,13 +114,16 @@ namespace {
 
 // The values of the fields a study's size decides, on a study that is not small: no
 // augmentation and one pass over the clips (they cost the proposed method RMSE at the demo's 477
-// training takes, docs/decisions/2026-12-20-small-data-defaults.md) and no contact terms (none
-// measured won the demo without costing RMSE, docs/decisions/2026-12-24-pilot-studies.md, fifth
-// session). The same for every method: the absolute ones have no contact terms at any size.
+// training takes, docs/decisions/2026-12-20-small-data-defaults.md); the contact-timing term at
+// 0.1 where B keeps symmetric bones (with them the demo's contact frame 5.75 against the
+// conventional method's 5.86, RMSE and hand error still ahead; without kept bones the contact
+// frame was not behind, and nothing else was measured: docs/decisions/2026-12-24-pilot-studies.md,
+// sixth session), no near-contact term. The absolute methods never keep bones, so they have no
+// contact terms at any size.
 HyperParameters large_study_values(HyperParameters h) {
   h.augment = false;
   h.epoch_clips = 0;
-  h.w_contact = 0.0;
+  h.w_contact = h.keep_bones && h.symmetric_bones ? 0.1 : 0.0;
   h.w_contact_near = 0.0;
   return h;
 }

@@ -31,6 +31,18 @@ TEST(BaseCache, ABaseOfAnotherVersionOrRecipeHasAnotherFileName) {
   EXPECT_NE(other.file_name(), recipe.file_name());
 }
 
+// The default base keeps the run's symmetric kept bones and is pretrained without the contact
+// terms, whatever the size rule gives its 160 takes (the base the pilots were measured with).
+TEST(BaseCache, TheDefaultBaseKeepsSymmetricBonesAndHasNoContactTerm) {
+  const BaseRecipe recipe = default_recipe(method_from_code("proposed"), "kinect_v2",
+                                           default_hyperparameters(method_from_code("proposed")));
+  ASSERT_GE(recipe.takes, recipe.hyper.small_data_takes);  // a large study for the rule
+  EXPECT_TRUE(recipe.hyper.keep_bones);
+  EXPECT_TRUE(recipe.hyper.symmetric_bones);
+  EXPECT_EQ(recipe.hyper.w_contact, 0.0);
+  EXPECT_EQ(recipe.hyper.w_contact_near, 0.0);
+}
+
 TEST(BaseCache, AFileThatIsNotTheBaseItsNameSaysIsNotUsed) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("pairlab-base-cache-" + std::to_string(::getpid()));

@@ -193,6 +193,26 @@ TEST(StudyRuns, AFieldTheUserGaveKeepsItsValueOnAStudyThatIsNotSmall) {
   }
 }
 
+// On a study that is not small the proposed method times the contact with the timing term at 0.1
+// (its symmetric kept bones put the contact frame behind the conventional method's without it);
+// a small study, a run without kept bones and a given weight have none or their own.
+TEST(StudyRuns, ALargeStudysRunOfSymmetricKeptBonesTimesTheContactByDefault) {
+  const HyperParameters h = default_hyperparameters(method_from_code("proposed"));
+  EXPECT_DOUBLE_EQ(for_training_set(h, 477).w_contact, 0.1);
+  EXPECT_DOUBLE_EQ(for_training_set(h, h.small_data_takes).w_contact, 0.1);
+  EXPECT_DOUBLE_EQ(for_training_set(h, h.small_data_takes - 1).w_contact, 0.0);
+  EXPECT_DOUBLE_EQ(for_training_set(h, 477).w_contact_near, 0.0);
+  HyperParameters free = h;
+  free.keep_bones = false;
+  EXPECT_DOUBLE_EQ(for_training_set(free, 477).w_contact, 0.0);
+  HyperParameters own = h;
+  own.symmetric_bones = false;
+  EXPECT_DOUBLE_EQ(for_training_set(own, 477).w_contact, 0.0);
+  HyperParameters given = h;
+  given.given = {"w_contact"};
+  EXPECT_DOUBLE_EQ(for_training_set(given, 477).w_contact, 0.0);
+}
+
 // The Train page's form gives what a user sets there, as a flag does; choosing another method
 // starts again from its defaults with nothing given.
 TEST(StudyRuns, TheTrainPagesFormGivesTheFieldsAUserSets) {
