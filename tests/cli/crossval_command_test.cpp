@@ -16,13 +16,17 @@ namespace {
 
 using test_support::run_pairlab;
 
+// A study of `takes` simulated takes in `dir`.
+std::string simulated_study(const testing::ScratchDir& dir, int takes) {
+  const std::string path = dir / "study.pairlab";
+  Study study = Study::create(path, StudyInfo{});
+  test_support::add_simulated_takes(study, takes, 5);
+  return path;
+}
+
 TEST(CrossvalCommand, WritesTheTableTheCsvAndTheLearningCurvePng) {
   testing::ScratchDir dir("pairlab-crossval");
-  const std::string path = dir / "study.pairlab";
-  {
-    Study study = Study::create(path, StudyInfo{});
-    test_support::add_simulated_takes(study, 16, 5);
-  }
+  const std::string path = simulated_study(dir, 16);
   const std::string csv = dir / "cv.csv", png = dir / "cv.png";
   const auto r = run_pairlab("crossval " + path +
                              " --folds 2 --train-sizes 2,all --methods no-residual,vogt --augment "
@@ -66,11 +70,7 @@ TEST(CrossvalCommand, WritesTheTableTheCsvAndTheLearningCurvePng) {
 // No --methods: the methods the method table compares by default, not a list of the command's.
 TEST(CrossvalCommand, WithoutMethodsItComparesTheMethodTablesDefaultOnes) {
   testing::ScratchDir dir("pairlab-crossval-methods");
-  const std::string path = dir / "study.pairlab";
-  {
-    Study study = Study::create(path, StudyInfo{});
-    test_support::add_simulated_takes(study, 8, 5);
-  }
+  const std::string path = simulated_study(dir, 8);
   const std::string csv = dir / "cv.csv";
   const auto r = run_pairlab("crossval " + path +
                              " --folds 2 --train-sizes all --augment off --epochs 1 --hidden 8 "
