@@ -115,9 +115,9 @@ namespace {
 // The values of the fields a study's size decides, on a study that is not small: no
 // augmentation and one pass over the clips (they cost the proposed method RMSE at the demo's 477
 // training takes, docs/decisions/2026-12-20-small-data-defaults.md); the contact-timing term at
-// 0.1 where B keeps symmetric bones (with them the demo's contact frame 5.75 against the
-// conventional method's 5.86, RMSE and hand error still ahead; without kept bones the contact
-// frame was not behind, and nothing else was measured: docs/decisions/2026-12-24-pilot-studies.md,
+// 0.1 where B keeps symmetric bones, by default the proposed method alone (with them the demo's
+// contact frame 5.75 against the conventional method's 5.86, RMSE and hand error still ahead;
+// without kept bones the contact frame was not behind: docs/decisions/2026-12-24-pilot-studies.md,
 // sixth session), no near-contact term. The absolute methods never keep bones, so they have no
 // contact terms at any size.
 HyperParameters large_study_values(HyperParameters h) {
@@ -143,9 +143,11 @@ HyperParameters default_hyperparameters(Method method) {
   // B keeps the start pose's bones (kept_bones.h): bone-length std 0 by construction, hand error
   // lower on pilots and the demo (docs/decisions/2026-12-24-pilot-studies.md, second section).
   h.keep_bones = method_type(method).representation() == Representation::Relative;
-  // Their lengths the mean of each left/right pair's (kept_bones.h): the start pose's noise
-  // halved, the demo's contact frame reached (pilot-studies.md, sixth session).
-  h.symmetric_bones = h.keep_bones;
+  // The proposed method's the mean of each left/right pair's (kept_bones.h): the start pose's
+  // noise halved, the demo's contact frame reached with the timing term the size rule gives it
+  // (pilot-studies.md, sixth session). Not lstm-rel's and no-residual's: with both on the demo
+  // they lost RMSE and the contact frame, and neither was measured alone.
+  h.symmetric_bones = h.keep_bones && method_type(method).proposed();
   method_type(method).adjust_defaults(h);
   return h;
 }

@@ -152,14 +152,16 @@ TEST(KeptBones, IsStoredInTheHyperParametersOnlyWhenOn) {
   EXPECT_THROW(HyperParameters::from_json(R"({"keep_bones": 1})"), RefusedInput);
 }
 
-// On for the relative LSTMs with their kept bones (the sixth session's measurements); a run or
+// On for the proposed method (the sixth session's measurements: lstm-rel and no-residual lost
+// RMSE and the contact frame with it and the timing term it brings on large studies); a run or
 // model stored before reads as the stage it was trained with, each bone its own length.
-TEST(KeptBones, SymmetricLengthsAreTheDefaultOfTheRelativeMethodsAndStoredOnlyWhenOn) {
+TEST(KeptBones, SymmetricLengthsAreTheProposedMethodsDefaultAndStoredOnlyWhenOn) {
   for (Method m : all_methods()) {
     const HyperParameters h = default_hyperparameters(m);
-    EXPECT_EQ(h.symmetric_bones, m.type().representation() == Representation::Relative)
-        << method_code(m);
-    EXPECT_EQ(h.symmetric_bones, h.keep_bones) << method_code(m);
+    EXPECT_EQ(h.symmetric_bones, m.type().proposed()) << method_code(m);
+    if (h.symmetric_bones) {
+      EXPECT_TRUE(h.keep_bones) << method_code(m);
+    }
   }
   HyperParameters h;
   h.keep_bones = true;

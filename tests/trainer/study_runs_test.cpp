@@ -194,7 +194,8 @@ TEST(StudyRuns, AFieldTheUserGaveKeepsItsValueOnAStudyThatIsNotSmall) {
 }
 
 // On a study that is not small the proposed method times the contact with the timing term at 0.1
-// (its symmetric kept bones put the contact frame behind the conventional method's without it);
+// (with its symmetric kept bones the contact frame stays behind the conventional method's
+// without it);
 // a small study, a run without kept bones and a given weight have none or their own.
 TEST(StudyRuns, ALargeStudysRunOfSymmetricKeptBonesTimesTheContactByDefault) {
   const HyperParameters h = default_hyperparameters(method_from_code("proposed"));
@@ -211,6 +212,12 @@ TEST(StudyRuns, ALargeStudysRunOfSymmetricKeptBonesTimesTheContactByDefault) {
   HyperParameters given = h;
   given.given = {"w_contact"};
   EXPECT_DOUBLE_EQ(for_training_set(given, 477).w_contact, 0.0);
+  // The other methods' defaults have none at any size (lstm-rel lost 6 cm RMSE with it).
+  for (const Method m : all_methods()) {
+    if (m.type().proposed()) continue;
+    EXPECT_DOUBLE_EQ(for_training_set(default_hyperparameters(m), 477).w_contact, 0.0)
+        << method_code(m);
+  }
 }
 
 // The Train page's form gives what a user sets there, as a flag does; choosing another method
