@@ -105,9 +105,13 @@ BaseRecipe default_recipe(Method method, const std::string& layout,
   h.layers = run_hyper.layers;
   h.own = run_hyper.own;  // the method's own entries shape its model, as the run's
   h.keep_bones = run_hyper.keep_bones;
+  h.symmetric_bones = run_hyper.symmetric_bones;
   h.epochs = recipe.epochs;
   h.seed = recipe.seed;
   recipe.hyper = for_training_set(h, recipe.takes);
+  // The base the pilots were measured with has no contact term: the size rule would give its 160
+  // takes the large study's (docs/decisions/2026-12-24-pilot-studies.md, sixth session).
+  recipe.hyper.w_contact = 0.0;
   check_hyperparameters(recipe.hyper);
   return recipe;
 }
@@ -138,7 +142,8 @@ std::optional<BaseModel> find_cached_base(const BaseRecipe& recipe, std::string*
     const HyperParameters& h = base.model.hyper;
     if (base.model.method != recipe.method || base.model.layout != recipe.layout ||
         h.hidden != recipe.hyper.hidden || h.layers != recipe.hyper.layers ||
-        h.keep_bones != recipe.hyper.keep_bones || h.seed != recipe.seed) {
+        h.keep_bones != recipe.hyper.keep_bones ||
+        h.symmetric_bones != recipe.hyper.symmetric_bones || h.seed != recipe.seed) {
       if (problem) *problem = path.string() + ": not the base its name says";
       return std::nullopt;
     }

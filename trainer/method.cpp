@@ -43,6 +43,14 @@ std::vector<Method> all_methods() {
   return out;
 }
 
+std::vector<Method> methods_compared_by_default() {
+  std::vector<Method> out;
+  for (const Method m : all_methods()) {
+    if (m.type().compared_by_default()) out.push_back(m);
+  }
+  return out;
+}
+
 std::string method_codes_text(std::optional<Representation> only, const std::string& separator) {
   std::vector<const MethodType*> types{&proposed_type()};
   for (const MethodType* type : method_table()) {
@@ -106,13 +114,16 @@ namespace {
 
 // The values of the fields a study's size decides, on a study that is not small: no
 // augmentation and one pass over the clips (they cost the proposed method RMSE at the demo's 477
-// training takes, docs/decisions/2026-12-20-small-data-defaults.md) and no contact terms (none
-// measured won the demo without costing RMSE, docs/decisions/2026-12-24-pilot-studies.md, fifth
-// session). The same for every method: the absolute ones have no contact terms at any size.
+// training takes, docs/decisions/2026-12-20-small-data-defaults.md); the contact-timing term at
+// 0.1 where B keeps symmetric bones, by default the proposed method alone (with them the demo's
+// contact frame 5.75 against the conventional method's 5.86, RMSE and hand error still ahead;
+// without kept bones the contact frame was not behind: docs/decisions/2026-12-24-pilot-studies.md,
+// sixth session), no near-contact term. The absolute methods never keep bones, so they have no
+// contact terms at any size.
 HyperParameters large_study_values(HyperParameters h) {
   h.augment = false;
   h.epoch_clips = 0;
-  h.w_contact = 0.0;
+  h.w_contact = h.keep_bones && h.symmetric_bones ? 0.1 : 0.0;
   h.w_contact_near = 0.0;
   return h;
 }
@@ -132,6 +143,11 @@ HyperParameters default_hyperparameters(Method method) {
   // B keeps the start pose's bones (kept_bones.h): bone-length std 0 by construction, hand error
   // lower on pilots and the demo (docs/decisions/2026-12-24-pilot-studies.md, second section).
   h.keep_bones = method_type(method).representation() == Representation::Relative;
+  // The proposed method's the mean of each left/right pair's (kept_bones.h): the start pose's
+  // noise halved, the demo's contact frame reached with the timing term the size rule gives it
+  // (pilot-studies.md, sixth session). Not lstm-rel's and no-residual's: with both on the demo
+  // they lost RMSE and the contact frame, and neither was measured alone.
+  h.symmetric_bones = h.keep_bones && method_type(method).proposed();
   method_type(method).adjust_defaults(h);
   return h;
 }
