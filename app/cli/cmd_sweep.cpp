@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <tuple>
 
 #include "app/cli/cli_util.h"
@@ -100,16 +99,10 @@ void register_sweep(CLI::App& root) {
     base.method = method_of_flag(args->method);
     base.split = args->split;
     base.labels = annotate::LabelPolicy::from_code(args->labels);
-    base.hyper = trainer::default_hyperparameters(base.method);
-    if (!args->hyper_json.empty()) {
-      auto json = nlohmann::json::parse(base.hyper.to_json());
-      try {
-        json.update(nlohmann::json::parse(args->hyper_json));
-      } catch (const nlohmann::json::exception& e) {
-        throw RefusedInput(std::string("--hyper is not a JSON object: ") + e.what());
-      }
-      base.hyper = trainer::HyperParameters::from_json(json.dump());
-    }
+    // --hyper's keys are given as train's are, so the study-size rule leaves them as typed.
+    base.hyper = args->hyper_json.empty()
+                     ? trainer::default_hyperparameters(base.method)
+                     : trainer::hyperparameters_over_defaults(base.method, args->hyper_json);
     base.hyper.seed = args->seed;
     if (threads->count() > 0) base.hyper.threads = args->threads;
     std::vector<trainer::GridAxis> grid;

@@ -246,14 +246,16 @@ void ClipsPage::startLoad() {
   const auto path = document_->path();
   const Row* row = workspace_.row(take_id);
   const std::string layout = row ? row->take.layout : "kinect_v2";
+  const std::optional<HandCombination> planned =
+      row ? row->take.hands : std::optional<HandCombination>{};
   loader_->run<LoadedTake>(
-      [path, take_id, layout](TaskContext&) {
+      [path, take_id, layout, planned](TaskContext&) {
         const Study study = Study::open(path);
         LoadedTake loaded;
         loaded.take_id = take_id;
         loaded.frames = study.frames(take_id);
         // The plot shows the suggestion's cleaned distance; computing it here keeps the GUI free.
-        const auto s = annotate::suggest(layout_by_name(layout), loaded.frames);
+        const auto s = annotate::suggest(layout_by_name(layout), loaded.frames, {}, planned);
         loaded.distance_m = s.distance_m;
         if (auto stored = study.current_annotation(take_id, kSuggestionAnnotator)) {
           loaded.suggested_contact = stored->contact_frame;

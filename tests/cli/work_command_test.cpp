@@ -211,6 +211,9 @@ TEST(SweepCommand, EveryGridPointIsOneRunTrainedOnceAndAWrongGridIsAUsageError) 
     for (const TrainingRun& run : study.runs()) {
       const auto h = trainer::RunConfiguration::from_json(run.hyperparameters).hyper;
       points.insert({static_cast<int>(trainer::hyper_value(h, "vogt_hidden")), h.learning_rate});
+      // --hyper's keys are the user's, as train's flags are: the study-size rule keeps them.
+      EXPECT_EQ(h.given.count("epochs"), 1u) << run.hyperparameters;
+      EXPECT_EQ(h.epochs, 1) << run.hyperparameters;
     }
     EXPECT_EQ(points,
               (std::set<std::pair<int, float>>{{4, 1e-3f}, {4, 3e-3f}, {8, 1e-3f}, {8, 3e-3f}}));
