@@ -43,7 +43,7 @@ test-tsan: deps
 	TSAN_OPTIONS="suppressions=$(CURDIR)/tests/tsan.supp" cmake --build $(TSAN_BUILD) -j $(JOBS) \
 	  --target dataset_test capture_test pairlab
 	cd $(TSAN_BUILD) && TSAN_OPTIONS="halt_on_error=1 suppressions=$(CURDIR)/tests/tsan.supp" ctest --output-on-failure -j $(JOBS) \
-	  --timeout 900 -L '^(dataset_test|capture_test)$$' -E '$(KEEPS_UP_WITH_30_FPS)'
+	  --timeout 900 -L '^(dataset_test|capture_test)$$' -E '$(KEEPS_UP_WITH_30_FPS)' $(CTEST_FLAGS)
 
 # libFuzzer targets (clang, ASan+UBSan, build-fuzz/): every importer, 60 s each; fuzz-ci 30 s.
 fuzz: deps
@@ -67,7 +67,7 @@ test-sanitizers: deps
 	# (a frame within 0.5 s) rarely turns green and the take has a handful of frames: the release
 	# suite runs it, and the other session-depth tests run here.
 	cd $(FUZZ_BUILD) && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) --timeout 900 \
-	  -E '^trainer_test[.]kernels_|BadValueOnEveryFlag|$(KEEPS_UP_WITH_30_FPS)'
+	  -E '^trainer_test[.]kernels_|BadValueOnEveryFlag|$(KEEPS_UP_WITH_30_FPS)' $(CTEST_FLAGS)
 
 bench: build
 	./scripts/bench.sh $(BUILD)

@@ -206,7 +206,8 @@ TEST(SessionDepth, NoOniKeepsNoDepthAndMakesNoFolder) {
 TEST(SessionDepth, DepthThatCannotBeWrittenLeavesTheTakeWithoutItAndSaysWhy) {
   StudyFixture fx(1);
   { std::ofstream(fx.dir / "study-depth") << "not a folder\n"; }
-  PairlabProcess child = session(fx, "0.5");
+  // 2 s: instrumented and under the suite's load PairLab's tracker gave a 0.5 s take no frame.
+  PairlabProcess child = session(fx, "2");
   ASSERT_TRUE(child.started());
   std::string output;
   ASSERT_TRUE(read_until(child, "[preparing]", output)) << output;
