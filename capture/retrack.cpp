@@ -6,6 +6,7 @@
 
 #include "capture/depth_stream.h"
 #include "capture/oni_finish.h"
+#include "capture/oni_trim.h"
 #include "capture/pairlab_tracker.h"
 #include "dataset/errors.h"
 #include "dataset/pair_assignment.h"
@@ -100,6 +101,8 @@ RetrackResult retrack_take(const std::filesystem::path& study_path, Id take_id,
   if (const auto finished = finish_unclosed_recording(file)) {
     result.depth_finished = true;
     result.depth_frames = finished->frames;
+  } else {
+    trim_closed_recording(file);  // one closed before OpenNI2's padding was cut (oni_trim.h)
   }
   const auto tracked = track_file(file, what, options, result.tracker_detail);
   if (tracked.empty())

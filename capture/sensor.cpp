@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "capture/oni_file_records.h"
+#include "capture/oni_trim.h"
 #include "capture/openni_threads.h"
 #include "dataset/timeouts.h"
 
@@ -124,6 +125,7 @@ struct Sensor::Impl {
   float depth_hfov = 0.0f;  // radians, as the depth stream reports them; 0: not said
   float depth_vfov = 0.0f;
   std::unique_ptr<openni::Recorder> recorder;
+  std::string recording_path;  // the recorder's file
 
   std::shared_ptr<OpenniThreads::Ticket> reader;  // the pooled thread running reader_loop
   std::atomic<bool> stop_reader{false};
@@ -141,6 +143,8 @@ struct Sensor::Impl {
   void fail(const std::string& reason);
   void reader_loop();
   void stop_reading();
+  // Closes the recorder (every queued frame written) and cuts the padding its close leaves.
+  void end_recording();
   void acknowledge(int index);
   void guard(const char* call, std::initializer_list<SensorState> allowed) const;
 };
@@ -355,6 +359,14 @@ void Sensor::Impl::reader_loop() {
   }
 }
 
+void Sensor::Impl::end_recording() {
+  recorder->stop();
+  recorder->destroy();  // flushes every queued frame and closes the file
+  recorder.reset();
+  trim_closed_recording(recording_path);  // OpenNI2's close doubles the file (oni_trim.h)
+  recording_path.clear();
+}
+
 void Sensor::Impl::stop_reading() {
   stop_reader = true;
   if (reader) reader->wait();
@@ -521,11 +533,7 @@ void Sensor::close() noexcept {
   OpenDevices::instance().remove(&s);
   std::lock_guard lock(s.mutex);
   if (s.state == SensorState::Closed) return;
-  if (s.recorder) {
-    s.recorder->stop();
-    s.recorder->destroy();
-    s.recorder.reset();
-  }
+  if (s.recorder) s.end_recording();
   if (s.depth.isValid()) {
     s.depth.stop();
     s.depth.destroy();
@@ -768,15 +776,14 @@ void Sensor::start_recording(const std::string& path) {
   // stream lock; a moment's grace covers those few instructions.
   std::this_thread::sleep_for(std::chrono::milliseconds(5));
   s.recorder = std::move(recorder);
+  s.recording_path = path;
 }
 
 void Sensor::stop_recording() {
   Impl& s = *impl_;
   std::lock_guard lock(s.mutex);
   if (!s.recorder) throw SensorError("Sensor::stop_recording", s.info.uri, "not recording");
-  s.recorder->stop();
-  s.recorder->destroy();  // flushes every queued frame and closes the file
-  s.recorder.reset();
+  s.end_recording();
 }
 
 bool Sensor::recording() const {

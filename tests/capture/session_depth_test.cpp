@@ -99,6 +99,13 @@ TEST(SessionDepth, EachTakeKeepsItsOwnDepthAndRetracksWithinACentimetreOfItsLive
     EXPECT_EQ(take.oni_path, "study-depth/" + take.key + ".oni");
     EXPECT_TRUE(std::filesystem::is_regular_file(take_depth_file(fx.path, take))) << take.key;
     ASSERT_GT(take.frame_count, 10) << take.key;
+    // The size of its records: OpenNI2's padding after the end record is cut (oni_trim.h).
+    const auto records = oni::complete_records(take_depth_file(fx.path, take).string());
+    ASSERT_FALSE(records.empty()) << take.key;
+    EXPECT_EQ(records.back().type, oni::kEnd) << take.key;
+    EXPECT_EQ(std::filesystem::file_size(take_depth_file(fx.path, take)),
+              records.back().at + records.back().size)
+        << take.key;
   }
   // One file per take: nothing else in the folder (no file a take does not name).
   int files = 0;
