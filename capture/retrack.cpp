@@ -164,7 +164,38 @@ RetrackResult retrack_take(const std::filesystem::path& study_path, Id take_id,
     study.use_frame_version(take_id, result.version);
     result.in_use = true;
   }
+  result.reads_version = result.in_use ? result.version : study.take(take_id).frames_in_use;
   return result;
+}
+
+std::vector<std::string> mark_gone_recordings(const std::filesystem::path& study_path) {
+  Study study = Study::open(study_path);
+  std::vector<std::string> lines;
+  for (const Id gone : study.mark_stale_recordings_interrupted())
+    lines.push_back("take " + study.take(gone).key +
+                    ": interrupted (the program recording it is gone)");
+  return lines;
+}
+
+std::vector<std::string> retrack_report(const RetrackResult& r) {
+  std::vector<std::string> lines;
+  if (r.depth_finished) {
+    lines.push_back(
+        "its depth was never closed (the recording was stopped before it could end the file): "
+        "finished with its " +
+        std::to_string(r.depth_frames) + " frames");
+  }
+  if (r.untracked > 0) {
+    lines.push_back("its last " + std::to_string(r.untracked) +
+                    " frames have no depth (the recording stopped before it was written): no "
+                    "body in the new version");
+  }
+  lines.push_back("take " + r.take_key + ": version " + std::to_string(r.version) +
+                  " of its frames, " + std::to_string(r.frames) + " frames by " + r.tracker_detail +
+                  "; " +
+                  (r.in_use ? std::string("in use now")
+                            : "the take still reads version " + std::to_string(r.reads_version)));
+  return lines;
 }
 
 }  // namespace pairlab::capture

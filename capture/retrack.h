@@ -13,6 +13,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "dataset/study_location.h"
 #include "dataset/types.h"
@@ -45,6 +46,7 @@ struct RetrackResult {
   bool depth_finished = false;
   int depth_frames = 0;
   int untracked = 0;
+  int reads_version = 1;  // the version the take reads now (version when in_use)
 };
 
 // Where a take's depth is: its oni_path, relative to the study file's folder when not absolute
@@ -58,5 +60,18 @@ std::filesystem::path take_depth_file(const std::filesystem::path& study, const 
 // recording; nothing is written then. The new version is written in one transaction.
 RetrackResult retrack_take(const std::filesystem::path& study, Id take_id,
                            const RetrackOptions& options);
+
+// Marks interrupted the takes whose recording program is gone (a killed session, record or
+// studio), as a session does when it opens the study, so a killed take is retracked as what it
+// is. What `pairlab retrack` and the Takes page's Retrack… run first; one line per take marked,
+// "take KEY: interrupted (the program recording it is gone)".
+std::vector<std::string> mark_gone_recordings(const std::filesystem::path& study);
+
+// What a retrack that stored its version says, one line each, in this order: the depth it
+// finished ("its depth was never closed …: finished with its N frames"), the kept frames with
+// no depth ("its last M frames have no depth …"), and the version stored ("take KEY: version V
+// of its frames, F frames by TRACKER; in use now" or "…; the take still reads version R").
+// The one text of `pairlab retrack` and the Takes page: neither words them again.
+std::vector<std::string> retrack_report(const RetrackResult& result);
 
 }  // namespace pairlab::capture

@@ -23,15 +23,13 @@ struct RetrackArgs {
 void retrack(const RetrackArgs& args) {
   Id take_id = 0;
   {
-    // A take whose recording program died (a killed session) still reads `recording` until
-    // the next writer marks it, as a session or `pairlab record` does on opening the study.
-    Study study = open_study(args.study);
-    for (const Id stale : study.mark_stale_recordings_interrupted()) {
-      std::cout << "take " << terminal_safe(study.take(stale).key)
-                << ": interrupted (the program recording it is gone)\n";
-    }
+    const Study study = open_study(args.study, StudyAccess::ReadOnly);
     take_id = find_take_arg(study, args.take).id;
   }
+  // A take whose recording program died (a killed session) still reads `recording` until the
+  // next writer marks it, as a session or `pairlab record` does on opening the study.
+  for (const std::string& line : capture::mark_gone_recordings(args.study))
+    std::cout << terminal_safe(line) << "\n";
   capture::RetrackOptions options;
   options.tracker_file = args.tracker_file;
   options.use = args.use;
@@ -45,24 +43,14 @@ void retrack(const RetrackArgs& args) {
     return true;
   };
   const capture::RetrackResult r = capture::retrack_take(args.study, take_id, options);
-  if (r.depth_finished) {
-    std::cout << "its depth was never closed (the recording was stopped before it could end the "
-                 "file): finished with its "
-              << r.depth_frames << " frames\n";
-  }
-  if (r.untracked > 0) {
-    std::cout << "its last " << r.untracked
-              << " frames have no depth (the recording stopped before it was written): no body "
-                 "in the new version\n";
-  }
-  std::cout << "take " << terminal_safe(r.take_key) << ": version " << r.version
-            << " of its frames, " << r.frames << " frames by " << terminal_safe(r.tracker_detail)
-            << "; ";
-  if (r.in_use) {
-    std::cout << "in use now\n";
-  } else {
-    std::cout << "the take still reads version 1 (pairlab take use-frames " << args.study << " "
-              << terminal_safe(r.take_key) << " --version " << r.version << " to use it)\n";
+  const auto lines = capture::retrack_report(r);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::cout << terminal_safe(lines[i]);
+    if (i + 1 == lines.size() && !r.in_use) {
+      std::cout << " (pairlab take use-frames " << args.study << " " << terminal_safe(r.take_key)
+                << " --version " << r.version << " to use it)";
+    }
+    std::cout << "\n";
   }
 }
 

@@ -37,17 +37,6 @@ struct LoadedTake {
   std::vector<FrameVersion> versions;
 };
 
-// "v2 retracked by pairlab, 2026-12-24T08:10:00Z": which tracker, when.
-QString versionText(const FrameVersion& v) {
-  const QString tracker =
-      v.tracker.empty() ? QObject::tr("an unknown tracker") : QString::fromStdString(v.tracker);
-  const QString made_at = QString::fromStdString(v.made_at);
-  // QString::arg fills the lowest placeholder first: all three in one call.
-  return v.version == 1 ? QObject::tr("v1 recorded with %1, %2").arg(tracker, made_at)
-                        : QObject::tr("v%1 retracked by %2, %3")
-                              .arg(QString::number(v.version), tracker, made_at);
-}
-
 QComboBox* filterBox(QWidget* parent) {
   auto* box = new QComboBox(parent);
   box->setSizeAdjustPolicy(QComboBox::AdjustToContents);
@@ -106,28 +95,6 @@ TakesPage::TakesPage(QWidget* parent) : Page(parent) {
   view_ = new SkeletonView(this);
   timeline_ = new Timeline(this);
   loader_ = new BackgroundTask(this);
-  versions_ = new QComboBox(this);
-  versions_->setObjectName(QStringLiteral("frameVersions"));
-  versions_->setToolTip(
-      tr("The version of its frames the take reads: as recorded, or tracked "
-         "again from its recorded depth"));
-  versions_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-  versions_->setMinimumContentsLength(24);
-  retrack_ = new QPushButton(tr("Retrack…"), this);
-  retrack_->setObjectName(QStringLiteral("retrack"));
-  retrack_->setToolTip(
-      tr("Track the take's recorded depth again with PairLab's tracker, into a "
-         "new version of its frames (the recorded ones are kept)"));
-  retrack_->setFocusPolicy(Qt::NoFocus);
-  cancel_retrack_ = new QPushButton(tr("Cancel"), this);
-  cancel_retrack_->setObjectName(QStringLiteral("cancelRetrack"));
-  cancel_retrack_->setFocusPolicy(Qt::NoFocus);
-  cancel_retrack_->hide();
-  retrack_progress_ = new QProgressBar(this);
-  retrack_progress_->setRange(0, 1000);
-  retrack_progress_->hide();
-  retracker_ = new BackgroundTask(this);
-
   // Rows of two keep the list narrow enough to leave the viewer most of the window.
   auto* filters = new QGridLayout;
   int cell = 0;
@@ -154,13 +121,7 @@ TakesPage::TakesPage(QWidget* parent) : Page(parent) {
   table_->installEventFilter(this);
   connect(table_, &QTableView::doubleClicked, this, &TakesPage::openSelectedInClips);
   columns.detail->addWidget(info_);
-  auto* versions_row = new QHBoxLayout;
-  versions_row->addWidget(new QLabel(tr("Frames"), this));
-  versions_row->addWidget(versions_, 1);
-  versions_row->addWidget(retrack_);
-  versions_row->addWidget(retrack_progress_);
-  versions_row->addWidget(cancel_retrack_);
-  columns.detail->addLayout(versions_row);
+  columns.detail->addLayout(buildVersionsRow());
   columns.detail->addWidget(view_, 1);
   columns.detail->addWidget(timeline_);
 
@@ -170,23 +131,6 @@ TakesPage::TakesPage(QWidget* parent) : Page(parent) {
   connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
           &TakesPage::onCurrentRowChanged);
   connect(timeline_, &Timeline::frameChanged, this, &TakesPage::showFrame);
-  connect(versions_, &QComboBox::activated, this,
-          [this](int index) { useFrameVersion(versions_->itemData(index).toInt()); });
-  connect(retrack_, &QPushButton::clicked, this, &TakesPage::retrackShownTake);
-  connect(cancel_retrack_, &QPushButton::clicked, retracker_, &BackgroundTask::cancel);
-  connect(retracker_, &BackgroundTask::progress, this, [this](double fraction, const QString&) {
-    retrack_progress_->setValue(static_cast<int>(fraction * 1000));
-  });
-  connect(retracker_, &BackgroundTask::failed, this, [this](const QString& message) {
-    showError(this, tr("Take not retracked"), message);
-    emit retrackEnded(false);
-  });
-  connect(retracker_, &BackgroundTask::cancelled, this, [this] { emit retrackEnded(false); });
-  connect(retracker_, &BackgroundTask::finished, this, [this] {
-    retrack_progress_->hide();
-    cancel_retrack_->hide();
-    retrack_->show();
-  });
   connect(loader_, &BackgroundTask::failed, this,
           [this](const QString& message) { showError(this, tr("Take not loaded"), message); });
   // A selection made during a load is loaded next; a failed take is not retried on its own.
@@ -399,7 +343,11 @@ bool TakesPage::loading() const {
 void TakesPage::onCurrentRowChanged() {
   const QModelIndex current = table_->selectionModel()->currentIndex();
   if (!current.isValid()) return;
-  requestTake(current.data(TakeModel::TakeIdRole).toLongLong());
+  const Id take_id = current.data(TakeModel::TakeIdRole).toLongLong();
+  // The user moved on to another take: what a retrack said is kept until then (a reload that
+  // selects the take shown again is no move).
+  if (take_id != wanted_take_ && take_id != retrack_said_take_) clearRetrackResult();
+  requestTake(take_id);
 }
 
 void TakesPage::requestTake(Id take_id) {
@@ -466,88 +414,6 @@ void TakesPage::startLoad() {
                 .arg(take->fps)
                 .arg(QString::fromStdString(layout.name)));
         emit takeShown(shown_take_);
-      });
-}
-
-void TakesPage::showVersions(std::vector<FrameVersion> versions, const Take& take) {
-  versions_shown_ = std::move(versions);
-  const QSignalBlocker block(versions_);
-  versions_->clear();
-  for (const FrameVersion& v : versions_shown_) {
-    versions_->addItem(versionText(v), v.version);
-    versions_->setItemData(versions_->count() - 1, QString::fromStdString(v.tracker_detail),
-                           Qt::ToolTipRole);
-    if (v.in_use) versions_->setCurrentIndex(versions_->count() - 1);
-  }
-  versions_->setEnabled(versions_shown_.size() > 1);
-  retrack_->setEnabled(!take.oni_path.empty() && take.status != TakeStatus::Recording &&
-                       !retracker_->running());
-  retrack_->setToolTip(take.oni_path.empty()
-                           ? tr("This take was recorded without its depth: nothing to retrack")
-                           : tr("Track the take's recorded depth (%1) again with PairLab's "
-                                "tracker, into a new version of its frames")
-                                 .arg(QString::fromStdString(take.oni_path)));
-}
-
-bool TakesPage::useFrameVersion(int version) {
-  if (!document_ || !writer_ || shown_take_ == 0) return false;
-  const Id take_id = shown_take_;
-  bool used = false;
-  try {
-    writer_->write([take_id, version](Study& study) { study.use_frame_version(take_id, version); });
-    used = true;
-  } catch (const std::exception& e) {
-    showError(this, tr("Frames not switched"), QString::fromUtf8(e.what()));
-  }
-  try {
-    document_->reloadTakes();
-  } catch (const std::exception& e) {
-    showError(this, tr("Takes not read"), QString::fromUtf8(e.what()));
-  }
-  // The same take, its other frames: load it again whatever the snapshot did.
-  shown_take_ = 0;
-  requestTake(take_id);
-  return used;
-}
-
-bool TakesPage::retracking() const {
-  return retracker_->running();
-}
-
-void TakesPage::retrackShownTake() {
-  if (!document_ || shown_take_ == 0 || retracker_->running()) return;
-  const Id take_id = shown_take_;
-  const auto path = document_->path();
-  retrack_->hide();
-  retrack_progress_->setValue(0);
-  retrack_progress_->show();
-  cancel_retrack_->show();
-  retracker_->run<capture::RetrackResult>(
-      [path, take_id](TaskContext& ctx) {
-        capture::RetrackOptions options;
-        options.progress = [&ctx](int done, int total) {
-          ctx.report(total > 0 ? static_cast<double>(done) / total : 0.0);
-          return !ctx.cancelled();
-        };
-        try {
-          return capture::retrack_take(path, take_id, options);
-        } catch (const capture::RetrackCancelled&) {
-          return capture::RetrackResult{};  // ctx is cancelled: the task says so, not failed
-        }
-      },
-      [this](capture::RetrackResult result) {
-        if (document_) {
-          try {
-            document_->reloadTakes();
-          } catch (const std::exception& e) {
-            showError(this, tr("Takes not read"), QString::fromUtf8(e.what()));
-          }
-        }
-        if (shown_take_ == result.take_id) {
-          shown_take_ = 0;
-          requestTake(result.take_id);
-        }
-        emit retrackEnded(true);
       });
 }
 

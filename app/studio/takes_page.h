@@ -16,6 +16,7 @@
 
 class QComboBox;
 class QLabel;
+class QLayout;
 class QProgressBar;
 class QPushButton;
 class QTableView;
@@ -74,6 +75,11 @@ class TakesPage : public Page {
   // Tracks the shown take's recorded depth again (a long job; the new version is not in use).
   void retrackShownTake();
   bool retracking() const;
+  // What the last retrack said, under the versions (the takes it marked interrupted, the depth
+  // it finished, the frames without depth, the version stored, or why it stopped), kept until
+  // the user retracks again, chooses a version or moves to another take; empty: nothing.
+  QString retrackResultText() const;
+  QLabel* retrackResult() const { return retrack_result_; }
 
  signals:
   // After the frames of a take are on screen (tests, screenshots wait for it).
@@ -102,6 +108,12 @@ class TakesPage : public Page {
   void showFrame(int frame);
   void refreshReviews();
   void showVersions(std::vector<FrameVersion> versions, const Take& take);
+  // The versions row (takes_page_retrack.cpp): the box, Retrack…, its progress and Cancel, and
+  // the line of what the retrack said.
+  QLayout* buildVersionsRow();
+  struct RetrackSaid;
+  void retrackDone(const QString& failure);
+  void clearRetrackResult();
   bool handlePageKey(int key, Qt::KeyboardModifiers modifiers);
 
   StudyDocument* document_ = nullptr;
@@ -126,6 +138,9 @@ class TakesPage : public Page {
   QPushButton* cancel_retrack_;
   QProgressBar* retrack_progress_;
   BackgroundTask* retracker_;
+  QLabel* retrack_result_;
+  std::shared_ptr<RetrackSaid> retrack_said_;  // the job under way's
+  Id retrack_said_take_ = 0;                   // the take the line is about
   std::unique_ptr<StudyWriter> writer_;
   std::vector<FrameVersion> versions_shown_;
   Id wanted_take_ = 0;     // the selection

@@ -1,6 +1,7 @@
 #include "tests/studio/take_versions_test.h"
 
 #include <QComboBox>
+#include <QLabel>
 #include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -8,6 +9,8 @@
 #include <cmath>
 
 #include "app/studio/takes_page.h"
+#include "capture/oni_file_records.h"
+#include "capture/retrack.h"
 #include "dataset/study.h"
 
 namespace pairlab::studio::testing {
@@ -19,6 +22,13 @@ QString pairlabProgram() {
 }
 
 constexpr float kShift = 0.25f;  // the second version's persons stand 25 cm to the side
+
+Id pendingCell(const std::filesystem::path& study) {
+  for (const PlanCell& c : Study::open(study, StudyAccess::ReadOnly).plan_cells()) {
+    if (c.status == CellStatus::Pending) return c.id;
+  }
+  return 0;
+}
 
 }  // namespace
 
@@ -103,13 +113,7 @@ void TakeVersionsTest::aTakeWithoutDepthOffersNoRetrack() {
 
 void TakeVersionsTest::retrackOnThePageAddsAVersionAndCancelAddsNone() {
   // A take recorded by the real command with PairLab's tracker, its depth kept beside the study.
-  Id cell = 0;
-  for (const PlanCell& c : Study::open(fixture_->path, StudyAccess::ReadOnly).plan_cells()) {
-    if (c.status == CellStatus::Pending) {
-      cell = c.id;
-      break;
-    }
-  }
+  const Id cell = pendingCell(fixture_->path);
   QVERIFY(cell != 0);
   QProcess record;
   record.setProcessChannelMode(QProcess::MergedChannels);
@@ -156,6 +160,96 @@ void TakeVersionsTest::retrackOnThePageAddsAVersionAndCancelAddsNone() {
   QVERIFY(page->frameVersions()
               ->itemText(static_cast<int>(before))
               .contains(QStringLiteral("retracked by pairlab")));
+}
+
+// A take killed mid-recording (SIGKILL, as a crash or a power cut stops it): Retrack… marks it
+// interrupted, finishes its depth and stores a new version, and the page says each of these in
+// the library's own words (capture::retrack_report, what `pairlab retrack` prints) until the
+// user moves on.
+void TakeVersionsTest::aRetrackOfAKilledTakeSaysOnThePageWhatItFinishedAndStored() {
+  const Id cell = pendingCell(fixture_->path);
+  QVERIFY(cell != 0);
+  QProcess record;
+  record.setProcessChannelMode(QProcess::MergedChannels);
+  record.start(pairlabProgram(),
+               {QStringLiteral("record"), QString::fromStdString(fixture_->path.string()),
+                QStringLiteral("--cell"), QString::number(cell), QStringLiteral("--tracker"),
+                QStringLiteral("pairlab"), QStringLiteral("--duration"), QStringLiteral("0"),
+                QStringLiteral("--virtual"), QStringLiteral("speed=1&depth=on")});
+  QVERIFY(record.waitForStarted(kWaitMs));
+  Take take;
+  QTRY_VERIFY_WITH_TIMEOUT(
+      [&] {
+        const auto takes = Study::open(fixture_->path, StudyAccess::ReadOnly).takes_of_cell(cell);
+        if (takes.empty() || takes[0].frame_count < 20) return false;
+        take = takes[0];
+        return true;
+      }(),
+      kWaitMs);
+  record.kill();  // SIGKILL
+  QVERIFY(record.waitForFinished(kWaitMs));
+  const auto depth = capture::take_depth_file(fixture_->path, take);
+  const capture::OniFileRecords unclosed = capture::read_oni_records(depth.string());
+  QVERIFY(!unclosed.complete);
+  QVERIFY(unclosed.frames > 0);
+  const int kept = Study::open(fixture_->path, StudyAccess::ReadOnly).take(take.id).frame_count;
+
+  auto* page = window_->page<TakesPage>(QStringLiteral("takes"));
+  QTRY_VERIFY_WITH_TIMEOUT(page->selectTake(take.id), kWaitMs);
+  QTRY_VERIFY_WITH_TIMEOUT(page->shownTakeId() == take.id && !page->loading(), kWaitMs);
+  QVERIFY(page->retrackButton()->isEnabled());
+  QVERIFY(page->retrackResultText().isEmpty());
+  QSignalSpy ended(page, &TakesPage::retrackEnded);
+  page->retrackButton()->click();
+  QTRY_COMPARE_WITH_TIMEOUT(ended.count(), 1, kWaitMs);
+  QVERIFY(ended.at(0).at(0).toBool());
+
+  const QString key = QString::fromStdString(take.key);
+  const QStringList said = page->retrackResultText().split(QLatin1Char('\n'));
+  QVERIFY(page->retrackResult()->isVisible());
+  QVERIFY2(said.contains(
+               QStringLiteral("take %1: interrupted (the program recording it is gone)").arg(key)),
+           qPrintable(said.join(QLatin1Char('|'))));
+  QVERIFY2(said.contains(QStringLiteral("its depth was never closed (the recording was stopped "
+                                        "before it could end the file): finished with its %1 "
+                                        "frames")
+                             .arg(unclosed.frames)),
+           qPrintable(said.join(QLatin1Char('|'))));
+  // The frames the study kept after the last depth written: as many as the new version has
+  // without a body at its end, said only when there are some.
+  const Study study = Study::open(fixture_->path, StudyAccess::ReadOnly);
+  const auto retracked = study.frames(take.id, 2);
+  QCOMPARE(static_cast<int>(retracked.size()), kept);
+  int untracked = 0;
+  const QString no_depth = QStringLiteral("its last %1 frames have no depth");
+  for (const QString& line : said) {
+    if (line.startsWith(QStringLiteral("its last "))) untracked = line.section(' ', 2, 2).toInt();
+  }
+  for (int i = 0; i < untracked; ++i) {
+    const Frame& f = retracked.at(retracked.size() - 1 - static_cast<std::size_t>(i));
+    QVERIFY(f.a.absent() && f.b.absent());
+  }
+  if (untracked > 0) {
+    QVERIFY(said.filter(no_depth.arg(untracked)).size() == 1);
+  } else {
+    QVERIFY(said.filter(QStringLiteral("have no depth")).isEmpty());
+  }
+  QVERIFY2(said.last().startsWith(QStringLiteral("take %1: version 2 of its frames, %2 frames by "
+                                                 "PairLab tracker")
+                                      .arg(key)
+                                      .arg(kept)),
+           qPrintable(said.last()));
+  QVERIFY(said.last().endsWith(QStringLiteral("; the take still reads version 1")));
+  QCOMPARE(study.take(take.id).status, TakeStatus::Interrupted);
+  QVERIFY(capture::read_oni_records(depth.string()).complete);
+
+  // Kept while the page reloads the take, gone once the user chooses a version.
+  QTRY_VERIFY_WITH_TIMEOUT(page->frameVersions()->count() == 2 && !page->loading(), kWaitMs);
+  QVERIFY(!page->retrackResultText().isEmpty());
+  page->frameVersions()->setCurrentIndex(1);
+  emit page->frameVersions()->activated(1);
+  QVERIFY(page->retrackResultText().isEmpty());
+  QVERIFY(!page->retrackResult()->isVisible());
 }
 
 }  // namespace pairlab::studio::testing

@@ -18,6 +18,7 @@ class TakeVersionsTest : public QObject {
   void bothVersionsAreListedAndSwitchingShowsTheOtherFrames();
   void aTakeWithoutDepthOffersNoRetrack();
   void retrackOnThePageAddsAVersionAndCancelAddsNone();
+  void aRetrackOfAKilledTakeSaysOnThePageWhatItFinishedAndStored();
 
  private:
   std::unique_ptr<FixtureStudy> fixture_;
