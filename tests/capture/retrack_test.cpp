@@ -77,6 +77,14 @@ TEST(Retrack, NewVersionAgreesWithTheLiveTrackingAndTheRecordedFramesStayBitForB
   EXPECT_EQ(use.exit_code, 0) << use.output;
   const auto shown = run_pairlab("take show " + fx.path.string() + " " + take.key);
   EXPECT_NE(shown.output.find("in use  2"), std::string::npos) << shown.output;
+
+  // Retracked again, it names the version the take reads now, not the recorded one.
+  const auto third = run_pairlab("retrack " + fx.path.string() + " --take " + take.key);
+  ASSERT_EQ(third.exit_code, 0) << third.output;
+  EXPECT_NE(third.output.find("; the take still reads version 2 (pairlab take use-frames " +
+                              fx.path.string() + " " + take.key + " --version 3 to use it)\n"),
+            std::string::npos)
+      << third.output;
 }
 
 TEST(Retrack, TakeWithoutItsDepthIsRefusedNamingItAndNothingIsWritten) {
