@@ -1,9 +1,11 @@
 #include "capture/oni_finish.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -82,6 +84,32 @@ class Source {
   std::filesystem::path file_;
 };
 
+// Two finishes of one file at once (two studio windows, or a window and `pairlab retrack`,
+// retracking a killed take together) would share "<file>.finishing": one could remove or
+// rename the other's half-written file over the recording. Each finish holds the folder's
+// lock from its first read to its rename, so the second one finds the file finished.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::filesystem::path& file) {
+    const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
+    fd_ = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    // A folder that cannot be opened cannot take the finished file either: that write fails
+    // with its own error.
+    if (fd_ >= 0) {
+      while (::flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
+      }
+    }
+  }
+  ~FolderLock() {
+    if (fd_ >= 0) ::close(fd_);  // releases the lock
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 void sync_folder(const std::filesystem::path& file) {
   const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
   const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
@@ -94,6 +122,7 @@ void sync_folder(const std::filesystem::path& file) {
 
 std::optional<FinishedRecording> finish_unclosed_recording(const std::filesystem::path& file) {
   const std::string name = file.string();
+  const FolderLock lock(file);
   std::vector<Record> records;
   try {
     records = oni::complete_records(name);

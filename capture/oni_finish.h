@@ -28,7 +28,8 @@ struct FinishedRecording {
 // leaves the file as it was. A record the kill cut short is no frame anyone can read, so it is
 // left out. Throws RefusedInput naming the file when there is no complete frame, or the records
 // are not as OpenNI2's recorder writes them, StudyError or EnvironmentFailed (Disk) when the
-// disk fails; the original is kept in every case.
+// disk fails; the original is kept in every case. Finishes of files in one folder take turns
+// (a lock on the folder): of two at once, the second finds the file finished.
 std::optional<FinishedRecording> finish_unclosed_recording(const std::filesystem::path& file);
 
 }  // namespace pairlab::capture

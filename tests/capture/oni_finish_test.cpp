@@ -14,6 +14,8 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "capture/oni_file_records.h"
 #include "dataset/errors.h"
@@ -162,6 +164,52 @@ TEST_F(OniFinish, WhatAFinishKilledHalfWayLeftIsWrittenAgainFromTheRecording) {
   Sensor player;
   player.open(file.string());
   EXPECT_EQ(player.playback_frame_count(), 4);
+}
+
+// Two studio windows (or a window and `pairlab retrack`) retracking one killed take at once
+// finish its depth at once: one finishes it, the others find it finished, none fails, and the
+// file plays every frame it held. Round after round, as the moments they meet vary.
+TEST_F(OniFinish, FinishesOfOneFileAtOnceFinishItOnceAndItPlaysEveryFrame) {
+  const auto file = dir_ / "take.oni";
+  const auto closed = dir_ / "closed.oni";
+  record(virtual_uri("oni-finish-together", "speed=0&seed=7"), closed, 12);
+  const std::string killed = as_killed(closed, 9, 700);
+  constexpr int kFinishers = 4;
+  for (int round = 0; round < 8; ++round) {
+    write_bytes(file, killed);
+    std::vector<std::optional<FinishedRecording>> finished(kFinishers);
+    std::vector<std::string> failures(kFinishers);
+    std::vector<std::thread> finishers;
+    for (int i = 0; i < kFinishers; ++i) {
+      finishers.emplace_back([&, i] {
+        try {
+          finished[i] = finish_unclosed_recording(file);
+        } catch (const std::exception& e) {
+          failures[i] = e.what();
+        }
+      });
+    }
+    for (std::thread& t : finishers) t.join();
+    int finishes = 0;
+    for (int i = 0; i < kFinishers; ++i) {
+      EXPECT_EQ(failures[i], "") << "round " << round;
+      if (finished[i]) {
+        ++finishes;
+        EXPECT_EQ(finished[i]->frames, 9);
+      }
+    }
+    EXPECT_EQ(finishes, 1) << "round " << round;
+    const OniFileRecords records = read_oni_records(file.string());
+    ASSERT_TRUE(records.complete) << "round " << round;
+    ASSERT_EQ(records.frames, 9) << "round " << round;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "take.oni.finishing"));
+  }
+  Sensor player;
+  player.open(file.string());
+  EXPECT_EQ(player.playback_frame_count(), 9);
+  player.set_playback_speed(0);
+  player.start();
+  EXPECT_EQ(play_all(player).size(), 9u);
 }
 
 }  // namespace
