@@ -91,7 +91,13 @@ RetrackResult retrack_take(const std::filesystem::path& study_path, Id take_id,
   const std::filesystem::path file = take_depth_file(study_path, take);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
-    throw RefusedInput(what + ": its depth " + file.string() + " is missing");
+    // Moved or deleted: say where the take looks for it, so the user can put it back.
+    const bool beside = !std::filesystem::path(take.oni_path).is_absolute() &&
+                        !StudyLocation::parse(study_path.string()).is_server();
+    throw RefusedInput(what + ": its depth " + file.string() + " is missing (moved or deleted?); " +
+                       (beside ? "the take looks for it beside the study file, as " +
+                                     take.oni_path + ": put it back there to retrack the take"
+                               : "put it back there to retrack the take"));
   }
 
   RetrackResult result;

@@ -1,5 +1,7 @@
 // `pairlab retrack` through the real program: a take recorded live by PairLab's tracker over the
 // virtual Kinect's depth, its depth kept as .oni, tracked again into a new version of its frames.
+#include "capture/retrack.h"
+
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -106,6 +108,30 @@ TEST(Retrack, TakeWithoutItsDepthIsRefusedNamingItAndNothingIsWritten) {
   EXPECT_EQ(unknown.exit_code, 1) << unknown.output;
   EXPECT_NE(unknown.output.find("no take 'no-such-take' in "), std::string::npos) << unknown.output;
   EXPECT_EQ(study_rows(fx.path.string()), rows);
+}
+
+// A study moved without its depth folder (or the file deleted): refused naming the file and
+// where the take looks for it, nothing written; put back, the take retracks.
+TEST(Retrack, ATakeWhoseDepthWasMovedAwaySaysWhereToPutItBackAndWritesNothing) {
+  StudyFixture fx(1);
+  const Take take = record_live(fx, 0.5);
+  ASSERT_EQ(take.oni_path, "study-depth/" + take.key + ".oni");
+  const auto file = take_depth_file(fx.path, take);
+  const auto moved = fx.dir / "elsewhere";
+  std::filesystem::rename(file.parent_path(), moved);
+  const auto rows = study_rows(fx.path.string());
+  const auto run = run_pairlab("retrack " + fx.path.string() + " --take " + take.key);
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_EQ(run.output, "pairlab: take " + take.key + ": its depth " + file.string() +
+                            " is missing (moved or deleted?); the take looks for it beside the "
+                            "study file, as study-depth/" +
+                            take.key + ".oni: put it back there to retrack the take\n");
+  EXPECT_EQ(study_rows(fx.path.string()), rows);
+
+  std::filesystem::rename(moved, file.parent_path());
+  const auto back = run_pairlab("retrack " + fx.path.string() + " --take " + take.key);
+  EXPECT_EQ(back.exit_code, 0) << back.output;
+  EXPECT_EQ(Study::open(fx.path, StudyAccess::ReadOnly).frame_versions(take.id).size(), 2u);
 }
 
 // SIGKILL once it has tracked its first frames: the study is as before, or (had it ended in the

@@ -2,6 +2,7 @@
 
 #include <QComboBox>
 #include <QLabel>
+#include <QMessageBox>
 #include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -250,6 +251,49 @@ void TakeVersionsTest::aRetrackOfAKilledTakeSaysOnThePageWhatItFinishedAndStored
   emit page->frameVersions()->activated(1);
   QVERIFY(page->retrackResultText().isEmpty());
   QVERIFY(!page->retrackResult()->isVisible());
+}
+
+// The take's depth deleted or moved away (a study copied without its -depth folder): the
+// page says where the take looks for it, in the line and the error box, and writes nothing.
+void TakeVersionsTest::aRetrackOfATakeWhoseDepthIsGoneSaysWhereItIsLookedForAndWritesNothing() {
+  const Id cell = pendingCell(fixture_->path);
+  QVERIFY(cell != 0);
+  QProcess record;
+  record.setProcessChannelMode(QProcess::MergedChannels);
+  record.start(pairlabProgram(),
+               {QStringLiteral("record"), QString::fromStdString(fixture_->path.string()),
+                QStringLiteral("--cell"), QString::number(cell), QStringLiteral("--tracker"),
+                QStringLiteral("pairlab"), QStringLiteral("--duration"), QStringLiteral("0.5"),
+                QStringLiteral("--virtual"), QStringLiteral("speed=0&depth=on")});
+  QVERIFY(record.waitForFinished(kWaitMs));
+  QVERIFY2(record.exitCode() == 0, record.readAll().constData());
+  const Take take = Study::open(fixture_->path, StudyAccess::ReadOnly).takes_of_cell(cell).at(0);
+  const auto depth = capture::take_depth_file(fixture_->path, take);
+  QVERIFY(std::filesystem::remove(depth));
+
+  auto* page = window_->page<TakesPage>(QStringLiteral("takes"));
+  QTRY_VERIFY_WITH_TIMEOUT(page->selectTake(take.id), kWaitMs);
+  QTRY_VERIFY_WITH_TIMEOUT(page->shownTakeId() == take.id && !page->loading(), kWaitMs);
+  QSignalSpy ended(page, &TakesPage::retrackEnded);
+  page->retrackButton()->click();
+  QTRY_COMPARE_WITH_TIMEOUT(ended.count(), 1, kWaitMs);
+  QVERIFY(!ended.at(0).at(0).toBool());
+  const QString said =
+      QStringLiteral(
+          "take %1: its depth %2 is missing (moved or deleted?); the take looks "
+          "for it beside the study file, as %3: put it back there to retrack "
+          "the take")
+          .arg(QString::fromStdString(take.key), QString::fromStdString(depth.string()),
+               QString::fromStdString(take.oni_path));
+  QCOMPARE(page->retrackResultText(), said);
+  QMessageBox* box = nullptr;
+  QTRY_VERIFY_WITH_TIMEOUT(
+      (box = window_->findChild<QMessageBox*>(QStringLiteral("errorBox"))) != nullptr, kWaitMs);
+  QCOMPARE(box->text(), said);
+  box->close();
+  QCOMPARE(Study::open(fixture_->path, StudyAccess::ReadOnly).frame_versions(take.id).size(),
+           std::size_t{1});
+  QVERIFY(page->retrackButton()->isVisible());
 }
 
 }  // namespace pairlab::studio::testing

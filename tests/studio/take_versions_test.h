@@ -19,6 +19,7 @@ class TakeVersionsTest : public QObject {
   void aTakeWithoutDepthOffersNoRetrack();
   void retrackOnThePageAddsAVersionAndCancelAddsNone();
   void aRetrackOfAKilledTakeSaysOnThePageWhatItFinishedAndStored();
+  void aRetrackOfATakeWhoseDepthIsGoneSaysWhereItIsLookedForAndWritesNothing();
 
  private:
   std::unique_ptr<FixtureStudy> fixture_;
