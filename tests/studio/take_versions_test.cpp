@@ -31,6 +31,17 @@ Id pendingCell(const std::filesystem::path& study) {
   return 0;
 }
 
+// `pairlab record` of `cell` with PairLab's tracker, its depth kept beside the study.
+void startRecord(QProcess& record, const std::filesystem::path& study, Id cell,
+                 const QString& duration, const QString& virtual_keys) {
+  record.setProcessChannelMode(QProcess::MergedChannels);
+  record.start(
+      pairlabProgram(),
+      {QStringLiteral("record"), QString::fromStdString(study.string()), QStringLiteral("--cell"),
+       QString::number(cell), QStringLiteral("--tracker"), QStringLiteral("pairlab"),
+       QStringLiteral("--duration"), duration, QStringLiteral("--virtual"), virtual_keys});
+}
+
 }  // namespace
 
 void TakeVersionsTest::init() {
@@ -117,12 +128,8 @@ void TakeVersionsTest::retrackOnThePageAddsAVersionAndCancelAddsNone() {
   const Id cell = pendingCell(fixture_->path);
   QVERIFY(cell != 0);
   QProcess record;
-  record.setProcessChannelMode(QProcess::MergedChannels);
-  record.start(pairlabProgram(),
-               {QStringLiteral("record"), QString::fromStdString(fixture_->path.string()),
-                QStringLiteral("--cell"), QString::number(cell), QStringLiteral("--tracker"),
-                QStringLiteral("pairlab"), QStringLiteral("--duration"), QStringLiteral("1"),
-                QStringLiteral("--virtual"), QStringLiteral("speed=0&depth=on")});
+  startRecord(record, fixture_->path, cell, QStringLiteral("1"),
+              QStringLiteral("speed=0&depth=on"));
   QVERIFY(record.waitForFinished(kWaitMs));
   QVERIFY2(record.exitCode() == 0, record.readAll().constData());
   Id take_id = 0;
@@ -171,12 +178,8 @@ void TakeVersionsTest::aRetrackOfAKilledTakeSaysOnThePageWhatItFinishedAndStored
   const Id cell = pendingCell(fixture_->path);
   QVERIFY(cell != 0);
   QProcess record;
-  record.setProcessChannelMode(QProcess::MergedChannels);
-  record.start(pairlabProgram(),
-               {QStringLiteral("record"), QString::fromStdString(fixture_->path.string()),
-                QStringLiteral("--cell"), QString::number(cell), QStringLiteral("--tracker"),
-                QStringLiteral("pairlab"), QStringLiteral("--duration"), QStringLiteral("0"),
-                QStringLiteral("--virtual"), QStringLiteral("speed=1&depth=on")});
+  startRecord(record, fixture_->path, cell, QStringLiteral("0"),
+              QStringLiteral("speed=1&depth=on"));
   QVERIFY(record.waitForStarted(kWaitMs));
   Take take;
   QTRY_VERIFY_WITH_TIMEOUT(
@@ -259,12 +262,8 @@ void TakeVersionsTest::aRetrackOfATakeWhoseDepthIsGoneSaysWhereItIsLookedForAndW
   const Id cell = pendingCell(fixture_->path);
   QVERIFY(cell != 0);
   QProcess record;
-  record.setProcessChannelMode(QProcess::MergedChannels);
-  record.start(pairlabProgram(),
-               {QStringLiteral("record"), QString::fromStdString(fixture_->path.string()),
-                QStringLiteral("--cell"), QString::number(cell), QStringLiteral("--tracker"),
-                QStringLiteral("pairlab"), QStringLiteral("--duration"), QStringLiteral("0.5"),
-                QStringLiteral("--virtual"), QStringLiteral("speed=0&depth=on")});
+  startRecord(record, fixture_->path, cell, QStringLiteral("0.5"),
+              QStringLiteral("speed=0&depth=on"));
   QVERIFY(record.waitForFinished(kWaitMs));
   QVERIFY2(record.exitCode() == 0, record.readAll().constData());
   const Take take = Study::open(fixture_->path, StudyAccess::ReadOnly).takes_of_cell(cell).at(0);
