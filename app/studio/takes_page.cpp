@@ -144,7 +144,11 @@ TakesPage::~TakesPage() = default;
 
 void TakesPage::setDocument(StudyDocument* document) {
   if (document_) disconnect(document_, nullptr, this, nullptr);
+  // Another study (or none): the retrack under way is the old study's. It stops (nothing is
+  // written unless it was writing already) and says nothing about this one.
+  if (retracker_->running()) retracker_->cancel();
   document_ = document;
+  clearRetrackResult();
   writer_.reset(document_ ? new StudyWriter(document_->path()) : nullptr);
   if (document_) {
     connect(document_, &StudyDocument::takesChanged, this, &TakesPage::refresh);

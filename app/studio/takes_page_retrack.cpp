@@ -33,6 +33,7 @@ QString versionText(const FrameVersion& v) {
 
 // What a retrack said, written by its worker and read on the GUI thread once the job ended.
 struct TakesPage::RetrackSaid {
+  std::filesystem::path study;
   Id take_id = 0;
   std::vector<std::string> lines;
   bool stored = false;  // its version is in the study, even when Cancel came too late
@@ -146,7 +147,10 @@ QString TakesPage::retrackResultText() const {
 }
 
 void TakesPage::clearRetrackResult() {
-  if (retracker_->running()) return;  // what the job under way says comes when it ends
+  // What the job under way says comes when it ends (unless the study changed meanwhile).
+  if (retracker_->running() && document_ && retrack_said_ &&
+      retrack_said_->study == document_->path())
+    return;
   retrack_said_take_ = 0;
   retrack_result_->clear();
   retrack_result_->hide();
@@ -158,6 +162,7 @@ void TakesPage::retrackShownTake() {
   const Id take_id = shown_take_;
   const auto path = document_->path();
   auto said = std::make_shared<RetrackSaid>();
+  said->study = path;
   said->take_id = take_id;
   retrack_said_ = said;
   retrack_->hide();
@@ -184,6 +189,10 @@ void TakesPage::retrackShownTake() {
 void TakesPage::retrackDone(const QString& failure) {
   const std::shared_ptr<RetrackSaid> said = std::move(retrack_said_);
   if (!said) return;
+  if (!document_ || document_->path() != said->study) {
+    emit retrackEnded(said->stored);  // the study it retracked in is no longer open
+    return;
+  }
   QStringList lines;
   for (const std::string& line : said->lines) lines << QString::fromStdString(line);
   if (!failure.isEmpty()) lines << failure;

@@ -295,4 +295,36 @@ void TakeVersionsTest::aRetrackOfATakeWhoseDepthIsGoneSaysWhereItIsLookedForAndW
   QVERIFY(page->retrackButton()->isVisible());
 }
 
+// The study closed (or another opened) while a retrack runs: it stops, and what it says is
+// about a study no longer open, so the page shows none of it.
+void TakeVersionsTest::closingTheStudyDuringARetrackStopsItAndTheNextStudySaysNothingOfIt() {
+  const Id cell = pendingCell(fixture_->path);
+  QVERIFY(cell != 0);
+  QProcess record;
+  startRecord(record, fixture_->path, cell, QStringLiteral("2"),
+              QStringLiteral("speed=0&depth=on"));
+  QVERIFY(record.waitForFinished(kWaitMs));
+  QVERIFY2(record.exitCode() == 0, record.readAll().constData());
+  const Take take = Study::open(fixture_->path, StudyAccess::ReadOnly).takes_of_cell(cell).at(0);
+
+  auto* page = window_->page<TakesPage>(QStringLiteral("takes"));
+  QTRY_VERIFY_WITH_TIMEOUT(page->selectTake(take.id), kWaitMs);
+  QTRY_VERIFY_WITH_TIMEOUT(page->shownTakeId() == take.id && !page->loading(), kWaitMs);
+  QSignalSpy ended(page, &TakesPage::retrackEnded);
+  page->retrackShownTake();
+  QVERIFY(page->retracking());
+  QVERIFY(window_->closeStudy());
+  QTRY_COMPARE_WITH_TIMEOUT(ended.count(), 1, kWaitMs);
+  QVERIFY(page->retrackResultText().isEmpty());
+  const std::size_t versions =
+      Study::open(fixture_->path, StudyAccess::ReadOnly).frame_versions(take.id).size();
+  QCOMPARE(versions, ended.at(0).at(0).toBool() ? std::size_t{2} : std::size_t{1});
+
+  QSignalSpy opened(window_.get(), &MainWindow::studyOpened);
+  window_->openStudy(QString::fromStdString(fixture_->path.string()));
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
+  QVERIFY(page->retrackResultText().isEmpty());
+  QVERIFY(!page->retracking());
+}
+
 }  // namespace pairlab::studio::testing

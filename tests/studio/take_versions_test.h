@@ -20,6 +20,7 @@ class TakeVersionsTest : public QObject {
   void retrackOnThePageAddsAVersionAndCancelAddsNone();
   void aRetrackOfAKilledTakeSaysOnThePageWhatItFinishedAndStored();
   void aRetrackOfATakeWhoseDepthIsGoneSaysWhereItIsLookedForAndWritesNothing();
+  void closingTheStudyDuringARetrackStopsItAndTheNextStudySaysNothingOfIt();
 
  private:
   std::unique_ptr<FixtureStudy> fixture_;
