@@ -215,6 +215,7 @@ void TakesPage::refresh() {
   applyFilter();
   table_->resizeColumnsToContents();
   fitListToColumns();
+  refreshShownVersions();
 }
 
 void TakesPage::fitListToColumns() {

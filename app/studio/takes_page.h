@@ -113,6 +113,9 @@ class TakesPage : public Page {
   QLayout* buildVersionsRow();
   struct RetrackSaid;
   void retrackDone(const QString& failure);
+  // The shown take's versions read again (the study changed: another window or program may
+  // have retracked it or chosen other frames); its frames load again when those in use changed.
+  void refreshShownVersions();
   void clearRetrackResult();
   bool handlePageKey(int key, Qt::KeyboardModifiers modifiers);
 
@@ -139,6 +142,8 @@ class TakesPage : public Page {
   QProgressBar* retrack_progress_;
   BackgroundTask* retracker_;
   QLabel* retrack_result_;
+  BackgroundTask* versions_loader_;
+  bool versions_stale_ = false;
   std::shared_ptr<RetrackSaid> retrack_said_;  // the job under way's
   Id retrack_said_take_ = 0;                   // the take the line is about
   std::unique_ptr<StudyWriter> writer_;

@@ -12,6 +12,7 @@
 #include "app/studio/background_task.h"
 #include "app/studio/study_document.h"
 #include "app/studio/study_writer.h"
+#include "app/studio/take_model.h"
 #include "app/studio/takes_page.h"
 #include "capture/retrack.h"
 
@@ -64,6 +65,10 @@ QLayout* TakesPage::buildVersionsRow() {
   retrack_result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   retrack_result_->hide();
   retracker_ = new BackgroundTask(this);
+  versions_loader_ = new BackgroundTask(this);
+  connect(versions_loader_, &BackgroundTask::finished, this, [this] {
+    if (versions_stale_) refreshShownVersions();
+  });
 
   connect(versions_, &QComboBox::activated, this,
           [this](int index) { useFrameVersion(versions_->itemData(index).toInt()); });
@@ -136,6 +141,40 @@ bool TakesPage::useFrameVersion(int version) {
   shown_take_ = 0;
   requestTake(take_id);
   return used;
+}
+
+void TakesPage::refreshShownVersions() {
+  if (!document_ || shown_take_ == 0) return;
+  if (versions_loader_->running()) {
+    versions_stale_ = true;  // read again once this reading ends
+    return;
+  }
+  versions_stale_ = false;
+  const Id take_id = shown_take_;
+  const auto path = document_->path();
+  versions_loader_->run<std::vector<FrameVersion>>(
+      [path, take_id](TaskContext&) {
+        return Study::open(path, StudyAccess::ReadOnly).frame_versions(take_id);
+      },
+      [this, path, take_id](std::vector<FrameVersion> versions) {
+        if (!document_ || document_->path() != path || take_id != shown_take_) return;
+        const auto in_use = [](const std::vector<FrameVersion>& list) {
+          for (const FrameVersion& v : list)
+            if (v.in_use) return v.version;
+          return 0;
+        };
+        const bool same_list = versions.size() == versions_shown_.size() &&
+                               in_use(versions) == in_use(versions_shown_);
+        if (same_list) return;
+        if (in_use(versions) != in_use(versions_shown_)) {
+          shown_take_ = 0;  // other frames are in use: the take's frames load again
+          requestTake(take_id);
+          return;
+        }
+        for (const Take& t : takes_->takes()) {
+          if (t.id == take_id) showVersions(std::move(versions), t);
+        }
+      });
 }
 
 bool TakesPage::retracking() const {

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "app/studio/takes_page.h"
+#include "app/studio/timeline.h"
 #include "capture/oni_file_records.h"
 #include "capture/retrack.h"
 #include "dataset/study.h"
@@ -325,6 +326,38 @@ void TakeVersionsTest::closingTheStudyDuringARetrackStopsItAndTheNextStudySaysNo
   QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
   QVERIFY(page->retrackResultText().isEmpty());
   QVERIFY(!page->retracking());
+}
+
+// Another window (or `pairlab retrack`) retracks the take this one shows: the study watcher
+// sees it and the versions box lists the new version, without a reselect and without moving
+// the frame the user is at; frames chosen elsewhere load here too.
+void TakeVersionsTest::aVersionAddedElsewhereIsListedForTheShownTakeWithoutLeavingItsFrame() {
+  auto* page = window_->page<TakesPage>(QStringLiteral("takes"));
+  QVERIFY(page->selectTake(fixture_->first_take));
+  QTRY_VERIFY_WITH_TIMEOUT(page->shownTakeId() == fixture_->first_take && !page->loading(),
+                           kWaitMs);
+  QCOMPARE(page->frameVersions()->count(), 2);
+  page->timeline()->setFrame(5);
+  {
+    Study other = Study::open(fixture_->path);  // another station's connection
+    FrameVersion about;
+    about.tracker = "pairlab";
+    about.tracker_detail = "PairLab tracker 1 (sha256 0badf00d)";
+    about.made_at = "2026-12-24T09:00:00.000Z";
+    other.add_frame_version(fixture_->first_take, about, other.frames(fixture_->first_take));
+  }
+  QTRY_COMPARE_WITH_TIMEOUT(page->frameVersions()->count(), 3, kWaitMs);
+  QCOMPARE(page->frameVersions()->itemText(2),
+           QStringLiteral("v3 retracked by pairlab, 2026-12-24T09:00:00.000Z"));
+  QCOMPARE(page->frameVersions()->currentData().toInt(), 1);
+  QCOMPARE(page->timeline()->frame(), 5);
+
+  const float recorded_x = page->frames().at(0).a.position(0, 0);
+  Study::open(fixture_->path).use_frame_version(fixture_->first_take, 2);
+  QTRY_VERIFY_WITH_TIMEOUT(page->frameVersions()->currentData().toInt() == 2 && !page->loading(),
+                           kWaitMs);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      std::abs(page->frames().at(0).a.position(0, 0) - (recorded_x + kShift)) < 1e-5f, kWaitMs);
 }
 
 }  // namespace pairlab::studio::testing

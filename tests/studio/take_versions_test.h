@@ -21,6 +21,7 @@ class TakeVersionsTest : public QObject {
   void aRetrackOfAKilledTakeSaysOnThePageWhatItFinishedAndStored();
   void aRetrackOfATakeWhoseDepthIsGoneSaysWhereItIsLookedForAndWritesNothing();
   void closingTheStudyDuringARetrackStopsItAndTheNextStudySaysNothingOfIt();
+  void aVersionAddedElsewhereIsListedForTheShownTakeWithoutLeavingItsFrame();
 
  private:
   std::unique_ptr<FixtureStudy> fixture_;
