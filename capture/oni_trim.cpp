@@ -5,8 +5,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <cerrno>
+#include <vector>
 
 #include "capture/oni_file_records.h"
 
@@ -28,9 +28,10 @@ class Fd {
 };
 
 bool zeros_at(int fd, off_t from, off_t to) {
-  std::array<char, 1 << 16> buffer{};
+  std::vector<char> buffer(1 << 16);  // not on the stack: the capture thread's may be small
   while (from < to) {
-    const auto want = static_cast<std::size_t>(std::min<off_t>(to - from, buffer.size()));
+    const auto want =
+        static_cast<std::size_t>(std::min<off_t>(to - from, static_cast<off_t>(buffer.size())));
     const ssize_t n = ::pread(fd, buffer.data(), want, from);
     if (n <= 0) return false;
     if (std::any_of(buffer.begin(), buffer.begin() + n, [](char c) { return c != 0; }))

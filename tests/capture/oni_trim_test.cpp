@@ -103,6 +103,13 @@ TEST_F(OniTrim, OpenNI2sPaddingIsCutAndTheRecordingStillPlaysEveryFrame) {
   EXPECT_EQ(bytes_of(file), records);
   EXPECT_EQ(play(file).size(), recorded.size());
   EXPECT_EQ(trim_closed_recording(file), 0u) << "cut once is cut";
+
+  // Copied to a disk without holes (or by a copy that writes them out), the zeros are real.
+  std::ofstream(file, std::ios::binary | std::ios::app)
+      << std::string(padded - records.size(), '\0');
+  ASSERT_EQ(std::filesystem::file_size(file), padded);
+  EXPECT_EQ(trim_closed_recording(file), padded - records.size());
+  EXPECT_EQ(bytes_of(file), records);
 }
 
 // Only OpenNI2's zeros go: a byte that is not zero after the end record, or a recording that
