@@ -6,6 +6,7 @@
 
 #include "capture/depth_stream.h"
 #include "capture/oni_finish.h"
+#include "capture/oni_trim.h"
 #include "capture/pairlab_tracker.h"
 #include "dataset/errors.h"
 #include "dataset/pair_assignment.h"
@@ -90,7 +91,13 @@ RetrackResult retrack_take(const std::filesystem::path& study_path, Id take_id,
   const std::filesystem::path file = take_depth_file(study_path, take);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
-    throw RefusedInput(what + ": its depth " + file.string() + " is missing");
+    // Moved or deleted: say where the take looks for it, so the user can put it back.
+    const bool beside = !std::filesystem::path(take.oni_path).is_absolute() &&
+                        !StudyLocation::parse(study_path.string()).is_server();
+    throw RefusedInput(what + ": its depth " + file.string() + " is missing (moved or deleted?); " +
+                       (beside ? "the take looks for it beside the study file, as " +
+                                     take.oni_path + ": put it back there to retrack the take"
+                               : "put it back there to retrack the take"));
   }
 
   RetrackResult result;
@@ -100,6 +107,8 @@ RetrackResult retrack_take(const std::filesystem::path& study_path, Id take_id,
   if (const auto finished = finish_unclosed_recording(file)) {
     result.depth_finished = true;
     result.depth_frames = finished->frames;
+  } else {
+    trim_closed_recording(file);  // one closed before OpenNI2's padding was cut (oni_trim.h)
   }
   const auto tracked = track_file(file, what, options, result.tracker_detail);
   if (tracked.empty())
@@ -161,7 +170,38 @@ RetrackResult retrack_take(const std::filesystem::path& study_path, Id take_id,
     study.use_frame_version(take_id, result.version);
     result.in_use = true;
   }
+  result.reads_version = result.in_use ? result.version : study.take(take_id).frames_in_use;
   return result;
+}
+
+std::vector<std::string> mark_gone_recordings(const std::filesystem::path& study_path) {
+  Study study = Study::open(study_path);
+  std::vector<std::string> lines;
+  for (const Id gone : study.mark_stale_recordings_interrupted())
+    lines.push_back("take " + study.take(gone).key +
+                    ": interrupted (the program recording it is gone)");
+  return lines;
+}
+
+std::vector<std::string> retrack_report(const RetrackResult& r) {
+  std::vector<std::string> lines;
+  if (r.depth_finished) {
+    lines.push_back(
+        "its depth was never closed (the recording was stopped before it could end the file): "
+        "finished with its " +
+        std::to_string(r.depth_frames) + " frames");
+  }
+  if (r.untracked > 0) {
+    lines.push_back("its last " + std::to_string(r.untracked) +
+                    " frames have no depth (the recording stopped before it was written): no "
+                    "body in the new version");
+  }
+  lines.push_back("take " + r.take_key + ": version " + std::to_string(r.version) +
+                  " of its frames, " + std::to_string(r.frames) + " frames by " + r.tracker_detail +
+                  "; " +
+                  (r.in_use ? std::string("in use now")
+                            : "the take still reads version " + std::to_string(r.reads_version)));
+  return lines;
 }
 
 }  // namespace pairlab::capture

@@ -18,6 +18,10 @@ class TakeVersionsTest : public QObject {
   void bothVersionsAreListedAndSwitchingShowsTheOtherFrames();
   void aTakeWithoutDepthOffersNoRetrack();
   void retrackOnThePageAddsAVersionAndCancelAddsNone();
+  void aRetrackOfAKilledTakeSaysOnThePageWhatItFinishedAndStored();
+  void aRetrackOfATakeWhoseDepthIsGoneSaysWhereItIsLookedForAndWritesNothing();
+  void closingTheStudyDuringARetrackStopsItAndTheNextStudySaysNothingOfIt();
+  void aVersionAddedElsewhereIsListedForTheShownTakeWithoutLeavingItsFrame();
 
  private:
   std::unique_ptr<FixtureStudy> fixture_;
