@@ -15,6 +15,7 @@
 
 #include "capture/oni_file_records.h"
 #include "dataset/errors.h"
+#include "dataset/export_folder.h"
 #include "dataset/output_file.h"
 
 namespace pairlab::capture {
@@ -109,14 +110,6 @@ class FolderLock {
  private:
   int fd_ = -1;
 };
-
-void sync_folder(const std::filesystem::path& file) {
-  const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
-  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
-  if (fd < 0) return;
-  ::fsync(fd);  // the rename survives a power cut; where a folder cannot be synced, it is as it was
-  ::close(fd);
-}
 
 }  // namespace
 
@@ -280,7 +273,7 @@ std::optional<FinishedRecording> finish_unclosed_recording(const std::filesystem
                                                  "place: " +
                                                  ec.message() + "; the recording is left as it is");
   }
-  sync_folder(file);
+  sync_folder(file.has_parent_path() ? file.parent_path() : std::filesystem::path("."));
   return result;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "capture/oni_file_records.h"
+#include "dataset/export_folder.h"
 
 namespace pairlab::capture {
 namespace {
@@ -78,6 +79,13 @@ std::size_t trim_closed_recording(const std::filesystem::path& file) noexcept {
   } catch (...) {
     return 0;
   }
+}
+
+void sync_closed_recording(const std::filesystem::path& file) noexcept {
+  const Fd fd(::open(file.c_str(), O_RDONLY | O_CLOEXEC));
+  if (fd.get() < 0) return;
+  ::fsync(fd.get());
+  sync_folder(file.has_parent_path() ? file.parent_path() : std::filesystem::path("."));
 }
 
 }  // namespace pairlab::capture

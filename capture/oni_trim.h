@@ -21,4 +21,10 @@ namespace pairlab::capture {
 // replaced. Never throws: a file that cannot be cut plays as it is.
 std::size_t trim_closed_recording(const std::filesystem::path& file) noexcept;
 
+// The closed recording's bytes and its name on disk (fsync of the file, then of its folder):
+// OpenNI2's recorder only closes the file, so a take acknowledged with its depth could lose it
+// to a power cut within the kernel's writeback window. Never throws: a disk that cannot sync
+// leaves the file as the kernel has it.
+void sync_closed_recording(const std::filesystem::path& file) noexcept;
+
 }  // namespace pairlab::capture

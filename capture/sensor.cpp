@@ -364,6 +364,7 @@ void Sensor::Impl::end_recording() {
   recorder->destroy();  // flushes every queued frame and closes the file
   recorder.reset();
   trim_closed_recording(recording_path);  // OpenNI2's close doubles the file (oni_trim.h)
+  sync_closed_recording(recording_path);
   recording_path.clear();
 }
 

@@ -6,6 +6,7 @@
 
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
+#include "capture/depth_copy.h"
 #include "dataset/study.h"
 #include "dataset/study_file.h"
 
@@ -20,11 +21,34 @@ void register_backup(CLI::App& root) {
   cmd->add_option("copy", paths->second, "New file for the copy")->required();
   cmd->callback([paths] {
     study_file::check(paths->first, Study::schema_version());
+    {
+      // A file in the way of the depth refuses the backup before anything is written.
+      const Study source = open_study(paths->first, StudyAccess::ReadOnly);
+      capture::plan_depth_copy(paths->first, paths->second, source.takes());
+    }
     study_file::backup(paths->first, paths->second);
     const Study copy = open_study(paths->second, StudyAccess::ReadOnly);
     std::cout << "backed up " << paths->first << " to " << paths->second << " ("
               << copy.takes().size() << " takes, " << copy.participants().size()
               << " participants; quick_check ok)\n";
+    const auto depth = capture::plan_depth_copy(paths->first, paths->second, copy.takes());
+    const std::uintmax_t bytes = capture::copy_depth(depth);
+    if (depth.shared && depth.takes_with_depth > 0) {
+      std::cout << "the takes' depth stays in " << depth.folder.string()
+                << ", which the copy shares with " << paths->first << " (the same folder)\n";
+    } else if (!depth.shared && depth.takes_with_depth > 0) {
+      std::cout << "copied the depth of " << depth.to_copy.size() << " takes ("
+                << (bytes + 512 * 1024) / (1024 * 1024) << " MB) to " << depth.folder.string();
+      if (depth.already_there > 0)
+        std::cout << "; " << depth.already_there << " were there already, the same bytes";
+      std::cout << "\n";
+    }
+    if (!depth.gone.empty()) {
+      std::cout << "not beside the study (moved or deleted?), so not in the copy: the depth of "
+                   "take";
+      for (const auto& key : depth.gone) std::cout << " " << key;
+      std::cout << "\n";
+    }
   });
 }
 

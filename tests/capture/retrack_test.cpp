@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <fstream>
 #include <string>
 
 #include "dataset/study.h"
@@ -132,6 +133,74 @@ TEST(Retrack, ATakeWhoseDepthWasMovedAwaySaysWhereToPutItBackAndWritesNothing) {
   const auto back = run_pairlab("retrack " + fx.path.string() + " --take " + take.key);
   EXPECT_EQ(back.exit_code, 0) << back.output;
   EXPECT_EQ(Study::open(fx.path, StudyAccess::ReadOnly).frame_versions(take.id).size(), 2u);
+}
+
+// A backup into another folder brings the takes' depth beside it (the same relative place), so
+// the copy's takes retrack there; the source's depth is untouched.
+TEST(Retrack, ABackupInAnotherFolderBringsTheDepthAndItsTakesRetrackThere) {
+  StudyFixture fx(1);
+  const Take take = record_live(fx, 0.5);
+  const auto source_depth = take_depth_file(fx.path, take);
+  std::filesystem::permissions(
+      source_depth, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  const auto elsewhere = fx.dir / "backups";
+  std::filesystem::create_directories(elsewhere);
+  const auto copy = elsewhere / "monday.pairlab";
+  const auto run = run_pairlab("backup " + fx.path.string() + " " + copy.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto copied = elsewhere / "study-depth" / (take.key + ".oni");
+  EXPECT_NE(run.output.find("copied the depth of 1 takes"), std::string::npos) << run.output;
+  ASSERT_TRUE(std::filesystem::is_regular_file(copied)) << run.output;
+  EXPECT_EQ(std::filesystem::file_size(copied), std::filesystem::file_size(source_depth));
+  EXPECT_FALSE(std::filesystem::exists(copied.string() + ".partial"));
+  EXPECT_EQ(std::filesystem::status(copied).permissions(),
+            std::filesystem::perms::owner_read | std::filesystem::perms::owner_write)
+      << "a private take's depth stays private in the copy";
+
+  const auto retracked = run_pairlab("retrack " + copy.string() + " --take " + take.key);
+  EXPECT_EQ(retracked.exit_code, 0) << retracked.output;
+  EXPECT_EQ(Study::open(copy, StudyAccess::ReadOnly).frame_versions(take.id).size(), 2u);
+  EXPECT_EQ(Study::open(fx.path, StudyAccess::ReadOnly).frame_versions(take.id).size(), 1u);
+
+  // A second backup into the same folder shares the identical file rather than refusing it.
+  const auto again =
+      run_pairlab("backup " + fx.path.string() + " " + (elsewhere / "tuesday.pairlab").string());
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("1 were there already, the same bytes"), std::string::npos)
+      << again.output;
+}
+
+// Another file where the copy's take would find its depth (another copy's take): the backup is
+// refused naming both files, and neither the copy nor any depth is written.
+TEST(Retrack, ABackupWhereAnotherFileHoldsItsDepthsPlaceIsRefusedAndWritesNothing) {
+  StudyFixture fx(1);
+  const Take take = record_live(fx, 0.3);
+  const auto elsewhere = fx.dir / "backups";
+  const auto in_the_way = elsewhere / "study-depth" / (take.key + ".oni");
+  std::filesystem::create_directories(in_the_way.parent_path());
+  { std::ofstream(in_the_way) << "another take's depth"; }
+  const auto copy = elsewhere / "monday.pairlab";
+  const auto run = run_pairlab("backup " + fx.path.string() + " " + copy.string());
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find(in_the_way.string() + " already exists and is not " +
+                            take_depth_file(fx.path, take).string()),
+            std::string::npos)
+      << run.output;
+  EXPECT_FALSE(std::filesystem::exists(copy));
+  EXPECT_EQ(std::filesystem::file_size(in_the_way), std::string("another take's depth").size());
+}
+
+// A backup beside the study shares its depth folder: nothing copied, and said so.
+TEST(Retrack, ABackupBesideTheStudySharesItsDepth) {
+  StudyFixture fx(1);
+  const Take take = record_live(fx, 0.3);
+  const auto run =
+      run_pairlab("backup " + fx.path.string() + " " + (fx.dir / "copy.pairlab").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("which the copy shares with"), std::string::npos) << run.output;
+  const auto retracked =
+      run_pairlab("retrack " + (fx.dir / "copy.pairlab").string() + " --take " + take.key);
+  EXPECT_EQ(retracked.exit_code, 0) << retracked.output;
 }
 
 // SIGKILL once it has tracked its first frames: the study is as before, or (had it ended in the
