@@ -108,10 +108,7 @@ BaseRecipe default_recipe(Method method, const std::string& layout,
   h.symmetric_bones = run_hyper.symmetric_bones;
   h.epochs = recipe.epochs;
   h.seed = recipe.seed;
-  recipe.hyper = for_training_set(h, recipe.takes);
-  // The base the pilots were measured with has no contact term: the size rule would give its 160
-  // takes the large study's (docs/decisions/2026-12-24-pilot-studies.md, sixth session).
-  recipe.hyper.w_contact = 0.0;
+  recipe.hyper = for_pretraining(method, h, recipe.takes);
   check_hyperparameters(recipe.hyper);
   return recipe;
 }

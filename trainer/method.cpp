@@ -115,15 +115,16 @@ namespace {
 // The values of the fields a study's size decides, on a study that is not small: no
 // augmentation and one pass over the clips (they cost the proposed method RMSE at the demo's 477
 // training takes, docs/decisions/2026-12-20-small-data-defaults.md); the contact-timing term at
-// 0.1 where B keeps symmetric bones, by default the proposed method alone (with them the demo's
-// contact frame 5.75 against the conventional method's 5.86, RMSE and hand error still ahead;
-// without kept bones the contact frame was not behind: docs/decisions/2026-12-24-pilot-studies.md,
-// sixth session), no near-contact term. The absolute methods never keep bones, so they have no
-// contact terms at any size.
-HyperParameters large_study_values(HyperParameters h) {
+// 0.1 for the proposed method where B keeps symmetric bones (with them the demo's contact frame
+// 5.75 against the conventional method's 5.86, RMSE and hand error still ahead; without kept
+// bones the contact frame was not behind: docs/decisions/2026-12-24-pilot-studies.md, sixth
+// session), no near-contact term. Not lstm-rel's or no-residual's with symmetric bones turned on:
+// lstm-rel has no absolute term to hold B's hands where the timing term pushes them, and lost
+// 6 cm RMSE with it (seventh session). The absolute methods never keep bones.
+HyperParameters large_study_values(Method method, HyperParameters h) {
   h.augment = false;
   h.epoch_clips = 0;
-  h.w_contact = h.keep_bones && h.symmetric_bones ? 0.1 : 0.0;
+  h.w_contact = method_type(method).proposed() && h.keep_bones && h.symmetric_bones ? 0.1 : 0.0;
   h.w_contact_near = 0.0;
   return h;
 }
@@ -158,14 +159,24 @@ const std::vector<std::string>& fields_decided_by_study_size() {
   return names;
 }
 
-HyperParameters for_training_set(HyperParameters hyper, int training_takes) {
+HyperParameters for_training_set(Method method, HyperParameters hyper, int training_takes) {
   if (hyper.small_data_takes <= 0 || training_takes < hyper.small_data_takes) return hyper;
-  const HyperParameters large = large_study_values(hyper);
+  const HyperParameters large = large_study_values(method, hyper);
   for (const std::string& name : fields_decided_by_study_size()) {
     if (hyper.given.count(name)) continue;  // what a user asked for holds at any size
     const HyperField* field = hyper_field(name);
     field->set(hyper, field->value(large));
   }
+  return hyper;
+}
+
+HyperParameters for_pretraining(Method method, HyperParameters hyper, int takes) {
+  hyper = for_training_set(method, hyper, takes);
+  // The pilots were measured fine-tuned from a base without them; one pretrained with them
+  // (the matched base of the sixth session) was no better
+  // (docs/decisions/2026-12-24-pilot-studies.md).
+  if (!hyper.given.count("w_contact")) hyper.w_contact = 0.0;
+  if (!hyper.given.count("w_contact_near")) hyper.w_contact_near = 0.0;
   return hyper;
 }
 

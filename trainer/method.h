@@ -60,6 +60,9 @@ struct HyperParameters {
   double w_bone = 0.0;     // the bone-length term (relative representations; loss.h)
   double w_contact = 0.0;  // the contact-timing term (relative representations;
   double w_contact_near = 0.0;  // contact_loss.h) and the near-contact distance term
+  // The timing term's temperature τ (metres): its soft-argmin weighs a frame by exp(-d/τ), so a
+  // small τ looks at the lowest centimetre of the hands' distance, where the true argmin is.
+  double contact_temperature_m = 0.02;
   // Every generated frame keeps the start pose's bone lengths (relative LSTMs; kept_bones.h).
   bool keep_bones = false;
   // With kept bones, a left or right bone takes the mean of its and its mirror's length.
@@ -117,11 +120,16 @@ HyperParameters default_hyperparameters(Method method);
 // RefusedInput naming --hyper when the text is not a JSON object, as from_json for a bad key.
 HyperParameters hyperparameters_over_defaults(Method method, const std::string& json);
 
-// The hyper-parameters a run on `training_takes` takes actually uses: from small_data_takes
-// training takes on (a study that is not small), the fields a study's size decides
-// (augmentation, clip repetition, the contact terms) take their large-study values, except those
-// the user gave (hyper.given). default_hyperparameters() holds the small-study ones.
-HyperParameters for_training_set(HyperParameters hyper, int training_takes);
+// The hyper-parameters a run of `method` on `training_takes` takes actually uses: from
+// small_data_takes training takes on (a study that is not small), the fields a study's size
+// decides (augmentation, clip repetition, the contact terms) take the method's large-study
+// values, except those the user gave (hyper.given). default_hyperparameters() holds the
+// small-study ones.
+HyperParameters for_training_set(Method method, HyperParameters hyper, int training_takes);
+// The same for a base model pretrained on `takes` simulated takes (`pairlab pretrain`, the
+// default base): the size decides as for a study, but a base gets no contact terms unless they
+// are given, whatever its size, because a small study fine-tunes from it.
+HyperParameters for_pretraining(Method method, HyperParameters hyper, int takes);
 // The fields for_training_set decides by the study's size, by schema name.
 const std::vector<std::string>& fields_decided_by_study_size();
 

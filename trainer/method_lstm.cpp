@@ -124,6 +124,7 @@ class LstmMethod : public MethodType {
     spec.w_bone = representation() == Representation::Relative ? hyper.w_bone : 0.0;
     spec.w_contact = representation() == Representation::Relative ? hyper.w_contact : 0.0;
     spec.w_contact_near = representation() == Representation::Relative ? hyper.w_contact_near : 0.0;
+    spec.contact_temperature_m = hyper.contact_temperature_m;
     return spec;
   }
   void prepare(Model&, const std::vector<EncodedClip>&) const override {}
@@ -162,7 +163,11 @@ class LstmMethod : public MethodType {
     out << std::setprecision(3);
     if (h.w_rel != 1.0 || h.w_abs != 1.0) out << " · weights " << h.w_rel << "/" << h.w_abs;
     if (h.w_bone != 0.0) out << " · bone weight " << h.w_bone;
-    if (h.w_contact != 0.0) out << " · contact-timing weight " << h.w_contact;
+    if (h.w_contact != 0.0) {
+      out << " · contact-timing weight " << h.w_contact;
+      if (h.contact_temperature_m != HyperParameters{}.contact_temperature_m)
+        out << " at " << h.contact_temperature_m * 100.0 << " cm";
+    }
     if (h.w_contact_near != 0.0) out << " · near-contact weight " << h.w_contact_near;
     return out.str();
   }

@@ -86,6 +86,13 @@ std::vector<HyperField> make_schema() {
       real("w_contact_near", &H::w_contact_near, 0.0, 1e6, "Near-contact weight",
            "weight of the hands' distance near the true contact (relative methods; 0: off)");
   w_contact_near.stored_when_set = true;
+  HyperField contact_temperature = open_range(
+      real("contact_temperature_m", &H::contact_temperature_m, 0.0, 1.0,
+           "Contact-timing temperature (m)",
+           "how far above the hands' closest distance a frame still counts for the contact-timing "
+           "term's soft closest frame, metres (relative methods)"),
+      true, false);
+  contact_temperature.stored_when_set = true;  // runs before it used 2 cm
   HyperField keep_bones =
       flag("keep_bones", &H::keep_bones, "Keep bone lengths",
            "every generated frame keeps B's bone lengths of the start pose (relative methods)");
@@ -112,6 +119,7 @@ std::vector<HyperField> make_schema() {
       w_bone,
       w_contact,
       w_contact_near,
+      contact_temperature,
       keep_bones,
       symmetric_bones,
       whole("patience", &H::patience, 1, 1000000, "Patience (epochs)",

@@ -5,7 +5,7 @@ namespace pairlab::trainer {
 bool relative_only(const std::string& shared_field) {
   return shared_field == "w_bone" || shared_field == "keep_bones" ||
          shared_field == "symmetric_bones" || shared_field == "w_contact" ||
-         shared_field == "w_contact_near";
+         shared_field == "w_contact_near" || shared_field == "contact_temperature_m";
 }
 
 bool AbsoluteBaseline::uses(const std::string& shared_field) const {

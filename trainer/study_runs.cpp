@@ -195,7 +195,7 @@ RunOutcome train_run(Study& study, const RunRequest& request, const ProgressCall
   for (const Clip& clip : train) training_takes.insert(clip.take_id);
   // Stored as used: a large study's run says augmentation off unless its user asked for it.
   const HyperParameters hyper =
-      for_training_set(request.hyper, static_cast<int>(training_takes.size()));
+      for_training_set(request.method, request.hyper, static_cast<int>(training_takes.size()));
   TrainingRun run;
   run.split_id = split->id;
   run.method = method_code(request.method);

@@ -85,7 +85,7 @@ void register_pretrain(CLI::App& root) {
     hyper_flags->refuse_unused({args->method});
     hyper_flags->apply(h, args->method);
     h.seed = args->seed;
-    h = trainer::for_training_set(h, args->takes);
+    h = trainer::for_pretraining(method, h, args->takes);
     trainer::check_hyperparameters(h);
     std::cerr << "simulating " << args->takes << " takes like " << args->like << " ("
               << population.heights_m.size() << " participants' heights, "

@@ -134,7 +134,9 @@ void HyperForm::show(const QWidget* editing) {
   const trainer::HyperParameters& asked = workspace_.hyper();
   // The trainer's own rule, so the form shows what the run will store (trainer/study_runs.cpp).
   const trainer::HyperParameters used =
-      training_takes_ ? trainer::for_training_set(asked, *training_takes_) : asked;
+      training_takes_ ? trainer::for_training_set(trainer::method_from_code(workspace_.method()),
+                                                  asked, *training_takes_)
+                      : asked;
   for (const auto& [field, w] : rows_) {
     const double v = field->value(used);
     QString note;

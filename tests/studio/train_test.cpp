@@ -650,7 +650,9 @@ void TrainTest::onAStudyThatIsNotSmallTheFormShowsAndTheRunStoresTheLargeStudyVa
   // Set by the user, augmentation holds on this study too, and says nothing more.
   augment->setChecked(true);
   QCOMPARE(label_of(augment), QStringLiteral("Augmentation"));
-  QVERIFY(trainer::for_training_set(page->hyperParameters(), takes.toInt()).augment);
+  QVERIFY(trainer::for_training_set(trainer::method_from_code("proposed"), page->hyperParameters(),
+                                    takes.toInt())
+              .augment);
   QCOMPARE(epoch_clips->value(), 0);
 }
 

@@ -172,6 +172,17 @@ TEST(GradientCheck, ContactTimingTermMatchesFiniteDifferences) {
   expect_gradients_match({4, 12, 5, 2, true}, spec, 12, true);
 }
 
+// A cool temperature (the problem's distances are tenths of a metre, so 5 cm here is as sharp
+// as the pilots' 5 mm against their centimetres): a few frames carry the soft closest frame.
+TEST(GradientCheck, ContactTimingTermAtACoolTemperatureMatchesFiniteDifferences) {
+  LossSpec spec{Representation::Relative, 1.0, 0.7, 0.5};
+  spec.w_contact = 0.8;
+  spec.contact_frame_scale = 2.0;
+  spec.contact_temperature_m = 0.05;
+  expect_gradients_match({5, 12, 6, 1, true}, spec, 17);
+  expect_gradients_match({4, 12, 5, 2, true}, spec, 18, true);
+}
+
 TEST(GradientCheck, NearContactDistanceTermMatchesFiniteDifferences) {
   LossSpec spec{Representation::Relative, 0.0, 0.0, 0.5};
   spec.w_contact_near = 0.6;

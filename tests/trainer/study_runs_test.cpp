@@ -150,10 +150,11 @@ TEST(StudyRuns, AugmentationIsSwitchedOffAndStoredOffOnAStudyThatIsNotSmall) {
   EXPECT_TRUE(kept.hyper.augment);
   EXPECT_EQ(kept.hyper.epoch_clips, 96);
 
-  EXPECT_TRUE(for_training_set(h, 99).augment);
-  EXPECT_FALSE(for_training_set(h, 100).augment);
+  const Method proposed = method_from_code("proposed");
+  EXPECT_TRUE(for_training_set(proposed, h, 99).augment);
+  EXPECT_FALSE(for_training_set(proposed, h, 100).augment);
   h.small_data_takes = 0;
-  EXPECT_TRUE(for_training_set(h, 100000).augment);
+  EXPECT_TRUE(for_training_set(proposed, h, 100000).augment);
   EXPECT_FALSE(default_hyperparameters(method_from_code("vogt")).augment);
   EXPECT_FALSE(default_hyperparameters(method_from_code("vogt")).validate_by_participant);
   EXPECT_TRUE(default_hyperparameters(method_from_code("proposed")).validate_by_participant);
@@ -170,13 +171,13 @@ TEST(StudyRuns, AFieldTheUserGaveKeepsItsValueOnAStudyThatIsNotSmall) {
   h.w_contact = 0.7;
   h.w_contact_near = 0.2;
   h.given = {"augment", "w_contact"};
-  const HyperParameters large = for_training_set(h, 100);
+  const HyperParameters large = for_training_set(proposed, h, 100);
   EXPECT_TRUE(large.augment);                   // given
   EXPECT_DOUBLE_EQ(large.w_contact, 0.7);       // given
   EXPECT_EQ(large.epoch_clips, 0);              // left: a large study's one pass
   EXPECT_DOUBLE_EQ(large.w_contact_near, 0.0);  // left: a large study has no contact terms
   EXPECT_EQ(large.given, h.given);  // stored with the run: a worker training it later keeps them
-  const HyperParameters small = for_training_set(h, 99);
+  const HyperParameters small = for_training_set(proposed, h, 99);
   EXPECT_DOUBLE_EQ(small.w_contact_near, 0.2);
   EXPECT_EQ(small.epoch_clips, h.epoch_clips);
   // Every field the size decides is in the schema, so a flag and the form can give it.
@@ -186,7 +187,7 @@ TEST(StudyRuns, AFieldTheUserGaveKeepsItsValueOnAStudyThatIsNotSmall) {
   for (const Method m : all_methods()) {
     if (representation_of(m) == Representation::Relative) continue;
     for (int takes : {1, 100000}) {
-      const HyperParameters used = for_training_set(default_hyperparameters(m), takes);
+      const HyperParameters used = for_training_set(m, default_hyperparameters(m), takes);
       EXPECT_EQ(used.w_contact, 0.0) << method_code(m);
       EXPECT_EQ(used.w_contact_near, 0.0) << method_code(m);
     }
@@ -198,26 +199,66 @@ TEST(StudyRuns, AFieldTheUserGaveKeepsItsValueOnAStudyThatIsNotSmall) {
 // without it);
 // a small study, a run without kept bones and a given weight have none or their own.
 TEST(StudyRuns, ALargeStudysRunOfSymmetricKeptBonesTimesTheContactByDefault) {
-  const HyperParameters h = default_hyperparameters(method_from_code("proposed"));
-  EXPECT_DOUBLE_EQ(for_training_set(h, 477).w_contact, 0.1);
-  EXPECT_DOUBLE_EQ(for_training_set(h, h.small_data_takes).w_contact, 0.1);
-  EXPECT_DOUBLE_EQ(for_training_set(h, h.small_data_takes - 1).w_contact, 0.0);
-  EXPECT_DOUBLE_EQ(for_training_set(h, 477).w_contact_near, 0.0);
+  const Method proposed = method_from_code("proposed");
+  const HyperParameters h = default_hyperparameters(proposed);
+  EXPECT_DOUBLE_EQ(for_training_set(proposed, h, 477).w_contact, 0.1);
+  EXPECT_DOUBLE_EQ(for_training_set(proposed, h, h.small_data_takes).w_contact, 0.1);
+  EXPECT_DOUBLE_EQ(for_training_set(proposed, h, h.small_data_takes - 1).w_contact, 0.0);
+  EXPECT_DOUBLE_EQ(for_training_set(proposed, h, 477).w_contact_near, 0.0);
   HyperParameters free = h;
   free.keep_bones = false;
-  EXPECT_DOUBLE_EQ(for_training_set(free, 477).w_contact, 0.0);
+  EXPECT_DOUBLE_EQ(for_training_set(proposed, free, 477).w_contact, 0.0);
   HyperParameters own = h;
   own.symmetric_bones = false;
-  EXPECT_DOUBLE_EQ(for_training_set(own, 477).w_contact, 0.0);
+  EXPECT_DOUBLE_EQ(for_training_set(proposed, own, 477).w_contact, 0.0);
   HyperParameters given = h;
   given.given = {"w_contact"};
-  EXPECT_DOUBLE_EQ(for_training_set(given, 477).w_contact, 0.0);
+  EXPECT_DOUBLE_EQ(for_training_set(proposed, given, 477).w_contact, 0.0);
   // The other methods' defaults have none at any size (lstm-rel lost 6 cm RMSE with it).
   for (const Method m : all_methods()) {
     if (m.type().proposed()) continue;
-    EXPECT_DOUBLE_EQ(for_training_set(default_hyperparameters(m), 477).w_contact, 0.0)
+    EXPECT_DOUBLE_EQ(for_training_set(m, default_hyperparameters(m), 477).w_contact, 0.0)
         << method_code(m);
   }
+}
+
+// The timing term is the proposed method's on a large study, not the bones': lstm-rel or
+// no-residual with symmetric bones switched on gets none (lstm-rel lost 6 cm RMSE with it).
+TEST(StudyRuns, SymmetricBonesOnAnotherRelativeMethodBringNoTimingTermOnALargeStudy) {
+  for (const char* code : {"lstm-rel", "no-residual"}) {
+    const Method m = method_from_code(code);
+    HyperParameters h = default_hyperparameters(m);
+    ASSERT_TRUE(h.keep_bones) << code;
+    h.symmetric_bones = true;
+    h.given = {"symmetric_bones"};
+    const HyperParameters used = for_training_set(m, h, 477);
+    EXPECT_TRUE(used.symmetric_bones) << code;
+    EXPECT_DOUBLE_EQ(used.w_contact, 0.0) << code;
+    h.w_contact = 0.1;  // asked for, it holds
+    h.given.insert("w_contact");
+    EXPECT_DOUBLE_EQ(for_training_set(m, h, 477).w_contact, 0.1) << code;
+  }
+}
+
+// A base model is pretrained without contact terms at any size unless they are given: the cached
+// default base and `pairlab pretrain --like` go through one rule, so a base of 160 simulated
+// takes does not get the large study's timing term.
+TEST(StudyRuns, ABasePretrainedOnManyTakesHasNoContactTermUnlessGiven) {
+  const Method proposed = method_from_code("proposed");
+  HyperParameters h = default_hyperparameters(proposed);
+  ASSERT_DOUBLE_EQ(for_training_set(proposed, h, 160).w_contact, 0.1);  // a study of 160 has it
+  const HyperParameters base = for_pretraining(proposed, h, 160);
+  EXPECT_DOUBLE_EQ(base.w_contact, 0.0);
+  EXPECT_DOUBLE_EQ(base.w_contact_near, 0.0);
+  EXPECT_FALSE(base.augment);  // the other fields the size decides: as a study's of 160
+  EXPECT_EQ(base.epoch_clips, 0);
+  EXPECT_DOUBLE_EQ(for_pretraining(proposed, h, 8).w_contact, 0.0);
+  h.w_contact = 0.2;
+  h.w_contact_near = 0.05;
+  h.given = {"w_contact", "w_contact_near"};
+  const HyperParameters asked = for_pretraining(proposed, h, 160);
+  EXPECT_DOUBLE_EQ(asked.w_contact, 0.2);
+  EXPECT_DOUBLE_EQ(asked.w_contact_near, 0.05);
 }
 
 // The Train page's form gives what a user sets there, as a flag does; choosing another method
