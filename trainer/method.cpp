@@ -126,6 +126,9 @@ HyperParameters large_study_values(Method method, HyperParameters h) {
   h.epoch_clips = 0;
   h.w_contact = method_type(method).proposed() && h.keep_bones && h.symmetric_bones ? 0.1 : 0.0;
   h.w_contact_near = 0.0;
+  // The demo measured at 2 cm; at the small study's 5 mm its RMSE and hand error lost (seventh
+  // session).
+  h.contact_temperature_m = HyperParameters{}.contact_temperature_m;
   return h;
 }
 
@@ -149,13 +152,22 @@ HyperParameters default_hyperparameters(Method method) {
   // (pilot-studies.md, sixth session). Not lstm-rel's and no-residual's: with both on the demo
   // they lost RMSE and the contact frame, and neither was measured alone.
   h.symmetric_bones = h.keep_bones && method_type(method).proposed();
+  // On a small study the proposed method times the contact with the timing term at 0.3, its
+  // soft closest frame within 5 mm of the hands' closest distance: a held contact's distance
+  // is a plateau of a centimetre or two, which at the 2 cm of large studies averages to its
+  // middle. The pilots' contact frame 7.22 -> 4.95 (the conventional method's 6.05), RMSE level
+  // (pilot-studies.md, seventh session).
+  if (h.symmetric_bones) {
+    h.w_contact = 0.3;
+    h.contact_temperature_m = 0.005;
+  }
   method_type(method).adjust_defaults(h);
   return h;
 }
 
 const std::vector<std::string>& fields_decided_by_study_size() {
   static const std::vector<std::string> names{"augment", "epoch_clips", "w_contact",
-                                              "w_contact_near"};
+                                              "w_contact_near", "contact_temperature_m"};
   return names;
 }
 
@@ -175,8 +187,11 @@ HyperParameters for_pretraining(Method method, HyperParameters hyper, int takes)
   // The pilots were measured fine-tuned from a base without them; one pretrained with them
   // (the matched base of the sixth session) was no better
   // (docs/decisions/2026-12-24-pilot-studies.md).
-  if (!hyper.given.count("w_contact")) hyper.w_contact = 0.0;
-  if (!hyper.given.count("w_contact_near")) hyper.w_contact_near = 0.0;
+  const HyperParameters none;
+  for (const char* name : {"w_contact", "w_contact_near", "contact_temperature_m"}) {
+    const HyperField* field = hyper_field(name);
+    if (!hyper.given.count(name)) field->set(hyper, field->value(none));
+  }
   return hyper;
 }
 

@@ -43,8 +43,8 @@ TEST(HyperSchema, ARunStoredByTheCodeBeforeTheSchemaReadsAndWritesTheSameBytes) 
   EXPECT_EQ(c.hyper.learning_rate, 3e-3f);
   EXPECT_EQ(c.to_json(), stored);
   // The same run configured today: the defaults have not moved but for kept bones and their
-  // symmetric lengths (on since 2026-12-24, docs/decisions/2026-12-24-pilot-studies.md), stored
-  // only where they are on.
+  // symmetric lengths (on since 2026-12-24, docs/decisions/2026-12-24-pilot-studies.md) and the
+  // small study's contact-timing term at 5 mm (seventh session), stored only where they are set.
   HyperParameters today = default_hyperparameters(method_from_code("proposed"));
   today.epochs = 3;
   today.hidden = 16;
@@ -53,6 +53,10 @@ TEST(HyperSchema, ARunStoredByTheCodeBeforeTheSchemaReadsAndWritesTheSameBytes) 
   EXPECT_TRUE(today.symmetric_bones);
   today.keep_bones = false;
   today.symmetric_bones = false;
+  EXPECT_EQ(today.w_contact, 0.3);
+  EXPECT_EQ(today.contact_temperature_m, 0.005);
+  today.w_contact = 0.0;
+  today.contact_temperature_m = HyperParameters{}.contact_temperature_m;
   EXPECT_EQ((RunConfiguration{today, c.labels, c.clips, std::nullopt}.to_json()), stored);
 }
 

@@ -203,7 +203,7 @@ TEST(StudyRuns, ALargeStudysRunOfSymmetricKeptBonesTimesTheContactByDefault) {
   const HyperParameters h = default_hyperparameters(proposed);
   EXPECT_DOUBLE_EQ(for_training_set(proposed, h, 477).w_contact, 0.1);
   EXPECT_DOUBLE_EQ(for_training_set(proposed, h, h.small_data_takes).w_contact, 0.1);
-  EXPECT_DOUBLE_EQ(for_training_set(proposed, h, h.small_data_takes - 1).w_contact, 0.0);
+  EXPECT_DOUBLE_EQ(for_training_set(proposed, h, h.small_data_takes - 1).w_contact, 0.3);
   EXPECT_DOUBLE_EQ(for_training_set(proposed, h, 477).w_contact_near, 0.0);
   HyperParameters free = h;
   free.keep_bones = false;
@@ -212,6 +212,7 @@ TEST(StudyRuns, ALargeStudysRunOfSymmetricKeptBonesTimesTheContactByDefault) {
   own.symmetric_bones = false;
   EXPECT_DOUBLE_EQ(for_training_set(proposed, own, 477).w_contact, 0.0);
   HyperParameters given = h;
+  given.w_contact = 0.0;
   given.given = {"w_contact"};
   EXPECT_DOUBLE_EQ(for_training_set(proposed, given, 477).w_contact, 0.0);
   // The other methods' defaults have none at any size (lstm-rel lost 6 cm RMSE with it).
@@ -253,12 +254,37 @@ TEST(StudyRuns, ABasePretrainedOnManyTakesHasNoContactTermUnlessGiven) {
   EXPECT_FALSE(base.augment);  // the other fields the size decides: as a study's of 160
   EXPECT_EQ(base.epoch_clips, 0);
   EXPECT_DOUBLE_EQ(for_pretraining(proposed, h, 8).w_contact, 0.0);
+  EXPECT_EQ(for_pretraining(proposed, h, 8).contact_temperature_m,
+            HyperParameters{}.contact_temperature_m);
   h.w_contact = 0.2;
   h.w_contact_near = 0.05;
   h.given = {"w_contact", "w_contact_near"};
   const HyperParameters asked = for_pretraining(proposed, h, 160);
   EXPECT_DOUBLE_EQ(asked.w_contact, 0.2);
   EXPECT_DOUBLE_EQ(asked.w_contact_near, 0.05);
+}
+
+// On a small study the proposed method times the contact by default: the timing term at 0.3
+// with a soft closest frame of 5 mm (the pilots' contact frame 7.22 -> 4.95, RMSE level); from
+// small_data_takes on, the large study's 0.1 at 2 cm (the demo's). The other methods have none.
+TEST(StudyRuns, ASmallStudysProposedRunTimesTheContactWithACoolTemperature) {
+  const Method proposed = method_from_code("proposed");
+  const HyperParameters h = default_hyperparameters(proposed);
+  const HyperParameters small = for_training_set(proposed, h, 12);
+  EXPECT_DOUBLE_EQ(small.w_contact, 0.3);
+  EXPECT_DOUBLE_EQ(small.contact_temperature_m, 0.005);
+  EXPECT_DOUBLE_EQ(small.w_contact_near, 0.0);
+  const HyperParameters large = for_training_set(proposed, h, h.small_data_takes);
+  EXPECT_DOUBLE_EQ(large.w_contact, 0.1);
+  EXPECT_DOUBLE_EQ(large.contact_temperature_m, 0.02);
+  HyperParameters given = h;  // a temperature asked for holds on a large study too
+  given.given = {"contact_temperature_m"};
+  EXPECT_DOUBLE_EQ(for_training_set(proposed, given, 477).contact_temperature_m, 0.005);
+  for (const Method m : all_methods()) {
+    if (m.type().proposed()) continue;
+    EXPECT_DOUBLE_EQ(for_training_set(m, default_hyperparameters(m), 12).w_contact, 0.0)
+        << method_code(m);
+  }
 }
 
 // The Train page's form gives what a user sets there, as a flag does; choosing another method
