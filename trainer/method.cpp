@@ -115,16 +115,20 @@ namespace {
 // The values of the fields a study's size decides, on a study that is not small: no
 // augmentation and one pass over the clips (they cost the proposed method RMSE at the demo's 477
 // training takes, docs/decisions/2026-12-20-small-data-defaults.md); the contact-timing term at
-// 0.1 where B keeps symmetric bones, by default the proposed method alone (with them the demo's
-// contact frame 5.75 against the conventional method's 5.86, RMSE and hand error still ahead;
-// without kept bones the contact frame was not behind: docs/decisions/2026-12-24-pilot-studies.md,
-// sixth session), no near-contact term. The absolute methods never keep bones, so they have no
-// contact terms at any size.
-HyperParameters large_study_values(HyperParameters h) {
+// 0.1 for the proposed method where B keeps symmetric bones (with them the demo's contact frame
+// 5.75 against the conventional method's 5.86, RMSE and hand error still ahead; without kept
+// bones the contact frame was not behind: docs/decisions/2026-12-24-pilot-studies.md, sixth
+// session), no near-contact term. Not lstm-rel's or no-residual's with symmetric bones turned on:
+// lstm-rel has no absolute term to hold B's hands where the timing term pushes them, and lost
+// 6 cm RMSE with it (seventh session). The absolute methods never keep bones.
+HyperParameters large_study_values(Method method, HyperParameters h) {
   h.augment = false;
   h.epoch_clips = 0;
-  h.w_contact = h.keep_bones && h.symmetric_bones ? 0.1 : 0.0;
+  h.w_contact = method_type(method).proposed() && h.keep_bones && h.symmetric_bones ? 0.1 : 0.0;
   h.w_contact_near = 0.0;
+  // The demo measured at 2 cm; at the small study's 5 mm its RMSE and hand error lost (seventh
+  // session).
+  h.contact_temperature_m = HyperParameters{}.contact_temperature_m;
   return h;
 }
 
@@ -148,23 +152,45 @@ HyperParameters default_hyperparameters(Method method) {
   // (pilot-studies.md, sixth session). Not lstm-rel's and no-residual's: with both on the demo
   // they lost RMSE and the contact frame, and neither was measured alone.
   h.symmetric_bones = h.keep_bones && method_type(method).proposed();
+  // On a small study the proposed method times the contact with the timing term at 0.3, its
+  // soft closest frame within 5 mm of the hands' closest distance: a held contact's distance
+  // is a plateau of a centimetre or two, which at the 2 cm of large studies averages to its
+  // middle. The pilots' contact frame 7.22 -> 4.95 (the conventional method's 6.05), RMSE level
+  // (pilot-studies.md, seventh session).
+  if (h.symmetric_bones) {
+    h.w_contact = 0.3;
+    h.contact_temperature_m = 0.005;
+  }
   method_type(method).adjust_defaults(h);
   return h;
 }
 
 const std::vector<std::string>& fields_decided_by_study_size() {
   static const std::vector<std::string> names{"augment", "epoch_clips", "w_contact",
-                                              "w_contact_near"};
+                                              "w_contact_near", "contact_temperature_m"};
   return names;
 }
 
-HyperParameters for_training_set(HyperParameters hyper, int training_takes) {
+HyperParameters for_training_set(Method method, HyperParameters hyper, int training_takes) {
   if (hyper.small_data_takes <= 0 || training_takes < hyper.small_data_takes) return hyper;
-  const HyperParameters large = large_study_values(hyper);
+  const HyperParameters large = large_study_values(method, hyper);
   for (const std::string& name : fields_decided_by_study_size()) {
     if (hyper.given.count(name)) continue;  // what a user asked for holds at any size
     const HyperField* field = hyper_field(name);
     field->set(hyper, field->value(large));
+  }
+  return hyper;
+}
+
+HyperParameters for_pretraining(Method method, HyperParameters hyper, int takes) {
+  hyper = for_training_set(method, hyper, takes);
+  // The pilots were measured fine-tuned from a base without them; one pretrained with them
+  // (the matched base of the sixth session) was no better
+  // (docs/decisions/2026-12-24-pilot-studies.md).
+  const HyperParameters none;
+  for (const char* name : {"w_contact", "w_contact_near", "contact_temperature_m"}) {
+    const HyperField* field = hyper_field(name);
+    if (!hyper.given.count(name)) field->set(hyper, field->value(none));
   }
   return hyper;
 }
