@@ -5,6 +5,7 @@
 
 #include "dataset/errors.h"
 #include "dataset/layout.h"
+#include "tracker/hand_reach.h"
 #include "tracker/joints.h"
 #include "tracker/kinematics.h"
 #include "tracker/legs.h"
@@ -33,6 +34,7 @@ class TrackingState {
     Eigen::Vector3f centre = Eigen::Vector3f::Zero();
     int missed = 0;
     Skeleton skeleton;
+    HandReach reach;
     Pose last_pose;
   };
   std::optional<Plane> floor;
@@ -146,6 +148,7 @@ std::vector<TrackedBody> DepthTracker::track(const DepthImage& depth, const Came
     bodies.push_back(t.skeleton.update(guesses));
     t.last_pose = bodies.back().pose;
     report_unseen_arm_joints_not_tracked(bodies.back());
+    t.reach.put_out(bodies.back());
     bodies.back().id = t.id;
   }
   state.tracks.erase(std::remove_if(state.tracks.begin(), state.tracks.end(),

@@ -7,6 +7,7 @@
 
 #include "dataset/layout.h"
 #include "sim/body.h"
+#include "tracker/arms.h"
 
 namespace pairlab::tracker {
 namespace {
@@ -59,33 +60,7 @@ void demote_impossible_bones(Pose& pose) {
   }
 }
 
-struct Arm {
-  int shoulder, elbow;
-  std::array<int, 4> end;  // wrist, hand, tip, thumb
-};
-constexpr std::array<Arm, 2> kArms = {
-    Arm{sim::kShoulderLeft,
-        sim::kElbowLeft,
-        {sim::kWristLeft, sim::kHandLeft, sim::kHandTipLeft, sim::kThumbLeft}},
-    Arm{sim::kShoulderRight,
-        sim::kElbowRight,
-        {sim::kWristRight, sim::kHandRight, sim::kHandTipRight, sim::kThumbRight}}};
-
 }  // namespace
-
-// An arm the depth does not show is reported NotTracked from its first unseen joint, not
-// Inferred: an arm away from the sensor is behind the trunk or the near arm, and its votes come
-// from them (the far hand's from the near fist). In the depth-only session (seed 41) the
-// Inferred elbows were 32 cm from the truth on average, the Inferred shoulders 18 cm and the
-// hands below them 21-33 cm, worse for every consumer than no joint: the suggestion weighs
-// them, the trainer learns them as targets (it holds an input joint that is NotTracked at its
-// last known place and leaves it out of the loss). Where the shoulder and elbow are Tracked the
-// arm is in view and only its end is hidden (a fist behind the partner's): the Inferred hand
-// there was 8 cm off and is kept. The legs and trunk keep Inferred (5 cm off).
-bool arm_in_view(const Pose& pose, const Arm& arm) {
-  return pose.state[static_cast<std::size_t>(arm.shoulder)] == JointState::Tracked &&
-         pose.state[static_cast<std::size_t>(arm.elbow)] == JointState::Tracked;
-}
 
 // The far hand's votes come from the near fist, which shows no side: a hand Tracked at the end
 // of an arm the depth does not show, within the forearm's reach of the other arm's elbow (in
@@ -128,6 +103,15 @@ void give_the_near_fist_to_its_arm(TrackedBody& body) {
   }
 }
 
+// An arm the depth does not show is reported NotTracked from its first unseen joint, not
+// Inferred: an arm away from the sensor is behind the trunk or the near arm, and its votes come
+// from them (the far hand's from the near fist). In the depth-only session (seed 41) the
+// Inferred elbows were 32 cm from the truth on average, the Inferred shoulders 18 cm and the
+// hands below them 21-33 cm, worse for every consumer than no joint: the suggestion weighs
+// them, the trainer learns them as targets (it holds an input joint that is NotTracked at its
+// last known place and leaves it out of the loss). Where the shoulder and elbow are Tracked the
+// arm is in view and only its end is hidden (a fist behind the partner's): the Inferred hand
+// there was 8 cm off and is kept. The legs and trunk keep Inferred (5 cm off).
 void report_unseen_arm_joints_not_tracked(TrackedBody& body) {
   give_the_near_fist_to_its_arm(body);
   auto drop = [&body](int j) {
@@ -139,10 +123,7 @@ void report_unseen_arm_joints_not_tracked(TrackedBody& body) {
   for (const Arm& arm : kArms) {
     drop(arm.shoulder);
     drop(arm.elbow);
-    const bool in_view =
-        body.pose.state[static_cast<std::size_t>(arm.shoulder)] == JointState::Tracked &&
-        body.pose.state[static_cast<std::size_t>(arm.elbow)] == JointState::Tracked;
-    if (!in_view)
+    if (!arm_in_view(body.pose, arm))
       for (int j : arm.end) drop(j);
   }
 }
