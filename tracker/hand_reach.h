@@ -1,9 +1,10 @@
 // A hand never nearer its elbow than its forearm is long. A fist half behind the partner's
 // shows only its near side and its forearm, so its votes' centre lies back toward the elbow:
 // in the depth-only session it stopped 10-30 cm short of the partner's fist while Tracked. A
-// real tracker keeps its skeleton's lengths: the elbow-to-hand length is learnt per person
-// from the first frames the depth shows the arm and hand, and a hand nearer its elbow than
-// that is put out along its forearm to it (docs/tracker.md, step 9).
+// real tracker keeps its skeleton's lengths: the person's trunk is measured over the first
+// frames the depth shows it, the forearm and hand follow from it at the stature's ratios, and
+// a hand nearer its elbow than that is put out along its forearm to it (docs/tracker.md,
+// step 9).
 #pragma once
 
 #include <Eigen/Core>
@@ -16,16 +17,14 @@ namespace pairlab::tracker {
 
 class HandReach {
  public:
-  // Learns the lengths from `body` while too few frames were seen, then puts its hands out.
+  // Measures the trunk from `body` while too few frames were seen, then puts its hands out.
   void put_out(TrackedBody& body);
 
  private:
-  struct PerArm {
-    std::vector<float> hand_samples, wrist_samples;       // elbow to hand, elbow to wrist
-    float hand = 0, wrist = 0;                            // their medians, once enough were seen
-    Eigen::Vector3f direction = Eigen::Vector3f::Zero();  // the last forearm seen long enough
-  };
-  std::array<PerArm, 2> arms_;
+  std::vector<float> trunk_samples_;
+  float trunk_ = 0;  // their median, once enough were seen
+  std::array<Eigen::Vector3f, 2> direction_ = {Eigen::Vector3f::Zero(),
+                                               Eigen::Vector3f::Zero()};  // per arm, last forearm
 };
 
 }  // namespace pairlab::tracker

@@ -18,20 +18,6 @@ constexpr std::size_t kLengthSamples = 15;
 // the fist bump moves up to 5 cm per frame, so most of the new frame is kept.
 constexpr float kFilterNew = 0.7f;
 
-// Every bone's length as a share of the trunk (SpineBase to SpineShoulder), from the simulator's
-// anthropometric body (Winter's segment ratios, sim/body.h): adults differ by a few per cent.
-const std::vector<float>& bone_share_of_trunk() {
-  static const std::vector<float> share = [] {
-    const sim::Body body = sim::make_body(1.70, Handedness::Right, 0);
-    const std::vector<double> lengths = body.bone_lengths();
-    const double trunk = (body.rest[sim::kSpineShoulder] - body.rest[sim::kSpineBase]).norm();
-    std::vector<float> out;
-    for (double l : lengths) out.push_back(static_cast<float>(l / trunk));
-    return out;
-  }();
-  return share;
-}
-
 // The trunk (SpineBase to SpineShoulder) the bones' shares scale, when the depth shows both ends.
 std::optional<float> trunk_length(const Pose& pose) {
   if (pose.state[sim::kSpineBase] != JointState::Tracked ||
@@ -61,6 +47,18 @@ void demote_impossible_bones(Pose& pose) {
 }
 
 }  // namespace
+
+const std::vector<float>& bone_share_of_trunk() {
+  static const std::vector<float> share = [] {
+    const sim::Body body = sim::make_body(1.70, Handedness::Right, 0);
+    const std::vector<double> lengths = body.bone_lengths();
+    const double trunk = (body.rest[sim::kSpineShoulder] - body.rest[sim::kSpineBase]).norm();
+    std::vector<float> out;
+    for (double l : lengths) out.push_back(static_cast<float>(l / trunk));
+    return out;
+  }();
+  return share;
+}
 
 // The far hand's votes come from the near fist, which shows no side: a hand Tracked at the end
 // of an arm the depth does not show, within the forearm's reach of the other arm's elbow (in

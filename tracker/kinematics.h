@@ -22,6 +22,11 @@ class Skeleton {
   std::vector<float> bone_;                  // per bone, the median once enough frames were seen
 };
 
+// Every bone's length (by its child joint) as a share of the trunk (SpineBase to SpineShoulder),
+// from the simulator's anthropometric body (Winter's segment ratios, sim/body.h): adults differ
+// by a few per cent.
+const std::vector<float>& bone_share_of_trunk();
+
 // What a session is given: the arm joints the depth does not show (Inferred) as NotTracked (why:
 // kinematics.cpp). The tracker itself keeps them for the next frame, where its last skeleton
 // says whose pixels are whose where the two persons touch.
