@@ -11,8 +11,10 @@ namespace {
 // Frames of the trunk in view before its length is fixed (half a second).
 constexpr std::size_t kSamples = 15;
 // A hand nearer its elbow than this share of its length shows no forearm direction of its own
-// (its votes collapsed onto the elbow): it goes out along the last forearm seen.
-constexpr float kOwnDirection = 0.3f;
+// (its votes collapsed onto the elbow or onto the forearm's side): it goes out along the last
+// forearm seen. Depth-only session, seeds 41/42/43, suggestions within 2 frames: 68.8/56.2/56.2 %
+// at 0.3, 87.5/68.8/62.5 % at 0.6, 75.0/62.5/62.5 % at 0.8.
+constexpr float kOwnDirection = 0.6f;
 // A hand moved by more than this share of its length was not where the depth showed it: it is
 // reported Inferred, at half its confidence.
 constexpr float kMovedFar = 0.25f;

@@ -51,9 +51,9 @@ TEST(HandReach, AFistStoppedShortOfItsForearmIsPutOutAlongIt) {
   HandReach reach = measured_on(truth);
   TrackedBody body = truth;
   const Eigen::Vector3f elbow = body.pose.position.col(sim::kElbowRight);
-  // Voted 40 % of the way back toward the elbow, a little off the forearm's line.
+  // Voted 30 % of the way back toward the elbow, a little off the forearm's line.
   body.pose.position.col(sim::kHandRight) =
-      elbow + 0.6f * (truth.pose.position.col(sim::kHandRight) - elbow) +
+      elbow + 0.7f * (truth.pose.position.col(sim::kHandRight) - elbow) +
       Eigen::Vector3f(0, 0.01f, 0);
   body.pose.position.col(sim::kHandTipRight) =
       body.pose.position.col(sim::kHandRight) + Eigen::Vector3f(0.08f, 0, 0);
