@@ -15,8 +15,10 @@ constexpr std::size_t kSamples = 15;
 // forearm seen. Depth-only session, seeds 41/42/43, suggestions within 2 frames: 68.8/56.2/56.2 %
 // at 0.3, 87.5/68.8/62.5 % at 0.6, 75.0/62.5/62.5 % at 0.8.
 constexpr float kOwnDirection = 0.6f;
-// A hand moved by more than this share of its length was not where the depth showed it: it is
-// reported Inferred, at half its confidence.
+// A hand moved by more than this share of its length was not where the depth showed it: it
+// keeps its state (it hangs on a Tracked elbow at the person's own length) at half its
+// confidence. Reported Inferred instead, the suggestion weighed it less than the short hands
+// around it: seeds 41/42/43 within 2 frames 87.5/68.8/62.5 % against 87.5/75.0/62.5 %.
 constexpr float kMovedFar = 0.25f;
 
 }  // namespace
@@ -62,10 +64,7 @@ void HandReach::put_out(TrackedBody& body) {
       if (pose.known(j)) pose.position.col(j) += shift;
     if (pose.known(wrist) && (pose.position.col(wrist) - elbow).norm() < to_wrist)
       pose.position.col(wrist) = elbow + direction_[a] * to_wrist;
-    if (shift.norm() > kMovedFar * forearm) {
-      pose.state[hu] = JointState::Inferred;
-      body.confidence[hu] *= 0.5f;
-    }
+    if (shift.norm() > kMovedFar * forearm) body.confidence[hu] *= 0.5f;
   }
 }
 

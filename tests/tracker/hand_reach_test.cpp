@@ -66,9 +66,10 @@ TEST(HandReach, AFistStoppedShortOfItsForearmIsPutOutAlongIt) {
           .norm(),
       0.03f)
       << "the tip goes with its hand";
-  EXPECT_EQ(body.pose.state[sim::kHandRight], JointState::Inferred)
-      << "the depth did not show it there: not reported as seen";
-  EXPECT_FLOAT_EQ(body.confidence[sim::kHandRight], 0.5f);
+  EXPECT_EQ(body.pose.state[sim::kHandRight], JointState::Tracked)
+      << "it hangs on a Tracked elbow at the person's own length";
+  EXPECT_FLOAT_EQ(body.confidence[sim::kHandRight], 0.5f)
+      << "the depth did not show it there: less confident than a hand seen";
 }
 
 TEST(HandReach, AHandAtItsForearmsLengthIsLeftWhereTheDepthShowedIt) {
