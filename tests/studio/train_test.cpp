@@ -381,9 +381,13 @@ void TrainTest::aQueuedCrossValidationShowsItsCountsAndFillsInAsAWorkerStoresRun
   QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kWaitMs);
   page->tabs()->setCurrentWidget(page->crossvalTab());
   QVERIFY(curve->queue()->isVisible());
-  QCOMPARE(curve->queue()->text(), QStringLiteral("runs: 2 pending, 0 running, 0 done, 0 failed"));
-  QVERIFY2(curve->experimentBox()->currentText().contains(QStringLiteral("0 of 2 runs done")),
-           qPrintable(curve->experimentBox()->currentText()));
+  // The page reads the queue off the GUI thread: under load its first reading comes later.
+  QTRY_COMPARE_WITH_TIMEOUT(curve->queue()->text(),
+                            QStringLiteral("runs: 2 pending, 0 running, 0 done, 0 failed"),
+                            kWaitMs);
+  QTRY_VERIFY2_WITH_TIMEOUT(
+      curve->experimentBox()->currentText().contains(QStringLiteral("0 of 2 runs done")),
+      qPrintable(curve->experimentBox()->currentText()), kWaitMs);
   QVERIFY(curve->shown().empty());
 
   // A worker in another process trains one of them; the page reads it by itself.
@@ -392,9 +396,10 @@ void TrainTest::aQueuedCrossValidationShowsItsCountsAndFillsInAsAWorkerStoresRun
   QTRY_COMPARE_WITH_TIMEOUT(curve->queue()->text(),
                             QStringLiteral("runs: 1 pending, 0 running, 1 done, 0 failed"),
                             kWaitMs);
-  QVERIFY2(curve->experimentBox()->currentText().contains(QStringLiteral("1 of 2 runs done")),
-           qPrintable(curve->experimentBox()->currentText()));
-  QCOMPARE(curve->shown().size(), std::size_t{1});
+  QTRY_VERIFY2_WITH_TIMEOUT(
+      curve->experimentBox()->currentText().contains(QStringLiteral("1 of 2 runs done")),
+      qPrintable(curve->experimentBox()->currentText()), kWaitMs);
+  QTRY_COMPARE_WITH_TIMEOUT(curve->shown().size(), std::size_t{1}, kWaitMs);
   QCOMPARE(curve->shown().front().rmse_cm.n, 1);
 }
 
