@@ -13,6 +13,7 @@
 #include "tracker/persons.h"
 #include "tracker/sides.h"
 #include "tracker/tracker_file.h"
+#include "tracker/trunk_depth.h"
 
 namespace pairlab::tracker {
 
@@ -35,6 +36,7 @@ class TrackingState {
     int missed = 0;
     Skeleton skeleton;
     HandReach reach;
+    TrunkDepth trunk;
     Pose last_pose;
   };
   std::optional<Plane> floor;
@@ -142,9 +144,11 @@ std::vector<TrackedBody> DepthTracker::track(const DepthImage& depth, const Came
                                      (*partner - persons.found[p].centre).norm()))
         partner = other;
     }
-    to_own_sides(guesses, persons.found[p].centre, partner,
-                 state.floor ? state.floor->normal : Eigen::Vector3f::UnitY());
+    const Eigen::Vector3f up = state.floor ? state.floor->normal : Eigen::Vector3f::UnitY();
+    const Eigen::Vector3f facing = facing_of(guesses, persons.found[p].centre, partner, up);
+    to_own_sides(guesses, persons.found[p].centre, facing, up);
     auto& t = state.tracks[static_cast<std::size_t>(track_of[p])];
+    t.trunk.place(guesses, facing, up);
     bodies.push_back(t.skeleton.update(guesses));
     t.last_pose = bodies.back().pose;
     report_unseen_arm_joints_not_tracked(bodies.back());

@@ -29,10 +29,10 @@ void swap_sides(std::vector<T>& per_joint) {
 template void swap_sides(std::vector<JointGuess>&);
 template void swap_sides(std::vector<Eigen::Vector3f>&);
 
-void to_own_sides(std::vector<JointGuess>& joints, const Eigen::Vector3f& centre,
-                  const std::optional<Eigen::Vector3f>& partner, const Eigen::Vector3f& up) {
+Eigen::Vector3f facing_of(const std::vector<JointGuess>& joints, const Eigen::Vector3f& centre,
+                          const std::optional<Eigen::Vector3f>& partner,
+                          const Eigen::Vector3f& up) {
   auto level = [&](Eigen::Vector3f v) { return Eigen::Vector3f(v - up * up.dot(v)); };
-  // Facing: the feet first (both feet ahead of their ankles), else toward the partner.
   Eigen::Vector3f facing = Eigen::Vector3f::Zero();
   const float feet_seen =
       std::min({joints[sim::kFootLeft].support, joints[sim::kFootRight].support,
@@ -42,6 +42,12 @@ void to_own_sides(std::vector<JointGuess>& joints, const Eigen::Vector3f& centre
                    joints[sim::kFootRight].position - joints[sim::kAnkleRight].position);
   }
   if (facing.norm() < 0.05f && partner) facing = level(*partner - centre);
+  if (facing.norm() < 1e-3f) return Eigen::Vector3f::Zero();
+  return facing;
+}
+
+void to_own_sides(std::vector<JointGuess>& joints, const Eigen::Vector3f& centre,
+                  const Eigen::Vector3f& facing, const Eigen::Vector3f& up) {
   if (facing.norm() < 1e-3f) return;
   // The person's left is up x facing; it is the far side when it points away from the sensor.
   const Eigen::Vector3f left = up.cross(facing);

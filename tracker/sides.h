@@ -20,11 +20,16 @@ namespace pairlab::tracker {
 // the person's sides so that "Right" is the near one.
 bool left_is_near(const Pose& truth);
 
+// Where the person faces, level (orthogonal to `up`, the floor's normal), not normalised: where
+// both feet point ahead of their ankles, else toward `partner` (the other person's centre, when
+// there is one); zero when neither says.
+Eigen::Vector3f facing_of(const std::vector<JointGuess>& joints, const Eigen::Vector3f& centre,
+                          const std::optional<Eigen::Vector3f>& partner, const Eigen::Vector3f& up);
+
 // `joints` (kinect_v2, near = Right) to the person's own sides: swapped when the person faces
-// so that the near side is its left. `partner` is the other person's centre, when there is one.
-// `up` is the floor's normal.
+// (facing_of) so that the near side is its left.
 void to_own_sides(std::vector<JointGuess>& joints, const Eigen::Vector3f& centre,
-                  const std::optional<Eigen::Vector3f>& partner, const Eigen::Vector3f& up);
+                  const Eigen::Vector3f& facing, const Eigen::Vector3f& up);
 
 // Every left joint's entry exchanged with its right one.
 template <typename T>
