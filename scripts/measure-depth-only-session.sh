@@ -8,7 +8,11 @@
 # study's test takes and, for the tracked one, also on the truth's test takes (the same takes:
 # a model is compared with another on the same targets; the tracked study's own targets carry
 # the tracker's error, which no model can predict).
-#   scripts/measure-depth-only-session.sh [build-dir]   TAKES=16 SEED=41 EPOCHS=10 METHOD=proposed
+#   scripts/measure-depth-only-session.sh [build-dir]
+#     TAKES=16 SEED=41 EPOCHS=10 METHOD=proposed REPEATS=1 KEEP=
+# REPEATS=N trains each study N times (training seeds SEED..SEED+N-1, one split) and prints each
+# pair and the medians: a small study's test RMSE moves by centimetres from one training seed to
+# the next, more than the tracker's effect. KEEP=DIR keeps the studies in DIR.
 # Targets (issue 22): every take complete, suggestions within 2 frames on >= 90 % of takes, the
 # depth-only model's RMSE within 10 % of the truth-trained one's.
 set -euo pipefail
@@ -18,8 +22,18 @@ takes=${TAKES:-16}
 seed=${SEED:-41}
 epochs=${EPOCHS:-10}
 method=${METHOD:-proposed}
-work=$(mktemp -d "${TMPDIR:-/tmp}/pairlab-depth-only-XXXXXX")
-trap 'rm -rf "$work"' EXIT
+repeats=${REPEATS:-1}
+if [ -n "${KEEP:-}" ]; then
+  work=$KEEP
+  mkdir -p "$work"
+  rm -rf "$work"/*.pairlab "$work"/*-depth "$work"/*.model
+else
+  work=$(mktemp -d "${TMPDIR:-/tmp}/pairlab-depth-only-XXXXXX")
+  trap 'rm -rf "$work"' EXIT
+fi
+# A take the virtual Kinect leaves 3 s without a frame is lost: on a loaded machine that is the
+# machine, not the tracker (docs/virtual-kinect.md).
+export PAIRLAB_TIMEOUT_SCALE=${PAIRLAB_TIMEOUT_SCALE:-3}
 
 quiet() {  # stderr without the progress lines
   tr '\r' '\n' | grep -v -e '^simulated [0-9]*/[0-9]* takes$' -e '^$' >&2 || true
@@ -38,29 +52,44 @@ complete=$("$pairlab" info "$depth" | sed -n 's/^takes by status: *complete \([0
 within=$("$pairlab" annotate agreement "$depth" --annotators suggested,simulator --tolerance 2 |
   sed -n 's/.*mean absolute difference \([0-9.a-z/]*\) frames, within +-2 frames \([0-9.]*\)% (\([0-9]*\) takes).*/\2 % of \3 takes (mean absolute difference \1 frames)/p')
 
-rmse() {  # the y0=true RMSE of a run trained on the study's split
-  "$pairlab" split "$1" --seed "$seed" --name measure --test-fraction 0.25 >/dev/null
+train() {  # STUDY SEED: "run model rmse" of a run trained on the study's split (y0=true RMSE)
   nice -n 10 "$pairlab" train "$1" --split measure --labels simulator --method "$method" \
-    --seed "$seed" --epochs "$epochs" --validation-fraction 0 2>/dev/null |
-    sed -n 's/^y0=true: RMSE \([0-9.]*\) cm.*/\1/p'
+    --seed "$2" --epochs "$epochs" --validation-fraction 0 2>/dev/null |
+    sed -n -e 's/^run \([0-9]*\) (.*, model \([0-9]*\)$/\1 \2/p' \
+      -e 's/^y0=true: RMSE \([0-9.]*\) cm.*/\1/p' | tr '\n' ' '
+  echo
 }
-rmse_depth=$(rmse "$depth")
-rmse_truth=$(rmse "$truth")
+for study in "$depth" "$truth"; do
+  "$pairlab" split "$study" --seed "$seed" --name measure --test-fraction 0.25 >/dev/null
+done
 # The tracked study's model on the truth's test takes: a copy of the truth study with that
-# model stored under its run, evaluated there (both studies' first run and model).
-cross=$work/cross.pairlab
-cp "$truth" "$cross"
-"$pairlab" model-export "$depth" --model 1 --out "$work/tracked.model" >/dev/null
-"$pairlab" model-import "$cross" "$work/tracked.model" --run 1 >/dev/null
-rmse_cross=$("$pairlab" eval "$cross" --run 1 | sed -n 's/^y0=true: RMSE \([0-9.]*\) cm.*/\1/p')
+# model stored under the truth's run of the same seed, evaluated there.
+results=()
+for ((r = 0; r < repeats; ++r)); do
+  read -r _ depth_model rmse_depth < <(train "$depth" $((seed + r)))
+  read -r truth_run _ rmse_truth < <(train "$truth" $((seed + r)))
+  cross=$work/cross.pairlab
+  cp "$truth" "$cross"
+  "$pairlab" model-export "$depth" --model "$depth_model" --out "$work/tracked.model" >/dev/null
+  "$pairlab" model-import "$cross" "$work/tracked.model" --run "$truth_run" >/dev/null
+  rmse_cross=$("$pairlab" eval "$cross" --run "$truth_run" |
+    sed -n 's/^y0=true: RMSE \([0-9.]*\) cm.*/\1/p')
+  results+=("$((seed + r)) $rmse_depth $rmse_truth $rmse_cross")
+done
 
 echo "takes complete: ${complete:-0} of $takes (depth only, clothed, PairLab's tracker; ${tracked_s} s)"
 echo "contact-frame suggestions within 2 frames of the truth: ${within:-none}"
-python3 - "$rmse_depth" "$rmse_truth" "$rmse_cross" <<'PY'
-import sys
-d, t, c = (float(x) for x in sys.argv[1:])
-print(f"model RMSE (y0=true, test takes): trained on PairLab-tracked joints {d:.2f} cm, "
-      f"on the truth's joints {t:.2f} cm: {100 * (d - t) / t:+.1f} %")
-print(f"on the truth's test takes: the model trained on PairLab-tracked joints {c:.2f} cm, "
-      f"on the truth's joints {t:.2f} cm: {100 * (c - t) / t:+.1f} %")
-PY
+printf '%s\n' "${results[@]}" | python3 -c '
+import statistics, sys
+rows = [[float(x) for x in line.split()] for line in sys.stdin if line.strip()]
+def pct(a, b):
+    return 100 * (a - b) / b
+for s, d, t, c in rows:
+    print(f"training seed {s:.0f}: model RMSE (y0=true, test takes): trained on PairLab-tracked "
+          f"joints {d:.2f} cm, on the truth joints {t:.2f} cm: {pct(d, t):+.1f} %; on the truth "
+          f"test takes {c:.2f} cm: {pct(c, t):+.1f} %")
+d, t, c = (statistics.median(r[i] for r in rows) for i in (1, 2, 3))
+if len(rows) > 1:
+    print(f"medians of {len(rows)} training seeds: tracked {d:.2f} cm, truth {t:.2f} cm, tracked "
+          f"on the truth test takes {c:.2f} cm: {pct(c, t):+.1f} %")
+'
