@@ -149,6 +149,7 @@ std::vector<TrackedBody> DepthTracker::track(const DepthImage& depth, const Came
     to_own_sides(guesses, persons.found[p].centre, facing, up);
     auto& t = state.tracks[static_cast<std::size_t>(track_of[p])];
     t.trunk.place(guesses, facing, up);
+    report_far_shoulder_in_front_unseen(guesses, facing, up);
     bodies.push_back(t.skeleton.update(guesses));
     t.last_pose = bodies.back().pose;
     report_unseen_arm_joints_not_tracked(bodies.back());

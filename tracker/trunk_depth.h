@@ -29,4 +29,12 @@ class TrunkDepth {
   std::vector<float> moves_;  // metres along the ray, one per frame that measured it
 };
 
+// The shoulder away from the sensor, reported Tracked where the neck's sagittal plane says it
+// cannot be: less far behind that plane than half of what the near shoulder is in front of it.
+// Its votes then come from the trunk or the near shoulder (the depth-only session: the far
+// shoulder Tracked 4-24 % of the frames, 13-19 cm nearer the sensor than it is, 18-23 cm off),
+// and the arm it starts is not in view (docs/tracker.md, step 8). It becomes Inferred.
+void report_far_shoulder_in_front_unseen(std::vector<JointGuess>& joints,
+                                         const Eigen::Vector3f& facing, const Eigen::Vector3f& up);
+
 }  // namespace pairlab::tracker

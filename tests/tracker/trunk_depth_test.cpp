@@ -105,6 +105,36 @@ TEST(TrunkDepth, ANeckOffInOneFrameDoesNotMoveTheTrunkOfThatFrame) {
       << "the clothes do not change within a take: the move is the median of the frames";
 }
 
+// The shoulder farther from the sensor, as the truth has it.
+int far_shoulder(const Pose& pose) {
+  return pose.position.col(sim::kShoulderLeft).norm() >
+                 pose.position.col(sim::kShoulderRight).norm()
+             ? sim::kShoulderLeft
+             : sim::kShoulderRight;
+}
+
+TEST(TrunkDepth, AFarShoulderVotedInFrontOfTheNeckIsNotReportedTracked) {
+  const SideOn person = side_on();
+  std::vector<JointGuess> joints = shown_joints(person.truth);
+  const int far = far_shoulder(person.truth);
+  const int near = far == sim::kShoulderLeft ? sim::kShoulderRight : sim::kShoulderLeft;
+  // Its votes from the near shoulder's pixels: a few centimetres behind it.
+  joints[static_cast<std::size_t>(far)].position =
+      person.truth.position.col(near) + Eigen::Vector3f(0, 0, 0.03f);
+  report_far_shoulder_in_front_unseen(joints, person.facing, kUp);
+  EXPECT_EQ(state_of(joints[static_cast<std::size_t>(far)]), JointState::Inferred)
+      << "the arm it starts is then not in view, and its unseen joints are not reported";
+  EXPECT_EQ(state_of(joints[static_cast<std::size_t>(near)]), JointState::Tracked);
+}
+
+TEST(TrunkDepth, AFarShoulderBehindTheNecksPlaneStaysTracked) {
+  const SideOn person = side_on();
+  std::vector<JointGuess> joints = shown_joints(person.truth);
+  report_far_shoulder_in_front_unseen(joints, person.facing, kUp);
+  for (int j : {sim::kShoulderLeft, sim::kShoulderRight})
+    EXPECT_EQ(state_of(joints[static_cast<std::size_t>(j)]), JointState::Tracked) << j;
+}
+
 // The clothed body (sim/surface_body.h) the tracker never trained on, tracked through the depth
 // noise as `pairlab tracker evaluate` tracks it: before this step its spine was voted 4-6 cm
 // nearer the sensor than it is (SpineBase -5.6 cm, SpineMid -5.0, SpineShoulder -3.7, four
