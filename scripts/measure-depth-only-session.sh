@@ -40,12 +40,14 @@ quiet() {  # stderr without the progress lines
 }
 depth=$work/depth-only.pairlab
 truth=$work/truth.pairlab
+# One take at a time: takes recorded at once get their ids in the order they finish, a split
+# draws by id, and the two studies' splits must hold the same takes.
 start=$(date +%s)
-nice -n 10 "$pairlab" simulate "$depth" --takes "$takes" --seed "$seed" --tracker pairlab \
-  --virtual "bodies=off&body=clothed" >/dev/null 2> >(quiet)
+nice -n 10 "$pairlab" simulate "$depth" --takes "$takes" --seed "$seed" --threads 1 \
+  --tracker pairlab --virtual "bodies=off&body=clothed" >/dev/null 2> >(quiet)
 tracked_s=$(($(date +%s) - start))
-nice -n 10 "$pairlab" simulate "$truth" --takes "$takes" --seed "$seed" --virtual "noise=off" \
-  >/dev/null 2> >(quiet)
+nice -n 10 "$pairlab" simulate "$truth" --takes "$takes" --seed "$seed" --threads 1 \
+  --virtual "noise=off" >/dev/null 2> >(quiet)
 
 complete=$("$pairlab" info "$depth" | sed -n 's/^takes by status: *complete \([0-9]*\).*/\1/p')
 "$pairlab" annotate suggest "$depth" >/dev/null
