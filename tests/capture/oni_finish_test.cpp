@@ -20,32 +20,21 @@
 #include "capture/oni_file_records.h"
 #include "dataset/errors.h"
 #include "driver_support.h"
+#include "tests/support/temp_folder.h"
 
 namespace pairlab::capture {
 namespace {
 
+using test_support::bytes_of;
 using testing::play_all;
 using testing::record;
 using testing::virtual_uri;
 
 class OniFinish : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char pattern[] = "/tmp/pairlab-oni-finish-XXXXXX";
-    ASSERT_NE(mkdtemp(pattern), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    std::filesystem::remove_all(dir_, ignored);
-  }
-  std::filesystem::path dir_;
+  test_support::TempFolder folder_{"oni-finish"};
+  const std::filesystem::path& dir_ = folder_.path();
 };
-
-std::string bytes_of(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 void write_bytes(const std::filesystem::path& file, const std::string& bytes) {
   std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;

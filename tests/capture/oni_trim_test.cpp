@@ -22,10 +22,12 @@
 #include "driver_support.h"
 #include "session_fixture.h"
 #include "tests/support/pairlab_process.h"
+#include "tests/support/temp_folder.h"
 
 namespace pairlab::capture {
 namespace {
 
+using test_support::bytes_of;
 using test_support::PairlabProcess;
 using test_support::run_pairlab;
 using testing::play_all;
@@ -35,22 +37,9 @@ using testing::virtual_uri;
 
 class OniTrim : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char pattern[] = "/tmp/pairlab-oni-trim-XXXXXX";
-    ASSERT_NE(mkdtemp(pattern), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    std::filesystem::remove_all(dir_, ignored);
-  }
-  std::filesystem::path dir_;
+  test_support::TempFolder folder_{"oni-trim"};
+  const std::filesystem::path& dir_ = folder_.path();
 };
-
-std::string bytes_of(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 // Where the records end: right after the end record of a closed file.
 std::size_t records_end(const std::filesystem::path& file) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/kinect_v1.h"
+#include "tests/support/temp_folder.h"
 
 namespace pairlab::capture {
 namespace {
@@ -21,13 +22,6 @@ namespace fs = std::filesystem;
 
 class FakenectDump : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char pattern[] = "/tmp/pairlab-fakenect-XXXXXX";
-    ASSERT_NE(mkdtemp(pattern), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::vector<std::string> index_lines() const {
     std::ifstream in(dir_ / "INDEX.txt");
     std::vector<std::string> lines;
@@ -42,7 +36,8 @@ class FakenectDump : public ::testing::Test {
     return out.str();
   }
 
-  fs::path dir_;
+  test_support::TempFolder folder_{"fakenect"};
+  const std::filesystem::path& dir_ = folder_.path();
 };
 
 TEST_F(FakenectDump, IndexNamesEachDepthFrameThenItsAccelerometerAsFakenectParsesThem) {

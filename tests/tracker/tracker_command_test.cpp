@@ -7,6 +7,7 @@
 #include <regex>
 
 #include "tests/support/pairlab_process.h"
+#include "tests/support/temp_folder.h"
 #include "tests/tracker/tracker_support.h"
 
 namespace pairlab::tracker {
@@ -17,13 +18,8 @@ using test_support::run_pairlab;
 
 class TrackerCommand : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char pattern[] = "/tmp/pairlab-tracker-cmd-XXXXXX";
-    ASSERT_NE(mkdtemp(pattern), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  test_support::TempFolder folder_{"tracker-cmd"};
+  const std::filesystem::path& dir_ = folder_.path();
 };
 
 TEST_F(TrackerCommand, TrainRefusesToOverwriteAFileAndLeavesItAlone) {

@@ -9,22 +9,17 @@
 #include <iterator>
 
 #include "dataset/errors.h"
+#include "tests/support/temp_folder.h"
 #include "tracker/depth_tracker.h"
 
 namespace pairlab::tracker {
 namespace {
 
+using test_support::bytes_of;
 namespace fs = std::filesystem;
 
 class TrackerFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char pattern[] = "/tmp/pairlab-tracker-file-XXXXXX";
-    ASSERT_NE(mkdtemp(pattern), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // A real forest of one tree: a root split and two leaves with a vote each.
   static Forest small_forest() {
     Forest forest;
@@ -45,10 +40,6 @@ class TrackerFileTest : public ::testing::Test {
     write_tracker_file(path, small_forest(), "seed=1 test");
     return path;
   }
-  std::string bytes_of(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-  }
   fs::path with(const std::string& name, const std::string& bytes) {
     const fs::path path = dir_ / name;
     std::ofstream(path, std::ios::binary) << bytes;
@@ -67,7 +58,8 @@ class TrackerFileTest : public ::testing::Test {
     return {};
   }
 
-  fs::path dir_;
+  test_support::TempFolder folder_{"tracker-file"};
+  const std::filesystem::path& dir_ = folder_.path();
 };
 
 TEST_F(TrackerFileTest, AGoodFileLoadsAndDescribesItselfByItsHash) {

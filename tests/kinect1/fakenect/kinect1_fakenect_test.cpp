@@ -21,6 +21,7 @@
 #include "dataset/study.h"
 #include "sim/kinect_v1.h"
 #include "tests/capture/session_fixture.h"
+#include "tests/support/temp_folder.h"
 
 namespace pairlab::capture {
 namespace {
@@ -106,9 +107,8 @@ TEST_F(Kinect1ThroughFakenect, DepthArrivesInMillimetresOnTheCamerasClock) {
 }
 
 TEST_F(Kinect1ThroughFakenect, AnOniRecordedFromItPlaysBackTheSameDepth) {
-  char pattern[] = "/tmp/pairlab-kinect1-oni-XXXXXX";
-  ASSERT_NE(mkdtemp(pattern), nullptr);
-  const fs::path oni = fs::path(pattern) / "v1.oni";
+  const test_support::TempFolder folder("kinect1-oni");
+  const fs::path oni = folder.path() / "v1.oni";
   std::vector<SensorFrame> live;
   {
     Sensor sensor;
@@ -127,7 +127,6 @@ TEST_F(Kinect1ThroughFakenect, AnOniRecordedFromItPlaysBackTheSameDepth) {
   player.start();
   const SensorFrame played = next_depth(player);
   player.close();
-  fs::remove_all(pattern);
   ASSERT_FALSE(live.empty());
   EXPECT_EQ(played.width, 640);
   // The player numbers frames its own way; the first played is the first recorded.
