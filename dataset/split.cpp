@@ -43,6 +43,7 @@ int target_test_count(std::size_t n, double fraction) {
   return static_cast<int>(std::floor(static_cast<double>(n) * fraction + 0.5));
 }
 
+// `takes` in key order: each stratum's takes are drawn in the order of their keys.
 void stratified(const std::vector<Take>& takes, double fraction, Rng& rng, Split& split) {
   std::map<std::string, std::vector<Id>> groups;
   for (const Take& t : takes) groups[split_stratum(t)].push_back(t.id);
@@ -55,7 +56,6 @@ void stratified(const std::vector<Take>& takes, double fraction, Rng& rng, Split
   std::vector<Quota> quotas;
   int assigned = 0;
   for (auto& [stratum, ids] : groups) {
-    std::sort(ids.begin(), ids.end());
     rng.shuffle(ids);
     const double exact = static_cast<double>(ids.size()) * fraction;
     const int whole = static_cast<int>(std::floor(exact));
@@ -151,8 +151,12 @@ Split make_split(const std::vector<Take>& all_takes, const SplitOptions& options
                        " is not between 0 and 1");
   }
   std::vector<Take> takes = splittable_takes(all_takes);
-  // The input order must not matter: sort by id first.
-  std::sort(takes.begin(), takes.end(), [](const Take& x, const Take& y) { return x.id < y.id; });
+  // Neither the input order nor the ids may matter: the same takes, recorded in another order
+  // (takes simulated at once get their ids as they finish) or copied into another study, give
+  // the same split. Keys name a take within its study; the id only breaks a tie.
+  std::sort(takes.begin(), takes.end(), [](const Take& x, const Take& y) {
+    return x.key != y.key ? x.key < y.key : x.id < y.id;
+  });
   Split split;
   split.kind = options.kind;
   split.seed = options.seed;

@@ -6,7 +6,11 @@
 // gives round-down(n * fraction) takes to test; the takes still missing to reach
 // round(N * fraction) in total go one each to the groups with the largest remainders
 // (largest-remainder apportionment; equal remainders are ordered by the seed). Which takes of a
-// group go to test is a seeded shuffle.
+// group go to test is a seeded shuffle of the group in the order of the takes' keys.
+//
+// The draw depends on the takes' keys, never on their ids or the order given: the same takes
+// recorded in another order (takes simulated at once get their ids as they finish) or copied
+// into another study give the same split for the same seed.
 //
 // Participant-disjoint: a set of test participants is chosen (seeded, greedy, see split.cpp)
 // so that the takes involving any of them come closest to the test fraction. Every take with a

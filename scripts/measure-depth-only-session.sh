@@ -40,8 +40,8 @@ quiet() {  # stderr without the progress lines
 }
 depth=$work/depth-only.pairlab
 truth=$work/truth.pairlab
-# One take at a time: takes recorded at once get their ids in the order they finish, a split
-# draws by id, and the two studies' splits must hold the same takes.
+# One take at a time, so that a loaded machine records the same frames (the split draws the
+# same takes by key in both studies whatever their ids: dataset/split.h).
 start=$(date +%s)
 nice -n 10 "$pairlab" simulate "$depth" --takes "$takes" --seed "$seed" --threads 1 \
   --tracker pairlab --virtual "bodies=off&body=clothed" >/dev/null 2> >(quiet)

@@ -69,6 +69,25 @@ TEST(StratifiedSplit, SameSeedSameSplitOtherSeedOtherSplit) {
   EXPECT_EQ(other.test.size(), 159u);
 }
 
+// Two studies of the same takes whose ids differ (takes recorded at once get their ids in the
+// order they finish; a study copied or imported numbers them anew) are split alike.
+TEST(StratifiedSplit, TheSameTakesUnderOtherIdsGiveTheSameTestTakes) {
+  const auto takes = paper_takes();
+  auto renumbered = takes;
+  for (Take& t : renumbered) t.id = 1000 + (t.id * 389) % 636;  // another order of the same keys
+  for (const SplitKind kind : {SplitKind::Stratified, SplitKind::ParticipantDisjoint}) {
+    const Split first = make_split(takes, {"", kind, 42, 0.25});
+    const Split other = make_split(renumbered, {"", kind, 42, 0.25});
+    std::map<Id, std::string> key_of, renumbered_key_of;
+    for (const Take& t : takes) key_of[t.id] = t.key;
+    for (const Take& t : renumbered) renumbered_key_of[t.id] = t.key;
+    std::set<std::string> test_keys, other_test_keys;
+    for (Id id : first.test) test_keys.insert(key_of.at(id));
+    for (Id id : other.test) other_test_keys.insert(renumbered_key_of.at(id));
+    EXPECT_EQ(test_keys, other_test_keys) << split_kind_code(kind);
+  }
+}
+
 TEST(StratifiedSplit, OnlyCompleteRecordedTakesAreSplit) {
   auto takes = paper_takes();
   takes[0].status = TakeStatus::Interrupted;
