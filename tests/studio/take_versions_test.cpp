@@ -202,7 +202,9 @@ void TakeVersionsTest::aRetrackOfAKilledTakeSaysOnThePageWhatItFinishedAndStored
   auto* page = window_->page<TakesPage>(QStringLiteral("takes"));
   QTRY_VERIFY_WITH_TIMEOUT(page->selectTake(take.id), kWaitMs);
   QTRY_VERIFY_WITH_TIMEOUT(page->shownTakeId() == take.id && !page->loading(), kWaitMs);
-  QVERIFY(page->retrackButton()->isEnabled());
+  // Offered once the page has seen that the program recording it is gone (under load, a
+  // refresh after the take was first shown).
+  QTRY_VERIFY_WITH_TIMEOUT(page->retrackButton()->isEnabled(), kWaitMs);
   QVERIFY(page->retrackResultText().isEmpty());
   QSignalSpy ended(page, &TakesPage::retrackEnded);
   page->retrackButton()->click();
