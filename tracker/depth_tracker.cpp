@@ -10,6 +10,7 @@
 #include "tracker/kinematics.h"
 #include "tracker/legs.h"
 #include "tracker/limb_depth.h"
+#include "tracker/misplaced_hands.h"
 #include "tracker/persons.h"
 #include "tracker/sides.h"
 #include "tracker/tracker_file.h"
@@ -154,6 +155,7 @@ std::vector<TrackedBody> DepthTracker::track(const DepthImage& depth, const Came
     t.last_pose = bodies.back().pose;
     report_unseen_arm_joints_not_tracked(bodies.back());
     t.reach.put_out(bodies.back());
+    put_misplaced_hands_right(bodies.back(), view, camera, t.reach.trunk_m());
     bodies.back().id = t.id;
   }
   state.tracks.erase(std::remove_if(state.tracks.begin(), state.tracks.end(),

@@ -19,6 +19,8 @@ class HandReach {
  public:
   // Measures the trunk from `body` while too few frames were seen, then puts its hands out.
   void put_out(TrackedBody& body);
+  // The person's trunk (SpineBase to SpineShoulder) once measured, else 0.
+  float trunk_m() const { return trunk_; }
 
  private:
   std::vector<float> trunk_samples_;

@@ -90,6 +90,10 @@ void give_the_near_fist_to_its_arm(TrackedBody& body) {
       return std::abs((pose.position.col(j) - pose.position.col(near.elbow)).norm() - forearm);
     };
     if (pose.state[nu] != JointState::Tracked || off_length(hand) < off_length(near_hand)) {
+      // The tip and thumb go with their hand (docs/tracker.md step 10).
+      const Eigen::Vector3f shift = pose.position.col(hand) - pose.position.col(near_hand);
+      for (int j : {near.end[2], near.end[3]})
+        if (pose.known(j)) pose.position.col(j) += shift;
       pose.position.col(near_hand) = pose.position.col(hand);
       pose.state[nu] = JointState::Tracked;
       body.confidence[nu] = body.confidence[hu];
