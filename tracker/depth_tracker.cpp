@@ -5,6 +5,8 @@
 
 #include "dataset/errors.h"
 #include "dataset/layout.h"
+#include "sim/body.h"
+#include "tracker/arms_at_rest.h"
 #include "tracker/hand_reach.h"
 #include "tracker/joints.h"
 #include "tracker/kinematics.h"
@@ -38,6 +40,7 @@ class TrackingState {
     Skeleton skeleton;
     HandReach reach;
     TrunkDepth trunk;
+    ArmsAtRest rest;
     Pose last_pose;
   };
   std::optional<Plane> floor;
@@ -51,6 +54,19 @@ namespace {
 constexpr float kSamePersonM = 0.6f;
 // A person unseen for this many frames is forgotten; back later, they get a new id.
 constexpr int kForgetAfter = 30;
+
+// The hands the depth showed of every other person in view, as last tracked.
+std::vector<Eigen::Vector3f> partner_hands(const TrackingState& state, int id) {
+  std::vector<Eigen::Vector3f> hands;
+  for (const auto& other : state.tracks) {
+    if (other.id == id || other.missed > 1 || other.last_pose.joint_count() < sim::kJoints)
+      continue;
+    for (int h : {sim::kHandLeft, sim::kHandRight})
+      if (other.last_pose.state[static_cast<std::size_t>(h)] == JointState::Tracked)
+        hands.push_back(other.last_pose.position.col(h));
+  }
+  return hands;
+}
 
 }  // namespace
 
@@ -156,6 +172,7 @@ std::vector<TrackedBody> DepthTracker::track(const DepthImage& depth, const Came
     report_unseen_arm_joints_not_tracked(bodies.back());
     t.reach.put_out(bodies.back());
     put_misplaced_hands_right(bodies.back(), view, camera, t.reach.trunk_m());
+    t.rest.place_unseen(bodies.back(), facing, up, t.reach.trunk_m(), partner_hands(state, t.id));
     bodies.back().id = t.id;
   }
   state.tracks.erase(std::remove_if(state.tracks.begin(), state.tracks.end(),

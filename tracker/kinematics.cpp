@@ -18,14 +18,6 @@ constexpr std::size_t kLengthSamples = 15;
 // the fist bump moves up to 5 cm per frame, so most of the new frame is kept.
 constexpr float kFilterNew = 0.7f;
 
-// The trunk (SpineBase to SpineShoulder) the bones' shares scale, when the depth shows both ends.
-std::optional<float> trunk_length(const Pose& pose) {
-  if (pose.state[sim::kSpineBase] != JointState::Tracked ||
-      pose.state[sim::kSpineShoulder] != JointState::Tracked)
-    return std::nullopt;
-  return (pose.position.col(sim::kSpineShoulder) - pose.position.col(sim::kSpineBase)).norm();
-}
-
 // A Tracked joint at an impossible distance from its parent (a thigh cut off by the image's edge
 // taken for the shin, an ankle voted onto the knee) is demoted to Inferred: the depth did not
 // show it where a body could have it.
@@ -47,6 +39,13 @@ void demote_impossible_bones(Pose& pose) {
 }
 
 }  // namespace
+
+std::optional<float> trunk_length(const Pose& pose) {
+  if (pose.state[sim::kSpineBase] != JointState::Tracked ||
+      pose.state[sim::kSpineShoulder] != JointState::Tracked)
+    return std::nullopt;
+  return (pose.position.col(sim::kSpineShoulder) - pose.position.col(sim::kSpineBase)).norm();
+}
 
 const std::vector<float>& bone_share_of_trunk() {
   static const std::vector<float> share = [] {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "tracker/depth_tracker.h"
@@ -26,6 +27,9 @@ class Skeleton {
 // from the simulator's anthropometric body (Winter's segment ratios, sim/body.h): adults differ
 // by a few per cent.
 const std::vector<float>& bone_share_of_trunk();
+
+// The trunk (SpineBase to SpineShoulder) the bones' shares scale, when the depth shows both ends.
+std::optional<float> trunk_length(const Pose& pose);
 
 // What a session is given: the arm joints the depth does not show (Inferred) as NotTracked (why:
 // kinematics.cpp). The tracker itself keeps them for the next frame, where its last skeleton

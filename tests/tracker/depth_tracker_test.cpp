@@ -159,31 +159,31 @@ TEST(DepthTracker, JointsTheDepthDoesNotShowAreNotReportedAsTracked) {
   EXPECT_GE(hidden, 2) << "the scene must hide some joints for this test to mean anything";
 }
 
-TEST(DepthTracker, AnArmJointTheDepthDoesNotShowIsNotTrackedRatherThanGuessed) {
+TEST(DepthTracker, AnArmTheDepthDoesNotShowIsInferredWhereItHangs) {
   // The far arm hangs behind its own trunk: its votes come from the trunk and the near arm, and
-  // a joint placed by them was 20-32 cm off in the depth-only session. Such a joint is reported
-  // NotTracked; every arm joint still reported is near the truth.
+  // a joint placed by them was 20-32 cm off in the depth-only session. It is placed instead
+  // where the near arm hangs, mirrored, and said to be Inferred with little confidence: every
+  // arm joint reported is near the truth.
   const sim::SimulatedTake take = fist_bump(24);
   const std::vector<TrackedBody> bodies = standing_at_rest(take);
   const Frame& truth = take.truth[2];
   ASSERT_EQ(bodies.size(), 2u);
   const Layout& layout = kinect_v2_layout();
-  int not_tracked = 0;
+  int at_rest = 0;
   for (const TrackedBody& body : bodies) {
     const Pose& person = nearest_person(body, truth) == 0 ? truth.a : truth.b;
     for (int j : {sim::kShoulderLeft, sim::kElbowLeft, sim::kWristLeft, sim::kHandLeft,
                   sim::kShoulderRight, sim::kElbowRight, sim::kWristRight, sim::kHandRight}) {
-      EXPECT_NE(body.pose.state[j], JointState::Inferred) << layout.joints[j];
-      if (!body.pose.known(j)) {
-        ++not_tracked;
-        EXPECT_EQ(body.confidence[j], 0.0f);
-        continue;
-      }
+      ASSERT_TRUE(body.pose.known(j)) << layout.joints[j] << " of body " << body.id;
       EXPECT_LT((body.pose.position.col(j) - person.position.col(j)).norm(), 0.12)
           << layout.joints[j] << " of body " << body.id;
+      if (body.pose.state[j] != JointState::Inferred) continue;
+      ++at_rest;
+      EXPECT_GT(body.confidence[j], 0.0f);
+      EXPECT_LT(body.confidence[j], 0.5f) << layout.joints[j] << " of body " << body.id;
     }
   }
-  EXPECT_GE(not_tracked, 1) << "the far arms must hide a joint for this test to mean anything";
+  EXPECT_GE(at_rest, 1) << "the far arms must hide a joint for this test to mean anything";
 }
 
 TEST(DepthTracker, AnImageOfAnotherSizeThanTheCameraIsRefused) {
