@@ -9,6 +9,7 @@
 
 #include "dataset/layout.h"
 #include "sim/body.h"
+#include "tests/tracker/tracker_support.h"
 
 namespace pairlab::tracker {
 namespace {
@@ -18,25 +19,14 @@ namespace {
 const Eigen::Vector3f kAhead = Eigen::Vector3f::UnitX();
 const Eigen::Vector3f kUp = Eigen::Vector3f::UnitY();
 
-Eigen::Vector3f in_camera_space(const Eigen::Vector3d& body_frame) {
-  return {static_cast<float>(body_frame.x()), static_cast<float>(body_frame.y()),
-          static_cast<float>(-body_frame.z())};
-}
-
 constexpr std::array kLeftArm = {sim::kShoulderLeft, sim::kElbowLeft,   sim::kWristLeft,
                                  sim::kHandLeft,     sim::kHandTipLeft, sim::kThumbLeft};
 
 // A person of 1.70 m standing at rest, every joint Tracked; its left arm (the far one, seen
 // from its right) then NotTracked from `first_unseen` on (an index into kLeftArm).
 TrackedBody standing(std::size_t first_unseen = kLeftArm.size()) {
-  const sim::Body person = sim::make_body(1.70, Handedness::Right, 0);
-  TrackedBody body;
-  body.pose = Pose(25);
-  body.confidence.assign(25, 1.0f);
-  for (int j = 0; j < 25; ++j) {
-    body.pose.position.col(j) = in_camera_space(person.rest[static_cast<std::size_t>(j)]);
-    body.pose.state[static_cast<std::size_t>(j)] = JointState::Tracked;
-  }
+  TrackedBody body = testing::standing_person();
+  body.pose.position.row(2) *= -1.0f;  // into the camera's space
   for (std::size_t k = first_unseen; k < kLeftArm.size(); ++k) {
     body.pose.state[static_cast<std::size_t>(kLeftArm[k])] = JointState::NotTracked;
     body.confidence[static_cast<std::size_t>(kLeftArm[k])] = 0.0f;

@@ -24,24 +24,10 @@ std::vector<int> hands_of(Hand hand) {
 // hand 3.4 cm off, B's (its fist half behind A's) 12.3 cm (10.7 cm before the joints were put
 // inside their limbs, tracker/limb_depth.h: the fist's depth comes from its own forearm).
 TEST(ContactHands, TheFarArmReachingOutStaysItsOwnPersonsAtTheContact) {
-  DepthTracker tracker = built_tracker();
   const sim::TakeScenario scenario = evaluation_scenario(1000, 2);
   const sim::SimulatedTake take = sim::simulate_take(scenario);
-  const CameraModel camera = CameraModel::kinect_v2(512, 424);
-  sim::DepthScene scene;
-  scene.sensor_height_m = scenario.sensor_height_m;
-  std::vector<TrackedBody> bodies;
+  const std::vector<TrackedBody> bodies = testing::tracked_up_to_the_contact(scenario, take, 10);
   const Frame& truth = take.truth[static_cast<std::size_t>(take.contact_frame)];
-  for (int f = take.contact_frame - 10; f <= take.contact_frame; ++f) {
-    const Frame& at = take.truth[static_cast<std::size_t>(f)];
-    DepthImage depth;
-    depth.width = 512;
-    depth.height = 424;
-    sim::render_bodies(sim::BodyModel::Clothed, sim::DepthIntrinsics{}, scene,
-                       {{&at.a, scenario.a.seed + 101}, {&at.b, scenario.b.seed + 102}}, depth.mm);
-    add_depth_noise(depth, static_cast<std::uint64_t>(f));
-    bodies = tracker.track(depth, camera);
-  }
   ASSERT_EQ(bodies.size(), 2u);
   const Layout& layout = kinect_v2_layout();
   int checked = 0;

@@ -19,13 +19,7 @@ using testing::built_tracker;
 // A person of 1.70 m, every joint Tracked, the right forearm held straight forward (+x).
 TrackedBody reaching_forward() {
   const sim::Body person = sim::make_body(1.70, Handedness::Right, 0);
-  TrackedBody body;
-  body.pose = Pose(25);
-  body.confidence.assign(25, 1.0f);
-  for (int j = 0; j < 25; ++j) {
-    body.pose.position.col(j) = person.rest[static_cast<std::size_t>(j)].cast<float>();
-    body.pose.state[static_cast<std::size_t>(j)] = JointState::Tracked;
-  }
+  TrackedBody body = testing::standing_person();
   const Eigen::Vector3f elbow = body.pose.position.col(sim::kElbowRight);
   const float to_wrist = (person.rest[sim::kWristRight] - person.rest[sim::kElbowRight]).norm();
   const float to_hand =
@@ -126,24 +120,10 @@ TEST(HandReach, AnArmTheDepthDoesNotShowIsLeftAlone) {
 // votes' centre back toward its elbow (tests/tracker/contact_hands_test.cpp); put out along its
 // forearm, 7.9 cm (A's, in view, 3.4 cm).
 TEST(HandReach, TheFistHalfBehindThePartnersReachesItAtTheContact) {
-  DepthTracker tracker = built_tracker();
   const sim::TakeScenario scenario = evaluation_scenario(1000, 2);
   const sim::SimulatedTake take = sim::simulate_take(scenario);
-  const CameraModel camera = CameraModel::kinect_v2(512, 424);
-  sim::DepthScene scene;
-  scene.sensor_height_m = scenario.sensor_height_m;
-  std::vector<TrackedBody> bodies;
+  const std::vector<TrackedBody> bodies = testing::tracked_up_to_the_contact(scenario, take, 25);
   const Frame& truth = take.truth[static_cast<std::size_t>(take.contact_frame)];
-  for (int f = take.contact_frame - 25; f <= take.contact_frame; ++f) {
-    const Frame& at = take.truth[static_cast<std::size_t>(f)];
-    DepthImage depth;
-    depth.width = 512;
-    depth.height = 424;
-    sim::render_bodies(sim::BodyModel::Clothed, sim::DepthIntrinsics{}, scene,
-                       {{&at.a, scenario.a.seed + 101}, {&at.b, scenario.b.seed + 102}}, depth.mm);
-    add_depth_noise(depth, static_cast<std::uint64_t>(f));
-    bodies = tracker.track(depth, camera);
-  }
   ASSERT_EQ(bodies.size(), 2u);
   const Layout& layout = kinect_v2_layout();
   for (const TrackedBody& body : bodies) {

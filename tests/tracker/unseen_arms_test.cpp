@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/body.h"
+#include "tests/tracker/tracker_support.h"
 #include "tracker/kinematics.h"
 
 namespace pairlab::tracker {
@@ -12,14 +13,7 @@ namespace {
 // arm behind the trunk, its shoulder and elbow only Inferred. The right arm reaches forward
 // (+x); `reached` is where its fist is.
 TrackedBody seen_from_the_right(const Eigen::Vector3f& reached) {
-  const sim::Body person = sim::make_body(1.70, Handedness::Right, 0);
-  TrackedBody body;
-  body.pose = Pose(25);
-  body.confidence.assign(25, 1.0f);
-  for (int j = 0; j < 25; ++j) {
-    body.pose.position.col(j) = person.rest[static_cast<std::size_t>(j)].cast<float>();
-    body.pose.state[static_cast<std::size_t>(j)] = JointState::Tracked;
-  }
+  TrackedBody body = testing::standing_person();
   const Eigen::Vector3f elbow = body.pose.position.col(sim::kElbowRight);
   const Eigen::Vector3f forearm = (reached - elbow).normalized();
   body.pose.position.col(sim::kWristRight) = elbow + 0.8f * (reached - elbow);
