@@ -1,7 +1,11 @@
 // pairlab split STUDY: a train/test split of the complete takes, stored in the study; --list
-// the study's splits; --delete NAME one that no training run uses.
+// the study's splits; --show NAME the takes of one, a line per take (its side and key, by key:
+// two studies of the same takes compare with diff); --delete NAME one that no training run uses.
+#include <algorithm>
 #include <iostream>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
@@ -17,6 +21,7 @@ void register_split(CLI::App& root) {
   auto kind = std::make_shared<std::string>("stratified");
   auto list = std::make_shared<bool>(false);
   auto remove = std::make_shared<std::string>();
+  auto show = std::make_shared<std::string>();
   cmd->add_option("study", *study_path, "Study file")->required();
   cmd->add_option("--name", options->name, "Split name (default: <kind>-<seed>)");
   cmd->add_option("--kind", *kind, "stratified (by condition) or participant-disjoint")
@@ -30,9 +35,24 @@ void register_split(CLI::App& root) {
   cmd->add_option("--delete", *remove,
                   "Delete the split of this name instead (refused while training runs use it)")
       ->excludes(list_flag);
+  cmd->add_option("--show", *show,
+                  "List the takes of the split of this name instead: train or test, and the key")
+      ->excludes(list_flag);
   cmd->callback([=] {
     // Listing only reads: it works on read-only media and beside a writer.
-    Study study = open_study(*study_path, *list ? StudyAccess::ReadOnly : StudyAccess::ReadWrite);
+    const bool reads = *list || !show->empty();
+    if (!show->empty() && !remove->empty()) throw UsageError("--show and --delete: choose one");
+    Study study = open_study(*study_path, reads ? StudyAccess::ReadOnly : StudyAccess::ReadWrite);
+    if (!show->empty()) {
+      const auto split = study.find_split(*show);
+      if (!split) throw UsageError("no split named '" + *show + "' in " + *study_path);
+      std::vector<std::pair<std::string, const char*>> takes;
+      for (const Id id : split->train) takes.emplace_back(study.take(id).key, "train");
+      for (const Id id : split->test) takes.emplace_back(study.take(id).key, "test");
+      std::sort(takes.begin(), takes.end());
+      for (const auto& [key, side] : takes) std::cout << side << ' ' << terminal_safe(key) << '\n';
+      return;
+    }
     if (!remove->empty()) {
       const auto split = study.find_split(*remove);
       if (!split) throw UsageError("no split named '" + *remove + "' in " + *study_path);
