@@ -64,6 +64,12 @@ train() {  # STUDY SEED: "run model rmse" of a run trained on the study's split 
 for study in "$depth" "$truth"; do
   "$pairlab" split "$study" --seed "$seed" --name measure --test-fraction 0.25 >/dev/null
 done
+# The comparison holds only on the same test takes.
+if ! diff <("$pairlab" split "$depth" --show measure) <("$pairlab" split "$truth" --show measure) \
+  >/dev/null; then
+  echo "the depth-only and the truth study split different takes (a take missing from one?)" >&2
+  exit 1
+fi
 # The tracked study's model on the truth's test takes: a copy of the truth study with that
 # model stored under the truth's run of the same seed, evaluated there.
 results=()
