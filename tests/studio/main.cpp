@@ -1,9 +1,13 @@
 // studio_test: every QTest class of the studio in one program, on the offscreen platform.
+#include <execinfo.h>
+#include <unistd.h>
+
 #include <QApplication>
 #include <QFileInfo>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <csignal>
 
 #include "tests/studio/busy_study_test.h"
 #include "tests/studio/clips_test.h"
@@ -11,6 +15,7 @@
 #include "tests/studio/drafts_test.h"
 #include "tests/studio/live_test.h"
 #include "tests/studio/long_runs_test.h"
+#include "tests/studio/modal.h"
 #include "tests/studio/new_study_test.h"
 #include "tests/studio/plan_test.h"
 #include "tests/studio/reload_test.h"
@@ -23,7 +28,24 @@
 #include "tests/studio/window_test.h"
 #include "tests/studio/workflow_test.h"
 
+namespace {
+
+// A crash in the suite says where it was: the stack on stderr, then the signal's own ending.
+void print_stack_and_die(int signal) {
+  void* frames[64];
+  const int n = backtrace(frames, 64);
+  const char message[] = "studio_test: crashed; the stack:\n";
+  (void)!write(STDERR_FILENO, message, sizeof message - 1);
+  backtrace_symbols_fd(frames, n, STDERR_FILENO);
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  std::signal(SIGSEGV, print_stack_and_die);
+  std::signal(SIGABRT, print_stack_and_die);
   qputenv("QT_QPA_PLATFORM",
           qgetenv("QT_QPA_PLATFORM").isEmpty() ? "offscreen" : qgetenv("QT_QPA_PLATFORM"));
   QApplication app(argc, argv);
@@ -42,6 +64,9 @@ int main(int argc, char** argv) {
                        QFileInfo(study).absolutePath() + QStringLiteral("/child-settings"));
     return pairlab::studio::testing::runCrashChild(study, QString(argv[3]).toLongLong());
   }
+
+  // Longer than any test waits for anything, well inside ctest's 300 s.
+  pairlab::studio::testing::closeModalsLeftUnanswered(90000);
 
   // PAIRLAB_STUDIO_TESTS=SessionTest,LiveTest runs only those classes (a quicker loop).
   const QStringList only = QString::fromLocal8Bit(qgetenv("PAIRLAB_STUDIO_TESTS"))

@@ -2,9 +2,12 @@
 
 #include <QApplication>
 #include <QDialog>
+#include <QElapsedTimer>
+#include <QMessageBox>
 #include <QPointer>
 #include <QTimer>
 #include <QtTest>
+#include <cstdio>
 #include <memory>
 
 namespace pairlab::studio::testing {
@@ -37,6 +40,34 @@ QTimer* whenModal(std::function<bool(QWidget*)> match, std::function<void(QWidge
   });
   timer->start();
   return timer;
+}
+
+void closeModalsLeftUnanswered(int after_ms) {
+  auto* timer = new QTimer(QApplication::instance());
+  timer->setInterval(1000);
+  auto seen = std::make_shared<QPointer<QWidget>>();
+  auto since = std::make_shared<QElapsedTimer>();
+  QObject::connect(timer, &QTimer::timeout, [after_ms, seen, since] {
+    QWidget* modal = QApplication::activeModalWidget();
+    if (modal != seen->data()) {
+      *seen = modal;
+      since->start();
+      return;
+    }
+    if (!modal || since->elapsed() < after_ms) return;
+    QString text;
+    if (auto* box = qobject_cast<QMessageBox*>(modal)) text = box->text();
+    std::fprintf(stderr,
+                 "studio_test: a modal %s '%s' titled '%s' was left unanswered for %d s: %s\n",
+                 modal->metaObject()->className(), qPrintable(modal->objectName()),
+                 qPrintable(modal->windowTitle()), after_ms / 1000, qPrintable(text));
+    if (auto* dialog = qobject_cast<QDialog*>(modal))
+      dialog->reject();
+    else
+      modal->close();
+    since->start();
+  });
+  timer->start();
 }
 
 void whenDialog(const QString& name, std::function<void(QDialog*)> fill) {

@@ -23,6 +23,12 @@ void windowManagerReactivates(QWidget* window);
 // not wait on and take a later test's dialog.
 QTimer* whenModal(std::function<bool(QWidget*)> match, std::function<void(QWidget*)> answer);
 
+// A modal nobody answers blocks the test in its event loop until ctest kills the program, with
+// no word of what it was (a NewStudyTest hang under a loaded suite, 2026-12-25). Every second,
+// a modal open longer than `after_ms` is named on stderr (class, object name, title, text)
+// and rejected, so the test fails where it waited instead of hanging.
+void closeModalsLeftUnanswered(int after_ms);
+
 // The next modal QDialog named `name`: `fill`, then OK.
 void whenDialog(const QString& name, std::function<void(QDialog*)> fill);
 
