@@ -183,7 +183,7 @@ void ArmsAtRest::place_unseen(TrackedBody& body, const Eigen::Vector3f& facing,
     // on its way up behind the trunk or the partner (held hanging, a fist at the contact was
     // 52 cm off in `tracker evaluate --takes 8`).
     const bool held = forearm.frames_since > 0 && forearm.frames_since <= kHeldFrames &&
-                      -forearm.direction[2].y() < kForearmHangs;
+                      forearm.seen[2] && -forearm.direction[2].y() < kForearmHangs;
     // Beyond the elbow only an arm unseen from the elbow on is at rest: below an elbow the depth
     // shows, the forearm may reach out (in a fist bump the upper arm hangs and the forearm points
     // at the partner), and a hand hidden behind the partner's is not hanging. Such a forearm,
