@@ -32,16 +32,17 @@ void register_split(CLI::App& root) {
                 0.99)
       ->capture_default_str();
   auto* list_flag = cmd->add_flag("--list", *list, "List the study's splits instead");
-  cmd->add_option("--delete", *remove,
-                  "Delete the split of this name instead (refused while training runs use it)")
-      ->excludes(list_flag);
+  auto* delete_option =
+      cmd->add_option("--delete", *remove,
+                      "Delete the split of this name instead (refused while training runs use it)")
+          ->excludes(list_flag);
   cmd->add_option("--show", *show,
                   "List the takes of the split of this name instead: train or test, and the key")
-      ->excludes(list_flag);
+      ->excludes(list_flag)
+      ->excludes(delete_option);
   cmd->callback([=] {
     // Listing only reads: it works on read-only media and beside a writer.
     const bool reads = *list || !show->empty();
-    if (!show->empty() && !remove->empty()) throw UsageError("--show and --delete: choose one");
     Study study = open_study(*study_path, reads ? StudyAccess::ReadOnly : StudyAccess::ReadWrite);
     if (!show->empty()) {
       const auto split = study.find_split(*show);
