@@ -12,6 +12,7 @@
 #include "capture/virtual_tracker.h"
 #include "dataset/cell_take.h"
 #include "dataset/study.h"
+#include "dataset/timeouts.h"
 
 namespace pairlab::capture {
 namespace {
@@ -385,6 +386,9 @@ struct Session::Impl {
   PreflightReport preflight() const {
     PreflightOptions preflight_options = options.preflight;
     preflight_options.a_side = options.capture.pairing.a_side;
+    // A stream silent for half a second has stalled on a working computer; an instrumented build
+    // whose tracker takes that long for a frame has not (dataset/timeouts.h).
+    preflight_options.max_frame_age_s *= timeout_scale();
     return run_preflight(live->preflight_input(), preflight_options);
   }
 
