@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "dataset/layout.h"
 #include "sim/body.h"
@@ -64,6 +65,20 @@ Eigen::Matrix3f person_frame(const Eigen::Vector3f& ahead, const Eigen::Vector3f
 
 bool tracked(const Pose& pose, int j) {
   return pose.state[static_cast<std::size_t>(j)] == JointState::Tracked;
+}
+
+// The shoulder the depth shows, reflected through the spine shoulder about the vertical: where
+// the other one is on a symmetric shoulder girdle, whatever way the person faces. The mirror of
+// its direction in the person's frame carries the facing's error instead (a facing 10 degrees
+// off moves the far shoulder 3.6 cm); the two err in opposite ways, and the far shoulder is put
+// midway (docs/tracker.md step 11).
+std::optional<Eigen::Vector3f> across_the_spine(const Pose& pose, int seen_shoulder,
+                                                const Eigen::Vector3f& up) {
+  if (!tracked(pose, seen_shoulder)) return std::nullopt;
+  const Eigen::Vector3f spine = pose.position.col(sim::kSpineShoulder);
+  const Eigen::Vector3f off = pose.position.col(seen_shoulder) - spine;
+  const Eigen::Vector3f vertical = off.dot(up) * up;
+  return Eigen::Vector3f(spine + vertical - (off - vertical));
 }
 
 }  // namespace
@@ -211,6 +226,10 @@ void ArmsAtRest::place_unseen(TrackedBody& body, const Eigen::Vector3f& facing,
         continue;
       }
       pose.position.col(j) = pose.position.col(parent) + to_camera * direction * share[ju] * trunk;
+      if (k == 0) {
+        if (const auto across = across_the_spine(pose, kArms[1 - side].shoulder, up))
+          pose.position.col(j) = 0.5f * (pose.position.col(j) + *across);
+      }
       pose.state[ju] = JointState::Inferred;
       body.confidence[ju] = kRestConfidence;
     }

@@ -10,11 +10,11 @@
 namespace pairlab::tracker {
 namespace {
 
-// A hand at most this much nearer the sensor than the trunk's centre (SpineMid) is at or behind
-// the trunk: its votes came from the trunk's pixels.
+// A wrist or hand at most this much nearer the sensor than the trunk's centre (SpineMid) is at or
+// behind the trunk: its votes came from the trunk's pixels.
 constexpr float kAtTrunkM = 0.05f;
-// The person's own surface this much in front of the hand hides it: a fist the depth shows is
-// its own radius (3-5 cm) behind its surface.
+// The person's own surface this much in front of the joint hides it: a fist or wrist the depth
+// shows is its own radius (3-5 cm) behind its surface.
 constexpr float kHiddenM = 0.06f;
 // Within this of the trunk's axis in the image (across it, metres): inside the trunk's
 // silhouette rather than reaching out in front of it (a fist behind the near fist in a
@@ -49,16 +49,15 @@ float across_trunk(const Pose& pose, const Eigen::Vector3f& p) {
   return (d - d.dot(along) * along).norm();
 }
 
-// Rule 1: the far hand hanging behind the trunk (docs/tracker.md step 10).
-bool hangs_unseen_behind_the_trunk(const TrackedBody& body, const Arm& arm, const PersonView& view,
-                                   const CameraModel& camera) {
+// Rule 1: the far wrist or hand hanging behind the trunk (docs/tracker.md step 10).
+bool hangs_unseen_behind_the_trunk(const TrackedBody& body, const Arm& arm, int joint,
+                                   const PersonView& view, const CameraModel& camera) {
   const Pose& pose = body.pose;
-  const int hand = arm.end[1];
-  if (arm_in_view(pose, arm) || pose.state[static_cast<std::size_t>(hand)] != JointState::Tracked)
+  if (arm_in_view(pose, arm) || pose.state[static_cast<std::size_t>(joint)] != JointState::Tracked)
     return false;
   for (int j : {sim::kSpineBase, sim::kSpineMid, sim::kSpineShoulder})
     if (!pose.known(j)) return false;
-  const Eigen::Vector3f p = pose.position.col(hand);
+  const Eigen::Vector3f p = pose.position.col(joint);
   if (p.z() < pose.position.col(sim::kSpineMid).z() - kAtTrunkM) return false;
   if (across_trunk(pose, p) > kInsideM) return false;
   const float surface = own_surface_at(view, camera, p);
@@ -79,7 +78,8 @@ void put_misplaced_hands_right(TrackedBody& body, const PersonView& view, const 
     const int hand = arm.end[1];
     const int tip = arm.end[2];
     const int thumb = arm.end[3];
-    if (hangs_unseen_behind_the_trunk(body, arm, view, camera)) not_tracked(body, hand);
+    for (int j : {wrist, hand})
+      if (hangs_unseen_behind_the_trunk(body, arm, j, view, camera)) not_tracked(body, j);
     if (!pose.known(hand)) {
       not_tracked(body, tip);
       not_tracked(body, thumb);

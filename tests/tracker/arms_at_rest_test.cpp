@@ -72,6 +72,26 @@ TEST(ArmsAtRest, AnArmTheDepthDoesNotShowHangsAsTheArmItShowsHangs) {
   }
 }
 
+TEST(ArmsAtRest, AFacingOffByTenDegreesMovesTheFarShoulderOnlyHalfAsFar) {
+  // The facing comes from the feet or the partner and is a few degrees off; the shoulder the
+  // depth shows, reflected through the spine shoulder, does not depend on it.
+  const TrackedBody truth = standing();
+  TrackedBody body = standing(0);
+  const Eigen::Vector3f facing = Eigen::AngleAxisf(0.1745f, kUp) * kAhead;
+  ArmsAtRest rest;
+  rest.place_unseen(body, facing, kUp, trunk_of(truth));
+  const Eigen::Vector3f shoulder = body.pose.position.col(sim::kShoulderLeft);
+  // The near shoulder mirrored in the sagittal plane the wrong facing gives (6 cm off).
+  const Eigen::Vector3f spine = truth.pose.position.col(sim::kSpineShoulder);
+  const Eigen::Vector3f near = truth.pose.position.col(sim::kShoulderRight) - spine;
+  const Eigen::Vector3f across = kUp.cross(facing).normalized();
+  const Eigen::Vector3f mirrored = spine + near - 2.0f * near.dot(across) * across;
+  const float mirrored_off = (mirrored - truth.pose.position.col(sim::kShoulderLeft)).norm();
+  ASSERT_GT(mirrored_off, 0.05f);
+  EXPECT_LT((shoulder - truth.pose.position.col(sim::kShoulderLeft)).norm(), 0.6f * mirrored_off);
+  EXPECT_EQ(body.pose.state[sim::kShoulderLeft], JointState::Inferred);
+}
+
 TEST(ArmsAtRest, JointsTheDepthShowsStayWhereTheyWere) {
   TrackedBody body = standing(2);
   const TrackedBody before = body;

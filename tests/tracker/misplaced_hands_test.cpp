@@ -98,6 +98,22 @@ TEST(MisplacedHands, TheFarHandHangingBehindTheTrunkIsNotTrackedWithItsTipAndThu
   EXPECT_EQ(state(seen.body, near.hand), JointState::Tracked) << "the near hand is in view";
 }
 
+TEST(MisplacedHands, TheFarWristVotedOnTheTrunkIsNotTrackedSoItCanBePutAtRest) {
+  // In the depth-only session of seed 41 the far wrist was Tracked in a third of the frames it
+  // hung, 19-20 cm off on the trunk's surface.
+  const sim::SimulatedTake take = fist_bump(5);
+  Seen seen = seen_in(take, 0, 0);
+  const ArmJoints far = arm(left_is_far(seen.body.pose));
+  const ArmJoints near = arm(!left_is_far(seen.body.pose));
+  arm_unseen(seen.body, far);
+  seen.body.pose.position.col(far.wrist) =
+      seen.body.pose.position.col(sim::kSpineMid) + Eigen::Vector3f(0.03f, -0.04f, 0.02f);
+  put_misplaced_hands_right(seen.body, seen.view(), seen.camera, 0);
+  EXPECT_EQ(state(seen.body, far.wrist), JointState::NotTracked);
+  EXPECT_EQ(seen.body.confidence[static_cast<std::size_t>(far.wrist)], 0.0f);
+  EXPECT_EQ(state(seen.body, near.wrist), JointState::Tracked) << "the near wrist is in view";
+}
+
 TEST(MisplacedHands, TheFarHandWhereItTrulyHangsUnseenIsNotTracked) {
   const sim::SimulatedTake take = fist_bump(5);
   Seen seen = seen_in(take, 0, 0);
