@@ -52,9 +52,14 @@ std::vector<double> local_polynomial(const std::vector<double>& values,
     Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(terms, terms);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(terms);
     int support = 0;
+    bool before = false, at = false, after = false;
+    double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
     for (int k = std::max(0, i - half_window); k <= std::min(n - 1, i + half_window); ++k) {
       if (!(weights[k] > 0.0) || !std::isfinite(values[k])) continue;
       ++support;
+      (k < i ? before : k == i ? at : after) = true;
+      lowest = std::min(lowest, values[k]);
+      highest = std::max(highest, values[k]);
       Eigen::VectorXd basis(terms);
       const double t = static_cast<double>(k - i);
       double power = 1.0;
@@ -65,7 +70,12 @@ std::vector<double> local_polynomial(const std::vector<double>& values,
     if (support < terms) continue;
     // Evaluated at t = 0 the polynomial is its constant coefficient.
     const Eigen::VectorXd coefficients = normal.ldlt().solve(rhs);
-    if (coefficients.allFinite()) out[i] = coefficients[0];
+    if (!coefficients.allFinite()) continue;
+    out[i] = coefficients[0];
+    // A missing sample with samples on one side only is extrapolated no further than they go: a
+    // quadratic run past the end of a series' data (a fist hidden for the rest of a contact) went
+    // on falling, and a hand distance came out at -25 cm, the take's minimum.
+    if (!at && !(before && after)) out[i] = std::clamp(out[i], lowest, highest);
   }
   return out;
 }

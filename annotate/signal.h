@@ -15,7 +15,8 @@ std::vector<double> weighted_median(const std::vector<double>& values,
 // a polynomial of `order` is fitted by weighted least squares to the samples within
 // +-half_window and evaluated at the centre. With unit weights and no gaps this is exactly the
 // Savitzky-Golay filter; at the ends and around gaps it uses the samples that exist.
-// Needs at least order+1 weighted samples in the window, otherwise NaN.
+// Needs at least order+1 weighted samples in the window, otherwise NaN. A missing sample with
+// samples on one side only is kept within the range of the window's samples.
 std::vector<double> local_polynomial(const std::vector<double>& values,
                                      const std::vector<double>& weights, int half_window,
                                      int order);

@@ -25,6 +25,23 @@ TEST(Signal, LocalFitBridgesAShortGapAndLeavesALongOneEmpty) {
   EXPECT_TRUE(std::isnan(y[25]));
 }
 
+TEST(Signal, LocalFitRunsNoFurtherPastTheLastSampleThanTheSamplesGo) {
+  // Two fists closing fast, then one of them lost for the rest of the contact: the quadratic
+  // through the last samples goes on down (here to below the last sample), the distance does not.
+  std::vector<double> x(20), w(20, 1.0);
+  for (int i = 0; i < 20; ++i) x[i] = 0.6 - 0.002 * i * i;
+  for (int i = 12; i < 20; ++i) w[i] = 0.0;
+  const auto y = local_polynomial(x, w, 3, 2);
+  EXPECT_NEAR(y[11], x[11], 1e-9) << "a sample of its own is fitted at the edge, as before";
+  EXPECT_LT(x[12], x[11]) << "what the quadratic gives there";
+  EXPECT_DOUBLE_EQ(y[12], x[11]);
+  for (int i = 13; i < 20; ++i) EXPECT_TRUE(std::isnan(y[i])) << i;
+  // The same gap with samples after it is bridged.
+  for (int i = 15; i < 20; ++i) w[i] = 1.0;
+  const auto bridged = local_polynomial(x, w, 3, 2);
+  EXPECT_NEAR(bridged[13], x[13], 1e-9);
+}
+
 TEST(Signal, WeightedMedianRemovesASingleFrameGlitch) {
   std::vector<double> x(20, 1.0), w(20, 1.0);
   x[7] = 50.0;
