@@ -70,8 +70,8 @@ bool tracked(const Pose& pose, int j) {
 // The shoulder the depth shows, reflected through the spine shoulder about the vertical: where
 // the other one is on a symmetric shoulder girdle, whatever way the person faces. The mirror of
 // its direction in the person's frame carries the facing's error instead (a facing 10 degrees
-// off moves the far shoulder 3.6 cm); the two err in opposite ways, and the far shoulder is put
-// midway (docs/tracker.md step 11).
+// off moved the far shoulder 6 cm); the reflection carries the shoulders' own, the two err in
+// opposite ways, and the far shoulder is put midway (docs/tracker.md step 11).
 std::optional<Eigen::Vector3f> across_the_spine(const Pose& pose, int seen_shoulder,
                                                 const Eigen::Vector3f& up) {
   if (!tracked(pose, seen_shoulder)) return std::nullopt;
