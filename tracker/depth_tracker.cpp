@@ -8,6 +8,7 @@
 #include "sim/body.h"
 #include "tracker/arms_at_rest.h"
 #include "tracker/hand_reach.h"
+#include "tracker/hands_apart.h"
 #include "tracker/joints.h"
 #include "tracker/kinematics.h"
 #include "tracker/legs.h"
@@ -175,6 +176,7 @@ std::vector<TrackedBody> DepthTracker::track(const DepthImage& depth, const Came
     t.rest.place_unseen(bodies.back(), facing, up, t.reach.trunk_m(), partner_hands(state, t.id));
     bodies.back().id = t.id;
   }
+  keep_hands_apart(bodies);
   state.tracks.erase(std::remove_if(state.tracks.begin(), state.tracks.end(),
                                     [](const auto& t) { return t.missed > kForgetAfter; }),
                      state.tracks.end());
