@@ -64,7 +64,7 @@ test-sanitizers: deps
 	# runs the same parser under the sanitizers, and the release suite runs the table. A session's
 	# take against its retracked depth assumes PairLab's tracker keeps up with 30 frames/s, as an
 	# optimised build does (200 frames/s); instrumented it tracks about 6 a second, so pre-flight
-	# (a frame within 0.5 s) rarely turns green and the take has a handful of frames: the release
+	# (a frame within 0.5 s; 2.5 s instrumented) turns green late and the take has few frames: the release
 	# suite runs it, and the other session-depth tests run here.
 	cd $(FUZZ_BUILD) && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) --timeout 900 \
 	  -E '^trainer_test[.]kernels_|BadValueOnEveryFlag|$(KEEPS_UP_WITH_30_FPS)' $(CTEST_FLAGS)

@@ -8,6 +8,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <csignal>
+#include <cstdio>
 
 #include "tests/studio/busy_study_test.h"
 #include "tests/studio/clips_test.h"
@@ -72,7 +73,10 @@ int main(int argc, char** argv) {
   const QStringList only = QString::fromLocal8Bit(qgetenv("PAIRLAB_STUDIO_TESTS"))
                                .split(QLatin1Char(','), Qt::SkipEmptyParts);
   int failures = 0;
+  QStringList known;
+  // Every class run here is also listed in tests/studio/CMakeLists.txt, one ctest test each.
   auto run = [&](auto&& test, const char* name) {
+    known << QLatin1String(name);
     if (only.isEmpty() || only.contains(QLatin1String(name)))
       failures += QTest::qExec(&test, argc, argv);
   };
@@ -95,5 +99,11 @@ int main(int argc, char** argv) {
   run(ServerStudyTest{}, "ServerStudyTest");
   // Only on the X screens tests/studio/on_screen.sh makes (the offscreen platform has no frames).
   if (only.contains(QStringLiteral("ScreenTest"))) run(ScreenTest{}, "ScreenTest");
+  for (const QString& name : only) {
+    if (known.contains(name)) continue;
+    std::fprintf(stderr, "studio_test: no test class %s (PAIRLAB_STUDIO_TESTS)\n",
+                 name.toLocal8Bit().constData());
+    ++failures;
+  }
   return failures == 0 ? 0 : 1;
 }
