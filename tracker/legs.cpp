@@ -12,6 +12,11 @@ namespace {
 constexpr float kShown = 3.0f;
 // cos(25 degrees): a trunk leaning further is not standing upright.
 constexpr float kUpright = 0.906f;
+// cos(60 degrees): a standing person's shin and thigh rise from the ankle and the knee at least
+// this steeply. A voted knee above its voted hip (a jacket's hem voted as the knee, the far hip's
+// votes on the near thigh) gave a thigh pointing down, the hip at the ankle and the spine base
+// 30-50 cm low, frame after frame, in the depth-only sessions of seeds 41-43.
+constexpr float kRising = 0.5f;
 
 // Per metre of stature: the spine shoulder's height above the floor standing, the shin's and
 // the thigh's lengths, and how far the spine base stands above the hips' midpoint.
@@ -40,6 +45,15 @@ bool shown(const JointGuess& joint) {
   return joint.support >= kShown && joint.seen >= kShown;
 }
 
+// The direction a leg's bone rises along: the voted one, else toward the voted upper joint from
+// the lower one just placed, else straight up from the floor.
+Eigen::Vector3f rising(const Eigen::Vector3f& voted, const Eigen::Vector3f& from_placed,
+                       const Eigen::Vector3f& up) {
+  for (const Eigen::Vector3f& d : {voted, from_placed})
+    if (d.norm() > 1e-3f && d.normalized().dot(up) >= kRising) return d.normalized();
+  return up;
+}
+
 }  // namespace
 
 void fit_legs_to_stature(std::vector<JointGuess>& joints, const Plane& floor) {
@@ -59,11 +73,10 @@ void fit_legs_to_stature(std::vector<JointGuess>& joints, const Plane& floor) {
         std::array{sim::kHipRight, sim::kKneeRight, sim::kAnkleRight}}) {
     const Eigen::Vector3f a = joints[ankle].position;
     const Eigen::Vector3f to_knee = joints[knee].position - a;
-    if (to_knee.norm() < 1e-3f) return;
-    const Eigen::Vector3f k = a + to_knee.normalized() * (p.shin * stature);
-    const Eigen::Vector3f to_hip = joints[hip].position - joints[knee].position;
-    if (to_hip.norm() < 1e-3f) return;
-    const Eigen::Vector3f h = k + to_hip.normalized() * (p.thigh * stature);
+    const Eigen::Vector3f k = a + rising(to_knee, to_knee, floor.normal) * (p.shin * stature);
+    const Eigen::Vector3f h = k + rising(joints[hip].position - joints[knee].position,
+                                         joints[hip].position - k, floor.normal) *
+                                      (p.thigh * stature);
     joints[knee].position = k;
     hips += 0.5f * h;
     joints[hip].position = h;

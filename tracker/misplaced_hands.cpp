@@ -49,11 +49,15 @@ float across_trunk(const Pose& pose, const Eigen::Vector3f& p) {
   return (d - d.dot(along) * along).norm();
 }
 
-// Rule 1: the far wrist or hand hanging behind the trunk (docs/tracker.md step 10).
+// Rule 1: the far elbow, wrist or hand hanging behind the trunk (docs/tracker.md step 10). An
+// elbow is judged by its shoulder alone, a wrist or hand by the arm above it.
 bool hangs_unseen_behind_the_trunk(const TrackedBody& body, const Arm& arm, int joint,
                                    const PersonView& view, const CameraModel& camera) {
   const Pose& pose = body.pose;
-  if (arm_in_view(pose, arm) || pose.state[static_cast<std::size_t>(joint)] != JointState::Tracked)
+  const bool above_in_view =
+      joint == arm.elbow ? pose.state[static_cast<std::size_t>(arm.shoulder)] == JointState::Tracked
+                         : arm_in_view(pose, arm);
+  if (above_in_view || pose.state[static_cast<std::size_t>(joint)] != JointState::Tracked)
     return false;
   for (int j : {sim::kSpineBase, sim::kSpineMid, sim::kSpineShoulder})
     if (!pose.known(j)) return false;
@@ -78,7 +82,7 @@ void put_misplaced_hands_right(TrackedBody& body, const PersonView& view, const 
     const int hand = arm.end[1];
     const int tip = arm.end[2];
     const int thumb = arm.end[3];
-    for (int j : {wrist, hand})
+    for (int j : {arm.elbow, wrist, hand})
       if (hangs_unseen_behind_the_trunk(body, arm, j, view, camera)) not_tracked(body, j);
     if (!pose.known(hand)) {
       not_tracked(body, tip);

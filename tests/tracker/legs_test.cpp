@@ -42,6 +42,23 @@ TEST(Legs, HipsAndKneesVotedLowStandAtTheLengthsOfTheStature) {
         << layout.joints[static_cast<std::size_t>(j)];
 }
 
+TEST(Legs, AKneeVotedAboveItsHipStillHasTheThighRiseToTheHip) {
+  // A jacket's hem voted as the knee, above the voted hip: the thigh from the voted knee pointed
+  // down, and the hip was put at the ankle and the spine base 30-50 cm low (the depth-only
+  // sessions of seeds 41-43, frame after frame).
+  const sim::SimulatedTake take = fist_bump(31);
+  const Pose& truth = take.truth[0].a;
+  std::vector<JointGuess> joints = shown_joints(truth);
+  auto& knee = joints[sim::kKneeLeft].position;
+  knee.y() = joints[sim::kHipLeft].position.y() + 0.05f;
+  fit_legs_to_stature(joints, kFloor);
+  const Layout& layout = kinect_v2_layout();
+  for (int j : kLegJoints)
+    EXPECT_LT((joints[static_cast<std::size_t>(j)].position - truth.position.col(j)).norm(), 0.04)
+        << layout.joints[static_cast<std::size_t>(j)];
+  EXPECT_GT(joints[sim::kHipLeft].position.y(), joints[sim::kKneeLeft].position.y() + 0.3f);
+}
+
 TEST(Legs, APersonBendingKeepsTheLegsTheForestGave) {
   const sim::SimulatedTake take = fist_bump(32);
   Pose bent = take.truth[0].a;

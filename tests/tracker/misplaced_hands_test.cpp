@@ -98,20 +98,64 @@ TEST(MisplacedHands, TheFarHandHangingBehindTheTrunkIsNotTrackedWithItsTipAndThu
   EXPECT_EQ(state(seen.body, near.hand), JointState::Tracked) << "the near hand is in view";
 }
 
-TEST(MisplacedHands, TheFarWristVotedOnTheTrunkIsNotTrackedSoItCanBePutAtRest) {
-  // In the depth-only session of seed 41 the far wrist was Tracked in a third of the frames it
-  // hung, 19-20 cm off on the trunk's surface.
+// A at rest with a joint of the far arm voted onto the trunk near SpineMid, the arm above it
+// seen as `unseen` leaves it; the far joint's and the near one's states after the rules.
+struct Verdict {
+  JointState far, near;
+  float far_confidence;
+};
+Verdict voted_on_the_trunk(int ArmJoints::*joint, void (*unseen)(TrackedBody&, const ArmJoints&),
+                           const Eigen::Vector3f& from_spine_mid) {
   const sim::SimulatedTake take = fist_bump(5);
   Seen seen = seen_in(take, 0, 0);
   const ArmJoints far = arm(left_is_far(seen.body.pose));
   const ArmJoints near = arm(!left_is_far(seen.body.pose));
-  arm_unseen(seen.body, far);
-  seen.body.pose.position.col(far.wrist) =
-      seen.body.pose.position.col(sim::kSpineMid) + Eigen::Vector3f(0.03f, -0.04f, 0.02f);
+  unseen(seen.body, far);
+  seen.body.pose.position.col(far.*joint) =
+      seen.body.pose.position.col(sim::kSpineMid) + from_spine_mid;
   put_misplaced_hands_right(seen.body, seen.view(), seen.camera, 0);
-  EXPECT_EQ(state(seen.body, far.wrist), JointState::NotTracked);
-  EXPECT_EQ(seen.body.confidence[static_cast<std::size_t>(far.wrist)], 0.0f);
-  EXPECT_EQ(state(seen.body, near.wrist), JointState::Tracked) << "the near wrist is in view";
+  return {state(seen.body, far.*joint), state(seen.body, near.*joint),
+          seen.body.confidence[static_cast<std::size_t>(far.*joint)]};
+}
+
+// The far joint is NotTracked, with no confidence; the near one, in view, stays Tracked.
+void expect_far_unseen_near_kept(const Verdict& v) {
+  EXPECT_EQ(v.far, JointState::NotTracked);
+  EXPECT_EQ(v.far_confidence, 0.0f);
+  EXPECT_EQ(v.near, JointState::Tracked) << "the near arm is in view";
+}
+
+TEST(MisplacedHands, TheFarWristVotedOnTheTrunkIsNotTrackedSoItCanBePutAtRest) {
+  // In the depth-only session of seed 41 the far wrist was Tracked in a third of the frames it
+  // hung, 19-20 cm off on the trunk's surface.
+  expect_far_unseen_near_kept(
+      voted_on_the_trunk(&ArmJoints::wrist, arm_unseen, Eigen::Vector3f(0.03f, -0.04f, 0.02f)));
+}
+
+// What step 6 leaves of a far shoulder the depth does not show: Inferred, the elbow as voted.
+void shoulder_unseen(TrackedBody& body, const ArmJoints& a) {
+  body.pose.state[static_cast<std::size_t>(a.shoulder)] = JointState::Inferred;
+}
+
+TEST(MisplacedHands, TheFarElbowVotedOnTheTrunkUnderAnUnseenShoulderIsNotTracked) {
+  // In the depth-only session of seed 41 the far elbow was Tracked, its shoulder Inferred, in 406
+  // frames 20-44 cm off: at the trunk's own depth, in front of its spine, where the trunk hides
+  // any elbow.
+  expect_far_unseen_near_kept(
+      voted_on_the_trunk(&ArmJoints::elbow, shoulder_unseen, Eigen::Vector3f(0.0f, -0.05f, 0.01f)));
+}
+
+TEST(MisplacedHands, AFarElbowUnderATrackedShoulderIsLeftToTheDepth) {
+  const sim::SimulatedTake take = fist_bump(5);
+  Seen seen = seen_in(take, 0, 0);
+  const ArmJoints far = arm(left_is_far(seen.body.pose));
+  const Eigen::Vector3f voted =
+      seen.body.pose.position.col(sim::kSpineMid) + Eigen::Vector3f(0.0f, -0.05f, 0.01f);
+  seen.body.pose.position.col(far.elbow) = voted;
+  put_misplaced_hands_right(seen.body, seen.view(), seen.camera, 0);
+  EXPECT_EQ(state(seen.body, far.elbow), JointState::Tracked)
+      << "a shoulder the depth shows says the arm is in view";
+  EXPECT_EQ(seen.body.pose.position.col(far.elbow), voted);
 }
 
 TEST(MisplacedHands, TheFarHandWhereItTrulyHangsUnseenIsNotTracked) {
