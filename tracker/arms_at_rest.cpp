@@ -30,6 +30,10 @@ constexpr int kStillFrames = 30;
 constexpr int kHeldFrames = 15;
 // What the depth did not show is said with little confidence, below any joint it showed.
 constexpr float kRestConfidence = 0.1f;
+// A joint of an arm whose shoulder the depth does not show, farther than this many of its bone's
+// lengths from its parent, had its votes from elsewhere (the far elbow Tracked 40 cm from the
+// truth, on the far side of the trunk): no bone stretches so.
+constexpr float kStretched = 1.5f;
 
 // A relaxed stance (no measurement of this person yet): the shoulders a little below the spine
 // shoulder, the upper arm hanging 10 degrees out from the trunk, the elbow bent 15 degrees
@@ -79,6 +83,40 @@ std::optional<Eigen::Vector3f> across_the_spine(const Pose& pose, int seen_shoul
   const Eigen::Vector3f off = pose.position.col(seen_shoulder) - spine;
   const Eigen::Vector3f vertical = off.dot(up) * up;
   return Eigen::Vector3f(spine + vertical - (off - vertical));
+}
+
+void not_tracked(TrackedBody& body, int j) {
+  body.pose.state[static_cast<std::size_t>(j)] = JointState::NotTracked;
+  body.confidence[static_cast<std::size_t>(j)] = 0.0f;
+}
+
+// Below a shoulder the depth does not show, the elbow, wrist and hand the votes
+// put farther from their parent than a bone can stretch are NotTracked, before the arm is judged
+// raised or hanging by them. The elbow is measured from its shoulder, or where the shoulder the
+// depth shows puts it across the spine.
+void drop_stretched(TrackedBody& body, const Eigen::Vector3f& up, float trunk) {
+  Pose& pose = body.pose;
+  const Layout& layout = kinect_v2_layout();
+  const std::vector<float>& share = bone_share_of_trunk();
+  for (std::size_t side = 0; side < kArms.size(); ++side) {
+    const Arm& arm = kArms[side];
+    if (tracked(pose, arm.shoulder)) continue;
+    std::optional<Eigen::Vector3f> shoulder =
+        pose.known(arm.shoulder) ? std::optional(Eigen::Vector3f(pose.position.col(arm.shoulder)))
+                                 : across_the_spine(pose, kArms[1 - side].shoulder, up);
+    for (int j : {arm.elbow, arm.end[0], arm.end[1]}) {
+      const auto ju = static_cast<std::size_t>(j);
+      const int parent = layout.parent[ju];
+      const std::optional<Eigen::Vector3f> from =
+          j == arm.elbow       ? shoulder
+          : pose.known(parent) ? std::optional(Eigen::Vector3f(pose.position.col(parent)))
+                               : std::nullopt;
+      if (!from || !pose.known(j) ||
+          (pose.position.col(j) - *from).norm() <= kStretched * share[ju] * trunk)
+        continue;
+      not_tracked(body, j);
+    }
+  }
 }
 
 }  // namespace
@@ -150,18 +188,15 @@ void ArmsAtRest::place_unseen(TrackedBody& body, const Eigen::Vector3f& facing,
   const Eigen::Vector3f ahead = level.normalized();
   const Eigen::Matrix3f left = person_frame(ahead, up, true);
   const Eigen::Matrix3f right = person_frame(ahead, up, false);
-  const std::array<bool, 2> hanging = learn(body, left, right);
-
-  float trunk = trunk_m;
-  if (trunk <= 0.0f) {
-    const std::optional<float> seen = trunk_length(pose);
-    if (!seen) return;
-    trunk = *seen;
-  }
-  const Layout& layout = kinect_v2_layout();
-  const std::vector<float>& share = bone_share_of_trunk();
   if (body.confidence.size() < static_cast<std::size_t>(pose.joint_count()))
     body.confidence.resize(static_cast<std::size_t>(pose.joint_count()), 0.0f);
+  float trunk = trunk_m;
+  if (trunk <= 0.0f) trunk = trunk_length(pose).value_or(0.0f);
+  if (trunk > 0.0f) drop_stretched(body, up, trunk);
+  const std::array<bool, 2> hanging = learn(body, left, right);
+  if (trunk <= 0.0f) return;
+  const Layout& layout = kinect_v2_layout();
+  const std::vector<float>& share = bone_share_of_trunk();
   // A partner's hand within this person's reach (from the spine shoulder: the shoulder's width,
   // the arm and the hand): the far fist may be out there behind it.
   const float reach =
@@ -210,10 +245,18 @@ void ArmsAtRest::place_unseen(TrackedBody& body, const Eigen::Vector3f& facing,
     const bool person_at_rest =
         hanging[1 - side] && frames_since_raised_[side] > kStillFrames && !touching;
     std::array<bool, kArmJoints> at_rest = {};
+    const bool shoulder_unseen = !tracked(pose, joints[0]);
     for (std::size_t k = 0; k < kArmJoints; ++k) {
       const int j = joints[k];
       const auto ju = static_cast<std::size_t>(j);
       const int parent = layout.parent[ju];
+      // Measured again from a parent just put at rest (a tip or thumb too: from its hand or
+      // wrist put at rest, the votes left it where the hand was voted).
+      if (shoulder_unseen && k > 0 && pose.known(j) && pose.known(parent) &&
+          (pose.position.col(j) - pose.position.col(parent)).norm() >
+              kStretched * share[ju] * trunk) {
+        not_tracked(body, j);
+      }
       if (pose.known(j) || !pose.known(parent)) continue;
       const std::size_t from = index_of(parent);
       Eigen::Vector3f direction;

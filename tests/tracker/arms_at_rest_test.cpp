@@ -126,6 +126,32 @@ TEST(ArmsAtRest, AnUnseenShoulderBesideASeenElbowIsPlacedAlone) {
   EXPECT_EQ(body.pose.state[sim::kElbowLeft], JointState::Tracked);
 }
 
+TEST(ArmsAtRest, AnElbowVotedFarBeyondItsUnseenShoulderIsPutAtRestInstead) {
+  // In the depth-only sessions of seeds 41-43 the far elbow under a shoulder the depth did not
+  // show was Tracked 40 cm from the truth, on the far side of the trunk; no upper arm is so long.
+  const TrackedBody truth = standing();
+  TrackedBody body = standing();
+  body.pose.state[sim::kShoulderLeft] = JointState::NotTracked;
+  body.pose.position.col(sim::kElbowLeft) += Eigen::Vector3f(-0.15f, -0.15f, 0.3f);
+  ArmsAtRest rest;
+  rest.place_unseen(body, kAhead, kUp, trunk_of(truth));
+  EXPECT_EQ(body.pose.state[sim::kElbowLeft], JointState::Inferred);
+  EXPECT_LT(
+      (body.pose.position.col(sim::kElbowLeft) - truth.pose.position.col(sim::kElbowLeft)).norm(),
+      0.03f);
+}
+
+TEST(ArmsAtRest, AnElbowWithinItsBonesReachOfItsUnseenShoulderStaysWhereTheDepthSaw) {
+  TrackedBody body = standing();
+  body.pose.state[sim::kShoulderLeft] = JointState::NotTracked;
+  body.pose.position.col(sim::kElbowLeft) += Eigen::Vector3f(0.05f, 0.0f, 0.0f);
+  const Eigen::Vector3f seen = body.pose.position.col(sim::kElbowLeft);
+  ArmsAtRest rest;
+  rest.place_unseen(body, kAhead, kUp, trunk_of(body));
+  EXPECT_EQ(body.pose.state[sim::kElbowLeft], JointState::Tracked);
+  EXPECT_EQ(body.pose.position.col(sim::kElbowLeft), seen);
+}
+
 TEST(ArmsAtRest, WhileTheOtherArmReachesOutTheUnseenOneIsNotPutAtRest) {
   // In a both-hands bump the far arm reaches out behind the near one: with the near arm seen
   // reaching, the far one is not said to hang, and a reaching arm teaches no rest.
