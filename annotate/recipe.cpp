@@ -21,6 +21,19 @@ Id add_cleaning(Study& study, Id take_id, CleaningStep step, const std::string& 
   return study.add_cleaning_step(step);
 }
 
+int add_cleaning_to_every_take(Study& study, const CleaningStep& step,
+                               const std::string& annotator) {
+  int added = 0;
+  study.transaction([&] {
+    for (const Take& take : study.takes()) {
+      if (take.frame_count == 0) continue;
+      add_cleaning(study, take.id, step, annotator);
+      ++added;
+    }
+  });
+  return added;
+}
+
 Id undo_cleaning(Study& study, Id take_id, int position, const std::string& annotator) {
   if (annotator.empty()) throw CleaningError("cleaning: the annotator's name is empty");
   const Take take = study.take(take_id);

@@ -16,6 +16,12 @@ namespace pairlab::annotate {
 // under `annotator`; returns the row id.
 Id add_cleaning(Study& study, Id take_id, CleaningStep step, const std::string& annotator);
 
+// Appends `step` to the recipe of every take that has frames, in one transaction: a step that
+// cannot apply to one take (a swap on a one-person take) refuses the whole batch, naming the
+// take, and nothing is written. Returns how many takes received it.
+int add_cleaning_to_every_take(Study& study, const CleaningStep& step,
+                               const std::string& annotator);
+
 // Deactivates the step in force at `position` (appends an inactive row; history keeps both).
 // Refused when what remains does not replay.
 Id undo_cleaning(Study& study, Id take_id, int position, const std::string& annotator);

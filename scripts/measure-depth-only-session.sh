@@ -9,10 +9,13 @@
 # a model is compared with another on the same targets; the tracked study's own targets carry
 # the tracker's error, which no model can predict).
 #   scripts/measure-depth-only-session.sh [build-dir]
-#     TAKES=16 SEED=41 EPOCHS=10 METHOD=proposed REPEATS=1 KEEP=
+#     TAKES=16 SEED=41 EPOCHS=10 METHOD=proposed REPEATS=9 KEEP= CLEAN=...
 # REPEATS=N trains each study N times (training seeds SEED..SEED+N-1, one split) and prints each
 # pair and the medians: a small study's test RMSE moves by centimetres from one training seed to
-# the next, more than the tracker's effect. KEEP=DIR keeps the studies in DIR.
+# the next (4.96-6.86 cm over nine seeds of one truth study of 32 takes), more than the
+# tracker's effect; a run takes about a second. KEEP=DIR keeps the studies in DIR. CLEAN is the
+# cleaning recipe also measured (default "fill-gaps --max-gap 200;smooth --window 15"; none to
+# leave it out).
 # Targets (issue 22): every take complete, suggestions within 2 frames on >= 90 % of takes, the
 # depth-only model's RMSE within 10 % of the truth-trained one's.
 set -euo pipefail
@@ -22,7 +25,8 @@ takes=${TAKES:-16}
 seed=${SEED:-41}
 epochs=${EPOCHS:-10}
 method=${METHOD:-proposed}
-repeats=${REPEATS:-1}
+repeats=${REPEATS:-9}
+clean=${CLEAN:-fill-gaps --max-gap 200;smooth --window 15}
 if [ -n "${KEEP:-}" ]; then
   work=$KEEP
   mkdir -p "$work"
@@ -70,36 +74,63 @@ if ! diff <("$pairlab" split "$depth" --show measure) <("$pairlab" split "$truth
   >/dev/null; then
   same_split=no
 fi
-# The tracked study's model on the truth's test takes: a copy of the truth study with that
-# model stored under the truth's run of the same seed, evaluated there.
+# The tracked study cleaned as a lab cleans PairLab-tracked takes before training (CLEAN: steps
+# separated by ';', each given to `pairlab clean --every-take`; docs/annotation.md, "Takes of
+# PairLab's tracker"). CLEAN=none leaves it out.
+cleaned=$work/cleaned.pairlab
+if [ "$clean" != none ]; then
+  cp "$depth" "$cleaned"
+  IFS=';' read -ra steps <<<"$clean"
+  for step in "${steps[@]}"; do
+    # shellcheck disable=SC2086 # a step is a subcommand and its flags
+    "$pairlab" clean "$cleaned" --every-take $step --annotator measure >/dev/null
+  done
+fi
+# A study's model on the truth's test takes: a copy of the truth study with that model stored
+# under the truth's run of the same seed, evaluated there.
+on_truth() {  # STUDY MODEL TRUTH_RUN
+  local cross=$work/cross.pairlab
+  cp "$truth" "$cross"
+  "$pairlab" model-export "$1" --model "$2" --out "$work/tracked.model" >/dev/null
+  "$pairlab" model-import "$cross" "$work/tracked.model" --run "$3" >/dev/null
+  "$pairlab" eval "$cross" --run "$3" | sed -n 's/^y0=true: RMSE \([0-9.]*\) cm.*/\1/p'
+}
 results=()
 for ((r = 0; r < repeats; ++r)); do
   read -r _ depth_model rmse_depth < <(train "$depth" $((seed + r)))
   read -r truth_run _ rmse_truth < <(train "$truth" $((seed + r)))
-  cross=$work/cross.pairlab
-  cp "$truth" "$cross"
-  "$pairlab" model-export "$depth" --model "$depth_model" --out "$work/tracked.model" >/dev/null
-  "$pairlab" model-import "$cross" "$work/tracked.model" --run "$truth_run" >/dev/null
-  rmse_cross=$("$pairlab" eval "$cross" --run "$truth_run" |
-    sed -n 's/^y0=true: RMSE \([0-9.]*\) cm.*/\1/p')
-  results+=("$((seed + r)) $rmse_depth $rmse_truth $rmse_cross")
+  rmse_cross=$(on_truth "$depth" "$depth_model" "$truth_run")
+  rmse_cleaned=nan
+  if [ "$clean" != none ]; then
+    read -r _ cleaned_model _ < <(train "$cleaned" $((seed + r)))
+    rmse_cleaned=$(on_truth "$cleaned" "$cleaned_model" "$truth_run")
+  fi
+  results+=("$((seed + r)) $rmse_depth $rmse_truth $rmse_cross $rmse_cleaned")
 done
 
 echo "takes complete: ${complete:-0} of $takes (depth only, clothed, PairLab's tracker; ${tracked_s} s)"
 echo "contact-frame suggestions within 2 frames of the truth: ${within:-none}"
 [ "$same_split" = yes ] ||
   echo "warning: the two studies split different takes; the model figures compare other test takes"
-printf '%s\n' "${results[@]}" | python3 -c '
-import statistics, sys
+printf '%s\n' "${results[@]}" | CLEAN="$clean" python3 -c '
+import math, os, statistics, sys
 rows = [[float(x) for x in line.split()] for line in sys.stdin if line.strip()]
 def pct(a, b):
     return 100 * (a - b) / b
-for s, d, t, c in rows:
-    print(f"training seed {s:.0f}: model RMSE (y0=true, test takes): trained on PairLab-tracked "
-          f"joints {d:.2f} cm, on the truth joints {t:.2f} cm: {pct(d, t):+.1f} %; on the truth "
-          f"test takes {c:.2f} cm: {pct(c, t):+.1f} %")
-d, t, c = (statistics.median(r[i] for r in rows) for i in (1, 2, 3))
+cleaned = not math.isnan(rows[0][4])
+for s, d, t, c, k in rows:
+    line = (f"training seed {s:.0f}: model RMSE (y0=true, test takes): trained on PairLab-tracked "
+            f"joints {d:.2f} cm, on the truth joints {t:.2f} cm: {pct(d, t):+.1f} %; on the truth "
+            f"test takes {c:.2f} cm: {pct(c, t):+.1f} %")
+    if cleaned:
+        line += f"; cleaned, on the truth test takes {k:.2f} cm: {pct(k, t):+.1f} %"
+    print(line)
+d, t, c, k = (statistics.median(r[i] for r in rows) for i in (1, 2, 3, 4))
 if len(rows) > 1:
-    print(f"medians of {len(rows)} training seeds: tracked {d:.2f} cm, truth {t:.2f} cm, tracked "
-          f"on the truth test takes {c:.2f} cm: {pct(c, t):+.1f} %")
+    line = (f"medians of {len(rows)} training seeds: tracked {d:.2f} cm, truth {t:.2f} cm, tracked "
+            f"on the truth test takes {c:.2f} cm: {pct(c, t):+.1f} %")
+    if cleaned:
+        recipe = os.environ["CLEAN"]
+        line += f"; cleaned ({recipe}) {k:.2f} cm: {pct(k, t):+.1f} %"
+    print(line)
 '

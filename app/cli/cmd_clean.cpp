@@ -1,5 +1,6 @@
 // pairlab clean STUDY TAKE swap|trim|fill-gaps|smooth|mirror|undo|list: a take's cleaning
-// recipe. Steps are stored, never applied to the recorded frames.
+// recipe. Steps are stored, never applied to the recorded frames. `--every-take` in place of
+// TAKE adds a step to every take's recipe at once (a study of thousands of tracked takes).
 #include <iostream>
 #include <memory>
 
@@ -8,6 +9,7 @@
 #include "app/cli/annotate_util.h"
 #include "app/cli/cli_util.h"
 #include "app/cli/command.h"
+#include "dataset/errors.h"
 
 namespace pairlab::cli {
 namespace {
@@ -17,6 +19,7 @@ using namespace pairlab::annotate;
 struct CleanArgs {
   std::string study;
   std::string take;
+  bool every_take = false;
   std::string annotator;
   std::string range;
   int max_gap = 5;
@@ -36,10 +39,26 @@ CLI::App* operation(CLI::App* parent, const char* name, const char* help, CleanA
   return cmd;
 }
 
+// The one take TAKE names; refused with --every-take (undo and list work on one take's recipe).
+Take one_take(const Study& study, const CleanArgs& args, const std::string& operation) {
+  if (args.every_take && !args.take.empty())
+    throw UsageError("clean: name a take or give --every-take, not both");
+  if (args.every_take)
+    throw UsageError("clean " + operation + " works on one take's recipe: name the take");
+  if (args.take.empty()) throw UsageError("clean: name a take (or give --every-take)");
+  return find_take_arg(study, args.take);
+}
+
 void store(const CleanArgs& args, const std::function<CleaningStep()>& make) {
   Study study = open_study(args.study);
-  const Take take = find_take_arg(study, args.take);
   const CleaningStep step = make();
+  if (args.every_take && args.take.empty()) {
+    const int takes = add_cleaning_to_every_take(study, step, args.annotator);
+    std::cout << "added " << step.operation << " " << step.parameters << " to the recipes of "
+              << takes << " takes\n";
+    return;
+  }
+  const Take take = one_take(study, args, step.operation);
   add_cleaning(study, take.id, step, args.annotator);
   const auto steps = study.cleaning_steps(take.id);
   std::cout << "take " << take.key << ": added step " << steps.back().position << " "
@@ -54,7 +73,9 @@ void register_clean(CLI::App& root) {
   auto args = std::make_shared<CleanArgs>();
   // STUDY TAKE come before the operation: `pairlab clean demo.pairlab T1 trim 10:80`.
   cmd->add_option("study", args->study, "Study file")->required();
-  cmd->add_option("take", args->take, "Take key or id")->required();
+  cmd->add_option("take", args->take, "Take key or id");
+  cmd->add_flag("--every-take", args->every_take,
+                "Add the step to every take's recipe instead, all or none (not for undo or list)");
 
   operation(cmd, "swap", "Swap persons A and B", *args)->callback([args] {
     store(*args, [] { return swap_persons_step(); });
@@ -107,7 +128,7 @@ void register_clean(CLI::App& root) {
       ->required();
   undo->callback([args] {
     Study study = open_study(args->study);
-    const Take take = find_take_arg(study, args->take);
+    const Take take = one_take(study, *args, "undo");
     undo_cleaning(study, take.id, args->position, args->annotator);
     std::cout << "take " << take.key << ": step " << args->position << " undone\n";
   });
@@ -115,7 +136,7 @@ void register_clean(CLI::App& root) {
   auto* list = cmd->add_subcommand("list", "Show a take's cleaning recipe and its history");
   list->callback([args] {
     Study study = open_study(args->study);
-    const Take take = find_take_arg(study, args->take);
+    const Take take = one_take(study, *args, "list");
     TextTable table({"position", "operation", "parameters", "active", "annotator", "time"});
     for (const auto& s : study.cleaning_history(take.id)) {
       table.add({std::to_string(s.position), s.operation, s.parameters, s.active ? "yes" : "no",

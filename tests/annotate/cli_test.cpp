@@ -129,6 +129,41 @@ TEST_F(CliTest, CleanCommandsBuildARecipeAndUndoKeepsHistory) {
   EXPECT_EQ(study().cleaning_history(take).size(), 6u);
 }
 
+TEST_F(CliTest, CleanEveryTakeAddsTheStepToEveryRecipeAtOnce) {
+  const std::vector<Id> takes = {add_take("T1"), add_take("T2"), add_take("T3")};
+  const CommandRun r =
+      run("clean " + study_arg() + " --every-take fill-gaps --max-gap 30 --annotator alice");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("to the recipes of 3 takes"), std::string::npos) << r.output;
+  for (Id take : takes) {
+    const auto steps = study().cleaning_steps(take);
+    ASSERT_EQ(steps.size(), 1u);
+    EXPECT_EQ(steps[0].operation, "fill-gaps");
+    EXPECT_EQ(steps[0].annotator, "alice");
+  }
+}
+
+TEST_F(CliTest, CleanEveryTakeIsRefusedWholeWhenOneTakeCannotTakeTheStep) {
+  const Id take = add_take("T1");
+  testing::FistBump alone;
+  alone.with_b = false;
+  const Id solo = add_take("SOLO", alone);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--every-take swap --annotator alice", "take SOLO"},
+      {"--every-take undo 1 --annotator alice", "works on one take's recipe"},
+      {"--every-take list", "works on one take's recipe"},
+      {"T1 --every-take swap --annotator alice", "not both"},
+      {"swap --annotator alice", "name a take"},
+  };
+  for (const auto& [arguments, words] : cases) {
+    const CommandRun r = run("clean " + study_arg() + " " + arguments);
+    EXPECT_EQ(r.exit_code, 1) << arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find(words), std::string::npos) << arguments << "\n" << r.output;
+  }
+  EXPECT_TRUE(study().cleaning_steps(take).empty()) << "the two-person take was not swapped alone";
+  EXPECT_TRUE(study().cleaning_history(solo).empty());
+}
+
 // The studio and a terminal on one study: every save of both lands, none fails as locked.
 TEST_F(CliTest, TwoProcessesAnnotatingAtOnceLoseNoEdit) {
   const Id take = add_take("T1");
