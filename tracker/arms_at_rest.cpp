@@ -90,14 +90,19 @@ void not_tracked(TrackedBody& body, int j) {
   body.confidence[static_cast<std::size_t>(j)] = 0.0f;
 }
 
-// Below a shoulder the depth does not show, the elbow, wrist and hand the votes
-// put farther from their parent than a bone can stretch are NotTracked, before the arm is judged
-// raised or hanging by them. The elbow is measured from its shoulder, or where the shoulder the
-// depth shows puts it across the spine.
+// Joint j farther from `from` (its parent) than its bone can stretch.
+bool stretched(const Pose& pose, int j, const Eigen::Vector3f& from, float trunk) {
+  return (pose.position.col(j) - from).norm() >
+         kStretched * bone_share_of_trunk()[static_cast<std::size_t>(j)] * trunk;
+}
+
+// Below a shoulder the depth does not show, an elbow, wrist or hand the votes put farther from
+// its parent than a bone can stretch is NotTracked, before the arm is judged raised or hanging
+// by it. The elbow is measured from its shoulder, or from where the shoulder the depth shows
+// puts the other across the spine.
 void drop_stretched(TrackedBody& body, const Eigen::Vector3f& up, float trunk) {
   Pose& pose = body.pose;
   const Layout& layout = kinect_v2_layout();
-  const std::vector<float>& share = bone_share_of_trunk();
   for (std::size_t side = 0; side < kArms.size(); ++side) {
     const Arm& arm = kArms[side];
     if (tracked(pose, arm.shoulder)) continue;
@@ -111,10 +116,7 @@ void drop_stretched(TrackedBody& body, const Eigen::Vector3f& up, float trunk) {
           j == arm.elbow       ? shoulder
           : pose.known(parent) ? std::optional(Eigen::Vector3f(pose.position.col(parent)))
                                : std::nullopt;
-      if (!from || !pose.known(j) ||
-          (pose.position.col(j) - *from).norm() <= kStretched * share[ju] * trunk)
-        continue;
-      not_tracked(body, j);
+      if (from && pose.known(j) && stretched(pose, j, *from, trunk)) not_tracked(body, j);
     }
   }
 }
@@ -253,10 +255,8 @@ void ArmsAtRest::place_unseen(TrackedBody& body, const Eigen::Vector3f& facing,
       // Measured again from a parent just put at rest (a tip or thumb too: from its hand or
       // wrist put at rest, the votes left it where the hand was voted).
       if (shoulder_unseen && k > 0 && pose.known(j) && pose.known(parent) &&
-          (pose.position.col(j) - pose.position.col(parent)).norm() >
-              kStretched * share[ju] * trunk) {
+          stretched(pose, j, pose.position.col(parent), trunk))
         not_tracked(body, j);
-      }
       if (pose.known(j) || !pose.known(parent)) continue;
       const std::size_t from = index_of(parent);
       Eigen::Vector3f direction;

@@ -13,9 +13,8 @@ constexpr float kShown = 3.0f;
 // cos(25 degrees): a trunk leaning further is not standing upright.
 constexpr float kUpright = 0.906f;
 // cos(60 degrees): a standing person's shin and thigh rise from the ankle and the knee at least
-// this steeply. A voted knee above its voted hip (a jacket's hem voted as the knee, the far hip's
-// votes on the near thigh) gave a thigh pointing down, the hip at the ankle and the spine base
-// 30-50 cm low, frame after frame, in the depth-only sessions of seeds 41-43.
+// this steeply. A knee voted above its voted hip gave a thigh pointing down, the hip at the ankle
+// and the spine base 30-50 cm low, frame after frame, in the depth-only sessions of seeds 41-43.
 constexpr float kRising = 0.5f;
 
 // Per metre of stature: the spine shoulder's height above the floor standing, the shin's and

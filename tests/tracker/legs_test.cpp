@@ -43,9 +43,9 @@ TEST(Legs, HipsAndKneesVotedLowStandAtTheLengthsOfTheStature) {
 }
 
 TEST(Legs, AKneeVotedAboveItsHipStillHasTheThighRiseToTheHip) {
-  // A jacket's hem voted as the knee, above the voted hip: the thigh from the voted knee pointed
-  // down, and the hip was put at the ankle and the spine base 30-50 cm low (the depth-only
-  // sessions of seeds 41-43, frame after frame).
+  // A knee voted above the voted hip: the thigh from the voted knee pointed down, and the hip was
+  // put at the ankle and the spine base 30-50 cm low (the depth-only sessions of seeds 41-43,
+  // frame after frame).
   const sim::SimulatedTake take = fist_bump(31);
   const Pose& truth = take.truth[0].a;
   std::vector<JointGuess> joints = shown_joints(truth);
