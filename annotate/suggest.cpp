@@ -172,16 +172,67 @@ void weigh_plan(HandSuggestion& a, HandSuggestion& b, const HandCombination& pla
   if (b.hand != planned.b) take_plan(b, planned.b);
 }
 
+int side_of(Hand h) {
+  return h == Hand::Left ? 0 : 1;
+}
+
 // The decided hands' cleaned distance per frame, by the one definition (dataset/contact_frame.h).
 std::vector<double> named_distance(const std::vector<double> (&pair)[2][2], Hand a, Hand b) {
   const std::size_t n = pair[0][0].size();
   std::vector<double> out(n, kNaN);
-  auto side = [](Hand h) { return h == Hand::Left ? 0 : 1; };
   for (std::size_t f = 0; f < n; ++f) {
-    out[f] =
-        named_hands_distance(a, b, [&](Hand ha, Hand hb) { return pair[side(ha)][side(hb)][f]; });
+    out[f] = named_hands_distance(
+        a, b, [&](Hand ha, Hand hb) { return pair[side_of(ha)][side_of(hb)][f]; });
   }
   return out;
+}
+
+struct PairSeen {
+  MeetingHands hands;
+  double tracked = 0.0;  // share of the frames around contact both hands were Tracked
+  double closest_m = std::numeric_limits<double>::infinity();  // its cleaned minimum there
+};
+
+// Where the decided hands meet in two pairs (both hands each, or both against one), the pairs
+// meet in the same frame (the simulator's truth: the contact of each pair alone is the contact
+// of their mean in every two-handed take of seeds 41-43), but a tracker often loses one of them
+// where the fists' pixels merge: NotTracked, or Tracked and stalled a fist short of the
+// partner's. The contact is then timed on the pair seen meeting alone: the one Tracked in
+// clearly more of the frames around contact, else the one coming clearly closer.
+std::vector<double> timing_distance(const Layout& layout, const std::vector<Frame>& frames,
+                                    const std::vector<double> (&pair)[2][2], Hand a, Hand b,
+                                    int rough, const SuggestOptions& options) {
+  const std::vector<MeetingHands> meeting = meeting_hands(a, b);
+  if (meeting.size() < 2) return named_distance(pair, a, b);
+  const int n = static_cast<int>(frames.size());
+  const int from = std::max(0, rough - options.refine_window);
+  const int to = std::min(n - 1, rough + options.refine_window);
+  std::vector<PairSeen> seen;
+  for (const MeetingHands& m : meeting) {
+    PairSeen p{m};
+    const std::vector<double>& d = pair[side_of(m.a)][side_of(m.b)];
+    const int ja = hand_joint(layout, m.a);
+    const int jb = hand_joint(layout, m.b);
+    int tracked = 0, count = 0;
+    for (int f = std::max(0, rough - options.hand_window);
+         f <= std::min(n - 1, rough + options.hand_window); ++f, ++count) {
+      if (joint_weight(frames[f].a, ja, 0.0) > 0.0 && joint_weight(frames[f].b, jb, 0.0) > 0.0)
+        ++tracked;
+    }
+    p.tracked = count ? static_cast<double>(tracked) / count : 0.0;
+    for (int f = from; f <= to; ++f)
+      if (std::isfinite(d[f])) p.closest_m = std::min(p.closest_m, d[f]);
+    seen.push_back(p);
+  }
+  const PairSeen& x = seen[0];
+  const PairSeen& y = seen[1];
+  const PairSeen* alone = nullptr;
+  if (std::abs(x.tracked - y.tracked) >= options.pair_tracked_margin)
+    alone = x.tracked > y.tracked ? &x : &y;
+  else if (std::abs(x.closest_m - y.closest_m) >= options.pair_closer_m)
+    alone = x.closest_m < y.closest_m ? &x : &y;
+  if (!alone || !std::isfinite(alone->closest_m)) return named_distance(pair, a, b);
+  return pair[side_of(alone->hands.a)][side_of(alone->hands.b)];
 }
 
 }  // namespace
@@ -280,7 +331,8 @@ Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
 
   // The contact frame proper, on the distance of the hands seen meeting (the paper's "hand" of
   // the clip), as dataset/contact_frame.h defines it for the truth and the metrics too.
-  const std::vector<double> named = named_distance(pair, seen_a, seen_b);
+  const std::vector<double> named =
+      timing_distance(layout, frames, pair, seen_a, seen_b, rough, options);
   best = contact_frame(named, rough - options.refine_window, rough + options.refine_window);
   if (best < 0) best = rough;
   const std::vector<double>& d = std::isfinite(named[best]) ? named : out.distance_m;

@@ -10,7 +10,8 @@
 //   4. a first estimate is the minimum of the closest pair of any two hands;
 //   5. the hand of each person is decided there (below);
 //   6. the contact frame is found on the decided hands' distance (dataset/contact_frame.h, the
-//      definition of the truth and the metrics too): its minimum, then moved back to the
+//      definition of the truth and the metrics too; where they meet in two pairs and one is
+//      clearly tracked better, that pair's alone): its minimum, then moved back to the
 //      first frame of the final approach within `arrival_m` of that minimum. Fists arrive
 //      fast and then rest or recoil slowly, so the lowest point of the rest is decided by
 //      jitter while the arrival is sharp.
@@ -55,6 +56,11 @@ struct SuggestOptions {
   // Evidence against the planned hands counts when the hands saying so are Tracked in at least
   // this share of the frames around contact.
   double clear_tracked = 0.8;
+  // Where the hands meet in two pairs, the contact is timed on one alone when it was Tracked
+  // (both hands) in at least this larger share of the frames around contact than the other...
+  double pair_tracked_margin = 0.6;
+  // ...or, Tracked alike, came at least this much closer.
+  double pair_closer_m = 0.05;
 };
 
 struct ContactSuggestion {

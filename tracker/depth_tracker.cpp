@@ -173,6 +173,7 @@ std::vector<TrackedBody> DepthTracker::track(const DepthImage& depth, const Came
     report_unseen_arm_joints_not_tracked(bodies.back());
     t.reach.put_out(bodies.back());
     put_misplaced_hands_right(bodies.back(), view, camera, t.reach.trunk_m());
+    t.reach.put_out_under_hidden_shoulders(bodies.back());
     t.rest.place_unseen(bodies.back(), facing, up, t.reach.trunk_m(), partner_hands(state, t.id));
     bodies.back().id = t.id;
   }

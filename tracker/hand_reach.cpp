@@ -39,33 +39,51 @@ void HandReach::put_out(TrackedBody& body) {
                      trunk_samples_.end());
     trunk_ = trunk_samples_[kSamples / 2];
   }
-  const std::vector<float>& share = bone_share_of_trunk();
+  for (std::size_t a = 0; a < kArms.size(); ++a)
+    if (arm_in_view(pose, kArms[a])) put_out_arm(body, a, true);
+}
+
+void HandReach::put_out_under_hidden_shoulders(TrackedBody& body) {
+  if (trunk_ <= 0) return;
   for (std::size_t a = 0; a < kArms.size(); ++a) {
     const Arm& arm = kArms[a];
-    const int wrist = arm.end[0];
-    const int hand = arm.end[1];
-    const auto hu = static_cast<std::size_t>(hand);
-    if (!arm_in_view(pose, arm) || !pose.known(hand)) continue;
-    const float to_wrist = trunk_ * share[static_cast<std::size_t>(wrist)];
-    const float forearm = to_wrist + trunk_ * share[hu];
-    const Eigen::Vector3f elbow = pose.position.col(arm.elbow);
-    const Eigen::Vector3f to_hand = pose.position.col(hand) - elbow;
-    const float length = to_hand.norm();
-    if (length >= kOwnDirection * forearm) direction_[a] = to_hand / length;
-    if (length >= forearm) continue;
-    if (direction_[a].isZero()) {
-      // Nowhere to put it: not confidently short.
-      pose.state[hu] = JointState::Inferred;
-      body.confidence[hu] *= 0.5f;
-      continue;
-    }
-    const Eigen::Vector3f shift = elbow + direction_[a] * forearm - pose.position.col(hand);
-    for (int j : {hand, arm.end[2], arm.end[3]})
-      if (pose.known(j)) pose.position.col(j) += shift;
-    if (pose.known(wrist) && (pose.position.col(wrist) - elbow).norm() < to_wrist)
-      pose.position.col(wrist) = elbow + direction_[a] * to_wrist;
-    if (shift.norm() > kMovedFar * forearm) body.confidence[hu] *= 0.5f;
+    if (body.pose.state[static_cast<std::size_t>(arm.shoulder)] != JointState::Tracked &&
+        body.pose.state[static_cast<std::size_t>(arm.elbow)] == JointState::Tracked)
+      put_out_arm(body, a, false);
   }
+}
+
+void HandReach::put_out_arm(TrackedBody& body, std::size_t a, bool in_view) {
+  Pose& pose = body.pose;
+  const std::vector<float>& share = bone_share_of_trunk();
+  const Arm& arm = kArms[a];
+  const int wrist = arm.end[0];
+  const int hand = arm.end[1];
+  const auto hu = static_cast<std::size_t>(hand);
+  if (!pose.known(hand)) return;
+  const float to_wrist = trunk_ * share[static_cast<std::size_t>(wrist)];
+  const float forearm = to_wrist + trunk_ * share[hu];
+  const Eigen::Vector3f elbow = pose.position.col(arm.elbow);
+  const Eigen::Vector3f to_hand = pose.position.col(hand) - elbow;
+  const float length = to_hand.norm();
+  const bool own_direction = length >= kOwnDirection * forearm;
+  if (own_direction) direction_[a] = to_hand / length;
+  // Under a hidden shoulder only the hand's own direction: the last one seen may be from
+  // before the arm went behind the trunk.
+  if (length >= forearm || (!in_view && !own_direction)) return;
+  if (direction_[a].isZero()) {
+    // Nowhere to put it: not confidently short.
+    pose.state[hu] = JointState::Inferred;
+    body.confidence[hu] *= 0.5f;
+    return;
+  }
+  const Eigen::Vector3f along = in_view ? direction_[a] : Eigen::Vector3f(to_hand / length);
+  const Eigen::Vector3f shift = elbow + along * forearm - pose.position.col(hand);
+  for (int j : {hand, arm.end[2], arm.end[3]})
+    if (pose.known(j)) pose.position.col(j) += shift;
+  if (pose.known(wrist) && (pose.position.col(wrist) - elbow).norm() < to_wrist)
+    pose.position.col(wrist) = elbow + along * to_wrist;
+  if (shift.norm() > kMovedFar * forearm) body.confidence[hu] *= 0.5f;
 }
 
 }  // namespace pairlab::tracker

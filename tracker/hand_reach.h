@@ -17,12 +17,20 @@ namespace pairlab::tracker {
 
 class HandReach {
  public:
-  // Measures the trunk from `body` while too few frames were seen, then puts its hands out.
+  // Measures the trunk from `body` while too few frames were seen, then puts out the hands of
+  // its arms in view (shoulder and elbow Tracked).
   void put_out(TrackedBody& body);
+  // The same for an arm whose shoulder the depth does not show and whose elbow it does (the far
+  // arm reaching out from behind the trunk), along the hand's own forearm only: after the
+  // elbows voted on the trunk were reported NotTracked (tracker/misplaced_hands.h), as one of
+  // them gave its hand a wrong direction.
+  void put_out_under_hidden_shoulders(TrackedBody& body);
   // The person's trunk (SpineBase to SpineShoulder) once measured, else 0.
   float trunk_m() const { return trunk_; }
 
  private:
+  void put_out_arm(TrackedBody& body, std::size_t arm, bool in_view);
+
   std::vector<float> trunk_samples_;
   float trunk_ = 0;  // their median, once enough were seen
   std::array<Eigen::Vector3f, 2> direction_ = {Eigen::Vector3f::Zero(),

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "dataset/contact_frame.h"
 #include "tests/annotate/fist_bump.h"
 
 namespace pairlab::annotate {
@@ -110,6 +111,40 @@ TEST(Suggest, ThePlannedBothHandsDecideWhereTheFarHandIsLeftHangingUnseen) {
   const auto planned = suggest(layout, frames, {}, HandCombination{Hand::Both, Hand::Both});
   EXPECT_EQ(planned.hand_a->hand, Hand::Both);
   EXPECT_EQ(planned.hand_b->hand, Hand::Both);
+}
+
+// A tracker losing one pair of two-handed fists where their pixels merge: A's right hand,
+// Inferred, stalls 12 cm short of B's left through the contact and dips onto it as the fists part.
+// The mean of both pairs then has its minimum four frames late; the pair kept Tracked times it.
+TEST(Suggest, BothHandsAreTimedOnThePairTheTrackerKeptThroughTheContact) {
+  FistBump spec;
+  spec.hand_a = Hand::Both;
+  spec.hand_b = Hand::Both;
+  spec.contact = 47;
+  spec.jitter_m = 0.004;
+  auto frames = make_fist_bump(spec);
+  const Layout& layout = kinect_v2_layout();
+  const Eigen::Vector3f toward_a(1, 0, 0);  // A stands at +x
+  for (int f = 42; f <= 54; ++f) {
+    const float short_of_b = f <= 50 ? 0.12f : 0.03f;
+    frames[f].a.position.col(layout.hand_right) =
+        frames[f].b.position.col(layout.hand_left) + short_of_b * toward_a;
+    frames[f].a.state[layout.hand_right] = JointState::Inferred;
+  }
+  std::vector<double> mean(frames.size());
+  for (std::size_t f = 0; f < frames.size(); ++f)
+    mean[f] = named_hands_distance(layout, frames[f].a, frames[f].b, Hand::Both, Hand::Both);
+  ASSERT_GE(contact_frame(mean), 50);
+  SuggestOptions both_pairs;  // timing on the mean of both pairs whatever their tracking
+  both_pairs.pair_tracked_margin = 2.0;
+  both_pairs.pair_closer_m = 10.0;
+  EXPECT_GE(suggest(layout, frames, both_pairs).contact->frame, 50);
+
+  const auto s = suggest(layout, frames);
+  ASSERT_TRUE(s.contact);
+  EXPECT_NEAR(s.contact->frame, 47, 2);
+  EXPECT_EQ(s.hand_a->hand, Hand::Both);
+  EXPECT_EQ(s.hand_b->hand, Hand::Both);
 }
 
 TEST(Suggest, HandsOtherThanThePlannedOnesAreFoundWhereTheirJointsAreTracked) {

@@ -115,6 +115,41 @@ TEST(HandReach, AnArmTheDepthDoesNotShowIsLeftAlone) {
   EXPECT_EQ(body.pose.state[sim::kHandRight], JointState::Tracked);
 }
 
+// The far arm reaching out from behind the trunk: its shoulder hidden (Inferred), its elbow and
+// fist in view. In the depth-only session of seed 42 such fists stopped 10-15 cm short of the
+// partner's at the contact and the contact's minimum came 6 frames late.
+TEST(HandReach, AFistShortUnderAnUnseenShoulderIsPutOutAlongItsOwnForearm) {
+  const TrackedBody truth = reaching_forward();
+  HandReach reach = measured_on(truth);
+  TrackedBody body = truth;
+  body.pose.state[sim::kShoulderRight] = JointState::Inferred;
+  const Eigen::Vector3f elbow = body.pose.position.col(sim::kElbowRight);
+  body.pose.position.col(sim::kHandRight) =
+      elbow + 0.7f * (truth.pose.position.col(sim::kHandRight) - elbow);
+  TrackedBody in_view_only = body;
+  reach.put_out(in_view_only);
+  EXPECT_EQ(in_view_only.pose.position.col(sim::kHandRight),
+            body.pose.position.col(sim::kHandRight))
+      << "not before its elbow has been judged (tracker/misplaced_hands.h)";
+  reach.put_out_under_hidden_shoulders(body);
+  EXPECT_LT(
+      (body.pose.position.col(sim::kHandRight) - truth.pose.position.col(sim::kHandRight)).norm(),
+      0.01f);
+}
+
+TEST(HandReach, AHandCollapsedOntoItsElbowUnderAnUnseenShoulderIsLeftWhereVoted) {
+  const TrackedBody truth = reaching_forward();
+  HandReach reach = measured_on(truth);
+  TrackedBody body = truth;
+  body.pose.state[sim::kShoulderRight] = JointState::Inferred;
+  const Eigen::Vector3f voted =
+      body.pose.position.col(sim::kElbowRight) + Eigen::Vector3f(0, -0.03f, 0.02f);
+  body.pose.position.col(sim::kHandRight) = voted;
+  reach.put_out_under_hidden_shoulders(body);
+  EXPECT_EQ(body.pose.position.col(sim::kHandRight), voted)
+      << "no direction of its own, and the last forearm seen may be from before it was hidden";
+}
+
 // Take 2 of the default evaluation (seed 1000) on the clothed body, tracked from 25 frames
 // before its contact as a session would: B's fist, half behind A's, was 12.3 cm off with its
 // votes' centre back toward its elbow (tests/tracker/contact_hands_test.cpp); put out along its
