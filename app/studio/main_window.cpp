@@ -218,6 +218,9 @@ void MainWindow::buildMenus() {
   needs_study_ << study->addAction(tr("S&uggest contacts for all takes"), this,
                                    [this] { actions_->suggestAll(); });
   needs_study_.back()->setObjectName(QStringLiteral("suggestAction"));
+  needs_study_ << study->addAction(tr("&Clean every take…"), this,
+                                   [this] { actions_->askCleanEveryTake(); });
+  needs_study_.back()->setObjectName(QStringLiteral("cleanEveryTakeAction"));
   study->addSeparator();
   // What other programs wrote appears by itself (StudyWatcher); F5 reads it all now.
   needs_study_ << study->addAction(tr("&Reload"), QKeySequence(Qt::Key_F5), this, [this] {

@@ -18,6 +18,7 @@
 
 #include "annotate/suggest_study.h"
 #include "app/studio/background_task.h"
+#include "app/studio/dialog_form.h"
 #include "app/studio/page.h"
 #include "app/studio/study_document.h"
 #include "dataset/csv.h"
@@ -35,20 +36,6 @@ namespace fs = std::filesystem;
 
 QString text(const std::ostringstream& out) {
   return QString::fromStdString(out.str());
-}
-
-// OK / Cancel under a form; returns the form to fill.
-QFormLayout* dialogForm(QDialog& dialog, const QString& name, const QString& title) {
-  dialog.setObjectName(name);
-  dialog.setWindowTitle(title);
-  auto* layout = new QVBoxLayout(&dialog);
-  auto* form = new QFormLayout;
-  layout->addLayout(form);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-  QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-  QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-  layout->addWidget(buttons);
-  return form;
 }
 
 // A line edit with a Browse… button beside it.

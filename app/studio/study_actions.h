@@ -1,8 +1,9 @@
 // The study's work beyond one page, run from the window's menus and the pages' buttons: the
-// plan, a split, suggestions for every take, import and export. Each calls the library code the
-// CLI calls (dataset/plan.h, dataset/split.h, annotate/suggest_study.h, dataset/csv.h,
-// formats/) on a worker with its own Study connection, reports progress, can be cancelled, and
-// reloads the open document when done. One job at a time; a second is refused with a message.
+// plan, a split, suggestions for every take, a cleaning step on every take, import and export. Each
+// calls the library code the CLI calls (dataset/plan.h, dataset/split.h, annotate/suggest_study.h,
+// dataset/csv.h, formats/) on a worker with its own Study connection, reports progress, can be
+// cancelled, and reloads the open document when done. One job at a time; a second is refused with a
+// message.
 #pragma once
 
 #include <QMap>
@@ -14,6 +15,7 @@
 #include "dataset/plan.h"
 #include "dataset/plan_change.h"
 #include "dataset/split.h"
+#include "dataset/types.h"
 
 class QWidget;
 
@@ -56,6 +58,9 @@ class StudyActions : public QObject {
   bool changePlan(const PlanUpdate& update);
   bool makeSplit(const SplitOptions& options);
   bool suggestAll();
+  // Adds one cleaning step to every take's recipe under `annotator`, all takes or none, as
+  // `pairlab clean STUDY --every-take` does (annotate/recipe.h); the recorded frames never change.
+  bool cleanEveryTake(const CleaningStep& step, const QString& annotator);
   bool importInto(const ImportRequest& request);
   bool exportTo(const ExportRequest& request);
   void cancel();
@@ -67,6 +72,9 @@ class StudyActions : public QObject {
   void askSplit();
   void askImport();
   void askExport();
+  // Study > Clean every take…: fill gaps or smooth (dialog cleanEveryTakeDialog), the annotator
+  // the Clips page remembers.
+  void askCleanEveryTake();
 
  signals:
   // One line for the status bar: what the job did ("planned 30 takes over 2 pairings").

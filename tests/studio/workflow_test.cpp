@@ -22,7 +22,9 @@
 #include <QtTest>
 #include <filesystem>
 #include <functional>
+#include <map>
 
+#include "annotate/cleaning.h"
 #include "app/studio/background_task.h"
 #include "app/studio/clips_page.h"
 #include "app/studio/grid_model.h"
@@ -110,6 +112,54 @@ void WorkflowTest::cancelledSuggestionsKeepWhatIsDoneAndSayCancelled() {
   QVERIFY(window_->actions()->suggestAll());
   QTRY_VERIFY_WITH_TIMEOUT(!window_->busy(), kWaitMs);
   QCOMPARE(suggestions(fixture_->path), 5);  // the fixture's five complete takes
+}
+
+void WorkflowTest::cleanEveryTakeAddsTheStepToEveryRecipeAndKeepsTheFrames() {
+  openFixture();
+  std::map<Id, std::size_t> recorded;  // frames of every take with frames
+  {
+    const Study study = Study::open(fixture_->path);
+    for (const Take& t : study.takes())
+      if (const auto n = study.frames(t.id).size(); n > 0) recorded[t.id] = n;
+  }
+  QVERIFY(recorded.size() >= 2);
+  // Without an annotator's name nothing is written.
+  QVERIFY(!window_->actions()->cleanEveryTake(annotate::fill_gaps_step(200), QString()));
+  QVERIFY(window_->findChild<QMessageBox*>(QStringLiteral("errorBox")));
+  QSignalSpy done(window_->actions(), &StudyActions::done);
+  // Study > Clean every take…: fill the gaps up to 200 frames, then smooth over 15.
+  whenDialog(QStringLiteral("cleanEveryTakeDialog"), [](QDialog* d) {
+    d->findChild<QComboBox*>(QStringLiteral("operation"))->setCurrentIndex(0);
+    d->findChild<QSpinBox*>(QStringLiteral("maxGap"))->setValue(200);
+    d->findChild<QLineEdit*>(QStringLiteral("annotator"))->setText(QStringLiteral("ana"));
+  });
+  action(*window_, "cleanEveryTakeAction")->trigger();
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->busy(), kWaitMs);
+  whenDialog(QStringLiteral("cleanEveryTakeDialog"), [](QDialog* d) {
+    auto* operation = d->findChild<QComboBox*>(QStringLiteral("operation"));
+    operation->setCurrentIndex(operation->findData(QStringLiteral("smooth")));
+    QVERIFY(!d->findChild<QSpinBox*>(QStringLiteral("maxGap"))->isEnabled());
+    d->findChild<QSpinBox*>(QStringLiteral("window"))->setValue(15);
+    d->findChild<QLineEdit*>(QStringLiteral("annotator"))->setText(QStringLiteral("ana"));
+  });
+  action(*window_, "cleanEveryTakeAction")->trigger();
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->busy(), kWaitMs);
+  QCOMPARE(done.count(), 2);
+  QVERIFY2(done.at(0).at(0).toString().contains(
+               QStringLiteral("added to %1 takes").arg(recorded.size())),
+           qPrintable(done.at(0).at(0).toString()));
+
+  const Study study = Study::open(fixture_->path);
+  for (const auto& [take, frames] : recorded) {
+    const std::vector<CleaningStep> steps = study.cleaning_steps(take);
+    QCOMPARE(steps.size(), std::size_t{2});
+    QCOMPARE(steps[0].operation, std::string("fill-gaps"));
+    QVERIFY2(steps[0].parameters.find("200") != std::string::npos, steps[0].parameters.c_str());
+    QCOMPARE(steps[1].operation, std::string("smooth"));
+    QVERIFY2(steps[1].parameters.find("15") != std::string::npos, steps[1].parameters.c_str());
+    QCOMPARE(steps[1].annotator, std::string("ana"));
+    QCOMPARE(study.frames(take).size(), frames);  // the recorded frames never change
+  }
 }
 
 void WorkflowTest::exportAndImportRunFromTheFileMenu() {

@@ -20,6 +20,7 @@ class WorkflowTest : public QObject {
   void cleanup();
   void cancelledSuggestionsKeepWhatIsDoneAndSayCancelled();
   void exportAndImportRunFromTheFileMenu();
+  void cleanEveryTakeAddsTheStepToEveryRecipeAndKeepsTheFrames();
   void exportDialogOffersTheFormatTableWithEachFormatsOptions();
   void gridCellLeadsToItsTakesAndOnToClipsAtTheContactFrame();
   void threeClipsAnnotatedWithTheKeyboardFromTheList();
