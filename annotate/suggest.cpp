@@ -31,6 +31,21 @@ double joint_weight(const Pose& pose, int joint, double inferred_weight) {
   return 0.0;
 }
 
+// The hand's wrist: its parent joint when that is a wrist, else the hand itself.
+int wrist_joint(const Layout& layout, int hand) {
+  if (hand < 0) return hand;
+  const int parent = layout.parent[hand];
+  if (parent >= 0 && layout.joints[parent].find("Wrist") != std::string::npos) return parent;
+  return hand;
+}
+
+// The point `share` of the way from the hand to its wrist; the hand where the wrist is unknown.
+Eigen::Vector3f fist_point(const Pose& pose, int hand, int wrist, double share) {
+  if (share <= 0.0 || wrist == hand || !pose.known(wrist)) return pose.position.col(hand);
+  const float s = static_cast<float>(share);
+  return (1.0f - s) * pose.position.col(hand) + s * pose.position.col(wrist);
+}
+
 // The point between the shoulders: where a person's reach is measured from.
 int chest_joint(const Layout& layout) {
   for (const char* name : {"SpineShoulder", "Neck", "SpineMid", "Torso"}) {
@@ -238,9 +253,12 @@ std::vector<double> timing_distance(const Layout& layout, const std::vector<Fram
 }  // namespace
 
 std::vector<double> hand_distance(const Layout& layout, const std::vector<Frame>& frames,
-                                  Hand hand_a, Hand hand_b, const SuggestOptions& options) {
+                                  Hand hand_a, Hand hand_b, double wrist_share,
+                                  const SuggestOptions& options) {
   const int ja = hand_joint(layout, hand_a);
   const int jb = hand_joint(layout, hand_b);
+  const int wa = wrist_joint(layout, ja);
+  const int wb = wrist_joint(layout, jb);
   std::vector<double> raw(frames.size(), kNaN);
   std::vector<double> weight(frames.size(), 0.0);
   for (std::size_t f = 0; f < frames.size(); ++f) {
@@ -248,8 +266,9 @@ std::vector<double> hand_distance(const Layout& layout, const std::vector<Frame>
                      joint_weight(frames[f].b, jb, options.inferred_weight);
     if (w <= 0.0) continue;
     weight[f] = w;
-    raw[f] =
-        static_cast<double>((frames[f].a.position.col(ja) - frames[f].b.position.col(jb)).norm());
+    raw[f] = static_cast<double>((fist_point(frames[f].a, ja, wa, wrist_share) -
+                                  fist_point(frames[f].b, jb, wb, wrist_share))
+                                     .norm());
   }
   return smooth_series(raw, weight, options);
 }
@@ -261,23 +280,31 @@ Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
   out.distance_m.assign(frames.size(), kNaN);
   if (n == 0) return out;
 
-  // Cleaned distance of every hand pair; [a hand][b hand], Left = 0, Right = 1.
+  // Cleaned distance of every hand pair; [a hand][b hand], Left = 0, Right = 1: between the
+  // hand joints (`pair`, what the hands and the plots go by) and between the points the
+  // contact is timed on (`timing`).
   std::vector<double> pair[2][2];
+  std::vector<double> timing[2][2];
   for (int i = 0; i < 2; ++i) {
     for (int k = 0; k < 2; ++k) {
-      pair[i][k] = hand_distance(layout, frames, i == 0 ? Hand::Left : Hand::Right,
-                                 k == 0 ? Hand::Left : Hand::Right, options);
+      const Hand ha = i == 0 ? Hand::Left : Hand::Right;
+      const Hand hb = k == 0 ? Hand::Left : Hand::Right;
+      pair[i][k] = hand_distance(layout, frames, ha, hb, 0.0, options);
+      timing[i][k] = hand_distance(layout, frames, ha, hb, options.wrist_share, options);
     }
   }
+  std::vector<double> closest_timing(frames.size(), kNaN);
   for (int f = 0; f < n; ++f) {
     for (int i = 0; i < 2; ++i) {
       for (int k = 0; k < 2; ++k) {
         const double d = pair[i][k][f];
         if (std::isfinite(d) && !(out.distance_m[f] <= d)) out.distance_m[f] = d;
+        const double t = timing[i][k][f];
+        if (std::isfinite(t) && !(closest_timing[f] <= t)) closest_timing[f] = t;
       }
     }
   }
-  int best = contact_frame(out.distance_m);
+  int best = contact_frame(closest_timing);
   if (best < 0) return out;
 
   // A first estimate from the closest pair of any hands, good enough to judge the hands.
@@ -332,10 +359,10 @@ Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
   // The contact frame proper, on the distance of the hands seen meeting (the paper's "hand" of
   // the clip), as dataset/contact_frame.h defines it for the truth and the metrics too.
   const std::vector<double> named =
-      timing_distance(layout, frames, pair, seen_a, seen_b, rough, options);
+      timing_distance(layout, frames, timing, seen_a, seen_b, rough, options);
   best = contact_frame(named, rough - options.refine_window, rough + options.refine_window);
   if (best < 0) best = rough;
-  const std::vector<double>& d = std::isfinite(named[best]) ? named : out.distance_m;
+  const std::vector<double>& d = std::isfinite(named[best]) ? named : closest_timing;
   const double minimum = d[best];
   // Fists arrive fast and then rest or recoil slowly, so after contact the distance stays
   // within jitter of its minimum for several frames: the first arrival near the minimum marks
@@ -356,14 +383,19 @@ Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,
     if (a_hand && b_hand) ++known_near;
   }
   const double coverage = clamp01(static_cast<double>(known_near) / (2 * near + 1) / 0.8);
-  const double depth = clamp01((median_of(out.distance_m) - minimum) / 0.2);
-  const double closeness = clamp01(1.0 - (minimum - 0.10) / 0.20);
+  // How close the hand joints themselves came, for the dip and the closeness.
+  const std::vector<double> hands =
+      timing_distance(layout, frames, pair, seen_a, seen_b, rough, options);
+  const double at_contact =
+      std::isfinite(hands[contact]) ? hands[contact] : out.distance_m[contact];
+  const double depth = clamp01((median_of(out.distance_m) - at_contact) / 0.2);
+  const double closeness = clamp01(1.0 - (at_contact - 0.10) / 0.20);
   // A sharp arrival pins the frame; a slow one (fists meeting almost at rest) leaves the
   // arrival within jitter over several frames.
   const int before = std::max(0, contact - 2);
   const double drop = std::isfinite(d[before]) ? d[before] - d[contact] : 0.0;
   const double sharpness = clamp01(0.5 + drop / 0.12);
-  out.contact = ContactSuggestion{frames[contact].index, d[contact],
+  out.contact = ContactSuggestion{frames[contact].index, at_contact,
                                   coverage * depth * closeness * sharpness};
 
   return out;

@@ -4,6 +4,8 @@
 // drop out, so the distance of every hand pair is cleaned before the minimum is taken:
 //   1. per frame the distance of each (hand of A, hand of B) pair, weighted 1 when both hands
 //      are tracked, `inferred_weight` when one is inferred, 0 (missing) when one is untracked;
+//      the contact is timed on a point between the hand and its wrist (`wrist_share`), the
+//      hand decision and the distances shown on the hand joints themselves;
 //   2. a weighted median over +-median_half_window frames removes single-frame glitches;
 //   3. a weighted local quadratic fit over +-fit_half_window frames (Savitzky-Golay with gaps)
 //      removes jitter and bridges short losses;
@@ -61,6 +63,12 @@ struct SuggestOptions {
   double pair_tracked_margin = 0.6;
   // ...or, Tracked alike, came at least this much closer.
   double pair_closer_m = 0.05;
+  // The contact is timed on the point this share of the way from each hand joint to its wrist
+  // (the hand alone in layouts without wrists). Where the fists touch, a depth tracker gives
+  // one fist's pixels to the partner and its hand joint slides by 5-14 cm while the wrist
+  // behind it slides by less; halfway kept the hands' sharp arrival and halved that error
+  // (docs/decisions/2026-12-25-suggestions-timed-on-the-fist.md).
+  double wrist_share = 0.5;
 };
 
 struct ContactSuggestion {
@@ -93,9 +101,11 @@ struct Suggestion {
   std::vector<double> distance_m;
 };
 
-// Cleaned distance between one hand of A and one hand of B, per frame (NaN where unknown).
+// Cleaned distance between one hand of A and one hand of B, per frame (NaN where unknown),
+// each measured from the point `wrist_share` of the way from the hand joint to its wrist.
 std::vector<double> hand_distance(const Layout& layout, const std::vector<Frame>& frames,
-                                  Hand hand_a, Hand hand_b, const SuggestOptions& options = {});
+                                  Hand hand_a, Hand hand_b, double wrist_share,
+                                  const SuggestOptions& options = {});
 
 // `planned`: the take's planned hands (Take::hands), when it has them.
 Suggestion suggest(const Layout& layout, const std::vector<Frame>& frames,

@@ -138,6 +138,7 @@ TEST(Suggest, BothHandsAreTimedOnThePairTheTrackerKeptThroughTheContact) {
   SuggestOptions both_pairs;  // timing on the mean of both pairs whatever their tracking
   both_pairs.pair_tracked_margin = 2.0;
   both_pairs.pair_closer_m = 10.0;
+  both_pairs.wrist_share = 0.0;  // on the hand joints alone, which this tracker moved
   EXPECT_GE(suggest(layout, frames, both_pairs).contact->frame, 50);
 
   const auto s = suggest(layout, frames);
@@ -145,6 +146,49 @@ TEST(Suggest, BothHandsAreTimedOnThePairTheTrackerKeptThroughTheContact) {
   EXPECT_NEAR(s.contact->frame, 47, 2);
   EXPECT_EQ(s.hand_a->hand, Hand::Both);
   EXPECT_EQ(s.hand_b->hand, Hand::Both);
+}
+
+// The fists of a bump held for ten frames, where a depth tracker's hand joints drift
+// together (both fists' pixels merge into one blob and each hand joint is drawn toward its
+// middle: seed 42, P07-P08-RL-high, the tracked hands 6.5 to 2.5 cm apart while the truth's
+// went from 2.4 to 5.7 and the wrists held). The hand joints alone come closest at the end of
+// the hold and the contact is found late; the point halfway to the wrists drifts half as far,
+// within the arrival's band.
+std::vector<Frame> bump_held_with_hands_drifting_together(int contact, int hold, float drift_m) {
+  FistBump spec;
+  spec.contact = contact;
+  auto frames = make_fist_bump(spec);
+  const Layout& layout = kinect_v2_layout();
+  std::vector<Frame> held(frames.begin(), frames.begin() + contact + 1);
+  for (int k = 1; k <= hold; ++k) {
+    Frame f = frames[contact];
+    Eigen::Vector3f b_to_a =
+        f.a.position.col(layout.hand_right) - f.b.position.col(layout.hand_right);
+    b_to_a.normalize();
+    const float each = 0.5f * drift_m * static_cast<float>(k) / static_cast<float>(hold);
+    f.a.position.col(layout.hand_right) -= each * b_to_a;
+    f.b.position.col(layout.hand_right) += each * b_to_a;
+    held.push_back(f);
+  }
+  held.insert(held.end(), frames.begin() + contact + 1, frames.end());
+  for (std::size_t i = 0; i < held.size(); ++i) {
+    held[i].index = static_cast<int>(i);
+    held[i].time_s = static_cast<double>(i) / 30.0;
+  }
+  return held;
+}
+
+TEST(Suggest, TheContactIsTimedOnTheFistsWhereTheirHandJointsDriftTogetherInTheHold) {
+  const int contact = 40;
+  const auto frames = bump_held_with_hands_drifting_together(contact, 10, 0.02f);
+  SuggestOptions hands_only;
+  hands_only.wrist_share = 0.0;
+  ASSERT_GE(suggest(kinect_v2_layout(), frames, hands_only).contact->frame, contact + 3);
+  const auto s = suggest(kinect_v2_layout(), frames);
+  ASSERT_TRUE(s.contact);
+  EXPECT_NEAR(s.contact->frame, contact, 2);
+  // What is reported and plotted stays the hand joints' distance.
+  EXPECT_NEAR(s.contact->distance_m, 0.08, 0.01);
 }
 
 TEST(Suggest, HandsOtherThanThePlannedOnesAreFoundWhereTheirJointsAreTracked) {
