@@ -68,6 +68,22 @@ bool hangs_unseen_behind_the_trunk(const TrackedBody& body, const Arm& arm, int 
   return surface > 0 && surface < p.z() - kHiddenM;
 }
 
+// Rule 1b: the wrist of an arm the depth does not show, Tracked past the trunk's middle
+// (SpineShoulder) on the other arm's side. With the far arm hanging behind the trunk and the near
+// one reaching, the far wrist's votes come from the near hip and forearm: in the depth-only
+// sessions of seeds 41-43, 90 % of the 326 such wrists were more than 10 cm from the truth
+// (median 38 cm), while the 1664 Tracked wrists of hidden arms on their own side were 3.0 cm off
+// (median). An arm in view reaching across the trunk keeps its wrist.
+bool wrist_on_the_other_side(const Pose& pose, const Arm& arm, const Arm& other) {
+  const auto wrist = static_cast<std::size_t>(arm.end[0]);
+  if (arm_in_view(pose, arm) || pose.state[wrist] != JointState::Tracked ||
+      !pose.known(sim::kSpineShoulder) || !pose.known(other.shoulder))
+    return false;
+  const Eigen::Vector3f middle = pose.position.col(sim::kSpineShoulder);
+  const Eigen::Vector3f toward_this_side = middle - pose.position.col(other.shoulder);
+  return (pose.position.col(arm.end[0]) - middle).dot(toward_this_side) < 0.0f;
+}
+
 }  // namespace
 
 void put_misplaced_hands_right(TrackedBody& body, const PersonView& view, const CameraModel& camera,
@@ -77,13 +93,15 @@ void put_misplaced_hands_right(TrackedBody& body, const PersonView& view, const 
       pose.state[sim::kSpineShoulder] == JointState::Tracked)
     trunk_m = (pose.position.col(sim::kSpineShoulder) - pose.position.col(sim::kSpineBase)).norm();
   const std::vector<float>& share = bone_share_of_trunk();
-  for (const Arm& arm : kArms) {
+  for (std::size_t side = 0; side < kArms.size(); ++side) {
+    const Arm& arm = kArms[side];
     const int wrist = arm.end[0];
     const int hand = arm.end[1];
     const int tip = arm.end[2];
     const int thumb = arm.end[3];
     for (int j : {arm.elbow, wrist, hand})
       if (hangs_unseen_behind_the_trunk(body, arm, j, view, camera)) not_tracked(body, j);
+    if (wrist_on_the_other_side(pose, arm, kArms[1 - side])) not_tracked(body, wrist);
     if (!pose.known(hand)) {
       not_tracked(body, tip);
       not_tracked(body, thumb);

@@ -179,6 +179,31 @@ TEST(MisplacedHands, AFarFistReachingOutInFrontOfTheTrunkStaysTracked) {
   put_misplaced_hands_right(seen.body, seen.view(), seen.camera, 0);
   EXPECT_EQ(state(seen.body, far.hand), JointState::Tracked);
   EXPECT_EQ(seen.body.pose.position.col(far.hand), fist);
+  EXPECT_EQ(state(seen.body, far.wrist), JointState::Tracked);
+}
+
+TEST(MisplacedHands, AHiddenArmsWristVotedOnTheNearHipIsNotTrackedSoItCanBePutAtRest) {
+  // A reaching with its near arm at the contact, the far arm hanging behind the trunk: the far
+  // wrist's votes from the near hip, past the trunk's middle.
+  const sim::SimulatedTake take = fist_bump(5);
+  Seen seen = seen_in(take, take.contact_frame, 0);
+  const ArmJoints far = arm(left_is_far(seen.body.pose));
+  const ArmJoints near = arm(!left_is_far(seen.body.pose));
+  const int near_hip = left_is_far(seen.body.pose) ? sim::kHipRight : sim::kHipLeft;
+  arm_unseen(seen.body, far);
+  seen.body.pose.position.col(far.wrist) =
+      seen.body.pose.position.col(near_hip) + Eigen::Vector3f(0.0f, 0.05f, 0.0f);
+  put_misplaced_hands_right(seen.body, seen.view(), seen.camera, 0);
+  EXPECT_EQ(state(seen.body, far.wrist), JointState::NotTracked);
+  EXPECT_EQ(seen.body.confidence[static_cast<std::size_t>(far.wrist)], 0.0f);
+  EXPECT_EQ(state(seen.body, near.wrist), JointState::Tracked) << "the near arm is in view";
+
+  // The same place for the wrist of an arm the depth shows: its own, reaching across.
+  seen = seen_in(take, take.contact_frame, 0);
+  seen.body.pose.position.col(far.wrist) =
+      seen.body.pose.position.col(near_hip) + Eigen::Vector3f(0.0f, 0.05f, 0.0f);
+  put_misplaced_hands_right(seen.body, seen.view(), seen.camera, 0);
+  EXPECT_EQ(state(seen.body, far.wrist), JointState::Tracked);
 }
 
 TEST(MisplacedHands, AHandAtTheEndOfAnArmInViewIsLeftToTheDepth) {
