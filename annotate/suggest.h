@@ -64,9 +64,10 @@ struct SuggestOptions {
   // ...or, Tracked alike, came at least this much closer.
   double pair_closer_m = 0.05;
   // The contact is timed on the point this share of the way from each hand joint to its wrist
-  // (the hand alone in layouts without wrists). Where the fists touch, a depth tracker gives
-  // one fist's pixels to the partner and its hand joint slides by 5-14 cm while the wrist
-  // behind it slides by less; halfway kept the hands' sharp arrival and halved that error
+  // (the hand alone where the wrist is unknown or the layout has none). In the hold after a
+  // bump a depth tracker draws both hand joints into the fists' merged pixels and their
+  // distance keeps falling after the contact, while the wrists behind them hold; halfway keeps
+  // the hands' sharp arrival and halves the drift
   // (docs/decisions/2026-12-25-suggestions-timed-on-the-fist.md).
   double wrist_share = 0.5;
 };
